@@ -1,0 +1,44 @@
+// Bvh: the bounding volume hierarchy over the scene's triangles (binned SAH, flattened
+// into one array so that a walk touches memory in order). Its nodes are the paper's
+// bounding-volume *items*; its triangles are the *objects*.
+#pragma once
+
+#include "Box.h"
+
+#include <vector>
+
+namespace sr
+{
+
+class Scene;
+
+struct BvhNode
+{
+  Box box;
+  int first = 0; ///< leaf: first entry of Bvh::triangleOrder; inner: index of left child
+  int count = 0; ///< leaf: number of triangles (> 0); inner: 0 (right child = first + 1)
+  bool isLeaf() const { return count > 0; }
+};
+
+class Bvh
+{
+public:
+  /// Builds over every triangle of `scene`. Leaves hold at most `maxLeafSize` triangles.
+  void build(const Scene& scene, int maxLeafSize = 2);
+
+  const std::vector<BvhNode>& nodes() const { return Nodes; }
+  /// Triangle ids in leaf order: leaf n holds triangleOrder[first .. first+count).
+  const std::vector<int>& triangleOrder() const { return TriangleOrder; }
+  /// Box of each triangle, by triangle id (slightly padded, see Bvh.cxx).
+  const std::vector<Box>& triangleBoxes() const { return TriangleBoxes; }
+  static constexpr int root = 0;
+  int depth() const { return Depth; }
+
+private:
+  std::vector<BvhNode> Nodes;
+  std::vector<int> TriangleOrder;
+  std::vector<Box> TriangleBoxes;
+  int Depth = 0;
+};
+
+} // namespace sr

@@ -1,0 +1,21 @@
+# The engine: plain C++17, no VTK. Unit-tested with GoogleTest (Testing/Unit).
+add_library(ShaftRadiosityEngine STATIC
+  Bvh.cxx
+  CandidateList.cxx
+  Executor.cxx
+  FormFactor.cxx
+  Radiosity.cxx
+  RayTriangle.cxx
+  Sampling.cxx
+  Scene.cxx
+  Scenes.cxx
+  Shaft.cxx
+  ShaftPolyhedron.cxx
+  ShadowRay.cxx
+  Transport.cxx
+  )
+target_include_directories(ShaftRadiosityEngine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(ShaftRadiosityEngine PUBLIC cxx_std_17)
+set_target_properties(ShaftRadiosityEngine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+find_package(Threads REQUIRED)
+target_link_libraries(ShaftRadiosityEngine PUBLIC Threads::Threads)

@@ -1,0 +1,28 @@
+// Scenes: the built-in scenes (the demo's Cornell box, the benchmark's cluttered room),
+// as plain polygons so that the engine tests, the VTK source and the benchmark share
+// one definition.
+#pragma once
+
+#include "Scene.h"
+
+namespace sr
+{
+
+/// The Cornell box (Cornell Program of Computer Graphics data, in millimetres) with its
+/// two blocks, RGB. Every wall is meshed into about `subdivisions` x `subdivisions`
+/// quads; each surface has its own points (no point shared across a crease).
+SceneInput cornellBox(int subdivisions = 8);
+
+/// A closed room (walls meshed `subdivisions` x `subdivisions`) with a ceiling light and
+/// `boxes` small boxes scattered on shelves at pseudo-random positions from `seed`.
+SceneInput clutteredRoom(int boxes = 200, int subdivisions = 8, unsigned seed = 1);
+
+/// Appends an axis-aligned box's six outward-facing quads (no points shared with others).
+void appendBox(SceneInput& scene, const Vec3& lo, const Vec3& hi, const double* emission,
+  const double* reflectance, bool inward = false);
+
+/// Appends the quad a, b, c, d (in order) split into n x m quads.
+void appendGrid(SceneInput& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+  int n, int m, const double* emission, const double* reflectance);
+
+} // namespace sr

@@ -1,0 +1,51 @@
+// ShadowRay: answers "is the segment from a receiver sample point to an emitter sample
+// blocked?" three ways that must agree bit for bit: against every object, by traversal
+// from the hierarchy's root, and against a shaft's candidate list (paper part 3).
+#pragma once
+
+#include "CandidateList.h"
+#include "Vec3.h"
+
+namespace sr
+{
+
+class Bvh;
+class Scene;
+
+/// A shadow ray: the open segment origin + t * dir for t in (tMin, tMax). The reference
+/// patches' own triangles are never tested (a planar patch cannot shadow itself).
+struct ShadowSegment
+{
+  Vec3 origin;
+  Vec3 dir; ///< target - origin (not normalized)
+  double tMin = 0;
+  double tMax = 1;
+  int excludeA = -1; ///< patch id
+  int excludeB = -1; ///< patch id
+};
+
+/// Builds the segment between two surface points, shortened at both ends by the scene's
+/// self-hit offset so that neither the start nor the end surface (nor a neighbour touching
+/// it) counts as a blocker.
+ShadowSegment makeShadowSegment(const Vec3& from, const Vec3& to, double selfHitOffset,
+  int excludeA, int excludeB);
+
+/// Shadow cache (Haines & Greenberg 1986): the candidate that blocked the previous ray
+/// of this shaft is moved to the front of the list and so tested first.
+struct ShadowCache
+{
+  int lastBlocker = -1; ///< position in the candidate list of the last blocker
+};
+
+/// The naive reference: tests every triangle of the scene.
+bool occludedByAllObjects(const Scene& scene, const ShadowSegment& s);
+
+/// Traditional ray casting: traversal from the root of the hierarchy.
+bool occludedByHierarchy(const Scene& scene, const Bvh& bvh, const ShadowSegment& s);
+
+/// Part 3 of the paper: tests the candidate list in order, descending into closed nodes,
+/// stopping at the first hit; the blocker moves to the front of `list` (shadow cache).
+bool occludedByCandidates(
+  const Scene& scene, const Bvh& bvh, CandidateList& list, const ShadowSegment& s);
+
+} // namespace sr

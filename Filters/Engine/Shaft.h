@@ -1,0 +1,52 @@
+// Shaft: the volume between two reference boxes (Haines & Wallace 1991, "Forming the
+// Testing Structure"): the extent box of both, whittled down by the plane set that joins
+// the boxes' edges across every culled edge of the extent box.
+#pragma once
+
+#include "Box.h"
+
+#include <array>
+
+namespace sr
+{
+
+/// One plane of the plane set: points p with dot(normal, p) + d > 0 are outside.
+/// The normal has a zero component on one axis (the plane is a line in the other two).
+struct ShaftPlane
+{
+  Vec3 normal;
+  double d = 0;
+  int nearCorner = 0; ///< Box::corner index most inside this plane (tested for "outside")
+  int farCorner = 0;  ///< Box::corner index most outside this plane (tested for "inside")
+};
+
+struct Shaft
+{
+  Box referenceA, referenceB; ///< the two reference boxes (emitter, receiver)
+  Box extent;                 ///< the extent box holding both
+  std::array<ShaftPlane, 8> planes{};
+  int planeCount = 0;
+  /// Slack added to every test so that rounding never calls outside what touches the
+  /// shaft: candidate lists stay conservative, so every visibility mode agrees.
+  double tolerance = 0;
+};
+
+enum class Overlap
+{
+  Outside,     ///< cannot meet any segment between the reference boxes
+  Overlapping, ///< may meet some
+  Inside,      ///< lies wholly inside the shaft
+};
+
+/// Part 1 of the paper: forms the shaft between boxes `a` and `b`. `tolerance` (a length)
+/// widens it by that much on every side.
+Shaft formShaft(const Box& a, const Box& b, double tolerance = 0);
+
+/// Classifies an axis-aligned box against the shaft (exact box tests of the paper:
+/// extent box first, then the nearest corner per plane, the farthest for "inside").
+Overlap classifyBox(const Shaft& shaft, const Box& box);
+
+/// True when point p lies in the shaft (within its tolerance).
+bool shaftContains(const Shaft& shaft, const Vec3& p);
+
+} // namespace sr
