@@ -1,0 +1,120 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ShaftGeometryFilter"
+                 class="vtkShaftGeometryFilter"
+                 label="Radiosity Shaft">
+      <Documentation
+        long_help="Shows the shaft between two patches and the candidate-list walk that used it."
+        short_help="Shaft and candidate list between two patches.">
+        Forms the shaft between an emitter and a receiver of the scene (Haines and
+        Wallace 1991) exactly as the Radiosity filter does, and walks the same
+        hierarchy to build the candidate list. Output "Shaft": the shaft as a closed
+        convex polyhedron (cell data Part: 0 extent-box face, 1 plane of the plane
+        set; PartIndex; field data PlaneCount, PlaneEquations). Output "Candidate
+        Walk": the two reference boxes and every hierarchy item the walk classified
+        (nodes as boxes, objects as triangles) with cell data Classification
+        (0 outside, 1 overlapping, 2 inside, 3 reference), Depth and IsCandidate.
+        Both carry field data CandidateCount, ItemsVisited and ShaftEmpty.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          The scene: a polygon mesh whose polygons are the patches (the input of the
+          Radiosity filter; radiometry arrays are not needed).
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="EmitterId"
+                         command="SetEmitterId"
+                         number_of_elements="1"
+                         default_values="0">
+        <Documentation>
+          Input cell id of the emitter patch (used when Use Cell Lists is off).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ReceiverId"
+                         command="SetReceiverId"
+                         number_of_elements="1"
+                         default_values="1">
+        <Documentation>
+          Input cell id of the receiver patch (used when Use Cell Lists is off).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="UseCellLists"
+                         command="SetUseCellLists"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          When on, the emitter and the receiver are the cells listed in Emitter Cell
+          Ids and Receiver Cell Ids: a whole object (a light of many quads, a block)
+          becomes one reference item whose box bounds all its cells, and none of its
+          cells can be a candidate.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="EmitterCellIds"
+                         command="AddEmitterCellId"
+                         clean_command="ClearEmitterCellIds"
+                         repeat_command="1"
+                         number_of_elements_per_command="1"
+                         use_index="0"
+                         number_of_elements="0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="UseCellLists"
+                                   value="1"/>
+        </Hints>
+        <Documentation>
+          Input cell ids of the emitter in cell-list mode.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ReceiverCellIds"
+                         command="AddReceiverCellId"
+                         clean_command="ClearReceiverCellIds"
+                         repeat_command="1"
+                         number_of_elements_per_command="1"
+                         use_index="0"
+                         number_of_elements="0">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="UseCellLists"
+                                   value="1"/>
+        </Hints>
+        <Documentation>
+          Input cell ids of the receiver in cell-list mode.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutputVisitedItems"
+                         command="SetOutputVisitedItems"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          When on, the Candidate Walk output holds every item the walk classified;
+          when off, only the reference boxes and the candidates.
+        </Documentation>
+      </IntVectorProperty>
+
+      <OutputPort name="Shaft" index="0"/>
+      <OutputPort name="Candidate Walk" index="1"/>
+
+      <Hints>
+        <ShowInMenu category="Radiosity"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
