@@ -68,6 +68,34 @@ struct TriangleSoup
   bool finite = true;
 };
 
+/// True when every point a polygon or strip of `input` uses is finite (checked before
+/// triangulating: vtkTriangleFilter may silently drop polygons with NaN corners).
+bool polygonPointsFinite(vtkPolyData* input)
+{
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    for (cells->InitTraversal(); cells->GetNextCell(npts, pts);)
+    {
+      for (vtkIdType v = 0; v < npts; ++v)
+      {
+        double p[3];
+        input->GetPoint(pts[v], p);
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 TriangleSoup triangulate(vtkPolyData* input)
 {
   TriangleSoup soup;
@@ -229,6 +257,11 @@ int vtkOccupancyGridFilter::RequestData(
     }
   }
 
+  if (!polygonPointsFinite(input))
+  {
+    vtkErrorMacro("Input polygons have non-finite point coordinates.");
+    return 1;
+  }
   const TriangleSoup soup = triangulate(input);
   if (soup.triangles.empty())
   {
