@@ -1,0 +1,32 @@
+# The VTK module ShaftRadiosity::Filters: thin VTK wrappers over the engine
+# (Filters/Engine). One class per filter; add new filters to `classes`.
+set(classes
+  vtkCornellBoxSource
+  vtkOccupancyGridFilter
+  vtkShaftGeometryFilter
+  vtkShaftRadiosityFilter
+  )
+
+# Not wrapped (they include engine headers): shared helpers for the wrappers.
+set(private_headers
+  vtkOccupancyVoxelizer.h
+  vtkShaftRadiosityExecutor.h
+  )
+set(sources
+  vtkOccupancyVoxelizer.cxx
+  vtkShaftRadiosityExecutor.cxx
+  )
+
+vtk_module_add_module(ShaftRadiosity::Filters
+  CLASSES         ${classes}
+  SOURCES         ${sources}
+  PRIVATE_HEADERS ${private_headers}
+  )
+
+# The engine is a static PIC library folded into this module. OpenVDB is private:
+# keep its headers out of every header the wrappers parse (one .cxx only).
+vtk_module_link(ShaftRadiosity::Filters
+  PRIVATE
+    ShaftRadiosityEngine
+    OpenVDB::openvdb
+  )

@@ -1,0 +1,429 @@
+#include "vtkShaftRadiosityFilter.h"
+
+#include "vtkShaftRadiosityExecutor.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+
+#include "Radiosity.h"
+#include "Scene.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkShaftRadiosityFilter);
+
+namespace
+{
+
+/// Reads the cell array `array` (1 or 3 components) for the polygon cells
+/// [firstCell, firstCell + count) into `out` (count * channels values), broadcasting
+/// 1 -> 3 components.
+void readPatchValues(vtkDataArray* array, vtkIdType firstCell, vtkIdType count,
+  int channels, std::vector<double>& out)
+{
+  const int nc = array->GetNumberOfComponents();
+  out.resize(static_cast<std::size_t>(count) * channels);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    for (int c = 0; c < channels; ++c)
+    {
+      out[i * channels + c] = array->GetComponent(firstCell + i, nc == 1 ? 0 : c);
+    }
+  }
+}
+
+vtkSmartPointer<vtkDoubleArray> makeCellArray(
+  const char* name, int channels, vtkIdType cells)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(channels);
+  a->SetNumberOfTuples(cells);
+  a->Fill(0.0);
+  return a;
+}
+
+template <typename T, typename ArrayT>
+void addField(vtkFieldData* fd, const char* name, T value)
+{
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(1);
+  a->SetValue(0, value);
+  fd->AddArray(a);
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkShaftRadiosityFilter::vtkShaftRadiosityFilter()
+{
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Emission");
+  this->SetInputArrayToProcess(
+    1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
+}
+
+//------------------------------------------------------------------------------
+void vtkShaftRadiosityFilter::SetEmissionArrayName(const char* name)
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, name);
+}
+
+void vtkShaftRadiosityFilter::SetReflectanceArrayName(const char* name)
+{
+  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, name);
+}
+
+//------------------------------------------------------------------------------
+void vtkShaftRadiosityFilter::SetReceiverSamples(int samples)
+{
+  // The quadrature rules the engine has: 1, 3, 4, 6 or 7 points per triangle.
+  int allowed = 7;
+  for (int rule : { 1, 3, 4, 6, 7 })
+  {
+    if (samples <= rule)
+    {
+      allowed = rule;
+      break;
+    }
+  }
+  if (this->ReceiverSamples != allowed)
+  {
+    this->ReceiverSamples = allowed;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkShaftRadiosityFilter::GetVisibilityModeAsString()
+{
+  return sr::toString(static_cast<sr::VisibilityMode>(this->VisibilityMode));
+}
+
+const char* vtkShaftRadiosityFilter::GetSolverAsString()
+{
+  return this->Solver == SOLVER_GATHERING ? "Gathering" : "ProgressiveRefinement";
+}
+
+const char* vtkShaftRadiosityFilter::GetFormFactorKernelAsString()
+{
+  return this->FormFactorKernel == KERNEL_DISK ? "Disk" : "PointToPolygon";
+}
+
+//------------------------------------------------------------------------------
+int vtkShaftRadiosityFilter::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+//------------------------------------------------------------------------------
+int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* history = vtkTable::GetData(outputVector, 1);
+  if (!input || !output || !history)
+  {
+    vtkErrorMacro("Missing input or output data object.");
+    return 0;
+  }
+  // Every early return below leaves both outputs empty.
+  output->Initialize();
+  history->Initialize();
+
+  // --- Check the input ----------------------------------------------------------------
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  if (numPoints == 0 || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("Empty input: nothing to light.");
+    return 1;
+  }
+  vtkCellArray* polys = input->GetPolys();
+  const vtkIdType numPolys = polys ? polys->GetNumberOfCells() : 0;
+  if (numPolys == 0)
+  {
+    vtkErrorMacro("Input has no polygons (only vertices, lines or strips): "
+                  "radiosity needs surfaces.");
+    return 1;
+  }
+  if (input->GetNumberOfStrips() > 0)
+  {
+    vtkWarningMacro("Ignoring " << input->GetNumberOfStrips()
+                                << " triangle strips; run vtkTriangleFilter first to "
+                                   "include them.");
+  }
+  // Cell ids of polydata run verts, lines, polys, strips.
+  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
+
+  sr::SceneInput scene;
+  scene.points.resize(numPoints);
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    scene.points[i] = sr::Vec3(p[0], p[1], p[2]);
+    if (!sr::isFinite(scene.points[i]))
+    {
+      vtkErrorMacro("Point " << i << " is not finite (" << p[0] << ", " << p[1] << ", "
+                             << p[2] << ").");
+      return 1;
+    }
+  }
+
+  vtkDataArray* emission = this->GetInputArrayToProcess(0, inputVector);
+  vtkDataArray* reflectance = this->GetInputArrayToProcess(1, inputVector);
+  if (!emission)
+  {
+    vtkErrorMacro("No emission cell array (input array 0, default \"Emission\"): "
+                  "nothing emits light.");
+    return 1;
+  }
+  const int ce = emission->GetNumberOfComponents();
+  const int cr = reflectance ? reflectance->GetNumberOfComponents() : 1;
+  if (ce != 1 && ce != 3)
+  {
+    vtkErrorMacro("Emission array \"" << (emission->GetName() ? emission->GetName() : "")
+                                      << "\" has " << ce
+                                      << " components; 1 (grey) or 3 (RGB) expected.");
+    return 1;
+  }
+  if (cr != 1 && cr != 3)
+  {
+    vtkErrorMacro("Reflectance array \""
+      << (reflectance->GetName() ? reflectance->GetName() : "") << "\" has " << cr
+      << " components; 1 (grey) or 3 (RGB) expected.");
+    return 1;
+  }
+  const int channels = (ce == 3 || cr == 3) ? 3 : 1;
+  scene.channels = channels;
+
+  readPatchValues(emission, firstPoly, numPolys, channels, scene.emission);
+  if (reflectance)
+  {
+    readPatchValues(reflectance, firstPoly, numPolys, channels, scene.reflectance);
+  }
+  else
+  {
+    scene.reflectance.assign(
+      static_cast<std::size_t>(numPolys) * channels, this->DefaultReflectance);
+  }
+  double totalEmission = 0;
+  for (std::size_t k = 0; k < scene.emission.size(); ++k)
+  {
+    const double e = scene.emission[k];
+    const double r = scene.reflectance[k];
+    const vtkIdType cell = firstPoly + static_cast<vtkIdType>(k / channels);
+    if (!std::isfinite(e) || e < 0)
+    {
+      vtkErrorMacro("Emission of cell " << cell << " is " << e
+                                        << "; it must be finite and >= 0.");
+      return 1;
+    }
+    if (!std::isfinite(r) || r < 0 || r >= 1)
+    {
+      vtkErrorMacro("Reflectance of cell " << cell << " is " << r
+                                           << "; it must lie in [0, 1).");
+      return 1;
+    }
+    totalEmission += e;
+  }
+  if (!(totalEmission > 0))
+  {
+    vtkErrorMacro("No emitter: the emission is zero on every polygon.");
+    return 1;
+  }
+
+  scene.polygons.resize(numPolys);
+  {
+    auto it = vtk::TakeSmartPointer(polys->NewIterator());
+    vtkIdType k = 0;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++k)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      it->GetCurrentCell(npts, pts);
+      scene.polygons[k].assign(pts, pts + npts);
+    }
+  }
+
+  // --- Solve --------------------------------------------------------------------------
+  sr::Scene built;
+  std::string error;
+  if (!built.build(scene, error))
+  {
+    vtkErrorMacro("Invalid scene: " << error);
+    return 1;
+  }
+  if (built.patches().empty())
+  {
+    vtkErrorMacro("Every polygon is degenerate (" << built.skipped().size()
+                                                  << " skipped): nothing to light.");
+    return 1;
+  }
+
+  sr::RadiosityOptions options;
+  options.visibility = static_cast<sr::VisibilityMode>(this->VisibilityMode);
+  options.solver = static_cast<sr::SolverKind>(this->Solver);
+  options.kernel = static_cast<sr::FormFactorKernel>(this->FormFactorKernel);
+  options.emitterSamples = this->EmitterSamples;
+  options.receiverSamples = this->ReceiverSamples;
+  options.tolerance = this->ConvergenceTolerance;
+  options.maxIterations = this->MaxIterations;
+
+  const vtkShaftRadiosityExecutor executor(this->NumberOfThreads);
+  const sr::RadiosityResult result = sr::solveRadiosity(built, options, executor,
+    [this](double progress)
+    {
+      this->UpdateProgress(progress);
+      return !this->CheckAbort();
+    });
+  if (result.aborted || this->GetAbortExecute())
+  {
+    return 1; // outputs stay empty
+  }
+  if (!result.ok)
+  {
+    vtkErrorMacro("Radiosity solve failed: " << result.error);
+    return 1;
+  }
+
+  // --- Write the outputs --------------------------------------------------------------
+  const vtkIdType numCells = input->GetNumberOfCells();
+  auto cellRadiosity = makeCellArray("Radiosity", channels, numCells);
+  auto cellIrradiance = makeCellArray("Irradiance", channels, numCells);
+  auto pointRadiosity = makeCellArray("Radiosity", channels, numPoints);
+  std::vector<double> pointWeight(numPoints, 0.0);
+  const std::vector<int>& patchOfCell = built.patchOfCell();
+  const std::vector<sr::Patch>& patches = built.patches();
+  for (vtkIdType k = 0; k < numPolys; ++k)
+  {
+    const int patch = patchOfCell[k];
+    if (patch < 0)
+    {
+      continue;
+    }
+    const double* b = &result.radiosity[static_cast<std::size_t>(patch) * channels];
+    const double* h = &result.irradiance[static_cast<std::size_t>(patch) * channels];
+    const double area = patches[patch].area;
+    for (int c = 0; c < channels; ++c)
+    {
+      cellRadiosity->SetTypedComponent(firstPoly + k, c, b[c]);
+      cellIrradiance->SetTypedComponent(firstPoly + k, c, h[c]);
+    }
+    for (const std::int64_t pid : scene.polygons[k])
+    {
+      pointWeight[pid] += area;
+      for (int c = 0; c < channels; ++c)
+      {
+        pointRadiosity->SetTypedComponent(
+          pid, c, pointRadiosity->GetTypedComponent(pid, c) + area * b[c]);
+      }
+    }
+  }
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    if (pointWeight[i] > 0)
+    {
+      for (int c = 0; c < channels; ++c)
+      {
+        pointRadiosity->SetTypedComponent(
+          i, c, pointRadiosity->GetTypedComponent(i, c) / pointWeight[i]);
+      }
+    }
+  }
+
+  output->ShallowCopy(input);
+  output->GetCellData()->AddArray(cellRadiosity);
+  output->GetCellData()->AddArray(cellIrradiance);
+  output->GetPointData()->AddArray(pointRadiosity);
+
+  vtkNew<vtkFieldData> fd;
+  if (vtkFieldData* inFd = input->GetFieldData())
+  {
+    fd->ShallowCopy(inFd);
+  }
+  const sr::VisibilityStats& v = result.visibility;
+  addField<vtkIdType, vtkIdTypeArray>(fd, "RaysCast", v.raysCast);
+  addField<vtkIdType, vtkIdTypeArray>(fd, "ShaftsBuilt", v.shaftsBuilt);
+  addField<vtkIdType, vtkIdTypeArray>(fd, "ShaftsEmpty", v.shaftsEmpty);
+  addField<double, vtkDoubleArray>(fd, "MeanCandidates", v.meanCandidates());
+  addField<vtkIdType, vtkIdTypeArray>(fd, "BackFacingPairs", v.backFacingPairs);
+  addField<int, vtkIntArray>(fd, "Iterations", result.iterations);
+  addField<double, vtkDoubleArray>(fd, "Residual", result.residual);
+  addField<double, vtkDoubleArray>(fd, "SolveSeconds", result.solveSeconds);
+  addField<double, vtkDoubleArray>(fd, "VisibilitySeconds", v.seconds);
+  addField<vtkIdType, vtkIdTypeArray>(
+    fd, "SkippedCells", static_cast<vtkIdType>(built.skipped().size()));
+  output->SetFieldData(fd);
+
+  vtkNew<vtkIntArray> step;
+  step->SetName("Step");
+  vtkNew<vtkDoubleArray> seconds;
+  seconds->SetName("Seconds");
+  vtkNew<vtkDoubleArray> residual;
+  residual->SetName("Residual");
+  vtkNew<vtkIdTypeArray> rays;
+  rays->SetName("RaysCast");
+  const vtkIdType steps = static_cast<vtkIdType>(result.history.size());
+  step->SetNumberOfTuples(steps);
+  seconds->SetNumberOfTuples(steps);
+  residual->SetNumberOfTuples(steps);
+  rays->SetNumberOfTuples(steps);
+  for (vtkIdType i = 0; i < steps; ++i)
+  {
+    const sr::ConvergenceStep& s = result.history[i];
+    step->SetValue(i, s.step);
+    seconds->SetValue(i, s.seconds);
+    residual->SetValue(i, s.residual);
+    rays->SetValue(i, static_cast<vtkIdType>(s.raysCast));
+  }
+  history->AddColumn(step);
+  history->AddColumn(seconds);
+  history->AddColumn(residual);
+  history->AddColumn(rays);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "VisibilityMode: " << this->VisibilityMode << " ("
+     << this->GetVisibilityModeAsString() << ")\n";
+  os << indent << "EmitterSamples: " << this->EmitterSamples << "\n";
+  os << indent << "ReceiverSamples: " << this->ReceiverSamples << "\n";
+  os << indent << "Solver: " << this->Solver << " (" << this->GetSolverAsString() << ")\n";
+  os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
+  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "FormFactorKernel: " << this->FormFactorKernel << " ("
+     << this->GetFormFactorKernelAsString() << ")\n";
+  os << indent << "DefaultReflectance: " << this->DefaultReflectance << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

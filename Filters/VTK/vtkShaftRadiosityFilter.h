@@ -1,0 +1,200 @@
+/**
+ * @class   vtkShaftRadiosityFilter
+ * @brief   lights a polygon mesh by radiosity with shaft-culled ray-cast visibility
+ *
+ * vtkShaftRadiosityFilter solves the radiosity equation on the polygons of its input
+ * (one patch per polygon) and writes the result as cell and point data. Visibility
+ * between patches is found by casting shadow rays; with VisibilityMode Shaft (the
+ * default) each emitter-receiver pair gets a shaft (Haines & Wallace, "Shaft Culling
+ * for Efficient Ray-Cast Radiosity", 1991) whose candidate list is the only geometry
+ * its rays test. The algorithm lives in the engine (Filters/Engine); this class only
+ * converts data.
+ *
+ * Input: vtkPolyData. Polygons (and triangles, quads) are patches; vertices, lines and
+ * triangle strips are ignored (strips with a warning). Cell data, chosen with
+ * SetInputArrayToProcess: index 0 the emission (default name "Emission"), index 1 the
+ * reflectance (default name "Reflectance"), each with 1 (grey) or 3 (RGB) components;
+ * a 1-component array is broadcast when the other has 3. Emission must be >= 0 and
+ * somewhere > 0; reflectance must lie in [0, 1). Without a reflectance array every
+ * patch gets DefaultReflectance. Degenerate cells (fewer than 3 points, zero area) are
+ * skipped and counted in the field data SkippedCells.
+ *
+ * Output port 0: the input geometry (shallow copy) with
+ * - cell data "Radiosity" and "Irradiance" (per patch, as many components as the
+ *   emission; 0 on skipped cells),
+ * - point data "Radiosity" (area-weighted average over the patches using the point),
+ * - field data RaysCast, ShaftsBuilt, ShaftsEmpty, MeanCandidates, BackFacingPairs,
+ *   Iterations, Residual, SolveSeconds, VisibilitySeconds, SkippedCells.
+ * Output port 1: a vtkTable, the convergence history (Step, Seconds, Residual,
+ * RaysCast).
+ *
+ * Bad input (empty, no polygons, non-finite points, arrays out of range or with wrong
+ * component counts, nothing emitting) reports vtkErrorMacro and gives empty outputs.
+ * An abort also gives empty outputs, never half-written ones.
+ *
+ * @warning
+ * The solve is threaded with vtkSMPTools; the filter selects the STDThread backend
+ * (ParaView's VTK defaults to Sequential) unless VTK_SMP_BACKEND_IN_USE is set, and
+ * initializes it with NumberOfThreads. Results do not depend on the thread count.
+ *
+ * @sa
+ * vtkCornellBoxSource vtkSMPTools
+ */
+#ifndef vtkShaftRadiosityFilter_h
+#define vtkShaftRadiosityFilter_h
+
+#include "ShaftRadiosityFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class SHAFTRADIOSITYFILTERS_EXPORT vtkShaftRadiosityFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkShaftRadiosityFilter* New();
+  vtkTypeMacro(vtkShaftRadiosityFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// How visibility between two patches is found (values match sr::VisibilityMode).
+  enum VisibilityModes
+  {
+    VISIBILITY_NONE = 0,        ///< no occlusion: every pair fully visible
+    VISIBILITY_ALL_OBJECTS = 1, ///< every ray tests every triangle (naive reference)
+    VISIBILITY_HIERARCHY = 2,   ///< every ray traverses the hierarchy from its root
+    VISIBILITY_SHAFT = 3        ///< shaft culling with candidate lists (default)
+  };
+
+  /// Values match sr::SolverKind.
+  enum Solvers
+  {
+    SOLVER_PROGRESSIVE_REFINEMENT = 0, ///< shoot the patch with most unshot power first
+    SOLVER_GATHERING = 1               ///< Gauss-Seidel on a stored form-factor matrix
+  };
+
+  /// Values match sr::FormFactorKernel.
+  enum FormFactorKernels
+  {
+    KERNEL_POINT_TO_POLYGON = 0, ///< exact point-to-polygon factor x visible fraction
+    KERNEL_DISK = 1              ///< Wallace et al. 1989 disk approximation
+  };
+
+  ///@{
+  /**
+   * Shorthands for SetInputArrayToProcess on cell data: the emission is input array 0
+   * (default "Emission"), the reflectance input array 1 (default "Reflectance"). A
+   * name the input lacks means: no emission (an error) or DefaultReflectance.
+   */
+  void SetEmissionArrayName(const char* name);
+  void SetReflectanceArrayName(const char* name);
+  ///@}
+
+  ///@{
+  /**
+   * How visibility between patches is determined. Default VISIBILITY_SHAFT.
+   */
+  vtkSetClampMacro(VisibilityMode, int, VISIBILITY_NONE, VISIBILITY_SHAFT);
+  vtkGetMacro(VisibilityMode, int);
+  void SetVisibilityModeToNone() { this->SetVisibilityMode(VISIBILITY_NONE); }
+  void SetVisibilityModeToAllObjects() { this->SetVisibilityMode(VISIBILITY_ALL_OBJECTS); }
+  void SetVisibilityModeToHierarchy() { this->SetVisibilityMode(VISIBILITY_HIERARCHY); }
+  void SetVisibilityModeToShaft() { this->SetVisibilityMode(VISIBILITY_SHAFT); }
+  const char* GetVisibilityModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Shadow-ray targets per emitter patch. Default 4.
+   */
+  vtkSetClampMacro(EmitterSamples, int, 1, 1024);
+  vtkGetMacro(EmitterSamples, int);
+  ///@}
+
+  ///@{
+  /**
+   * Quadrature points per receiver triangle: 1, 3, 4, 6 or 7 (other values are rounded
+   * up to the next allowed one, 7 at most). Default 3.
+   */
+  virtual void SetReceiverSamples(int samples);
+  vtkGetMacro(ReceiverSamples, int);
+  ///@}
+
+  ///@{
+  /**
+   * The linear solver. Default SOLVER_PROGRESSIVE_REFINEMENT.
+   */
+  vtkSetClampMacro(Solver, int, SOLVER_PROGRESSIVE_REFINEMENT, SOLVER_GATHERING);
+  vtkGetMacro(Solver, int);
+  void SetSolverToProgressiveRefinement() { this->SetSolver(SOLVER_PROGRESSIVE_REFINEMENT); }
+  void SetSolverToGathering() { this->SetSolver(SOLVER_GATHERING); }
+  const char* GetSolverAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Stop when unshot power / total power falls below this. Default 1e-4.
+   */
+  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkGetMacro(ConvergenceTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Most shots (progressive refinement) or sweeps (gathering); 0 = automatic.
+   * Default 0.
+   */
+  vtkSetClampMacro(MaxIterations, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaxIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * The form-factor kernel. Default KERNEL_POINT_TO_POLYGON.
+   */
+  vtkSetClampMacro(FormFactorKernel, int, KERNEL_POINT_TO_POLYGON, KERNEL_DISK);
+  vtkGetMacro(FormFactorKernel, int);
+  void SetFormFactorKernelToPointToPolygon()
+  {
+    this->SetFormFactorKernel(KERNEL_POINT_TO_POLYGON);
+  }
+  void SetFormFactorKernelToDisk() { this->SetFormFactorKernel(KERNEL_DISK); }
+  const char* GetFormFactorKernelAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Reflectance of every patch when the input has no reflectance array, in [0, 1).
+   * Default 0.5.
+   */
+  vtkSetClampMacro(DefaultReflectance, double, 0.0, 0.999);
+  vtkGetMacro(DefaultReflectance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Threads for vtkSMPTools; 0 = all cores. Default 0.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+protected:
+  vtkShaftRadiosityFilter();
+  ~vtkShaftRadiosityFilter() override = default;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int VisibilityMode = VISIBILITY_SHAFT;
+  int EmitterSamples = 4;
+  int ReceiverSamples = 3;
+  int Solver = SOLVER_PROGRESSIVE_REFINEMENT;
+  double ConvergenceTolerance = 1e-4;
+  int MaxIterations = 0;
+  int FormFactorKernel = KERNEL_POINT_TO_POLYGON;
+  double DefaultReflectance = 0.5;
+  int NumberOfThreads = 0;
+
+private:
+  vtkShaftRadiosityFilter(const vtkShaftRadiosityFilter&) = delete;
+  void operator=(const vtkShaftRadiosityFilter&) = delete;
+};
+
+#endif

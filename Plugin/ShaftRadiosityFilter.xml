@@ -1,0 +1,205 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ShaftRadiosity"
+                 class="vtkShaftRadiosityFilter"
+                 label="Shaft Radiosity">
+      <Documentation
+        short_help="Radiosity lighting with shaft-culled ray-cast visibility."
+        long_help="Solves the radiosity equation on the polygons of a polygonal mesh.">
+        Lights the polygons of the input (one patch per polygon) by radiosity. Visibility
+        between patches is found with shadow rays; with Visibility Mode Shaft each
+        emitter-receiver pair gets a shaft (Haines and Wallace 1991) whose candidate list
+        is the only geometry its rays test. Input cell data: Emission (1 or 3
+        components, at least 0) and Reflectance (1 or 3 components, in [0, 1)). Output 0
+        is the mesh with cell data Radiosity and Irradiance, point data Radiosity and
+        field data counting rays, shafts and iterations; output 1 is the convergence
+        history as a table.
+      </Documentation>
+
+      <OutputPort name="Lit Mesh" index="0" />
+      <OutputPort name="Convergence" index="1" />
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="cell_arrays"
+                          attribute_type="cell"
+                          number_of_components="1,3"
+                          optional="1" />
+        <Documentation>
+          A polygonal mesh with cell arrays for emission and reflectance.
+        </Documentation>
+      </InputProperty>
+
+      <StringVectorProperty name="Emission"
+                            label="Emission"
+                            command="SetEmissionArrayName"
+                            number_of_elements="1"
+                            default_values="Emission"
+                            panel_visibility="default">
+        <ArrayListDomain name="array_list" input_domain_name="cell_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Cell array with the emitted radiosity of each polygon (input array 0; 1 or 3
+          components, at least 0, somewhere more than 0).
+        </Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="Reflectance"
+                            label="Reflectance"
+                            command="SetReflectanceArrayName"
+                            number_of_elements="1"
+                            default_values="Reflectance"
+                            panel_visibility="default">
+        <ArrayListDomain name="array_list" input_domain_name="cell_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Cell array with the diffuse reflectance of each polygon (input array 1; 1 or 3
+          components in [0, 1)). Without one, Default Reflectance is used.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="VisibilityMode"
+                         label="Visibility Mode"
+                         command="SetVisibilityMode"
+                         number_of_elements="1"
+                         default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None" />
+          <Entry value="1" text="All Objects" />
+          <Entry value="2" text="Hierarchy" />
+          <Entry value="3" text="Shaft" />
+        </EnumerationDomain>
+        <Documentation>
+          How visibility between patches is found. None: no occlusion (every pair fully
+          visible). All Objects: every shadow ray tests every triangle (the naive
+          reference). Hierarchy: every shadow ray traverses the bounding-volume
+          hierarchy from its root (the paper's baseline). Shaft (default): shaft culling
+          with candidate lists and a shadow cache.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="EmitterSamples"
+                         label="Emitter Samples"
+                         command="SetEmitterSamples"
+                         number_of_elements="1"
+                         default_values="4">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Documentation>
+          Shadow-ray targets per emitter patch.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ReceiverSamples"
+                         label="Receiver Samples"
+                         command="SetReceiverSamples"
+                         number_of_elements="1"
+                         default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="1" />
+          <Entry value="3" text="3" />
+          <Entry value="4" text="4" />
+          <Entry value="6" text="6" />
+          <Entry value="7" text="7" />
+        </EnumerationDomain>
+        <Documentation>
+          Quadrature points per receiver triangle: 1, 3, 4, 6 or 7.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Solver"
+                         label="Solver"
+                         command="SetSolver"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Progressive Refinement" />
+          <Entry value="1" text="Gathering" />
+        </EnumerationDomain>
+        <Documentation>
+          Progressive Refinement (default) shoots the patch with the most unshot power
+          first; Gathering runs Gauss-Seidel sweeps on a stored form-factor matrix.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ConvergenceTolerance"
+                            label="Convergence Tolerance"
+                            command="SetConvergenceTolerance"
+                            number_of_elements="1"
+                            default_values="1e-4">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          The solve stops when unshot power / total power falls below this.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MaxIterations"
+                         label="Max Iterations"
+                         command="SetMaxIterations"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Most shots (progressive refinement) or sweeps (gathering); 0 = automatic.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FormFactorKernel"
+                         label="Form Factor Kernel"
+                         command="SetFormFactorKernel"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Point To Polygon" />
+          <Entry value="1" text="Disk" />
+        </EnumerationDomain>
+        <Documentation>
+          Point To Polygon (default): exact differential-area-to-polygon form factor
+          times the visible fraction. Disk: the disk approximation of Wallace et al.
+          1989 per emitter sample.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="DefaultReflectance"
+                            label="Default Reflectance"
+                            command="SetDefaultReflectance"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="0.999" />
+        <Documentation>
+          Reflectance of every patch when the input has no reflectance array.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="NumberOfThreads"
+                         label="Number Of Threads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Threads for vtkSMPTools (STDThread backend); 0 = all cores.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Radiosity" />
+        <View type="SpreadSheetView" port="1" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,22 @@
+# Engine tests: GoogleTest, no VTK. Every *.cxx here goes into one executable.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB unit_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cxx")
+list(SORT unit_test_sources)
+if (NOT unit_test_sources)
+  return()
+endif ()
+
+add_executable(ShaftRadiosityUnitTests ${unit_test_sources})
+target_link_libraries(ShaftRadiosityUnitTests
+  PRIVATE
+    ShaftRadiosityEngine
+    GTest::gtest
+    GTest::gtest_main)
+
+# One ctest test per gtest case; discovered after the build.
+gtest_discover_tests(ShaftRadiosityUnitTests
+  TEST_PREFIX "Unit."
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS "unit" TIMEOUT 300)
