@@ -379,8 +379,19 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   addField<double, vtkDoubleArray>(fd, "Residual", result.residual);
   addField<double, vtkDoubleArray>(fd, "SolveSeconds", result.solveSeconds);
   addField<double, vtkDoubleArray>(fd, "VisibilitySeconds", v.seconds);
+  vtkIdType tooFewPoints = 0;
+  for (const sr::SkippedCell& skipped : built.skipped())
+  {
+    tooFewPoints += skipped.reason == sr::SkipReason::TooFewPoints ? 1 : 0;
+  }
+  const auto numSkipped = static_cast<vtkIdType>(built.skipped().size());
+  addField<vtkIdType, vtkIdTypeArray>(fd, "SkippedCells", numSkipped);
+  addField<vtkIdType, vtkIdTypeArray>(fd, "SkippedTooFewPoints", tooFewPoints);
+  addField<vtkIdType, vtkIdTypeArray>(fd, "SkippedZeroArea", numSkipped - tooFewPoints);
   addField<vtkIdType, vtkIdTypeArray>(
-    fd, "SkippedCells", static_cast<vtkIdType>(built.skipped().size()));
+    fd, "Patches", static_cast<vtkIdType>(built.patches().size()));
+  addField<vtkIdType, vtkIdTypeArray>(
+    fd, "Triangles", static_cast<vtkIdType>(built.triangles().size()));
   output->SetFieldData(fd);
 
   vtkNew<vtkIntArray> step;

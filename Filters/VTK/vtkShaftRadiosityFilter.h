@@ -24,7 +24,8 @@
  *   emission; 0 on skipped cells),
  * - point data "Radiosity" (area-weighted average over the patches using the point),
  * - field data RaysCast, ShaftsBuilt, ShaftsEmpty, MeanCandidates, BackFacingPairs,
- *   Iterations, Residual, SolveSeconds, VisibilitySeconds, SkippedCells.
+ *   Iterations, Residual, SolveSeconds, VisibilitySeconds, SkippedCells (of which
+ *   SkippedTooFewPoints and SkippedZeroArea), Patches, Triangles.
  * Output port 1: a vtkTable, the convergence history (Step, Seconds, Residual,
  * RaysCast).
  *
