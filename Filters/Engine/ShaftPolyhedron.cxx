@@ -191,8 +191,9 @@ ShaftPolyhedron shaftPolyhedron(const Shaft& shaft)
   {
     return {};
   }
-  const double tol = std::max(0.0, shaft.tolerance);
-  const Box extent = shaft.extent.padded(tol);
+  // The tolerance (a few ulps of the scene's scale) is left out: widening by it would
+  // round every edge and corner into slivers a tolerance wide, and draw nothing visible.
+  const Box& extent = shaft.extent;
   // "On the plane" within a few ulps of the scene's scale: only rounding, never geometry.
   const double scale = std::max(extent.magnitude(), length(extent.diagonal()));
   const double eps = 1e-12 * std::max(scale, 1e-300);
@@ -207,7 +208,7 @@ ShaftPolyhedron shaftPolyhedron(const Shaft& shaft)
       continue;
     }
     const Vec3 n = plane.normal / len;
-    const double d = plane.d / len - tol;
+    const double d = plane.d / len;
     if (!clip(p, n, d, eps, i))
     {
       return {};

@@ -35,10 +35,10 @@ struct ShaftPolyhedron
 };
 
 /// The shaft as a closed convex polyhedron: the extent box clipped by every plane of the
-/// plane set. When the shaft has a tolerance the polyhedron is widened by it on every
-/// side, as the shaft's tests are, so it shows the volume shaftContains() accepts.
-/// Planes that cut nothing (they only touch the polyhedron) give no face. An empty
-/// extent box gives an empty polyhedron.
+/// plane set. The shaft's tolerance is not drawn (the tests accept points up to that far
+/// outside it; widening by a few ulps would only turn edges into slivers). Planes that
+/// cut nothing (they only touch the polyhedron) give no face. An empty extent box gives
+/// an empty polyhedron; a flat one (two coplanar reference boxes) a flat one.
 ShaftPolyhedron shaftPolyhedron(const Shaft& shaft);
 
 /// Volume of a closed polyhedron with outward faces (divergence theorem).

@@ -311,19 +311,21 @@ TEST(ShaftPolyhedron, FacingPatches)
   EXPECT_NEAR(sr::polyhedronVolume(p), hull.volume, 1e-9 * hull.volume);
 }
 
-TEST(ShaftPolyhedron, ToleranceWidensEverySide)
+TEST(ShaftPolyhedron, ToleranceIsNotDrawn)
 {
   const Box a({ 0, 0, 0 }, { 1, 1, 1 });
   const Box b({ 2, 2, 2 }, { 3, 3, 3 });
   sr::Shaft shaft = sr::formShaft(a, b);
-  const double v0 = sr::polyhedronVolume(sr::shaftPolyhedron(shaft));
+  const sr::ShaftPolyhedron exact = sr::shaftPolyhedron(shaft);
   shaft.tolerance = 1e-3;
   const sr::ShaftPolyhedron p = sr::shaftPolyhedron(shaft);
   expectClosedConvexPlanar(shaft, p, 1e-9);
-  EXPECT_GT(sr::polyhedronVolume(p), v0);
-  // Points just beyond the untouched shaft but within the tolerance are inside.
-  EXPECT_LE(outsideBy(facePlanes(p), Vec3{ -0.5e-3, 0.5, 0.5 }), 0);
-  EXPECT_GT(outsideBy(facePlanes(p), Vec3{ -2e-3, 0.5, 0.5 }), 0);
+  EXPECT_EQ(p.vertices.size(), exact.vertices.size());
+  EXPECT_EQ(p.faces.size(), exact.faces.size());
+  EXPECT_NEAR(sr::polyhedronVolume(p), 7, 1e-9);
+  // shaftContains accepts up to the tolerance beyond the drawn faces, not more.
+  EXPECT_TRUE(sr::shaftContains(shaft, Vec3{ -0.5e-3, 0.5, 0.5 }));
+  EXPECT_FALSE(sr::shaftContains(shaft, Vec3{ -2e-3, 0.5, 0.5 }));
 }
 
 TEST(ShaftPolyhedron, EmptyExtentGivesEmptyPolyhedron)
