@@ -1,0 +1,145 @@
+"""The Cornell box through the filter: output arrays, field data, history, abort."""
+import unittest
+
+import shaftradiosity
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkTable
+
+from srtesting import ErrorCounter, finite
+
+FIELDS = ("RaysCast", "ShaftsBuilt", "ShaftsEmpty", "MeanCandidates", "Iterations",
+          "Residual", "SolveSeconds", "VisibilitySeconds", "SkippedCells",
+          "BackFacingPairs")
+
+
+def cornell(subdivisions=3, **options):
+    source = shaftradiosity.vtkCornellBoxSource()
+    source.SetSubdivisions(subdivisions)
+    f = shaftradiosity.vtkShaftRadiosityFilter()
+    f.SetInputConnection(source.GetOutputPort())
+    for name, value in options.items():
+        getattr(f, "Set" + name)(value)
+    return source, f
+
+
+class TestOutputs(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.source, cls.filter = cornell(3, ConvergenceTolerance=1e-3)
+        cls.errors = ErrorCounter(cls.filter)
+        cls.filter.Update()
+        cls.out = cls.filter.GetOutput()
+        cls.input = cls.source.GetOutput()
+
+    def test_no_errors(self):
+        self.assertEqual(self.errors.count, 0, self.errors.messages)
+
+    def test_geometry_passed_through(self):
+        self.assertEqual(self.out.GetNumberOfCells(), self.input.GetNumberOfCells())
+        self.assertEqual(self.out.GetNumberOfPoints(), self.input.GetNumberOfPoints())
+        self.assertIsNotNone(self.out.GetCellData().GetArray("Emission"))
+
+    def test_arrays(self):
+        n_cells, n_points = self.out.GetNumberOfCells(), self.out.GetNumberOfPoints()
+        for data, name, count in ((self.out.GetCellData(), "Radiosity", n_cells),
+                                  (self.out.GetCellData(), "Irradiance", n_cells),
+                                  (self.out.GetPointData(), "Radiosity", n_points)):
+            a = data.GetArray(name)
+            self.assertIsNotNone(a, name)
+            self.assertEqual(a.GetNumberOfComponents(), 3, name)
+            self.assertEqual(a.GetNumberOfTuples(), count, name)
+            lo, hi = a.GetRange(-1)
+            self.assertTrue(finite(lo) and finite(hi), name)
+            self.assertGreaterEqual(lo, 0.0, name)
+            self.assertGreater(hi, 0.0, name)
+
+    def test_radiosity_balance(self):
+        # B = E + rho * H on every patch, channel by channel.
+        cd = self.out.GetCellData()
+        b, h = cd.GetArray("Radiosity"), cd.GetArray("Irradiance")
+        e, r = cd.GetArray("Emission"), cd.GetArray("Reflectance")
+        for i in range(self.out.GetNumberOfCells()):
+            for c in range(3):
+                expect = e.GetComponent(i, c) + r.GetComponent(i, c) * h.GetComponent(i, c)
+                self.assertAlmostEqual(b.GetComponent(i, c), expect,
+                                       delta=1e-9 * max(1.0, expect))
+
+    def test_point_radiosity_is_area_weighted_average(self):
+        from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
+        sizes = vtkCellSizeFilter()
+        sizes.SetInputData(self.out)
+        sizes.ComputeAreaOn()
+        sizes.Update()
+        area = sizes.GetOutput().GetCellData().GetArray("Area")
+        cell_b = self.out.GetCellData().GetArray("Radiosity")
+        point_b = self.out.GetPointData().GetArray("Radiosity")
+        self.out.BuildLinks()
+        from vtkmodules.vtkCommonCore import vtkIdList
+        cells = vtkIdList()
+        for p in range(0, self.out.GetNumberOfPoints(), 7):
+            self.out.GetPointCells(p, cells)
+            w = sum(area.GetValue(cells.GetId(k)) for k in range(cells.GetNumberOfIds()))
+            for c in range(3):
+                s = sum(area.GetValue(cells.GetId(k)) * cell_b.GetComponent(cells.GetId(k), c)
+                        for k in range(cells.GetNumberOfIds()))
+                self.assertAlmostEqual(point_b.GetComponent(p, c), s / w,
+                                       delta=1e-6 * max(1.0, s / w))
+
+    def test_field_data(self):
+        fd = self.out.GetFieldData()
+        for name in FIELDS:
+            a = fd.GetArray(name)
+            self.assertIsNotNone(a, name)
+            self.assertEqual(a.GetNumberOfTuples(), 1, name)
+        get = lambda name: fd.GetArray(name).GetTuple1(0)
+        self.assertGreater(get("RaysCast"), 0)
+        self.assertGreater(get("ShaftsBuilt"), 0)
+        self.assertLessEqual(get("ShaftsEmpty"), get("ShaftsBuilt"))
+        self.assertGreater(get("MeanCandidates"), 0)
+        self.assertGreater(get("Iterations"), 0)
+        self.assertLessEqual(get("Residual"), 1e-3)
+        self.assertEqual(get("SkippedCells"), 0)
+        self.assertGreater(get("BackFacingPairs"), 0)  # the blocks' faces see each other's backs
+
+    def test_history(self):
+        table = self.filter.GetOutputDataObject(1)
+        self.assertIsInstance(table, vtkTable)
+        self.assertGreater(table.GetNumberOfRows(), 0)
+        cols = [table.GetColumnName(i) for i in range(table.GetNumberOfColumns())]
+        self.assertEqual(cols, ["Step", "Seconds", "Residual", "RaysCast"])
+        residual = table.GetColumnByName("Residual")
+        values = [residual.GetValue(i) for i in range(residual.GetNumberOfTuples())]
+        for a, b in zip(values, values[1:]):
+            self.assertLessEqual(b, a * (1 + 1e-12) + 1e-15)
+        self.assertLessEqual(values[-1], 1e-3)
+        self.assertGreater(values[0], values[-1])
+        rays = table.GetColumnByName("RaysCast")
+        self.assertLessEqual(rays.GetValue(rays.GetNumberOfTuples() - 1),
+                             self.out.GetFieldData().GetArray("RaysCast").GetValue(0))
+
+    def test_visibility_modes_agree(self):
+        # Shaft culling changes the cost, not the answer (same rays, fewer tests).
+        ref = self.out.GetCellData().GetArray("Radiosity")
+        for mode in (1, 2):
+            _, f = cornell(3, ConvergenceTolerance=1e-3, VisibilityMode=mode)
+            f.Update()
+            b = f.GetOutput().GetCellData().GetArray("Radiosity")
+            worst = max(abs(b.GetValue(i) - ref.GetValue(i)) / max(ref.GetValue(i), 1e-3)
+                        for i in range(ref.GetNumberOfValues()))
+            self.assertLess(worst, 1e-6, "mode %d" % mode)
+        _, f = cornell(3, ConvergenceTolerance=1e-3, VisibilityMode=0)
+        f.Update()
+        self.assertEqual(f.GetOutput().GetFieldData().GetArray("RaysCast").GetValue(0), 0)
+
+    def test_abort_gives_empty_outputs(self):
+        _, f = cornell(3)
+        def abort(caller, event):
+            caller.SetAbortExecute(1)
+        f.AddObserver(vtkCommand.ProgressEvent, abort)
+        f.Update()
+        self.assertEqual(f.GetOutput().GetNumberOfCells(), 0)
+        self.assertEqual(f.GetOutputDataObject(1).GetNumberOfRows(), 0)
+
+
+if __name__ == "__main__":
+    unittest.main()

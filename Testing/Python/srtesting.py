@@ -1,0 +1,86 @@
+"""Helpers for the filter tests: small meshes built by hand and an error observer."""
+import math
+
+from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+
+class ErrorCounter:
+    """Counts ErrorEvents of a VTK object (and keeps the messages)."""
+
+    def __init__(self, obj):
+        self.messages = []
+        obj.AddObserver(vtkCommand.ErrorEvent, self)
+
+    def __call__(self, caller, event, calldata=None):
+        self.messages.append(str(calldata))
+
+    __call__.CallDataType = 8  # VTK_STRING: the message comes as calldata
+
+    @property
+    def count(self):
+        return len(self.messages)
+
+
+def cell_array(name, tuples):
+    a = vtkDoubleArray()
+    a.SetName(name)
+    a.SetNumberOfComponents(len(tuples[0]))
+    for t in tuples:
+        a.InsertNextTuple(t)
+    return a
+
+
+def polydata(points, polys=(), lines=(), emission=None, reflectance=None):
+    """points: [(x, y, z)], polys / lines: [[ids]], emission / reflectance: one tuple
+    per cell (lines first, as VTK orders cells verts, lines, polys)."""
+    pd = vtkPolyData()
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()
+    for p in points:
+        pts.InsertNextPoint(p)
+    pd.SetPoints(pts)
+    for kind, cells in (("lines", lines), ("polys", polys)):
+        if not cells:
+            continue
+        ca = vtkCellArray()
+        for c in cells:
+            ca.InsertNextCell(len(c), c)
+        pd.SetLines(ca) if kind == "lines" else pd.SetPolys(ca)
+    if emission is not None:
+        pd.GetCellData().AddArray(cell_array("Emission", emission))
+    if reflectance is not None:
+        pd.GetCellData().AddArray(cell_array("Reflectance", reflectance))
+    return pd
+
+
+def cube(n=2, inward=True, size=1.0):
+    """The six faces of an axis-aligned cube, each split n x n, normals facing inward.
+    Returns (points, polys, face_of_poly)."""
+    points, polys, faces = [], [], []
+    # (origin, u axis, v axis) with u x v pointing out of the cube.
+    s = size
+    sides = [
+        ((0, 0, 0), (0, s, 0), (s, 0, 0)),  # z = 0, out = -z
+        ((0, 0, s), (s, 0, 0), (0, s, 0)),  # z = s, out = +z
+        ((0, 0, 0), (0, 0, s), (0, s, 0)),  # x = 0, out = -x
+        ((s, 0, 0), (0, s, 0), (0, 0, s)),  # x = s, out = +x
+        ((0, 0, 0), (s, 0, 0), (0, 0, s)),  # y = 0, out = -y
+        ((0, s, 0), (0, 0, s), (s, 0, 0)),  # y = s, out = +y
+    ]
+    for f, (o, u, v) in enumerate(sides):
+        base = len(points)
+        for j in range(n + 1):
+            for i in range(n + 1):
+                points.append(tuple(o[k] + u[k] * i / n + v[k] * j / n for k in range(3)))
+        for j in range(n):
+            for i in range(n):
+                a = base + j * (n + 1) + i
+                quad = [a, a + 1, a + n + 2, a + n + 1]  # u x v winding: outward
+                polys.append(quad[::-1] if inward else quad)
+                faces.append(f)
+    return points, polys, faces
+
+
+def finite(x):
+    return not (math.isnan(x) or math.isinf(x))
