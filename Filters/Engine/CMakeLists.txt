@@ -12,10 +12,14 @@ add_library(ShaftRadiosityEngine STATIC
   Shaft.cxx
   ShaftPolyhedron.cxx
   ShadowRay.cxx
+  Solver.cxx
   Transport.cxx
   )
 target_include_directories(ShaftRadiosityEngine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(ShaftRadiosityEngine PUBLIC cxx_std_17)
+# Contracting a*b-c*d into an FMA would break the exact sign symmetry the watertight
+# triangle test relies on for shared edges.
+target_compile_options(ShaftRadiosityEngine PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 set_target_properties(ShaftRadiosityEngine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(Threads REQUIRED)
 target_link_libraries(ShaftRadiosityEngine PUBLIC Threads::Threads)

@@ -42,7 +42,7 @@ struct RadiosityOptions
   SolverKind solver = SolverKind::ProgressiveRefinement;
   FormFactorKernel kernel = FormFactorKernel::PointToPolygon;
   int emitterSamples = 4;  ///< shadow-ray targets per emitter patch
-  int receiverSamples = 3; ///< quadrature points per receiver triangle (1, 3, 4, 6 or 7)
+  int receiverSamples = 3; ///< quadrature points per receiver triangle (1, 3, 6 or 7)
   double tolerance = 1e-4; ///< stop when unshot power / total power falls below this
   int maxIterations = 0;   ///< shots (progressive) or sweeps (gathering); 0 = automatic
   /// Form-factor rows kept for reuse when a patch shoots again, in bytes.
@@ -84,6 +84,9 @@ struct RadiosityResult
   std::vector<double> irradiance;
   int iterations = 0;
   double residual = 0;
+  /// Bound on the power still missing from the answer, relative to the emitted power:
+  /// the unshot residual, scattered at most by 1 / (1 - max reflectance).
+  double errorBound = 0;
   double solveSeconds = 0;
   VisibilityStats visibility;
   std::vector<ConvergenceStep> history;

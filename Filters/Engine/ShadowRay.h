@@ -30,13 +30,6 @@ struct ShadowSegment
 ShadowSegment makeShadowSegment(const Vec3& from, const Vec3& to, double selfHitOffset,
   int excludeA, int excludeB);
 
-/// Shadow cache (Haines & Greenberg 1986): the candidate that blocked the previous ray
-/// of this shaft is moved to the front of the list and so tested first.
-struct ShadowCache
-{
-  int lastBlocker = -1; ///< position in the candidate list of the last blocker
-};
-
 /// The naive reference: tests every triangle of the scene.
 bool occludedByAllObjects(const Scene& scene, const ShadowSegment& s);
 
@@ -44,7 +37,8 @@ bool occludedByAllObjects(const Scene& scene, const ShadowSegment& s);
 bool occludedByHierarchy(const Scene& scene, const Bvh& bvh, const ShadowSegment& s);
 
 /// Part 3 of the paper: tests the candidate list in order, descending into closed nodes,
-/// stopping at the first hit; the blocker moves to the front of `list` (shadow cache).
+/// stopping at the first hit. The blocker is swapped to the front of `list`: that is the
+/// shadow cache (Haines & Greenberg 1986), so the next ray of the shaft tests it first.
 bool occludedByCandidates(
   const Scene& scene, const Bvh& bvh, CandidateList& list, const ShadowSegment& s);
 

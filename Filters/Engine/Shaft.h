@@ -4,18 +4,22 @@
 #pragma once
 
 #include "Box.h"
+#include "Scene.h"
 
 #include <array>
 
 namespace sr
 {
 
-/// One plane of the plane set: points p with dot(normal, p) + d > 0 are outside.
-/// The normal has a zero component on one axis (the plane is a line in the other two).
+/// One plane of the plane set: points p with dot(normal, p) + d > slack are outside.
+/// Planes joining the boxes have a zero normal component on one axis (each is a line in
+/// the other two) and slack = the shaft's tolerance. A reference plane (a patch's own
+/// plane) has slack just below zero: what lies on or behind the patch is outside.
 struct ShaftPlane
 {
-  Vec3 normal;
+  Vec3 normal; ///< unit length
   double d = 0;
+  double slack = 0;
   int nearCorner = 0; ///< Box::corner index most inside this plane (tested for "outside")
   int farCorner = 0;  ///< Box::corner index most outside this plane (tested for "inside")
 };
@@ -24,8 +28,9 @@ struct Shaft
 {
   Box referenceA, referenceB; ///< the two reference boxes (emitter, receiver)
   Box extent;                 ///< the extent box holding both
-  std::array<ShaftPlane, 8> planes{};
-  int planeCount = 0;
+  std::array<ShaftPlane, 10> planes{}; ///< up to 8 joining planes, then reference planes
+  int planeCount = 0;                  ///< all planes in use
+  int joiningPlaneCount = 0;           ///< the first ones: those formShaft made
   /// Slack added to every test so that rounding never calls outside what touches the
   /// shaft: candidate lists stay conservative, so every visibility mode agrees.
   double tolerance = 0;
@@ -41,6 +46,15 @@ enum class Overlap
 /// Part 1 of the paper: forms the shaft between boxes `a` and `b`. `tolerance` (a length)
 /// widens it by that much on every side.
 Shaft formShaft(const Box& a, const Box& b, double tolerance = 0);
+
+/// Adds a reference item's own plane (the paper's "extra planes"): a one-sided planar
+/// patch sees nothing on or behind its plane, so nothing there can block its rays. The
+/// plane passes through `onPlane` with the patch's unit front normal `front`.
+void addReferencePlane(Shaft& shaft, const Vec3& front, const Vec3& onPlane);
+
+/// The shaft the radiosity solve uses between two patches: formShaft on their reference
+/// boxes, widened by the scene's self-hit offset, plus both patches' own planes.
+Shaft formPatchShaft(const Patch& emitter, const Patch& receiver, double tolerance);
 
 /// Classifies an axis-aligned box against the shaft (exact box tests of the paper:
 /// extent box first, then the nearest corner per plane, the farthest for "inside").

@@ -1,0 +1,115 @@
+// Building the candidate list (Haines & Wallace 1991, "Creating the Candidate List"):
+// the "overlap open" strategy with closed nodes kept when fully inside.
+#include "CandidateList.h"
+
+#include "Bvh.h"
+#include "Scene.h"
+
+namespace sr
+{
+namespace
+{
+
+bool isReference(const Scene& scene, int triangle, int excludeA, int excludeB)
+{
+  const int patch = scene.triangles()[triangle].patch;
+  return patch == excludeA || patch == excludeB;
+}
+
+// A triangle is outside when its box is, or when all three corners lie beyond one plane
+// of the set (tighter than its box, and as cheap).
+Overlap classifyTriangle(const Shaft& shaft, const Scene& scene, const Box& box, int triangle)
+{
+  const Overlap byBox = classifyBox(shaft, box);
+  if (byBox != Overlap::Overlapping)
+  {
+    return byBox;
+  }
+  for (int k = 0; k < shaft.planeCount; ++k)
+  {
+    const ShaftPlane& plane = shaft.planes[k];
+    bool allOutside = true;
+    for (int c = 0; c < 3 && allOutside; ++c)
+    {
+      allOutside = dot(plane.normal, scene.vertex(triangle, c)) + plane.d > plane.slack;
+    }
+    if (allOutside)
+    {
+      return Overlap::Outside;
+    }
+  }
+  return Overlap::Overlapping;
+}
+
+bool enclosesReference(const Shaft& shaft, const Box& box)
+{
+  return box.contains(shaft.referenceA) || box.contains(shaft.referenceB);
+}
+
+struct WalkEntry
+{
+  int node;
+  int depth;
+};
+
+} // namespace
+
+void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
+  int excludeB, CandidateList& out, std::vector<VisitedItem>* visited)
+{
+  out.clear();
+  const std::vector<BvhNode>& nodes = bvh.nodes();
+  if (nodes.empty())
+  {
+    return;
+  }
+  WalkEntry stack[128];
+  int top = 0;
+  stack[top++] = { Bvh::root, 0 };
+  while (top > 0)
+  {
+    const WalkEntry entry = stack[--top];
+    const BvhNode& node = nodes[entry.node];
+    const Overlap overlap = classifyBox(shaft, node.box);
+    if (visited)
+    {
+      visited->push_back({ { Candidate::Node, entry.node }, overlap, false, entry.depth });
+    }
+    if (overlap == Overlap::Outside)
+    {
+      continue;
+    }
+    if (!node.isLeaf())
+    {
+      // A node fully inside stays closed: one box test may spare all its objects. A node
+      // around a reference box would be entered by every ray, so it is opened instead.
+      if (overlap == Overlap::Inside && !enclosesReference(shaft, node.box))
+      {
+        out.push_back({ Candidate::Node, entry.node });
+      }
+      else
+      {
+        stack[top++] = { node.first + 1, entry.depth + 1 };
+        stack[top++] = { node.first, entry.depth + 1 };
+      }
+      continue;
+    }
+    for (int k = node.first; k < node.first + node.count; ++k)
+    {
+      const int tri = bvh.triangleOrder()[k];
+      const bool reference = isReference(scene, tri, excludeA, excludeB);
+      const Overlap triOverlap =
+        reference ? Overlap::Overlapping : classifyTriangle(shaft, scene, bvh.triangleBoxes()[tri], tri);
+      if (visited)
+      {
+        visited->push_back({ { Candidate::Object, tri }, triOverlap, reference, entry.depth + 1 });
+      }
+      if (!reference && triOverlap != Overlap::Outside)
+      {
+        out.push_back({ Candidate::Object, tri });
+      }
+    }
+  }
+}
+
+} // namespace sr

@@ -1,0 +1,130 @@
+#include "Sampling.h"
+
+#include "Scene.h"
+
+#include <cmath>
+
+namespace sr
+{
+namespace
+{
+
+struct Rule
+{
+  int count;
+  const double (*points)[4]; ///< barycentric a, b, c and weight
+};
+
+// Dunavant's symmetric rules (weights sum to 1). His 4-point rule is left out: its
+// negative centre weight could make a patch average of positive values negative.
+const double Rule1[][4] = { { 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 } };
+const double Rule3[][4] = {
+  { 2.0 / 3, 1.0 / 6, 1.0 / 6, 1.0 / 3 },
+  { 1.0 / 6, 2.0 / 3, 1.0 / 6, 1.0 / 3 },
+  { 1.0 / 6, 1.0 / 6, 2.0 / 3, 1.0 / 3 },
+};
+const double Rule6[][4] = {
+  { 0.108103018168070, 0.445948490915965, 0.445948490915965, 0.223381589678011 },
+  { 0.445948490915965, 0.108103018168070, 0.445948490915965, 0.223381589678011 },
+  { 0.445948490915965, 0.445948490915965, 0.108103018168070, 0.223381589678011 },
+  { 0.816847572980459, 0.091576213509771, 0.091576213509771, 0.109951743655322 },
+  { 0.091576213509771, 0.816847572980459, 0.091576213509771, 0.109951743655322 },
+  { 0.091576213509771, 0.091576213509771, 0.816847572980459, 0.109951743655322 },
+};
+const double Rule7[][4] = {
+  { 1.0 / 3, 1.0 / 3, 1.0 / 3, 0.225 },
+  { 0.059715871789770, 0.470142064105115, 0.470142064105115, 0.132394152788506 },
+  { 0.470142064105115, 0.059715871789770, 0.470142064105115, 0.132394152788506 },
+  { 0.470142064105115, 0.470142064105115, 0.059715871789770, 0.132394152788506 },
+  { 0.797426985353087, 0.101286507323456, 0.101286507323456, 0.125939180544827 },
+  { 0.101286507323456, 0.797426985353087, 0.101286507323456, 0.125939180544827 },
+  { 0.101286507323456, 0.101286507323456, 0.797426985353087, 0.125939180544827 },
+};
+
+Rule ruleFor(int n)
+{
+  switch (n)
+  {
+    case 1: return { 1, Rule1 };
+    case 3: return { 3, Rule3 };
+    case 6: return { 6, Rule6 };
+    case 7: return { 7, Rule7 };
+    default: return { 0, nullptr };
+  }
+}
+
+double triangleArea(const Scene& scene, int t)
+{
+  return 0.5 * length(cross(scene.vertex(t, 1) - scene.vertex(t, 0), scene.vertex(t, 2) - scene.vertex(t, 0)));
+}
+
+// Van der Corput radical inverse in base 2: the second coordinate of a Hammersley set.
+double radicalInverse2(unsigned k)
+{
+  double inv = 0.5, r = 0;
+  for (; k; k >>= 1, inv *= 0.5)
+  {
+    if (k & 1)
+    {
+      r += inv;
+    }
+  }
+  return r;
+}
+
+} // namespace
+
+bool isSupportedReceiverSampleCount(int n)
+{
+  return ruleFor(n).count > 0;
+}
+
+std::vector<SamplePoint> receiverSamplePoints(const Scene& scene, int patch, int perTriangle)
+{
+  const Patch& pa = scene.patches()[patch];
+  const Rule rule = ruleFor(perTriangle);
+  std::vector<SamplePoint> out;
+  out.reserve(static_cast<std::size_t>(pa.triangleCount) * rule.count);
+  for (int t = pa.firstTriangle; t < pa.firstTriangle + pa.triangleCount; ++t)
+  {
+    const double share = triangleArea(scene, t) / pa.area;
+    const Vec3 a = scene.vertex(t, 0), b = scene.vertex(t, 1), c = scene.vertex(t, 2);
+    for (int k = 0; k < rule.count; ++k)
+    {
+      const double* w = rule.points[k];
+      out.push_back({ a * w[0] + b * w[1] + c * w[2], w[3] * share });
+    }
+  }
+  return out;
+}
+
+std::vector<SamplePoint> emitterSamples(const Scene& scene, int patch, int count)
+{
+  const Patch& pa = scene.patches()[patch];
+  std::vector<SamplePoint> out;
+  out.reserve(count);
+  // Sample k sits at the (k + 1/2)/count quantile of the patch's area; inside its
+  // triangle a Hammersley point is mapped by the square-to-triangle warp.
+  int t = pa.firstTriangle;
+  double below = 0; // area of triangles before t
+  for (int k = 0; k < count; ++k)
+  {
+    const double target = (k + 0.5) / count * pa.area;
+    while (t < pa.firstTriangle + pa.triangleCount - 1 && below + triangleArea(scene, t) < target)
+    {
+      below += triangleArea(scene, t);
+      ++t;
+    }
+    const double area = triangleArea(scene, t);
+    double u = area > 0 ? (target - below) / area : 0.5;
+    u = std::fmin(std::fmax(u, 0.0), 1.0);
+    const double v = radicalInverse2(static_cast<unsigned>(k) + 1u) * 0.8 + 0.1;
+    const double su = std::sqrt(u);
+    const double ba = 1 - su, bb = su * (1 - v), bc = su * v;
+    const Vec3 q = scene.vertex(t, 0) * ba + scene.vertex(t, 1) * bb + scene.vertex(t, 2) * bc;
+    out.push_back({ q, 1.0 / count });
+  }
+  return out;
+}
+
+} // namespace sr

@@ -1,0 +1,146 @@
+// Shadow rays three ways. All three use the same watertight triangle test on the same
+// segment, and every pruning step (box, shaft) is conservative, so they agree exactly.
+#include "ShadowRay.h"
+
+#include "Bvh.h"
+#include "RayTriangle.h"
+#include "Scene.h"
+
+#include <limits>
+#include <utility>
+
+namespace sr
+{
+namespace
+{
+
+struct PreparedRay
+{
+  WatertightRay ray;
+  Vec3 invDir;
+  const ShadowSegment& segment;
+
+  explicit PreparedRay(const ShadowSegment& s)
+    : ray(s.origin, s.dir)
+    , segment(s)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      invDir[a] = s.dir[a] != 0 ? 1.0 / s.dir[a] : std::numeric_limits<double>::infinity();
+    }
+  }
+};
+
+bool hitsTriangle(const Scene& scene, const PreparedRay& r, int triangle)
+{
+  const int patch = scene.triangles()[triangle].patch;
+  if (patch == r.segment.excludeA || patch == r.segment.excludeB)
+  {
+    return false;
+  }
+  double t;
+  return intersectWatertight(r.ray, scene.vertex(triangle, 0), scene.vertex(triangle, 1),
+    scene.vertex(triangle, 2), r.segment.tMin, r.segment.tMax, t);
+}
+
+// Ordinary any-hit traversal of the subtree under `start`.
+bool hitsSubtree(const Scene& scene, const Bvh& bvh, const PreparedRay& r, int start)
+{
+  const std::vector<BvhNode>& nodes = bvh.nodes();
+  int stack[128];
+  int top = 0;
+  stack[top++] = start;
+  while (top > 0)
+  {
+    const BvhNode& node = nodes[stack[--top]];
+    if (!intersectBox(r.segment.origin, r.invDir, node.box, r.segment.tMin, r.segment.tMax))
+    {
+      continue;
+    }
+    if (node.isLeaf())
+    {
+      for (int k = node.first; k < node.first + node.count; ++k)
+      {
+        if (hitsTriangle(scene, r, bvh.triangleOrder()[k]))
+        {
+          return true;
+        }
+      }
+    }
+    else
+    {
+      stack[top++] = node.first + 1;
+      stack[top++] = node.first;
+    }
+  }
+  return false;
+}
+
+} // namespace
+
+ShadowSegment makeShadowSegment(
+  const Vec3& from, const Vec3& to, double selfHitOffset, int excludeA, int excludeB)
+{
+  ShadowSegment s;
+  s.origin = from;
+  s.dir = to - from;
+  s.excludeA = excludeA;
+  s.excludeB = excludeB;
+  const double len = length(s.dir);
+  const double trim = len > 0 ? selfHitOffset / len : 1.0;
+  s.tMin = trim;
+  s.tMax = 1.0 - trim; // an empty interval when the points nearly touch: nothing blocks
+  return s;
+}
+
+bool occludedByAllObjects(const Scene& scene, const ShadowSegment& s)
+{
+  if (!(s.tMin < s.tMax))
+  {
+    return false;
+  }
+  const PreparedRay r(s);
+  const int n = static_cast<int>(scene.triangles().size());
+  for (int tri = 0; tri < n; ++tri)
+  {
+    if (hitsTriangle(scene, r, tri))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool occludedByHierarchy(const Scene& scene, const Bvh& bvh, const ShadowSegment& s)
+{
+  if (!(s.tMin < s.tMax) || bvh.nodes().empty())
+  {
+    return false;
+  }
+  return hitsSubtree(scene, bvh, PreparedRay(s), Bvh::root);
+}
+
+bool occludedByCandidates(
+  const Scene& scene, const Bvh& bvh, CandidateList& list, const ShadowSegment& s)
+{
+  if (!(s.tMin < s.tMax))
+  {
+    return false;
+  }
+  const PreparedRay r(s);
+  const std::size_t n = list.size();
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const Candidate& c = list[k];
+    const bool hit = c.kind == Candidate::Object ? hitsTriangle(scene, r, c.index)
+                                                 : hitsSubtree(scene, bvh, r, c.index);
+    if (hit)
+    {
+      std::swap(list[0], list[k]); // shadow cache: the last blocker is tested first
+      return true;
+    }
+  }
+  return false;
+}
+
+} // namespace sr

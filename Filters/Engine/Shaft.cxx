@@ -1,0 +1,170 @@
+// Forming the shaft and testing boxes against it (Haines & Wallace 1991, "Forming the
+// Testing Structure" and "Testing an item against the shaft").
+#include "Shaft.h"
+
+#include <limits>
+
+namespace sr
+{
+namespace
+{
+
+enum Side
+{
+  Lo = 0,
+  Hi = 1
+};
+
+double coord(const Box& b, int side, int axis)
+{
+  return side == Lo ? b.lo[axis] : b.hi[axis];
+}
+
+// Which reference box alone defines the extent-box face (axis, side): 0 = A, 1 = B,
+// -1 = neither (the boxes share that face exactly).
+int faceOwner(const Box& a, const Box& b, int axis, int side)
+{
+  const double va = coord(a, side, axis), vb = coord(b, side, axis);
+  if (va == vb)
+  {
+    return -1;
+  }
+  const bool aBeyond = side == Lo ? va < vb : va > vb;
+  return aBeyond ? 0 : 1;
+}
+
+ShaftPlane makePlane(const Vec3& normal, double d, double slack)
+{
+  ShaftPlane plane;
+  plane.normal = normal;
+  plane.d = d;
+  plane.slack = slack;
+  // Nearest corner minimizes dot(normal, corner): low side where the normal is positive.
+  // The corner indices depend only on the normal's signs, so they are stored per plane.
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (plane.normal[axis] < 0)
+    {
+      plane.nearCorner |= 1 << axis;
+    }
+  }
+  plane.farCorner = ~plane.nearCorner & 7;
+  return plane;
+}
+
+// The plane through the edges of A and B that lie at the 2-D corner (sideI on axis i,
+// sideJ on axis j), oriented away from the boxes, towards the culled extent-box edge.
+ShaftPlane planeBetween(const Box& a, const Box& b, const Box& extent, int i, int sideI, int j,
+  int sideJ)
+{
+  const double pai = coord(a, sideI, i), paj = coord(a, sideJ, j);
+  const double pbi = coord(b, sideI, i), pbj = coord(b, sideJ, j);
+  Vec3 n;
+  n[i] = pbj - paj;
+  n[j] = pai - pbi;
+  // The culled corner lies strictly outside the line (each box owns one of its faces),
+  // so this orientation test never sees zero.
+  const double ci = coord(extent, sideI, i), cj = coord(extent, sideJ, j);
+  if (n[i] * (ci - pai) + n[j] * (cj - paj) < 0)
+  {
+    n = -n;
+  }
+  const double len = length(n);
+  const Vec3 unit = n / len;
+  return makePlane(unit, -(unit[i] * pai + unit[j] * paj), 0);
+}
+
+} // namespace
+
+Shaft formShaft(const Box& a, const Box& b, double tolerance)
+{
+  Shaft shaft;
+  shaft.referenceA = a;
+  shaft.referenceB = b;
+  shaft.extent = a;
+  shaft.extent.expand(b);
+  shaft.tolerance = tolerance;
+  // Every pair (face owned by A, face owned by B) on different axes meets at a culled
+  // edge; one plane per such edge cuts away its wedge of empty space.
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int sideI = Lo; sideI <= Hi; ++sideI)
+    {
+      if (faceOwner(a, b, i, sideI) != 0)
+      {
+        continue;
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        for (int sideJ = Lo; sideJ <= Hi; ++sideJ)
+        {
+          if (j == i || faceOwner(a, b, j, sideJ) != 1)
+          {
+            continue;
+          }
+          ShaftPlane plane = planeBetween(a, b, shaft.extent, i, sideI, j, sideJ);
+          plane.slack = tolerance;
+          shaft.planes[shaft.planeCount++] = plane;
+        }
+      }
+    }
+  }
+  shaft.joiningPlaneCount = shaft.planeCount;
+  return shaft;
+}
+
+void addReferencePlane(Shaft& shaft, const Vec3& front, const Vec3& onPlane)
+{
+  // Outside = behind: dot(-front, p) + dot(front, onPlane) >= 0. The slack just below zero
+  // makes "exactly on the plane" outside too, which drops a patch's coplanar neighbours:
+  // a segment leaving the patch's front meets its plane only at its trimmed-off end.
+  const double belowZero = -std::numeric_limits<double>::denorm_min();
+  shaft.planes[shaft.planeCount++] = makePlane(-front, dot(front, onPlane), belowZero);
+}
+
+Shaft formPatchShaft(const Patch& emitter, const Patch& receiver, double tolerance)
+{
+  Shaft shaft = formShaft(emitter.box, receiver.box, tolerance);
+  addReferencePlane(shaft, emitter.normal, emitter.centroid);
+  addReferencePlane(shaft, receiver.normal, receiver.centroid);
+  return shaft;
+}
+
+Overlap classifyBox(const Shaft& shaft, const Box& box)
+{
+  const double tol = shaft.tolerance;
+  if (!box.overlaps(shaft.extent.padded(tol)))
+  {
+    return Overlap::Outside;
+  }
+  bool inside = shaft.extent.contains(box);
+  for (int k = 0; k < shaft.planeCount; ++k)
+  {
+    const ShaftPlane& plane = shaft.planes[k];
+    if (dot(plane.normal, box.corner(plane.nearCorner)) + plane.d > plane.slack)
+    {
+      return Overlap::Outside;
+    }
+    inside = inside && dot(plane.normal, box.corner(plane.farCorner)) + plane.d < 0;
+  }
+  return inside ? Overlap::Inside : Overlap::Overlapping;
+}
+
+bool shaftContains(const Shaft& shaft, const Vec3& p)
+{
+  const Box grown = shaft.extent.padded(shaft.tolerance);
+  if (!grown.contains(Box(p, p)))
+  {
+    return false;
+  }
+  for (int k = 0; k < shaft.planeCount; ++k)
+  {
+    if (dot(shaft.planes[k].normal, p) + shaft.planes[k].d > shaft.planes[k].slack)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace sr
