@@ -1,7 +1,7 @@
 """Inspecting a shaft: the shaft from the Cornell box's ceiling light to a floor patch in
 the short block's shadow, and the candidate-list walk that used it.
 
-    ./run python Examples/shaft_geometry.py          # writes out/shaft.png
+    ./run python Examples/shaft_geometry.py [--output DIR]   # writes out/shaft.png
 
 The scene is drawn as a grey wireframe, the shaft as a translucent yellow hull, and the
 items of the walk coloured by their classification against the shaft: blue outside
@@ -26,7 +26,11 @@ from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRendere
 import vtkmodules.vtkRenderingFreeType  # noqa: F401  (text)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (a real render window)
 
-out_dir = sys.argv[1] if len(sys.argv) > 1 else "out"
+# Output folder: --output DIR, default out/ at the top of the repository.
+out_dir = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "out")
+if "--output" in sys.argv[1:-1]:
+    out_dir = sys.argv[sys.argv.index("--output") + 1]
+out_dir = os.path.normpath(out_dir)
 os.makedirs(out_dir, exist_ok=True)
 
 # --- The scene and the two reference items ------------------------------------------------
