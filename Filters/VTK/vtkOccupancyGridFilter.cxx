@@ -6,7 +6,9 @@
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkCellData.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -368,6 +370,11 @@ int vtkOccupancyGridFilter::RequestData(
   else
   {
     std::unordered_map<std::array<int, 3>, vtkIdType, CornerHash> corners;
+    // Cell normals: the quads share corner points across creases, so renderers must
+    // not average point normals; the face normal per quad shades the cubes flat.
+    vtkNew<vtkFloatArray> normals;
+    normals->SetName("Normals");
+    normals->SetNumberOfComponents(3);
     grid.ForEachVoxel(which, [&](const int ijk[3], int faces) {
       for (int f = 0; f < 6; ++f)
       {
@@ -391,10 +398,14 @@ int vtkOccupancyGridFilter::RequestData(
           quad[v] = found->second;
         }
         cells->InsertNextCell(4, quad);
+        float n[3] = { 0, 0, 0 };
+        n[f / 2] = (f % 2) ? 1.0f : -1.0f;
+        normals->InsertNextTypedTuple(n);
       }
       return true;
     });
     output->SetPolys(cells);
+    output->GetCellData()->SetNormals(normals);
   }
   output->SetPoints(points);
 

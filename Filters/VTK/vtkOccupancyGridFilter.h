@@ -34,7 +34,8 @@
  *
  * Output: vtkPolyData. OutputType Cubes (default): the boundary of the union of the
  * output voxels' cubes, as quads (faces between two output voxels are left out: they
- * are never visible). OutputType Points: one vertex per output voxel centre. Field
+ * are never visible), with cell normals "Normals" (outward). OutputType Points: one
+ * vertex per output voxel centre. Field
  * data: VoxelSize, ActiveVoxelCount (every occupied voxel), and with a shaft
  * ShaftVoxelCount (the voxels output).
  *

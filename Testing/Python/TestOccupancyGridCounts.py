@@ -117,6 +117,20 @@ class TestOccupancyGridCounts(unittest.TestCase):
                 key = (min(a, b), max(a, b))
                 edges[key] = edges.get(key, 0) + 1
         self.assertTrue(all(n % 2 == 0 for n in edges.values()))
+        # Cell normals: unit, axis-aligned and outward (a filled ball's boundary faces
+        # point away from its centre).
+        normals = out.GetCellData().GetNormals()
+        self.assertIsNotNone(normals)
+        self.assertEqual(normals.GetNumberOfTuples(), out.GetNumberOfPolys())
+        from vtkmodules.vtkFiltersCore import vtkCellCenters
+        centres = vtkCellCenters()
+        centres.SetInputData(out)
+        centres.Update()
+        for i in range(out.GetNumberOfPolys()):
+            n = normals.GetTuple3(i)
+            self.assertEqual(sorted(abs(c) for c in n), [0.0, 0.0, 1.0])
+            c = centres.GetOutput().GetPoint(i)
+            self.assertGreater(sum(n[k] * c[k] for k in range(3)), 0.0)
         # Bounds: voxel cubes reach half a voxel beyond the outermost occupied centres.
         b = out.GetBounds()
         self.assertLess(b[1], 0.5 + 0.5 / 25 + 1.0 / 25 + 1e-9)
