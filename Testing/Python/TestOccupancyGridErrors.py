@@ -135,6 +135,16 @@ class TestOccupancyGridErrors(unittest.TestCase):
         self.assertEqual(errors.count, 0)
         self.assertNoFiles("aborted")
 
+    def test_progress(self):
+        f = self.make(cube(), VoxelSize=1.0 / 50, FillInterior=True)
+        seen = []
+        f.AddObserver(vtkCommand.ProgressEvent, lambda obj, event: seen.append(obj.GetProgress()))
+        f.Update()
+        self.assertGreater(len(seen), 3)
+        self.assertEqual(seen, sorted(seen))
+        self.assertEqual(seen[-1], 1.0)
+        self.assertGreater(f.GetOutput().GetNumberOfPoints(), 0)
+
     def test_no_error_when_fine(self):
         f = self.make(cube())
         errors = ErrorCounter(f)
