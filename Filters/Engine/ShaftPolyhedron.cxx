@@ -193,10 +193,22 @@ ShaftPolyhedron shaftPolyhedron(const Shaft& shaft)
   }
   // The tolerance (a few ulps of the scene's scale) is left out: widening by it would
   // round every edge and corner into slivers a tolerance wide, and draw nothing visible.
-  const Box& extent = shaft.extent;
+  Box extent = shaft.extent;
   // "On the plane" within a few ulps of the scene's scale: only rounding, never geometry.
   const double scale = std::max(extent.magnitude(), length(extent.diagonal()));
   const double eps = 1e-12 * std::max(scale, 1e-300);
+  // Two coplanar flat boxes give a flat extent box. Both share that axis's values, so no
+  // plane of the set involves it: the shaft is drawn as a slab as thick as the tests'
+  // tolerance accepts (or a few ulps), which stays a closed polyhedron.
+  const double slab = std::max(shaft.tolerance, 1e-9 * std::max(scale, 1e-300));
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (extent.hi[axis] - extent.lo[axis] <= eps)
+    {
+      extent.lo[axis] -= slab;
+      extent.hi[axis] += slab;
+    }
+  }
 
   ShaftPolyhedron p = boxPolyhedron(extent);
   for (int i = 0; i < shaft.planeCount && i < static_cast<int>(shaft.planes.size()); ++i)

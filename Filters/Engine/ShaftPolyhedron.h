@@ -38,7 +38,8 @@ struct ShaftPolyhedron
 /// plane set. The shaft's tolerance is not drawn (the tests accept points up to that far
 /// outside it; widening by a few ulps would only turn edges into slivers). Planes that
 /// cut nothing (they only touch the polyhedron) give no face. An empty extent box gives
-/// an empty polyhedron; a flat one (two coplanar reference boxes) a flat one.
+/// an empty polyhedron; a flat one (two coplanar reference boxes) a slab as thick as the
+/// tolerance (or a few ulps of the scene's scale) on each side.
 ShaftPolyhedron shaftPolyhedron(const Shaft& shaft);
 
 /// Volume of a closed polyhedron with outward faces (divergence theorem).

@@ -397,6 +397,12 @@ int vtkShaftGeometryFilter::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro(<< error);
     return 1;
   }
+  if (input->GetNumberOfStrips() > 0)
+  {
+    vtkWarningMacro("Ignoring " << input->GetNumberOfStrips()
+                                << " triangle strips, as vtkShaftRadiosityFilter does; run "
+                                   "vtkTriangleFilter first to include them.");
+  }
   sr::Scene scene;
   if (!scene.build(sceneInput, error))
   {

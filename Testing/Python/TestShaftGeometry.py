@@ -318,6 +318,16 @@ check(not errors, "far pair: no error")
 check(all(abs(cell_centre(pd, int(c))[1]) < 1e-9 or abs(cell_centre(pd, int(c))[1] - 548.8) < 1e-9 for c in cells),
       "far pair: only coplanar neighbours are candidates")
 
+# Two floor patches: a flat shaft, still closed (a slab as thick as the tolerance).
+f, shaft, walk, errors = run_filter(pd, emitter=floor[0], receiver=floor[9])
+edges = vtkFeatureEdges()
+edges.SetInputData(shaft)
+edges.FeatureEdgesOff()
+edges.ManifoldEdgesOff()
+edges.Update()
+check(not errors and shaft.GetNumberOfCells() >= 6, "coplanar pair: a shaft")
+check(edges.GetOutput().GetNumberOfCells() == 0, "coplanar pair: the flat shaft is closed")
+
 # Two facing patches alone, with a block off to the side: an empty shaft.
 def quad_scene(quads):
     pts = vtkPoints()

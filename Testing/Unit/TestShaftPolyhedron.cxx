@@ -328,6 +328,28 @@ TEST(ShaftPolyhedron, ToleranceIsNotDrawn)
   EXPECT_FALSE(sr::shaftContains(shaft, Vec3{ -2e-3, 0.5, 0.5 }));
 }
 
+TEST(ShaftPolyhedron, CoplanarPatchesGiveAThinSlab)
+{
+  // Two floor patches: a flat extent box, drawn as a closed slab of the tolerance.
+  const Box a({ 0, 0, 0 }, { 1, 0, 1 });
+  const Box b({ 3, 0, 2 }, { 4, 0, 3 });
+  const sr::Shaft shaft = sr::formShaft(a, b, 1e-6);
+  const sr::ShaftPolyhedron p = sr::shaftPolyhedron(shaft);
+  expectClosedConvexPlanar(shaft, p, 1e-9);
+  // The 2-D hull of the two squares: area 1 + 1 + the band between them.
+  const Hull hull2d = bruteForceHull(
+    [&] {
+      std::vector<Vec3> pts = corners16(a, b);
+      for (int i = 0; i < 16; ++i)
+      {
+        pts.push_back(pts[i] + Vec3{ 0, 1, 0 });
+      }
+      return pts;
+    }(),
+    1e-9);
+  EXPECT_NEAR(sr::polyhedronVolume(p), hull2d.volume * 2e-6, 1e-9);
+}
+
 TEST(ShaftPolyhedron, EmptyExtentGivesEmptyPolyhedron)
 {
   sr::Shaft shaft; // default: empty extent box
