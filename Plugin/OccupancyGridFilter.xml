@@ -65,8 +65,9 @@
         <Documentation>
           Also occupy every voxel whose centre lies inside the surface (OpenVDB's
           inside/outside classification by flood fill: every geometrically enclosed
-          region is filled; a region open to the outside through a gap wider than
-          about one voxel gets only its shell). Off: the surface shell only.
+          region is filled; a region open to the outside through a gap of 2 voxels or
+          more gets only its shell, a gap below about 1.7 voxels is bridged). Off: the
+          surface shell only.
         </Documentation>
       </IntVectorProperty>
 

@@ -19,8 +19,9 @@
  *   the surface (signed level set, tools::sdfInteriorMask). The sign comes from a flood
  *   fill of the outside, so every region the surface geometrically encloses is filled,
  *   whatever the polygons' orientation or connectivity. A non-closed surface: a region
- *   open to the outside through a gap wider than about one voxel stays empty (only its
- *   shell is occupied); narrower gaps may be bridged and the region filled.
+ *   open to the outside through a gap of 2 voxels or more stays empty (only its shell
+ *   is occupied); a gap below about 1.7 voxels (where the shells of its two rims meet)
+ *   is bridged and the region filled (measured on a slit sphere, see the tests).
  *
  * File (when FileName is set): grid "occupancy" (openvdb::BoolGrid, occupied voxels
  * active and true, metadata voxel_size, fill_interior, occupied_when), plus grid

@@ -21,7 +21,8 @@
  *   inside (tools::meshToVolume signed, then tools::sdfInteriorMask): the sign comes from
  *   a flood fill of the exterior, so regions the surface geometrically encloses are
  *   filled, whatever the triangles' orientation or connectivity; a region open to the
- *   outside through a gap wider than about one voxel is not filled (only its shell).
+ *   outside through a gap of 2 voxels or more is not filled (only its shell); a gap
+ *   below about 1.7 voxels is bridged by the shell and the region filled.
  */
 #ifndef vtkOccupancyVoxelizer_h
 #define vtkOccupancyVoxelizer_h

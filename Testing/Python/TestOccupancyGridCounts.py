@@ -95,6 +95,28 @@ class TestOccupancyGridCounts(unittest.TestCase):
         self.assertLess(abs(shell / expected - 1), 0.01, (shell, expected))
         self.assertLess(shell, filled)
 
+    def test_fill_interior_of_slit_sphere(self):
+        # A sphere with a meridian slit (EndTheta < 360) is not closed. FillInterior
+        # fills it when the slit is below ~1.7 voxels (the rims' shells meet) and
+        # leaves only the shell when the slit is 2 voxels or more (documented).
+        R, h = 0.5, 1.0 / 40
+        for end_theta, slit_voxels, filled_expected in ((358.0, 0.7, True), (350.0, 3.5, False)):
+            with self.subTest(slit_voxels=slit_voxels):
+                sphere = vtkSphereSource()
+                sphere.SetRadius(R)
+                sphere.SetThetaResolution(720)
+                sphere.SetPhiResolution(128)
+                sphere.SetEndTheta(end_theta)
+                self.assertAlmostEqual(2 * math.pi * R * (360 - end_theta) / 360 / h,
+                                       slit_voxels, places=1)
+                shell, _ = voxelize(sphere.GetOutputPort(), h, fill=False)
+                filled, _ = voxelize(sphere.GetOutputPort(), h, fill=True)
+                if filled_expected:
+                    ball = 4 / 3 * math.pi * (R + h * math.sqrt(3) / 2) ** 3 / h ** 3
+                    self.assertLess(abs(filled / ball - 1), 0.01, (filled, ball))
+                else:
+                    self.assertEqual(filled, shell)
+
     def test_cubes_output_is_closed_boundary(self):
         # Cubes output of a filled sphere: only the outer boundary of the voxel union,
         # a closed quad surface (every edge shared by an even number of quads).
