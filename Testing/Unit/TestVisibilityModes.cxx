@@ -1,0 +1,348 @@
+// The three visibility modes must agree bit for bit (ShadowRay.h): every triangle tested
+// (the naive reference), traversal from the hierarchy's root, and the shaft's candidate
+// list (Haines & Wallace 1991, part 3). Checked ray by ray on cluttered scenes and random
+// triangle soups, then through the whole solver.
+#include "Bvh.h"
+#include "CandidateList.h"
+#include "Executor.h"
+#include "Radiosity.h"
+#include "Scene.h"
+#include "Scenes.h"
+#include "ShadowRay.h"
+#include "Shaft.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+using sr::Box;
+using sr::Vec3;
+
+// Random triangles in a 10 m cube: sizes from slivers to 2 m, some sharing an edge with
+// the previous one (a fan), each its own patch; the first one emits.
+sr::SceneInput triangleSoup(int count, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(0, 10), off(-1, 1), u(0, 1);
+  sr::SceneInput in;
+  for (int t = 0; t < count; ++t)
+  {
+    const std::int64_t base = static_cast<std::int64_t>(in.points.size());
+    if (t > 0 && u(rng) < 0.3)
+    {
+      // Shares the previous triangle's last edge (same point ids).
+      const std::vector<std::int64_t>& prev = in.polygons.back();
+      const Vec3 a = in.points[prev[1]], b = in.points[prev[2]];
+      const Vec3 c = (a + b) * 0.5 + Vec3{ off(rng), off(rng), off(rng) };
+      in.points.push_back(c);
+      in.polygons.push_back({ prev[2], prev[1], base });
+    }
+    else
+    {
+      const Vec3 a{ pos(rng), pos(rng), pos(rng) };
+      const double s = 0.2 + 1.8 * u(rng);
+      in.points.push_back(a);
+      in.points.push_back(a + Vec3{ off(rng), off(rng), off(rng) } * s);
+      in.points.push_back(a + Vec3{ off(rng), off(rng), off(rng) } * s);
+      in.polygons.push_back({ base, base + 1, base + 2 });
+    }
+    in.emission.push_back(t == 0 ? 1.0 : 0.0);
+    in.reflectance.push_back(0.5);
+  }
+  return in;
+}
+
+sr::Scene buildScene(const sr::SceneInput& in)
+{
+  sr::Scene scene;
+  std::string error;
+  EXPECT_TRUE(scene.build(in, error)) << error;
+  return scene;
+}
+
+Vec3 randomPointIn(const Box& b, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0, 1);
+  return { b.lo.x + u(rng) * (b.hi.x - b.lo.x), b.lo.y + u(rng) * (b.hi.y - b.lo.y),
+    b.lo.z + u(rng) * (b.hi.z - b.lo.z) };
+}
+
+Vec3 randomPointOnPatch(const sr::Scene& scene, int patch, std::mt19937& rng)
+{
+  const sr::Patch& p = scene.patches()[patch];
+  std::uniform_int_distribution<int> tri(p.firstTriangle, p.firstTriangle + p.triangleCount - 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int t = tri(rng);
+  double a = u(rng), b = u(rng);
+  if (a + b > 1)
+  {
+    a = 1 - a;
+    b = 1 - b;
+  }
+  return scene.vertex(t, 0) * (1 - a - b) + scene.vertex(t, 1) * a + scene.vertex(t, 2) * b;
+}
+
+// A random box holding p: a point box, a small one or a large one.
+Box boxAround(const Vec3& p, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0, 1);
+  const double choice = u(rng);
+  if (choice < 0.3)
+  {
+    return { p, p };
+  }
+  const double s = choice < 0.7 ? 0.2 : 2.0;
+  return { p - Vec3{ u(rng), u(rng), u(rng) } * s, p + Vec3{ u(rng), u(rng), u(rng) } * s };
+}
+
+struct Tally
+{
+  int rays = 0, occluded = 0;
+};
+
+// One segment through all three modes. `list` is the candidate list of a shaft whose
+// reference boxes hold the two ends; it is used as is (its order, the shadow cache, is
+// whatever earlier rays left).
+void expectAgree(const sr::Scene& scene, const sr::Bvh& bvh, sr::CandidateList& list,
+  const sr::ShadowSegment& s, Tally& tally, const char* what)
+{
+  const bool all = sr::occludedByAllObjects(scene, s);
+  const bool hier = sr::occludedByHierarchy(scene, bvh, s);
+  const bool cand = sr::occludedByCandidates(scene, bvh, list, s);
+  ++tally.rays;
+  tally.occluded += all ? 1 : 0;
+  ASSERT_EQ(all, hier) << what << ": hierarchy disagrees with every-object test, origin ("
+                       << s.origin.x << ", " << s.origin.y << ", " << s.origin.z << ")";
+  ASSERT_EQ(all, cand) << what << ": candidate list disagrees with every-object test, origin ("
+                       << s.origin.x << ", " << s.origin.y << ", " << s.origin.z << ")";
+}
+
+// Segments between random points, between points on patches facing each other, and aimed
+// exactly at triangle vertices and edges (grazing: where pruning is most delicate).
+void checkScene(const sr::Scene& scene, unsigned seed, int rounds, const char* name)
+{
+  sr::Bvh bvh;
+  bvh.build(scene);
+  std::mt19937 rng(seed);
+  const double offset = scene.selfHitOffset();
+  const Box bounds = scene.bounds();
+  const int patches = static_cast<int>(scene.patches().size());
+  const int triangles = static_cast<int>(scene.triangles().size());
+  std::uniform_int_distribution<int> patchDist(0, patches - 1), triDist(0, triangles - 1),
+    cornerDist(0, 2);
+  std::uniform_real_distribution<double> u(0, 1);
+  Tally free, onPatches, grazing, axial;
+  sr::CandidateList list;
+  for (int round = 0; round < rounds; ++round)
+  {
+    // (a) Free segments; shaft between boxes around the two ends.
+    {
+      const Vec3 p = randomPointIn(bounds, rng), q = randomPointIn(bounds, rng);
+      const sr::Shaft shaft = sr::formShaft(boxAround(p, rng), boxAround(q, rng), offset);
+      sr::buildCandidateList(shaft, bvh, scene, -1, -1, list);
+      const sr::ShadowSegment s = sr::makeShadowSegment(p, q, offset, -1, -1);
+      expectAgree(scene, bvh, list, s, free, name);
+      if (::testing::Test::HasFatalFailure())
+      {
+        return;
+      }
+    }
+    // (b) Patch to patch, as the solver does: formPatchShaft, both patches excluded,
+    // several rays per shaft through one list (so the shadow cache reorders it).
+    {
+      const int e = patchDist(rng), r = patchDist(rng);
+      if (e != r)
+      {
+        const sr::Patch& pe = scene.patches()[e];
+        const sr::Patch& pr = scene.patches()[r];
+        const sr::Shaft shaft = sr::formPatchShaft(pe, pr, offset);
+        sr::buildCandidateList(shaft, bvh, scene, e, r, list);
+        for (int k = 0; k < 8; ++k)
+        {
+          const Vec3 from = randomPointOnPatch(scene, r, rng);
+          const Vec3 to = randomPointOnPatch(scene, e, rng);
+          const Vec3 d = to - from;
+          if (!(sr::dot(pr.normal, d) > 0 && sr::dot(pe.normal, d) < 0))
+          {
+            continue; // behind one of them: the solver casts no such ray
+          }
+          const sr::ShadowSegment s = sr::makeShadowSegment(from, to, offset, e, r);
+          expectAgree(scene, bvh, list, s, onPatches, name);
+          if (::testing::Test::HasFatalFailure())
+          {
+            return;
+          }
+        }
+      }
+    }
+    // (c) Grazing: from a random point through a vertex, or a point of an edge, of a
+    // random triangle, and on beyond it.
+    {
+      const int t = triDist(rng);
+      const int c = cornerDist(rng);
+      const Vec3 a = scene.vertex(t, c), b = scene.vertex(t, (c + 1) % 3);
+      const Vec3 target = u(rng) < 0.5 ? a : a + (b - a) * u(rng);
+      const Vec3 p = randomPointIn(bounds, rng);
+      const Vec3 q = p + (target - p) * (1.0 + u(rng));
+      const sr::Shaft shaft = sr::formShaft(boxAround(p, rng), boxAround(q, rng), offset);
+      sr::buildCandidateList(shaft, bvh, scene, -1, -1, list);
+      const sr::ShadowSegment s = sr::makeShadowSegment(p, q, offset, -1, -1);
+      expectAgree(scene, bvh, list, s, grazing, name);
+      if (::testing::Test::HasFatalFailure())
+      {
+        return;
+      }
+    }
+    // (d) Axis-parallel segments (infinite inverse directions in the slab tests), half of
+    // them in the plane of an axis-aligned face through a triangle's vertex, the other
+    // half through the vertex itself.
+    {
+      const int t = triDist(rng);
+      const Vec3 v = scene.vertex(t, cornerDist(rng));
+      const int axis = cornerDist(rng);
+      Vec3 p = randomPointIn(bounds, rng);
+      if (u(rng) < 0.5)
+      {
+        p[(axis + 1) % 3] = v[(axis + 1) % 3];
+      }
+      else
+      {
+        p = v;
+        p[axis] = bounds.lo[axis] + u(rng) * (bounds.hi[axis] - bounds.lo[axis]);
+      }
+      Vec3 q = p;
+      q[axis] = bounds.lo[axis] + u(rng) * (bounds.hi[axis] - bounds.lo[axis]);
+      const sr::Shaft shaft = sr::formShaft(boxAround(p, rng), boxAround(q, rng), offset);
+      sr::buildCandidateList(shaft, bvh, scene, -1, -1, list);
+      const sr::ShadowSegment s = sr::makeShadowSegment(p, q, offset, -1, -1);
+      expectAgree(scene, bvh, list, s, axial, name);
+      if (::testing::Test::HasFatalFailure())
+      {
+        return;
+      }
+    }
+  }
+  std::cout << "  " << name << ": " << triangles << " triangles; rays (occluded): free "
+            << free.rays << " (" << free.occluded << "), patch to patch " << onPatches.rays
+            << " (" << onPatches.occluded << "), grazing " << grazing.rays << " ("
+            << grazing.occluded << "), axis-parallel " << axial.rays << " (" << axial.occluded << ")\n";
+  // The scenes are cluttered enough that both answers are common.
+  for (const Tally* t : { &free, &onPatches, &grazing, &axial })
+  {
+    EXPECT_GT(t->occluded, t->rays / 20) << name;
+    EXPECT_LT(t->occluded, t->rays - t->rays / 20) << name;
+  }
+}
+
+} // namespace
+
+TEST(VisibilityModes, SameAnswerPerRayInClutteredRooms)
+{
+  for (unsigned seed : { 1u, 2u, 3u })
+  {
+    const sr::Scene scene = buildScene(sr::clutteredRoom(60, 2, seed));
+    checkScene(scene, 100 + seed, 3000, "clutteredRoom(60, 2)");
+    if (::testing::Test::HasFatalFailure())
+    {
+      return;
+    }
+  }
+}
+
+TEST(VisibilityModes, SameAnswerPerRayInTriangleSoups)
+{
+  for (unsigned seed : { 7u, 8u })
+  {
+    const sr::Scene scene = buildScene(triangleSoup(400, seed));
+    checkScene(scene, 200 + seed, 3000, "triangle soup");
+    if (::testing::Test::HasFatalFailure())
+    {
+      return;
+    }
+  }
+}
+
+// Far from the origin (kilometres, millimetre detail): the offsets scale with the scene.
+TEST(VisibilityModes, SameAnswerPerRayFarFromTheOrigin)
+{
+  sr::SceneInput in = sr::clutteredRoom(40, 2, 5);
+  for (Vec3& p : in.points)
+  {
+    p = p + Vec3{ 2.5e4, -1.3e4, 7.7e3 };
+  }
+  const sr::Scene scene = buildScene(in);
+  checkScene(scene, 300, 1000, "translated clutteredRoom(40, 2)");
+}
+
+namespace
+{
+
+sr::RadiosityResult solve(const sr::Scene& scene, sr::VisibilityMode mode, int threads,
+  sr::SolverKind solver = sr::SolverKind::ProgressiveRefinement)
+{
+  sr::RadiosityOptions options;
+  options.visibility = mode;
+  options.solver = solver;
+  sr::Executor executor;
+  executor.threads = threads;
+  sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
+  EXPECT_TRUE(r.ok) << r.error;
+  return r;
+}
+
+} // namespace
+
+// Through the solver: AllObjects, Hierarchy and Shaft give the very same radiosity (==,
+// not near), AllObjects and Hierarchy cast the same rays, Shaft no more; and one thread
+// or two give the very same numbers.
+TEST(VisibilityModes, SolverGivesBitIdenticalRadiosity)
+{
+  const sr::Scene scene = buildScene(sr::clutteredRoom(12, 2, 4));
+  ASSERT_GT(scene.patches().size(), 80u);
+  for (sr::SolverKind solver : { sr::SolverKind::ProgressiveRefinement, sr::SolverKind::Gathering })
+  {
+    const sr::RadiosityResult all1 = solve(scene, sr::VisibilityMode::AllObjects, 1, solver);
+    const sr::RadiosityResult hier1 = solve(scene, sr::VisibilityMode::Hierarchy, 1, solver);
+    const sr::RadiosityResult shaft1 = solve(scene, sr::VisibilityMode::Shaft, 1, solver);
+    const sr::RadiosityResult all2 = solve(scene, sr::VisibilityMode::AllObjects, 2, solver);
+    const sr::RadiosityResult hier2 = solve(scene, sr::VisibilityMode::Hierarchy, 2, solver);
+    const sr::RadiosityResult shaft2 = solve(scene, sr::VisibilityMode::Shaft, 2, solver);
+    const sr::RadiosityResult none = solve(scene, sr::VisibilityMode::None, 1, solver);
+    ASSERT_EQ(all1.radiosity.size(), scene.patches().size());
+    const char* name = solver == sr::SolverKind::Gathering ? "gathering" : "progressive";
+    // == on the whole vectors: bit for bit.
+    EXPECT_TRUE(all1.radiosity == hier1.radiosity) << name;
+    EXPECT_TRUE(all1.radiosity == shaft1.radiosity) << name;
+    EXPECT_TRUE(all1.irradiance == hier1.irradiance) << name;
+    EXPECT_TRUE(all1.irradiance == shaft1.irradiance) << name;
+    EXPECT_TRUE(all1.radiosity == all2.radiosity) << name << ": thread count changes AllObjects";
+    EXPECT_TRUE(hier1.radiosity == hier2.radiosity) << name << ": thread count changes Hierarchy";
+    EXPECT_TRUE(shaft1.radiosity == shaft2.radiosity) << name << ": thread count changes Shaft";
+    EXPECT_TRUE(shaft1.irradiance == shaft2.irradiance) << name;
+    for (std::size_t i = 0; i < all1.radiosity.size() && i < shaft1.radiosity.size(); ++i)
+    {
+      ASSERT_EQ(all1.radiosity[i], shaft1.radiosity[i]) << name << " patch " << i;
+    }
+    EXPECT_EQ(all1.iterations, shaft1.iterations);
+    EXPECT_EQ(all1.visibility.raysCast, hier1.visibility.raysCast) << name;
+    EXPECT_EQ(all1.visibility.raysCast, all2.visibility.raysCast) << name;
+    EXPECT_EQ(shaft1.visibility.raysCast, shaft2.visibility.raysCast) << name;
+    EXPECT_LE(shaft1.visibility.raysCast, all1.visibility.raysCast) << name;
+    EXPECT_GT(shaft1.visibility.shaftsBuilt, 0) << name;
+    EXPECT_GT(shaft1.visibility.shaftsEmpty, 0) << name;
+    EXPECT_EQ(all1.visibility.pairs, shaft1.visibility.pairs) << name;
+    // Visibility matters in this scene: no occlusion gives other numbers.
+    EXPECT_FALSE(none.radiosity == all1.radiosity) << name;
+    std::cout << "  " << name << ": rays AllObjects " << all1.visibility.raysCast << ", Shaft "
+              << shaft1.visibility.raysCast << " (" << shaft1.visibility.shaftsBuilt
+              << " shafts, " << shaft1.visibility.shaftsEmpty << " empty, mean candidates "
+              << shaft1.visibility.meanCandidates() << ")\n";
+  }
+}
