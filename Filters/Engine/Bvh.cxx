@@ -127,29 +127,37 @@ struct Builder
 
 void Bvh::build(const Scene& scene, int maxLeafSize)
 {
-  const std::vector<Triangle>& tris = scene.triangles();
-  const int n = static_cast<int>(tris.size());
-  Nodes.clear();
-  TriangleOrder.resize(n);
-  TriangleBoxes.resize(n);
+  const int n = static_cast<int>(scene.triangles().size());
   // Padding far below the self-hit offset but far above rounding keeps every box test
   // conservative for the hits the exact triangle test would report.
   const double pad = scene.selfHitOffset() * 1e-3;
+  std::vector<Box> boxes(n);
+  for (int t = 0; t < n; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      boxes[t].expand(scene.vertex(t, c));
+    }
+    boxes[t] = boxes[t].padded(pad);
+  }
+  build(std::move(boxes), maxLeafSize);
+}
+
+void Bvh::build(std::vector<Box> itemBoxes, int maxLeafSize)
+{
+  const int n = static_cast<int>(itemBoxes.size());
+  Nodes.clear();
+  TriangleBoxes = std::move(itemBoxes);
+  TriangleOrder.resize(n);
   Builder builder{ TriangleBoxes, std::vector<Vec3>(n), TriangleOrder, Nodes, std::max(1, maxLeafSize) };
   for (int t = 0; t < n; ++t)
   {
-    Box b;
-    for (int c = 0; c < 3; ++c)
-    {
-      b.expand(scene.vertex(t, c));
-    }
-    TriangleBoxes[t] = b.padded(pad);
-    builder.centroids[t] = b.center();
+    builder.centroids[t] = TriangleBoxes[t].center();
     TriangleOrder[t] = t;
   }
+  Depth = 0;
   if (n == 0)
   {
-    Depth = 0;
     return;
   }
   Nodes.reserve(2 * n);

@@ -25,6 +25,9 @@ class Bvh
 public:
   /// Builds over every triangle of `scene`. Leaves hold at most `maxLeafSize` triangles.
   void build(const Scene& scene, int maxLeafSize = 2);
+  /// Builds over arbitrary items given by their boxes (the receiver clusters use this
+  /// over patch boxes); triangleOrder() and triangleBoxes() then refer to those items.
+  void build(std::vector<Box> itemBoxes, int maxLeafSize);
 
   const std::vector<BvhNode>& nodes() const { return Nodes; }
   /// Triangle ids in leaf order: leaf n holds triangleOrder[first .. first+count).

@@ -58,55 +58,80 @@ void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, 
   int excludeB, CandidateList& out, std::vector<VisitedItem>* visited)
 {
   out.clear();
-  const std::vector<BvhNode>& nodes = bvh.nodes();
-  if (nodes.empty())
+  if (bvh.nodes().empty())
   {
     return;
   }
-  WalkEntry stack[128];
-  int top = 0;
-  stack[top++] = { Bvh::root, 0 };
-  while (top > 0)
-  {
-    const WalkEntry entry = stack[--top];
-    const BvhNode& node = nodes[entry.node];
-    const Overlap overlap = classifyBox(shaft, node.box);
+  const CandidateList root{ { Candidate::Node, Bvh::root } };
+  refineCandidateList(shaft, bvh, scene, excludeA, excludeB, root, out, visited);
+}
+
+void refineCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
+  int excludeB, const CandidateList& parent, CandidateList& out, std::vector<VisitedItem>* visited,
+  bool intermediate)
+{
+  out.clear();
+  const std::vector<BvhNode>& nodes = bvh.nodes();
+  auto keepObject = [&](int tri, int depth) {
+    const bool reference = isReference(scene, tri, excludeA, excludeB);
+    const Overlap overlap =
+      reference ? Overlap::Overlapping : classifyTriangle(shaft, scene, bvh.triangleBoxes()[tri], tri);
     if (visited)
     {
-      visited->push_back({ { Candidate::Node, entry.node }, overlap, false, entry.depth });
+      visited->push_back({ { Candidate::Object, tri }, overlap, reference, depth });
     }
-    if (overlap == Overlap::Outside)
+    if (!reference && overlap != Overlap::Outside)
     {
+      out.push_back({ Candidate::Object, tri });
+    }
+  };
+  WalkEntry stack[128];
+  for (const Candidate& item : parent)
+  {
+    if (item.kind == Candidate::Object)
+    {
+      keepObject(item.index, 0);
       continue;
     }
-    if (!node.isLeaf())
+    int top = 0;
+    stack[top++] = { item.index, 0 };
+    while (top > 0)
     {
-      // A node fully inside stays closed: one box test may spare all its objects. A node
-      // around a reference box would be entered by every ray, so it is opened instead.
-      if (overlap == Overlap::Inside && !enclosesReference(shaft, node.box))
-      {
-        out.push_back({ Candidate::Node, entry.node });
-      }
-      else
-      {
-        stack[top++] = { node.first + 1, entry.depth + 1 };
-        stack[top++] = { node.first, entry.depth + 1 };
-      }
-      continue;
-    }
-    for (int k = node.first; k < node.first + node.count; ++k)
-    {
-      const int tri = bvh.triangleOrder()[k];
-      const bool reference = isReference(scene, tri, excludeA, excludeB);
-      const Overlap triOverlap =
-        reference ? Overlap::Overlapping : classifyTriangle(shaft, scene, bvh.triangleBoxes()[tri], tri);
+      const WalkEntry entry = stack[--top];
+      const BvhNode& node = nodes[entry.node];
+      const Overlap overlap = classifyBox(shaft, node.box);
       if (visited)
       {
-        visited->push_back({ { Candidate::Object, tri }, triOverlap, reference, entry.depth + 1 });
+        visited->push_back({ { Candidate::Node, entry.node }, overlap, false, entry.depth });
       }
-      if (!reference && triOverlap != Overlap::Outside)
+      if (overlap == Overlap::Outside)
       {
-        out.push_back({ Candidate::Object, tri });
+        continue;
+      }
+      if (!node.isLeaf())
+      {
+        // A node fully inside stays closed: one box test may spare all its objects. A
+        // node around a reference box would be entered by every ray, so it is opened.
+        bool keepClosed = overlap == Overlap::Inside;
+        if (intermediate && !keepClosed)
+        {
+          keepClosed = classifyBox(shaft, nodes[node.first].box) != Overlap::Outside &&
+            classifyBox(shaft, nodes[node.first + 1].box) != Overlap::Outside;
+        }
+        if (keepClosed && !enclosesReference(shaft, node.box))
+        {
+          out.push_back({ Candidate::Node, entry.node });
+        }
+        else
+        {
+          stack[top++] = { node.first + 1, entry.depth + 1 };
+          stack[top++] = { node.first, entry.depth + 1 };
+        }
+        continue;
+      }
+      for (int k = node.first; k < node.first + node.count; ++k)
+      {
+        keepObject(bvh.triangleOrder()[k], entry.depth + 1);
       }
     }
   }

@@ -33,7 +33,7 @@ struct VisitedItem
   Candidate item;
   Overlap classification; ///< against the shaft
   bool reference = false; ///< a triangle of a reference item (never a candidate)
-  int depth = 0;          ///< depth in the hierarchy (root 0; a triangle: its leaf + 1)
+  int depth = 0; ///< depth below where the walk started (the root: 0; a triangle: leaf + 1)
 };
 
 /// Part 2 of the paper: walks the hierarchy from its root, drops items outside the shaft,
@@ -45,5 +45,16 @@ struct VisitedItem
 /// When `visited` is given, every item the walk classified is appended to it.
 void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
   int excludeB, CandidateList& out, std::vector<VisitedItem>* visited = nullptr);
+
+/// The same walk, started from the items of `parent` instead of the root: valid whenever
+/// `shaft` lies inside the shaft that `parent` was built for (a sub-shaft from the same
+/// emitter to part of the receivers, the paper's future work). Objects are re-tested,
+/// closed nodes re-classified and opened where they now overlap. With `intermediate` set
+/// the list is meant only for further refinement: an overlapping node both of whose
+/// children overlap stays closed (the paper's "ratio open" at r = 1/2), keeping the list
+/// short for the sub-shafts that will open it again.
+void refineCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
+  int excludeB, const CandidateList& parent, CandidateList& out,
+  std::vector<VisitedItem>* visited = nullptr, bool intermediate = false);
 
 } // namespace sr

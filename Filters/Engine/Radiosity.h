@@ -62,8 +62,9 @@ struct VisibilityStats
   std::int64_t raysCast = 0;          ///< shadow rays actually traced
   std::int64_t pairs = 0;             ///< emitter-receiver pairs considered
   std::int64_t backFacingPairs = 0;   ///< skipped: one faces away from the other
-  std::int64_t shaftsBuilt = 0;
-  std::int64_t shaftsEmpty = 0;       ///< no candidates: visible without rays
+  std::int64_t shaftsBuilt = 0;       ///< emitter-to-receiver-patch shafts formed
+  std::int64_t shaftsEmpty = 0;       ///< of those, no candidates: visible without rays
+  std::int64_t clusterShafts = 0;     ///< emitter-to-receiver-cluster shafts (sub-shaft parents)
   std::int64_t candidates = 0;        ///< summed over shafts built
   double seconds = 0;                 ///< wall time in visibility (shafts + rays)
   double meanCandidates() const

@@ -132,8 +132,12 @@ bool occludedByCandidates(
   for (std::size_t k = 0; k < n; ++k)
   {
     const Candidate& c = list[k];
-    const bool hit = c.kind == Candidate::Object ? hitsTriangle(scene, r, c.index)
-                                                 : hitsSubtree(scene, bvh, r, c.index);
+    // An object's box is tested first: most candidates are near the ray, not on it, and
+    // the slab test is cheaper than the triangle test (and conservative, so exact).
+    const bool hit = c.kind == Candidate::Object
+      ? intersectBox(s.origin, r.invDir, bvh.triangleBoxes()[c.index], s.tMin, s.tMax) &&
+        hitsTriangle(scene, r, c.index)
+      : hitsSubtree(scene, bvh, r, c.index);
     if (hit)
     {
       std::swap(list[0], list[k]); // shadow cache: the last blocker is tested first
