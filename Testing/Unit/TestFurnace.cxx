@@ -1,0 +1,254 @@
+// White furnace (analytic.md, "Closed enclosures"): in a closed cube of uniform
+// emission E and reflectance rho every patch has radiosity E / (1 - rho); with uniform rho
+// and any emission, sum A B = sum A E / (1 - rho); and the unit cube lit by its top face
+// alone has the radiosities of the 3 x 3 system built on the closed-form view factors.
+#include "Executor.h"
+#include "Radiosity.h"
+#include "Scene.h"
+#include "Scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+using sr::Vec3;
+
+constexpr double Pi = 3.14159265358979323846;
+
+// The unit cube's six faces, n x n patches each, all facing inward. Face order: bottom
+// (z = 0), top (z = 1), x = 0, x = 1, y = 0, y = 1; emission and reflectance per face.
+sr::SceneInput inwardCube(int n, const double emission[6], const double reflectance[6])
+{
+  sr::SceneInput in;
+  const Vec3 q[6][4] = {
+    { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } }, // +z
+    { { 0, 0, 1 }, { 0, 1, 1 }, { 1, 1, 1 }, { 1, 0, 1 } }, // -z
+    { { 0, 0, 0 }, { 0, 1, 0 }, { 0, 1, 1 }, { 0, 0, 1 } }, // +x
+    { { 1, 0, 0 }, { 1, 0, 1 }, { 1, 1, 1 }, { 1, 1, 0 } }, // -x
+    { { 0, 0, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 0, 0 } }, // +y
+    { { 0, 1, 0 }, { 1, 1, 0 }, { 1, 1, 1 }, { 0, 1, 1 } }, // -y
+  };
+  for (int f = 0; f < 6; ++f)
+  {
+    sr::appendGrid(in, q[f][0], q[f][1], q[f][2], q[f][3], n, n, &emission[f], &reflectance[f]);
+  }
+  return in;
+}
+
+sr::Scene buildInward(const sr::SceneInput& in)
+{
+  sr::Scene scene;
+  std::string error;
+  EXPECT_TRUE(scene.build(in, error)) << error;
+  const Vec3 centre{ 0.5, 0.5, 0.5 };
+  for (const sr::Patch& p : scene.patches())
+  {
+    // Facing inward: the normal points at the centre, along an axis.
+    const Vec3 to = sr::normalize(centre - p.centroid);
+    EXPECT_GT(sr::dot(p.normal, to), 0.5);
+    EXPECT_NEAR(std::fabs(p.normal.x) + std::fabs(p.normal.y) + std::fabs(p.normal.z), 1, 1e-12);
+  }
+  return scene;
+}
+
+sr::RadiosityResult solve(const sr::Scene& scene, sr::SolverKind solver, int receiverSamples = 3)
+{
+  sr::RadiosityOptions options;
+  options.solver = solver;
+  options.receiverSamples = receiverSamples;
+  sr::Executor executor;
+  sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
+  EXPECT_TRUE(r.ok) << r.error;
+  return r;
+}
+
+const char* nameOf(sr::SolverKind s)
+{
+  return s == sr::SolverKind::Gathering ? "gathering" : "progressive";
+}
+
+// What every converged solve must report.
+void expectConvergenceRecord(const sr::RadiosityResult& r, const sr::RadiosityOptions& options,
+  const char* what)
+{
+  ASSERT_FALSE(r.history.empty()) << what;
+  EXPECT_EQ(r.history.front().step, 0) << what;
+  EXPECT_LE(r.residual, options.tolerance) << what;
+  EXPECT_GE(r.residual, 0) << what;
+  EXPECT_GE(r.errorBound, r.residual) << what;
+  EXPECT_GT(r.iterations, 0) << what;
+  EXPECT_EQ(r.history.back().step, r.iterations) << what;
+  EXPECT_EQ(r.history.back().residual, r.residual) << what;
+  for (std::size_t k = 1; k < r.history.size(); ++k)
+  {
+    EXPECT_GE(r.history[k].step, r.history[k - 1].step) << what;
+    EXPECT_GE(r.history[k].seconds, r.history[k - 1].seconds) << what;
+    EXPECT_GE(r.history[k].raysCast, r.history[k - 1].raysCast) << what;
+  }
+}
+
+} // namespace
+
+TEST(Furnace, UniformCubeGivesEOverOneMinusRho)
+{
+  for (const double rho : { 0.5, 0.9 })
+  {
+    for (const sr::SolverKind solver : { sr::SolverKind::ProgressiveRefinement, sr::SolverKind::Gathering })
+    {
+      const double E = 1.5;
+      const double e[6] = { E, E, E, E, E, E }, r[6] = { rho, rho, rho, rho, rho, rho };
+      const sr::Scene scene = buildInward(inwardCube(4, e, r));
+      ASSERT_EQ(scene.patches().size(), 96u);
+      const sr::RadiosityResult res = solve(scene, solver);
+      ASSERT_TRUE(res.ok);
+      const double expect = E / (1 - rho);
+      double worst = 0;
+      for (std::size_t p = 0; p < scene.patches().size(); ++p)
+      {
+        ASSERT_NEAR(res.radiosity[p], expect, 1e-3 * expect)
+          << nameOf(solver) << " rho " << rho << " patch " << p;
+        // Irradiance: B = E + rho H, so H = E / (1 - rho) as well.
+        ASSERT_NEAR(res.irradiance[p], expect, 1e-3 * expect)
+          << nameOf(solver) << " rho " << rho << " patch " << p;
+        worst = std::max(worst, std::fabs(res.radiosity[p] - expect) / expect);
+      }
+      std::cout << "  " << nameOf(solver) << ", rho " << rho << ": B = " << expect
+                << ", worst relative error " << worst << " after " << res.iterations
+                << " iterations, residual " << res.residual << "\n";
+      expectConvergenceRecord(res, sr::RadiosityOptions{}, nameOf(solver));
+    }
+  }
+}
+
+TEST(Furnace, UniformReflectanceConservesPower)
+{
+  // Any emission, uniform rho: sum A B = sum A E / (1 - rho).
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double rho = 0.7;
+  sr::SceneInput in;
+  {
+    const double e[6] = { 0, 0, 0, 0, 0, 0 }, r[6] = { rho, rho, rho, rho, rho, rho };
+    in = inwardCube(4, e, r);
+  }
+  for (double& e : in.emission)
+  {
+    e = u(rng) < 0.3 ? 5 * u(rng) : 0.0;
+  }
+  const sr::Scene scene = buildInward(in);
+  for (const sr::SolverKind solver : { sr::SolverKind::ProgressiveRefinement, sr::SolverKind::Gathering })
+  {
+    const sr::RadiosityResult res = solve(scene, solver);
+    ASSERT_TRUE(res.ok);
+    double emitted = 0, radiant = 0;
+    for (std::size_t p = 0; p < scene.patches().size(); ++p)
+    {
+      emitted += scene.patches()[p].area * scene.patches()[p].emission[0];
+      radiant += scene.patches()[p].area * res.radiosity[p];
+    }
+    EXPECT_NEAR(radiant, emitted / (1 - rho), 1e-3 * emitted / (1 - rho)) << nameOf(solver);
+    expectConvergenceRecord(res, sr::RadiosityOptions{}, nameOf(solver));
+  }
+}
+
+namespace
+{
+
+double parallelUnitSquares()
+{
+  const double X = 1, Y = 1;
+  return 2 / (Pi * X * Y) *
+    (std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) +
+      X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
+      Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) - X * std::atan(X) - Y * std::atan(Y));
+}
+
+double perpendicularUnitSquares()
+{
+  const double H = 1, W = 1, S = 2;
+  return 1 / (Pi * W) *
+    (W * std::atan(1 / W) + H * std::atan(1 / H) - std::sqrt(S) * std::atan(1 / std::sqrt(S)) +
+      0.25 * std::log((1 + W * W) * (1 + H * H) / (1 + S) *
+        std::pow(W * W * (1 + S) / ((1 + W * W) * S), W * W) *
+        std::pow(H * H * (1 + S) / ((1 + H * H) * S), H * H)));
+}
+
+// B_top, B_bottom, B_side of the unit cube, top emitting 1, every face rho, from the
+// closed-form factors: B_i = E_i + rho sum_j F_ij B_j, by symmetry a 3 x 3 system
+// (each side sees top, bottom and two sides at right angles, and one side opposite).
+std::array<double, 3> cubeLitFromAbove(double rho)
+{
+  const double Fp = parallelUnitSquares(), Fq = perpendicularUnitSquares();
+  // Unknowns t, b, s:
+  //   t - rho (Fp b + 4 Fq s) = 1
+  //   b - rho (Fp t + 4 Fq s) = 0
+  //   s - rho (Fq t + Fq b + (2 Fq + Fp) s) = 0
+  double M[3][4] = { { 1, -rho * Fp, -4 * rho * Fq, 1 }, { -rho * Fp, 1, -4 * rho * Fq, 0 },
+    { -rho * Fq, -rho * Fq, 1 - rho * (2 * Fq + Fp), 0 } };
+  for (int c = 0; c < 3; ++c) // Gauss-Jordan (diagonally dominant: no pivoting needed)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      if (r != c)
+      {
+        const double f = M[r][c] / M[c][c];
+        for (int k = 0; k < 4; ++k)
+        {
+          M[r][k] -= f * M[c][k];
+        }
+      }
+    }
+  }
+  return { M[0][3] / M[0][0], M[1][3] / M[1][1], M[2][3] / M[2][2] };
+}
+
+} // namespace
+
+TEST(Furnace, UnitCubeLitFromAboveMatchesTheClosedForm)
+{
+  const std::array<double, 3> ref = cubeLitFromAbove(0.5);
+  // The catalogue's digits (analytic.md).
+  EXPECT_NEAR(ref[0], 1.090909, 1e-6);
+  EXPECT_NEAR(ref[1], 0.181746, 1e-6);
+  EXPECT_NEAR(ref[2], 0.181836, 1e-6);
+  const double e[6] = { 0, 1, 0, 0, 0, 0 }, r[6] = { 0.5, 0.5, 0.5, 0.5, 0.5, 0.5 };
+  const sr::Scene scene = buildInward(inwardCube(1, e, r));
+  ASSERT_EQ(scene.patches().size(), 6u);
+  // One patch per face: F(receiver -> emitter) is a quadrature over the receiver's sample
+  // points of the exact point-to-patch factor, and with one patch per face that quadrature
+  // is all there is. The default (3 points per triangle, 6 per face) is enough for 0.5%:
+  // measured worst error -0.30%, on the bottom (0.18120 against 0.18175). 7 points per
+  // triangle bring every face within 0.05% (about 0.01%).
+  for (const int samples : { sr::RadiosityOptions{}.receiverSamples, 7 })
+  {
+    const double tolerance = samples == 7 ? 5e-4 : 5e-3;
+    for (const sr::SolverKind solver : { sr::SolverKind::ProgressiveRefinement, sr::SolverKind::Gathering })
+    {
+      const sr::RadiosityResult res = solve(scene, solver, samples);
+      ASSERT_TRUE(res.ok);
+      const double top = res.radiosity[1], bottom = res.radiosity[0];
+      std::cout << "  " << nameOf(solver) << " (" << samples << " receiver samples): top " << top
+                << " (" << ref[0] << "), bottom " << bottom << " (" << ref[1] << "), sides";
+      EXPECT_NEAR(top, ref[0], tolerance * ref[0]) << nameOf(solver) << ", " << samples << " samples";
+      EXPECT_NEAR(bottom, ref[1], tolerance * ref[1]) << nameOf(solver) << ", " << samples << " samples";
+      for (int side = 2; side < 6; ++side)
+      {
+        std::cout << " " << res.radiosity[side];
+        EXPECT_NEAR(res.radiosity[side], ref[2], tolerance * ref[2])
+          << nameOf(solver) << ", " << samples << " samples, side " << side;
+      }
+      std::cout << " (" << ref[2] << ")\n";
+      sr::RadiosityOptions options;
+      options.receiverSamples = samples;
+      expectConvergenceRecord(res, options, nameOf(solver));
+    }
+  }
+}
