@@ -418,6 +418,28 @@ TEST(ShaftClassify, AgreesWithBruteForceHull)
       if (c == Overlap::Outside)
       {
         ASSERT_FALSE(meetsRobustly) << pair.kind << ": item meets the hull but was called Outside";
+        // The 16-corner hull agrees: no corner of the item lies inside it, and no corner
+        // of either box lies inside the item.
+        if (!hull.empty())
+        {
+          for (int v = 0; v < 8; ++v)
+          {
+            ASSERT_GT(outsideBy(hull, item.corner(v)), -eps) << pair.kind;
+          }
+        }
+        for (int v = 0; v < 8; ++v)
+        {
+          for (const Box* ref : { &a, &b })
+          {
+            const Vec3 q = ref->corner(v);
+            bool strictlyIn = true;
+            for (int k = 0; k < 3; ++k)
+            {
+              strictlyIn = strictlyIn && q[k] > item.lo[k] + eps && q[k] < item.hi[k] - eps;
+            }
+            ASSERT_FALSE(strictlyIn) << pair.kind << ": a reference corner inside an Outside item";
+          }
+        }
         // Sampled segments between the boxes (corners included) never hit it, unless it
         // only touches the hull's surface within rounding.
         for (int s = 0; s < 40; ++s)

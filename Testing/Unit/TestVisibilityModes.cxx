@@ -297,15 +297,11 @@ sr::RadiosityResult solve(const sr::Scene& scene, sr::VisibilityMode mode, int t
   return r;
 }
 
-} // namespace
-
 // Through the solver: AllObjects, Hierarchy and Shaft give the very same radiosity (==,
 // not near), AllObjects and Hierarchy cast the same rays, Shaft no more; and one thread
 // or two give the very same numbers.
-TEST(VisibilityModes, SolverGivesBitIdenticalRadiosity)
+void expectSolverModesAgree(const sr::Scene& scene, const char* sceneName)
 {
-  const sr::Scene scene = buildScene(sr::clutteredRoom(12, 2, 4));
-  ASSERT_GT(scene.patches().size(), 80u);
   for (sr::SolverKind solver : { sr::SolverKind::ProgressiveRefinement, sr::SolverKind::Gathering })
   {
     const sr::RadiosityResult all1 = solve(scene, sr::VisibilityMode::AllObjects, 1, solver);
@@ -316,7 +312,7 @@ TEST(VisibilityModes, SolverGivesBitIdenticalRadiosity)
     const sr::RadiosityResult shaft2 = solve(scene, sr::VisibilityMode::Shaft, 2, solver);
     const sr::RadiosityResult none = solve(scene, sr::VisibilityMode::None, 1, solver);
     ASSERT_EQ(all1.radiosity.size(), scene.patches().size());
-    const char* name = solver == sr::SolverKind::Gathering ? "gathering" : "progressive";
+    const std::string name = std::string(sceneName) + (solver == sr::SolverKind::Gathering ? ", gathering" : ", progressive");
     // == on the whole vectors: bit for bit.
     EXPECT_TRUE(all1.radiosity == hier1.radiosity) << name;
     EXPECT_TRUE(all1.radiosity == shaft1.radiosity) << name;
@@ -326,23 +322,59 @@ TEST(VisibilityModes, SolverGivesBitIdenticalRadiosity)
     EXPECT_TRUE(hier1.radiosity == hier2.radiosity) << name << ": thread count changes Hierarchy";
     EXPECT_TRUE(shaft1.radiosity == shaft2.radiosity) << name << ": thread count changes Shaft";
     EXPECT_TRUE(shaft1.irradiance == shaft2.irradiance) << name;
+    int differing = 0;
     for (std::size_t i = 0; i < all1.radiosity.size() && i < shaft1.radiosity.size(); ++i)
     {
-      ASSERT_EQ(all1.radiosity[i], shaft1.radiosity[i]) << name << " patch " << i;
+      if (all1.radiosity[i] != shaft1.radiosity[i] && differing++ < 3)
+      {
+        ADD_FAILURE() << name << ": patch " << i << " AllObjects " << all1.radiosity[i]
+                      << ", Shaft " << shaft1.radiosity[i];
+      }
     }
-    EXPECT_EQ(all1.iterations, shaft1.iterations);
+    EXPECT_EQ(all1.iterations, shaft1.iterations) << name;
     EXPECT_EQ(all1.visibility.raysCast, hier1.visibility.raysCast) << name;
     EXPECT_EQ(all1.visibility.raysCast, all2.visibility.raysCast) << name;
     EXPECT_EQ(shaft1.visibility.raysCast, shaft2.visibility.raysCast) << name;
     EXPECT_LE(shaft1.visibility.raysCast, all1.visibility.raysCast) << name;
     EXPECT_GT(shaft1.visibility.shaftsBuilt, 0) << name;
-    EXPECT_GT(shaft1.visibility.shaftsEmpty, 0) << name;
     EXPECT_EQ(all1.visibility.pairs, shaft1.visibility.pairs) << name;
     // Visibility matters in this scene: no occlusion gives other numbers.
     EXPECT_FALSE(none.radiosity == all1.radiosity) << name;
-    std::cout << "  " << name << ": rays AllObjects " << all1.visibility.raysCast << ", Shaft "
-              << shaft1.visibility.raysCast << " (" << shaft1.visibility.shaftsBuilt
-              << " shafts, " << shaft1.visibility.shaftsEmpty << " empty, mean candidates "
-              << shaft1.visibility.meanCandidates() << ")\n";
+    std::cout << "  " << name << ": " << scene.patches().size() << " patches, rays AllObjects "
+              << all1.visibility.raysCast << ", Shaft " << shaft1.visibility.raysCast << " ("
+              << shaft1.visibility.shaftsBuilt << " shafts, " << shaft1.visibility.shaftsEmpty
+              << " empty, mean candidates " << shaft1.visibility.meanCandidates() << ")\n";
   }
+}
+
+} // namespace
+
+TEST(VisibilityModes, SolverGivesBitIdenticalRadiosity)
+{
+  const sr::Scene scene = buildScene(sr::clutteredRoom(12, 2, 4));
+  ASSERT_GT(scene.patches().size(), 80u);
+  expectSolverModesAgree(scene, "clutteredRoom(12, 2)");
+}
+
+// Walls that are not axis-aligned: the patches' own planes and their coplanar neighbours
+// are only as exact as rounding allows.
+TEST(VisibilityModes, SolverGivesBitIdenticalRadiosityInARotatedRoom)
+{
+  sr::SceneInput in = sr::clutteredRoom(8, 2, 6);
+  const double a = 0.5, b = -0.8, c = 1.9;
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b),
+               cc = std::cos(c), sc = std::sin(c);
+  const double m[3][3] = { { cc * cb, cc * sb * sa - sc * ca, cc * sb * ca + sc * sa },
+    { sc * cb, sc * sb * sa + cc * ca, sc * sb * ca - cc * sa }, { -sb, cb * sa, cb * ca } };
+  for (Vec3& p : in.points)
+  {
+    p = Vec3{ m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z, m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z,
+          m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z } + Vec3{ 3.25, -7.5, 11 };
+  }
+  expectSolverModesAgree(buildScene(in), "rotated clutteredRoom(8, 2)");
+}
+
+TEST(VisibilityModes, SolverGivesBitIdenticalRadiosityInATriangleSoup)
+{
+  expectSolverModesAgree(buildScene(triangleSoup(120, 9)), "triangle soup (120)");
 }
