@@ -10,13 +10,17 @@
 #include "Scenes.h"
 #include "ShadowRay.h"
 #include "Shaft.h"
+#include "Transport.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace
@@ -241,6 +245,36 @@ void checkScene(const sr::Scene& scene, unsigned seed, int rounds, const char* n
   }
 }
 
+// refineCandidateList (sub-shafts) is the engine lead's work in progress: called through
+// argument-dependent lookup in a template so that this file also builds against an engine
+// without it (the test then skips).
+template <typename ShaftT, typename = void>
+struct HasRefine : std::false_type
+{
+};
+template <typename ShaftT>
+struct HasRefine<ShaftT,
+  std::void_t<decltype(refineCandidateList(std::declval<const ShaftT&>(), std::declval<const sr::Bvh&>(),
+    std::declval<const sr::Scene&>(), 0, 0, std::declval<const sr::CandidateList&>(),
+    std::declval<sr::CandidateList&>(), nullptr, false))>> : std::true_type
+{
+};
+
+template <typename ShaftT>
+void refine(const ShaftT& shaft, const sr::Bvh& bvh, const sr::Scene& scene, int excludeA,
+  int excludeB, const sr::CandidateList& parent, sr::CandidateList& out, bool intermediate)
+{
+  if constexpr (HasRefine<ShaftT>::value)
+  {
+    refineCandidateList(shaft, bvh, scene, excludeA, excludeB, parent, out, nullptr, intermediate);
+  }
+  else
+  {
+    (void)shaft, (void)bvh, (void)scene, (void)excludeA, (void)excludeB, (void)parent, (void)out,
+      (void)intermediate;
+  }
+}
+
 } // namespace
 
 TEST(VisibilityModes, SameAnswerPerRayInClutteredRooms)
@@ -279,6 +313,138 @@ TEST(VisibilityModes, SameAnswerPerRayFarFromTheOrigin)
   }
   const sr::Scene scene = buildScene(in);
   checkScene(scene, 300, 1000, "translated clutteredRoom(40, 2)");
+}
+
+// Receiver clusters (the paper's sub-shafts): a shaft from the emitter to a group of
+// receivers, its list refined for half the group (kept short: `intermediate`), then for
+// each receiver's own patch shaft. The refined lists answer every ray exactly like the
+// every-object test, and hold no triangle the parent list could not reach.
+TEST(VisibilityModes, RefinedCandidateListsAgree)
+{
+  if (!HasRefine<sr::Shaft>::value)
+  {
+    GTEST_SKIP() << "this engine has no refineCandidateList";
+  }
+  const sr::Scene scene = buildScene(sr::clutteredRoom(60, 2, 11));
+  sr::Bvh bvh;
+  bvh.build(scene);
+  const double offset = scene.selfHitOffset();
+  const int patches = static_cast<int>(scene.patches().size());
+  std::mt19937 rng(12);
+  std::uniform_int_distribution<int> patchDist(0, patches - 1);
+  Tally tally;
+  int refinedLists = 0;
+  auto reachable = [&](const sr::CandidateList& list) {
+    std::vector<char> mark(scene.triangles().size(), 0);
+    std::vector<int> stack;
+    for (const sr::Candidate& c : list)
+    {
+      if (c.kind == sr::Candidate::Object)
+      {
+        mark[c.index] = 1;
+        continue;
+      }
+      stack.push_back(c.index);
+      while (!stack.empty())
+      {
+        const sr::BvhNode& n = bvh.nodes()[stack.back()];
+        stack.pop_back();
+        if (n.isLeaf())
+        {
+          for (int k = n.first; k < n.first + n.count; ++k)
+          {
+            mark[bvh.triangleOrder()[k]] = 1;
+          }
+        }
+        else
+        {
+          stack.push_back(n.first);
+          stack.push_back(n.first + 1);
+        }
+      }
+    }
+    return mark;
+  };
+  for (int round = 0; round < 300; ++round)
+  {
+    const int e = patchDist(rng);
+    const sr::Patch& pe = scene.patches()[e];
+    // A group: the patches whose centroids lie nearest a random patch's.
+    const Vec3 seed = scene.patches()[patchDist(rng)].centroid;
+    std::vector<std::pair<double, int>> byDistance;
+    for (int p = 0; p < patches; ++p)
+    {
+      if (p != e)
+      {
+        byDistance.push_back({ sr::length(scene.patches()[p].centroid - seed), p });
+      }
+    }
+    std::sort(byDistance.begin(), byDistance.end());
+    const int groupSize = 2 + round % 12;
+    std::vector<int> group;
+    sr::Box groupBox, halfBox;
+    for (int k = 0; k < groupSize; ++k)
+    {
+      group.push_back(byDistance[k].second);
+      groupBox.expand(scene.patches()[group.back()].box);
+      if (k < (groupSize + 1) / 2)
+      {
+        halfBox.expand(scene.patches()[group.back()].box);
+      }
+    }
+    sr::Shaft parent = sr::formShaft(pe.box, groupBox, offset);
+    sr::addReferencePlane(parent, pe.normal, pe.centroid);
+    sr::CandidateList parentList, halfList, list;
+    sr::buildCandidateList(parent, bvh, scene, e, -1, parentList);
+    sr::Shaft half = sr::formShaft(pe.box, halfBox, offset);
+    sr::addReferencePlane(half, pe.normal, pe.centroid);
+    refine(half, bvh, scene, e, -1, parentList, halfList, true);
+    const std::vector<char> fromParent = reachable(parentList);
+    for (int k = 0; k < groupSize; ++k)
+    {
+      const int r = group[k];
+      const sr::Patch& pr = scene.patches()[r];
+      const sr::Shaft shaft = sr::formPatchShaft(pe, pr, offset);
+      // From the half group's list where r belongs to that half, else from the parent's.
+      const bool inHalf = k < (groupSize + 1) / 2;
+      refine(shaft, bvh, scene, e, r, inHalf ? halfList : parentList, list, false);
+      ++refinedLists;
+      const std::vector<char> fromList = reachable(list);
+      for (std::size_t t = 0; t < fromList.size(); ++t)
+      {
+        ASSERT_TRUE(!fromList[t] || fromParent[t]) << "refined list reaches triangle " << t
+                                                   << " that its parent could not";
+      }
+      for (const sr::Candidate& c : list)
+      {
+        if (c.kind == sr::Candidate::Object)
+        {
+          const int owner = scene.triangles()[c.index].patch;
+          ASSERT_TRUE(owner != e && owner != r) << "a reference triangle is a candidate";
+        }
+      }
+      for (int ray = 0; ray < 6; ++ray)
+      {
+        const Vec3 from = randomPointOnPatch(scene, r, rng);
+        const Vec3 to = randomPointOnPatch(scene, e, rng);
+        const Vec3 d = to - from;
+        if (!(sr::dot(pr.normal, d) > 0 && sr::dot(pe.normal, d) < 0))
+        {
+          continue;
+        }
+        expectAgree(scene, bvh, list, sr::makeShadowSegment(from, to, offset, e, r), tally,
+          "refined candidate list");
+        if (HasFatalFailure())
+        {
+          return;
+        }
+      }
+    }
+  }
+  std::cout << "  refined lists " << refinedLists << ", rays " << tally.rays << " (" << tally.occluded
+            << " occluded)\n";
+  EXPECT_GT(tally.rays, 2000);
+  EXPECT_GT(tally.occluded, tally.rays / 50);
 }
 
 namespace
@@ -377,4 +543,94 @@ TEST(VisibilityModes, SolverGivesBitIdenticalRadiosityInARotatedRoom)
 TEST(VisibilityModes, SolverGivesBitIdenticalRadiosityInATriangleSoup)
 {
   expectSolverModesAgree(buildScene(triangleSoup(120, 9)), "triangle soup (120)");
+}
+
+namespace
+{
+
+Vec3 rotate(const Vec3& p, double a, double b, double c)
+{
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b),
+               cc = std::cos(c), sc = std::sin(c);
+  return { cc * cb * p.x + (cc * sb * sa - sc * ca) * p.y + (cc * sb * ca + sc * sa) * p.z,
+    sc * cb * p.x + (sc * sb * sa + cc * ca) * p.y + (sc * sb * ca - cc * sa) * p.z,
+    -sb * p.x + cb * sa * p.y + cb * ca * p.z };
+}
+
+} // namespace
+
+// Patches of one flat wall exchange nothing: every pair is coplanar, so the solver must
+// call it back-facing, cast no ray and give the other patches no irradiance at all. Holds
+// for an axis-aligned wall; the rotated wall is the same wall.
+TEST(VisibilityModes, CoplanarPatchesExchangeNothing)
+{
+  for (int rotated = 0; rotated < 2; ++rotated)
+  {
+    sr::SceneInput in;
+    const double e = 1, none = 0, r = 0.5;
+    sr::appendGrid(in, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, 1, 1, &e, &r);
+    sr::appendGrid(in, { 1, 0, 0 }, { 3, 0, 0 }, { 3, 2, 0 }, { 1, 2, 0 }, 2, 2, &none, &r);
+    if (rotated)
+    {
+      for (Vec3& p : in.points)
+      {
+        p = rotate(p, 0.5, -0.8, 1.9) + Vec3{ 3.25, -7.5, 11 };
+      }
+    }
+    const sr::Scene scene = buildScene(in);
+    for (const sr::VisibilityMode mode : { sr::VisibilityMode::AllObjects, sr::VisibilityMode::Shaft })
+    {
+      const sr::RadiosityResult res = solve(scene, mode, 1);
+      ASSERT_TRUE(res.ok);
+      const char* what = rotated ? "rotated wall" : "axis-aligned wall";
+      EXPECT_EQ(res.visibility.backFacingPairs, res.visibility.pairs) << what << ", " << sr::toString(mode);
+      EXPECT_EQ(res.visibility.raysCast, 0) << what << ", " << sr::toString(mode);
+      EXPECT_EQ(res.visibility.shaftsBuilt, 0) << what << ", " << sr::toString(mode);
+      for (std::size_t p = 1; p < scene.patches().size(); ++p)
+      {
+        EXPECT_EQ(res.irradiance[p], 0.0) << what << ", " << sr::toString(mode) << ", patch " << p;
+      }
+    }
+  }
+}
+
+// The solver's form factors themselves (Transport's rows, before any solving blurs them
+// below double precision) do not depend on the visibility mode, in a room whose walls are
+// not axis-aligned.
+TEST(VisibilityModes, FormFactorRowsAreBitIdenticalInARotatedRoom)
+{
+  sr::SceneInput in = sr::clutteredRoom(8, 2, 6);
+  for (Vec3& p : in.points)
+  {
+    p = rotate(p, 0.5, -0.8, 1.9) + Vec3{ 3.25, -7.5, 11 };
+  }
+  const sr::Scene scene = buildScene(in);
+  sr::RadiosityOptions all, hier, shaft;
+  all.visibility = sr::VisibilityMode::AllObjects;
+  hier.visibility = sr::VisibilityMode::Hierarchy;
+  shaft.visibility = sr::VisibilityMode::Shaft;
+  const sr::Transport tAll(scene, all), tHier(scene, hier), tShaft(scene, shaft);
+  sr::Executor executor;
+  executor.threads = 1;
+  const int n = static_cast<int>(scene.patches().size());
+  int differing = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    std::vector<float> rowAll, rowHier, rowShaft;
+    sr::VisibilityStats stats;
+    tAll.formFactorsTo(i, rowAll, stats, executor);
+    tHier.formFactorsTo(i, rowHier, stats, executor);
+    tShaft.formFactorsTo(i, rowShaft, stats, executor);
+    for (int j = 0; j < n; ++j)
+    {
+      EXPECT_EQ(rowAll[j], rowHier[j]) << "F(" << j << " -> " << i << ")";
+      if (rowAll[j] != rowShaft[j] && differing++ < 5)
+      {
+        ADD_FAILURE() << "F(" << j << " -> " << i << "): AllObjects " << rowAll[j] << ", Shaft "
+                      << rowShaft[j] << "; patch normals' dot "
+                      << sr::dot(scene.patches()[i].normal, scene.patches()[j].normal);
+      }
+    }
+  }
+  EXPECT_EQ(differing, 0);
 }
