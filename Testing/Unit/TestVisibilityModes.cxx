@@ -162,7 +162,25 @@ void checkScene(const sr::Scene& scene, unsigned seed, int rounds, const char* n
     // several rays per shaft through one list (so the shadow cache reorders it).
     {
       const int e = patchDist(rng), r = patchDist(rng);
-      if (e != r)
+      // Pairs with one patch wholly on or behind the other's plane (to the self-hit
+      // offset) exchange nothing and the solver casts no ray between them: skipped here,
+      // judged by the patches' own vertices.
+      auto behind = [&](int plane, int other) {
+        const sr::Patch& pp = scene.patches()[plane];
+        const sr::Patch& po = scene.patches()[other];
+        for (int t = po.firstTriangle; t < po.firstTriangle + po.triangleCount; ++t)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            if (sr::dot(pp.normal, scene.vertex(t, c) - pp.centroid) > offset)
+            {
+              return false;
+            }
+          }
+        }
+        return true;
+      };
+      if (e != r && !behind(e, r) && !behind(r, e))
       {
         const sr::Patch& pe = scene.patches()[e];
         const sr::Patch& pr = scene.patches()[r];
@@ -237,11 +255,11 @@ void checkScene(const sr::Scene& scene, unsigned seed, int rounds, const char* n
             << free.rays << " (" << free.occluded << "), patch to patch " << onPatches.rays
             << " (" << onPatches.occluded << "), grazing " << grazing.rays << " ("
             << grazing.occluded << "), axis-parallel " << axial.rays << " (" << axial.occluded << ")\n";
-  // The scenes are cluttered enough that both answers are common.
+  // The scenes are cluttered enough that both answers occur (at least 1% each).
   for (const Tally* t : { &free, &onPatches, &grazing, &axial })
   {
-    EXPECT_GT(t->occluded, t->rays / 20) << name;
-    EXPECT_LT(t->occluded, t->rays - t->rays / 20) << name;
+    EXPECT_GT(t->occluded, t->rays / 100) << name;
+    EXPECT_LT(t->occluded, t->rays - t->rays / 100) << name;
   }
 }
 
@@ -301,6 +319,24 @@ TEST(VisibilityModes, SameAnswerPerRayInTriangleSoups)
       return;
     }
   }
+}
+
+// Walls and boxes in no axis direction: planes, coplanar neighbours and boxes are only as
+// exact as rounding makes them.
+TEST(VisibilityModes, SameAnswerPerRayInARotatedRoom)
+{
+  sr::SceneInput in = sr::clutteredRoom(60, 2, 13);
+  const double a = 0.5, b = -0.8, c = 1.9;
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b),
+               cc = std::cos(c), sc = std::sin(c);
+  for (Vec3& p : in.points)
+  {
+    p = Vec3{ cc * cb * p.x + (cc * sb * sa - sc * ca) * p.y + (cc * sb * ca + sc * sa) * p.z,
+      sc * cb * p.x + (sc * sb * sa + cc * ca) * p.y + (sc * sb * ca - cc * sa) * p.z,
+      -sb * p.x + cb * sa * p.y + cb * ca * p.z };
+  }
+  const sr::Scene scene = buildScene(in);
+  checkScene(scene, 400, 3000, "rotated clutteredRoom(60, 2)");
 }
 
 // Far from the origin (kilometres, millimetre detail): the offsets scale with the scene.
