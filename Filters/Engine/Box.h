@@ -61,7 +61,8 @@ struct Box
   }
   Vec3 corner(int i) const
   {
-    return { (i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z };
+    const Vec3* side[2] = { &lo, &hi }; // indexing, not branching: corners are hot in shafts
+    return { side[i & 1]->x, side[(i >> 1) & 1]->y, side[(i >> 2) & 1]->z };
   }
   Box padded(double eps) const { return { lo - Vec3{ eps, eps, eps }, hi + Vec3{ eps, eps, eps } }; }
 };

@@ -25,8 +25,8 @@ class Bvh
 public:
   /// Builds over every triangle of `scene`. Leaves hold at most `maxLeafSize` triangles.
   void build(const Scene& scene, int maxLeafSize = 2);
-  /// Builds over arbitrary items given by their boxes (the receiver clusters use this
-  /// over patch boxes); triangleOrder() and triangleBoxes() then refer to those items.
+  /// Builds over arbitrary items given by their boxes; triangleOrder() and
+  /// triangleBoxes() then refer to those items.
   void build(std::vector<Box> itemBoxes, int maxLeafSize);
 
   const std::vector<BvhNode>& nodes() const { return Nodes; }

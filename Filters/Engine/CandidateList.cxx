@@ -62,15 +62,6 @@ void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, 
   {
     return;
   }
-  const CandidateList root{ { Candidate::Node, Bvh::root } };
-  refineCandidateList(shaft, bvh, scene, excludeA, excludeB, root, out, visited);
-}
-
-void refineCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
-  int excludeB, const CandidateList& parent, CandidateList& out, std::vector<VisitedItem>* visited,
-  bool intermediate)
-{
-  out.clear();
   const std::vector<BvhNode>& nodes = bvh.nodes();
   auto keepObject = [&](int tri, int depth) {
     const bool reference = isReference(scene, tri, excludeA, excludeB);
@@ -78,61 +69,48 @@ void refineCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene,
       reference ? Overlap::Overlapping : classifyTriangle(shaft, scene, bvh.triangleBoxes()[tri], tri);
     if (visited)
     {
-      visited->push_back({ { Candidate::Object, tri }, overlap, reference, depth });
+      visited->push_back({ { Candidate::Object, tri, bvh.triangleBoxes()[tri] }, overlap, reference, depth });
     }
     if (!reference && overlap != Overlap::Outside)
     {
-      out.push_back({ Candidate::Object, tri });
+      out.push_back({ Candidate::Object, tri, bvh.triangleBoxes()[tri] });
     }
   };
+  // Depth-first walk from the root ("overlap open", inside nodes kept closed).
   WalkEntry stack[128];
-  for (const Candidate& item : parent)
+  int top = 0;
+  stack[top++] = { Bvh::root, 0 };
+  while (top > 0)
   {
-    if (item.kind == Candidate::Object)
+    const WalkEntry entry = stack[--top];
+    const BvhNode& node = nodes[entry.node];
+    const Overlap overlap = classifyBox(shaft, node.box);
+    if (visited)
     {
-      keepObject(item.index, 0);
+      visited->push_back({ { Candidate::Node, entry.node, node.box }, overlap, false, entry.depth });
+    }
+    if (overlap == Overlap::Outside)
+    {
       continue;
     }
-    int top = 0;
-    stack[top++] = { item.index, 0 };
-    while (top > 0)
+    if (!node.isLeaf())
     {
-      const WalkEntry entry = stack[--top];
-      const BvhNode& node = nodes[entry.node];
-      const Overlap overlap = classifyBox(shaft, node.box);
-      if (visited)
+      // A node fully inside stays closed: one box test may spare all its objects. A node
+      // around a reference box would be entered by every ray, so it is opened instead.
+      if (overlap == Overlap::Inside && !enclosesReference(shaft, node.box))
       {
-        visited->push_back({ { Candidate::Node, entry.node }, overlap, false, entry.depth });
+        out.push_back({ Candidate::Node, entry.node, node.box });
       }
-      if (overlap == Overlap::Outside)
+      else
       {
-        continue;
+        stack[top++] = { node.first + 1, entry.depth + 1 };
+        stack[top++] = { node.first, entry.depth + 1 };
       }
-      if (!node.isLeaf())
-      {
-        // A node fully inside stays closed: one box test may spare all its objects. A
-        // node around a reference box would be entered by every ray, so it is opened.
-        bool keepClosed = overlap == Overlap::Inside;
-        if (intermediate && !keepClosed)
-        {
-          keepClosed = classifyBox(shaft, nodes[node.first].box) != Overlap::Outside &&
-            classifyBox(shaft, nodes[node.first + 1].box) != Overlap::Outside;
-        }
-        if (keepClosed && !enclosesReference(shaft, node.box))
-        {
-          out.push_back({ Candidate::Node, entry.node });
-        }
-        else
-        {
-          stack[top++] = { node.first + 1, entry.depth + 1 };
-          stack[top++] = { node.first, entry.depth + 1 };
-        }
-        continue;
-      }
-      for (int k = node.first; k < node.first + node.count; ++k)
-      {
-        keepObject(bvh.triangleOrder()[k], entry.depth + 1);
-      }
+      continue;
+    }
+    for (int k = node.first; k < node.first + node.count; ++k)
+    {
+      keepObject(bvh.triangleOrder()[k], entry.depth + 1);
     }
   }
 }

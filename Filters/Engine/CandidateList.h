@@ -23,6 +23,9 @@ struct Candidate
   };
   Kind kind;
   int index; ///< triangle id for Object, Bvh node id for Node
+  /// The item's box, copied in so that a shadow ray's first test reads the list in
+  /// order instead of chasing the index into the hierarchy.
+  Box box;
 };
 
 using CandidateList = std::vector<Candidate>;
@@ -45,16 +48,5 @@ struct VisitedItem
 /// When `visited` is given, every item the walk classified is appended to it.
 void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
   int excludeB, CandidateList& out, std::vector<VisitedItem>* visited = nullptr);
-
-/// The same walk, started from the items of `parent` instead of the root: valid whenever
-/// `shaft` lies inside the shaft that `parent` was built for (a sub-shaft from the same
-/// emitter to part of the receivers, the paper's future work). Objects are re-tested,
-/// closed nodes re-classified and opened where they now overlap. With `intermediate` set
-/// the list is meant only for further refinement: an overlapping node both of whose
-/// children overlap stays closed (the paper's "ratio open" at r = 1/2), keeping the list
-/// short for the sub-shafts that will open it again.
-void refineCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
-  int excludeB, const CandidateList& parent, CandidateList& out,
-  std::vector<VisitedItem>* visited = nullptr, bool intermediate = false);
 
 } // namespace sr

@@ -18,7 +18,6 @@ void VisibilityStats::add(const VisibilityStats& o)
   backFacingPairs += o.backFacingPairs;
   shaftsBuilt += o.shaftsBuilt;
   shaftsEmpty += o.shaftsEmpty;
-  clusterShafts += o.clusterShafts;
   candidates += o.candidates;
   seconds += o.seconds;
 }

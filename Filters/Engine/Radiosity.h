@@ -64,7 +64,6 @@ struct VisibilityStats
   std::int64_t backFacingPairs = 0;   ///< skipped: one faces away from the other
   std::int64_t shaftsBuilt = 0;       ///< emitter-to-receiver-patch shafts formed
   std::int64_t shaftsEmpty = 0;       ///< of those, no candidates: visible without rays
-  std::int64_t clusterShafts = 0;     ///< emitter-to-receiver-cluster shafts (sub-shaft parents)
   std::int64_t candidates = 0;        ///< summed over shafts built
   double seconds = 0;                 ///< wall time in visibility (shafts + rays)
   double meanCandidates() const

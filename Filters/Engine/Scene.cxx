@@ -229,6 +229,14 @@ bool Scene::build(const SceneInput& in, std::string& error)
     PatchOfCell[cell] = patchId;
     Patches.push_back(patch);
   }
+  Corners.resize(Triangles.size());
+  for (std::size_t t = 0; t < Triangles.size(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      Corners[t][c] = Points[Triangles[t].v[c]];
+    }
+  }
   SelfHitOffset = 1e-9 * std::max(Bounds.magnitude(), length(Bounds.diagonal()));
   if (Patches.empty())
   {

@@ -76,15 +76,13 @@ public:
   /// coordinate of the scene, so it is right for millimetres and kilometres alike.
   double selfHitOffset() const { return SelfHitOffset; }
 
-  Vec3 vertex(int triangle, int corner) const
-  {
-    return Points[Triangles[triangle].v[corner]];
-  }
+  const Vec3& vertex(int triangle, int corner) const { return Corners[triangle][corner]; }
 
 private:
   int Channels = 1;
   std::vector<Vec3> Points;
   std::vector<Triangle> Triangles;
+  std::vector<std::array<Vec3, 3>> Corners; ///< per triangle: one cache line, no indirection
   std::vector<Patch> Patches;
   std::vector<SkippedCell> Skipped;
   std::vector<int> PatchOfCell;

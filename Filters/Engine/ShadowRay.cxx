@@ -6,6 +6,7 @@
 #include "RayTriangle.h"
 #include "Scene.h"
 
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -93,6 +94,23 @@ ShadowSegment makeShadowSegment(
   return s;
 }
 
+ShadowSegment makeShadowSegment(const Vec3& from, const Vec3& fromNormal, const Vec3& to,
+  const Vec3& toNormal, double selfHitOffset, int excludeA, int excludeB)
+{
+  ShadowSegment s = makeShadowSegment(from, to, selfHitOffset, excludeA, excludeB);
+  // Distance from the start plane grows as t * dot(n, dir): trim where it is below the
+  // offset (a grazing ray is trimmed longer). Likewise at the end.
+  const double rise = dot(fromNormal, s.dir), fall = -dot(toNormal, s.dir);
+  if (!(rise > 0 && fall > 0))
+  {
+    s.tMin = s.tMax = 0; // not facing: nothing to test
+    return s;
+  }
+  s.tMin = std::fmax(s.tMin, selfHitOffset / rise);
+  s.tMax = std::fmin(s.tMax, 1.0 - selfHitOffset / fall);
+  return s;
+}
+
 bool occludedByAllObjects(const Scene& scene, const ShadowSegment& s)
 {
   if (!(s.tMin < s.tMax))
@@ -132,12 +150,14 @@ bool occludedByCandidates(
   for (std::size_t k = 0; k < n; ++k)
   {
     const Candidate& c = list[k];
-    // An object's box is tested first: most candidates are near the ray, not on it, and
+    // The item's box is tested first: most candidates are near the ray, not on it, and
     // the slab test is cheaper than the triangle test (and conservative, so exact).
-    const bool hit = c.kind == Candidate::Object
-      ? intersectBox(s.origin, r.invDir, bvh.triangleBoxes()[c.index], s.tMin, s.tMax) &&
-        hitsTriangle(scene, r, c.index)
-      : hitsSubtree(scene, bvh, r, c.index);
+    if (!intersectBox(s.origin, r.invDir, c.box, s.tMin, s.tMax))
+    {
+      continue;
+    }
+    const bool hit = c.kind == Candidate::Object ? hitsTriangle(scene, r, c.index)
+                                                 : hitsSubtree(scene, bvh, r, c.index);
     if (hit)
     {
       std::swap(list[0], list[k]); // shadow cache: the last blocker is tested first

@@ -30,6 +30,13 @@ struct ShadowSegment
 ShadowSegment makeShadowSegment(const Vec3& from, const Vec3& to, double selfHitOffset,
   int excludeA, int excludeB);
 
+/// The segment between a point on a receiver (unit front normal `fromNormal`) and a point
+/// on an emitter (`toNormal`), trimmed to the part at least `selfHitOffset` in front of
+/// both surfaces' planes. Nothing lying within half that offset of either plane can then
+/// be hit, in any mode, which is what lets a shaft drop coplanar neighbours exactly.
+ShadowSegment makeShadowSegment(const Vec3& from, const Vec3& fromNormal, const Vec3& to,
+  const Vec3& toNormal, double selfHitOffset, int excludeA, int excludeB);
+
 /// The naive reference: tests every triangle of the scene.
 bool occludedByAllObjects(const Scene& scene, const ShadowSegment& s);
 

@@ -2,7 +2,9 @@
 // Testing Structure" and "Testing an item against the shaft").
 #include "Shaft.h"
 
+#include <algorithm>
 #include <limits>
+
 
 namespace sr
 {
@@ -84,6 +86,7 @@ Shaft formShaft(const Box& a, const Box& b, double tolerance)
   shaft.extent = a;
   shaft.extent.expand(b);
   shaft.tolerance = tolerance;
+  shaft.grownExtent = shaft.extent.padded(tolerance);
   // Every pair (face owned by A, face owned by B) on different axes meets at a culled
   // edge; one plane per such edge cuts away its wedge of empty space.
   for (int i = 0; i < 3; ++i)
@@ -115,11 +118,11 @@ Shaft formShaft(const Box& a, const Box& b, double tolerance)
 
 void addReferencePlane(Shaft& shaft, const Vec3& front, const Vec3& onPlane)
 {
-  // Outside = behind: dot(-front, p) + dot(front, onPlane) >= 0. The slack just below zero
-  // makes "exactly on the plane" outside too, which drops a patch's coplanar neighbours:
-  // a segment leaving the patch's front meets its plane only at its trimmed-off end.
-  const double belowZero = -std::numeric_limits<double>::denorm_min();
-  shaft.planes[shaft.planeCount++] = makePlane(-front, dot(front, onPlane), belowZero);
+  // Outside = behind: dot(-front, p) + dot(front, onPlane) > -tolerance / 2, i.e. p is
+  // less than half the tolerance in front of the plane. That drops a patch's coplanar
+  // neighbours, which every ray would otherwise have to test and miss.
+  const double slack = -std::max(0.5 * shaft.tolerance, std::numeric_limits<double>::denorm_min());
+  shaft.planes[shaft.planeCount++] = makePlane(-front, dot(front, onPlane), slack);
 }
 
 Shaft formPatchShaft(const Patch& emitter, const Patch& receiver, double tolerance)
@@ -132,8 +135,7 @@ Shaft formPatchShaft(const Patch& emitter, const Patch& receiver, double toleran
 
 Overlap classifyBox(const Shaft& shaft, const Box& box)
 {
-  const double tol = shaft.tolerance;
-  if (!box.overlaps(shaft.extent.padded(tol)))
+  if (!box.overlaps(shaft.grownExtent))
   {
     return Overlap::Outside;
   }
@@ -152,8 +154,7 @@ Overlap classifyBox(const Shaft& shaft, const Box& box)
 
 bool shaftContains(const Shaft& shaft, const Vec3& p)
 {
-  const Box grown = shaft.extent.padded(shaft.tolerance);
-  if (!grown.contains(Box(p, p)))
+  if (!shaft.grownExtent.contains(Box(p, p)))
   {
     return false;
   }

@@ -14,7 +14,9 @@ namespace sr
 /// One plane of the plane set: points p with dot(normal, p) + d > slack are outside.
 /// Planes joining the boxes have a zero normal component on one axis (each is a line in
 /// the other two) and slack = the shaft's tolerance. A reference plane (a patch's own
-/// plane) has slack just below zero: what lies on or behind the patch is outside.
+/// plane) has slack = minus half the tolerance: what lies behind the patch, on it, or
+/// less than half the tolerance in front of it is outside (shadow segments are trimmed
+/// to stay a full tolerance in front, see makeShadowSegment).
 struct ShaftPlane
 {
   Vec3 normal; ///< unit length
@@ -28,6 +30,7 @@ struct Shaft
 {
   Box referenceA, referenceB; ///< the two reference boxes (emitter, receiver)
   Box extent;                 ///< the extent box holding both
+  Box grownExtent;            ///< the extent box widened by the tolerance (the first test)
   std::array<ShaftPlane, 10> planes{}; ///< up to 8 joining planes, then reference planes
   int planeCount = 0;                  ///< all planes in use
   int joiningPlaneCount = 0;           ///< the first ones: those formShaft made
@@ -51,6 +54,7 @@ Shaft formShaft(const Box& a, const Box& b, double tolerance = 0);
 /// patch sees nothing on or behind its plane, so nothing there can block its rays. The
 /// plane passes through `onPlane` with the patch's unit front normal `front`.
 void addReferencePlane(Shaft& shaft, const Vec3& front, const Vec3& onPlane);
+
 
 /// The shaft the radiosity solve uses between two patches: formShaft on their reference
 /// boxes, widened by the scene's self-hit offset, plus both patches' own planes.

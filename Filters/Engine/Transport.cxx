@@ -45,55 +45,23 @@ Transport::Transport(const Scene& scene, const RadiosityOptions& options)
     ReceiverPoints[p] = receiverSamplePoints(scene, p, options.receiverSamples);
     EmitterPoints[p] = emitterSamples(scene, p, options.emitterSamples);
   }
-  if (options.visibility != VisibilityMode::Shaft || n == 0)
-  {
-    return;
-  }
-  std::vector<Box> patchBoxes(n);
-  for (int p = 0; p < n; ++p)
-  {
-    patchBoxes[p] = scene.patches()[p].box;
-  }
-  Clusters.build(std::move(patchBoxes), 4);
-  // Tasks: open clusters breadth first until there are enough to keep every thread busy.
-  ClusterTasks = { Bvh::root };
-  for (std::size_t k = 0; k < ClusterTasks.size() && ClusterTasks.size() < 64;)
-  {
-    const BvhNode& node = Clusters.nodes()[ClusterTasks[k]];
-    if (node.isLeaf())
-    {
-      ++k;
-      continue;
-    }
-    ClusterTasks[k] = node.first;
-    ClusterTasks.insert(ClusterTasks.begin() + k + 1, node.first + 1);
-  }
-}
-
-bool Transport::behindEmitter(int emitter, const Box& box) const
-{
-  const Patch& e = TheScene.patches()[emitter];
-  for (int c = 0; c < 8; ++c)
-  {
-    if (dot(e.normal, box.corner(c) - e.centroid) > TheScene.selfHitOffset())
-    {
-      return false;
-    }
-  }
-  return true;
 }
 
 bool Transport::backFacing(int emitter, int receiver) const
 {
-  // Back-facing (or coplanar) when one box lies wholly on or behind the other's plane:
-  // then no point of one sees the front of the other and no energy moves.
+  // Back-facing (or coplanar) when one patch lies wholly on or behind the other's plane:
+  // then no point of one sees the front of the other and no energy moves. The corners
+  // tested are the patch's own vertices: a tilted patch's box sticks out of its plane.
   const double eps = TheScene.selfHitOffset();
   auto behind = [&](const Patch& plane, const Patch& other) {
-    for (int c = 0; c < 8; ++c)
+    for (int t = other.firstTriangle; t < other.firstTriangle + other.triangleCount; ++t)
     {
-      if (dot(plane.normal, other.box.corner(c) - plane.centroid) > eps)
+      for (int c = 0; c < 3; ++c)
       {
-        return false;
+        if (dot(plane.normal, TheScene.vertex(t, c) - plane.centroid) > eps)
+        {
+          return false;
+        }
       }
     }
     return true;
@@ -106,7 +74,8 @@ bool Transport::backFacing(int emitter, int receiver) const
 bool Transport::occluded(
   const Vec3& from, const Vec3& to, int emitter, int receiver, CandidateList& list) const
 {
-  const ShadowSegment s = makeShadowSegment(from, to, TheScene.selfHitOffset(), emitter, receiver);
+  const ShadowSegment s = makeShadowSegment(from, TheScene.patches()[receiver].normal, to,
+    TheScene.patches()[emitter].normal, TheScene.selfHitOffset(), emitter, receiver);
   switch (Options.visibility)
   {
     case VisibilityMode::None: return false;
@@ -117,8 +86,8 @@ bool Transport::occluded(
   return false;
 }
 
-double Transport::pairFormFactor(int emitter, int receiver, CandidateList& list,
-  VisibilityStats& stats, const CandidateList* clusterList) const
+double Transport::pairFormFactor(
+  int emitter, int receiver, CandidateList& list, VisibilityStats& stats) const
 {
   if (emitter == receiver)
   {
@@ -162,14 +131,7 @@ double Transport::pairFormFactor(int emitter, int receiver, CandidateList& list,
       {
         // Built only now that a ray is certain: pairs that need no ray build no shaft.
         const Shaft shaft = formPatchShaft(e, r, TheScene.selfHitOffset());
-        if (clusterList)
-        {
-          refineCandidateList(shaft, Hierarchy, TheScene, emitter, receiver, *clusterList, list);
-        }
-        else
-        {
-          buildCandidateList(shaft, Hierarchy, TheScene, emitter, receiver, list);
-        }
+        buildCandidateList(shaft, Hierarchy, TheScene, emitter, receiver, list);
         shaftReady = true;
         shaftEmpty = list.empty();
         ++stats.shaftsBuilt;
@@ -201,11 +163,6 @@ void Transport::formFactorsTo(
 {
   const std::size_t n = TheScene.patches().size();
   row.assign(n, 0.0f);
-  if (!ClusterTasks.empty())
-  {
-    shootThroughClusters(emitter, row, stats, executor);
-    return;
-  }
   std::mutex merge;
   executor.parallelFor(n, [&](std::size_t begin, std::size_t end) {
     VisibilityStats local;
@@ -217,74 +174,6 @@ void Transport::formFactorsTo(
     std::lock_guard<std::mutex> lock(merge);
     stats.add(local);
   });
-}
-
-void Transport::shootThroughClusters(
-  int emitter, std::vector<float>& row, VisibilityStats& stats, const Executor& executor) const
-{
-  const CandidateList root{ { Candidate::Node, Bvh::root } };
-  std::mutex merge;
-  executor.parallelFor(ClusterTasks.size(), [&](std::size_t begin, std::size_t end) {
-    VisibilityStats local;
-    for (std::size_t t = begin; t < end; ++t)
-    {
-      visitCluster(emitter, ClusterTasks[t], root, row, local);
-    }
-    std::lock_guard<std::mutex> lock(merge);
-    stats.add(local);
-  });
-}
-
-void Transport::visitCluster(int emitter, int nodeIndex, const CandidateList& parent,
-  std::vector<float>& row, VisibilityStats& stats) const
-{
-  const BvhNode& node = Clusters.nodes()[nodeIndex];
-  if (behindEmitter(emitter, node.box))
-  {
-    // The whole cluster lies on or behind the emitter: every pair in it is back-facing.
-    countBackFacing(emitter, nodeIndex, stats);
-    return;
-  }
-  const Clock::time_point start = Clock::now();
-  const Patch& e = TheScene.patches()[emitter];
-  Shaft shaft = formShaft(e.box, node.box, TheScene.selfHitOffset());
-  addReferencePlane(shaft, e.normal, e.centroid);
-  CandidateList list;
-  refineCandidateList(shaft, Hierarchy, TheScene, emitter, -1, parent, list, nullptr, true);
-  ++stats.clusterShafts;
-  stats.seconds += secondsSince(start);
-  if (!node.isLeaf())
-  {
-    visitCluster(emitter, node.first, list, row, stats);
-    visitCluster(emitter, node.first + 1, list, row, stats);
-    return;
-  }
-  CandidateList scratch;
-  for (int k = node.first; k < node.first + node.count; ++k)
-  {
-    const int j = Clusters.triangleOrder()[k];
-    row[j] = static_cast<float>(pairFormFactor(emitter, j, scratch, stats, &list));
-  }
-}
-
-void Transport::countBackFacing(int emitter, int nodeIndex, VisibilityStats& stats) const
-{
-  const BvhNode& node = Clusters.nodes()[nodeIndex];
-  if (!node.isLeaf())
-  {
-    countBackFacing(emitter, node.first, stats);
-    countBackFacing(emitter, node.first + 1, stats);
-    return;
-  }
-  for (int k = node.first; k < node.first + node.count; ++k)
-  {
-    const int j = Clusters.triangleOrder()[k];
-    if (j != emitter)
-    {
-      ++stats.pairs;
-      ++stats.backFacingPairs;
-    }
-  }
 }
 
 } // namespace sr

@@ -315,9 +315,8 @@ TEST(ShaftPolyhedron, ToleranceIsNotDrawn)
 {
   const Box a({ 0, 0, 0 }, { 1, 1, 1 });
   const Box b({ 2, 2, 2 }, { 3, 3, 3 });
-  sr::Shaft shaft = sr::formShaft(a, b);
-  const sr::ShaftPolyhedron exact = sr::shaftPolyhedron(shaft);
-  shaft.tolerance = 1e-3;
+  const sr::ShaftPolyhedron exact = sr::shaftPolyhedron(sr::formShaft(a, b));
+  const sr::Shaft shaft = sr::formShaft(a, b, 1e-3);
   const sr::ShaftPolyhedron p = sr::shaftPolyhedron(shaft);
   expectClosedConvexPlanar(shaft, p, 1e-9);
   EXPECT_EQ(p.vertices.size(), exact.vertices.size());
