@@ -137,9 +137,9 @@ def summary(radiosity):
         "  shafts              %d built, %d empty (visible without rays), %.1f candidates each" % (
             f("ShaftsBuilt"), f("ShaftsEmpty"), f("MeanCandidates")),
         "  back-facing pairs   %d skipped" % f("BackFacingPairs"),
-        "  iterations          %d, residual %.3g (tolerance %.3g)" % (
-            f("Iterations"), f("Residual"), radiosity.GetConvergenceTolerance()),
-        "  time                %.2f s solve, of which %.2f s visibility" % (
+        "  iterations          %d, residual %.3g (tolerance %.3g), power still missing <= %.3g" % (
+            f("Iterations"), f("Residual"), radiosity.GetConvergenceTolerance(), f("ErrorBound")),
+        "  time                %.2f s solve; visibility %.2f s (summed over threads)" % (
             f("SolveSeconds"), f("VisibilitySeconds")),
     ]
     return "\n".join(lines)

@@ -32,6 +32,28 @@ vtkStandardNewMacro(vtkShaftGeometryFilter);
 namespace
 {
 
+// True when each patch has a vertex in front of the other's plane: the pair can exchange
+// energy, and the solve forms a shaft between them.
+bool facing(const sr::Scene& scene, int a, int b)
+{
+  auto someInFront = [&](const sr::Patch& plane, const sr::Patch& other) {
+    for (int t = other.firstTriangle; t < other.firstTriangle + other.triangleCount; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (sr::dot(plane.normal, scene.vertex(t, c) - plane.centroid) > scene.selfHitOffset())
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  const sr::Patch& pa = scene.patches()[a];
+  const sr::Patch& pb = scene.patches()[b];
+  return someInFront(pa, pb) && someInFront(pb, pa);
+}
+
 /// The input as an engine scene: geometry only (the shaft needs no radiometry, so one
 /// grey channel of zeros). Cell ids of polydata run verts, lines, polys, strips; polygon
 /// k of the scene is input cell firstPoly + k.
@@ -102,6 +124,7 @@ void addBoxField(vtkFieldData* fd, const char* name, const sr::Box& b)
 /// Output port 1 under construction: polygons with one tuple per cell of each array.
 struct WalkGeometry
 {
+  WalkGeometry() { points->SetDataTypeToDouble(); } // the engine works in double: so do its pictures
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
   vtkSmartPointer<vtkIntArray> classification = namedArray<vtkIntArray>("Classification");
@@ -499,7 +522,15 @@ int vtkShaftGeometryFilter::RequestData(vtkInformation* vtkNotUsed(request),
   }
   sr::Bvh bvh;
   bvh.build(scene);
-  const sr::Shaft shaft = sr::formShaft(boxA, boxB, scene.selfHitOffset());
+  // One patch against one, facing each other: the very shaft the radiosity solve forms
+  // (with both patches' own planes). A back-facing or coplanar pair builds no shaft in the
+  // solve; it and lists of cells (not planar items) get the box shaft alone.
+  const bool single = emitterPatches.size() == 1 && receiverPatches.size() == 1 &&
+    facing(scene, *emitterPatches.begin(), *receiverPatches.begin());
+  const sr::Shaft shaft = single
+    ? sr::formPatchShaft(scene.patches()[*emitterPatches.begin()],
+        scene.patches()[*receiverPatches.begin()], scene.selfHitOffset())
+    : sr::formShaft(boxA, boxB, scene.selfHitOffset());
   sr::CandidateList candidates;
   std::vector<sr::VisitedItem> visited;
   sr::buildCandidateList(shaft, bvh, scene, *emitterPatches.begin(), *receiverPatches.begin(),
@@ -526,6 +557,7 @@ int vtkShaftGeometryFilter::RequestData(vtkInformation* vtkNotUsed(request),
   addField<vtkIdTypeArray>(common, "CandidateCount", static_cast<vtkIdType>(candidates.size()));
   addField<vtkIdTypeArray>(common, "ItemsVisited", static_cast<vtkIdType>(visited.size()));
   addField<vtkIntArray>(common, "ShaftEmpty", candidates.empty() ? 1 : 0);
+  addField<vtkIntArray>(common, "ReferencePlanes", shaft.planeCount - shaft.joiningPlaneCount);
 
   // --- Output port 0: the shaft polyhedron ---------------------------------------------
   {
@@ -567,6 +599,13 @@ int vtkShaftGeometryFilter::RequestData(vtkInformation* vtkNotUsed(request),
       planes->InsertNextTuple(eq);
     }
     fd->AddArray(planes);
+    vtkNew<vtkDoubleArray> slack;
+    slack->SetName("PlaneSlack"); // a point is outside a plane when n.p + d > slack
+    for (int k = 0; k < shaft.planeCount; ++k)
+    {
+      slack->InsertNextValue(shaft.planes[k].slack);
+    }
+    fd->AddArray(slack);
     addField<vtkDoubleArray>(fd, "ShaftTolerance", shaft.tolerance);
     addBoxField(fd, "ExtentBox", shaft.extent);
     addBoxField(fd, "ReferenceBoxA", shaft.referenceA);

@@ -377,6 +377,7 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   addField<vtkIdType, vtkIdTypeArray>(fd, "BackFacingPairs", v.backFacingPairs);
   addField<int, vtkIntArray>(fd, "Iterations", result.iterations);
   addField<double, vtkDoubleArray>(fd, "Residual", result.residual);
+  addField<double, vtkDoubleArray>(fd, "ErrorBound", result.errorBound);
   addField<double, vtkDoubleArray>(fd, "SolveSeconds", result.solveSeconds);
   addField<double, vtkDoubleArray>(fd, "VisibilitySeconds", v.seconds);
   vtkIdType tooFewPoints = 0;

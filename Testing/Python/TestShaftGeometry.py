@@ -56,10 +56,21 @@ def shaft_planes(shaft):
         n[axis] = 1.0
         planes.append((tuple(n), -ext[2 * axis + 1] - tol))
     count = int(field(shaft, "PlaneCount")[0])
+    joining = count - int(field(shaft, "ReferencePlanes")[0])
     if count:
-        for eq in field(shaft, "PlaneEquations").reshape(count, 4):
+        for eq in field(shaft, "PlaneEquations").reshape(count, 4)[:joining]:
             planes.append(((eq[0], eq[1], eq[2]), eq[3] - tol))
     return planes
+
+
+def reference_planes(shaft):
+    """The patches' own planes (outward = behind the patch), last in PlaneEquations."""
+    count = int(field(shaft, "PlaneCount")[0])
+    joining = count - int(field(shaft, "ReferencePlanes")[0])
+    if count == joining:
+        return []
+    return [((eq[0], eq[1], eq[2]), eq[3])
+            for eq in field(shaft, "PlaneEquations").reshape(count, 4)[joining:]]
 
 
 def face_planes(shaft):
@@ -191,6 +202,8 @@ for mode in ("single", "lists"):
     check(part.max() == 1 and part.min() == 0, "%s: faces from both the extent box and planes" % mode)
 
     planes = shaft_planes(shaft)
+    reference_planes_ = reference_planes(shaft)
+    tol = float(field(shaft, "ShaftTolerance")[0])
     faces = face_planes(shaft)
     tol = float(field(shaft, "ShaftTolerance")[0])
     box_a = field(shaft, "ReferenceBoxA").reshape(6)
@@ -283,8 +296,13 @@ for mode in ("single", "lists"):
             outside_items += 1
             by_plane = any(all(n[0] * p[0] + n[1] * p[1] + n[2] * p[2] + d > 0 for p in pts)
                            for n, d in planes)
-            check(by_plane, "%s: outside item %s beyond a shaft plane" % (mode, key))
-            check(separated(shaft, pts, kind[c] == 1),
+            # A reference plane (a patch's own plane) also drops what lies on it or less
+            # than half the tolerance in front: shadow segments start a full tolerance in
+            # front of both patches, so such an item can never meet one.
+            by_reference = any(all(n[0] * p[0] + n[1] * p[1] + n[2] * p[2] + d > -0.5 * tol for p in pts)
+                               for n, d in reference_planes_)
+            check(by_plane or by_reference, "%s: outside item %s beyond a shaft plane" % (mode, key))
+            check(by_reference or separated(shaft, pts, kind[c] == 1),
                   "%s: outside item %s disjoint from the polyhedron" % (mode, key))
         elif cls[c] == 2:
             inside_items += 1
@@ -305,8 +323,8 @@ for mode in ("single", "lists"):
 
 # --- 2. A pair with nothing between ---------------------------------------------------------
 # On the meshed Cornell box a floor patch far from the blocks and the ceiling patch above
-# it see each other; the only candidates are the patches coplanar with them that touch
-# the reference patches (touching counts as overlapping: the tests are conservative).
+# it see each other. The patches coplanar with them, touching the reference patches, are
+# dropped by the patches' own planes: the shaft is empty and the solve casts no ray.
 far_floor = min(floor, key=lambda c: (cell_centre(pd, c)[0] - 450) ** 2 + (cell_centre(pd, c)[2] - 105) ** 2)
 ceiling = find_cells(pd, lambda c, cell: abs(c[1] - 548.8) < 1e-9)
 far_ceiling = min(ceiling, key=lambda c: (cell_centre(pd, c)[0] - 450) ** 2 + (cell_centre(pd, c)[2] - 105) ** 2)
@@ -315,10 +333,12 @@ cd = walk.GetCellData()
 cells = vtk_to_numpy(cd.GetArray("InputCellId"))[
     (vtk_to_numpy(cd.GetArray("IsCandidate")) == 1) & (vtk_to_numpy(cd.GetArray("ItemType")) == 2)]
 check(not errors, "far pair: no error")
-check(all(abs(cell_centre(pd, int(c))[1]) < 1e-9 or abs(cell_centre(pd, int(c))[1] - 548.8) < 1e-9 for c in cells),
-      "far pair: only coplanar neighbours are candidates")
+check(len(cells) == 0, "far pair: no candidates (coplanar neighbours dropped), got %s" % list(cells))
+check(int(field(shaft, "ShaftEmpty")[0]) == 1, "far pair: the shaft is empty")
+check(int(field(shaft, "ReferencePlanes")[0]) == 2, "far pair: both patches' planes are in the set")
 
-# Two floor patches: a flat shaft, still closed (a slab as thick as the tolerance).
+# Two floor patches: coplanar, so the solve builds no shaft; the filter draws the box
+# shaft, a flat one, still closed (a slab as thick as the tolerance).
 f, shaft, walk, errors = run_filter(pd, emitter=floor[0], receiver=floor[9])
 edges = vtkFeatureEdges()
 edges.SetInputData(shaft)
@@ -326,6 +346,7 @@ edges.FeatureEdgesOff()
 edges.ManifoldEdgesOff()
 edges.Update()
 check(not errors and shaft.GetNumberOfCells() >= 6, "coplanar pair: a shaft")
+check(int(field(shaft, "ReferencePlanes")[0]) == 0, "coplanar pair: the box shaft alone")
 check(edges.GetOutput().GetNumberOfCells() == 0, "coplanar pair: the flat shaft is closed")
 
 # Two facing patches alone, with a block off to the side: an empty shaft.
