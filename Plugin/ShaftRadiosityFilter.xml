@@ -109,12 +109,11 @@
         <EnumerationDomain name="enum">
           <Entry value="1" text="1" />
           <Entry value="3" text="3" />
-          <Entry value="4" text="4" />
           <Entry value="6" text="6" />
           <Entry value="7" text="7" />
         </EnumerationDomain>
         <Documentation>
-          Quadrature points per receiver triangle: 1, 3, 4, 6 or 7.
+          Quadrature points per receiver triangle: 1, 3, 6 or 7 (Dunavant rules, exact to degree 1, 2, 4 and 5).
         </Documentation>
       </IntVectorProperty>
 

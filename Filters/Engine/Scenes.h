@@ -14,7 +14,7 @@ namespace sr
 SceneInput cornellBox(int subdivisions = 8);
 
 /// A closed room (walls meshed `subdivisions` x `subdivisions`) with a ceiling light and
-/// `boxes` small boxes scattered on shelves at pseudo-random positions from `seed`.
+/// `boxes` small boxes (0.1 to 0.5 m) at pseudo-random positions from `seed`.
 SceneInput clutteredRoom(int boxes = 200, int subdivisions = 8, unsigned seed = 1);
 
 /// Appends an axis-aligned box's six outward-facing quads (no points shared with others).

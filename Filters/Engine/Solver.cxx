@@ -74,13 +74,26 @@ struct SolveState
   }
 };
 
-int automaticLimit(std::size_t patches, int requested, int perPatch)
+// Enough steps for the slowest case: unshot power shrinks at least by the largest
+// reflectance per sweep of all patches, so about ln(tolerance) / ln(rho max) sweeps of n
+// shots (progressive) or that many Gauss-Seidel sweeps (gathering) reach the tolerance.
+// Twice that, so the limit only stops a solve that is not converging.
+int automaticLimit(const Scene& scene, const RadiosityOptions& options, bool perPatch)
 {
-  if (requested > 0)
+  if (options.maxIterations > 0)
   {
-    return requested;
+    return options.maxIterations;
   }
-  const double limit = 1000.0 + double(perPatch) * double(patches);
+  double rhoMax = 0;
+  for (const Patch& p : scene.patches())
+  {
+    for (int c = 0; c < scene.channels(); ++c)
+    {
+      rhoMax = std::max(rhoMax, p.reflectance[c]);
+    }
+  }
+  const double sweeps = rhoMax > 0 ? std::ceil(std::log(options.tolerance) / std::log(rhoMax)) : 1.0;
+  const double limit = 1000.0 + 2.0 * sweeps * (perPatch ? double(scene.patches().size()) : 1.0);
   return static_cast<int>(std::min(limit, 2.0e9));
 }
 
@@ -118,7 +131,7 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   std::vector<std::unique_ptr<std::vector<float>>> cache(n);
   std::size_t cachedBytes = 0;
   std::vector<float> scratch;
-  const int limit = automaticLimit(n, options.maxIterations, 2000);
+  const int limit = automaticLimit(scene, options, true);
   double residual = 1;
   int step = 0;
   st.record(0, residual, true);
@@ -238,7 +251,7 @@ void solveGathering(const Scene& scene, const Transport& transport,
     }
   }
   const double emitted = st.emittedPower();
-  const int limit = options.maxIterations > 0 ? options.maxIterations : 100000;
+  const int limit = automaticLimit(scene, options, false);
   double residual = 1;
   int sweep = 0;
   st.record(0, residual, true);

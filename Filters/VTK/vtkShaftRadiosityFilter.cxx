@@ -98,9 +98,10 @@ void vtkShaftRadiosityFilter::SetReflectanceArrayName(const char* name)
 //------------------------------------------------------------------------------
 void vtkShaftRadiosityFilter::SetReceiverSamples(int samples)
 {
-  // The quadrature rules the engine has: 1, 3, 4, 6 or 7 points per triangle.
+  // The quadrature rules the engine has: 1, 3, 6 or 7 points per triangle (no 4: its
+  // negative weight could make an average of positive values negative).
   int allowed = 7;
-  for (int rule : { 1, 3, 4, 6, 7 })
+  for (int rule : { 1, 3, 6, 7 })
   {
     if (samples <= rule)
     {
@@ -312,6 +313,14 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   {
     vtkErrorMacro("Radiosity solve failed: " << result.error);
     return 1;
+  }
+  if (result.residual > this->ConvergenceTolerance)
+  {
+    // A usable answer, but not as converged as asked: say so, and by how much.
+    vtkWarningMacro("Stopped after " << result.iterations << " iterations at a residual of "
+                                     << result.residual << ", above the tolerance "
+                                     << this->ConvergenceTolerance
+                                     << "; raise MaxIterations for a closer answer.");
   }
 
   // --- Write the outputs --------------------------------------------------------------

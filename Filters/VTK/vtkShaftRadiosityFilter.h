@@ -110,7 +110,7 @@ public:
 
   ///@{
   /**
-   * Quadrature points per receiver triangle: 1, 3, 4, 6 or 7 (other values are rounded
+   * Quadrature points per receiver triangle: 1, 3, 6 or 7 (other values are rounded
    * up to the next allowed one, 7 at most). Default 3.
    */
   virtual void SetReceiverSamples(int samples);

@@ -252,3 +252,54 @@ TEST(Furnace, UnitCubeLitFromAboveMatchesTheClosedForm)
     }
   }
 }
+
+// Stiff and extreme: reflectance near 1, and the same cube at the size of a chip and of
+// a city block, far from the origin. The answer E / (1 - rho) must not care, and the
+// self-hit offsets (scaled to the scene) must neither leak nor self-shadow.
+TEST(Furnace, StiffReflectanceAndExtremeScales)
+{
+  struct Case
+  {
+    double rho, scale;
+    Vec3 offset;
+  };
+  const Case cases[] = {
+    { 0.99, 1, { 0, 0, 0 } },
+    { 0.999, 1, { 0, 0, 0 } },
+    { 0.9, 1e-6, { 3e-4, -2e-4, 1e-4 } },  // a 1 um cube 300 um from the origin
+    { 0.9, 1e5, { 2.5e7, -1.3e7, 7e6 } },   // a 100 km cube 30 000 km out
+  };
+  for (const Case& c : cases)
+  {
+    for (const sr::SolverKind solver : { sr::SolverKind::ProgressiveRefinement, sr::SolverKind::Gathering })
+    {
+      const double E = 2.0;
+      const double e[6] = { E, E, E, E, E, E };
+      const double r[6] = { c.rho, c.rho, c.rho, c.rho, c.rho, c.rho };
+      sr::SceneInput in = inwardCube(4, e, r);
+      for (Vec3& p : in.points)
+      {
+        p = p * c.scale + c.offset;
+      }
+      sr::Scene scene;
+      std::string error;
+      ASSERT_TRUE(scene.build(in, error)) << error;
+      sr::RadiosityOptions options;
+      options.solver = solver;
+      sr::Executor executor;
+      const sr::RadiosityResult res = sr::solveRadiosity(scene, options, executor);
+      ASSERT_TRUE(res.ok) << res.error;
+      const double expect = E / (1 - c.rho);
+      double worst = 0;
+      for (std::size_t p = 0; p < scene.patches().size(); ++p)
+      {
+        worst = std::max(worst, std::fabs(res.radiosity[p] - expect) / expect);
+      }
+      EXPECT_LT(worst, 1e-3) << nameOf(solver) << " rho " << c.rho << " scale " << c.scale;
+      EXPECT_LE(res.residual, options.tolerance) << nameOf(solver) << " rho " << c.rho;
+      std::cout << "  " << nameOf(solver) << ", rho " << c.rho << ", scale " << c.scale
+                << ": worst relative error " << worst << " after " << res.iterations
+                << " iterations, " << res.solveSeconds << " s\n";
+    }
+  }
+}
