@@ -31,6 +31,33 @@ void appendFacing(SceneInput& s, Vec3 a, Vec3 b, Vec3 c, Vec3 d, const Vec3& tow
   appendGrid(s, a, b, c, d, n, m, e, r);
 }
 
+// The six faces of the box lo..hi, each split n x n, facing into the box (inward) or out
+// of it. Faces go -x, +x, -y, +y, -z, +z; quad corners (lo, lo), (hi, lo), (hi, hi),
+// (lo, hi) in the face's two other axes, taken cyclically after the normal axis.
+void appendBoxFaces(SceneInput& s, const Vec3& lo, const Vec3& hi, int n, bool inward,
+  const double* e, const double* r)
+{
+  const Vec3 center = (lo + hi) * 0.5;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      Vec3 q[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        q[k][axis] = side ? hi[axis] : lo[axis];
+        q[k][u] = (k == 1 || k == 2) ? hi[u] : lo[u];
+        q[k][v] = (k >= 2) ? hi[v] : lo[v];
+      }
+      // Outward: a point beyond the face, outside the box.
+      Vec3 away = q[0];
+      away[axis] += (side ? 1 : -1) * (hi[axis] - lo[axis] + 1);
+      appendFacing(s, q[0], q[1], q[2], q[3], inward ? center : away, n, n, e, r);
+    }
+  }
+}
+
 } // namespace
 
 void appendGrid(SceneInput& s, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, int n,
@@ -58,24 +85,7 @@ void appendGrid(SceneInput& s, const Vec3& a, const Vec3& b, const Vec3& c, cons
 
 void appendBox(SceneInput& s, const Vec3& lo, const Vec3& hi, const double* e, const double* r, bool inward)
 {
-  const Vec3 center = (lo + hi) * 0.5;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int side = 0; side < 2; ++side)
-    {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      Vec3 q[4];
-      for (int k = 0; k < 4; ++k)
-      {
-        q[k][axis] = side ? hi[axis] : lo[axis];
-        q[k][u] = (k == 1 || k == 2) ? hi[u] : lo[u];
-        q[k][v] = (k >= 2) ? hi[v] : lo[v];
-      }
-      Vec3 away = q[0];
-      away[axis] += (side ? 1 : -1) * (hi[axis] - lo[axis] + 1);
-      appendFacing(s, q[0], q[1], q[2], q[3], inward ? center : away, 1, 1, e, r);
-    }
-  }
+  appendBoxFaces(s, lo, hi, 1, inward, e, r);
 }
 
 SceneInput cornellBox(int n)
@@ -132,21 +142,7 @@ SceneInput clutteredRoom(int boxes, int n, unsigned seed)
   const double wall = 0.6, black = 0, light = 20, boxR = 0.5;
   const Vec3 lo(0, 0, 0), hi(10, 4, 10);
   // Room: six walls facing inward, each n x n.
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int side = 0; side < 2; ++side)
-    {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      Vec3 q[4];
-      for (int k = 0; k < 4; ++k)
-      {
-        q[k][axis] = side ? hi[axis] : lo[axis];
-        q[k][u] = (k == 1 || k == 2) ? hi[u] : lo[u];
-        q[k][v] = (k >= 2) ? hi[v] : lo[v];
-      }
-      appendFacing(s, q[0], q[1], q[2], q[3], (lo + hi) * 0.5, n, n, &black, &wall);
-    }
-  }
+  appendBoxFaces(s, lo, hi, n, true, &black, &wall);
   appendFacing(s, { 4, 3.95, 4 }, { 6, 3.95, 4 }, { 6, 3.95, 6 }, { 4, 3.95, 6 }, { 5, 0, 5 }, 2, 2, &light, &wall);
   // Clutter: boxes of 0.1 to 0.5 on a side, anywhere below 3 m.
   std::mt19937 rng(seed);
