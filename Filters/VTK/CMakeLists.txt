@@ -11,10 +11,12 @@ set(classes
 set(private_headers
   vtkOccupancyVoxelizer.h
   vtkShaftRadiosityExecutor.h
+  vtkShaftRadiositySceneInput.h
   )
 set(sources
   vtkOccupancyVoxelizer.cxx
   vtkShaftRadiosityExecutor.cxx
+  vtkShaftRadiositySceneInput.cxx
   )
 
 vtk_module_add_module(ShaftRadiosity::Filters

@@ -1,7 +1,8 @@
 #include "vtkShaftGeometryFilter.h"
 
+#include "vtkShaftRadiositySceneInput.h"
+
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -52,44 +53,6 @@ bool facing(const sr::Scene& scene, int a, int b)
   const sr::Patch& pa = scene.patches()[a];
   const sr::Patch& pb = scene.patches()[b];
   return someInFront(pa, pb) && someInFront(pb, pa);
-}
-
-/// The input as an engine scene: geometry only (the shaft needs no radiometry, so one
-/// grey channel of zeros). Cell ids of polydata run verts, lines, polys, strips; polygon
-/// k of the scene is input cell firstPoly + k.
-bool toSceneInput(vtkPolyData* input, sr::SceneInput& scene, vtkIdType& firstPoly,
-  std::string& error)
-{
-  const vtkIdType numPoints = input->GetNumberOfPoints();
-  vtkCellArray* polys = input->GetPolys();
-  const vtkIdType numPolys = polys ? polys->GetNumberOfCells() : 0;
-  if (numPoints == 0 || numPolys == 0)
-  {
-    error = "Empty input: the scene has no polygons.";
-    return false;
-  }
-  firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  scene.points.resize(numPoints);
-  for (vtkIdType i = 0; i < numPoints; ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    scene.points[i] = sr::Vec3(p[0], p[1], p[2]);
-  }
-  scene.polygons.resize(numPolys);
-  auto it = vtk::TakeSmartPointer(polys->NewIterator());
-  vtkIdType k = 0;
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++k)
-  {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    it->GetCurrentCell(npts, pts);
-    scene.polygons[k].assign(pts, pts + npts);
-  }
-  scene.channels = 1;
-  scene.emission.assign(numPolys, 0.0);
-  scene.reflectance.assign(numPolys, 0.0);
-  return true;
 }
 
 template <typename ArrayT>
@@ -412,19 +375,18 @@ int vtkShaftGeometryFilter::RequestData(vtkInformation* vtkNotUsed(request),
   walkOut->Initialize();
 
   // --- The scene and the two reference items -------------------------------------------
+  // Geometry only: the shaft needs no radiometry.
   sr::SceneInput sceneInput;
   vtkIdType firstPoly = 0;
-  std::string error;
-  if (!toSceneInput(input, sceneInput, firstPoly, error))
+  std::string error, warning;
+  if (!shaftradiosity::toSceneInput(input, sceneInput, firstPoly, error, warning))
   {
     vtkErrorMacro(<< error);
     return 1;
   }
-  if (input->GetNumberOfStrips() > 0)
+  if (!warning.empty())
   {
-    vtkWarningMacro("Ignoring " << input->GetNumberOfStrips()
-                                << " triangle strips, as vtkShaftRadiosityFilter does; run "
-                                   "vtkTriangleFilter first to include them.");
+    vtkWarningMacro(<< warning);
   }
   sr::Scene scene;
   if (!scene.build(sceneInput, error))

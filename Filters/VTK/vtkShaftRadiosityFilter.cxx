@@ -1,11 +1,9 @@
 #include "vtkShaftRadiosityFilter.h"
 
 #include "vtkShaftRadiosityExecutor.h"
+#include "vtkShaftRadiositySceneInput.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
-#include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -24,8 +22,6 @@
 #include "Radiosity.h"
 #include "Scene.h"
 
-#include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -33,23 +29,6 @@ vtkStandardNewMacro(vtkShaftRadiosityFilter);
 
 namespace
 {
-
-/// Reads the cell array `array` (1 or 3 components) for the polygon cells
-/// [firstCell, firstCell + count) into `out` (count * channels values), broadcasting
-/// 1 -> 3 components.
-void readPatchValues(vtkDataArray* array, vtkIdType firstCell, vtkIdType count,
-  int channels, std::vector<double>& out)
-{
-  const int nc = array->GetNumberOfComponents();
-  out.resize(static_cast<std::size_t>(count) * channels);
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    for (int c = 0; c < channels; ++c)
-    {
-      out[i * channels + c] = array->GetComponent(firstCell + i, nc == 1 ? 0 : c);
-    }
-  }
-}
 
 vtkSmartPointer<vtkDoubleArray> makeCellArray(
   const char* name, int channels, vtkIdType cells)
@@ -159,124 +138,32 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   output->Initialize();
   history->Initialize();
 
-  // --- Check the input ----------------------------------------------------------------
-  const vtkIdType numPoints = input->GetNumberOfPoints();
-  if (numPoints == 0 || input->GetNumberOfCells() == 0)
-  {
-    vtkErrorMacro("Empty input: nothing to light.");
-    return 1;
-  }
-  vtkCellArray* polys = input->GetPolys();
-  const vtkIdType numPolys = polys ? polys->GetNumberOfCells() : 0;
-  if (numPolys == 0)
-  {
-    vtkErrorMacro("Input has no polygons (only vertices, lines or strips): "
-                  "radiosity needs surfaces.");
-    return 1;
-  }
-  if (input->GetNumberOfStrips() > 0)
-  {
-    vtkWarningMacro("Ignoring " << input->GetNumberOfStrips()
-                                << " triangle strips; run vtkTriangleFilter first to "
-                                   "include them.");
-  }
-  // Cell ids of polydata run verts, lines, polys, strips.
-  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
-
+  // --- The scene: points, polygons and radiometry, checked --------------------------
   sr::SceneInput scene;
-  scene.points.resize(numPoints);
-  for (vtkIdType i = 0; i < numPoints; ++i)
+  vtkIdType firstPoly = 0;
+  std::string error, warning;
+  if (!shaftradiosity::toSceneInput(input, scene, firstPoly, error, warning))
   {
-    double p[3];
-    input->GetPoint(i, p);
-    scene.points[i] = sr::Vec3(p[0], p[1], p[2]);
-    if (!sr::isFinite(scene.points[i]))
-    {
-      vtkErrorMacro("Point " << i << " is not finite (" << p[0] << ", " << p[1] << ", "
-                             << p[2] << ").");
-      return 1;
-    }
-  }
-
-  vtkDataArray* emission = this->GetInputArrayToProcess(0, inputVector);
-  vtkDataArray* reflectance = this->GetInputArrayToProcess(1, inputVector);
-  if (!emission)
-  {
-    vtkErrorMacro("No emission cell array (input array 0, default \"Emission\"): "
-                  "nothing emits light.");
+    vtkErrorMacro(<< error);
     return 1;
   }
-  const int ce = emission->GetNumberOfComponents();
-  const int cr = reflectance ? reflectance->GetNumberOfComponents() : 1;
-  if (ce != 1 && ce != 3)
+  if (!warning.empty())
   {
-    vtkErrorMacro("Emission array \"" << (emission->GetName() ? emission->GetName() : "")
-                                      << "\" has " << ce
-                                      << " components; 1 (grey) or 3 (RGB) expected.");
+    vtkWarningMacro(<< warning);
+  }
+  if (!shaftradiosity::setRadiometry(this->GetInputArrayToProcess(0, inputVector),
+        this->GetInputArrayToProcess(1, inputVector), this->DefaultReflectance, firstPoly,
+        scene, error))
+  {
+    vtkErrorMacro(<< error);
     return 1;
   }
-  if (cr != 1 && cr != 3)
-  {
-    vtkErrorMacro("Reflectance array \""
-      << (reflectance->GetName() ? reflectance->GetName() : "") << "\" has " << cr
-      << " components; 1 (grey) or 3 (RGB) expected.");
-    return 1;
-  }
-  const int channels = (ce == 3 || cr == 3) ? 3 : 1;
-  scene.channels = channels;
-
-  readPatchValues(emission, firstPoly, numPolys, channels, scene.emission);
-  if (reflectance)
-  {
-    readPatchValues(reflectance, firstPoly, numPolys, channels, scene.reflectance);
-  }
-  else
-  {
-    scene.reflectance.assign(
-      static_cast<std::size_t>(numPolys) * channels, this->DefaultReflectance);
-  }
-  double totalEmission = 0;
-  for (std::size_t k = 0; k < scene.emission.size(); ++k)
-  {
-    const double e = scene.emission[k];
-    const double r = scene.reflectance[k];
-    const vtkIdType cell = firstPoly + static_cast<vtkIdType>(k / channels);
-    if (!std::isfinite(e) || e < 0)
-    {
-      vtkErrorMacro("Emission of cell " << cell << " is " << e
-                                        << "; it must be finite and >= 0.");
-      return 1;
-    }
-    if (!std::isfinite(r) || r < 0 || r >= 1)
-    {
-      vtkErrorMacro("Reflectance of cell " << cell << " is " << r
-                                           << "; it must lie in [0, 1).");
-      return 1;
-    }
-    totalEmission += e;
-  }
-  if (!(totalEmission > 0))
-  {
-    vtkErrorMacro("No emitter: the emission is zero on every polygon.");
-    return 1;
-  }
-
-  scene.polygons.resize(numPolys);
-  {
-    auto it = vtk::TakeSmartPointer(polys->NewIterator());
-    vtkIdType k = 0;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++k)
-    {
-      vtkIdType npts;
-      const vtkIdType* pts;
-      it->GetCurrentCell(npts, pts);
-      scene.polygons[k].assign(pts, pts + npts);
-    }
-  }
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  const auto numPolys = static_cast<vtkIdType>(scene.polygons.size());
+  const int channels = scene.channels;
 
   // --- Solve --------------------------------------------------------------------------
   sr::Scene built;
-  std::string error;
   if (!built.build(scene, error))
   {
     vtkErrorMacro("Invalid scene: " << error);
