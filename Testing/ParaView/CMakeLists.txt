@@ -35,3 +35,13 @@ if (PARAVIEW_EXECUTABLE)
     LABELS "paraview" TIMEOUT 300
     ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
 endif ()
+
+# The ParaView example as a user runs it, and a look at its picture.
+if (PVPYTHON_EXECUTABLE)
+  add_test(NAME ParaView.pvpython.ExampleScreenshot
+    COMMAND "${SHAFTRADIOSITY_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/ExampleScreenshot.py"
+      "${PVPYTHON_EXECUTABLE}" "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  set_tests_properties(ParaView.pvpython.ExampleScreenshot PROPERTIES
+    LABELS "paraview" TIMEOUT 300
+    ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
+endif ()

@@ -1,0 +1,39 @@
+"""Runs Examples/paraview_cornell_box.py in pvpython (plugin auto-loaded) and checks
+its screenshot: the red wall left, the green wall right, the light white, the room
+not black. Usage: ExampleScreenshot.py PVPYTHON OUTPUT_DIR"""
+import os
+import subprocess
+import sys
+
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+pvpython, out = sys.argv[1], sys.argv[2]
+root = os.environ["SHAFTRADIOSITY_SOURCE_DIR"]
+png = os.path.join(out, "paraview_cornell.png")
+if os.path.exists(png):
+    os.remove(png)
+subprocess.run([pvpython, "--force-offscreen-rendering",
+                os.path.join(root, "Examples", "paraview_cornell_box.py"),
+                "--output", out, "--size", "300"], check=True)
+reader = vtkPNGReader()
+reader.SetFileName(png)
+reader.Update()
+image = reader.GetOutput()
+w, h, _ = image.GetDimensions()
+assert (w, h) == (300, 300), (w, h)
+
+
+def pixel(fx, fy):
+    # PNG rows run bottom-up in VTK images; fy = 0 is the top of the picture.
+    s = image.GetPointData().GetScalars()
+    t = s.GetTuple(int((1 - fy) * (h - 1)) * w + int(fx * (w - 1)))
+    return t[:3]
+
+
+left, right, light, back = pixel(0.05, 0.5), pixel(0.95, 0.5), pixel(0.5, 0.14), pixel(0.5, 0.3)
+print("left wall", left, "right wall", right, "light", light, "back wall", back)
+assert left[0] > 2 * left[1] and left[0] > 60, "left wall not red: %s" % (left,)
+assert right[1] > 1.5 * right[0] and right[1] > 40, "right wall not green: %s" % (right,)
+assert min(light) > 240, "light not white: %s" % (light,)
+assert sum(back) > 150, "back wall too dark: %s" % (back,)
+print("ok")
