@@ -4,6 +4,7 @@
 #include "Executor.h"
 #include "Radiosity.h"
 #include "Scenes.h"
+#include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -22,9 +23,7 @@ double receiverIrradiance(const sr::Vec3 (&emitter)[4], const sr::Vec3 (&receive
   sr::appendGrid(in, emitter[0], emitter[1], emitter[2], emitter[3], 10, 10, &e1, &r1);
   const std::size_t emitterCells = in.polygons.size();
   sr::appendGrid(in, receiver[0], receiver[1], receiver[2], receiver[3], 10, 10, &e2, &r2);
-  sr::Scene scene;
-  std::string error;
-  EXPECT_TRUE(scene.build(in, error)) << error;
+  const sr::Scene scene = srtest::buildScene(in);
   sr::RadiosityOptions options;
   options.kernel = kernel;
   sr::Executor executor;

@@ -7,6 +7,7 @@
 #include "Radiosity.h"
 #include "Scene.h"
 #include "Scenes.h"
+#include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -64,9 +65,7 @@ struct TwoSurfaces
 
 sr::Scene build(const sr::SceneInput& in)
 {
-  sr::Scene scene;
-  std::string error;
-  EXPECT_TRUE(scene.build(in, error)) << error;
+  sr::Scene scene = srtest::buildScene(in);
   EXPECT_TRUE(scene.skipped().empty());
   return scene;
 }
@@ -280,23 +279,8 @@ double regularPolygonExact(double R, double h, int sides)
   return sides / (2 * Pi) * beta * rho / std::sqrt(rho * rho + h * h);
 }
 
-struct Rotation
-{
-  double m[3][3];
-  Vec3 operator()(const Vec3& p) const
-  {
-    return { m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z, m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z,
-      m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z };
-  }
-};
-
-Rotation rotationFromAngles(double a, double b, double c)
-{
-  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b),
-               cc = std::cos(c), sc = std::sin(c);
-  return { { { cc * cb, cc * sb * sa - sc * ca, cc * sb * ca + sc * sa },
-    { sc * cb, sc * sb * sa + cc * ca, sc * sb * ca - cc * sa }, { -sb, cb * sa, cb * ca } } };
-}
+using srtest::Rotation;
+using srtest::rotationFromAngles;
 
 } // namespace
 

@@ -6,6 +6,7 @@
 #include "Radiosity.h"
 #include "Scene.h"
 #include "Scenes.h"
+#include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -45,9 +46,7 @@ sr::SceneInput inwardCube(int n, const double emission[6], const double reflecta
 
 sr::Scene buildInward(const sr::SceneInput& in)
 {
-  sr::Scene scene;
-  std::string error;
-  EXPECT_TRUE(scene.build(in, error)) << error;
+  sr::Scene scene = srtest::buildScene(in);
   const Vec3 centre{ 0.5, 0.5, 0.5 };
   for (const sr::Patch& p : scene.patches())
   {

@@ -11,6 +11,7 @@
 #include "CandidateList.h"
 #include "Scene.h"
 #include "Shaft.h"
+#include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -77,12 +78,8 @@ bool inHull(const Box& a, const Box& b, const Vec3& p, double slack)
 }
 
 // --- Oracle 2: brute-force hull of the 16 corners -------------------------------------
-struct Plane
-{
-  Vec3 n; // unit
-  double d;
-  double at(const Vec3& p) const { return sr::dot(n, p) + d; }
-};
+using srtest::outsideBy;
+using srtest::Plane;
 
 std::vector<Vec3> corners16(const Box& a, const Box& b)
 {
@@ -103,63 +100,18 @@ std::vector<Vec3> corners16(const Box& a, const Box& b)
 std::vector<Plane> bruteForceHull(const std::vector<Vec3>& pts, double eps)
 {
   std::vector<Plane> planes;
-  bool solid = false;
-  const std::size_t m = pts.size();
-  for (std::size_t i = 0; i < m; ++i)
-    for (std::size_t j = i + 1; j < m; ++j)
-      for (std::size_t k = j + 1; k < m; ++k)
-      {
-        Vec3 n = sr::cross(pts[j] - pts[i], pts[k] - pts[i]);
-        const double len = sr::length(n);
-        if (len < 1e-12)
-        {
-          continue;
-        }
-        n = n / len;
-        double d = -sr::dot(n, pts[i]);
-        bool allBelow = true, allAbove = true;
-        for (const Vec3& p : pts)
-        {
-          const double s = sr::dot(n, p) + d;
-          allBelow = allBelow && s <= eps;
-          allAbove = allAbove && s >= -eps;
-          solid = solid || std::fabs(s) > eps;
-        }
-        if (allBelow == allAbove) // all coplanar, or points on both sides
-        {
-          continue;
-        }
-        if (!allBelow)
-        {
-          n = -n;
-          d = -d;
-        }
-        planes.push_back({ n, d });
-      }
-  if (!solid)
+  for (const srtest::SupportingPlane& s : srtest::supportingPlanes(pts, eps, 1e-12))
   {
-    planes.clear();
+    if (!s.flat)
+    {
+      planes.push_back(s.plane);
+    }
   }
   return planes;
 }
 
-double outsideBy(const std::vector<Plane>& planes, const Vec3& p)
-{
-  double m = -1e300;
-  for (const Plane& pl : planes)
-  {
-    m = std::max(m, pl.at(p));
-  }
-  return m;
-}
-
 // --- Random boxes --------------------------------------------------------------------
-Vec3 randomPointIn(const Box& b, std::mt19937& rng)
-{
-  std::uniform_real_distribution<double> u(0, 1);
-  return { b.lo.x + u(rng) * (b.hi.x - b.lo.x), b.lo.y + u(rng) * (b.hi.y - b.lo.y),
-    b.lo.z + u(rng) * (b.hi.z - b.lo.z) };
-}
+using srtest::randomPointIn;
 
 double snap(double v) { return std::round(v * 4) / 4; } // a coarse grid: equal faces happen
 
@@ -655,24 +607,8 @@ TEST(ShaftClassify, ShaftContainsMatchesHull)
 namespace
 {
 
-struct Rotation
-{
-  double m[3][3];
-  Vec3 operator()(const Vec3& p) const
-  {
-    return { m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z, m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z,
-      m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z };
-  }
-};
-
-Rotation rotationFromAngles(double a, double b, double c)
-{
-  // Rz(c) * Ry(b) * Rx(a)
-  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b),
-               cc = std::cos(c), sc = std::sin(c);
-  return { { { cc * cb, cc * sb * sa - sc * ca, cc * sb * ca + sc * sa },
-    { sc * cb, sc * sb * sa + cc * ca, sc * sb * ca - cc * sa }, { -sb, cb * sa, cb * ca } } };
-}
+using srtest::Rotation;
+using srtest::rotationFromAngles;
 
 void addPoly(sr::SceneInput& in, const std::vector<Vec3>& pts)
 {

@@ -2,6 +2,7 @@
 // their convex hull, which is computed here independently by brute force.
 #include "Shaft.h"
 #include "ShaftPolyhedron.h"
+#include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -18,12 +19,9 @@ namespace
 using sr::Box;
 using sr::Vec3;
 
-struct Plane
-{
-  Vec3 n; // unit
-  double d;
-  double at(const Vec3& p) const { return sr::dot(n, p) + d; }
-};
+using srtest::outsideBy;
+using srtest::Plane;
+using srtest::randomPointIn;
 
 std::vector<Plane> facePlanes(const sr::ShaftPolyhedron& p)
 {
@@ -33,24 +31,6 @@ std::vector<Plane> facePlanes(const sr::ShaftPolyhedron& p)
     planes.push_back({ f.normal, f.d });
   }
   return planes;
-}
-
-// Signed distance to a convex body given by outward planes: > 0 outside.
-double outsideBy(const std::vector<Plane>& planes, const Vec3& p)
-{
-  double m = -1e300;
-  for (const Plane& pl : planes)
-  {
-    m = std::max(m, pl.at(p));
-  }
-  return m;
-}
-
-Vec3 randomPointIn(const Box& b, std::mt19937& rng)
-{
-  std::uniform_real_distribution<double> u(0, 1);
-  return { b.lo.x + u(rng) * (b.hi.x - b.lo.x), b.lo.y + u(rng) * (b.hi.y - b.lo.y),
-    b.lo.z + u(rng) * (b.hi.z - b.lo.z) };
 }
 
 // Random boxes: mostly solid, some flat (a patch's box), some nested or sharing values.
@@ -135,45 +115,18 @@ Hull bruteForceHull(const std::vector<Vec3>& pts, double eps)
     centroid += p;
   }
   centroid = centroid / static_cast<double>(pts.size());
-  const std::size_t m = pts.size();
-  for (std::size_t i = 0; i < m; ++i)
-    for (std::size_t j = i + 1; j < m; ++j)
-      for (std::size_t k = j + 1; k < m; ++k)
-      {
-        Vec3 n = sr::cross(pts[j] - pts[i], pts[k] - pts[i]);
-        const double len = sr::length(n);
-        if (len < 1e-9)
-        {
-          continue;
-        }
-        n = n / len;
-        double d = -sr::dot(n, pts[i]);
-        bool allBelow = true, allAbove = true;
-        for (const Vec3& p : pts)
-        {
-          const double s = sr::dot(n, p) + d;
-          allBelow = allBelow && s <= eps;
-          allAbove = allAbove && s >= -eps;
-        }
-        if (!allBelow && !allAbove)
-        {
-          continue;
-        }
-        if (!allBelow)
-        {
-          n = -n;
-          d = -d;
-        }
-        bool known = false;
-        for (const Plane& q : hull.planes)
-        {
-          known = known || (sr::length(q.n - n) < 1e-9 && std::fabs(q.d - d) < 1e-7);
-        }
-        if (!known)
-        {
-          hull.planes.push_back({ n, d });
-        }
-      }
+  for (const srtest::SupportingPlane& s : srtest::supportingPlanes(pts, eps, 1e-9))
+  {
+    bool known = false;
+    for (const Plane& q : hull.planes)
+    {
+      known = known || (sr::length(q.n - s.plane.n) < 1e-9 && std::fabs(q.d - s.plane.d) < 1e-7);
+    }
+    if (!known)
+    {
+      hull.planes.push_back(s.plane);
+    }
+  }
   for (const Plane& pl : hull.planes)
   {
     std::vector<Vec3> on;

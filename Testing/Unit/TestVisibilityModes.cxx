@@ -11,6 +11,7 @@
 #include "ShadowRay.h"
 #include "Shaft.h"
 #include "Transport.h"
+#include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -63,20 +64,8 @@ sr::SceneInput triangleSoup(int count, unsigned seed)
   return in;
 }
 
-sr::Scene buildScene(const sr::SceneInput& in)
-{
-  sr::Scene scene;
-  std::string error;
-  EXPECT_TRUE(scene.build(in, error)) << error;
-  return scene;
-}
-
-Vec3 randomPointIn(const Box& b, std::mt19937& rng)
-{
-  std::uniform_real_distribution<double> u(0, 1);
-  return { b.lo.x + u(rng) * (b.hi.x - b.lo.x), b.lo.y + u(rng) * (b.hi.y - b.lo.y),
-    b.lo.z + u(rng) * (b.hi.z - b.lo.z) };
-}
+using srtest::buildScene;
+using srtest::randomPointIn;
 
 Vec3 randomPointOnPatch(const sr::Scene& scene, int patch, std::mt19937& rng)
 {

@@ -8,6 +8,7 @@
 #include "RayTriangle.h"
 #include "Scene.h"
 #include "ShadowRay.h"
+#include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -32,23 +33,8 @@ struct Mesh
   std::vector<std::array<int, 3>> triangles;
 };
 
-struct Rotation
-{
-  double m[3][3];
-  Vec3 operator()(const Vec3& p) const
-  {
-    return { m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z, m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z,
-      m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z };
-  }
-};
-
-Rotation rotationFromAngles(double a, double b, double c)
-{
-  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b),
-               cc = std::cos(c), sc = std::sin(c);
-  return { { { cc * cb, cc * sb * sa - sc * ca, cc * sb * ca + sc * sa },
-    { sc * cb, sc * sb * sa + cc * ca, sc * sb * ca - cc * sa }, { -sb, cb * sa, cb * ca } } };
-}
+using srtest::Rotation;
+using srtest::rotationFromAngles;
 
 // Icosahedron subdivided `levels` times; midpoints shared through an edge map, so every
 // edge's two triangles use the very same point.
@@ -165,9 +151,7 @@ sr::Scene sceneOf(const Mesh& m)
     in.emission.push_back(0);
     in.reflectance.push_back(0.5);
   }
-  sr::Scene scene;
-  std::string error;
-  EXPECT_TRUE(scene.build(in, error)) << error;
+  sr::Scene scene = srtest::buildScene(in);
   EXPECT_EQ(scene.patches().size(), m.triangles.size());
   return scene;
 }

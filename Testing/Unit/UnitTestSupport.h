@@ -1,0 +1,126 @@
+// Helpers shared by the engine tests (header-only; every Test*.cxx is one translation
+// unit of the same executable, so everything here is inline).
+#pragma once
+
+#include "Box.h"
+#include "Scene.h"
+#include "Vec3.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace srtest
+{
+
+/// Builds `in`, failing the test (not aborting it) when the engine refuses it.
+inline sr::Scene buildScene(const sr::SceneInput& in)
+{
+  sr::Scene scene;
+  std::string error;
+  EXPECT_TRUE(scene.build(in, error)) << error;
+  return scene;
+}
+
+/// A uniformly random point of the box `b`.
+inline sr::Vec3 randomPointIn(const sr::Box& b, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0, 1);
+  return { b.lo.x + u(rng) * (b.hi.x - b.lo.x), b.lo.y + u(rng) * (b.hi.y - b.lo.y),
+    b.lo.z + u(rng) * (b.hi.z - b.lo.z) };
+}
+
+/// A rotation matrix, applied as a function to points.
+struct Rotation
+{
+  double m[3][3];
+  sr::Vec3 operator()(const sr::Vec3& p) const
+  {
+    return { m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z, m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z,
+      m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z };
+  }
+};
+
+/// Rz(c) * Ry(b) * Rx(a)
+inline Rotation rotationFromAngles(double a, double b, double c)
+{
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b),
+               cc = std::cos(c), sc = std::sin(c);
+  return { { { cc * cb, cc * sb * sa - sc * ca, cc * sb * ca + sc * sa },
+    { sc * cb, sc * sb * sa + cc * ca, sc * sb * ca - cc * sa }, { -sb, cb * sa, cb * ca } } };
+}
+
+// --- Brute-force convex hulls (the oracles of the shaft tests) -------------------------
+struct Plane
+{
+  sr::Vec3 n; // unit
+  double d;
+  double at(const sr::Vec3& p) const { return sr::dot(n, p) + d; }
+};
+
+/// Signed distance to a convex body given by outward planes: > 0 outside.
+inline double outsideBy(const std::vector<Plane>& planes, const sr::Vec3& p)
+{
+  double m = -1e300;
+  for (const Plane& pl : planes)
+  {
+    m = std::max(m, pl.at(p));
+  }
+  return m;
+}
+
+/// A plane through three of the points with no point above it by more than eps: a facet
+/// plane of their convex hull, outward. `flat`: no point is off it by more than eps
+/// either (the points are coplanar; the normal is then the triple's own).
+struct SupportingPlane
+{
+  Plane plane;
+  bool flat;
+};
+
+/// Every supporting plane, once per triple i < j < k whose cross product is at least
+/// `minCross` long, in triple order (a facet spanned by several triples comes several
+/// times). O(n^4): for small point sets.
+inline std::vector<SupportingPlane> supportingPlanes(
+  const std::vector<sr::Vec3>& pts, double eps, double minCross)
+{
+  std::vector<SupportingPlane> planes;
+  const std::size_t m = pts.size();
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 1; j < m; ++j)
+      for (std::size_t k = j + 1; k < m; ++k)
+      {
+        sr::Vec3 n = sr::cross(pts[j] - pts[i], pts[k] - pts[i]);
+        const double len = sr::length(n);
+        if (len < minCross)
+        {
+          continue;
+        }
+        n = n / len;
+        double d = -sr::dot(n, pts[i]);
+        bool allBelow = true, allAbove = true;
+        for (const sr::Vec3& p : pts)
+        {
+          const double s = sr::dot(n, p) + d;
+          allBelow = allBelow && s <= eps;
+          allAbove = allAbove && s >= -eps;
+        }
+        if (!allBelow && !allAbove)
+        {
+          continue; // points on both sides
+        }
+        if (!allBelow)
+        {
+          n = -n;
+          d = -d;
+        }
+        planes.push_back({ { n, d }, allBelow && allAbove });
+      }
+  return planes;
+}
+
+} // namespace srtest
