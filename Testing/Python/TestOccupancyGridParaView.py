@@ -2,12 +2,10 @@
 runs in pvpython: every documented property exists with its default, it writes a .vdb
 and reports the field data."""
 import os
-import shutil
-import subprocess
-import sys
-import tempfile
 import textwrap
 import unittest
+
+from srtesting import run_plugin_script, temporary_folder
 
 SCRIPT = textwrap.dedent(r"""
     import sys
@@ -39,30 +37,12 @@ SCRIPT = textwrap.dedent(r"""
 
 class TestOccupancyGridParaView(unittest.TestCase):
     def test_proxy(self):
-        pvpython = shutil.which("pvpython")
-        plugin_dir = os.environ.get("SHAFTRADIOSITY_PLUGIN_DIR")
-        self.assertIsNotNone(pvpython, "pvpython not found")
-        self.assertIsNotNone(plugin_dir, "SHAFTRADIOSITY_PLUGIN_DIR not set (run through ctest)")
-        plugin = os.path.join(plugin_dir, "ShaftRadiosity.so")
-        folder = tempfile.mkdtemp(prefix="occupancy_pv",
-                                  dir=os.environ.get("SHAFTRADIOSITY_TEST_OUTPUT"))
-        try:
-            script = os.path.join(folder, "script.py")
-            with open(script, "w") as f:
-                f.write(SCRIPT)
+        with temporary_folder("occupancy_pv") as folder:
             out_file = os.path.join(folder, "box.vdb")
-            env = dict(os.environ, PV_PLUGIN_PATH="")
-            run = subprocess.run([pvpython, "--force-offscreen-rendering", script, plugin, out_file],
-                                 capture_output=True, text=True, env=env, timeout=240)
-            sys.stdout.write(run.stdout[-2000:])
-            sys.stderr.write(run.stderr[-2000:])
-            self.assertEqual(run.returncode, 0)
-            self.assertIn("OK", run.stdout)
+            run_plugin_script(self, folder, SCRIPT, out_file)
             self.assertTrue(os.path.exists(out_file))
             import pyopenvdb
             self.assertEqual(pyopenvdb.read(out_file, "occupancy").activeVoxelCount(), 2402)
-        finally:
-            shutil.rmtree(folder, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -2,13 +2,10 @@
 pvpython: its properties exist with their defaults, single ids and the repeatable
 cell-list properties reach the filter, and both output ports ("Shaft", "Candidate
 Walk") carry their arrays."""
-import os
-import shutil
-import subprocess
-import sys
-import tempfile
 import textwrap
 import unittest
+
+from srtesting import run_plugin_script, temporary_folder
 
 SCRIPT = textwrap.dedent(r"""
     import sys
@@ -58,26 +55,8 @@ SCRIPT = textwrap.dedent(r"""
 
 class TestShaftGeometryParaView(unittest.TestCase):
     def test_proxy(self):
-        pvpython = shutil.which("pvpython")
-        plugin_dir = os.environ.get("SHAFTRADIOSITY_PLUGIN_DIR")
-        self.assertIsNotNone(pvpython, "pvpython not found")
-        self.assertIsNotNone(plugin_dir, "SHAFTRADIOSITY_PLUGIN_DIR not set (run through ctest)")
-        plugin = os.path.join(plugin_dir, "ShaftRadiosity.so")
-        folder = tempfile.mkdtemp(prefix="shaft_pv",
-                                  dir=os.environ.get("SHAFTRADIOSITY_TEST_OUTPUT"))
-        try:
-            script = os.path.join(folder, "script.py")
-            with open(script, "w") as f:
-                f.write(SCRIPT)
-            env = dict(os.environ, PV_PLUGIN_PATH="")
-            run = subprocess.run([pvpython, "--force-offscreen-rendering", script, plugin],
-                                 capture_output=True, text=True, env=env, timeout=240)
-            sys.stdout.write(run.stdout[-2000:])
-            sys.stderr.write(run.stderr[-2000:])
-            self.assertEqual(run.returncode, 0)
-            self.assertIn("OK", run.stdout)
-        finally:
-            shutil.rmtree(folder, ignore_errors=True)
+        with temporary_folder("shaft_pv") as folder:
+            run_plugin_script(self, folder, SCRIPT)
 
 
 if __name__ == "__main__":

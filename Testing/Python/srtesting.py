@@ -1,5 +1,12 @@
-"""Helpers for the filter tests: small meshes built by hand and an error observer."""
+"""Helpers for the filter tests: small meshes built by hand, an error observer, and
+running a script in pvpython with the plugin."""
+import contextlib
 import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
 
 from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
@@ -84,3 +91,34 @@ def cube(n=2, inward=True, size=1.0):
 
 def finite(x):
     return not (math.isnan(x) or math.isinf(x))
+
+
+@contextlib.contextmanager
+def temporary_folder(prefix):
+    """A fresh folder under the tests' output folder, removed afterwards."""
+    folder = tempfile.mkdtemp(prefix=prefix, dir=os.environ.get("SHAFTRADIOSITY_TEST_OUTPUT"))
+    try:
+        yield folder
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def run_plugin_script(test, folder, script, *args):
+    """Writes `script` into `folder` and runs it in pvpython as `script plugin args...`
+    (plugin: the path of the built plugin, which the script loads itself); `test` then
+    asserts that it exited 0 and printed OK."""
+    pvpython = shutil.which("pvpython")
+    plugin_dir = os.environ.get("SHAFTRADIOSITY_PLUGIN_DIR")
+    test.assertIsNotNone(pvpython, "pvpython not found")
+    test.assertIsNotNone(plugin_dir, "SHAFTRADIOSITY_PLUGIN_DIR not set (run through ctest)")
+    plugin = os.path.join(plugin_dir, "ShaftRadiosity.so")
+    path = os.path.join(folder, "script.py")
+    with open(path, "w") as f:
+        f.write(script)
+    env = dict(os.environ, PV_PLUGIN_PATH="")
+    run = subprocess.run([pvpython, "--force-offscreen-rendering", path, plugin, *args],
+                         capture_output=True, text=True, env=env, timeout=240)
+    sys.stdout.write(run.stdout[-2000:])
+    sys.stderr.write(run.stderr[-2000:])
+    test.assertEqual(run.returncode, 0)
+    test.assertIn("OK", run.stdout)
