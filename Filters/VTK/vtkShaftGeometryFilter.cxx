@@ -378,25 +378,10 @@ int vtkShaftGeometryFilter::RequestData(vtkInformation* vtkNotUsed(request),
   // Geometry only: the shaft needs no radiometry.
   sr::SceneInput sceneInput;
   vtkIdType firstPoly = 0;
-  std::string error, warning;
-  if (!shaftradiosity::toSceneInput(input, sceneInput, firstPoly, error, warning))
-  {
-    vtkErrorMacro(<< error);
-    return 1;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro(<< warning);
-  }
   sr::Scene scene;
-  if (!scene.build(sceneInput, error))
+  if (!shaftradiosity::toSceneInput(this, input, sceneInput, firstPoly) ||
+    !shaftradiosity::buildScene(this, sceneInput, scene))
   {
-    vtkErrorMacro("Invalid scene: " << error);
-    return 1;
-  }
-  if (scene.patches().empty())
-  {
-    vtkErrorMacro("Every polygon is degenerate: the scene has no patches.");
     return 1;
   }
 

@@ -141,21 +141,13 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   // --- The scene: points, polygons and radiometry, checked --------------------------
   sr::SceneInput scene;
   vtkIdType firstPoly = 0;
-  std::string error, warning;
-  if (!shaftradiosity::toSceneInput(input, scene, firstPoly, error, warning))
+  sr::Scene built;
+  if (!shaftradiosity::toSceneInput(this, input, scene, firstPoly) ||
+    !shaftradiosity::setRadiometry(this, this->GetInputArrayToProcess(0, inputVector),
+      this->GetInputArrayToProcess(1, inputVector), this->DefaultReflectance, firstPoly,
+      scene) ||
+    !shaftradiosity::buildScene(this, scene, built))
   {
-    vtkErrorMacro(<< error);
-    return 1;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro(<< warning);
-  }
-  if (!shaftradiosity::setRadiometry(this->GetInputArrayToProcess(0, inputVector),
-        this->GetInputArrayToProcess(1, inputVector), this->DefaultReflectance, firstPoly,
-        scene, error))
-  {
-    vtkErrorMacro(<< error);
     return 1;
   }
   const vtkIdType numPoints = input->GetNumberOfPoints();
@@ -163,19 +155,6 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   const int channels = scene.channels;
 
   // --- Solve --------------------------------------------------------------------------
-  sr::Scene built;
-  if (!built.build(scene, error))
-  {
-    vtkErrorMacro("Invalid scene: " << error);
-    return 1;
-  }
-  if (built.patches().empty())
-  {
-    vtkErrorMacro("Every polygon is degenerate (" << built.skipped().size()
-                                                  << " skipped): nothing to light.");
-    return 1;
-  }
-
   sr::RadiosityOptions options;
   options.visibility = static_cast<sr::VisibilityMode>(this->VisibilityMode);
   options.solver = static_cast<sr::SolverKind>(this->Solver);

@@ -3,11 +3,12 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkObject.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
 #include <cmath>
-#include <sstream>
+#include <string>
 
 namespace shaftradiosity
 {
@@ -31,47 +32,46 @@ void readPatchValues(vtkDataArray* array, vtkIdType firstCell, vtkIdType count,
   }
 }
 
-/// Empty when `array` has 1 or 3 components, else why not.
-std::string componentError(const char* role, vtkDataArray* array)
+/// True when `array` has 1 (grey) or 3 (RGB) components; else says so through `filter`.
+bool greyOrRgb(vtkObject* filter, const char* role, vtkDataArray* array)
 {
   const int n = array->GetNumberOfComponents();
-  if (n == 1 || n == 3)
+  if (n != 1 && n != 3)
   {
-    return std::string();
+    vtkErrorWithObjectMacro(filter, << role << " array \""
+                                    << (array->GetName() ? array->GetName() : "") << "\" has "
+                                    << n << " components; 1 (grey) or 3 (RGB) expected.");
+    return false;
   }
-  std::ostringstream os;
-  os << role << " array \"" << (array->GetName() ? array->GetName() : "") << "\" has " << n
-     << " components; 1 (grey) or 3 (RGB) expected.";
-  return os.str();
+  return true;
 }
 
 } // namespace
 
 //------------------------------------------------------------------------------
-bool toSceneInput(vtkPolyData* input, sr::SceneInput& out, vtkIdType& firstPolyCellId,
-  std::string& error, std::string& warning)
+bool toSceneInput(vtkObject* filter, vtkPolyData* input, sr::SceneInput& out,
+  vtkIdType& firstPolyCellId)
 {
   out = sr::SceneInput();
-  warning.clear();
   const vtkIdType numPoints = input->GetNumberOfPoints();
   if (numPoints == 0 || input->GetNumberOfCells() == 0)
   {
-    error = "Empty input: no points or no cells.";
+    vtkErrorWithObjectMacro(filter, "Empty input: no points or no cells.");
     return false;
   }
   vtkCellArray* polys = input->GetPolys();
   const vtkIdType numPolys = polys ? polys->GetNumberOfCells() : 0;
   if (numPolys == 0)
   {
-    error = "Input has no polygons (only vertices, lines or strips): patches are surfaces.";
+    vtkErrorWithObjectMacro(
+      filter, "Input has no polygons (only vertices, lines or strips): patches are surfaces.");
     return false;
   }
   if (input->GetNumberOfStrips() > 0)
   {
-    std::ostringstream os;
-    os << "Ignoring " << input->GetNumberOfStrips()
-       << " triangle strips; run vtkTriangleFilter first to include them.";
-    warning = os.str();
+    vtkWarningWithObjectMacro(filter, "Ignoring " << input->GetNumberOfStrips()
+                                                  << " triangle strips; run vtkTriangleFilter "
+                                                     "first to include them.");
   }
   firstPolyCellId = input->GetNumberOfVerts() + input->GetNumberOfLines();
 
@@ -99,22 +99,17 @@ bool toSceneInput(vtkPolyData* input, sr::SceneInput& out, vtkIdType& firstPolyC
 }
 
 //------------------------------------------------------------------------------
-bool setRadiometry(vtkDataArray* emission, vtkDataArray* reflectance,
-  double defaultReflectance, vtkIdType firstPolyCellId, sr::SceneInput& scene,
-  std::string& error)
+bool setRadiometry(vtkObject* filter, vtkDataArray* emission, vtkDataArray* reflectance,
+  double defaultReflectance, vtkIdType firstPolyCellId, sr::SceneInput& scene)
 {
   if (!emission)
   {
-    error = "No emission cell array (input array 0, default \"Emission\"): "
-            "nothing emits light.";
+    vtkErrorWithObjectMacro(filter, "No emission cell array (input array 0, default "
+                                    "\"Emission\"): nothing emits light.");
     return false;
   }
-  error = componentError("Emission", emission);
-  if (error.empty() && reflectance)
-  {
-    error = componentError("Reflectance", reflectance);
-  }
-  if (!error.empty())
+  if (!greyOrRgb(filter, "Emission", emission) ||
+    (reflectance && !greyOrRgb(filter, "Reflectance", reflectance)))
   {
     return false;
   }
@@ -146,23 +141,42 @@ bool setRadiometry(vtkDataArray* emission, vtkDataArray* reflectance,
     if (badEmission || !std::isfinite(r) || r < 0 || r >= 1)
     {
       const vtkIdType cell = firstPolyCellId + static_cast<vtkIdType>(k / channels);
-      std::ostringstream os;
       if (badEmission)
       {
-        os << "Emission of cell " << cell << " is " << e << "; it must be finite and >= 0.";
+        vtkErrorWithObjectMacro(filter, "Emission of cell " << cell << " is " << e
+                                                            << "; it must be finite and >= 0.");
       }
       else
       {
-        os << "Reflectance of cell " << cell << " is " << r << "; it must lie in [0, 1).";
+        vtkErrorWithObjectMacro(filter, "Reflectance of cell " << cell << " is " << r
+                                                               << "; it must lie in [0, 1).");
       }
-      error = os.str();
       return false;
     }
     totalEmission += e;
   }
   if (!(totalEmission > 0))
   {
-    error = "No emitter: the emission is zero on every polygon.";
+    vtkErrorWithObjectMacro(filter, "No emitter: the emission is zero on every polygon.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool buildScene(vtkObject* filter, const sr::SceneInput& in, sr::Scene& out)
+{
+  std::string error;
+  if (!out.build(in, error))
+  {
+    vtkErrorWithObjectMacro(filter, "Invalid scene: " << error);
+    return false;
+  }
+  if (out.patches().empty())
+  {
+    vtkErrorWithObjectMacro(filter, "Every polygon is degenerate ("
+                                      << out.skipped().size()
+                                      << " skipped): the scene has no patches.");
     return false;
   }
   return true;

@@ -5,7 +5,11 @@
  * The one place where a filter's input becomes the engine's scene: points, the polygon
  * cells (one patch each) and their radiometry. Cell ids of polydata run verts, lines,
  * polys, strips, so polygon k of the scene is input cell `firstPolyCellId + k`; every
- * message about a cell names that VTK cell id. Strips are not read (the caller warns).
+ * message about a cell names that VTK cell id. Strips are not read.
+ *
+ * Each function reports through `filter` as its own vtkErrorMacro / vtkWarningMacro
+ * would (the message, and an ErrorEvent on it) and returns false on an error, so a
+ * RequestData chains them and returns at the first false with its outputs empty.
  * Not wrapped (it includes engine headers).
  */
 #ifndef vtkShaftRadiositySceneInput_h
@@ -15,29 +19,30 @@
 
 #include "Scene.h" // sr::SceneInput
 
-#include <string>
-
 class vtkDataArray;
+class vtkObject;
 class vtkPolyData;
 
 namespace shaftradiosity
 {
 
 /// Points and polygon cells of `input` into `out`, with one grey channel of zero
-/// radiometry (what a geometry-only caller needs). Returns false with `error` set when
-/// there are no points, cells or polygons. `warning` is set when strips are ignored.
-/// The points' finiteness is left to sr::Scene::build, which names the point.
-bool toSceneInput(vtkPolyData* input, sr::SceneInput& out, vtkIdType& firstPolyCellId,
-  std::string& error, std::string& warning);
+/// radiometry (what a geometry-only caller needs). Fails when there are no points, cells
+/// or polygons; warns when strips are ignored. The points' finiteness is left to
+/// sr::Scene::build (buildScene below), which names the point.
+bool toSceneInput(vtkObject* filter, vtkPolyData* input, sr::SceneInput& out,
+  vtkIdType& firstPolyCellId);
 
 /// Emission and reflectance cell arrays (1 or 3 components; grey broadcast to RGB) into
 /// `scene`, whose polygons are the input cells from `firstPolyCellId`. Without a
-/// reflectance array every patch gets `defaultReflectance`. Returns false with `error`
-/// set when there is no emission array, a count of components is wrong, a value is out
-/// of range (naming the cell) or nothing emits.
-bool setRadiometry(vtkDataArray* emission, vtkDataArray* reflectance,
-  double defaultReflectance, vtkIdType firstPolyCellId, sr::SceneInput& scene,
-  std::string& error);
+/// reflectance array every patch gets `defaultReflectance`. Fails when there is no
+/// emission array, a count of components is wrong, a value is out of range (naming the
+/// cell) or nothing emits.
+bool setRadiometry(vtkObject* filter, vtkDataArray* emission, vtkDataArray* reflectance,
+  double defaultReflectance, vtkIdType firstPolyCellId, sr::SceneInput& scene);
+
+/// sr::Scene::build, failing also when every polygon is degenerate (no patch).
+bool buildScene(vtkObject* filter, const sr::SceneInput& in, sr::Scene& out);
 
 } // namespace shaftradiosity
 
