@@ -5,3 +5,16 @@ target_link_libraries(ShaftRadiosityBench PRIVATE ShaftRadiosityEngine)
 set_target_properties(ShaftRadiosityBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 add_test(NAME Bench.ShaftRadiosity COMMAND ShaftRadiosityBench --quick)
 set_tests_properties(Bench.ShaftRadiosity PROPERTIES LABELS bench)
+
+# Against Intel Embree 3 (Debian: libembree-dev), on the solver's own shadow rays. Built
+# only where Embree is found; `./run bench` runs it after the main benchmark.
+find_package(embree 3 QUIET)
+if (embree_FOUND)
+  add_executable(ShaftRadiosityEmbreeBench EmbreeComparison.cxx)
+  target_link_libraries(ShaftRadiosityEmbreeBench PRIVATE ShaftRadiosityEngine embree)
+  # As the engine: no FMA contraction, so the ray generator's dot products match Transport's.
+  target_compile_options(ShaftRadiosityEmbreeBench PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+  set_target_properties(ShaftRadiosityEmbreeBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+  add_test(NAME Bench.EmbreeComparison COMMAND ShaftRadiosityEmbreeBench --quick)
+  set_tests_properties(Bench.EmbreeComparison PROPERTIES LABELS bench)
+endif ()

@@ -1,0 +1,635 @@
+// EmbreeComparison (target ShaftRadiosityEmbreeBench): the engine's shadow-ray visibility
+// against Intel Embree 3 on exactly the rays a radiosity solve casts. Plain engine, no VTK.
+//
+//   ShaftRadiosityEmbreeBench [--repeats N] [--stride K] [--quick]
+//
+// The workload: for every K-th emitter patch i (i = 0, K, 2K, ...; K = 1 is every patch),
+// the shadow rays the solver casts for row i with default RadiosityOptions, generated
+// the way Transport::pairFormFactor does (exact point-to-polygon kernel): for every
+// receiver j != i that is not back-facing, every receiver sample point with a nonzero
+// unoccluded form factor, every emitter sample in front of both surfaces. The generator
+// is checked against the engine itself: Transport::formFactorsTo in Hierarchy and in Shaft
+// mode must report the same ray, shaft and empty-shaft counts for the same emitters.
+//
+// One thread. Every method answers the same segment set; the methods run interleaved,
+// N times, and the table shows medians. Shared machines are noisy: compare the ratios.
+//   Hierarchy   sr::occludedByHierarchy per segment (traversal from the root)
+//   Shaft       per pair formPatchShaft + buildCandidateList (timed), then
+//               sr::occludedByCandidates per segment; pairs with an empty list cast nothing
+//   Embree 1    rtcOccluded1 per segment, tnear/tfar = the segment's tMin/tMax, the
+//               segment's unnormalized direction; double -> float conversion timed
+//   Embree 16   rtcOccluded16 over 16 consecutive segments (same pair, mostly)
+//   Embree 1M   rtcOccluded1M over each pair's segments (coherent context flag)
+//   Embree excl rtcOccluded1 with a geometry filter rejecting the two reference patches'
+//               triangles (the engine never tests them); run once, for agreement only
+// Agreement is counted against Hierarchy (which AllObjects matches bit for bit: checked
+// on every 97th segment, the naive reference being slow). Embree works in float32.
+#include "Bvh.h"
+#include "CandidateList.h"
+#include "Executor.h"
+#include "FormFactor.h"
+#include "Radiosity.h"
+#include "Sampling.h"
+#include "Scenes.h"
+#include "ShadowRay.h"
+#include "Shaft.h"
+#include "Transport.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+// Default emitter strides: 1, every patch's row (--quick: every 64th).
+constexpr int defaultCornellStride = 1;
+constexpr int defaultRoomStride = 1;
+
+double secondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+sr::Scene build(const sr::SceneInput& input)
+{
+  sr::Scene scene;
+  std::string error;
+  if (!scene.build(input, error))
+  {
+    std::fprintf(stderr, "scene: %s\n", error.c_str());
+    std::exit(1);
+  }
+  return scene;
+}
+
+// --- The workload: the solver's rays ---------------------------------------------------
+
+struct PairRays
+{
+  int emitter, receiver;
+  std::size_t first, count; // into Workload::segments
+};
+
+struct Workload
+{
+  std::vector<sr::ShadowSegment> segments; // grouped by pair, pairs in solver order
+  std::vector<PairRays> pairs;             // pairs that cast at least one ray
+  std::vector<int> emitters;
+  std::int64_t pairsConsidered = 0, backFacingPairs = 0;
+};
+
+// Transport::backFacing, verbatim in logic.
+bool backFacing(const sr::Scene& scene, int emitter, int receiver)
+{
+  const double eps = scene.selfHitOffset();
+  auto behind = [&](const sr::Patch& plane, const sr::Patch& other) {
+    for (int t = other.firstTriangle; t < other.firstTriangle + other.triangleCount; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (sr::dot(plane.normal, scene.vertex(t, c) - plane.centroid) > eps)
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
+  const sr::Patch& e = scene.patches()[emitter];
+  const sr::Patch& r = scene.patches()[receiver];
+  return behind(e, r) || behind(r, e);
+}
+
+double pointToPatch(const sr::Scene& scene, const sr::Patch& emitter, const sr::Vec3& p, const sr::Vec3& n)
+{
+  double f = 0;
+  for (int t = emitter.firstTriangle; t < emitter.firstTriangle + emitter.triangleCount; ++t)
+  {
+    f += sr::pointToTriangle(p, n, scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2), emitter.normal);
+  }
+  return f;
+}
+
+Workload generate(const sr::Scene& scene, const sr::RadiosityOptions& options, int stride)
+{
+  const int n = static_cast<int>(scene.patches().size());
+  std::vector<std::vector<sr::SamplePoint>> receiverPoints(n), emitterPoints(n);
+  for (int p = 0; p < n; ++p)
+  {
+    receiverPoints[p] = sr::receiverSamplePoints(scene, p, options.receiverSamples);
+    emitterPoints[p] = sr::emitterSamples(scene, p, options.emitterSamples);
+  }
+  Workload w;
+  for (int i = 0; i < n; i += stride)
+  {
+    w.emitters.push_back(i);
+    const sr::Patch& e = scene.patches()[i];
+    for (int j = 0; j < n; ++j)
+    {
+      if (j == i)
+      {
+        continue;
+      }
+      ++w.pairsConsidered;
+      if (backFacing(scene, i, j))
+      {
+        ++w.backFacingPairs;
+        continue;
+      }
+      const sr::Patch& r = scene.patches()[j];
+      PairRays pair{ i, j, w.segments.size(), 0 };
+      for (const sr::SamplePoint& s : receiverPoints[j])
+      {
+        if (pointToPatch(scene, e, s.position, r.normal) <= 0)
+        {
+          continue;
+        }
+        for (const sr::SamplePoint& q : emitterPoints[i])
+        {
+          const sr::Vec3 d = q.position - s.position;
+          if (!(sr::dot(r.normal, d) > 0 && sr::dot(e.normal, d) < 0))
+          {
+            continue;
+          }
+          w.segments.push_back(sr::makeShadowSegment(
+            s.position, r.normal, q.position, e.normal, scene.selfHitOffset(), i, j));
+        }
+      }
+      pair.count = w.segments.size() - pair.first;
+      if (pair.count > 0)
+      {
+        w.pairs.push_back(pair);
+      }
+    }
+  }
+  return w;
+}
+
+// --- Embree -----------------------------------------------------------------------------
+
+// The reference patches' triangles are rejected by a geometry filter: each ray carries
+// its segment's index in RTCRay::id, and the filter looks the two patch ids up.
+struct ExcludeContext
+{
+  RTCIntersectContext context; // first: Embree hands this pointer back to the filter
+  const int* patchOfTriangle;
+  const sr::ShadowSegment* segments;
+};
+
+void excludeReferencePatches(const RTCFilterFunctionNArguments* args)
+{
+  const ExcludeContext* c = reinterpret_cast<const ExcludeContext*>(args->context);
+  for (unsigned k = 0; k < args->N; ++k)
+  {
+    if (args->valid[k] != -1)
+    {
+      continue;
+    }
+    const sr::ShadowSegment& s = c->segments[RTCRayN_id(args->ray, args->N, k)];
+    const int patch = c->patchOfTriangle[RTCHitN_primID(args->hit, args->N, k)];
+    if (patch == s.excludeA || patch == s.excludeB)
+    {
+      args->valid[k] = 0;
+    }
+  }
+}
+
+RTCScene buildEmbreeScene(RTCDevice device, const sr::Scene& scene, bool withFilter)
+{
+  RTCScene es = rtcNewScene(device);
+  rtcSetSceneFlags(es, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(es, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
+  const std::size_t nt = scene.triangles().size();
+  // Three float vertices per triangle, in the scene's own corner order (Scene::vertex).
+  float* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+    g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * nt));
+  unsigned* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+    g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const sr::Vec3& p = scene.vertex(static_cast<int>(t), c);
+      v[9 * t + 3 * c + 0] = static_cast<float>(p.x);
+      v[9 * t + 3 * c + 1] = static_cast<float>(p.y);
+      v[9 * t + 3 * c + 2] = static_cast<float>(p.z);
+      idx[3 * t + c] = static_cast<unsigned>(3 * t + c);
+    }
+  }
+  if (withFilter)
+  {
+    rtcSetGeometryOccludedFilterFunction(g, excludeReferencePatches);
+  }
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(es, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(es);
+  return es;
+}
+
+inline void toRay(const sr::ShadowSegment& s, unsigned id, RTCRay& ray)
+{
+  ray.org_x = static_cast<float>(s.origin.x);
+  ray.org_y = static_cast<float>(s.origin.y);
+  ray.org_z = static_cast<float>(s.origin.z);
+  ray.tnear = static_cast<float>(s.tMin);
+  ray.dir_x = static_cast<float>(s.dir.x);
+  ray.dir_y = static_cast<float>(s.dir.y);
+  ray.dir_z = static_cast<float>(s.dir.z);
+  ray.time = 0;
+  ray.tfar = static_cast<float>(s.tMax);
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = id;
+  ray.flags = 0;
+}
+
+// --- The methods ------------------------------------------------------------------------
+
+using Answers = std::vector<char>; // 1 = occluded, per segment
+
+double runHierarchy(const sr::Scene& scene, const sr::Bvh& bvh, const Workload& w, Answers& out)
+{
+  out.assign(w.segments.size(), 0);
+  const Clock::time_point start = Clock::now();
+  for (std::size_t k = 0; k < w.segments.size(); ++k)
+  {
+    out[k] = sr::occludedByHierarchy(scene, bvh, w.segments[k]) ? 1 : 0;
+  }
+  return secondsSince(start);
+}
+
+struct ShaftCounts
+{
+  std::int64_t rays = 0, shafts = 0, empty = 0, candidates = 0;
+};
+
+double runShaft(const sr::Scene& scene, const sr::Bvh& bvh, const Workload& w, Answers& out, ShaftCounts& counts)
+{
+  out.assign(w.segments.size(), 0);
+  counts = ShaftCounts();
+  sr::CandidateList list;
+  const double offset = scene.selfHitOffset();
+  const Clock::time_point start = Clock::now();
+  for (const PairRays& p : w.pairs)
+  {
+    const sr::Shaft shaft = sr::formPatchShaft(scene.patches()[p.emitter], scene.patches()[p.receiver], offset);
+    sr::buildCandidateList(shaft, bvh, scene, p.emitter, p.receiver, list);
+    ++counts.shafts;
+    counts.candidates += static_cast<std::int64_t>(list.size());
+    if (list.empty())
+    {
+      ++counts.empty;
+      continue; // fully visible: no ray
+    }
+    counts.rays += static_cast<std::int64_t>(p.count);
+    for (std::size_t k = p.first; k < p.first + p.count; ++k)
+    {
+      out[k] = sr::occludedByCandidates(scene, bvh, list, w.segments[k]) ? 1 : 0;
+    }
+  }
+  return secondsSince(start);
+}
+
+// An intersect context for `es`: with the reference-patch filter when it was built with one.
+ExcludeContext makeContext(const std::vector<int>& patchOfTriangle, const Workload& w, bool coherent)
+{
+  ExcludeContext c;
+  rtcInitIntersectContext(&c.context);
+  if (coherent)
+  {
+    c.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  }
+  c.patchOfTriangle = patchOfTriangle.data();
+  c.segments = w.segments.data();
+  return c;
+}
+
+double runEmbree1(RTCScene es, const std::vector<int>& patchOfTriangle, const Workload& w, Answers& out)
+{
+  out.assign(w.segments.size(), 0);
+  ExcludeContext c = makeContext(patchOfTriangle, w, false);
+  const Clock::time_point start = Clock::now();
+  for (std::size_t k = 0; k < w.segments.size(); ++k)
+  {
+    RTCRay ray;
+    toRay(w.segments[k], static_cast<unsigned>(k), ray);
+    rtcOccluded1(es, &c.context, &ray);
+    out[k] = ray.tfar < 0 ? 1 : 0; // set to -inf on a hit
+  }
+  return secondsSince(start);
+}
+
+// No filter: the segment trimmed at both ends by a float-safe `offset` (a length) instead.
+double runEmbree1Trimmed(RTCScene es, const Workload& w, double offset, Answers& out)
+{
+  out.assign(w.segments.size(), 0);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  const Clock::time_point start = Clock::now();
+  for (std::size_t k = 0; k < w.segments.size(); ++k)
+  {
+    sr::ShadowSegment s = w.segments[k];
+    const double dt = offset / sr::length(s.dir);
+    s.tMin += dt;
+    s.tMax -= dt;
+    RTCRay ray;
+    toRay(s, static_cast<unsigned>(k), ray);
+    rtcOccluded1(es, &context, &ray);
+    out[k] = ray.tfar < 0 ? 1 : 0;
+  }
+  return secondsSince(start);
+}
+
+double runEmbree16(RTCScene es, const std::vector<int>& patchOfTriangle, const Workload& w, Answers& out)
+{
+  out.assign(w.segments.size(), 0);
+  ExcludeContext c = makeContext(patchOfTriangle, w, true);
+  alignas(64) RTCRay16 rays;
+  alignas(64) int valid[16];
+  const std::size_t n = w.segments.size();
+  const Clock::time_point start = Clock::now();
+  for (std::size_t base = 0; base < n; base += 16)
+  {
+    const std::size_t m = std::min<std::size_t>(16, n - base);
+    for (std::size_t l = 0; l < 16; ++l)
+    {
+      if (l >= m)
+      {
+        valid[l] = 0;
+        continue;
+      }
+      const sr::ShadowSegment& s = w.segments[base + l];
+      valid[l] = -1;
+      rays.org_x[l] = static_cast<float>(s.origin.x);
+      rays.org_y[l] = static_cast<float>(s.origin.y);
+      rays.org_z[l] = static_cast<float>(s.origin.z);
+      rays.tnear[l] = static_cast<float>(s.tMin);
+      rays.dir_x[l] = static_cast<float>(s.dir.x);
+      rays.dir_y[l] = static_cast<float>(s.dir.y);
+      rays.dir_z[l] = static_cast<float>(s.dir.z);
+      rays.time[l] = 0;
+      rays.tfar[l] = static_cast<float>(s.tMax);
+      rays.mask[l] = 0xFFFFFFFFu;
+      rays.id[l] = static_cast<unsigned>(base + l);
+      rays.flags[l] = 0;
+    }
+    rtcOccluded16(valid, es, &c.context, &rays);
+    for (std::size_t l = 0; l < m; ++l)
+    {
+      out[base + l] = rays.tfar[l] < 0 ? 1 : 0;
+    }
+  }
+  return secondsSince(start);
+}
+
+double runEmbree1M(RTCScene es, const std::vector<int>& patchOfTriangle, const Workload& w, Answers& out)
+{
+  out.assign(w.segments.size(), 0);
+  ExcludeContext c = makeContext(patchOfTriangle, w, true);
+  std::vector<RTCRay> rays;
+  const Clock::time_point start = Clock::now();
+  for (const PairRays& p : w.pairs)
+  {
+    rays.resize(p.count);
+    for (std::size_t k = 0; k < p.count; ++k)
+    {
+      toRay(w.segments[p.first + k], static_cast<unsigned>(p.first + k), rays[k]);
+    }
+    rtcOccluded1M(es, &c.context, rays.data(), static_cast<unsigned>(p.count), sizeof(RTCRay));
+    for (std::size_t k = 0; k < p.count; ++k)
+    {
+      out[p.first + k] = rays[k].tfar < 0 ? 1 : 0;
+    }
+  }
+  return secondsSince(start);
+}
+
+struct Disagreement
+{
+  std::int64_t extraHits = 0;   // occluded here, free for the engine
+  std::int64_t missedHits = 0;  // free here, occluded for the engine
+  std::int64_t total() const { return extraHits + missedHits; }
+};
+
+Disagreement compare(const Answers& a, const Answers& reference)
+{
+  Disagreement d;
+  for (std::size_t k = 0; k < a.size(); ++k)
+  {
+    d.extraHits += (a[k] && !reference[k]) ? 1 : 0;
+    d.missedHits += (!a[k] && reference[k]) ? 1 : 0;
+  }
+  return d;
+}
+
+std::int64_t occludedCount(const Answers& a)
+{
+  std::int64_t n = 0;
+  for (char c : a)
+  {
+    n += c;
+  }
+  return n;
+}
+
+// --- One scene --------------------------------------------------------------------------
+
+void compare(const char* name, const sr::Scene& scene, int stride, int repeats, RTCDevice device)
+{
+  const sr::RadiosityOptions options; // defaults: Shaft, exact kernel, 4 x 3 samples
+  const Clock::time_point genStart = Clock::now();
+  const Workload w = generate(scene, options, stride);
+  const double genSeconds = secondsSince(genStart);
+
+  // Our hierarchy (built the way Transport builds it) and Embree's, timed.
+  std::vector<double> bvhBuild, embreeBuild;
+  sr::Bvh bvh;
+  for (int r = 0; r < repeats; ++r)
+  {
+    Clock::time_point t0 = Clock::now();
+    sr::Bvh b;
+    b.build(scene);
+    bvhBuild.push_back(secondsSince(t0));
+    if (r == 0)
+    {
+      bvh = b;
+    }
+    t0 = Clock::now();
+    RTCScene es = buildEmbreeScene(device, scene, true);
+    embreeBuild.push_back(secondsSince(t0));
+    rtcReleaseScene(es);
+  }
+  RTCScene es = buildEmbreeScene(device, scene, true);      // with the reference-patch filter
+  RTCScene esPlain = buildEmbreeScene(device, scene, false); // without
+  std::vector<int> patchOfTriangle(scene.triangles().size());
+  for (std::size_t t = 0; t < patchOfTriangle.size(); ++t)
+  {
+    patchOfTriangle[t] = scene.triangles()[t].patch;
+  }
+
+  // The generator against the engine: same rays, shafts, empty shafts per emitter row.
+  {
+    sr::Executor one;
+    one.threads = 1;
+    sr::RadiosityOptions hierarchy = options;
+    hierarchy.visibility = sr::VisibilityMode::Hierarchy;
+    sr::Transport th(scene, hierarchy), ts(scene, options);
+    sr::VisibilityStats sh, ss;
+    std::vector<float> row;
+    for (int i : w.emitters)
+    {
+      th.formFactorsTo(i, row, sh, one);
+      ts.formFactorsTo(i, row, ss, one);
+    }
+    Answers a;
+    ShaftCounts c;
+    runShaft(scene, bvh, w, a, c);
+    const bool same = sh.raysCast == static_cast<std::int64_t>(w.segments.size()) &&
+      ss.raysCast == c.rays && ss.shaftsBuilt == c.shafts && ss.shaftsEmpty == c.empty &&
+      ss.candidates == c.candidates && sh.pairs == w.pairsConsidered &&
+      sh.backFacingPairs == w.backFacingPairs;
+    std::printf("\n%s: generator check against sr::Transport (%zu emitter rows): Hierarchy rays %lld vs %zu, "
+                "Shaft rays %lld vs %lld, shafts %lld vs %lld, empty %lld vs %lld: %s\n",
+      name, w.emitters.size(), (long long)sh.raysCast, w.segments.size(), (long long)ss.raysCast,
+      (long long)c.rays, (long long)ss.shaftsBuilt, (long long)c.shafts, (long long)ss.shaftsEmpty,
+      (long long)c.empty, same ? "identical" : "MISMATCH");
+    if (!same)
+    {
+      std::exit(1);
+    }
+  }
+
+  enum { H, S, E1, E16, E1M, Methods };
+  std::vector<double> seconds[Methods];
+  Answers answers[Methods];
+  ShaftCounts shaftCounts;
+  for (int r = 0; r < repeats; ++r)
+  {
+    seconds[H].push_back(runHierarchy(scene, bvh, w, answers[H]));
+    seconds[S].push_back(runShaft(scene, bvh, w, answers[S], shaftCounts));
+    seconds[E1].push_back(runEmbree1(es, patchOfTriangle, w, answers[E1]));
+    seconds[E16].push_back(runEmbree16(es, patchOfTriangle, w, answers[E16]));
+    seconds[E1M].push_back(runEmbree1M(es, patchOfTriangle, w, answers[E1M]));
+  }
+  // Once, for agreement: no filter (is "the segment is trimmed off both planes" enough in
+  // float?), and no filter with both ends trimmed by a float-safe 1e-5 of the scene size.
+  Answers plain, trimmed;
+  const double plainSeconds = runEmbree1(esPlain, patchOfTriangle, w, plain);
+  const double floatOffset = 1e4 * scene.selfHitOffset();
+  const double trimmedSeconds = runEmbree1Trimmed(esPlain, w, floatOffset, trimmed);
+
+  // AllObjects on a sample: the engine's own modes must agree bit for bit.
+  std::int64_t allChecked = 0, allDiffer = 0;
+  for (std::size_t k = 0; k < w.segments.size(); k += 97)
+  {
+    ++allChecked;
+    allDiffer += (sr::occludedByAllObjects(scene, w.segments[k]) ? 1 : 0) != answers[H][k] ? 1 : 0;
+  }
+
+  const double rays = static_cast<double>(w.segments.size());
+  std::printf("\n### %s: %zu patches, %zu triangles; emitter stride %d (%zu rows), "
+              "%zu pairs casting rays; %d run(s), medians\n\n",
+    name, scene.patches().size(), scene.triangles().size(), stride, w.emitters.size(), w.pairs.size(),
+    repeats);
+  std::printf("Segments: %zu (%lld occluded for the engine); generated in %.2f s. Structure build: "
+              "engine BVH %.4f s, Embree scene (high quality, robust, 1 thread) %.4f s.\n\n",
+    w.segments.size(), (long long)occludedCount(answers[H]), genSeconds, median(bvhBuild), median(embreeBuild));
+  std::printf("| method | rays traced | seconds | Mrays/s (segments / s) | disagreements with Hierarchy (extra hits / missed hits) |\n");
+  std::printf("|---|---|---|---|---|\n");
+  auto row = [&](const char* method, std::int64_t traced, double s, const Answers& a) {
+    const Disagreement d = compare(a, answers[H]);
+    std::printf("| %s | %lld | %.3f | %.2f | %lld (%lld / %lld) |\n", method, (long long)traced, s,
+      rays / s * 1e-6, (long long)d.total(), (long long)d.extraHits, (long long)d.missedHits);
+  };
+  row("Hierarchy (sr::occludedByHierarchy)", static_cast<std::int64_t>(rays), median(seconds[H]), answers[H]);
+  row("Shaft (shafts + lists + occludedByCandidates)", shaftCounts.rays, median(seconds[S]), answers[S]);
+  row("Embree rtcOccluded1", static_cast<std::int64_t>(rays), median(seconds[E1]), answers[E1]);
+  row("Embree rtcOccluded16 (16 consecutive segments)", static_cast<std::int64_t>(rays), median(seconds[E16]), answers[E16]);
+  row("Embree rtcOccluded1M (one stream per pair)", static_cast<std::int64_t>(rays), median(seconds[E1M]), answers[E1M]);
+  row("Embree rtcOccluded1, no filter (1 run; wrong answers)", static_cast<std::int64_t>(rays), plainSeconds, plain);
+  row("Embree rtcOccluded1, no filter, ends trimmed 1e-5 x scene size (1 run)", static_cast<std::int64_t>(rays), trimmedSeconds, trimmed);
+  std::printf("\nEmbree rows: reference patches rejected by a geometry filter (as the engine never tests them) "
+              "unless the row says otherwise. Shaft: %lld shafts, %lld empty, mean candidates %.1f. AllObjects vs "
+              "Hierarchy on every 97th segment: %lld of %lld differ.\n",
+    (long long)shaftCounts.shafts, (long long)shaftCounts.empty,
+    shaftCounts.shafts ? double(shaftCounts.candidates) / double(shaftCounts.shafts) : 0.0,
+    (long long)allDiffer, (long long)allChecked);
+  const double best = std::min({ median(seconds[E1]), median(seconds[E16]), median(seconds[E1M]) });
+  std::printf("Embree rtcOccluded1 / Shaft: %.2fx; best Embree / Shaft: %.2fx; Embree rtcOccluded1 / Hierarchy: %.2fx "
+              "(above 1: the engine is faster)\n",
+    median(seconds[E1]) / median(seconds[S]), best / median(seconds[S]), median(seconds[E1]) / median(seconds[H]));
+  rtcReleaseScene(es);
+  rtcReleaseScene(esPlain);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  int repeats = 5, roomStride = 0, cornellStride = 0;
+  bool quick = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
+    {
+      repeats = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--stride") && i + 1 < argc)
+    {
+      roomStride = cornellStride = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--quick"))
+    {
+      quick = true;
+    }
+    else
+    {
+      std::fprintf(stderr, "usage: %s [--repeats N] [--stride K] [--quick]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (quick)
+  {
+    repeats = 1;
+  }
+  if (roomStride == 0)
+  {
+    roomStride = quick ? 64 : defaultRoomStride;
+    cornellStride = quick ? 64 : defaultCornellStride;
+  }
+  RTCDevice device = rtcNewDevice("threads=1");
+  if (!device)
+  {
+    std::fprintf(stderr, "rtcNewDevice failed: %d\n", static_cast<int>(rtcGetDeviceError(nullptr)));
+    return 1;
+  }
+  std::printf("ShaftRadiosityEmbreeBench: 1 thread, Embree %d.%d.%d, default RadiosityOptions (4 emitter "
+              "samples, 3 receiver samples per triangle, exact kernel)\n",
+    RTC_VERSION_MAJOR, RTC_VERSION_MINOR, RTC_VERSION_PATCH);
+  const sr::Scene cornell = build(sr::cornellBox(8));
+  compare("Cornell box (subdivisions 8)", cornell, cornellStride, repeats, device);
+  const sr::Scene room = build(sr::clutteredRoom(200, 3, 1));
+  compare("Cluttered room (200 boxes, walls 3x3)", room, roomStride, repeats, device);
+  rtcReleaseDevice(device);
+  return 0;
+}
