@@ -255,6 +255,15 @@ void solveGathering(const Scene& scene, const Transport& transport,
   double residual = 1;
   int sweep = 0;
   st.record(0, residual, true);
+  // Irradiance of patch j in channel c: sum_i F(j -> i) B_i, from the current B.
+  auto gather = [&](std::size_t j, int c) {
+    double gathered = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      gathered += double(F[j * n + i]) * B[i * ch + c];
+    }
+    return gathered;
+  };
   while (residual > options.tolerance && sweep < limit)
   {
     double changed = 0;
@@ -262,11 +271,7 @@ void solveGathering(const Scene& scene, const Transport& transport,
     {
       for (int c = 0; c < ch; ++c)
       {
-        double gathered = 0;
-        for (std::size_t i = 0; i < n; ++i)
-        {
-          gathered += double(F[j * n + i]) * B[i * ch + c];
-        }
+        const double gathered = gather(j, c);
         const double updated = patches[j].emission[c] + patches[j].reflectance[c] * gathered;
         changed += patches[j].area * std::fabs(updated - B[j * ch + c]);
         B[j * ch + c] = updated;
@@ -287,12 +292,7 @@ void solveGathering(const Scene& scene, const Transport& transport,
   {
     for (int c = 0; c < ch; ++c)
     {
-      double gathered = 0;
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        gathered += double(F[j * n + i]) * B[i * ch + c];
-      }
-      H[j * ch + c] = gathered;
+      H[j * ch + c] = gather(j, c);
     }
   }
   result.iterations = sweep;

@@ -26,6 +26,7 @@
 // on every 97th segment, the naive reference being slow). Embree works in float32.
 #include "Bvh.h"
 #include "CandidateList.h"
+#include "BenchSupport.h"
 #include "Executor.h"
 #include "FormFactor.h"
 #include "Radiosity.h"
@@ -51,6 +52,9 @@
 namespace
 {
 
+using srbench::build;
+using srbench::median;
+
 using Clock = std::chrono::steady_clock;
 
 // Default emitter strides: 1, every patch's row (--quick: every 64th).
@@ -62,23 +66,7 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-double median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
-}
 
-sr::Scene build(const sr::SceneInput& input)
-{
-  sr::Scene scene;
-  std::string error;
-  if (!scene.build(input, error))
-  {
-    std::fprintf(stderr, "scene: %s\n", error.c_str());
-    std::exit(1);
-  }
-  return scene;
-}
 
 // --- The workload: the solver's rays ---------------------------------------------------
 

@@ -5,6 +5,7 @@
 //
 // Every mode runs the same scene with the same options in one process, interleaved, N
 // times; the table shows medians. Shared machines are noisy: compare the ratios.
+#include "BenchSupport.h"
 #include "Executor.h"
 #include "Radiosity.h"
 #include "Scenes.h"
@@ -20,29 +21,16 @@
 namespace
 {
 
+using srbench::build;
+using srbench::median;
+
 struct Run
 {
   sr::RadiosityResult result;
   std::vector<double> visibility, total; // seconds, one per repeat
 };
 
-double median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
-}
 
-sr::Scene build(const sr::SceneInput& input)
-{
-  sr::Scene scene;
-  std::string error;
-  if (!scene.build(input, error))
-  {
-    std::fprintf(stderr, "scene: %s\n", error.c_str());
-    std::exit(1);
-  }
-  return scene;
-}
 
 void compareModes(const char* name, const sr::Scene& scene, int repeats, const sr::Executor& ex)
 {
