@@ -12,7 +12,7 @@ import argparse
 import os
 
 from paraview.simple import (Calculator, ColorBy, CornellBox, GetActiveViewOrCreate,
-                             SaveScreenshot, ShaftRadiosity, Show)
+                             Render, SaveScreenshot, ShaftRadiosity, Show)
 
 
 def main():
@@ -47,6 +47,7 @@ def main():
     view.CameraViewAngle = 39
     view.ViewSize = [args.size, args.size]
     path = os.path.join(args.output, "paraview_cornell.png")
+    Render(view)  # the pipeline runs here; the screenshot then shows a finished frame
     SaveScreenshot(path, view)
     print("wrote", path)
 

@@ -21,7 +21,9 @@ struct SolveState
   const ProgressCallback& progress;
   RadiosityResult& result;
   Clock::time_point start = Clock::now();
-  Clock::time_point lastReport = Clock::now();
+  // In the past, so that the first shot always reports: a caller's abort must work even
+  // on a solve shorter than the reporting interval.
+  Clock::time_point lastReport = Clock::now() - std::chrono::seconds(1);
   double lastRecorded = 2;
   int channels;
   std::size_t patches;
