@@ -41,14 +41,16 @@ def main():
     shown.Ambient = 1.0
     shown.Diffuse = 0.0
     view.OrientationAxesVisibility = 0
+    view.ViewSize = [args.size, args.size]
+    # The first render runs the pipeline and fits the camera to the data; the Cornell
+    # box's own camera (looking in through the open front) is set after it.
+    Render(view)
     view.CameraPosition = [278, 273, -800]
     view.CameraFocalPoint = [278, 273, 0]
     view.CameraViewUp = [0, 1, 0]
     view.CameraViewAngle = 39
-    view.ViewSize = [args.size, args.size]
     path = os.path.join(args.output, "paraview_cornell.png")
-    Render(view)  # the pipeline runs here; the screenshot then shows a finished frame
-    SaveScreenshot(path, view)
+    SaveScreenshot(path, view, ImageResolution=[args.size, args.size])
     print("wrote", path)
 
 
