@@ -58,8 +58,28 @@ struct SolveState
       return true;
     }
     lastReport = now;
+    return progress(logProgress(residual, tolerance));
+  }
+
+  // How far a residual has come from 1 towards the tolerance, on a log scale, in [0, 1].
+  static double logProgress(double residual, double tolerance)
+  {
     const double done = residual > 0 ? std::log(residual) / std::log(tolerance) : 1.0;
-    return progress(std::clamp(done, 0.0, 1.0));
+    return std::clamp(done, 0.0, 1.0);
+  }
+
+  // Radiosity before any light has moved: the emission, `channels` values per patch.
+  std::vector<double> emission() const
+  {
+    std::vector<double> e(patches * channels);
+    for (std::size_t i = 0; i < patches; ++i)
+    {
+      for (int c = 0; c < channels; ++c)
+      {
+        e[i * channels + c] = scene.patches()[i].emission[c];
+      }
+    }
+    return e;
   }
 
   double emittedPower() const
@@ -111,16 +131,9 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   const std::vector<Patch>& patches = scene.patches();
   std::vector<double>& B = result.radiosity;
   std::vector<double>& H = result.irradiance;
-  std::vector<double> unshot(n * ch);
-  B.assign(n * ch, 0);
+  B = st.emission();
+  std::vector<double> unshot = B;
   H.assign(n * ch, 0);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < ch; ++c)
-    {
-      B[i * ch + c] = unshot[i * ch + c] = patches[i].emission[c];
-    }
-  }
   const double emitted = st.emittedPower();
   auto unshotPower = [&](std::size_t i) {
     double p = 0;
@@ -244,14 +257,7 @@ void solveGathering(const Scene& scene, const Transport& transport,
     }
   }
   std::vector<double>& B = result.radiosity;
-  B.assign(n * ch, 0);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < ch; ++c)
-    {
-      B[i * ch + c] = patches[i].emission[c];
-    }
-  }
+  B = st.emission();
   const double emitted = st.emittedPower();
   const int limit = automaticLimit(scene, options, false);
   double residual = 1;
@@ -282,7 +288,7 @@ void solveGathering(const Scene& scene, const Transport& transport,
     ++sweep;
     residual = changed / emitted;
     st.record(sweep, residual, true);
-    if (progress && !progress(0.5 + 0.5 * std::clamp(std::log(std::max(residual, 1e-300)) / std::log(options.tolerance), 0.0, 1.0)))
+    if (progress && !progress(0.5 + 0.5 * SolveState::logProgress(residual, options.tolerance)))
     {
       result.aborted = true;
       return;
