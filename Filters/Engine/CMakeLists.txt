@@ -2,6 +2,8 @@
 add_library(ShaftRadiosityEngine STATIC
   Bvh.cxx
   CandidateList.cxx
+  ContourIntegral.cxx
+  ExactVisibility.cxx
   Executor.cxx
   FormFactor.cxx
   Radiosity.cxx

@@ -24,42 +24,48 @@ double edgeTerm(const Vec3& u, const Vec3& v, const Vec3& n)
 
 } // namespace
 
-double pointToTriangle(
-  const Vec3& p, const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& front)
+double pointToConvexPolygon(const Vec3& n, const Vec3* in, int count, const Vec3& front)
 {
-  if (dot(front, p - a) <= 0)
+  if (count < 3 || dot(front, in[0]) >= 0)
   {
     return 0; // behind the emitter: one-sided emitters send nothing backwards
   }
-  // Clip the triangle (relative to p) to the half-space dot(n, x) >= 0 (Sutherland-Hodgman;
-  // a triangle clipped by one plane has at most four corners).
-  const Vec3 in[3] = { a - p, b - p, c - p };
-  Vec3 poly[4];
-  int count = 0;
-  for (int i = 0; i < 3; ++i)
+  // Clip (relative to p, the origin) to the half-space dot(n, x) >= 0 (Sutherland-Hodgman;
+  // a convex polygon clipped by one plane gains at most one corner).
+  constexpr int MaxCorners = 64;
+  Vec3 poly[MaxCorners + 1];
+  int kept = 0;
+  for (int i = 0; i < count && kept < MaxCorners; ++i)
   {
     const Vec3& s = in[i];
-    const Vec3& e = in[(i + 1) % 3];
+    const Vec3& e = in[(i + 1) % count];
     const double ds = dot(n, s), de = dot(n, e);
     if (ds >= 0)
     {
-      poly[count++] = s;
+      poly[kept++] = s;
     }
     if ((ds >= 0) != (de >= 0))
     {
-      poly[count++] = s + (e - s) * (ds / (ds - de));
+      poly[kept++] = s + (e - s) * (ds / (ds - de));
     }
   }
-  if (count < 3)
+  if (kept < 3)
   {
     return 0;
   }
   double sum = 0;
-  for (int i = 0; i < count; ++i)
+  for (int i = 0; i < kept; ++i)
   {
-    sum += edgeTerm(poly[i], poly[(i + 1) % count], n);
+    sum += edgeTerm(poly[i], poly[(i + 1) % kept], n);
   }
   return std::fabs(sum) / (2 * Pi);
+}
+
+double pointToTriangle(
+  const Vec3& p, const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& front)
+{
+  const Vec3 in[3] = { a - p, b - p, c - p };
+  return pointToConvexPolygon(n, in, 3, front);
 }
 
 double diskFormFactor(const Vec3& p, const Vec3& n, const Vec3& q, const Vec3& nq, double sampleArea)

@@ -13,6 +13,11 @@ namespace sr
 double pointToTriangle(
   const Vec3& p, const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& front);
 
+/// The same for a planar convex polygon of `count` corners given relative to `p` (so
+/// that p is the origin), seen only from the front (`front`). The visible fragments of
+/// an occluded emitter (ExactVisibility) are such polygons.
+double pointToConvexPolygon(const Vec3& n, const Vec3* corners, int count, const Vec3& front);
+
 /// Wallace et al.'s disk approximation for one emitter sample at `q` (unit normal
 /// `nq`) standing for area `sampleArea`: cos_r cos_e A / (pi r^2 + A); zero when either
 /// side faces away.

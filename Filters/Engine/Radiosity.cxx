@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 namespace sr
 {
@@ -19,6 +20,10 @@ void VisibilityStats::add(const VisibilityStats& o)
   shaftsBuilt += o.shaftsBuilt;
   shaftsEmpty += o.shaftsEmpty;
   candidates += o.candidates;
+  pointEvaluations += o.pointEvaluations;
+  contourPairs += o.contourPairs;
+  pairsSubdivided += o.pairsSubdivided;
+  pairsAtDepthLimit += o.pairsAtDepthLimit;
   seconds += o.seconds;
 }
 
@@ -30,6 +35,17 @@ const char* toString(VisibilityMode mode)
     case VisibilityMode::AllObjects: return "AllObjects";
     case VisibilityMode::Hierarchy: return "Hierarchy";
     case VisibilityMode::Shaft: return "Shaft";
+  }
+  return "?";
+}
+
+const char* toString(SolverKind solver)
+{
+  switch (solver)
+  {
+    case SolverKind::ProgressiveRefinement: return "ProgressiveRefinement";
+    case SolverKind::Gathering: return "Gathering";
+    case SolverKind::Automatic: return "Automatic";
   }
   return "?";
 }
@@ -51,6 +67,14 @@ std::string checkOptions(const RadiosityOptions& o)
   {
     return "ConvergenceTolerance must lie in (0, 1)";
   }
+  if (!(o.targetError > 0 && o.targetError < 1))
+  {
+    return "TargetError must lie in (0, 1)";
+  }
+  if (o.maxSubdivision < 1 || o.maxSubdivision > 12)
+  {
+    return "maxSubdivision must lie in [1, 12]";
+  }
   if (o.maxIterations < 0)
   {
     return "MaxIterations must not be negative";
@@ -71,6 +95,41 @@ bool emitsAnything(const Scene& scene)
     }
   }
   return false;
+}
+
+// Automatic: the stored symmetric matrix (each pair once, conjugate gradients, exact
+// error propagation) wherever it fits the budget; progressive refinement beyond.
+SolverKind chooseSolver(const Scene& scene, const RadiosityOptions& options)
+{
+  const bool fits = storedMatrixBytes(scene.patches().size()) <= options.formFactorCacheBytes;
+  if (options.solver == SolverKind::ProgressiveRefinement || !fits)
+  {
+    return SolverKind::ProgressiveRefinement;
+  }
+  return SolverKind::Gathering;
+}
+
+void summarizeErrors(const Scene& scene, RadiosityResult& result)
+{
+  const int ch = scene.channels();
+  result.errorEstimate = 0;
+  for (std::size_t k = 0; k < result.radiosity.size(); ++k)
+  {
+    if (result.radiosity[k] > 0)
+    {
+      result.errorEstimate = std::max(result.errorEstimate, result.radiosityError[k] / result.radiosity[k]);
+    }
+    else if (result.radiosityError[k] > 0)
+    {
+      result.errorEstimate = std::numeric_limits<double>::infinity(); // cannot be bounded
+    }
+  }
+  result.closureError = 0;
+  for (const double sum : result.rowSum)
+  {
+    result.closureError = std::max(result.closureError, sum - 1);
+  }
+  (void)ch;
 }
 
 } // namespace
@@ -95,7 +154,14 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& optio
     return result;
   }
   const Transport transport(scene, options);
-  if (options.solver == SolverKind::Gathering)
+  result.solverUsed = chooseSolver(scene, options);
+  if (options.solver == SolverKind::Gathering && result.solverUsed != SolverKind::Gathering)
+  {
+    result.warnings.push_back("the gathering solver's matrix would need " +
+      std::to_string(double(storedMatrixBytes(scene.patches().size())) / 1048576.0) +
+      " MiB, more than the budget; solved by progressive refinement instead");
+  }
+  if (result.solverUsed == SolverKind::Gathering)
   {
     solveGathering(scene, transport, options, executor, progress, result);
   }
@@ -118,7 +184,10 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& optio
   {
     result.radiosity.clear();
     result.irradiance.clear();
+    result.radiosityError.clear();
+    return result;
   }
+  summarizeErrors(scene, result);
   return result;
 }
 

@@ -2,6 +2,7 @@
 
 #include "Scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sr
@@ -73,6 +74,41 @@ double radicalInverse2(unsigned k)
 }
 
 } // namespace
+
+QuadratureRule quadratureRule(int perTriangle)
+{
+  const Rule r = ruleFor(perTriangle);
+  return { r.count, r.points };
+}
+
+std::vector<EmitterCell> emitterCells(const Scene& scene, int patch, int atLeast)
+{
+  const Patch& pa = scene.patches()[patch];
+  const int perTriangle = (std::max(atLeast, 1) + pa.triangleCount - 1) / pa.triangleCount;
+  const int m = static_cast<int>(std::ceil(std::sqrt(double(perTriangle)) - 1e-9));
+  std::vector<EmitterCell> out;
+  out.reserve(static_cast<std::size_t>(pa.triangleCount) * m * m);
+  for (int t = pa.firstTriangle; t < pa.firstTriangle + pa.triangleCount; ++t)
+  {
+    const Vec3 a = scene.vertex(t, 0), u = (scene.vertex(t, 1) - a) / m, v = (scene.vertex(t, 2) - a) / m;
+    auto at = [&](int i, int j) { return a + u * i + v * j; };
+    auto add = [&](const Vec3& p, const Vec3& q, const Vec3& r) {
+      out.push_back({ p, q, r, (p + q + r) / 3.0 });
+    };
+    for (int i = 0; i < m; ++i)
+    {
+      for (int j = 0; j + i < m; ++j)
+      {
+        add(at(i, j), at(i + 1, j), at(i, j + 1));
+        if (i + j + 1 < m)
+        {
+          add(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+        }
+      }
+    }
+  }
+  return out;
+}
 
 bool isSupportedReceiverSampleCount(int n)
 {

@@ -26,6 +26,25 @@ std::vector<SamplePoint> receiverSamplePoints(const Scene& scene, int patch, int
 /// weighted 1/count.
 std::vector<SamplePoint> emitterSamples(const Scene& scene, int patch, int count);
 
+/// One cell of an emitter split into equal sub-triangles, with its centre (the target
+/// of the cell's shadow ray in the Sampled estimator).
+struct EmitterCell
+{
+  Vec3 a, b, c, centre;
+};
+
+/// The emitter's triangles each split into m x m equal sub-triangles, m the smallest with
+/// at least `atLeast` cells in all.
+std::vector<EmitterCell> emitterCells(const Scene& scene, int patch, int atLeast);
+
+/// The quadrature rule of `perTriangle` points (barycentric a, b, c and weight).
+struct QuadratureRule
+{
+  int count = 0;
+  const double (*points)[4] = nullptr;
+};
+QuadratureRule quadratureRule(int perTriangle);
+
 /// True when `perTriangle` is a supported quadrature size.
 bool isSupportedReceiverSampleCount(int perTriangle);
 

@@ -1,5 +1,6 @@
 #include "Scenes.h"
 
+#include <algorithm>
 #include <random>
 
 namespace sr
@@ -152,6 +153,29 @@ SceneInput clutteredRoom(int boxes, int n, unsigned seed)
     const Vec3 corner(pos(rng), height(rng), pos(rng));
     const Vec3 extent(size(rng), size(rng), size(rng));
     appendBox(s, corner, corner + extent, &black, &boxR);
+  }
+  return s;
+}
+
+SceneInput clutteredFurnace(
+  double reflectance, double floorGap, int boxes, int subdivisions, unsigned seed)
+{
+  SceneInput s;
+  const double e[1] = { 1.0 };
+  const double r[1] = { reflectance };
+  appendBoxFaces(s, { 0, 0, 0 }, { 1, 1, 1 }, subdivisions, true, e, r);
+  // One box per cell of a 4 x 4 grid over the floor, so that no two overlap.
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < std::min(boxes, 16); ++k)
+  {
+    const int cell = (k * 7) % 16;
+    const double cx = 0.125 + 0.25 * (cell % 4), cy = 0.125 + 0.25 * (cell / 4);
+    const double half = 0.04 + 0.05 * unit(rng);
+    const double height = 0.08 + 0.15 * unit(rng);
+    const double z0 = k % 2 == 0 ? floorGap : 0.2 + 0.4 * unit(rng);
+    appendBoxFaces(s, { cx - half, cy - half, z0 }, { cx + half, cy + half, z0 + height }, 1,
+      false, e, r);
   }
   return s;
 }

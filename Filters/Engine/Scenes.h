@@ -17,6 +17,14 @@ SceneInput cornellBox(int subdivisions = 8);
 /// `boxes` small boxes (0.1 to 0.5 m) at pseudo-random positions from `seed`.
 SceneInput clutteredRoom(int boxes = 200, int subdivisions = 8, unsigned seed = 1);
 
+/// The closed cluttered white furnace: a unit cube room, `subdivisions` x `subdivisions`
+/// quads per wall facing in, holding `boxes` (at most 16) non-overlapping boxes of one
+/// quad per face facing out; every other box rests `floorGap` above the floor, the rest
+/// float. Every patch emits 1 and reflects `reflectance`, so the exact radiosity is
+/// 1 / (1 - reflectance) everywhere, whatever the occlusion.
+SceneInput clutteredFurnace(double reflectance, double floorGap = 0.01, int boxes = 10,
+  int subdivisions = 6, unsigned seed = 7);
+
 /// Appends an axis-aligned box's six outward-facing quads (no points shared with others).
 void appendBox(SceneInput& scene, const Vec3& lo, const Vec3& hi, const double* emission,
   const double* reflectance, bool inward = false);

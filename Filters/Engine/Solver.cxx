@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <mutex>
 
 namespace sr
 {
@@ -119,6 +121,77 @@ int automaticLimit(const Scene& scene, const RadiosityOptions& options, bool per
   return static_cast<int>(std::min(limit, 2.0e9));
 }
 
+// The progressive solve's error: what the form-factor errors of the rows that shot
+// (s_j = rho_j sum_i dF(j -> i) B_i) and one more shot of everything unshot could still
+// move, carried through the transport by the uniform bound max / (1 - rho max): the rows
+// are not all known, so the exact propagation is not available here.
+void progressiveErrorEstimate(const Scene& scene,
+  const std::vector<std::unique_ptr<std::vector<float>>>& rows,
+  const std::vector<std::unique_ptr<std::vector<float>>>& errors,
+  const std::vector<double>& unshot, bool allCached, RadiosityResult& result)
+{
+  const std::vector<Patch>& patches = scene.patches();
+  const std::size_t n = patches.size();
+  const int ch = scene.channels();
+  const std::vector<double>& B = result.radiosity;
+  result.rowSum.assign(n, -1.0);
+  result.rowSumError.assign(n, -1.0);
+  std::vector<double> q(n * ch, 0.0);
+  double rhoMax = 0;
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    for (int c = 0; c < ch; ++c)
+    {
+      rhoMax = std::max(rhoMax, patches[j].reflectance[c]);
+    }
+  }
+  std::vector<double> maxUnshot(ch, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < ch; ++c)
+    {
+      maxUnshot[c] = std::max(maxUnshot[c], std::fabs(unshot[i * ch + c]));
+    }
+    if (!rows[i])
+    {
+      continue;
+    }
+    double sum = 0, sumError = 0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const double a = patches[j].area / patches[i].area;
+      sum += a * (*rows[i])[j];
+      sumError += a * (*errors[i])[j];
+      for (int c = 0; c < ch; ++c)
+      {
+        q[j * ch + c] += patches[j].reflectance[c] * (*errors[i])[j] * B[i * ch + c];
+      }
+    }
+    result.rowSum[i] = sum;
+    result.rowSumError[i] = sumError;
+  }
+  std::vector<double> worst(ch, 0.0);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    for (int c = 0; c < ch; ++c)
+    {
+      q[j * ch + c] += patches[j].reflectance[c] * maxUnshot[c];
+      worst[c] = std::max(worst[c], q[j * ch + c]);
+    }
+  }
+  result.radiosityError.assign(n * ch, 0.0);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    for (int c = 0; c < ch; ++c)
+    {
+      result.radiosityError[j * ch + c] =
+        q[j * ch + c] + patches[j].reflectance[c] * worst[c] / (1 - std::min(rhoMax, 1 - 1e-12));
+    }
+  }
+  result.errorEstimateIsUniformBound = true;
+  (void)allCached;
+}
+
 } // namespace
 
 void solveProgressive(const Scene& scene, const Transport& transport,
@@ -143,9 +216,10 @@ void solveProgressive(const Scene& scene, const Transport& transport,
     }
     return p * patches[i].area;
   };
-  std::vector<std::unique_ptr<std::vector<float>>> cache(n);
+  std::vector<std::unique_ptr<std::vector<float>>> cache(n), errorCache(n);
   std::size_t cachedBytes = 0;
-  std::vector<float> scratch;
+  std::vector<float> scratch, scratchError;
+  bool allCached = true;
   const int limit = automaticLimit(scene, options, true);
   double residual = 1;
   int step = 0;
@@ -172,17 +246,20 @@ void solveProgressive(const Scene& scene, const Transport& transport,
     const std::vector<float>* row = cache[shooter].get();
     if (!row)
     {
-      transport.formFactorsTo(static_cast<int>(shooter), scratch, result.visibility, executor);
-      const std::size_t bytes = scratch.size() * sizeof(float);
+      transport.formFactorsTo(
+        static_cast<int>(shooter), scratch, scratchError, result.visibility, executor);
+      const std::size_t bytes = 2 * scratch.size() * sizeof(float);
       if (cachedBytes + bytes <= options.formFactorCacheBytes)
       {
         cache[shooter] = std::make_unique<std::vector<float>>(scratch);
+        errorCache[shooter] = std::make_unique<std::vector<float>>(scratchError);
         cachedBytes += bytes;
         row = cache[shooter].get();
       }
       else
       {
         row = &scratch;
+        allCached = false;
       }
     }
     // Shoot: every receiver j gains F(j -> i) * unshot_i of irradiance.
@@ -223,6 +300,193 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   result.iterations = step;
   result.residual = residual;
   st.record(step, residual, true);
+  progressiveErrorEstimate(scene, cache, errorCache, unshot, allCached, result);
+}
+
+namespace
+{
+
+// The stored transport of the gathering solver: G[i * n + j] = A_i F(i -> j), symmetric by
+// reciprocity (one integral per unordered pair), and its error estimate likewise.
+struct StoredMatrix
+{
+  std::size_t n = 0;
+  std::vector<float> G, error;
+};
+
+// Row order that balances contiguous chunks: 0, n-1, 1, n-2, ... (row i has n-1-i pairs).
+std::size_t balancedRow(std::size_t k, std::size_t n)
+{
+  return k % 2 == 0 ? k / 2 : n - 1 - k / 2;
+}
+
+bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Executor& executor,
+  const ProgressCallback& progress, RadiosityResult& result, StoredMatrix& m)
+{
+  const std::size_t n = scene.patches().size();
+  m.n = n;
+  m.G.assign(n * n, 0.0f);
+  m.error.assign(n * n, 0.0f);
+  const std::size_t block = std::max<std::size_t>(1, std::min<std::size_t>(n, 64));
+  std::mutex merge;
+  for (std::size_t first = 0; first < n; first += block)
+  {
+    const std::size_t count = std::min(block, n - first);
+    executor.parallelFor(count, [&](std::size_t begin, std::size_t end) {
+      VisibilityStats local;
+      PairScratch scratch;
+      for (std::size_t k = first + begin; k < first + end; ++k)
+      {
+        const std::size_t i = balancedRow(k, n);
+        const double area = scene.patches()[i].area;
+        for (std::size_t j = i + 1; j < n; ++j)
+        {
+          const PairFactor f =
+            transport.pairFormFactor(static_cast<int>(j), static_cast<int>(i), scratch, local);
+          const float g = static_cast<float>(area * f.value);
+          const float e = static_cast<float>(area * f.error);
+          m.G[i * n + j] = m.G[j * n + i] = g;
+          m.error[i * n + j] = m.error[j * n + i] = e;
+        }
+      }
+      std::lock_guard<std::mutex> lock(merge);
+      result.visibility.add(local);
+    });
+    if (progress && !progress(0.5 * double(first + count) / double(n)))
+    {
+      result.aborted = true;
+      return false;
+    }
+  }
+  return true;
+}
+
+// Solves (D - G_UU) x = b by conjugate gradients with the Jacobi preconditioner, where
+// D = A / rho and U the patches of non-zero reflectance (the others are fixed at their
+// emission and enter b). The matrix is symmetric, and positive definite while rows sum
+// to at most 1 < 1 / rho, so CG converges in about sqrt(1 / (1 - rho)) steps where
+// Jacobi or Gauss-Seidel need 1 / (1 - rho).
+struct SymmetricSystem
+{
+  const StoredMatrix& m;
+  std::vector<double> diagonal; ///< A_i / rho_i, 0 outside U
+  std::vector<char> unknown;
+
+  void apply(const std::vector<double>& x, std::vector<double>& y) const
+  {
+    const std::size_t n = m.n;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (!unknown[i])
+      {
+        y[i] = 0;
+        continue;
+      }
+      const float* row = &m.G[i * n];
+      double s = 0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        s += double(row[j]) * x[j];
+      }
+      y[i] = diagonal[i] * x[i] - s;
+    }
+  }
+};
+
+// Returns the iterations taken; x holds the start on entry (0 outside U).
+int conjugateGradients(const SymmetricSystem& sys, const std::vector<double>& b,
+  std::vector<double>& x, int limit, const std::function<bool(int, const std::vector<double>&)>& done)
+{
+  const std::size_t n = sys.m.n;
+  std::vector<double> r(n), z(n), p(n), q(n);
+  sys.apply(x, q);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    r[i] = sys.unknown[i] ? b[i] - q[i] : 0;
+    z[i] = sys.unknown[i] ? r[i] / sys.diagonal[i] : 0;
+  }
+  p = z;
+  double rz = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    rz += r[i] * z[i];
+  }
+  int it = 0;
+  while (it < limit && !done(it, r))
+  {
+    sys.apply(p, q);
+    double pq = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      pq += p[i] * q[i];
+    }
+    if (!(pq > 0))
+    {
+      break; // not positive definite (rows summing above 1 / rho): stop where we are
+    }
+    const double alpha = rz / pq;
+    double rzNext = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      x[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+      z[i] = sys.unknown[i] ? r[i] / sys.diagonal[i] : 0;
+      rzNext += r[i] * z[i];
+    }
+    const double beta = rzNext / rz;
+    rz = rzNext;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      p[i] = z[i] + beta * p[i];
+    }
+    ++it;
+  }
+  return it;
+}
+
+// The radiosity residual R_i = E_i + rho_i sum_j F_ij B_j - B_i of one channel.
+std::vector<double> radiosityResidual(const Scene& scene, const StoredMatrix& m,
+  const std::vector<double>& B, int c)
+{
+  const std::size_t n = m.n;
+  const std::vector<Patch>& patches = scene.patches();
+  std::vector<double> R(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const float* row = &m.G[i * n];
+    double s = 0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      s += double(row[j]) * B[j];
+    }
+    R[i] = patches[i].emission[c] + patches[i].reflectance[c] * s / patches[i].area - B[i];
+  }
+  return R;
+}
+
+int cgLimit(const Scene& scene, const RadiosityOptions& options)
+{
+  if (options.maxIterations > 0)
+  {
+    return options.maxIterations;
+  }
+  double rhoMax = 0;
+  for (const Patch& p : scene.patches())
+  {
+    for (int c = 0; c < scene.channels(); ++c)
+    {
+      rhoMax = std::max(rhoMax, p.reflectance[c]);
+    }
+  }
+  const double kappa = (1 + rhoMax) / std::max(1 - rhoMax, 1e-12);
+  return static_cast<int>(std::min(1e6, 100 + 4 * std::sqrt(kappa) * std::log(2 / options.tolerance)));
+}
+
+} // namespace
+
+std::size_t storedMatrixBytes(std::size_t patches)
+{
+  return 2 * patches * patches * sizeof(float);
 }
 
 void solveGathering(const Scene& scene, const Transport& transport,
@@ -233,78 +497,121 @@ void solveGathering(const Scene& scene, const Transport& transport,
   const std::size_t n = st.patches;
   const int ch = st.channels;
   const std::vector<Patch>& patches = scene.patches();
-  const double bytes = double(n) * double(n) * sizeof(float);
-  if (bytes > double(options.formFactorCacheBytes))
+  StoredMatrix m;
+  if (!buildStoredMatrix(scene, transport, executor, progress, result, m))
   {
-    result.error = "the form-factor matrix would need " + std::to_string(bytes / 1048576.0) +
-      " MiB, more than the cache budget; use progressive refinement for this scene";
     return;
   }
-  // F[j * n + i] = F(j -> i): one gathering sweep reads row j contiguously.
-  std::vector<float> F(n * n);
-  std::vector<float> column;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    transport.formFactorsTo(static_cast<int>(i), column, result.visibility, executor);
-    for (std::size_t j = 0; j < n; ++j)
-    {
-      F[j * n + i] = column[j];
-    }
-    if (progress && !progress(0.5 * double(i + 1) / double(n)))
-    {
-      result.aborted = true;
-      return;
-    }
-  }
-  std::vector<double>& B = result.radiosity;
-  B = st.emission();
   const double emitted = st.emittedPower();
-  const int limit = automaticLimit(scene, options, false);
-  double residual = 1;
-  int sweep = 0;
-  st.record(0, residual, true);
-  // Irradiance of patch j in channel c: sum_i F(j -> i) B_i, from the current B.
-  auto gather = [&](std::size_t j, int c) {
-    double gathered = 0;
+  result.radiosity.assign(n * ch, 0.0);
+  result.irradiance.assign(n * ch, 0.0);
+  result.radiosityError.assign(n * ch, 0.0);
+  const int limit = cgLimit(scene, options);
+  int total = 0;
+  double residual = 0;
+  st.record(0, 1.0, true);
+  for (int c = 0; c < ch; ++c)
+  {
+    SymmetricSystem sys{ m, std::vector<double>(n, 0.0), std::vector<char>(n, 0) };
+    std::vector<double> x(n, 0.0), b(n, 0.0);
     for (std::size_t i = 0; i < n; ++i)
     {
-      gathered += double(F[j * n + i]) * B[i * ch + c];
+      const double rho = patches[i].reflectance[c];
+      sys.unknown[i] = rho > 0;
+      sys.diagonal[i] = rho > 0 ? patches[i].area / rho : 0;
     }
-    return gathered;
-  };
-  while (residual > options.tolerance && sweep < limit)
-  {
-    double changed = 0;
-    for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < n; ++i)
     {
-      for (int c = 0; c < ch; ++c)
+      if (!sys.unknown[i])
       {
-        const double gathered = gather(j, c);
-        const double updated = patches[j].emission[c] + patches[j].reflectance[c] * gathered;
-        changed += patches[j].area * std::fabs(updated - B[j * ch + c]);
-        B[j * ch + c] = updated;
+        continue;
       }
+      double fixed = 0; // light from the patches that do not reflect: known
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        fixed += sys.unknown[k] ? 0.0 : double(m.G[i * n + k]) * patches[k].emission[c];
+      }
+      b[i] = sys.diagonal[i] * patches[i].emission[c] + fixed;
+      x[i] = patches[i].emission[c];
     }
-    ++sweep;
-    residual = changed / emitted;
-    st.record(sweep, residual, true);
-    if (progress && !progress(0.5 + 0.5 * SolveState::logProgress(residual, options.tolerance)))
+    // Stop on the power of the radiosity residual, rho_i |r_i| = A_i |R_i|.
+    const auto converged = [&](int it, const std::vector<double>& r) {
+      double p = 0;
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        p += sys.unknown[i] ? std::fabs(r[i]) * patches[i].reflectance[c] : 0.0;
+      }
+      const double rel = emitted > 0 ? p / emitted : 0;
+      st.record(total + it, rel, true);
+      if (progress && !progress(0.5 + 0.5 * (c + SolveState::logProgress(rel, options.tolerance)) / ch))
+      {
+        result.aborted = true;
+        return true;
+      }
+      return rel <= options.tolerance / ch;
+    };
+    total += conjugateGradients(sys, b, x, limit, converged);
+    if (result.aborted)
     {
-      result.aborted = true;
       return;
     }
-  }
-  std::vector<double>& H = result.irradiance;
-  H.assign(n * ch, 0);
-  for (std::size_t j = 0; j < n; ++j)
-  {
-    for (int c = 0; c < ch; ++c)
+    for (std::size_t i = 0; i < n; ++i)
     {
-      H[j * ch + c] = gather(j, c);
+      result.radiosity[i * ch + c] = sys.unknown[i] ? x[i] : patches[i].emission[c];
+    }
+    std::vector<double> B(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      B[i] = result.radiosity[i * ch + c];
+    }
+    const std::vector<double> R = radiosityResidual(scene, m, B, c);
+    // Error: (I - rho F) e = |R| + rho |dF| B, in the same symmetric form, solved the same
+    // way (a nonnegative right side: every term of the Neumann series adds).
+    std::vector<double> s(n, 0.0), e(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      result.irradiance[i * ch + c] = 0;
+      double gathered = 0, spread = 0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        gathered += double(m.G[i * n + j]) * B[j];
+        spread += double(m.error[i * n + j]) * std::fabs(B[j]);
+      }
+      result.irradiance[i * ch + c] = gathered / patches[i].area;
+      residual += patches[i].area * std::fabs(R[i]);
+      s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R[i]) + spread : 0;
+    }
+    conjugateGradients(sys, s, e, limit, [&](int, const std::vector<double>& r) {
+      double rr = 0, ss = 0;
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        rr += std::fabs(r[i]);
+        ss += std::fabs(s[i]);
+      }
+      return rr <= 1e-3 * ss;
+    });
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      // The error solve itself stops 0.1% short: add that much back.
+      result.radiosityError[i * ch + c] = sys.unknown[i] ? 1.001 * std::max(e[i], 0.0) : 0;
     }
   }
-  result.iterations = sweep;
-  result.residual = residual;
+  result.rowSum.assign(n, 0.0);
+  result.rowSumError.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    double sum = 0, err = 0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      sum += m.G[i * n + j];
+      err += m.error[i * n + j];
+    }
+    result.rowSum[i] = sum / patches[i].area;
+    result.rowSumError[i] = err / patches[i].area;
+  }
+  result.iterations = total;
+  result.residual = emitted > 0 ? residual / emitted : 0;
+  st.record(total, result.residual, true);
 }
 
 } // namespace sr

@@ -1,11 +1,15 @@
 // Solver: the two radiosity solutions over Transport's form factors.
 #pragma once
 
-#include "Radiosity.h"
+#include "RadiosityTypes.h"
+#include "Scene.h"
+
+#include <cstddef>
 
 namespace sr
 {
 
+class Executor;
 class Transport;
 
 /// Progressive refinement (Cohen et al. 1988): shoot the patch with the most unshot power
@@ -15,10 +19,15 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
   RadiosityResult& result);
 
-/// Gathering: Gauss-Seidel sweeps B_j = E_j + rho_j sum_i F_ji B_i on the stored matrix,
-/// until the power changed by one sweep, relative to the emitted power, is below tolerance.
+/// Gathering: every unordered pair once into the stored symmetric matrix A_i F_ij, then
+/// per channel preconditioned conjugate gradients on (A / rho - A F) B = A E / rho until
+/// the residual power, relative to the emitted power, is below the tolerance. The same
+/// system, with the form-factor errors on the right, gives each patch's error estimate.
 void solveGathering(const Scene& scene, const Transport& transport,
   const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
   RadiosityResult& result);
+
+/// Bytes the gathering solver's stored matrix (values and errors) takes for `patches`.
+std::size_t storedMatrixBytes(std::size_t patches);
 
 } // namespace sr

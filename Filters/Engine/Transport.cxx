@@ -1,10 +1,13 @@
 #include "Transport.h"
 
+#include "ContourIntegral.h"
 #include "Executor.h"
 #include "FormFactor.h"
 #include "ShadowRay.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <mutex>
 
 namespace sr
@@ -19,46 +22,97 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Form factor from point p (normal n) to the whole emitter patch, unoccluded.
-double pointToPatch(const Scene& scene, const Patch& emitter, const Vec3& p, const Vec3& n)
+double maxReflectance(const Scene& scene)
 {
-  double f = 0;
-  for (int t = emitter.firstTriangle; t < emitter.firstTriangle + emitter.triangleCount; ++t)
+  double rho = 0;
+  for (const Patch& p : scene.patches())
   {
-    f += pointToTriangle(p, n, scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2), emitter.normal);
+    for (int c = 0; c < scene.channels(); ++c)
+    {
+      rho = std::max(rho, p.reflectance[c]);
+    }
   }
-  return f;
+  return rho;
+}
+
+// Every triangle below a hierarchy node.
+void appendTriangles(const Bvh& bvh, int node, std::vector<int>& out)
+{
+  const BvhNode& n = bvh.nodes()[node];
+  if (n.isLeaf())
+  {
+    for (int k = n.first; k < n.first + n.count; ++k)
+    {
+      out.push_back(bvh.triangleOrder()[k]);
+    }
+    return;
+  }
+  appendTriangles(bvh, n.first, out);
+  appendTriangles(bvh, n.first + 1, out);
 }
 
 } // namespace
 
+/// One unordered pair as integrated: points of `integrated` against patch `target`.
+struct Transport::Pair
+{
+  int integrated = -1;
+  int target = -1;
+  const Patch* from = nullptr; ///< the integrated side
+  const Patch* to = nullptr;   ///< the target side
+  bool unblocked = false;      ///< empty shaft (or no visibility): exact without blockers
+};
+
 Transport::Transport(const Scene& scene, const RadiosityOptions& options)
   : TheScene(scene)
   , Options(options)
+  , Rule(quadratureRule(options.receiverSamples))
 {
   Hierarchy.build(scene);
+  // A relative error t on every form factor moves a radiosity by up to t / (1 - rho):
+  // in a closed white scene every row's error adds up in the same direction.
+  PairTolerance = options.targetError * std::clamp(1.0 - maxReflectance(scene), 1e-2, 1.0);
   const int n = static_cast<int>(scene.patches().size());
-  ReceiverPoints.resize(n);
-  EmitterPoints.resize(n);
-  for (int p = 0; p < n; ++p)
+  if (options.kernel == FormFactorKernel::Disk)
   {
-    ReceiverPoints[p] = receiverSamplePoints(scene, p, options.receiverSamples);
-    EmitterPoints[p] = emitterSamples(scene, p, options.emitterSamples);
+    DiskSamples.resize(n);
+    for (int p = 0; p < n; ++p)
+    {
+      DiskSamples[p] = emitterSamples(scene, p, options.emitterSamples);
+    }
+  }
+  else if (options.estimator == VisibilityEstimator::Sampled)
+  {
+    Cells.resize(n);
+    for (int p = 0; p < n; ++p)
+    {
+      Cells[p] = emitterCells(scene, p, options.emitterSamples);
+    }
   }
 }
 
-bool Transport::backFacing(int emitter, int receiver) const
+int Transport::integratedSide(int a, int b) const
+{
+  const double areaA = TheScene.patches()[a].area, areaB = TheScene.patches()[b].area;
+  if (areaA != areaB)
+  {
+    return areaA < areaB ? a : b;
+  }
+  return std::min(a, b);
+}
+
+bool Transport::backFacing(const Scene& scene, int a, int b)
 {
   // Back-facing (or coplanar) when one patch lies wholly on or behind the other's plane:
   // then no point of one sees the front of the other and no energy moves. The corners
   // tested are the patch's own vertices: a tilted patch's box sticks out of its plane.
-  const double eps = TheScene.selfHitOffset();
+  const double eps = scene.selfHitOffset();
   auto behind = [&](const Patch& plane, const Patch& other) {
     for (int t = other.firstTriangle; t < other.firstTriangle + other.triangleCount; ++t)
     {
       for (int c = 0; c < 3; ++c)
       {
-        if (dot(plane.normal, TheScene.vertex(t, c) - plane.centroid) > eps)
+        if (dot(plane.normal, scene.vertex(t, c) - plane.centroid) > eps)
         {
           return false;
         }
@@ -66,110 +120,295 @@ bool Transport::backFacing(int emitter, int receiver) const
     }
     return true;
   };
-  const Patch& e = TheScene.patches()[emitter];
-  const Patch& r = TheScene.patches()[receiver];
-  return behind(e, r) || behind(r, e);
+  const Patch& pa = scene.patches()[a];
+  const Patch& pb = scene.patches()[b];
+  return behind(pa, pb) || behind(pb, pa);
 }
 
 bool Transport::occluded(
-  const Vec3& from, const Vec3& to, int emitter, int receiver, CandidateList& list) const
+  const Vec3& from, const Vec3& to, const Pair& pair, PairScratch& scratch) const
 {
-  const ShadowSegment s = makeShadowSegment(from, TheScene.patches()[receiver].normal, to,
-    TheScene.patches()[emitter].normal, TheScene.selfHitOffset(), emitter, receiver);
+  const ShadowSegment s = makeShadowSegment(from, pair.from->normal, to, pair.to->normal,
+    TheScene.selfHitOffset(), pair.target, pair.integrated);
   switch (Options.visibility)
   {
-    case VisibilityMode::None: return false;
     case VisibilityMode::AllObjects: return occludedByAllObjects(TheScene, s);
     case VisibilityMode::Hierarchy: return occludedByHierarchy(TheScene, Hierarchy, s);
-    case VisibilityMode::Shaft: return occludedByCandidates(TheScene, Hierarchy, list, s);
+    default: return occludedByCandidates(TheScene, Hierarchy, scratch.list, s);
   }
-  return false;
 }
 
-double Transport::pairFormFactor(
-  int emitter, int receiver, CandidateList& list, VisibilityStats& stats) const
+void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const
+{
+  scratch.list.clear();
+  scratch.blockers.clear();
+  const bool exact = Options.kernel == FormFactorKernel::PointToPolygon &&
+    Options.estimator == VisibilityEstimator::Exact;
+  if (Options.visibility == VisibilityMode::None)
+  {
+    pair.unblocked = true;
+    return;
+  }
+  if (exact && Options.visibility == VisibilityMode::AllObjects)
+  {
+    // The naive reference: every other triangle is a blocker.
+    for (int t = 0; t < static_cast<int>(TheScene.triangles().size()); ++t)
+    {
+      const int patch = TheScene.triangles()[t].patch;
+      if (patch != pair.integrated && patch != pair.target)
+      {
+        scratch.blockers.push_back(t);
+      }
+    }
+    pair.unblocked = scratch.blockers.empty();
+    return;
+  }
+  if (!exact && Options.visibility != VisibilityMode::Shaft)
+  {
+    return; // rays from the root or against everything: no shaft to build
+  }
+  // The shaft always runs from the target (emitter side) to the integrated side, so a
+  // pair gets the same list whichever direction asked for it.
+  const Shaft shaft = formPatchShaft(*pair.to, *pair.from, TheScene.selfHitOffset());
+  buildCandidateList(shaft, Hierarchy, TheScene, pair.target, pair.integrated, scratch.list);
+  ++stats.shaftsBuilt;
+  stats.candidates += static_cast<std::int64_t>(scratch.list.size());
+  if (scratch.list.empty())
+  {
+    ++stats.shaftsEmpty;
+    pair.unblocked = true;
+    return;
+  }
+  if (exact)
+  {
+    for (const Candidate& c : scratch.list)
+    {
+      if (c.kind == Candidate::Object)
+      {
+        scratch.blockers.push_back(c.index);
+      }
+      else
+      {
+        appendTriangles(Hierarchy, c.index, scratch.blockers);
+      }
+    }
+    dropTouchingBlockers(pair, scratch.blockers);
+    pair.unblocked = scratch.blockers.empty();
+  }
+}
+
+void Transport::dropTouchingBlockers(const Pair& pair, std::vector<int>& blockers) const
+{
+  // Touching a shaft is not blocking it: a triangle wholly on or behind either patch's
+  // plane (a neighbour on an adjacent wall, a box side standing on the receiver) cannot
+  // meet a segment between the two fronts. Proven per triangle, exactly.
+  const double eps = TheScene.selfHitOffset();
+  auto behind = [&](const Patch& p, int t) {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (dot(p.normal, TheScene.vertex(t, c) - p.centroid) > eps)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::size_t kept = 0;
+  for (const int t : blockers)
+  {
+    if (!behind(*pair.from, t) && !behind(*pair.to, t))
+    {
+      blockers[kept++] = t;
+    }
+  }
+  blockers.resize(kept);
+}
+
+double Transport::pointFactor(
+  const Pair& pair, const Vec3& x, PairScratch& scratch, VisibilityStats& stats) const
+{
+  ++stats.pointEvaluations;
+  const Vec3& n = pair.from->normal;
+  const Patch& e = *pair.to;
+  if (Options.kernel == FormFactorKernel::Disk)
+  {
+    // The disk approximation (an approximation: it converges to the disk kernel's value).
+    double f = 0;
+    for (const SamplePoint& q : DiskSamples[pair.target])
+    {
+      const double term = diskFormFactor(x, n, q.position, e.normal, e.area * q.weight);
+      if (term > 0 && !(pair.unblocked ? false : (++stats.raysCast, occluded(x, q.position, pair, scratch))))
+      {
+        f += term;
+      }
+    }
+    return f;
+  }
+  if (Options.estimator == VisibilityEstimator::Sampled)
+  {
+    // Each visible cell counts with its own exact factor: consistent as cells shrink.
+    double f = 0;
+    for (const EmitterCell& cell : Cells[pair.target])
+    {
+      const double term = pointToTriangle(x, n, cell.a, cell.b, cell.c, e.normal);
+      if (term > 0 && (pair.unblocked || Options.visibility == VisibilityMode::None ||
+                        (++stats.raysCast, !occluded(x, cell.centre, pair, scratch))))
+      {
+        f += term;
+      }
+    }
+    return f;
+  }
+  if (pair.unblocked)
+  {
+    return pointToPatch(TheScene, pair.target, x, n);
+  }
+  return visiblePointToPatch(
+    TheScene, pair.target, x, n, scratch.blockers, TheScene.selfHitOffset(), scratch.clip);
+}
+
+double Transport::ruleEstimate(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
+  PairScratch& scratch, VisibilityStats& stats) const
+{
+  double sum = 0;
+  for (int k = 0; k < Rule.count; ++k)
+  {
+    const double* w = Rule.points[k];
+    sum += w[3] * pointFactor(pair, a * w[0] + b * w[1] + c * w[2], scratch, stats);
+  }
+  return sum;
+}
+
+PairFactor Transport::integrateTriangle(const Pair& pair, const Vec3& a, const Vec3& b,
+  const Vec3& c, double coarse, double tolerance, int depth, PairScratch& scratch,
+  VisibilityStats& stats) const
+{
+  // The four halves (midpoint subdivision), each with its own rule estimate; their mean
+  // is the finer estimate. Its error is estimated from the difference to `coarse` as by
+  // Richardson: an error falling with h^2 (a penumbra's kink, a contact's logarithm) is
+  // a third of the difference, a smooth one (h^3 for the degree-2 rule) a seventh; the
+  // third is kept, the safe side.
+  const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
+  const Vec3 child[4][3] = { { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
+  double part[4];
+  double fine = 0;
+  for (int k = 0; k < 4; ++k)
+  {
+    part[k] = ruleEstimate(pair, child[k][0], child[k][1], child[k][2], scratch, stats);
+    fine += 0.25 * part[k];
+  }
+  const double error = std::fabs(fine - coarse) / (pair.unblocked ? 3.0 : 1.0);
+  // Where blockers are, at least two levels: a shadow smaller than the first points'
+  // spacing would otherwise go unseen by both estimates.
+  const int minimum = pair.unblocked ? 1 : 2;
+  if ((error <= tolerance && depth >= minimum) || depth >= Options.maxSubdivision)
+  {
+    if (error > tolerance)
+    {
+      ++stats.pairsAtDepthLimit; // counted once per unrefined triangle; see pairFormFactor
+    }
+    return { fine, error };
+  }
+  PairFactor sum;
+  for (int k = 0; k < 4; ++k)
+  {
+    const PairFactor p = integrateTriangle(pair, child[k][0], child[k][1], child[k][2], part[k],
+      tolerance, depth + 1, scratch, stats);
+    sum.value += 0.25 * p.value;
+    sum.error += 0.25 * p.error;
+  }
+  return sum;
+}
+
+PairFactor Transport::pairFormFactor(
+  int emitter, int receiver, PairScratch& scratch, VisibilityStats& stats) const
 {
   if (emitter == receiver)
   {
-    return 0;
+    return {};
   }
   ++stats.pairs;
-  if (backFacing(emitter, receiver))
+  if (backFacing(TheScene, emitter, receiver))
   {
     ++stats.backFacingPairs;
-    return 0;
+    return {};
   }
-  const Patch& e = TheScene.patches()[emitter];
-  const Patch& r = TheScene.patches()[receiver];
-  const std::vector<SamplePoint>& targets = EmitterPoints[emitter];
-  const bool disk = Options.kernel == FormFactorKernel::Disk;
-  const bool casts = Options.visibility != VisibilityMode::None;
-  bool shaftReady = false, shaftEmpty = false;
-  double total = 0;
-  for (const SamplePoint& s : ReceiverPoints[receiver])
+  Pair pair;
+  pair.integrated = integratedSide(emitter, receiver);
+  pair.target = pair.integrated == emitter ? receiver : emitter;
+  pair.from = &TheScene.patches()[pair.integrated];
+  pair.to = &TheScene.patches()[pair.target];
+  const Clock::time_point start = Clock::now();
+  prepareBlockers(pair, scratch, stats);
+  if (pair.unblocked && Options.kernel == FormFactorKernel::PointToPolygon &&
+    Options.estimator == VisibilityEstimator::Exact)
   {
-    const double unoccluded = disk ? 1.0 : pointToPatch(TheScene, e, s.position, r.normal);
-    if (unoccluded <= 0)
-    {
-      continue; // nothing to see from here: no ray is worth casting
-    }
-    double seen = 0;
-    int considered = 0;
-    const Clock::time_point start = Clock::now(); // one clock per sample point, not per ray
-    for (const SamplePoint& q : targets)
-    {
-      const Vec3 d = q.position - s.position;
-      const double term = disk
-        ? diskFormFactor(s.position, r.normal, q.position, e.normal, e.area * q.weight)
-        : (dot(r.normal, d) > 0 && dot(e.normal, d) < 0 ? 1.0 : 0.0);
-      if (term <= 0)
-      {
-        continue; // the sample is behind one of the two surfaces
-      }
-      ++considered;
-      if (casts && !shaftReady && Options.visibility == VisibilityMode::Shaft)
-      {
-        // Built only now that a ray is certain: pairs that need no ray build no shaft.
-        const Shaft shaft = formPatchShaft(e, r, TheScene.selfHitOffset());
-        buildCandidateList(shaft, Hierarchy, TheScene, emitter, receiver, list);
-        shaftReady = true;
-        shaftEmpty = list.empty();
-        ++stats.shaftsBuilt;
-        stats.shaftsEmpty += shaftEmpty ? 1 : 0;
-        stats.candidates += static_cast<std::int64_t>(list.size());
-      }
-      bool blocked = false;
-      if (casts && !shaftEmpty)
-      {
-        ++stats.raysCast;
-        blocked = occluded(s.position, q.position, emitter, receiver, list);
-      }
-      seen += blocked ? 0.0 : term;
-    }
-    if (casts)
-    {
-      stats.seconds += secondsSince(start);
-    }
-    // Disk: the sum of the visible samples' factors. Exact kernel: the exact factor times
-    // the visible fraction of the samples in front (all visible if none is in front).
-    const double value = disk ? seen : (considered > 0 ? unoccluded * seen / considered : unoccluded);
-    total += s.weight * value;
+    // Nothing in between: the double contour integral, exact for touching and near pairs.
+    ++stats.contourPairs;
+    const ContourResult c = unoccludedAreaFactor(TheScene, pair.integrated, pair.target);
+    const double area = TheScene.patches()[receiver].area;
+    return { c.areaFactor / area, c.error / area };
   }
-  return total;
+
+  // First estimate per triangle of the integrated side (the mean of the point factor
+  // over it), then the adaptive refinement. Errors are in units of a triangle's mean, so
+  // a tolerance kept the same for every triangle and every child bounds the pair's.
+  const Patch& from = *pair.from;
+  std::vector<double> mean(from.triangleCount), share(from.triangleCount);
+  double estimate = 0;
+  for (int t = 0; t < from.triangleCount; ++t)
+  {
+    const int id = from.firstTriangle + t;
+    const Vec3 &a = TheScene.vertex(id, 0), &b = TheScene.vertex(id, 1), &c = TheScene.vertex(id, 2);
+    mean[t] = ruleEstimate(pair, a, b, c, scratch, stats);
+    share[t] = 0.5 * length(cross(b - a, c - a)) / from.area;
+    estimate += share[t] * mean[t];
+  }
+  const double tolerance = PairTolerance * std::fabs(estimate);
+  PairFactor f;
+  const std::int64_t limitBefore = stats.pairsAtDepthLimit;
+  const std::int64_t pointsBefore = stats.pointEvaluations;
+  for (int t = 0; t < from.triangleCount; ++t)
+  {
+    const int id = from.firstTriangle + t;
+    const PairFactor p = integrateTriangle(pair, TheScene.vertex(id, 0), TheScene.vertex(id, 1),
+      TheScene.vertex(id, 2), mean[t], tolerance, 1, scratch, stats);
+    f.value += share[t] * p.value;
+    f.error += share[t] * p.error;
+  }
+  stats.pairsAtDepthLimit = limitBefore + (stats.pairsAtDepthLimit > limitBefore ? 1 : 0);
+  if (stats.pointEvaluations - pointsBefore > static_cast<std::int64_t>(Rule.count) * 5 * from.triangleCount)
+  {
+    ++stats.pairsSubdivided;
+  }
+  if (Options.visibility != VisibilityMode::None)
+  {
+    stats.seconds += secondsSince(start);
+  }
+  if (pair.integrated == receiver)
+  {
+    return f;
+  }
+  // Reciprocity: F(receiver -> emitter) = A_e F(emitter -> receiver) / A_r.
+  const double scale = TheScene.patches()[emitter].area / TheScene.patches()[receiver].area;
+  return { f.value * scale, f.error * scale };
 }
 
-void Transport::formFactorsTo(
-  int emitter, std::vector<float>& row, VisibilityStats& stats, const Executor& executor) const
+void Transport::formFactorsTo(int emitter, std::vector<float>& row, std::vector<float>& error,
+  VisibilityStats& stats, const Executor& executor) const
 {
   const std::size_t n = TheScene.patches().size();
   row.assign(n, 0.0f);
+  error.assign(n, 0.0f);
   std::mutex merge;
   executor.parallelFor(n, [&](std::size_t begin, std::size_t end) {
     VisibilityStats local;
-    CandidateList list;
+    PairScratch scratch;
     for (std::size_t j = begin; j < end; ++j)
     {
-      row[j] = static_cast<float>(pairFormFactor(emitter, static_cast<int>(j), list, local));
+      const PairFactor f = pairFormFactor(emitter, static_cast<int>(j), scratch, local);
+      row[j] = static_cast<float>(f.value);
+      error[j] = static_cast<float>(f.error);
     }
     std::lock_guard<std::mutex> lock(merge);
     stats.add(local);

@@ -1,12 +1,19 @@
-// Transport: form factors with visibility between patches. For one emitter it computes,
-// for every receiver patch j, F(j -> emitter): the area average over j's sample points of
-// the point-to-emitter form factor times the fraction of unblocked shadow rays.
+// Transport: form factors with visibility between patches, each with an error estimate.
+//
+// One integral per unordered pair: the smaller patch (the *integrated side*) is
+// integrated point by point against the exact visible factor of the other, and the
+// other direction follows by reciprocity, A_i F_ij = A_j F_ji, which therefore holds
+// exactly. The integral over the integrated side is adaptive: each triangle's estimate
+// is compared with that of its four halves, and refined where the two disagree by more
+// than the pair's share of the target error (Walton's adaptive scheme, as in View3D).
 #pragma once
 
 #include "Bvh.h"
 #include "CandidateList.h"
-#include "Radiosity.h"
+#include "ExactVisibility.h"
+#include "RadiosityTypes.h"
 #include "Sampling.h"
+#include "Scene.h"
 
 #include <vector>
 
@@ -15,32 +22,67 @@ namespace sr
 
 class Executor;
 
+/// A form factor and the estimate of its absolute error.
+struct PairFactor
+{
+  double value = 0;
+  double error = 0;
+};
+
+/// Per-thread scratch of one pair: its candidate list, the blockers expanded from it,
+/// and the clipping workspace.
+struct PairScratch
+{
+  CandidateList list;
+  std::vector<int> blockers;
+  ClipWorkspace clip;
+};
+
 class Transport
 {
 public:
   Transport(const Scene& scene, const RadiosityOptions& options);
 
-  /// row[j] = F(j -> emitter) for every patch j (0 for j == emitter). Receivers run in
-  /// parallel; each writes only its own entry, so the row is the same on any thread count.
-  void formFactorsTo(int emitter, std::vector<float>& row, VisibilityStats& stats,
-    const Executor& executor) const;
+  /// row[j] = F(j -> emitter) and error[j] its error estimate, for every patch j (0 for
+  /// j == emitter). Receivers run in parallel; each writes only its own entries, so the
+  /// row is the same on any thread count.
+  void formFactorsTo(int emitter, std::vector<float>& row, std::vector<float>& error,
+    VisibilityStats& stats, const Executor& executor) const;
 
-  /// F(receiver -> emitter) for one pair; `scratch` holds the pair's candidate list.
-  double pairFormFactor(
-    int emitter, int receiver, CandidateList& scratch, VisibilityStats& stats) const;
+  /// F(receiver -> emitter) for one pair, with its error estimate.
+  PairFactor pairFormFactor(
+    int emitter, int receiver, PairScratch& scratch, VisibilityStats& stats) const;
 
-  const Bvh& hierarchy() const { return Hierarchy; }
+  /// The patch of the pair whose area is integrated (the smaller; the lower id on ties).
+  int integratedSide(int a, int b) const;
+
+  /// Relative error each pair's integral is refined to.
+  double pairTolerance() const { return PairTolerance; }
+
+  /// True when neither patch faces the other (one lies wholly on or behind the other's
+  /// plane): then no energy moves between them. The one facing test of the engine.
+  static bool backFacing(const Scene& scene, int a, int b);
 
 private:
-  bool backFacing(int emitter, int receiver) const;
-  bool occluded(const Vec3& from, const Vec3& to, int emitter, int receiver,
-    CandidateList& list) const;
+  struct Pair;
+  double pointFactor(const Pair& pair, const Vec3& x, PairScratch& scratch,
+    VisibilityStats& stats) const;
+  PairFactor integrateTriangle(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
+    double coarse, double tolerance, int depth, PairScratch& scratch,
+    VisibilityStats& stats) const;
+  double ruleEstimate(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
+    PairScratch& scratch, VisibilityStats& stats) const;
+  bool occluded(const Vec3& from, const Vec3& to, const Pair& pair, PairScratch& scratch) const;
+  void prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;
+  void dropTouchingBlockers(const Pair& pair, std::vector<int>& blockers) const;
 
   const Scene& TheScene;
   RadiosityOptions Options;
   Bvh Hierarchy;
-  std::vector<std::vector<SamplePoint>> ReceiverPoints; ///< per patch
-  std::vector<std::vector<SamplePoint>> EmitterPoints;  ///< per patch
+  QuadratureRule Rule;
+  double PairTolerance = 1e-3;
+  std::vector<std::vector<EmitterCell>> Cells;         ///< per patch (Sampled estimator)
+  std::vector<std::vector<SamplePoint>> DiskSamples;   ///< per patch (Disk kernel)
 };
 
 } // namespace sr

@@ -319,6 +319,7 @@ sr::RadiosityResult solve(const sr::Scene& scene, sr::VisibilityMode mode, int t
   sr::RadiosityOptions options;
   options.visibility = mode;
   options.solver = solver;
+  options.estimator = sr::VisibilityEstimator::Sampled; // the modes differ only in rays
   sr::Executor executor;
   executor.threads = threads;
   sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
@@ -472,6 +473,7 @@ TEST(VisibilityModes, FormFactorRowsAreBitIdenticalInARotatedRoom)
   all.visibility = sr::VisibilityMode::AllObjects;
   hier.visibility = sr::VisibilityMode::Hierarchy;
   shaft.visibility = sr::VisibilityMode::Shaft;
+  all.estimator = hier.estimator = shaft.estimator = sr::VisibilityEstimator::Sampled;
   const sr::Transport tAll(scene, all), tHier(scene, hier), tShaft(scene, shaft);
   sr::Executor executor;
   executor.threads = 1;
@@ -479,11 +481,11 @@ TEST(VisibilityModes, FormFactorRowsAreBitIdenticalInARotatedRoom)
   int differing = 0;
   for (int i = 0; i < n; ++i)
   {
-    std::vector<float> rowAll, rowHier, rowShaft;
+    std::vector<float> rowAll, rowHier, rowShaft, error;
     sr::VisibilityStats stats;
-    tAll.formFactorsTo(i, rowAll, stats, executor);
-    tHier.formFactorsTo(i, rowHier, stats, executor);
-    tShaft.formFactorsTo(i, rowShaft, stats, executor);
+    tAll.formFactorsTo(i, rowAll, error, stats, executor);
+    tHier.formFactorsTo(i, rowHier, error, stats, executor);
+    tShaft.formFactorsTo(i, rowShaft, error, stats, executor);
     for (int j = 0; j < n; ++j)
     {
       EXPECT_EQ(rowAll[j], rowHier[j]) << "F(" << j << " -> " << i << ")";

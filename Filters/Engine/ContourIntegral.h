@@ -1,0 +1,27 @@
+// ContourIntegral: the form factor between two mutually unoccluded patches as a double
+// contour integral (Stokes' theorem applied twice; Sparrow 1963), which stays exact where
+// area quadrature fails: patches that touch, or face each other across a gap far smaller
+// than themselves. View3D uses the same for its near, unobstructed pairs.
+//   A_1 F_12 = 1 / (2 pi) sum over edges i of 1, j of 2 of (e_i . e_j) int int ln r ds dt
+// The inner integral along edge j is analytic; the outer one is adaptive Gauss-Legendre.
+#pragma once
+
+#include "Vec3.h"
+
+namespace sr
+{
+
+class Scene;
+
+struct ContourResult
+{
+  double areaFactor = 0; ///< A_a F(a -> b)
+  double error = 0;      ///< estimated absolute error of areaFactor
+};
+
+/// A_a F(a -> b) between patches `a` and `b` with nothing in between. Each triangle of one
+/// is first clipped to the front of each triangle of the other (the formula assumes every
+/// point of each sees the front of the other).
+ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b);
+
+} // namespace sr

@@ -1,0 +1,139 @@
+// RadiosityTypes: what a solve is asked (options) and what it answers (result, stats).
+// The lower floors (Transport, Solver) include this; Radiosity.h, the front door, sits on
+// top of them.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sr
+{
+
+
+enum class VisibilityMode
+{
+  None = 0,       ///< no occlusion (every pair fully visible)
+  AllObjects = 1, ///< every triangle tested per ray (the naive reference)
+  Hierarchy = 2,  ///< traversal from the hierarchy's root per ray (the paper's baseline)
+  Shaft = 3,      ///< shaft culling with candidate lists and shadow cache (default)
+};
+
+enum class SolverKind
+{
+  ProgressiveRefinement = 0, ///< shoot the patch with the most unshot power first
+  Gathering = 1,             ///< conjugate gradients on the stored symmetric matrix A_i F_ij
+  Automatic = 2,             ///< Gathering where the matrix fits the budget, else progressive
+};
+
+/// How the visible part of the emitter is found from one receiver point.
+enum class VisibilityEstimator
+{
+  /// Blockers of the shaft's candidate list are cut out of the emitter exactly, and the
+  /// contour integral runs over what is left. No rays, no bias.
+  Exact = 0,
+  /// Shadow rays to the centres of `emitterSamples` emitter cells, each visible cell
+  /// weighted by its own exact factor: consistent (it converges to the true factor as
+  /// the cells shrink), and what the visibility modes compare ray for ray.
+  Sampled = 1,
+};
+
+enum class FormFactorKernel
+{
+  PointToPolygon = 0, ///< exact differential-area-to-polygon factor x visible fraction
+  Disk = 1,           ///< Wallace et al. 1989 disk approximation per emitter sample
+};
+
+struct RadiosityOptions
+{
+  VisibilityMode visibility = VisibilityMode::Shaft;
+  SolverKind solver = SolverKind::Automatic;
+  FormFactorKernel kernel = FormFactorKernel::PointToPolygon;
+  VisibilityEstimator estimator = VisibilityEstimator::Exact;
+  int emitterSamples = 4;  ///< Sampled: at least this many emitter cells (one ray each)
+  int receiverSamples = 3; ///< quadrature points per receiver triangle (1, 3, 6 or 7)
+  /// Relative radiosity error aimed at: each pair's receiver integral is subdivided until
+  /// its estimated error is below this times (1 - max reflectance) of its value.
+  double targetError = 1e-3;
+  int maxSubdivision = 6;  ///< depth limit of that subdivision (4^depth triangles)
+  double tolerance = 1e-4; ///< stop when unshot (or residual) power / emitted power < this
+  int maxIterations = 0;   ///< shots (progressive) or sweeps (gathering); 0 = automatic
+  /// Form-factor rows kept for reuse when a patch shoots again, in bytes.
+  std::size_t formFactorCacheBytes = std::size_t(1) << 30;
+};
+
+struct ConvergenceStep
+{
+  int step = 0;
+  double seconds = 0;  ///< since the solve started
+  double residual = 0; ///< unshot power / total power
+  std::int64_t raysCast = 0;
+};
+
+struct VisibilityStats
+{
+  std::int64_t raysCast = 0;          ///< shadow rays actually traced
+  std::int64_t pairs = 0;             ///< emitter-receiver pairs considered
+  std::int64_t backFacingPairs = 0;   ///< skipped: one faces away from the other
+  std::int64_t shaftsBuilt = 0;       ///< emitter-to-receiver-patch shafts formed
+  std::int64_t shaftsEmpty = 0;       ///< of those, no candidates: visible without rays
+  std::int64_t candidates = 0;        ///< summed over shafts built
+  std::int64_t contourPairs = 0;      ///< unblocked pairs done by the contour integral
+  std::int64_t pointEvaluations = 0;  ///< receiver points integrated (blocked pairs)
+  std::int64_t pairsSubdivided = 0;   ///< pairs refined past the first subdivision
+  std::int64_t pairsAtDepthLimit = 0; ///< pairs whose error stopped only at maxSubdivision
+  double seconds = 0;                 ///< thread time in visibility (shafts + rays)
+  double meanCandidates() const
+  {
+    return shaftsBuilt > 0 ? double(candidates) / double(shaftsBuilt) : 0;
+  }
+  void add(const VisibilityStats& o);
+};
+
+struct RadiosityResult
+{
+  bool ok = false;
+  bool aborted = false;
+  std::string error;
+  int channels = 1;
+  /// Per patch, `channels` values each: area-average radiosity and irradiance.
+  std::vector<double> radiosity;
+  std::vector<double> irradiance;
+  int iterations = 0;
+  double residual = 0;
+  /// Bound on the power still missing from the answer, relative to the emitted power:
+  /// the solver's residual alone, scattered at most by 1 / (1 - max reflectance).
+  double errorBound = 0;
+  SolverKind solverUsed = SolverKind::ProgressiveRefinement;
+  /// Per patch and channel: estimated absolute radiosity error, from the form factors'
+  /// own error estimates and the solver's residual, carried through the transport.
+  std::vector<double> radiosityError;
+  /// Worst relative patch error, max over patches of radiosityError / radiosity.
+  double errorEstimate = 0;
+  /// Per patch: sum of its form factors (rows known: all under Gathering, the shooters'
+  /// under progressive refinement; -1 where unknown) and that sum's error estimate.
+  std::vector<double> rowSum;
+  std::vector<double> rowSumError;
+  /// Worst excess of a row sum over 1 (0 when none exceeds 1).
+  double closureError = 0;
+  /// True when the form-factor errors could not be carried through the transport
+  /// exactly (a progressive solve whose rows did not all fit): the estimate is then the
+  /// uniform bound max / (1 - max reflectance).
+  bool errorEstimateIsUniformBound = false;
+  double solveSeconds = 0;
+  VisibilityStats visibility;
+  std::vector<ConvergenceStep> history;
+  /// Things the caller should tell the user (a fallback taken, say).
+  std::vector<std::string> warnings;
+};
+
+/// Called now and then with progress in [0, 1]; returning false aborts the solve.
+using ProgressCallback = std::function<bool(double)>;
+
+const char* toString(VisibilityMode mode);
+const char* toString(SolverKind solver);
+
+} // namespace sr

@@ -1,0 +1,252 @@
+// Accuracy where it is hard: occluded and near-field form factors against independent
+// integrations and closed forms, reciprocity, closure, the closed cluttered white
+// furnace at stiff reflectances, and whether the reported error covers the real one.
+#include "Executor.h"
+#include "Radiosity.h"
+#include "Scene.h"
+#include "Scenes.h"
+#include "Transport.h"
+#include "UnitTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+namespace
+{
+
+using sr::Vec3;
+constexpr double Pi = 3.14159265358979323846;
+
+// --- An independent reference: parallel, axis-aligned rectangles ------------------------
+// From a point, an axis-aligned blocker parallel to the emitter projects onto the
+// emitter's plane as an axis-aligned rectangle, so the visible part is a difference of
+// rectangles, and the factor to a parallel rectangle has a closed form per corner
+// (Howell's differential element to a parallel rectangle). No code of the engine is used.
+struct Rect
+{
+  double x0, x1, y0, y1;
+};
+
+double cornerTerm(double a, double b, double c)
+{
+  const double A = a / c, B = b / c;
+  const double sa = std::sqrt(1 + A * A), sb = std::sqrt(1 + B * B);
+  return (A / sa * std::atan(B / sa) + B / sb * std::atan(A / sb)) / (2 * Pi);
+}
+
+// Point (px, py) looking up at a parallel rectangle at height c.
+double pointToParallelRect(double px, double py, const Rect& r, double c)
+{
+  if (r.x1 <= r.x0 || r.y1 <= r.y0)
+  {
+    return 0;
+  }
+  return cornerTerm(r.x1 - px, r.y1 - py, c) - cornerTerm(r.x0 - px, r.y1 - py, c) -
+    cornerTerm(r.x1 - px, r.y0 - py, c) + cornerTerm(r.x0 - px, r.y0 - py, c);
+}
+
+// F(receiver [0,1]^2 at z = 0 -> emitter [0,1]^2 at z = 1) with the blocker `b` at height
+// h in between, by the midpoint rule on an n x n grid of exact point factors.
+double occludedParallelReference(const Rect& b, double h, int n)
+{
+  const Rect emitter{ 0, 1, 0, 1 };
+  double sum = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const double px = (i + 0.5) / n, py = (j + 0.5) / n;
+      const double s = 1 / h; // the blocker seen from p, scaled onto the plane z = 1
+      const Rect shadow{ px + (b.x0 - px) * s, px + (b.x1 - px) * s, py + (b.y0 - py) * s,
+        py + (b.y1 - py) * s };
+      const Rect hidden{ std::max(shadow.x0, emitter.x0), std::min(shadow.x1, emitter.x1),
+        std::max(shadow.y0, emitter.y0), std::min(shadow.y1, emitter.y1) };
+      sum += pointToParallelRect(px, py, emitter, 1) - pointToParallelRect(px, py, hidden, 1);
+    }
+  }
+  return sum / (double(n) * n);
+}
+
+// Receiver (patch 0, facing up), emitter (patch 1, facing down), the blocker (patch 2).
+sr::SceneInput parallelWithBlocker(const Rect& b, double h, int blockerFacing)
+{
+  sr::SceneInput in;
+  const double e[1] = { 1 }, r[1] = { 0.5 };
+  sr::appendGrid(in, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, 1, 1, e, r);
+  sr::appendGrid(in, { 0, 0, 1 }, { 0, 1, 1 }, { 1, 1, 1 }, { 1, 0, 1 }, 1, 1, e, r);
+  if (blockerFacing > 0)
+  {
+    sr::appendGrid(in, { b.x0, b.y0, h }, { b.x1, b.y0, h }, { b.x1, b.y1, h }, { b.x0, b.y1, h }, 1, 1, e, r);
+  }
+  else
+  {
+    sr::appendGrid(in, { b.x0, b.y0, h }, { b.x0, b.y1, h }, { b.x1, b.y1, h }, { b.x1, b.y0, h }, 1, 1, e, r);
+  }
+  return in;
+}
+
+sr::PairFactor factor(const sr::Scene& scene, const sr::RadiosityOptions& options, int emitter,
+  int receiver)
+{
+  const sr::Transport transport(scene, options);
+  sr::PairScratch scratch;
+  sr::VisibilityStats stats;
+  return transport.pairFormFactor(emitter, receiver, scratch, stats);
+}
+
+double parallelRectangles(double a, double b, double c)
+{
+  const double X = a / c, Y = b / c;
+  return 2 / (Pi * X * Y) *
+    (std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) +
+      X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
+      Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) - X * std::atan(X) -
+      Y * std::atan(Y));
+}
+
+} // namespace
+
+TEST(Accuracy, IndependentReferenceMatchesTheClosedFormWithoutBlocker)
+{
+  // The reference's own check: a blocker outside the shaft leaves the closed form.
+  const double ref = occludedParallelReference({ 5, 6, 5, 6 }, 0.5, 400);
+  EXPECT_NEAR(ref, parallelRectangles(1, 1, 1), 1e-6);
+}
+
+TEST(Accuracy, OccludedFactorMatchesAnIndependentIntegration)
+{
+  // Blockers close to the receiver, where the plain visible fraction of emitter samples
+  // was 4% off: centred, off-centre, and one sticking out of the shaft.
+  struct Case
+  {
+    Rect blocker;
+    double height;
+  };
+  const Case cases[] = {
+    { { 0.25, 0.75, 0.25, 0.75 }, 0.1 },
+    { { 0.1, 0.45, 0.3, 0.95 }, 0.05 },
+    { { 0.6, 1.4, -0.2, 0.5 }, 0.2 },
+    { { 0.3, 0.7, 0.3, 0.7 }, 0.9 },
+  };
+  for (const Case& c : cases)
+  {
+    const double ref = occludedParallelReference(c.blocker, c.height, 1000);
+    for (const int facing : { 1, -1 })
+    {
+      const sr::Scene scene = srtest::buildScene(parallelWithBlocker(c.blocker, c.height, facing));
+      const sr::RadiosityOptions options;
+      const sr::PairFactor f = factor(scene, options, 1, 0);
+      const double error = std::fabs(f.value - ref);
+      std::cout << "  blocker at " << c.height << ": " << f.value << " vs " << ref
+                << " (error " << error << ", estimated " << f.error << ")\n";
+      EXPECT_LT(error, 1e-3 * ref) << "height " << c.height;
+      EXPECT_GE(f.error + 1e-6 * ref, error) << "the estimate must cover the error";
+    }
+  }
+}
+
+TEST(Accuracy, SampledEstimatorConvergesToTheTrueFactor)
+{
+  // The consistent estimator: each visible cell weighted by its own exact factor. More
+  // cells must come closer to the truth (the old visible-fraction estimator did not).
+  const Rect blocker{ 0.25, 0.75, 0.25, 0.75 };
+  const double ref = occludedParallelReference(blocker, 0.1, 1000);
+  const sr::Scene scene = srtest::buildScene(parallelWithBlocker(blocker, 0.1, 1));
+  double previous = 1e9;
+  for (const int cells : { 8, 128, 2048 })
+  {
+    sr::RadiosityOptions options;
+    options.estimator = sr::VisibilityEstimator::Sampled;
+    options.emitterSamples = cells;
+    const double error = std::fabs(factor(scene, options, 1, 0).value - ref);
+    std::cout << "  " << cells << " emitter cells: error " << error / ref << " (relative)\n";
+    EXPECT_LT(error, previous);
+    previous = error;
+  }
+  EXPECT_LT(previous, 2e-3 * ref);
+}
+
+TEST(Accuracy, NearFieldParallelSquaresAtAThousandthOfTheirSize)
+{
+  for (const double gap : { 1e-3, 1e-2 })
+  {
+    sr::SceneInput in;
+    const double e[1] = { 1 }, r[1] = { 0.5 };
+    sr::appendGrid(in, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, 1, 1, e, r);
+    sr::appendGrid(in, { 0, 0, gap }, { 0, 1, gap }, { 1, 1, gap }, { 1, 0, gap }, 1, 1, e, r);
+    const sr::Scene scene = srtest::buildScene(in);
+    const sr::PairFactor f = factor(scene, sr::RadiosityOptions{}, 1, 0);
+    const double ref = parallelRectangles(1, 1, gap);
+    std::cout << "  gap " << gap << ": " << f.value << " vs " << ref << " (estimated error "
+              << f.error << ")\n";
+    EXPECT_NEAR(f.value, ref, 1e-3 * ref);
+    EXPECT_GE(f.error + 1e-9, std::fabs(f.value - ref));
+  }
+}
+
+TEST(Accuracy, ReciprocityHoldsExactly)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.5));
+  const sr::RadiosityOptions options;
+  const sr::Transport transport(scene, options);
+  sr::PairScratch scratch;
+  sr::VisibilityStats stats;
+  const int n = static_cast<int>(scene.patches().size());
+  int checked = 0;
+  for (int i = 0; i < n; i += 7)
+  {
+    for (int j = 0; j < n; j += 5)
+    {
+      const double fij = transport.pairFormFactor(j, i, scratch, stats).value;
+      const double fji = transport.pairFormFactor(i, j, scratch, stats).value;
+      const double ai = scene.patches()[i].area, aj = scene.patches()[j].area;
+      EXPECT_NEAR(ai * fij, aj * fji, 1e-14 * std::max(ai * fij, 1e-300)) << i << ", " << j;
+      checked += fij > 0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(Accuracy, ClutteredWhiteFurnace)
+{
+  // Closed: a unit room (6 x 6 quads per wall) with 10 boxes, half of them 0.01 above the
+  // floor. Exact: 1 / (1 - rho) everywhere. The limits: 1e-3 at 0.9 and 0.99,
+  // 5e-3 at 0.999.
+  struct Case
+  {
+    double rho, limit, gap;
+  };
+  const Case cases[] = { { 0.9, 1e-3, 0.01 }, { 0.99, 1e-3, 0.01 }, { 0.999, 5e-3, 0.01 },
+    { 0.9, 1e-3, 0.001 } };
+  for (const Case& c : cases)
+  {
+    const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(c.rho, c.gap));
+    sr::Executor executor;
+    const sr::RadiosityResult res = sr::solveRadiosity(scene, sr::RadiosityOptions{}, executor);
+    ASSERT_TRUE(res.ok) << res.error;
+    const double expect = 1 / (1 - c.rho);
+    double worst = 0;
+    for (std::size_t p = 0; p < scene.patches().size(); ++p)
+    {
+      worst = std::max(worst, std::fabs(res.radiosity[p] - expect) / expect);
+    }
+    double worstExcess = 0;
+    for (std::size_t p = 0; p < scene.patches().size(); ++p)
+    {
+      EXPECT_LE(res.rowSum[p] - 1, res.rowSumError[p] + 1e-6) << "row " << p;
+      worstExcess = std::max(worstExcess, std::fabs(res.rowSum[p] - 1));
+    }
+    std::cout << "  rho " << c.rho << ", gap " << c.gap << ": worst error " << worst
+              << ", estimated " << res.errorEstimate << ", worst |row sum - 1| " << worstExcess
+              << ", " << res.iterations << " iterations, " << res.solveSeconds << " s, "
+              << res.visibility.pointEvaluations << " points, " << res.visibility.pairsSubdivided
+              << " pairs subdivided, " << res.visibility.pairsAtDepthLimit << " at the limit\n";
+    EXPECT_LT(worst, c.limit) << "rho " << c.rho;
+    EXPECT_GE(res.errorEstimate, worst) << "rho " << c.rho << ": the estimate must cover";
+    EXPECT_LE(res.closureError, *std::max_element(res.rowSumError.begin(), res.rowSumError.end()) + 1e-6);
+  }
+}
