@@ -121,16 +121,50 @@
                          label="Solver"
                          command="SetSolver"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Progressive Refinement" />
           <Entry value="1" text="Gathering" />
+          <Entry value="2" text="Automatic" />
         </EnumerationDomain>
         <Documentation>
-          Progressive Refinement (default) shoots the patch with the most unshot power
-          first; Gathering runs Gauss-Seidel sweeps on a stored form-factor matrix.
+          Automatic (default): Gathering where its stored matrix fits the memory budget,
+          else Progressive Refinement. Progressive Refinement shoots the patch with the
+          most unshot power first; Gathering computes every pair once into a symmetric
+          matrix and solves it by conjugate gradients (fast at reflectance near 1), and
+          carries the form-factor errors through to RadiosityError exactly.
         </Documentation>
       </IntVectorProperty>
+
+      <IntVectorProperty name="VisibilityEstimator"
+                         label="Visibility Estimator"
+                         command="SetVisibilityEstimator"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Exact" />
+          <Entry value="1" text="Sampled" />
+        </EnumerationDomain>
+        <Documentation>
+          Exact (default): the shaft's candidates are cut out of the emitter as seen from
+          each receiver point, and unblocked pairs use the double contour integral; the
+          factors converge to the true ones. Sampled: Emitter Samples shadow rays per
+          point, each visible emitter cell weighted by its own exact factor.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="TargetError"
+                            label="Target Error"
+                            command="SetTargetError"
+                            number_of_elements="1"
+                            default_values="1e-3">
+        <DoubleRangeDomain name="range" min="1e-9" max="0.5" />
+        <Documentation>
+          Relative radiosity error aimed at: blocked pairs are integrated adaptively until
+          their estimated error is below this times (1 - max reflectance). The error
+          reached is reported as ErrorEstimate and the RadiosityError cell array.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <DoubleVectorProperty name="ConvergenceTolerance"
                             label="Convergence Tolerance"
@@ -166,8 +200,8 @@
           <Entry value="1" text="Disk" />
         </EnumerationDomain>
         <Documentation>
-          Point To Polygon (default): exact differential-area-to-polygon form factor
-          times the visible fraction. Disk: the disk approximation of Wallace et al.
+          Point To Polygon (default): the exact differential-area-to-polygon form factor
+          of the visible part of the emitter. Disk: the disk approximation of Wallace et al.
           1989 per emitter sample.
         </Documentation>
       </IntVectorProperty>

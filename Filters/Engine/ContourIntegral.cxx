@@ -40,6 +40,8 @@ struct EdgePair
   Vec3 a, u; ///< edge 1: a + s u, s in [0, 1]
   Vec3 c, v; ///< edge 2, v unit
   double lengthV;
+  double roundoff; ///< rounding level of inner() (absolute), set by the caller
+  mutable int budget = 4000; ///< halvings left: the recursion never runs away
 
   double inner(double s) const
   {
@@ -66,8 +68,9 @@ struct EdgePair
     const double mid = 0.5 * (s0 + s1);
     const double left = gauss(s0, mid), right = gauss(mid, s1);
     const double diff = std::fabs(left + right - whole);
-    // Also stop at rounding level: no halving can do better than that.
-    if (diff <= tol || diff <= 1e-13 * (std::fabs(left) + std::fabs(right)) || depth >= 30)
+    // Also stop at rounding level (no halving can do better) and when the budget is spent;
+    // what is left over stays in the error estimate.
+    if (diff <= tol || diff <= roundoff * (s1 - s0) || depth >= 40 || --budget <= 0)
     {
       error += diff;
       return left + right;
@@ -138,8 +141,11 @@ ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b)
           {
             continue; // perpendicular edges contribute nothing
           }
-          const EdgePair e{ p0, u, q0, v / lv, lv };
-          const double tol = 1e-12 * lu * lv * (1 + std::fabs(std::log(lu + lv)));
+          // inner() differences two closed-form terms of size about lv (2 + |ln R|).
+          const double reach = length(q0 - p0) + lu + lv;
+          const double roundoff = 1e-13 * lv * (2 + std::fabs(std::log(reach * reach)));
+          const EdgePair e{ p0, u, q0, v / lv, lv, roundoff };
+          const double tol = 1e-11 * lv * (2 + std::fabs(std::log(reach * reach)));
           double edgeError = 0;
           const double integral = e.adaptive(0, 1, e.gauss(0, 1), tol, 0, edgeError) * lu;
           sum += cosine * integral;

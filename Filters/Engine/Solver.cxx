@@ -344,7 +344,8 @@ bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Exe
           const PairFactor f =
             transport.pairFormFactor(static_cast<int>(j), static_cast<int>(i), scratch, local);
           const float g = static_cast<float>(area * f.value);
-          const float e = static_cast<float>(area * f.error);
+          // The float the value is stored in rounds it by up to 2^-24: part of the error.
+          const float e = static_cast<float>(area * f.error + 6.0e-8 * std::fabs(area * f.value));
           m.G[i * n + j] = m.G[j * n + i] = g;
           m.error[i * n + j] = m.error[j * n + i] = e;
         }

@@ -192,21 +192,24 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
         appendTriangles(Hierarchy, c.index, scratch.blockers);
       }
     }
-    dropTouchingBlockers(pair, scratch.blockers);
+    dropTouchingBlockers(pair, shaft, scratch.blockers);
     pair.unblocked = scratch.blockers.empty();
   }
 }
 
-void Transport::dropTouchingBlockers(const Pair& pair, std::vector<int>& blockers) const
+void Transport::dropTouchingBlockers(
+  const Pair& pair, const Shaft& shaft, std::vector<int>& blockers) const
 {
-  // Touching a shaft is not blocking it: a triangle wholly on or behind either patch's
-  // plane (a neighbour on an adjacent wall, a box side standing on the receiver) cannot
-  // meet a segment between the two fronts. Proven per triangle, exactly.
+  // Touching a shaft is not blocking it. The segments between the two patches fill their
+  // convex hull, which lies inside every plane of the shaft and inside its extent box;
+  // a triangle wholly on or outside one of those planes (a neighbour on an adjacent
+  // wall, a box side standing on a patch) cannot enter it. Proven per triangle, exactly;
+  // the shaft's own tests keep such triangles, being widened for rounding.
   const double eps = TheScene.selfHitOffset();
-  auto behind = [&](const Patch& p, int t) {
+  auto outsidePlane = [&](int t, const Vec3& normal, double d) {
     for (int c = 0; c < 3; ++c)
     {
-      if (dot(p.normal, TheScene.vertex(t, c) - p.centroid) > eps)
+      if (dot(normal, TheScene.vertex(t, c)) + d < -eps)
       {
         return false;
       }
@@ -216,7 +219,25 @@ void Transport::dropTouchingBlockers(const Pair& pair, std::vector<int>& blocker
   std::size_t kept = 0;
   for (const int t : blockers)
   {
-    if (!behind(*pair.from, t) && !behind(*pair.to, t))
+    bool drop = false;
+    // Behind or on either patch's own plane.
+    for (const Patch* p : { pair.from, pair.to })
+    {
+      drop = drop || outsidePlane(t, -p->normal, dot(p->normal, p->centroid));
+    }
+    // On or outside a joining plane.
+    for (int k = 0; k < shaft.joiningPlaneCount && !drop; ++k)
+    {
+      drop = outsidePlane(t, shaft.planes[k].normal, shaft.planes[k].d);
+    }
+    // On or outside a face of the extent box.
+    for (int axis = 0; axis < 3 && !drop; ++axis)
+    {
+      Vec3 n;
+      n[axis] = 1;
+      drop = outsidePlane(t, n, -shaft.extent.hi[axis]) || outsidePlane(t, -n, shaft.extent.lo[axis]);
+    }
+    if (!drop)
     {
       blockers[kept++] = t;
     }
@@ -305,7 +326,11 @@ PairFactor Transport::integrateTriangle(const Pair& pair, const Vec3& a, const V
   {
     if (error > tolerance)
     {
-      ++stats.pairsAtDepthLimit; // counted once per unrefined triangle; see pairFormFactor
+      // Unresolved at the depth limit: the two estimates may both miss part of a feature
+      // (a shadow edge, a slit of light under a box), so their difference is no longer
+      // a fair measure. Four times it, the safe side (checked on the cluttered furnace).
+      ++stats.pairsAtDepthLimit; // counted once per pair; see pairFormFactor
+      return { fine, 4 * error };
     }
     return { fine, error };
   }

@@ -74,7 +74,7 @@ private:
     PairScratch& scratch, VisibilityStats& stats) const;
   bool occluded(const Vec3& from, const Vec3& to, const Pair& pair, PairScratch& scratch) const;
   void prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;
-  void dropTouchingBlockers(const Pair& pair, std::vector<int>& blockers) const;
+  void dropTouchingBlockers(const Pair& pair, const Shaft& shaft, std::vector<int>& blockers) const;
 
   const Scene& TheScene;
   RadiosityOptions Options;

@@ -103,7 +103,7 @@ const char* vtkShaftRadiosityFilter::GetVisibilityModeAsString()
 
 const char* vtkShaftRadiosityFilter::GetSolverAsString()
 {
-  return this->Solver == SOLVER_GATHERING ? "Gathering" : "ProgressiveRefinement";
+  return sr::toString(static_cast<sr::SolverKind>(this->Solver));
 }
 
 const char* vtkShaftRadiosityFilter::GetFormFactorKernelAsString()
@@ -159,6 +159,8 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   options.visibility = static_cast<sr::VisibilityMode>(this->VisibilityMode);
   options.solver = static_cast<sr::SolverKind>(this->Solver);
   options.kernel = static_cast<sr::FormFactorKernel>(this->FormFactorKernel);
+  options.estimator = static_cast<sr::VisibilityEstimator>(this->VisibilityEstimator);
+  options.targetError = this->TargetError;
   options.emitterSamples = this->EmitterSamples;
   options.receiverSamples = this->ReceiverSamples;
   options.tolerance = this->ConvergenceTolerance;
@@ -180,6 +182,10 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("Radiosity solve failed: " << result.error);
     return 1;
   }
+  for (const std::string& w : result.warnings)
+  {
+    vtkWarningMacro(<< w);
+  }
   if (result.residual > this->ConvergenceTolerance)
   {
     // A usable answer, but not as converged as asked: say so, and by how much.
@@ -193,6 +199,8 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   const vtkIdType numCells = input->GetNumberOfCells();
   auto cellRadiosity = makeCellArray("Radiosity", channels, numCells);
   auto cellIrradiance = makeCellArray("Irradiance", channels, numCells);
+  auto cellError = makeCellArray("RadiosityError", channels, numCells);
+  auto cellRowSum = makeCellArray("FormFactorRowSum", 1, numCells);
   auto pointRadiosity = makeCellArray("Radiosity", channels, numPoints);
   std::vector<double> pointWeight(numPoints, 0.0);
   const std::vector<int>& patchOfCell = built.patchOfCell();
@@ -211,7 +219,10 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
     {
       cellRadiosity->SetTypedComponent(firstPoly + k, c, b[c]);
       cellIrradiance->SetTypedComponent(firstPoly + k, c, h[c]);
+      cellError->SetTypedComponent(
+        firstPoly + k, c, result.radiosityError[static_cast<std::size_t>(patch) * channels + c]);
     }
+    cellRowSum->SetTypedComponent(firstPoly + k, 0, result.rowSum[patch]);
     for (const std::int64_t pid : scene.polygons[k])
     {
       pointWeight[pid] += area;
@@ -237,6 +248,8 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   output->ShallowCopy(input);
   output->GetCellData()->AddArray(cellRadiosity);
   output->GetCellData()->AddArray(cellIrradiance);
+  output->GetCellData()->AddArray(cellError);
+  output->GetCellData()->AddArray(cellRowSum);
   output->GetPointData()->AddArray(pointRadiosity);
 
   vtkNew<vtkFieldData> fd;
@@ -253,6 +266,13 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   addField<int, vtkIntArray>(fd, "Iterations", result.iterations);
   addField<double, vtkDoubleArray>(fd, "Residual", result.residual);
   addField<double, vtkDoubleArray>(fd, "ErrorBound", result.errorBound);
+  addField<double, vtkDoubleArray>(fd, "ErrorEstimate", result.errorEstimate);
+  addField<double, vtkDoubleArray>(fd, "ClosureError", result.closureError);
+  addField<int, vtkIntArray>(fd, "ErrorEstimateIsUniformBound", result.errorEstimateIsUniformBound ? 1 : 0);
+  addField<int, vtkIntArray>(fd, "SolverUsed", static_cast<int>(result.solverUsed));
+  addField<vtkIdType, vtkIdTypeArray>(fd, "ContourPairs", v.contourPairs);
+  addField<vtkIdType, vtkIdTypeArray>(fd, "PointEvaluations", v.pointEvaluations);
+  addField<vtkIdType, vtkIdTypeArray>(fd, "PairsAtDepthLimit", v.pairsAtDepthLimit);
   addField<double, vtkDoubleArray>(fd, "SolveSeconds", result.solveSeconds);
   addField<double, vtkDoubleArray>(fd, "VisibilitySeconds", v.seconds);
   vtkIdType tooFewPoints = 0;
@@ -304,6 +324,8 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "VisibilityMode: " << this->VisibilityMode << " ("
      << this->GetVisibilityModeAsString() << ")\n";
+  os << indent << "VisibilityEstimator: " << this->VisibilityEstimator << "\n";
+  os << indent << "TargetError: " << this->TargetError << "\n";
   os << indent << "EmitterSamples: " << this->EmitterSamples << "\n";
   os << indent << "ReceiverSamples: " << this->ReceiverSamples << "\n";
   os << indent << "Solver: " << this->Solver << " (" << this->GetSolverAsString() << ")\n";

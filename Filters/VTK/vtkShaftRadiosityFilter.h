@@ -4,11 +4,13 @@
  *
  * vtkShaftRadiosityFilter solves the radiosity equation on the polygons of its input
  * (one patch per polygon) and writes the result as cell and point data. Visibility
- * between patches is found by casting shadow rays; with VisibilityMode Shaft (the
- * default) each emitter-receiver pair gets a shaft (Haines & Wallace, "Shaft Culling
- * for Efficient Ray-Cast Radiosity", 1991) whose candidate list is the only geometry
- * its rays test. The algorithm lives in the engine (Filters/Engine); this class only
- * converts data.
+ * between patches is found with shafts (Haines & Wallace, "Shaft Culling for
+ * Efficient Ray-Cast Radiosity", 1991): each pair's candidate list is the only geometry
+ * that can hide one from the other. With the default VisibilityEstimator Exact those
+ * candidates are cut out of the emitter exactly and unblocked pairs get the double
+ * contour integral, so every factor converges to the true one and carries an error
+ * estimate; Sampled casts shadow rays instead. The algorithm lives in the engine
+ * (Filters/Engine); this class only converts data.
  *
  * Input: vtkPolyData. Polygons (and triangles, quads) are patches; vertices, lines and
  * triangle strips are ignored (strips with a warning). Cell data, chosen with
@@ -22,9 +24,15 @@
  * Output port 0: the input geometry (shallow copy) with
  * - cell data "Radiosity" and "Irradiance" (per patch, as many components as the
  *   emission; 0 on skipped cells),
+ * - cell data "RadiosityError" (estimated absolute error of "Radiosity": form-factor
+ *   errors and solver residual carried through the transport) and "FormFactorRowSum"
+ *   (sum of the patch's form factors; 1 in a closed scene; -1 where not computed),
  * - point data "Radiosity" (area-weighted average over the patches using the point),
- * - field data RaysCast, ShaftsBuilt, ShaftsEmpty, MeanCandidates, BackFacingPairs,
- *   Iterations, Residual, SolveSeconds, VisibilitySeconds, SkippedCells (of which
+ * - field data ErrorEstimate (worst relative patch error estimated), ClosureError
+ *   (worst excess of a row sum over 1), ErrorEstimateIsUniformBound, SolverUsed,
+ *   RaysCast, ShaftsBuilt, ShaftsEmpty, MeanCandidates, BackFacingPairs, ContourPairs,
+ *   PointEvaluations, PairsAtDepthLimit, Iterations, Residual, ErrorBound (the
+ *   solver's part alone), SolveSeconds, VisibilitySeconds, SkippedCells (of which
  *   SkippedTooFewPoints and SkippedZeroArea), Patches, Triangles.
  * Output port 1: a vtkTable, the convergence history (Step, Seconds, Residual,
  * RaysCast).
@@ -67,13 +75,14 @@ public:
   enum Solvers
   {
     SOLVER_PROGRESSIVE_REFINEMENT = 0, ///< shoot the patch with most unshot power first
-    SOLVER_GATHERING = 1               ///< Gauss-Seidel on a stored form-factor matrix
+    SOLVER_GATHERING = 1,              ///< conjugate gradients on the stored matrix
+    SOLVER_AUTOMATIC = 2               ///< gathering where the matrix fits, else progressive
   };
 
   /// Values match sr::FormFactorKernel.
   enum FormFactorKernels
   {
-    KERNEL_POINT_TO_POLYGON = 0, ///< exact point-to-polygon factor x visible fraction
+    KERNEL_POINT_TO_POLYGON = 0, ///< exact point-to-polygon factor of the visible part
     KERNEL_DISK = 1              ///< Wallace et al. 1989 disk approximation
   };
 
@@ -121,10 +130,37 @@ public:
   /**
    * The linear solver. Default SOLVER_PROGRESSIVE_REFINEMENT.
    */
-  vtkSetClampMacro(Solver, int, SOLVER_PROGRESSIVE_REFINEMENT, SOLVER_GATHERING);
+  vtkSetClampMacro(Solver, int, SOLVER_PROGRESSIVE_REFINEMENT, SOLVER_AUTOMATIC);
   vtkGetMacro(Solver, int);
   void SetSolverToProgressiveRefinement() { this->SetSolver(SOLVER_PROGRESSIVE_REFINEMENT); }
   void SetSolverToGathering() { this->SetSolver(SOLVER_GATHERING); }
+  void SetSolverToAutomatic() { this->SetSolver(SOLVER_AUTOMATIC); }
+  ///@}
+
+  enum VisibilityEstimators
+  {
+    ESTIMATOR_EXACT = 0,  ///< blockers cut out of the emitter exactly (default)
+    ESTIMATOR_SAMPLED = 1 ///< shadow rays to emitter cells, each weighted by its own factor
+  };
+
+  ///@{
+  /**
+   * How the visible part of an emitter is found from a receiver point. Default
+   * ESTIMATOR_EXACT; ESTIMATOR_SAMPLED casts EmitterSamples shadow rays.
+   */
+  vtkSetClampMacro(VisibilityEstimator, int, ESTIMATOR_EXACT, ESTIMATOR_SAMPLED);
+  vtkGetMacro(VisibilityEstimator, int);
+  void SetVisibilityEstimatorToExact() { this->SetVisibilityEstimator(ESTIMATOR_EXACT); }
+  void SetVisibilityEstimatorToSampled() { this->SetVisibilityEstimator(ESTIMATOR_SAMPLED); }
+  ///@}
+
+  ///@{
+  /**
+   * Relative radiosity error aimed at (default 1e-3): each blocked pair's integral is
+   * subdivided until its estimated error is below this times (1 - max reflectance).
+   */
+  vtkSetClampMacro(TargetError, double, 1e-9, 0.5);
+  vtkGetMacro(TargetError, double);
   const char* GetSolverAsString();
   ///@}
 
@@ -186,7 +222,9 @@ protected:
   int VisibilityMode = VISIBILITY_SHAFT;
   int EmitterSamples = 4;
   int ReceiverSamples = 3;
-  int Solver = SOLVER_PROGRESSIVE_REFINEMENT;
+  int Solver = SOLVER_AUTOMATIC;
+  int VisibilityEstimator = ESTIMATOR_EXACT;
+  double TargetError = 1e-3;
   double ConvergenceTolerance = 1e-4;
   int MaxIterations = 0;
   int FormFactorKernel = KERNEL_POINT_TO_POLYGON;
