@@ -177,14 +177,28 @@ double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const
     }
     w.corners.assign({ a, b, c });
     w.fragments.assign({ 0, 3 });
+    // The point's own little shaft: the planes through x and the emitter triangle's edges.
+    // A blocker wholly outside one of them cannot hide any of it; most are dropped here,
+    // for nine dot products, before any clipping.
+    Vec3 view[3] = { cross(a, b), cross(b, c), cross(c, a) };
+    const Vec3 inside = a + b + c;
+    for (Vec3& v : view)
+    {
+      v = dot(v, inside) < 0 ? -v : v; // inside: dot >= 0
+    }
     for (const int id : blockers)
     {
       if (scene.triangles()[id].patch == emitter)
       {
         continue;
       }
-      if (!blockerInSlab(scene.vertex(id, 0) - x, scene.vertex(id, 1) - x,
-            scene.vertex(id, 2) - x, e.normal, height, offset, w, blocker))
+      const Vec3 p = scene.vertex(id, 0) - x, q = scene.vertex(id, 1) - x, r = scene.vertex(id, 2) - x;
+      bool away = false;
+      for (const Vec3& v : view)
+      {
+        away = away || (dot(v, p) < 0 && dot(v, q) < 0 && dot(v, r) < 0);
+      }
+      if (away || !blockerInSlab(p, q, r, e.normal, height, offset, w, blocker))
       {
         continue;
       }

@@ -22,6 +22,7 @@ void VisibilityStats::add(const VisibilityStats& o)
   candidates += o.candidates;
   pointEvaluations += o.pointEvaluations;
   contourPairs += o.contourPairs;
+  sampledPairs += o.sampledPairs;
   pairsSubdivided += o.pairsSubdivided;
   pairsAtDepthLimit += o.pairsAtDepthLimit;
   seconds += o.seconds;

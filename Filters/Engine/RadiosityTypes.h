@@ -58,7 +58,7 @@ struct RadiosityOptions
   /// Relative radiosity error aimed at: each pair's receiver integral is subdivided until
   /// its estimated error is below this times (1 - max reflectance) of its value.
   double targetError = 1e-3;
-  int maxSubdivision = 6;  ///< depth limit of that subdivision (4^depth triangles)
+  int maxSubdivision = 3;  ///< depth limit of that subdivision (4^depth triangles)
   double tolerance = 1e-4; ///< stop when unshot (or residual) power / emitted power < this
   int maxIterations = 0;   ///< shots (progressive) or sweeps (gathering); 0 = automatic
   /// Form-factor rows kept for reuse when a patch shoots again, in bytes.
@@ -83,6 +83,7 @@ struct VisibilityStats
   std::int64_t candidates = 0;        ///< summed over shafts built
   std::int64_t contourPairs = 0;      ///< unblocked pairs done by the contour integral
   std::int64_t pointEvaluations = 0;  ///< receiver points integrated (blocked pairs)
+  std::int64_t sampledPairs = 0;      ///< Exact estimator: pairs with too many blockers, sampled
   std::int64_t pairsSubdivided = 0;   ///< pairs refined past the first subdivision
   std::int64_t pairsAtDepthLimit = 0; ///< pairs whose error stopped only at maxSubdivision
   double seconds = 0;                 ///< thread time in visibility (shafts + rays)

@@ -61,6 +61,7 @@ struct Transport::Pair
   const Patch* from = nullptr; ///< the integrated side
   const Patch* to = nullptr;   ///< the target side
   bool unblocked = false;      ///< empty shaft (or no visibility): exact without blockers
+  bool sampled = false;        ///< too many blockers to cut out: rays to emitter cells
 };
 
 Transport::Transport(const Scene& scene, const RadiosityOptions& options)
@@ -81,7 +82,7 @@ Transport::Transport(const Scene& scene, const RadiosityOptions& options)
       DiskSamples[p] = emitterSamples(scene, p, options.emitterSamples);
     }
   }
-  else if (options.estimator == VisibilityEstimator::Sampled)
+  else
   {
     Cells.resize(n);
     for (int p = 0; p < n; ++p)
@@ -194,6 +195,9 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     }
     dropTouchingBlockers(pair, shaft, scratch.blockers);
     pair.unblocked = scratch.blockers.empty();
+    // Cutting many small blockers out of the emitter splits it into many fragments (a
+    // finely meshed box): past a few dozen, rays to emitter cells are cheaper.
+    pair.sampled = scratch.blockers.size() > static_cast<std::size_t>(MaxExactBlockers);
   }
 }
 
@@ -267,25 +271,37 @@ double Transport::pointFactor(
   }
   if (Options.estimator == VisibilityEstimator::Sampled)
   {
-    // Each visible cell counts with its own exact factor: consistent as cells shrink.
-    double f = 0;
-    for (const EmitterCell& cell : Cells[pair.target])
-    {
-      const double term = pointToTriangle(x, n, cell.a, cell.b, cell.c, e.normal);
-      if (term > 0 && (pair.unblocked || Options.visibility == VisibilityMode::None ||
-                        (++stats.raysCast, !occluded(x, cell.centre, pair, scratch))))
-      {
-        f += term;
-      }
-    }
-    return f;
+    return sampledFactor(pair, x, scratch, stats);
   }
   if (pair.unblocked)
   {
     return pointToPatch(TheScene, pair.target, x, n);
   }
+  if (pair.sampled)
+  {
+    return sampledFactor(pair, x, scratch, stats);
+  }
   return visiblePointToPatch(
     TheScene, pair.target, x, n, scratch.blockers, TheScene.selfHitOffset(), scratch.clip);
+}
+
+double Transport::sampledFactor(
+  const Pair& pair, const Vec3& x, PairScratch& scratch, VisibilityStats& stats) const
+{
+  // Each visible cell counts with its own exact factor: consistent as cells shrink.
+  const Vec3& n = pair.from->normal;
+  const Patch& e = *pair.to;
+  double f = 0;
+  for (const EmitterCell& cell : Cells[pair.target])
+  {
+    const double term = pointToTriangle(x, n, cell.a, cell.b, cell.c, e.normal);
+    if (term > 0 && (pair.unblocked || Options.visibility == VisibilityMode::None ||
+                      (++stats.raysCast, !occluded(x, cell.centre, pair, scratch))))
+    {
+      f += term;
+    }
+  }
+  return f;
 }
 
 double Transport::ruleEstimate(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
@@ -318,13 +334,19 @@ PairFactor Transport::integrateTriangle(const Pair& pair, const Vec3& a, const V
     part[k] = ruleEstimate(pair, child[k][0], child[k][1], child[k][2], scratch, stats);
     fine += 0.25 * part[k];
   }
-  const double error = std::fabs(fine - coarse) / (pair.unblocked ? 3.0 : 1.0);
-  // Where blockers are, at least two levels: a shadow smaller than the first points'
-  // spacing would otherwise go unseen by both estimates.
-  const int minimum = pair.unblocked ? 1 : 2;
-  if ((error <= tolerance && depth >= minimum) || depth >= Options.maxSubdivision)
+  // The rules may not depend on what the visibility mode knows (an empty shaft), or the
+  // modes would integrate different points: only "no visibility at all" counts as smooth.
+  const bool smooth = Options.visibility == VisibilityMode::None;
+  const double error = std::fabs(fine - coarse) / (smooth ? 3.0 : 1.0);
+  // Rays to emitter cells make the integrand a step function at the cells' scale, which
+  // refinement chases in vain: the Exact estimator's sampled pairs (too many blockers)
+  // stop at the first level, for speed; their error estimate still counts the steps.
+  // A Sampled solve asked for by the user refines like any other.
+  const bool sampled = pair.sampled;
+  const int limit = sampled && !smooth ? 1 : Options.maxSubdivision;
+  if (error <= tolerance || depth >= limit)
   {
-    if (error > tolerance)
+    if (error > tolerance && !sampled)
     {
       // Unresolved at the depth limit: the two estimates may both miss part of a feature
       // (a shadow edge, a slit of light under a box), so their difference is no longer
@@ -409,6 +431,10 @@ PairFactor Transport::pairFormFactor(
   if (Options.visibility != VisibilityMode::None)
   {
     stats.seconds += secondsSince(start);
+  }
+  if (pair.sampled)
+  {
+    ++stats.sampledPairs;
   }
   if (pair.integrated == receiver)
   {

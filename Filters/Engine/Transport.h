@@ -70,12 +70,15 @@ private:
   PairFactor integrateTriangle(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
     double coarse, double tolerance, int depth, PairScratch& scratch,
     VisibilityStats& stats) const;
+  double sampledFactor(const Pair& pair, const Vec3& x, PairScratch& scratch,
+    VisibilityStats& stats) const;
   double ruleEstimate(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
     PairScratch& scratch, VisibilityStats& stats) const;
   bool occluded(const Vec3& from, const Vec3& to, const Pair& pair, PairScratch& scratch) const;
   void prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;
   void dropTouchingBlockers(const Pair& pair, const Shaft& shaft, std::vector<int>& blockers) const;
 
+  static constexpr int MaxExactBlockers = 24;
   const Scene& TheScene;
   RadiosityOptions Options;
   Bvh Hierarchy;

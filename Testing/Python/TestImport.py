@@ -14,7 +14,9 @@ class TestImport(unittest.TestCase):
         self.assertEqual(f.GetVisibilityModeAsString(), "Shaft")
         self.assertEqual(f.GetEmitterSamples(), 4)
         self.assertEqual(f.GetReceiverSamples(), 3)
-        self.assertEqual(f.GetSolver(), f.SOLVER_PROGRESSIVE_REFINEMENT)
+        self.assertEqual(f.GetSolver(), f.SOLVER_AUTOMATIC)
+        self.assertEqual(f.GetVisibilityEstimator(), f.ESTIMATOR_EXACT)
+        self.assertAlmostEqual(f.GetTargetError(), 1e-3)
         self.assertAlmostEqual(f.GetConvergenceTolerance(), 1e-4)
         self.assertEqual(f.GetMaxIterations(), 0)
         self.assertEqual(f.GetFormFactorKernel(), f.KERNEL_POINT_TO_POLYGON)
@@ -23,7 +25,8 @@ class TestImport(unittest.TestCase):
         text = str(f)
         for name in ("VisibilityMode", "EmitterSamples", "ReceiverSamples", "Solver",
                      "ConvergenceTolerance", "MaxIterations", "FormFactorKernel",
-                     "DefaultReflectance", "NumberOfThreads"):
+                     "DefaultReflectance", "NumberOfThreads", "VisibilityEstimator",
+                     "TargetError"):
             self.assertIn(name + ":", text)
 
     def test_setters(self):

@@ -118,10 +118,13 @@ class TestOutputs(unittest.TestCase):
                              self.out.GetFieldData().GetArray("RaysCast").GetValue(0))
 
     def test_visibility_modes_agree(self):
-        # Shaft culling changes the cost, not the answer (same rays, fewer tests).
-        ref = self.out.GetCellData().GetArray("Radiosity")
+        # Shaft culling changes the cost, not the answer (same rays, fewer tests): with
+        # the Sampled estimator, which casts rays in every mode.
+        _, r = cornell(3, ConvergenceTolerance=1e-3, VisibilityEstimator=1)
+        r.Update()
+        ref = r.GetOutput().GetCellData().GetArray("Radiosity")
         for mode in (1, 2):
-            _, f = cornell(3, ConvergenceTolerance=1e-3, VisibilityMode=mode)
+            _, f = cornell(3, ConvergenceTolerance=1e-3, VisibilityMode=mode, VisibilityEstimator=1)
             f.Update()
             b = f.GetOutput().GetCellData().GetArray("Radiosity")
             worst = max(abs(b.GetValue(i) - ref.GetValue(i)) / max(ref.GetValue(i), 1e-3)

@@ -138,7 +138,8 @@ TEST(Accuracy, OccludedFactorMatchesAnIndependentIntegration)
     for (const int facing : { 1, -1 })
     {
       const sr::Scene scene = srtest::buildScene(parallelWithBlocker(c.blocker, c.height, facing));
-      const sr::RadiosityOptions options;
+      sr::RadiosityOptions options;
+      options.maxSubdivision = 6; // the accuracy setting (the default, 3, is for speed)
       const sr::PairFactor f = factor(scene, options, 1, 0);
       const double error = std::fabs(f.value - ref);
       std::cout << "  blocker at " << c.height << ": " << f.value << " vs " << ref
@@ -162,6 +163,7 @@ TEST(Accuracy, SampledEstimatorConvergesToTheTrueFactor)
     sr::RadiosityOptions options;
     options.estimator = sr::VisibilityEstimator::Sampled;
     options.emitterSamples = cells;
+    options.maxSubdivision = 6;
     const double error = std::fabs(factor(scene, options, 1, 0).value - ref);
     std::cout << "  " << cells << " emitter cells: error " << error / ref << " (relative)\n";
     EXPECT_LT(error, previous);
@@ -228,7 +230,9 @@ TEST(Accuracy, ClutteredWhiteFurnace)
   {
     const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(c.rho, c.gap, 3, 3));
     sr::Executor executor;
-    const sr::RadiosityResult res = sr::solveRadiosity(scene, sr::RadiosityOptions{}, executor);
+    sr::RadiosityOptions options;
+    options.maxSubdivision = 6; // the accuracy setting (the default, 3, is for speed)
+    const sr::RadiosityResult res = sr::solveRadiosity(scene, options, executor);
     ASSERT_TRUE(res.ok) << res.error;
     EXPECT_EQ(res.solverUsed, sr::SolverKind::Gathering);
     const double expect = 1 / (1 - c.rho);

@@ -320,6 +320,8 @@ sr::RadiosityResult solve(const sr::Scene& scene, sr::VisibilityMode mode, int t
   options.visibility = mode;
   options.solver = solver;
   options.estimator = sr::VisibilityEstimator::Sampled; // the modes differ only in rays
+  options.maxSubdivision = 2; // bit identity, not accuracy: keep the solves short
+  options.targetError = 0.5;
   sr::Executor executor;
   executor.threads = threads;
   sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
@@ -474,6 +476,7 @@ TEST(VisibilityModes, FormFactorRowsAreBitIdenticalInARotatedRoom)
   hier.visibility = sr::VisibilityMode::Hierarchy;
   shaft.visibility = sr::VisibilityMode::Shaft;
   all.estimator = hier.estimator = shaft.estimator = sr::VisibilityEstimator::Sampled;
+  all.maxSubdivision = hier.maxSubdivision = shaft.maxSubdivision = 2;
   const sr::Transport tAll(scene, all), tHier(scene, hier), tShaft(scene, shaft);
   sr::Executor executor;
   executor.threads = 1;
