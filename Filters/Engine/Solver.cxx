@@ -556,16 +556,18 @@ void solveGathering(const Scene& scene, const Transport& transport,
     {
       return;
     }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      result.radiosity[i * ch + c] = sys.unknown[i] ? x[i] : patches[i].emission[c];
-    }
     std::vector<double> B(n);
     for (std::size_t i = 0; i < n; ++i)
     {
-      B[i] = result.radiosity[i * ch + c];
+      B[i] = sys.unknown[i] ? x[i] : patches[i].emission[c];
     }
     const std::vector<double> R = radiosityResidual(scene, m, B, c);
+    // One last gather, B = E + rho H with H from the CG answer, so that the output's
+    // radiosity and irradiance obey the radiosity equation exactly; it moves B by R.
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      result.radiosity[i * ch + c] = B[i] + R[i];
+    }
     // Error: (I - rho F) e = |R| + rho |dF| B, in the same symmetric form, solved the same
     // way (a nonnegative right side: every term of the Neumann series adds).
     std::vector<double> s(n, 0.0), e(n, 0.0);

@@ -109,7 +109,14 @@ class TestOutputs(unittest.TestCase):
         self.assertEqual(cols, ["Step", "Seconds", "Residual", "RaysCast"])
         residual = table.GetColumnByName("Residual")
         values = [residual.GetValue(i) for i in range(residual.GetNumberOfTuples())]
-        for a, b in zip(values, values[1:]):
+        # Conjugate gradients (the automatic choice here) need not lower the residual at
+        # every step; progressive refinement must.
+        _, progressive = cornell(3, Solver=0)
+        progressive.Update()
+        p = progressive.GetOutputDataObject(1).GetColumnByName("Residual")
+        shots = [p.GetValue(i) for i in range(p.GetNumberOfTuples())]
+        self.assertGreater(len(shots), 2)
+        for a, b in zip(shots, shots[1:]):
             self.assertLessEqual(b, a * (1 + 1e-12) + 1e-15)
         self.assertLessEqual(values[-1], 1e-3)
         self.assertGreater(values[0], values[-1])
