@@ -139,9 +139,11 @@ def summary(radiosity):
         "  back-facing pairs   %d skipped" % f("BackFacingPairs"),
         "  iterations          %d, residual %.3g (tolerance %.3g), power still missing <= %.3g" % (
             f("Iterations"), f("Residual"), radiosity.GetConvergenceTolerance(), f("ErrorBound")),
-        "  estimated error     %.3g (worst patch, relative), rows sum to 1 within %.3g; "
-        "%d pairs by contour integral, %d receiver points" % (
-            f("ErrorEstimate"), f("ClosureError"), f("ContourPairs"), f("PointEvaluations")),
+        "  estimated error     %.3g of the scene's radiosity (area-weighted), %.3g on the worst patch" % (
+            f("PowerErrorEstimate"), f("ErrorEstimate")),
+        "  form factors        %d pairs by contour integral, %d receiver points; "
+        "no row sum above 1 by more than %.3g" % (
+            f("ContourPairs"), f("PointEvaluations"), f("ClosureError")),
         "  time                %.2f s solve; visibility %.2f s (summed over threads)" % (
             f("SolveSeconds"), f("VisibilitySeconds")),
     ]

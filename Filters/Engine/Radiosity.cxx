@@ -125,6 +125,14 @@ void summarizeErrors(const Scene& scene, RadiosityResult& result)
       result.errorEstimate = std::numeric_limits<double>::infinity(); // cannot be bounded
     }
   }
+  double error = 0, power = 0;
+  for (std::size_t k = 0; k < result.radiosity.size(); ++k)
+  {
+    const double area = scene.patches()[k / ch].area;
+    error += area * result.radiosityError[k];
+    power += area * result.radiosity[k];
+  }
+  result.powerErrorEstimate = power > 0 ? error / power : 0;
   result.closureError = 0;
   for (const double sum : result.rowSum)
   {

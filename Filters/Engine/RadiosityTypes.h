@@ -114,6 +114,8 @@ struct RadiosityResult
   std::vector<double> radiosityError;
   /// Worst relative patch error, max over patches of radiosityError / radiosity.
   double errorEstimate = 0;
+  /// The same over the whole scene: sum A radiosityError / sum A radiosity.
+  double powerErrorEstimate = 0;
   /// Per patch: sum of its form factors (rows known: all under Gathering, the shooters'
   /// under progressive refinement; -1 where unknown) and that sum's error estimate.
   std::vector<double> rowSum;

@@ -267,6 +267,7 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   addField<double, vtkDoubleArray>(fd, "Residual", result.residual);
   addField<double, vtkDoubleArray>(fd, "ErrorBound", result.errorBound);
   addField<double, vtkDoubleArray>(fd, "ErrorEstimate", result.errorEstimate);
+  addField<double, vtkDoubleArray>(fd, "PowerErrorEstimate", result.powerErrorEstimate);
   addField<double, vtkDoubleArray>(fd, "ClosureError", result.closureError);
   addField<int, vtkIntArray>(fd, "ErrorEstimateIsUniformBound", result.errorEstimateIsUniformBound ? 1 : 0);
   addField<int, vtkIntArray>(fd, "SolverUsed", static_cast<int>(result.solverUsed));

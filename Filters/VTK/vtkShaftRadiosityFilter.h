@@ -28,7 +28,8 @@
  *   errors and solver residual carried through the transport) and "FormFactorRowSum"
  *   (sum of the patch's form factors; 1 in a closed scene; -1 where not computed),
  * - point data "Radiosity" (area-weighted average over the patches using the point),
- * - field data ErrorEstimate (worst relative patch error estimated), ClosureError
+ * - field data ErrorEstimate (worst relative patch error estimated), PowerErrorEstimate
+ *   (the same, area-weighted over the scene), ClosureError
  *   (worst excess of a row sum over 1), ErrorEstimateIsUniformBound, SolverUsed,
  *   RaysCast, ShaftsBuilt, ShaftsEmpty, MeanCandidates, BackFacingPairs, ContourPairs,
  *   PointEvaluations, PairsAtDepthLimit, Iterations, Residual, ErrorBound (the

@@ -48,6 +48,9 @@ void compareModes(const char* name, const sr::Scene& scene, int repeats, const s
       }
       sr::RadiosityOptions options;
       options.visibility = modes[m];
+      // Rays in every mode (the Exact estimator casts none where it can cut blockers out).
+      options.estimator = sr::VisibilityEstimator::Sampled;
+      options.solver = sr::SolverKind::ProgressiveRefinement;
       runs[m].result = sr::solveRadiosity(scene, options, ex);
       if (!runs[m].result.ok)
       {
@@ -81,6 +84,7 @@ void compareModes(const char* name, const sr::Scene& scene, int repeats, const s
 void errorAgainstTime(const sr::Scene& scene, const sr::Executor& ex)
 {
   sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::ProgressiveRefinement; // the tolerance sweep is about shots
   options.tolerance = 1e-9;
   const sr::RadiosityResult reference = sr::solveRadiosity(scene, options, ex);
   double referencePower = 0;
