@@ -18,3 +18,9 @@ if (embree_FOUND)
   add_test(NAME Bench.EmbreeComparison COMMAND ShaftRadiosityEmbreeBench --quick)
   set_tests_properties(Bench.EmbreeComparison PROPERTIES LABELS bench)
 endif ()
+
+# Error against run time on scenes with known answers: `./run bench-accuracy` (CSV + plot).
+add_executable(ShaftRadiosityAccuracyBench AccuracyBench.cxx)
+target_link_libraries(ShaftRadiosityAccuracyBench PRIVATE ShaftRadiosityEngine)
+target_include_directories(ShaftRadiosityAccuracyBench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+set_target_properties(ShaftRadiosityAccuracyBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

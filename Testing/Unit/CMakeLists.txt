@@ -14,6 +14,7 @@ target_link_libraries(ShaftRadiosityUnitTests
     ShaftRadiosityEngine
     GTest::gtest
     GTest::gtest_main)
+target_include_directories(ShaftRadiosityUnitTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 
 # One ctest test per gtest case; discovered after the build.
 gtest_discover_tests(ShaftRadiosityUnitTests

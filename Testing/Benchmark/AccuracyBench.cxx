@@ -1,0 +1,163 @@
+// Error against run time: what trades time for accuracy, swept on scenes with known
+// answers, written as CSV (scene, family, setting, seconds, rays, points, true error,
+// reported error). `./run bench-accuracy` runs it and plots the CSV.
+//   ShaftRadiosityAccuracyBench [--quick] [--csv FILE]
+// References: closed forms (white furnaces: 1 / (1 - rho)), or an independent
+// integration (Testing/Support/IndependentReferences.h) for the occluded pair.
+#include "Executor.h"
+#include "IndependentReferences.h"
+#include "Radiosity.h"
+#include "Scene.h"
+#include "Scenes.h"
+#include "Transport.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+struct Setting
+{
+  std::string family, label;
+  sr::RadiosityOptions options;
+};
+
+std::vector<Setting> settings(bool quick)
+{
+  std::vector<Setting> out;
+  for (const double t : { 1e-1, 3e-2, 1e-2, 3e-3, 1e-3 })
+  {
+    Setting s{ "Exact, TargetError (depth 6)", "TargetError=" + std::to_string(t), {} };
+    s.options.targetError = t;
+    s.options.maxSubdivision = 6;
+    out.push_back(s);
+  }
+  for (const int d : { 1, 2, 3, 4, 5 })
+  {
+    Setting s{ "Exact, maxSubdivision (TargetError 1e-4)", "maxSubdivision=" + std::to_string(d), {} };
+    s.options.targetError = 1e-4;
+    s.options.maxSubdivision = d;
+    out.push_back(s);
+  }
+  for (const int n : { 4, 16, 64, 256 })
+  {
+    Setting s{ "Sampled, EmitterSamples (depth 3)", "EmitterSamples=" + std::to_string(n), {} };
+    s.options.estimator = sr::VisibilityEstimator::Sampled;
+    s.options.emitterSamples = n;
+    out.push_back(s);
+  }
+  for (const int r : { 1, 3, 7 })
+  {
+    Setting s{ "Exact, ReceiverSamples (defaults)", "ReceiverSamples=" + std::to_string(r), {} };
+    s.options.receiverSamples = r;
+    out.push_back(s);
+  }
+  if (quick)
+  {
+    std::vector<Setting> few;
+    for (std::size_t k = 0; k < out.size(); k += 3)
+    {
+      few.push_back(out[k]);
+    }
+    return few;
+  }
+  return out;
+}
+
+double seconds(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  bool quick = false;
+  std::string csv = "out/bench/accuracy.csv";
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--quick"))
+    {
+      quick = true;
+    }
+    else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc)
+    {
+      csv = argv[++i];
+    }
+  }
+  std::FILE* f = std::fopen(csv.c_str(), "w");
+  if (!f)
+  {
+    std::fprintf(stderr, "cannot write %s\n", csv.c_str());
+    return 1;
+  }
+  std::fprintf(f, "scene,reference,family,setting,seconds,rays,points,true_error,reported_error\n");
+  sr::Executor executor;
+  executor.threads = 1;
+
+  // 1. One occluded pair: F(receiver -> emitter), blocker 0.1 above the receiver.
+  {
+    const srref::Rect b{ 0.25, 0.75, 0.25, 0.75 };
+    const double ref = srref::occludedParallelReference(b, 0.1, 1000);
+    sr::SceneInput in;
+    const double e[1] = { 1 }, r[1] = { 0.5 };
+    sr::appendGrid(in, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, 1, 1, e, r);
+    sr::appendGrid(in, { 0, 0, 1 }, { 0, 1, 1 }, { 1, 1, 1 }, { 1, 0, 1 }, 1, 1, e, r);
+    sr::appendGrid(in, { b.x0, b.y0, 0.1 }, { b.x1, b.y0, 0.1 }, { b.x1, b.y1, 0.1 }, { b.x0, b.y1, 0.1 }, 1, 1, e, r);
+    sr::Scene scene;
+    std::string error;
+    scene.build(in, error);
+    for (const Setting& s : settings(quick))
+    {
+      const auto start = std::chrono::steady_clock::now();
+      const sr::Transport t(scene, s.options);
+      sr::PairScratch scratch;
+      sr::VisibilityStats stats;
+      const sr::PairFactor p = t.pairFormFactor(1, 0, scratch, stats);
+      std::fprintf(f, "occluded pair,independent integration,%s,%s,%.6g,%lld,%lld,%.6g,%.6g\n",
+        s.family.c_str(), s.label.c_str(), seconds(start), (long long)stats.raysCast,
+        (long long)stats.pointEvaluations, std::fabs(p.value - ref) / ref, p.error / ref);
+    }
+  }
+  // 2. White furnaces: empty room and cluttered room, exact 1 / (1 - rho).
+  struct Furnace
+  {
+    const char* name;
+    double rho;
+    int boxes, walls;
+  };
+  const Furnace furnaces[] = { { "empty furnace rho 0.99", 0.99, 0, 4 },
+    { "cluttered furnace rho 0.9", 0.9, 3, 3 }, { "cluttered furnace rho 0.99", 0.99, 3, 3 } };
+  for (const Furnace& fu : furnaces)
+  {
+    if (quick && fu.boxes > 0 && fu.rho > 0.9)
+    {
+      continue;
+    }
+    sr::Scene scene;
+    std::string error;
+    scene.build(sr::clutteredFurnace(fu.rho, 0.01, fu.boxes, fu.walls), error);
+    for (const Setting& s : settings(quick))
+    {
+      const sr::RadiosityResult res = sr::solveRadiosity(scene, s.options, executor);
+      double worst = 0;
+      for (std::size_t p = 0; p < scene.patches().size(); ++p)
+      {
+        worst = std::fmax(worst, std::fabs(res.radiosity[p] * (1 - fu.rho) - 1));
+      }
+      std::fprintf(f, "%s,closed form,%s,%s,%.6g,%lld,%lld,%.6g,%.6g\n", fu.name,
+        s.family.c_str(), s.label.c_str(), res.solveSeconds, (long long)res.visibility.raysCast,
+        (long long)res.visibility.pointEvaluations, worst, res.errorEstimate);
+      std::fflush(f);
+    }
+  }
+  std::fclose(f);
+  std::printf("wrote %s\n", csv.c_str());
+  return 0;
+}
