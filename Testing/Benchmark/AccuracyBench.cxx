@@ -32,28 +32,28 @@ std::vector<Setting> settings(bool quick)
   std::vector<Setting> out;
   for (const double t : { 1e-1, 3e-2, 1e-2, 3e-3, 1e-3 })
   {
-    Setting s{ "Exact, TargetError (depth 6)", "TargetError=" + std::to_string(t), {} };
+    Setting s{ "Exact: TargetError (depth 6)", "TargetError=" + std::to_string(t), {} };
     s.options.targetError = t;
     s.options.maxSubdivision = 6;
     out.push_back(s);
   }
   for (const int d : { 1, 2, 3, 4, 5 })
   {
-    Setting s{ "Exact, maxSubdivision (TargetError 1e-4)", "maxSubdivision=" + std::to_string(d), {} };
+    Setting s{ "Exact: maxSubdivision (TargetError 1e-4)", "maxSubdivision=" + std::to_string(d), {} };
     s.options.targetError = 1e-4;
     s.options.maxSubdivision = d;
     out.push_back(s);
   }
   for (const int n : { 4, 16, 64, 256 })
   {
-    Setting s{ "Sampled, EmitterSamples (depth 3)", "EmitterSamples=" + std::to_string(n), {} };
+    Setting s{ "Sampled: EmitterSamples (depth 3)", "EmitterSamples=" + std::to_string(n), {} };
     s.options.estimator = sr::VisibilityEstimator::Sampled;
     s.options.emitterSamples = n;
     out.push_back(s);
   }
   for (const int r : { 1, 3, 7 })
   {
-    Setting s{ "Exact, ReceiverSamples (defaults)", "ReceiverSamples=" + std::to_string(r), {} };
+    Setting s{ "Exact: ReceiverSamples (defaults)", "ReceiverSamples=" + std::to_string(r), {} };
     s.options.receiverSamples = r;
     out.push_back(s);
   }

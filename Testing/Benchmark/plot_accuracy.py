@@ -33,3 +33,18 @@ axes[0][0].legend(fontsize=7)
 fig.tight_layout()
 fig.savefig(sys.argv[2], dpi=90)
 print("wrote", sys.argv[2])
+
+# The cheapest run reaching each accuracy, per scene (a markdown table for the README).
+print("\n| scene | target | cheapest settings reaching it | seconds | true error | reported |")
+print("|---|---|---|---|---|---|")
+for scene in scenes:
+    runs = [r for r in rows if r["scene"] == scene]
+    for target in (1e-2, 1e-3, 1e-4):
+        ok = [r for r in runs if float(r["true_error"]) <= target]
+        if not ok:
+            print("| %s | %g | none of the settings swept | | | |" % (scene, target))
+            continue
+        best = min(ok, key=lambda r: float(r["seconds"]))
+        print("| %s | %g | %s (%s) | %.3g | %.2g | %.2g |" % (
+            scene, target, best["setting"], best["family"], float(best["seconds"]),
+            float(best["true_error"]), float(best["reported_error"])))
