@@ -2,6 +2,8 @@
 // triangles, and the per-patch geometry (area, normal, reference box).
 #include "Scene.h"
 
+#include <limits>
+
 #include <cmath>
 #include <sstream>
 
@@ -237,7 +239,12 @@ bool Scene::build(const SceneInput& in, std::string& error)
       Corners[t][c] = Points[Triangles[t].v[c]];
     }
   }
-  SelfHitOffset = 1e-9 * std::max(Bounds.magnitude(), length(Bounds.diagonal()));
+  // Two parts: a billionth of the scene's own size (what the shadow segments and shafts
+  // need to step off a surface), and 256 units of rounding of its largest coordinate
+  // (what a difference of two coordinates can be off by). Not a billionth of the largest
+  // coordinate: a building 5e6 m from the origin kept no gap below 5 mm that way.
+  SelfHitOffset = std::max(1e-9 * length(Bounds.diagonal()),
+    256 * std::numeric_limits<double>::epsilon() * Bounds.magnitude());
   if (Patches.empty())
   {
     SelfHitOffset = 0;

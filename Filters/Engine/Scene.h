@@ -72,8 +72,9 @@ public:
   const std::vector<int>& patchOfCell() const { return PatchOfCell; }
   const Box& bounds() const { return Bounds; }
 
-  /// Distance below which two points count as the same surface: scaled to the largest
-  /// coordinate of the scene, so it is right for millimetres and kilometres alike.
+  /// Distance below which two points count as the same surface: a billionth of the
+  /// scene's size, or the rounding of its coordinates where that is larger, so it is
+  /// right for millimetres and kilometres alike, and far from the origin.
   double selfHitOffset() const { return SelfHitOffset; }
 
   const Vec3& vertex(int triangle, int corner) const { return Corners[triangle][corner]; }

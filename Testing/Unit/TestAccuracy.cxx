@@ -223,3 +223,35 @@ TEST(Accuracy, EmptyRoomFurnaceIsExactAndItsEstimateCoversTheError)
     EXPECT_EQ(res.visibility.contourPairs, res.visibility.pairs - res.visibility.backFacingPairs);
   }
 }
+
+TEST(Accuracy, FarFromTheOriginGapsOfAMillimetreSurvive)
+{
+  // A building in UTM metres: the cluttered furnace with boxes 1e-3 above the floor,
+  // moved 5e6 from the origin, must give what it gives at the origin (the self-hit
+  // offset follows the scene's size and its coordinates' rounding, not their magnitude).
+  sr::SceneInput near = sr::clutteredFurnace(0.9, 1e-3, 3, 3);
+  sr::SceneInput far = near;
+  for (Vec3& p : far.points)
+  {
+    p = p + Vec3{ 5e6, 4e6, 1e3 };
+  }
+  const sr::Scene a = srtest::buildScene(near), b = srtest::buildScene(far);
+  EXPECT_LT(b.selfHitOffset(), 1e-4); // was 5e-3: gaps of 1 mm vanished
+  sr::Executor executor;
+  const sr::RadiosityResult ra = sr::solveRadiosity(a, sr::RadiosityOptions{}, executor);
+  const sr::RadiosityResult rb = sr::solveRadiosity(b, sr::RadiosityOptions{}, executor);
+  ASSERT_TRUE(ra.ok && rb.ok);
+  // Both against the exact 1 / (1 - rho): the adaptive refinement reacts to rounding, so
+  // the two answers differ by about their own discretization error, not by far less.
+  double worstNear = 0, worstFar = 0;
+  for (std::size_t p = 0; p < a.patches().size(); ++p)
+  {
+    worstNear = std::max(worstNear, std::fabs(ra.radiosity[p] * 0.1 - 1));
+    worstFar = std::max(worstFar, std::fabs(rb.radiosity[p] * 0.1 - 1));
+  }
+  std::cout << "  worst error at the origin " << worstNear << ", 5e6 away " << worstFar
+            << " (offset " << b.selfHitOffset() << "; estimated " << rb.errorEstimate << ")\n";
+  EXPECT_LT(worstFar, 2.5e-3);
+  EXPECT_LT(worstFar, 2 * worstNear + 1e-4);
+  EXPECT_GT(rb.visibility.shaftsBuilt - rb.visibility.shaftsEmpty, 0);
+}
