@@ -166,6 +166,20 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="ClosureCorrection"
+                         label="Closure Correction"
+                         command="SetClosureCorrection"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          For closed scenes only: scale the stored form factors (symmetrically, keeping
+          reciprocity) until every row sums to 1. What it moves is added to
+          RadiosityError. Off by default; ignored by progressive refinement.
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="ConvergenceTolerance"
                             label="Convergence Tolerance"
                             command="SetConvergenceTolerance"

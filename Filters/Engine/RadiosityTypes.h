@@ -59,6 +59,9 @@ struct RadiosityOptions
   /// its estimated error is below this times (1 - max reflectance) of its value.
   double targetError = 1e-3;
   int maxSubdivision = 3;  ///< depth limit of that subdivision (4^depth triangles)
+  /// Closed scenes only: scale the stored matrix (symmetrically, so reciprocity stays)
+  /// until every row sums to 1. Off by default; ignored by progressive refinement.
+  bool closureCorrection = false;
   double tolerance = 1e-4; ///< stop when unshot (or residual) power / emitted power < this
   int maxIterations = 0;   ///< shots (progressive) or sweeps (gathering); 0 = automatic
   /// Form-factor rows kept for reuse when a patch shoots again, in bytes.

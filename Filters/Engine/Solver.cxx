@@ -465,6 +465,48 @@ std::vector<double> radiosityResidual(const Scene& scene, const StoredMatrix& m,
   return R;
 }
 
+// Closure correction for closed scenes: symmetric Sinkhorn scaling G_ij <- x_i G_ij x_j
+// with x chosen so that every row sums to its patch's area (row sums of F equal to 1).
+// Symmetric, so reciprocity holds after it too. What it changes is added to the errors:
+// a correction is a claim about the scene (closed), not a measurement.
+void correctClosure(const Scene& scene, StoredMatrix& m)
+{
+  const std::size_t n = m.n;
+  std::vector<double> x(n, 1.0);
+  for (int sweep = 0; sweep < 200; ++sweep)
+  {
+    double worst = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      double s = 0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        s += double(m.G[i * n + j]) * x[j];
+      }
+      if (s > 0)
+      {
+        const double target = scene.patches()[i].area;
+        worst = std::max(worst, std::fabs(x[i] * s / target - 1));
+        x[i] = std::sqrt(x[i] * target / s);
+      }
+    }
+    if (worst < 1e-12)
+    {
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const double before = m.G[i * n + j];
+      const double after = x[i] * before * x[j];
+      m.G[i * n + j] = static_cast<float>(after);
+      m.error[i * n + j] = static_cast<float>(m.error[i * n + j] + std::fabs(after - before));
+    }
+  }
+}
+
 int cgLimit(const Scene& scene, const RadiosityOptions& options)
 {
   if (options.maxIterations > 0)
@@ -502,6 +544,10 @@ void solveGathering(const Scene& scene, const Transport& transport,
   if (!buildStoredMatrix(scene, transport, executor, progress, result, m))
   {
     return;
+  }
+  if (options.closureCorrection)
+  {
+    correctClosure(scene, m);
   }
   const double emitted = st.emittedPower();
   result.radiosity.assign(n * ch, 0.0);

@@ -161,6 +161,7 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   options.kernel = static_cast<sr::FormFactorKernel>(this->FormFactorKernel);
   options.estimator = static_cast<sr::VisibilityEstimator>(this->VisibilityEstimator);
   options.targetError = this->TargetError;
+  options.closureCorrection = this->ClosureCorrection;
   options.emitterSamples = this->EmitterSamples;
   options.receiverSamples = this->ReceiverSamples;
   options.tolerance = this->ConvergenceTolerance;
@@ -327,6 +328,7 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
      << this->GetVisibilityModeAsString() << ")\n";
   os << indent << "VisibilityEstimator: " << this->VisibilityEstimator << "\n";
   os << indent << "TargetError: " << this->TargetError << "\n";
+  os << indent << "ClosureCorrection: " << (this->ClosureCorrection ? "On" : "Off") << "\n";
   os << indent << "EmitterSamples: " << this->EmitterSamples << "\n";
   os << indent << "ReceiverSamples: " << this->ReceiverSamples << "\n";
   os << indent << "Solver: " << this->Solver << " (" << this->GetSolverAsString() << ")\n";

@@ -162,6 +162,17 @@ public:
    */
   vtkSetClampMacro(TargetError, double, 1e-9, 0.5);
   vtkGetMacro(TargetError, double);
+  ///@}
+
+  ///@{
+  /**
+   * For closed scenes only (off by default): scale the stored form-factor matrix,
+   * symmetrically so that reciprocity stays, until every row sums to 1. What it moves
+   * is added to RadiosityError. Ignored by progressive refinement.
+   */
+  vtkSetMacro(ClosureCorrection, bool);
+  vtkGetMacro(ClosureCorrection, bool);
+  vtkBooleanMacro(ClosureCorrection, bool);
   const char* GetSolverAsString();
   ///@}
 
@@ -226,6 +237,7 @@ protected:
   int Solver = SOLVER_AUTOMATIC;
   int VisibilityEstimator = ESTIMATOR_EXACT;
   double TargetError = 1e-3;
+  bool ClosureCorrection = false;
   double ConvergenceTolerance = 1e-4;
   int MaxIterations = 0;
   int FormFactorKernel = KERNEL_POINT_TO_POLYGON;

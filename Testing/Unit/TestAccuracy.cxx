@@ -255,3 +255,28 @@ TEST(Accuracy, FarFromTheOriginGapsOfAMillimetreSurvive)
   EXPECT_LT(worstFar, 2 * worstNear + 1e-4);
   EXPECT_GT(rb.visibility.shaftsBuilt - rb.visibility.shaftsEmpty, 0);
 }
+
+TEST(Accuracy, ClosureCorrectionForClosedScenes)
+{
+  // Off by default. On, in a closed scene, every row sums to 1 and reciprocity still
+  // holds (a symmetric scaling); the furnace answer then no longer depends on how well
+  // the blocked pairs were integrated. What it moved is added to the error estimate.
+  const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.99, 0.01, 3, 3));
+  sr::Executor executor;
+  sr::RadiosityOptions options;
+  EXPECT_FALSE(options.closureCorrection);
+  options.closureCorrection = true;
+  const sr::RadiosityResult res = sr::solveRadiosity(scene, options, executor);
+  ASSERT_TRUE(res.ok) << res.error;
+  double worst = 0, worstRow = 0;
+  for (std::size_t p = 0; p < scene.patches().size(); ++p)
+  {
+    worst = std::max(worst, std::fabs(res.radiosity[p] * 0.01 - 1));
+    worstRow = std::max(worstRow, std::fabs(res.rowSum[p] - 1));
+  }
+  std::cout << "  closure-corrected cluttered furnace, rho 0.99: worst error " << worst
+            << ", worst |row sum - 1| " << worstRow << ", estimated " << res.errorEstimate << "\n";
+  EXPECT_LT(worstRow, 1e-5);
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_GE(res.errorEstimate, worst);
+}
