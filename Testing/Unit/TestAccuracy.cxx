@@ -280,3 +280,62 @@ TEST(Accuracy, ClosureCorrectionForClosedScenes)
   EXPECT_LT(worst, 1e-3);
   EXPECT_GE(res.errorEstimate, worst);
 }
+
+TEST(Accuracy, ExtremeEmittersKeepTheEnergyBalance)
+{
+  // The Cornell box (open at the front) with its light at 1e12 and one wall patch at
+  // 1e-12: no NaN, nothing negative, and emitted = absorbed + escaped within the
+  // reported error (escaped: what leaves each patch past its row sum).
+  sr::SceneInput in = sr::cornellBox(3);
+  for (std::size_t k = 0; k < in.emission.size(); ++k)
+  {
+    in.emission[k] = in.emission[k] > 0 ? 1e12 : 0.0;
+  }
+  in.emission[0] = 1e-12;
+  const sr::Scene scene = srtest::buildScene(in);
+  sr::Executor executor;
+  const sr::RadiosityResult res = sr::solveRadiosity(scene, sr::RadiosityOptions{}, executor);
+  ASSERT_TRUE(res.ok) << res.error;
+  const int ch = scene.channels();
+  double emitted = 0, absorbed = 0, escaped = 0, error = 0;
+  for (std::size_t p = 0; p < scene.patches().size(); ++p)
+  {
+    const sr::Patch& patch = scene.patches()[p];
+    for (int c = 0; c < ch; ++c)
+    {
+      const double B = res.radiosity[p * ch + c], H = res.irradiance[p * ch + c];
+      ASSERT_TRUE(std::isfinite(B) && std::isfinite(H)) << p;
+      EXPECT_GE(B, 0) << p;
+      EXPECT_GE(H, 0) << p;
+      emitted += patch.area * patch.emission[c];
+      absorbed += patch.area * (1 - patch.reflectance[c]) * H;
+      escaped += patch.area * B * (1 - res.rowSum[p]);
+      error += patch.area * res.radiosityError[p * ch + c];
+    }
+  }
+  std::cout << "  emitted " << emitted << ", absorbed + escaped " << absorbed + escaped
+            << ", reported error " << error << "\n";
+  EXPECT_NEAR(absorbed + escaped, emitted, std::max(error, 1e-9 * emitted));
+  EXPECT_GT(escaped, 0);
+}
+
+TEST(Accuracy, APatchATenThousandthOfItsNeighbours)
+{
+  // A tiny square (1e-4 of its neighbours' area) in the floor of a closed furnace:
+  // it must get the same radiosity as everything else.
+  sr::SceneInput in = sr::clutteredFurnace(0.9, 0.01, 0, 3);
+  const double e[1] = { 1 }, r[1] = { 0.9 };
+  // Lift it 1e-6 above the floor (so it does not overlap the floor patch it lies on).
+  const double z = 1e-6, s = 0.5 / 3 * 1e-2; // side 1e-2 of a 1/3 floor patch: area 1e-4
+  sr::appendGrid(in, { 0.1, 0.1, z }, { 0.1 + s, 0.1, z }, { 0.1 + s, 0.1 + s, z }, { 0.1, 0.1 + s, z }, 1, 1, e, r);
+  const sr::Scene scene = srtest::buildScene(in);
+  sr::Executor executor;
+  const sr::RadiosityResult res = sr::solveRadiosity(scene, sr::RadiosityOptions{}, executor);
+  ASSERT_TRUE(res.ok) << res.error;
+  const std::size_t tiny = scene.patches().size() - 1;
+  EXPECT_LT(scene.patches()[tiny].area, 1.1e-4 * scene.patches()[0].area);
+  std::cout << "  tiny patch: " << res.radiosity[tiny] << " (exact 10), estimated error "
+            << res.radiosityError[tiny] << "\n";
+  EXPECT_NEAR(res.radiosity[tiny], 10.0, 1e-2);
+  EXPECT_GE(res.radiosityError[tiny] + 1e-9, std::fabs(res.radiosity[tiny] - 10.0));
+}
