@@ -1,5 +1,6 @@
 #include "ContourIntegral.h"
 
+#include "ConvexClip.h"
 #include "Scene.h"
 
 #include <cmath>
@@ -80,26 +81,6 @@ struct EdgePair
   }
 };
 
-int clip(const Vec3* in, int count, const Vec3& normal, const Vec3& onPlane, Vec3* out)
-{
-  int kept = 0;
-  for (int i = 0; i < count; ++i)
-  {
-    const Vec3& s = in[i];
-    const Vec3& e = in[(i + 1) % count];
-    const double ds = dot(normal, s - onPlane), de = dot(normal, e - onPlane);
-    if (ds >= 0)
-    {
-      out[kept++] = s;
-    }
-    if ((ds >= 0) != (de >= 0))
-    {
-      out[kept++] = s + (e - s) * (ds / (ds - de));
-    }
-  }
-  return kept >= 3 ? kept : 0;
-}
-
 Vec3 triangleNormal(const Vec3* t)
 {
   return normalize(cross(t[1] - t[0], t[2] - t[0]));
@@ -113,17 +94,28 @@ ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b)
   const Patch& pb = scene.patches()[b];
   ContourResult result;
   double sum = 0, error = 0;
+  // Coordinates relative to one corner of a: far from the origin, differences of
+  // absolute coordinates would cost the digits the logarithms need.
+  const Vec3 origin = scene.vertex(pa.firstTriangle, 0);
+  auto corners = [&](int t, Vec3* out) {
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c] = scene.vertex(t, c) - origin;
+    }
+  };
   for (int ta = pa.firstTriangle; ta < pa.firstTriangle + pa.triangleCount; ++ta)
   {
-    const Vec3 triA[3] = { scene.vertex(ta, 0), scene.vertex(ta, 1), scene.vertex(ta, 2) };
+    Vec3 triA[3];
+    corners(ta, triA);
     const Vec3 na = triangleNormal(triA);
     for (int tb = pb.firstTriangle; tb < pb.firstTriangle + pb.triangleCount; ++tb)
     {
-      const Vec3 triB[3] = { scene.vertex(tb, 0), scene.vertex(tb, 1), scene.vertex(tb, 2) };
+      Vec3 triB[3];
+      corners(tb, triB);
       const Vec3 nb = triangleNormal(triB);
       Vec3 polyA[4], polyB[4];
-      const int countA = clip(triA, 3, nb, triB[0], polyA);
-      const int countB = clip(triB, 3, na, triA[0], polyB);
+      const int countA = clipConvexPolygon(triA, 3, nb, -dot(nb, triB[0]), polyA, 4);
+      const int countB = clipConvexPolygon(triB, 3, na, -dot(na, triA[0]), polyB, 4);
       if (countA == 0 || countB == 0)
       {
         continue;

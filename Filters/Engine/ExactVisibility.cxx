@@ -1,5 +1,6 @@
 #include "ExactVisibility.h"
 
+#include "ConvexClip.h"
 #include "FormFactor.h"
 #include "Scene.h"
 
@@ -12,29 +13,13 @@ namespace
 
 constexpr int MaxFragmentCorners = 60; // pointToConvexPolygon takes up to 64
 
-// Keeps the part of the convex polygon `in` where dot(normal, y) + d >= 0 (in `out`).
+// clipConvexPolygon on growable buffers: keeps dot(normal, y) + d >= 0 of `in` in `out`.
 void clipKeep(const std::vector<Vec3>& in, const Vec3& normal, double d, std::vector<Vec3>& out)
 {
-  out.clear();
-  const std::size_t count = in.size();
-  for (std::size_t i = 0; i < count; ++i)
-  {
-    const Vec3& s = in[i];
-    const Vec3& e = in[(i + 1) % count];
-    const double ds = dot(normal, s) + d, de = dot(normal, e) + d;
-    if (ds >= 0)
-    {
-      out.push_back(s);
-    }
-    if ((ds >= 0) != (de >= 0))
-    {
-      out.push_back(s + (e - s) * (ds / (ds - de)));
-    }
-  }
-  if (out.size() < 3)
-  {
-    out.clear();
-  }
+  // Twice the corners: room for what rounding can add to a nearly flat fragment.
+  out.resize(2 * in.size() + 2);
+  out.resize(clipConvexPolygon(in.data(), static_cast<int>(in.size()), normal, d, out.data(),
+    static_cast<int>(out.size())));
 }
 
 // The cone of directions a blocker hides from the origin: unit normals of the planes
@@ -164,8 +149,7 @@ double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const
   const std::vector<int>& blockers, double offset, ClipWorkspace& w)
 {
   const Patch& e = scene.patches()[emitter];
-  std::vector<Vec3> blocker;
-  blocker.reserve(8);
+  std::vector<Vec3>& blocker = w.blocker;
   double f = 0;
   for (int t = e.firstTriangle; t < e.firstTriangle + e.triangleCount; ++t)
   {

@@ -23,6 +23,7 @@ struct ClipWorkspace
   std::vector<Vec3> nextCorners; ///< double buffers for one blocker's pass
   std::vector<int> nextFragments;
   std::vector<Vec3> scratchA, scratchB;
+  std::vector<Vec3> blocker; ///< one blocker clipped to the slab
 };
 
 /// F(x -> visible part of patch `emitter`) for a receiver point `x` with unit normal `n`.

@@ -1,5 +1,8 @@
 #include "FormFactor.h"
 
+#include "ConvexClip.h"
+
+#include <algorithm>
 #include <cmath>
 
 namespace sr
@@ -30,26 +33,11 @@ double pointToConvexPolygon(const Vec3& n, const Vec3* in, int count, const Vec3
   {
     return 0; // behind the emitter: one-sided emitters send nothing backwards
   }
-  // Clip (relative to p, the origin) to the half-space dot(n, x) >= 0 (Sutherland-Hodgman;
-  // a convex polygon clipped by one plane gains at most one corner).
+  // Clip (relative to p, the origin) to the point's hemisphere, dot(n, x) >= 0.
   constexpr int MaxCorners = 64;
   Vec3 poly[MaxCorners + 1];
-  int kept = 0;
-  for (int i = 0; i < count && kept < MaxCorners; ++i)
-  {
-    const Vec3& s = in[i];
-    const Vec3& e = in[(i + 1) % count];
-    const double ds = dot(n, s), de = dot(n, e);
-    if (ds >= 0)
-    {
-      poly[kept++] = s;
-    }
-    if ((ds >= 0) != (de >= 0))
-    {
-      poly[kept++] = s + (e - s) * (ds / (ds - de));
-    }
-  }
-  if (kept < 3)
+  const int kept = clipConvexPolygon(in, std::min(count, MaxCorners), n, 0, poly, MaxCorners + 1);
+  if (kept == 0)
   {
     return 0;
   }

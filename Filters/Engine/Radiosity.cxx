@@ -114,23 +114,21 @@ void summarizeErrors(const Scene& scene, RadiosityResult& result)
 {
   const int ch = scene.channels();
   result.errorEstimate = 0;
-  for (std::size_t k = 0; k < result.radiosity.size(); ++k)
-  {
-    if (result.radiosity[k] > 0)
-    {
-      result.errorEstimate = std::max(result.errorEstimate, result.radiosityError[k] / result.radiosity[k]);
-    }
-    else if (result.radiosityError[k] > 0)
-    {
-      result.errorEstimate = std::numeric_limits<double>::infinity(); // cannot be bounded
-    }
-  }
   double error = 0, power = 0;
   for (std::size_t k = 0; k < result.radiosity.size(); ++k)
   {
+    const double B = result.radiosity[k], e = result.radiosityError[k];
+    if (B > 0)
+    {
+      result.errorEstimate = std::max(result.errorEstimate, e / B);
+    }
+    else if (e > 0)
+    {
+      result.errorEstimate = std::numeric_limits<double>::infinity(); // cannot be bounded
+    }
     const double area = scene.patches()[k / ch].area;
-    error += area * result.radiosityError[k];
-    power += area * result.radiosity[k];
+    error += area * e;
+    power += area * B;
   }
   result.powerErrorEstimate = power > 0 ? error / power : 0;
   result.closureError = 0;
@@ -138,7 +136,6 @@ void summarizeErrors(const Scene& scene, RadiosityResult& result)
   {
     result.closureError = std::max(result.closureError, sum - 1);
   }
-  (void)ch;
 }
 
 } // namespace
@@ -179,15 +176,7 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& optio
     solveProgressive(scene, transport, options, executor, progress, result);
   }
   result.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  double maxReflectance = 0;
-  for (const Patch& p : scene.patches())
-  {
-    for (int c = 0; c < scene.channels(); ++c)
-    {
-      maxReflectance = std::max(maxReflectance, p.reflectance[c]);
-    }
-  }
-  result.errorBound = result.residual / (1 - maxReflectance);
+  result.errorBound = result.residual / (1 - scene.maxReflectance());
   result.ok = result.error.empty() && !result.aborted;
   if (!result.ok)
   {

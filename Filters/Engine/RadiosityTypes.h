@@ -13,7 +13,6 @@
 namespace sr
 {
 
-
 enum class VisibilityMode
 {
   None = 0,       ///< no occlusion (every pair fully visible)
@@ -43,7 +42,7 @@ enum class VisibilityEstimator
 
 enum class FormFactorKernel
 {
-  PointToPolygon = 0, ///< exact differential-area-to-polygon factor x visible fraction
+  PointToPolygon = 0, ///< exact differential-area-to-polygon factor of the visible part
   Disk = 1,           ///< Wallace et al. 1989 disk approximation per emitter sample
 };
 
@@ -126,8 +125,8 @@ struct RadiosityResult
   /// Worst excess of a row sum over 1 (0 when none exceeds 1).
   double closureError = 0;
   /// True when the form-factor errors could not be carried through the transport
-  /// exactly (a progressive solve whose rows did not all fit): the estimate is then the
-  /// uniform bound max / (1 - max reflectance).
+  /// exactly (every progressive solve: its rows are not all known): the estimate is then
+  /// the uniform bound max / (1 - max reflectance).
   bool errorEstimateIsUniformBound = false;
   double solveSeconds = 0;
   VisibilityStats visibility;

@@ -10,12 +10,6 @@ namespace sr
 namespace
 {
 
-struct Rule
-{
-  int count;
-  const double (*points)[4]; ///< barycentric a, b, c and weight
-};
-
 // Dunavant's symmetric rules (weights sum to 1). His 4-point rule is left out: its
 // negative centre weight could make a patch average of positive values negative.
 const double Rule1[][4] = { { 1.0 / 3, 1.0 / 3, 1.0 / 3, 1.0 } };
@@ -42,18 +36,6 @@ const double Rule7[][4] = {
   { 0.101286507323456, 0.101286507323456, 0.797426985353087, 0.125939180544827 },
 };
 
-Rule ruleFor(int n)
-{
-  switch (n)
-  {
-    case 1: return { 1, Rule1 };
-    case 3: return { 3, Rule3 };
-    case 6: return { 6, Rule6 };
-    case 7: return { 7, Rule7 };
-    default: return { 0, nullptr };
-  }
-}
-
 double triangleArea(const Scene& scene, int t)
 {
   return 0.5 * length(cross(scene.vertex(t, 1) - scene.vertex(t, 0), scene.vertex(t, 2) - scene.vertex(t, 0)));
@@ -75,10 +57,16 @@ double radicalInverse2(unsigned k)
 
 } // namespace
 
-QuadratureRule quadratureRule(int perTriangle)
+QuadratureRule quadratureRule(int n)
 {
-  const Rule r = ruleFor(perTriangle);
-  return { r.count, r.points };
+  switch (n)
+  {
+    case 1: return { 1, Rule1 };
+    case 3: return { 3, Rule3 };
+    case 6: return { 6, Rule6 };
+    case 7: return { 7, Rule7 };
+    default: return { 0, nullptr };
+  }
 }
 
 std::vector<EmitterCell> emitterCells(const Scene& scene, int patch, int atLeast)
@@ -112,13 +100,13 @@ std::vector<EmitterCell> emitterCells(const Scene& scene, int patch, int atLeast
 
 bool isSupportedReceiverSampleCount(int n)
 {
-  return ruleFor(n).count > 0;
+  return quadratureRule(n).count > 0;
 }
 
 std::vector<SamplePoint> receiverSamplePoints(const Scene& scene, int patch, int perTriangle)
 {
   const Patch& pa = scene.patches()[patch];
-  const Rule rule = ruleFor(perTriangle);
+  const QuadratureRule rule = quadratureRule(perTriangle);
   std::vector<SamplePoint> out;
   out.reserve(static_cast<std::size_t>(pa.triangleCount) * rule.count);
   for (int t = pa.firstTriangle; t < pa.firstTriangle + pa.triangleCount; ++t)

@@ -2,9 +2,9 @@
 // triangles, and the per-patch geometry (area, normal, reference box).
 #include "Scene.h"
 
-#include <limits>
-
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace sr
@@ -228,6 +228,10 @@ bool Scene::build(const SceneInput& in, std::string& error)
       patch.reflectance[c] = in.reflectance[cell * in.channels + src];
     }
     Bounds.expand(box);
+    for (int c = 0; c < 3; ++c)
+    {
+      MaxReflectance = std::max(MaxReflectance, patch.reflectance[c]);
+    }
     PatchOfCell[cell] = patchId;
     Patches.push_back(patch);
   }

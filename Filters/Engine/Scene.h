@@ -71,6 +71,9 @@ public:
   /// Patch index of each input cell, -1 where skipped.
   const std::vector<int>& patchOfCell() const { return PatchOfCell; }
   const Box& bounds() const { return Bounds; }
+  /// The largest reflectance of any patch in any channel (what bounds the transport's
+  /// amplification, 1 / (1 - rho max)).
+  double maxReflectance() const { return MaxReflectance; }
 
   /// Distance below which two points count as the same surface: a billionth of the
   /// scene's size, or the rounding of its coordinates where that is larger, so it is
@@ -89,6 +92,7 @@ private:
   std::vector<int> PatchOfCell;
   Box Bounds;
   double SelfHitOffset = 0;
+  double MaxReflectance = 0;
 };
 
 /// Splits a planar polygon (convex or concave, given in order) into triangles by ear

@@ -98,37 +98,31 @@ struct SolveState
   }
 };
 
-// Enough steps for the slowest case: unshot power shrinks at least by the largest
+// Enough shots for the slowest case: unshot power shrinks at least by the largest
 // reflectance per sweep of all patches, so about ln(tolerance) / ln(rho max) sweeps of n
-// shots (progressive) or that many Gauss-Seidel sweeps (gathering) reach the tolerance.
-// Twice that, so the limit only stops a solve that is not converging.
-int automaticLimit(const Scene& scene, const RadiosityOptions& options, bool perPatch)
+// shots reach the tolerance. Twice that, so the limit only stops a solve that is not
+// converging.
+int automaticShotLimit(const Scene& scene, const RadiosityOptions& options)
 {
   if (options.maxIterations > 0)
   {
     return options.maxIterations;
   }
-  double rhoMax = 0;
-  for (const Patch& p : scene.patches())
-  {
-    for (int c = 0; c < scene.channels(); ++c)
-    {
-      rhoMax = std::max(rhoMax, p.reflectance[c]);
-    }
-  }
+  const double rhoMax = scene.maxReflectance();
   const double sweeps = rhoMax > 0 ? std::ceil(std::log(options.tolerance) / std::log(rhoMax)) : 1.0;
-  const double limit = 1000.0 + 2.0 * sweeps * (perPatch ? double(scene.patches().size()) : 1.0);
+  const double limit = 1000.0 + 2.0 * sweeps * double(scene.patches().size());
   return static_cast<int>(std::min(limit, 2.0e9));
 }
 
 // The progressive solve's error: what the form-factor errors of the rows that shot
 // (s_j = rho_j sum_i dF(j -> i) B_i) and one more shot of everything unshot could still
-// move, carried through the transport by the uniform bound max / (1 - rho max): the rows
-// are not all known, so the exact propagation is not available here.
+// move, carried through the transport by the uniform bound max / (1 - rho max): rows that
+// did not fit the cache (and those that never shot) are not known here, so the exact
+// propagation of the gathering solver is not available.
 void progressiveErrorEstimate(const Scene& scene,
   const std::vector<std::unique_ptr<std::vector<float>>>& rows,
   const std::vector<std::unique_ptr<std::vector<float>>>& errors,
-  const std::vector<double>& unshot, bool allCached, RadiosityResult& result)
+  const std::vector<double>& unshot, RadiosityResult& result)
 {
   const std::vector<Patch>& patches = scene.patches();
   const std::size_t n = patches.size();
@@ -137,14 +131,7 @@ void progressiveErrorEstimate(const Scene& scene,
   result.rowSum.assign(n, -1.0);
   result.rowSumError.assign(n, -1.0);
   std::vector<double> q(n * ch, 0.0);
-  double rhoMax = 0;
-  for (std::size_t j = 0; j < n; ++j)
-  {
-    for (int c = 0; c < ch; ++c)
-    {
-      rhoMax = std::max(rhoMax, patches[j].reflectance[c]);
-    }
-  }
+  const double rhoMax = scene.maxReflectance();
   std::vector<double> maxUnshot(ch, 0.0);
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -189,7 +176,6 @@ void progressiveErrorEstimate(const Scene& scene,
     }
   }
   result.errorEstimateIsUniformBound = true;
-  (void)allCached;
 }
 
 } // namespace
@@ -219,8 +205,7 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   std::vector<std::unique_ptr<std::vector<float>>> cache(n), errorCache(n);
   std::size_t cachedBytes = 0;
   std::vector<float> scratch, scratchError;
-  bool allCached = true;
-  const int limit = automaticLimit(scene, options, true);
+  const int limit = automaticShotLimit(scene, options);
   double residual = 1;
   int step = 0;
   st.record(0, residual, true);
@@ -259,7 +244,6 @@ void solveProgressive(const Scene& scene, const Transport& transport,
       else
       {
         row = &scratch;
-        allCached = false;
       }
     }
     // Shoot: every receiver j gains F(j -> i) * unshot_i of irradiance.
@@ -300,7 +284,7 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   result.iterations = step;
   result.residual = residual;
   st.record(step, residual, true);
-  progressiveErrorEstimate(scene, cache, errorCache, unshot, allCached, result);
+  progressiveErrorEstimate(scene, cache, errorCache, unshot, result);
 }
 
 namespace
@@ -445,24 +429,20 @@ int conjugateGradients(const SymmetricSystem& sys, const std::vector<double>& b,
   return it;
 }
 
-// The radiosity residual R_i = E_i + rho_i sum_j F_ij B_j - B_i of one channel.
-std::vector<double> radiosityResidual(const Scene& scene, const StoredMatrix& m,
-  const std::vector<double>& B, int c)
+// y = G x for the full stored matrix (the gathered power A_i H_i when x is B).
+std::vector<double> gather(const StoredMatrix& m, const std::vector<double>& x)
 {
   const std::size_t n = m.n;
-  const std::vector<Patch>& patches = scene.patches();
-  std::vector<double> R(n);
+  std::vector<double> y(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
   {
     const float* row = &m.G[i * n];
-    double s = 0;
     for (std::size_t j = 0; j < n; ++j)
     {
-      s += double(row[j]) * B[j];
+      y[i] += double(row[j]) * x[j];
     }
-    R[i] = patches[i].emission[c] + patches[i].reflectance[c] * s / patches[i].area - B[i];
   }
-  return R;
+  return y;
 }
 
 // Closure correction for closed scenes: symmetric Sinkhorn scaling G_ij <- x_i G_ij x_j
@@ -513,14 +493,7 @@ int cgLimit(const Scene& scene, const RadiosityOptions& options)
   {
     return options.maxIterations;
   }
-  double rhoMax = 0;
-  for (const Patch& p : scene.patches())
-  {
-    for (int c = 0; c < scene.channels(); ++c)
-    {
-      rhoMax = std::max(rhoMax, p.reflectance[c]);
-    }
-  }
+  const double rhoMax = scene.maxReflectance();
   const double kappa = (1 + rhoMax) / std::max(1 - rhoMax, 1e-12);
   return static_cast<int>(std::min(1e6, 100 + 4 * std::sqrt(kappa) * std::log(2 / options.tolerance)));
 }
@@ -607,28 +580,27 @@ void solveGathering(const Scene& scene, const Transport& transport,
     {
       B[i] = sys.unknown[i] ? x[i] : patches[i].emission[c];
     }
-    const std::vector<double> R = radiosityResidual(scene, m, B, c);
     // One last gather, B = E + rho H with H from the CG answer, so that the output's
-    // radiosity and irradiance obey the radiosity equation exactly; it moves B by R.
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      result.radiosity[i * ch + c] = B[i] + R[i];
-    }
+    // radiosity and irradiance obey the radiosity equation exactly; it moves B by the
+    // residual R_i = E_i + rho_i H_i - B_i.
     // Error: (I - rho F) e = |R| + rho |dF| B, in the same symmetric form, solved the same
     // way (a nonnegative right side: every term of the Neumann series adds).
+    const std::vector<double> gathered = gather(m, B);
     std::vector<double> s(n, 0.0), e(n, 0.0);
     for (std::size_t i = 0; i < n; ++i)
     {
-      result.irradiance[i * ch + c] = 0;
-      double gathered = 0, spread = 0;
+      const double H = gathered[i] / patches[i].area;
+      const double updated = patches[i].emission[c] + patches[i].reflectance[c] * H;
+      const double R = updated - B[i];
+      result.irradiance[i * ch + c] = H;
+      result.radiosity[i * ch + c] = updated;
+      residual += patches[i].area * std::fabs(R);
+      double spread = 0;
       for (std::size_t j = 0; j < n; ++j)
       {
-        gathered += double(m.G[i * n + j]) * B[j];
         spread += double(m.error[i * n + j]) * std::fabs(B[j]);
       }
-      result.irradiance[i * ch + c] = gathered / patches[i].area;
-      residual += patches[i].area * std::fabs(R[i]);
-      s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R[i]) + spread : 0;
+      s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R) + spread : 0;
     }
     conjugateGradients(sys, s, e, limit, [&](int, const std::vector<double>& r) {
       double rr = 0, ss = 0;

@@ -22,17 +22,19 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-double maxReflectance(const Scene& scene)
+// True when triangle t lies wholly on or behind the plane of `plane` (within the scene's
+// self-hit offset): it can neither see nor hide anything in front of that patch.
+bool triangleBehind(const Scene& scene, const Patch& plane, int t)
 {
-  double rho = 0;
-  for (const Patch& p : scene.patches())
+  const double eps = scene.selfHitOffset();
+  for (int c = 0; c < 3; ++c)
   {
-    for (int c = 0; c < scene.channels(); ++c)
+    if (dot(plane.normal, scene.vertex(t, c) - plane.centroid) > eps)
     {
-      rho = std::max(rho, p.reflectance[c]);
+      return false;
     }
   }
-  return rho;
+  return true;
 }
 
 // Every triangle below a hierarchy node.
@@ -72,7 +74,7 @@ Transport::Transport(const Scene& scene, const RadiosityOptions& options)
   Hierarchy.build(scene);
   // A relative error t on every form factor moves a radiosity by up to t / (1 - rho):
   // in a closed white scene every row's error adds up in the same direction.
-  PairTolerance = options.targetError * std::clamp(1.0 - maxReflectance(scene), 1e-2, 1.0);
+  PairTolerance = options.targetError * std::clamp(1.0 - scene.maxReflectance(), 1e-2, 1.0);
   const int n = static_cast<int>(scene.patches().size());
   if (options.kernel == FormFactorKernel::Disk)
   {
@@ -107,16 +109,12 @@ bool Transport::backFacing(const Scene& scene, int a, int b)
   // Back-facing (or coplanar) when one patch lies wholly on or behind the other's plane:
   // then no point of one sees the front of the other and no energy moves. The corners
   // tested are the patch's own vertices: a tilted patch's box sticks out of its plane.
-  const double eps = scene.selfHitOffset();
   auto behind = [&](const Patch& plane, const Patch& other) {
     for (int t = other.firstTriangle; t < other.firstTriangle + other.triangleCount; ++t)
     {
-      for (int c = 0; c < 3; ++c)
+      if (!triangleBehind(scene, plane, t))
       {
-        if (dot(plane.normal, scene.vertex(t, c) - plane.centroid) > eps)
-        {
-          return false;
-        }
+        return false;
       }
     }
     return true;
@@ -223,12 +221,8 @@ void Transport::dropTouchingBlockers(
   std::size_t kept = 0;
   for (const int t : blockers)
   {
-    bool drop = false;
     // Behind or on either patch's own plane.
-    for (const Patch* p : { pair.from, pair.to })
-    {
-      drop = drop || outsidePlane(t, -p->normal, dot(p->normal, p->centroid));
-    }
+    bool drop = triangleBehind(TheScene, *pair.from, t) || triangleBehind(TheScene, *pair.to, t);
     // On or outside a joining plane.
     for (int k = 0; k < shaft.joiningPlaneCount && !drop; ++k)
     {
@@ -262,7 +256,7 @@ double Transport::pointFactor(
     for (const SamplePoint& q : DiskSamples[pair.target])
     {
       const double term = diskFormFactor(x, n, q.position, e.normal, e.area * q.weight);
-      if (term > 0 && !(pair.unblocked ? false : (++stats.raysCast, occluded(x, q.position, pair, scratch))))
+      if (term > 0 && (pair.unblocked || (++stats.raysCast, !occluded(x, q.position, pair, scratch))))
       {
         f += term;
       }
@@ -295,8 +289,7 @@ double Transport::sampledFactor(
   for (const EmitterCell& cell : Cells[pair.target])
   {
     const double term = pointToTriangle(x, n, cell.a, cell.b, cell.c, e.normal);
-    if (term > 0 && (pair.unblocked || Options.visibility == VisibilityMode::None ||
-                      (++stats.raysCast, !occluded(x, cell.centre, pair, scratch))))
+    if (term > 0 && (pair.unblocked || (++stats.raysCast, !occluded(x, cell.centre, pair, scratch))))
     {
       f += term;
     }
@@ -321,10 +314,10 @@ PairFactor Transport::integrateTriangle(const Pair& pair, const Vec3& a, const V
   VisibilityStats& stats) const
 {
   // The four halves (midpoint subdivision), each with its own rule estimate; their mean
-  // is the finer estimate. Its error is estimated from the difference to `coarse` as by
-  // Richardson: an error falling with h^2 (a penumbra's kink, a contact's logarithm) is
-  // a third of the difference, a smooth one (h^3 for the degree-2 rule) a seventh; the
-  // third is kept, the safe side.
+  // is the finer estimate, and its difference from `coarse` its error estimate. Taken
+  // whole where blockers are (a shadow's edge converges like h); with no visibility at
+  // all the integrand is smooth and, as by Richardson for an error falling with h^2 or
+  // faster, a third of it is kept.
   const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
   const Vec3 child[4][3] = { { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
   double part[4];
@@ -393,6 +386,10 @@ PairFactor Transport::pairFormFactor(
     // Nothing in between: the double contour integral, exact for touching and near pairs.
     ++stats.contourPairs;
     const ContourResult c = unoccludedAreaFactor(TheScene, pair.integrated, pair.target);
+    if (Options.visibility != VisibilityMode::None)
+    {
+      stats.seconds += secondsSince(start);
+    }
     const double area = TheScene.patches()[receiver].area;
     return { c.areaFactor / area, c.error / area };
   }
@@ -401,7 +398,10 @@ PairFactor Transport::pairFormFactor(
   // over it), then the adaptive refinement. Errors are in units of a triangle's mean, so
   // a tolerance kept the same for every triangle and every child bounds the pair's.
   const Patch& from = *pair.from;
-  std::vector<double> mean(from.triangleCount), share(from.triangleCount);
+  std::vector<double>& mean = scratch.mean;
+  std::vector<double>& share = scratch.share;
+  mean.assign(from.triangleCount, 0.0);
+  share.assign(from.triangleCount, 0.0);
   double estimate = 0;
   for (int t = 0; t < from.triangleCount; ++t)
   {

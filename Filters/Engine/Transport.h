@@ -36,6 +36,7 @@ struct PairScratch
   CandidateList list;
   std::vector<int> blockers;
   ClipWorkspace clip;
+  std::vector<double> mean, share; ///< per triangle of the integrated side
 };
 
 class Transport

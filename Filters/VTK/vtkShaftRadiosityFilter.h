@@ -129,13 +129,15 @@ public:
 
   ///@{
   /**
-   * The linear solver. Default SOLVER_PROGRESSIVE_REFINEMENT.
+   * The linear solver. Default SOLVER_AUTOMATIC: gathering where its stored matrix fits
+   * the memory budget, else progressive refinement.
    */
   vtkSetClampMacro(Solver, int, SOLVER_PROGRESSIVE_REFINEMENT, SOLVER_AUTOMATIC);
   vtkGetMacro(Solver, int);
   void SetSolverToProgressiveRefinement() { this->SetSolver(SOLVER_PROGRESSIVE_REFINEMENT); }
   void SetSolverToGathering() { this->SetSolver(SOLVER_GATHERING); }
   void SetSolverToAutomatic() { this->SetSolver(SOLVER_AUTOMATIC); }
+  const char* GetSolverAsString();
   ///@}
 
   enum VisibilityEstimators
@@ -173,7 +175,6 @@ public:
   vtkSetMacro(ClosureCorrection, bool);
   vtkGetMacro(ClosureCorrection, bool);
   vtkBooleanMacro(ClosureCorrection, bool);
-  const char* GetSolverAsString();
   ///@}
 
   ///@{
