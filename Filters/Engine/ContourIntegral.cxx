@@ -3,7 +3,9 @@
 #include "ConvexClip.h"
 #include "Scene.h"
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 namespace sr
 {
@@ -81,9 +83,75 @@ struct EdgePair
   }
 };
 
-Vec3 triangleNormal(const Vec3* t)
+
+// A patch as convex polygons relative to an origin: its outline where it has one (the
+// diagonal between its triangles would be integrated twice, only to cancel), else its
+// triangles, each with its own normal.
+struct PatchPolygons
 {
-  return normalize(cross(t[1] - t[0], t[2] - t[0]));
+  std::vector<std::array<Vec3, 8>> corners;
+  std::vector<int> counts;
+  std::vector<Vec3> normals;
+
+  PatchPolygons(const Scene& scene, int patch, const Vec3& origin)
+  {
+    const Patch& p = scene.patches()[patch];
+    int count = 0;
+    if (const Vec3* outline = scene.outline(patch, count))
+    {
+      corners.resize(1);
+      for (int c = 0; c < count; ++c)
+      {
+        corners[0][c] = outline[c] - origin;
+      }
+      counts.push_back(count);
+      normals.push_back(p.normal);
+      return;
+    }
+    for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
+    {
+      std::array<Vec3, 8> tri;
+      for (int c = 0; c < 3; ++c)
+      {
+        tri[c] = scene.vertex(t, c) - origin;
+      }
+      corners.push_back(tri);
+      counts.push_back(3);
+      normals.push_back(normalize(cross(tri[1] - tri[0], tri[2] - tri[0])));
+    }
+  }
+};
+
+// Sum over the edge pairs of two convex polygons (each in front of the other) of
+// cos * double line integral of ln r; the adaptive error goes to `error`.
+double edgePairsSum(const Vec3* polyA, int countA, const Vec3* polyB, int countB, double& error)
+{
+  double sum = 0;
+  for (int i = 0; i < countA; ++i)
+  {
+    const Vec3 p0 = polyA[i], u = polyA[(i + 1) % countA] - p0;
+    const double lu = length(u);
+    for (int j = 0; j < countB && lu > 0; ++j)
+    {
+      const Vec3 q0 = polyB[j], v = polyB[(j + 1) % countB] - q0;
+      const double lv = length(v);
+      const double cosine = lv > 0 ? dot(u, v) / (lu * lv) : 0;
+      if (std::fabs(cosine) < 1e-15)
+      {
+        continue; // perpendicular edges contribute nothing
+      }
+      // inner() differences two closed-form terms of size about lv (2 + |ln R|).
+      const double reach = length(q0 - p0) + lu + lv;
+      const double roundoff = 1e-13 * lv * (2 + std::fabs(std::log(reach * reach)));
+      const EdgePair e{ p0, u, q0, v / lv, lv, roundoff };
+      const double tol = 1e-11 * lv * (2 + std::fabs(std::log(reach * reach)));
+      double edgeError = 0;
+      const double integral = e.adaptive(0, 1, e.gauss(0, 1), tol, 0, edgeError) * lu;
+      sum += cosine * integral;
+      error += std::fabs(cosine) * edgeError * lu;
+    }
+  }
+  return sum;
 }
 
 } // namespace
@@ -97,52 +165,24 @@ ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b)
   // Coordinates relative to one corner of a: far from the origin, differences of
   // absolute coordinates would cost the digits the logarithms need.
   const Vec3 origin = scene.vertex(pa.firstTriangle, 0);
-  auto corners = [&](int t, Vec3* out) {
-    for (int c = 0; c < 3; ++c)
-    {
-      out[c] = scene.vertex(t, c) - origin;
-    }
-  };
-  for (int ta = pa.firstTriangle; ta < pa.firstTriangle + pa.triangleCount; ++ta)
+  const PatchPolygons polysA(scene, a, origin), polysB(scene, b, origin);
+  for (std::size_t i = 0; i < polysA.counts.size(); ++i)
   {
-    Vec3 triA[3];
-    corners(ta, triA);
-    const Vec3 na = triangleNormal(triA);
-    for (int tb = pb.firstTriangle; tb < pb.firstTriangle + pb.triangleCount; ++tb)
+    const Vec3& normalA = polysA.normals[i];
+    const Vec3* cornersA = polysA.corners[i].data();
+    for (std::size_t j = 0; j < polysB.counts.size(); ++j)
     {
-      Vec3 triB[3];
-      corners(tb, triB);
-      const Vec3 nb = triangleNormal(triB);
-      Vec3 polyA[4], polyB[4];
-      const int countA = clipConvexPolygon(triA, 3, nb, -dot(nb, triB[0]), polyA, 4);
-      const int countB = clipConvexPolygon(triB, 3, na, -dot(na, triA[0]), polyB, 4);
-      if (countA == 0 || countB == 0)
+      // Each clipped to the front of the other: what lies behind sees nothing.
+      const Vec3& normalB = polysB.normals[j];
+      const Vec3* cornersB = polysB.corners[j].data();
+      Vec3 clippedA[8], clippedB[8];
+      const int countA = clipConvexPolygon(
+        cornersA, polysA.counts[i], normalB, -dot(normalB, cornersB[0]), clippedA, 8);
+      const int countB = clipConvexPolygon(
+        cornersB, polysB.counts[j], normalA, -dot(normalA, cornersA[0]), clippedB, 8);
+      if (countA > 0 && countB > 0)
       {
-        continue;
-      }
-      for (int i = 0; i < countA; ++i)
-      {
-        const Vec3 p0 = polyA[i], u = polyA[(i + 1) % countA] - p0;
-        const double lu = length(u);
-        for (int j = 0; j < countB && lu > 0; ++j)
-        {
-          const Vec3 q0 = polyB[j], v = polyB[(j + 1) % countB] - q0;
-          const double lv = length(v);
-          const double cosine = lv > 0 ? dot(u, v) / (lu * lv) : 0;
-          if (std::fabs(cosine) < 1e-15)
-          {
-            continue; // perpendicular edges contribute nothing
-          }
-          // inner() differences two closed-form terms of size about lv (2 + |ln R|).
-          const double reach = length(q0 - p0) + lu + lv;
-          const double roundoff = 1e-13 * lv * (2 + std::fabs(std::log(reach * reach)));
-          const EdgePair e{ p0, u, q0, v / lv, lv, roundoff };
-          const double tol = 1e-11 * lv * (2 + std::fabs(std::log(reach * reach)));
-          double edgeError = 0;
-          const double integral = e.adaptive(0, 1, e.gauss(0, 1), tol, 0, edgeError) * lu;
-          sum += cosine * integral;
-          error += std::fabs(cosine) * edgeError * lu;
-        }
+        sum += edgePairsSum(clippedA, countA, clippedB, countB, error);
       }
     }
   }

@@ -4,6 +4,7 @@
 #include "FormFactor.h"
 #include "Scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sr
@@ -11,29 +12,21 @@ namespace sr
 namespace
 {
 
+constexpr int MaxCorners = 66;         // stack room for one polygon and its rounding
 constexpr int MaxFragmentCorners = 60; // pointToConvexPolygon takes up to 64
-
-// clipConvexPolygon on growable buffers: keeps dot(normal, y) + d >= 0 of `in` in `out`.
-void clipKeep(const std::vector<Vec3>& in, const Vec3& normal, double d, std::vector<Vec3>& out)
-{
-  // Twice the corners: room for what rounding can add to a nearly flat fragment.
-  out.resize(2 * in.size() + 2);
-  out.resize(clipConvexPolygon(in.data(), static_cast<int>(in.size()), normal, d, out.data(),
-    static_cast<int>(out.size())));
-}
+constexpr int MaxConeCorners = 8;      // an outline of 6, clipped by the slab's 2 planes
 
 // The cone of directions a blocker hides from the origin: unit normals of the planes
 // through the origin and each edge, oriented so that the cone is where all are negative.
 struct Cone
 {
-  Vec3 planes[8];
+  Vec3 planes[MaxConeCorners];
   int count = 0;
 };
 
-bool makeCone(const std::vector<Vec3>& blocker, double offset, Cone& cone)
+bool makeCone(const Vec3* blocker, int count, double offset, Cone& cone)
 {
-  const int count = static_cast<int>(blocker.size());
-  if (count < 3 || count > 8)
+  if (count < 3 || count > MaxConeCorners)
   {
     return false;
   }
@@ -45,9 +38,9 @@ bool makeCone(const std::vector<Vec3>& blocker, double offset, Cone& cone)
     return false;
   }
   Vec3 centre;
-  for (const Vec3& p : blocker)
+  for (int k = 0; k < count; ++k)
   {
-    centre += p;
+    centre += blocker[k];
   }
   centre = centre / count;
   cone.count = 0;
@@ -81,8 +74,8 @@ int side(const Vec3* corners, int count, const Vec3& plane)
 
 // Cuts the cone out of one fragment: the pieces outside the cone are appended to `out`
 // (corners) and `outStarts` (fragment starts); the piece inside is dropped.
-void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspace& w,
-  std::vector<Vec3>& out, std::vector<int>& outStarts)
+void subtractCone(const Vec3* corners, int count, const Cone& cone, std::vector<Vec3>& out,
+  std::vector<int>& outStarts)
 {
   for (int k = 0; k < cone.count; ++k)
   {
@@ -94,45 +87,177 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspac
       return;
     }
   }
-  std::vector<Vec3>& rest = w.scratchA;
-  std::vector<Vec3>& piece = w.scratchB;
-  rest.assign(corners, corners + count);
-  for (int k = 0; k < cone.count && !rest.empty(); ++k)
+  Vec3 rest[2][MaxCorners];
+  Vec3 piece[MaxCorners];
+  int restCount = std::min(count, MaxCorners);
+  std::copy(corners, corners + restCount, rest[0]);
+  int current = 0;
+  for (int k = 0; k < cone.count && restCount > 0; ++k)
   {
     const Vec3& plane = cone.planes[k];
-    clipKeep(rest, plane, 0, piece); // the part outside this plane is visible
-    if (!piece.empty() && static_cast<int>(piece.size()) <= MaxFragmentCorners)
+    // The part outside this plane is visible; the rest goes on to the next plane.
+    const int kept = clipConvexPolygon(rest[current], restCount, plane, 0, piece, MaxCorners);
+    if (kept > 0 && kept <= MaxFragmentCorners)
     {
       outStarts.push_back(static_cast<int>(out.size()));
-      out.insert(out.end(), piece.begin(), piece.end());
+      out.insert(out.end(), piece, piece + kept);
     }
-    clipKeep(rest, -plane, 0, piece); // the rest goes on to the next plane
-    rest.swap(piece);
+    restCount = clipConvexPolygon(rest[current], restCount, -plane, 0, rest[1 - current], MaxCorners);
+    current = 1 - current;
   }
   // What is left lies inside every plane: hidden.
 }
 
-// Clips a blocker triangle (relative to the point) to the slab between the emitter's
+// Clips a blocker polygon (relative to the point) to the slab between the emitter's
 // plane and the point's parallel plane, shrunk by `offset` on both sides: only there can
-// it lie on a segment from the point to the emitter.
-bool blockerInSlab(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& emitterNormal,
-  double height, double offset, ClipWorkspace& w, std::vector<Vec3>& out)
+// it lie on a segment from the point to the emitter. Returns the corners kept in `out`.
+int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double height,
+  double offset, Vec3* out)
 {
   // h(y) = height + dot(emitterNormal, y) is the distance of y in front of the emitter.
-  const double ha = height + dot(emitterNormal, a), hb = height + dot(emitterNormal, b),
-               hc = height + dot(emitterNormal, c);
   const double lo = offset, hi = height - offset;
-  if ((ha <= lo && hb <= lo && hc <= lo) || (ha >= hi && hb >= hi && hc >= hi))
+  bool allLow = true, allHigh = true;
+  for (int k = 0; k < count; ++k)
   {
-    return false;
+    const double h = height + dot(emitterNormal, in[k]);
+    allLow = allLow && h <= lo;
+    allHigh = allHigh && h >= hi;
   }
-  w.scratchA.assign({ a, b, c });
-  clipKeep(w.scratchA, emitterNormal, height - lo, w.scratchB); // h >= lo
-  clipKeep(w.scratchB, -emitterNormal, hi - height, out);       // h <= hi
-  return out.size() >= 3;
+  if (allLow || allHigh)
+  {
+    return 0;
+  }
+  Vec3 low[MaxCorners];
+  const int kept = clipConvexPolygon(in, count, emitterNormal, height - lo, low, MaxCorners);
+  return clipConvexPolygon(low, kept, -emitterNormal, hi - height, out, MaxCorners);
+}
+
+// The visible factor of one convex emitter polygon (scene coordinates) from x.
+double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
+  const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
+{
+  Vec3 a[Scene::MaxOutlineCorners];
+  Vec3 inside;
+  for (int i = 0; i < count; ++i)
+  {
+    a[i] = polygon[i] - x;
+    inside += a[i];
+  }
+  const double height = -dot(emitterNormal, a[0]); // of x in front of the emitter's plane
+  if (!(height > 0))
+  {
+    return 0; // one-sided: nothing is sent backwards
+  }
+  w.corners.assign(a, a + count);
+  w.fragments.assign({ 0, count });
+  // The point's own little shaft: the planes through x and the emitter's edges. A blocker
+  // wholly outside one of them cannot hide any of it; most are dropped here, for a few
+  // dot products, before any clipping.
+  Vec3 view[Scene::MaxOutlineCorners];
+  for (int i = 0; i < count; ++i)
+  {
+    const Vec3 v = cross(a[i], a[(i + 1) % count]);
+    view[i] = dot(v, inside) < 0 ? -v : v; // inside: dot >= 0
+  }
+  for (int b = 0; b < blockers.size(); ++b)
+  {
+    const int first = blockers.starts[b];
+    const int corners = blockers.starts[b + 1] - first;
+    Vec3 p[Scene::MaxOutlineCorners];
+    for (int j = 0; j < corners; ++j)
+    {
+      p[j] = blockers.corners[first + j] - x;
+    }
+    bool away = false;
+    for (int i = 0; i < count && !away; ++i)
+    {
+      away = true;
+      for (int j = 0; j < corners && away; ++j)
+      {
+        away = dot(view[i], p[j]) < 0;
+      }
+    }
+    Vec3 clipped[MaxCorners];
+    const int kept = away ? 0 : blockerInSlab(p, corners, emitterNormal, height, offset, clipped);
+    Cone cone;
+    if (kept < 3 || !makeCone(clipped, kept, offset, cone))
+    {
+      continue;
+    }
+    w.nextCorners.clear();
+    w.nextFragments.clear();
+    const int fragments = static_cast<int>(w.fragments.size()) - 1;
+    for (int k = 0; k < fragments; ++k)
+    {
+      subtractCone(&w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], cone,
+        w.nextCorners, w.nextFragments);
+    }
+    w.nextFragments.push_back(static_cast<int>(w.nextCorners.size()));
+    w.corners.swap(w.nextCorners);
+    w.fragments.swap(w.nextFragments);
+    if (w.fragments.size() == 1)
+    {
+      return 0; // the whole polygon is hidden
+    }
+  }
+  double f = 0;
+  const int fragments = static_cast<int>(w.fragments.size()) - 1;
+  for (int k = 0; k < fragments; ++k)
+  {
+    f += pointToConvexPolygon(
+      n, &w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], emitterNormal);
+  }
+  return f;
+}
+
+void appendPolygon(const Vec3* corners, int count, BlockerPolygons& out)
+{
+  out.corners.insert(out.corners.end(), corners, corners + count);
+  out.starts.push_back(static_cast<int>(out.corners.size()));
 }
 
 } // namespace
+
+void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,
+  std::vector<int>& sorted, BlockerPolygons& out)
+{
+  out.corners.clear();
+  out.starts.assign(1, 0);
+  sorted.assign(triangles.begin(), triangles.end());
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  // A patch's triangles are consecutive ids: a run of the patch's full count is all of it.
+  const std::size_t size = sorted.size();
+  for (std::size_t i = 0; i < size;)
+  {
+    const int patch = scene.triangles()[sorted[i]].patch;
+    std::size_t j = i;
+    while (j < size && scene.triangles()[sorted[j]].patch == patch)
+    {
+      ++j;
+    }
+    int count = 0;
+    const Vec3* outline = scene.outline(patch, count);
+    if (patch == emitter)
+    {
+      // the emitter does not hide itself
+    }
+    else if (outline && static_cast<int>(j - i) == scene.patches()[patch].triangleCount)
+    {
+      appendPolygon(outline, count, out);
+    }
+    else
+    {
+      for (std::size_t k = i; k < j; ++k)
+      {
+        const Vec3 corners[3] = { scene.vertex(sorted[k], 0), scene.vertex(sorted[k], 1),
+          scene.vertex(sorted[k], 2) };
+        appendPolygon(corners, 3, out);
+      }
+    }
+    i = j;
+  }
+}
 
 double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n)
 {
@@ -146,73 +271,19 @@ double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& 
 }
 
 double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n,
-  const std::vector<int>& blockers, double offset, ClipWorkspace& w)
+  const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
 {
   const Patch& e = scene.patches()[emitter];
-  std::vector<Vec3>& blocker = w.blocker;
+  int count = 0;
+  if (const Vec3* outline = scene.outline(emitter, count))
+  {
+    return visiblePolygonFactor(outline, count, e.normal, x, n, blockers, offset, w);
+  }
   double f = 0;
   for (int t = e.firstTriangle; t < e.firstTriangle + e.triangleCount; ++t)
   {
-    const Vec3 a = scene.vertex(t, 0) - x, b = scene.vertex(t, 1) - x, c = scene.vertex(t, 2) - x;
-    const double height = -dot(e.normal, a); // of x in front of the emitter's plane
-    if (!(height > 0))
-    {
-      continue; // one-sided: nothing is sent backwards
-    }
-    w.corners.assign({ a, b, c });
-    w.fragments.assign({ 0, 3 });
-    // The point's own little shaft: the planes through x and the emitter triangle's edges.
-    // A blocker wholly outside one of them cannot hide any of it; most are dropped here,
-    // for nine dot products, before any clipping.
-    Vec3 view[3] = { cross(a, b), cross(b, c), cross(c, a) };
-    const Vec3 inside = a + b + c;
-    for (Vec3& v : view)
-    {
-      v = dot(v, inside) < 0 ? -v : v; // inside: dot >= 0
-    }
-    for (const int id : blockers)
-    {
-      if (scene.triangles()[id].patch == emitter)
-      {
-        continue;
-      }
-      const Vec3 p = scene.vertex(id, 0) - x, q = scene.vertex(id, 1) - x, r = scene.vertex(id, 2) - x;
-      bool away = false;
-      for (const Vec3& v : view)
-      {
-        away = away || (dot(v, p) < 0 && dot(v, q) < 0 && dot(v, r) < 0);
-      }
-      if (away || !blockerInSlab(p, q, r, e.normal, height, offset, w, blocker))
-      {
-        continue;
-      }
-      Cone cone;
-      if (!makeCone(blocker, offset, cone))
-      {
-        continue;
-      }
-      w.nextCorners.clear();
-      w.nextFragments.clear();
-      const int fragments = static_cast<int>(w.fragments.size()) - 1;
-      for (int k = 0; k < fragments; ++k)
-      {
-        subtractCone(&w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], cone, w,
-          w.nextCorners, w.nextFragments);
-      }
-      w.nextFragments.push_back(static_cast<int>(w.nextCorners.size()));
-      w.corners.swap(w.nextCorners);
-      w.fragments.swap(w.nextFragments);
-      if (w.fragments.size() == 1)
-      {
-        break; // the whole triangle is hidden
-      }
-    }
-    const int fragments = static_cast<int>(w.fragments.size()) - 1;
-    for (int k = 0; k < fragments; ++k)
-    {
-      f += pointToConvexPolygon(
-        n, &w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], e.normal);
-    }
+    const Vec3 corners[3] = { scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2) };
+    f += visiblePolygonFactor(corners, 3, e.normal, x, n, blockers, offset, w);
   }
   return f;
 }

@@ -15,6 +15,21 @@ namespace sr
 
 class Scene;
 
+/// The blockers of one pair as convex polygons, in scene coordinates: a whole planar
+/// convex patch as its outline (one cone, no seam along its diagonal), other triangles
+/// one by one. Gathered once per pair, read for every receiver point.
+struct BlockerPolygons
+{
+  std::vector<Vec3> corners;
+  std::vector<int> starts{ 0 }; ///< start of each polygon in `corners`, plus an end
+  int size() const { return static_cast<int>(starts.size()) - 1; }
+};
+
+/// Groups the blocker triangles `triangles` (ids, any order) into polygons, leaving out
+/// those of patch `emitter`. `sorted` is scratch space.
+void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,
+  std::vector<int>& sorted, BlockerPolygons& out);
+
 /// Scratch space for one thread: fragment storage that is reused from point to point.
 struct ClipWorkspace
 {
@@ -22,17 +37,14 @@ struct ClipWorkspace
   std::vector<int> fragments;    ///< start of each fragment in `corners`, plus an end
   std::vector<Vec3> nextCorners; ///< double buffers for one blocker's pass
   std::vector<int> nextFragments;
-  std::vector<Vec3> scratchA, scratchB;
-  std::vector<Vec3> blocker; ///< one blocker clipped to the slab
 };
 
 /// F(x -> visible part of patch `emitter`) for a receiver point `x` with unit normal `n`.
-/// `blockers` are triangle ids that may hide part of the emitter (the expanded candidate
-/// list); triangles of the emitter itself are ignored. Parts of a blocker nearer than
-/// `offset` to the emitter's plane, or to the plane through x parallel to it, are left
-/// out: what touches a surface does not hide it.
+/// `blockers` may hide part of the emitter (the pair's candidate list, gathered). Parts
+/// of a blocker nearer than `offset` to the emitter's plane, or to the plane through x
+/// parallel to it, are left out: what touches a surface does not hide it.
 double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n,
-  const std::vector<int>& blockers, double offset, ClipWorkspace& work);
+  const BlockerPolygons& blockers, double offset, ClipWorkspace& work);
 
 /// The unoccluded F(x -> patch `emitter`): the sum of its triangles' exact factors.
 double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n);

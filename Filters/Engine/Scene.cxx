@@ -129,6 +129,55 @@ std::vector<std::array<int, 3>> triangulatePolygon(const std::vector<Vec3>& poly
   return out;
 }
 
+namespace
+{
+
+// Appends the polygon as the patch's outline when it is planar and strictly convex (its
+// triangles then tile exactly it), with repeated corners dropped; appends nothing else.
+// Planar means within `offset` (what counts as touching) of the patch's plane.
+void appendOutline(
+  const std::vector<Vec3>& polygon, const Patch& patch, double offset, std::vector<Vec3>& out)
+{
+  std::vector<Vec3> ring;
+  for (const Vec3& q : polygon)
+  {
+    if (ring.empty() || !(q == ring.back()))
+    {
+      ring.push_back(q);
+    }
+  }
+  while (ring.size() > 1 && ring.front() == ring.back())
+  {
+    ring.pop_back();
+  }
+  const int count = static_cast<int>(ring.size());
+  if (count < 3 || count > Scene::MaxOutlineCorners)
+  {
+    return;
+  }
+  const double size = length(patch.box.diagonal());
+  for (const Vec3& q : ring)
+  {
+    if (!(std::fabs(dot(patch.normal, q - patch.centroid)) <= offset))
+    {
+      return; // warped: its triangles are not one plane
+    }
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    const Vec3& a = ring[i];
+    const Vec3& b = ring[(i + 1) % count];
+    const Vec3& c = ring[(i + 2) % count];
+    if (!(dot(cross(b - a, c - b), patch.normal) > offset * size))
+    {
+      return; // concave, or a corner on a straight edge
+    }
+  }
+  out.insert(out.end(), ring.begin(), ring.end());
+}
+
+} // namespace
+
 bool Scene::build(const SceneInput& in, std::string& error)
 {
   *this = Scene();
@@ -252,6 +301,16 @@ bool Scene::build(const SceneInput& in, std::string& error)
   if (Patches.empty())
   {
     SelfHitOffset = 0;
+  }
+  for (const Patch& patch : Patches)
+  {
+    std::vector<Vec3> poly;
+    for (const std::int64_t id : in.polygons[patch.inputCell])
+    {
+      poly.push_back(Points[id]);
+    }
+    appendOutline(poly, patch, SelfHitOffset, OutlineCorners);
+    OutlineStart.push_back(static_cast<int>(OutlineCorners.size()));
   }
   return true;
 }

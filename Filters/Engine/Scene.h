@@ -82,6 +82,17 @@ public:
 
   const Vec3& vertex(int triangle, int corner) const { return Corners[triangle][corner]; }
 
+  /// The patch's outline as one planar convex polygon (at most MaxOutlineCorners corners,
+  /// in order), or nullptr with `count` 0 where the patch is concave, warped or larger:
+  /// the exact visibility then cuts and integrates it as one polygon, not as triangles
+  /// whose shared diagonal would split every fragment in two.
+  const Vec3* outline(int patch, int& count) const
+  {
+    count = OutlineStart[patch + 1] - OutlineStart[patch];
+    return count > 0 ? &OutlineCorners[OutlineStart[patch]] : nullptr;
+  }
+  static constexpr int MaxOutlineCorners = 6;
+
 private:
   int Channels = 1;
   std::vector<Vec3> Points;
@@ -93,6 +104,8 @@ private:
   Box Bounds;
   double SelfHitOffset = 0;
   double MaxReflectance = 0;
+  std::vector<Vec3> OutlineCorners;
+  std::vector<int> OutlineStart{ 0 }; ///< per patch, plus an end
 };
 
 /// Splits a planar polygon (convex or concave, given in order) into triangles by ear

@@ -160,6 +160,7 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
       }
     }
     pair.unblocked = scratch.blockers.empty();
+    gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
     return;
   }
   if (!exact && Options.visibility != VisibilityMode::Shaft)
@@ -196,6 +197,10 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     // Cutting many small blockers out of the emitter splits it into many fragments (a
     // finely meshed box): past a few dozen, rays to emitter cells are cheaper.
     pair.sampled = scratch.blockers.size() > static_cast<std::size_t>(MaxExactBlockers);
+    if (!pair.sampled)
+    {
+      gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
+    }
   }
 }
 
@@ -276,7 +281,7 @@ double Transport::pointFactor(
     return sampledFactor(pair, x, scratch, stats);
   }
   return visiblePointToPatch(
-    TheScene, pair.target, x, n, scratch.blockers, TheScene.selfHitOffset(), scratch.clip);
+    TheScene, pair.target, x, n, scratch.polygons, TheScene.selfHitOffset(), scratch.clip);
 }
 
 double Transport::sampledFactor(
@@ -360,6 +365,22 @@ PairFactor Transport::integrateTriangle(const Pair& pair, const Vec3& a, const V
   return sum;
 }
 
+double Transport::pairFloor(const Pair& pair) const
+{
+  // A radiosity moves with its row's error, not with each entry's: letting every pair
+  // err by (t / 2)(|F| + 1 / n) keeps a row's sum of errors below t (its factors sum to
+  // at most 1), while the many small pairs of a fine mesh stop early. A pair with an
+  // emitter keeps the relative criterion: the light it sends dominates what it lights.
+  for (int c = 0; c < TheScene.channels(); ++c)
+  {
+    if (pair.from->emission[c] > 0 || pair.to->emission[c] > 0)
+    {
+      return 0;
+    }
+  }
+  return 0.5 * PairTolerance / static_cast<double>(TheScene.patches().size());
+}
+
 PairFactor Transport::pairFormFactor(
   int emitter, int receiver, PairScratch& scratch, VisibilityStats& stats) const
 {
@@ -398,12 +419,13 @@ PairFactor Transport::pairFormFactor(
   // over it), then the adaptive refinement. Errors are in units of a triangle's mean, so
   // a tolerance kept the same for every triangle and every child bounds the pair's.
   const Patch& from = *pair.from;
+  const int count = from.triangleCount;
   std::vector<double>& mean = scratch.mean;
   std::vector<double>& share = scratch.share;
-  mean.assign(from.triangleCount, 0.0);
-  share.assign(from.triangleCount, 0.0);
+  mean.assign(count, 0.0);
+  share.assign(count, 0.0);
   double estimate = 0;
-  for (int t = 0; t < from.triangleCount; ++t)
+  for (int t = 0; t < count; ++t)
   {
     const int id = from.firstTriangle + t;
     const Vec3 &a = TheScene.vertex(id, 0), &b = TheScene.vertex(id, 1), &c = TheScene.vertex(id, 2);
@@ -411,11 +433,11 @@ PairFactor Transport::pairFormFactor(
     share[t] = 0.5 * length(cross(b - a, c - a)) / from.area;
     estimate += share[t] * mean[t];
   }
-  const double tolerance = PairTolerance * std::fabs(estimate);
+  const double tolerance = PairTolerance * std::fabs(estimate) * 0.5 + pairFloor(pair);
   PairFactor f;
   const std::int64_t limitBefore = stats.pairsAtDepthLimit;
   const std::int64_t pointsBefore = stats.pointEvaluations;
-  for (int t = 0; t < from.triangleCount; ++t)
+  for (int t = 0; t < count; ++t)
   {
     const int id = from.firstTriangle + t;
     const PairFactor p = integrateTriangle(pair, TheScene.vertex(id, 0), TheScene.vertex(id, 1),
@@ -424,7 +446,7 @@ PairFactor Transport::pairFormFactor(
     f.error += share[t] * p.error;
   }
   stats.pairsAtDepthLimit = limitBefore + (stats.pairsAtDepthLimit > limitBefore ? 1 : 0);
-  if (stats.pointEvaluations - pointsBefore > static_cast<std::int64_t>(Rule.count) * 5 * from.triangleCount)
+  if (stats.pointEvaluations - pointsBefore > static_cast<std::int64_t>(Rule.count) * 5 * count)
   {
     ++stats.pairsSubdivided;
   }

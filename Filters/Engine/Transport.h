@@ -34,7 +34,9 @@ struct PairFactor
 struct PairScratch
 {
   CandidateList list;
-  std::vector<int> blockers;
+  std::vector<int> blockers;      ///< triangle ids
+  BlockerPolygons polygons;        ///< the same, whole convex patches merged
+  std::vector<int> sorted;
   ClipWorkspace clip;
   std::vector<double> mean, share; ///< per triangle of the integrated side
 };
@@ -78,6 +80,7 @@ private:
   bool occluded(const Vec3& from, const Vec3& to, const Pair& pair, PairScratch& scratch) const;
   void prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;
   void dropTouchingBlockers(const Pair& pair, const Shaft& shaft, std::vector<int>& blockers) const;
+  double pairFloor(const Pair& pair) const;
 
   static constexpr int MaxExactBlockers = 24;
   const Scene& TheScene;
