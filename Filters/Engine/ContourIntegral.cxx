@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace sr
@@ -28,6 +29,21 @@ double lnAlongEdge(double t0, double h2, double L)
     return g;
   };
   return G(L - t0) - G(-t0);
+}
+
+// An antiderivative of lnAlongEdge's G: int G(x) dx, for the parallel edges whose inner
+// integral runs along a linear argument.
+double lnAlongEdgeAntiderivative(double x, double h2)
+{
+  const double r2 = x * x + h2;
+  const double logR2 = r2 > 0 ? std::log(r2) : 0.0;
+  const double h = std::sqrt(h2);
+  double g = 0.25 * r2 * logR2 - 0.75 * x * x - 0.5 * h2 * logR2;
+  if (h > 0)
+  {
+    g += h * x * std::atan(x / h);
+  }
+  return g;
 }
 
 // 8-point Gauss-Legendre on [0, 1].
@@ -140,8 +156,30 @@ double edgePairsSum(const Vec3* polyA, int countA, const Vec3* polyB, int countB
       {
         continue; // perpendicular edges contribute nothing
       }
-      // inner() differences two closed-form terms of size about lv (2 + |ln R|).
       const double reach = length(q0 - p0) + lu + lv;
+      const Vec3 unitV = v / lv;
+      if (length(cross(u, unitV)) <= 1e-12 * lu && reach <= 20 * (lu + lv))
+      {
+        // Parallel (a wall's edge and the next wall's, both sides of a shared edge): the
+        // inner integral's argument moves linearly along u, so the outer one is closed
+        // too. Exact where the adaptive rule would chase the log singularity of a shared
+        // edge for thousands of halvings. Near pairs only: far apart, the four terms
+        // cancel to the digits the sum needs, and Gauss-Legendre converges at once.
+        const Vec3 w = p0 - q0;
+        const double tau = dot(w, unitV), sigma = dot(u, unitV);
+        const Vec3 off = w - unitV * tau;
+        const double h2 = dot(off, off);
+        const double terms[4] = { lnAlongEdgeAntiderivative(lv - tau, h2),
+          -lnAlongEdgeAntiderivative(lv - tau - sigma, h2), -lnAlongEdgeAntiderivative(-tau, h2),
+          lnAlongEdgeAntiderivative(-tau - sigma, h2) };
+        const double integral = (terms[0] + terms[1] + terms[2] + terms[3]) / sigma * lu;
+        const double size = std::fabs(terms[0]) + std::fabs(terms[1]) + std::fabs(terms[2]) +
+          std::fabs(terms[3]);
+        sum += cosine * integral;
+        error += 64 * std::numeric_limits<double>::epsilon() * size / std::fabs(sigma) * lu;
+        continue;
+      }
+      // inner() differences two closed-form terms of size about lv (2 + |ln R|).
       const double roundoff = 1e-13 * lv * (2 + std::fabs(std::log(reach * reach)));
       const EdgePair e{ p0, u, q0, v / lv, lv, roundoff };
       const double tol = 1e-11 * lv * (2 + std::fabs(std::log(reach * reach)));
