@@ -12,7 +12,7 @@ namespace sr
 namespace
 {
 
-constexpr int MaxCorners = 66;         // stack room for one polygon and its rounding
+constexpr int MaxCorners = ClipWorkspace::MaxCorners;
 constexpr int MaxFragmentCorners = 60; // pointToConvexPolygon takes up to 64
 constexpr int MaxConeCorners = 8;      // an outline of 6, clipped by the slab's 2 planes
 
@@ -74,8 +74,8 @@ int side(const Vec3* corners, int count, const Vec3& plane)
 
 // Cuts the cone out of one fragment: the pieces outside the cone are appended to `out`
 // (corners) and `outStarts` (fragment starts); the piece inside is dropped.
-void subtractCone(const Vec3* corners, int count, const Cone& cone, std::vector<Vec3>& out,
-  std::vector<int>& outStarts)
+void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspace& w,
+  std::vector<Vec3>& out, std::vector<int>& outStarts)
 {
   for (int k = 0; k < cone.count; ++k)
   {
@@ -87,8 +87,8 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, std::vector<
       return;
     }
   }
-  Vec3 rest[2][MaxCorners];
-  Vec3 piece[MaxCorners];
+  Vec3(&rest)[2][MaxCorners] = w.rest;
+  Vec3* piece = w.piece;
   int restCount = std::min(count, MaxCorners);
   std::copy(corners, corners + restCount, rest[0]);
   int current = 0;
@@ -112,7 +112,7 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, std::vector<
 // plane and the point's parallel plane, shrunk by `offset` on both sides: only there can
 // it lie on a segment from the point to the emitter. Returns the corners kept in `out`.
 int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double height,
-  double offset, Vec3* out)
+  double offset, Vec3* low, Vec3* out)
 {
   // h(y) = height + dot(emitterNormal, y) is the distance of y in front of the emitter.
   const double lo = offset, hi = height - offset;
@@ -127,7 +127,6 @@ int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double h
   {
     return 0;
   }
-  Vec3 low[MaxCorners];
   const int kept = clipConvexPolygon(in, count, emitterNormal, height - lo, low, MaxCorners);
   return clipConvexPolygon(low, kept, -emitterNormal, hi - height, out, MaxCorners);
 }
@@ -177,8 +176,9 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
         away = dot(view[i], p[j]) < 0;
       }
     }
-    Vec3 clipped[MaxCorners];
-    const int kept = away ? 0 : blockerInSlab(p, corners, emitterNormal, height, offset, clipped);
+    Vec3* clipped = w.clipped;
+    const int kept =
+      away ? 0 : blockerInSlab(p, corners, emitterNormal, height, offset, w.low, clipped);
     Cone cone;
     if (kept < 3 || !makeCone(clipped, kept, offset, cone))
     {
@@ -189,7 +189,7 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
     const int fragments = static_cast<int>(w.fragments.size()) - 1;
     for (int k = 0; k < fragments; ++k)
     {
-      subtractCone(&w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], cone,
+      subtractCone(&w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], cone, w,
         w.nextCorners, w.nextFragments);
     }
     w.nextFragments.push_back(static_cast<int>(w.nextCorners.size()));

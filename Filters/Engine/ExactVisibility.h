@@ -37,6 +37,10 @@ struct ClipWorkspace
   std::vector<int> fragments;    ///< start of each fragment in `corners`, plus an end
   std::vector<Vec3> nextCorners; ///< double buffers for one blocker's pass
   std::vector<int> nextFragments;
+  /// Room for one polygon and what rounding can add to it. Kept here, not on the stack:
+  /// Vec3's zero-initialisation of stack arrays cost a fifth of the whole solve.
+  static constexpr int MaxCorners = 66;
+  Vec3 rest[2][MaxCorners], piece[MaxCorners], low[MaxCorners], clipped[MaxCorners];
 };
 
 /// F(x -> visible part of patch `emitter`) for a receiver point `x` with unit normal `n`.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace sr
 {
@@ -34,9 +35,14 @@ double pointToConvexPolygon(const Vec3& n, const Vec3* in, int count, const Vec3
     return 0; // behind the emitter: one-sided emitters send nothing backwards
   }
   // Clip (relative to p, the origin) to the point's hemisphere, dot(n, x) >= 0.
+  // Room for the clip's one extra corner and its rounding; small polygons (the common
+  // case) on the stack, whose zero-initialisation is then cheap.
   constexpr int MaxCorners = 64;
-  Vec3 poly[MaxCorners + 1];
-  const int kept = clipConvexPolygon(in, std::min(count, MaxCorners), n, 0, poly, MaxCorners + 1);
+  count = std::min(count, MaxCorners);
+  Vec3 small[16];
+  thread_local std::vector<Vec3> large(MaxCorners + 2);
+  Vec3* poly = count + 2 <= 16 ? small : large.data();
+  const int kept = clipConvexPolygon(in, count, n, 0, poly, count + 2 <= 16 ? 16 : MaxCorners + 2);
   if (kept == 0)
   {
     return 0;

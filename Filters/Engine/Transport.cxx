@@ -314,8 +314,8 @@ double Transport::ruleEstimate(const Pair& pair, const Vec3& a, const Vec3& b, c
   return sum;
 }
 
-PairFactor Transport::integrateTriangle(const Pair& pair, const Vec3& a, const Vec3& b,
-  const Vec3& c, double coarse, double tolerance, int depth, PairScratch& scratch,
+Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const Vec3& b,
+  const Vec3& c, double share, double coarse, int depth, PairScratch& scratch,
   VisibilityStats& stats) const
 {
   // The four halves (midpoint subdivision), each with its own rule estimate; their mean
@@ -323,46 +323,99 @@ PairFactor Transport::integrateTriangle(const Pair& pair, const Vec3& a, const V
   // whole where blockers are (a shadow's edge converges like h); with no visibility at
   // all the integrand is smooth and, as by Richardson for an error falling with h^2 or
   // faster, a third of it is kept.
+  Element e;
+  e.corners[0] = a;
+  e.corners[1] = b;
+  e.corners[2] = c;
+  e.share = share;
+  e.depth = depth;
   const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
   const Vec3 child[4][3] = { { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
-  double part[4];
-  double fine = 0;
   for (int k = 0; k < 4; ++k)
   {
-    part[k] = ruleEstimate(pair, child[k][0], child[k][1], child[k][2], scratch, stats);
-    fine += 0.25 * part[k];
+    e.part[k] = ruleEstimate(pair, child[k][0], child[k][1], child[k][2], scratch, stats);
+    e.fine += 0.25 * e.part[k];
   }
   // The rules may not depend on what the visibility mode knows (an empty shaft), or the
   // modes would integrate different points: only "no visibility at all" counts as smooth.
   const bool smooth = Options.visibility == VisibilityMode::None;
-  const double error = std::fabs(fine - coarse) / (smooth ? 3.0 : 1.0);
+  e.error = std::fabs(e.fine - coarse) / (smooth ? 3.0 : 1.0);
+  return e;
+}
+
+PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
+  PairScratch& scratch, VisibilityStats& stats) const
+{
+  // Global adaptive quadrature: the element whose share of the pair's error is largest is
+  // split next, until the summed error is below the tolerance. Near a shadow's edge a
+  // straddled element keeps an error of the order of the jump whatever its size, so a
+  // per-element criterion would drive every such element to the depth limit; summed,
+  // those errors shrink with the elements' shares, and the budget goes where it pays.
+  std::vector<Element>& elements = scratch.elements;
+  double total = 0;
+  for (const Element& e : elements)
+  {
+    total += e.share * e.error;
+  }
   // Rays to emitter cells make the integrand a step function at the cells' scale, which
   // refinement chases in vain: the Exact estimator's sampled pairs (too many blockers)
   // stop at the first level, for speed; their error estimate still counts the steps.
   // A Sampled solve asked for by the user refines like any other.
-  const bool sampled = pair.sampled;
-  const int limit = sampled && !smooth ? 1 : Options.maxSubdivision;
-  if (error <= tolerance || depth >= limit)
+  const bool smooth = Options.visibility == VisibilityMode::None;
+  const int limit = pair.sampled && !smooth ? 1 : Options.maxSubdivision;
+  while (total > tolerance)
   {
-    if (error > tolerance && !sampled)
+    std::size_t worst = elements.size();
+    double worstError = 0, locked = 0;
+    for (std::size_t k = 0; k < elements.size(); ++k)
     {
-      // Unresolved at the depth limit: the two estimates may both miss part of a feature
-      // (a shadow edge, a slit of light under a box), so their difference is no longer
-      // a fair measure. Four times it, the safe side (checked on the cluttered furnace).
-      ++stats.pairsAtDepthLimit; // counted once per pair; see pairFormFactor
-      return { fine, 4 * error };
+      const double err = elements[k].share * elements[k].error;
+      if (elements[k].depth >= limit)
+      {
+        locked += err;
+      }
+      else if (err > worstError)
+      {
+        worst = k;
+        worstError = err;
+      }
     }
-    return { fine, error };
+    // Elements at the depth limit keep their error whatever is done elsewhere: stop once
+    // what refinement can still remove is within the tolerance.
+    if (worst == elements.size() || total - locked <= tolerance)
+    {
+      break;
+    }
+    const Element e = elements[worst];
+    elements[worst] = elements.back();
+    elements.pop_back();
+    total -= e.share * e.error;
+    const Vec3 &a = e.corners[0], &b = e.corners[1], &c = e.corners[2];
+    const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
+    const Vec3 child[4][3] = { { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
+    for (int k = 0; k < 4; ++k)
+    {
+      elements.push_back(makeElement(pair, child[k][0], child[k][1], child[k][2], 0.25 * e.share,
+        e.part[k], e.depth + 1, scratch, stats));
+      total += elements.back().share * elements.back().error;
+    }
   }
-  PairFactor sum;
-  for (int k = 0; k < 4; ++k)
+  // Unresolved at the depth limit: the two estimates may both miss part of a feature (a
+  // shadow edge, a slit of light under a box), so their difference is no longer a fair
+  // measure. Four times it, the safe side (checked on the cluttered furnace). Sampled
+  // pairs, stopped early by design, keep their plain difference.
+  const bool unresolved = total > tolerance && !pair.sampled;
+  if (unresolved)
   {
-    const PairFactor p = integrateTriangle(pair, child[k][0], child[k][1], child[k][2], part[k],
-      tolerance, depth + 1, scratch, stats);
-    sum.value += 0.25 * p.value;
-    sum.error += 0.25 * p.error;
+    ++stats.pairsAtDepthLimit;
   }
-  return sum;
+  PairFactor f;
+  for (const Element& e : elements)
+  {
+    f.value += e.share * e.fine;
+    f.error += e.share * e.error * (unresolved && e.depth >= limit ? 4.0 : 1.0);
+  }
+  return f;
 }
 
 double Transport::pairFloor(const Pair& pair) const
@@ -434,18 +487,16 @@ PairFactor Transport::pairFormFactor(
     estimate += share[t] * mean[t];
   }
   const double tolerance = PairTolerance * std::fabs(estimate) * 0.5 + pairFloor(pair);
-  PairFactor f;
-  const std::int64_t limitBefore = stats.pairsAtDepthLimit;
   const std::int64_t pointsBefore = stats.pointEvaluations;
+  std::vector<Element>& elements = scratch.elements;
+  elements.clear();
   for (int t = 0; t < count; ++t)
   {
     const int id = from.firstTriangle + t;
-    const PairFactor p = integrateTriangle(pair, TheScene.vertex(id, 0), TheScene.vertex(id, 1),
-      TheScene.vertex(id, 2), mean[t], tolerance, 1, scratch, stats);
-    f.value += share[t] * p.value;
-    f.error += share[t] * p.error;
+    elements.push_back(makeElement(pair, TheScene.vertex(id, 0), TheScene.vertex(id, 1),
+      TheScene.vertex(id, 2), share[t], mean[t], 1, scratch, stats));
   }
-  stats.pairsAtDepthLimit = limitBefore + (stats.pairsAtDepthLimit > limitBefore ? 1 : 0);
+  const PairFactor f = integrateAdaptively(pair, tolerance, scratch, stats);
   if (stats.pointEvaluations - pointsBefore > static_cast<std::int64_t>(Rule.count) * 5 * count)
   {
     ++stats.pairsSubdivided;

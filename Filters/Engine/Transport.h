@@ -31,6 +31,18 @@ struct PairFactor
 
 /// Per-thread scratch of one pair: its candidate list, the blockers expanded from it,
 /// and the clipping workspace.
+/// One triangle of a pair's adaptive receiver integration: its rule estimates for its
+/// four halves, their mean (`fine`), and how far that is from its own coarse estimate.
+struct QuadratureElement
+{
+  Vec3 corners[3];
+  double share = 0; ///< of the integrated patch's area
+  double part[4] = { 0, 0, 0, 0 };
+  double fine = 0;
+  double error = 0;
+  int depth = 0;
+};
+
 struct PairScratch
 {
   CandidateList list;
@@ -39,6 +51,7 @@ struct PairScratch
   std::vector<int> sorted;
   ClipWorkspace clip;
   std::vector<double> mean, share; ///< per triangle of the integrated side
+  std::vector<QuadratureElement> elements;
 };
 
 class Transport
@@ -68,11 +81,13 @@ public:
 
 private:
   struct Pair;
+  using Element = QuadratureElement;
   double pointFactor(const Pair& pair, const Vec3& x, PairScratch& scratch,
     VisibilityStats& stats) const;
-  PairFactor integrateTriangle(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
-    double coarse, double tolerance, int depth, PairScratch& scratch,
-    VisibilityStats& stats) const;
+  Element makeElement(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
+    double share, double coarse, int depth, PairScratch& scratch, VisibilityStats& stats) const;
+  PairFactor integrateAdaptively(
+    const Pair& pair, double tolerance, PairScratch& scratch, VisibilityStats& stats) const;
   double sampledFactor(const Pair& pair, const Vec3& x, PairScratch& scratch,
     VisibilityStats& stats) const;
   double ruleEstimate(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
