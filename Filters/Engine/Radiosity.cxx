@@ -115,10 +115,24 @@ void summarizeErrors(const Scene& scene, RadiosityResult& result)
   const int ch = scene.channels();
   result.errorEstimate = 0;
   double error = 0, power = 0;
+  // A patch no light reaches (a floor patch under a box standing on it) keeps a radiosity
+  // of rounding noise, 1e-17 say, whose relative error means nothing: patches darker than
+  // 1e-12 of the brightest, with an absolute error as small, stay out of the worst
+  // relative error. Their absolute error still counts in RadiosityError and the power.
+  double brightest = 0;
+  for (const double B : result.radiosity)
+  {
+    brightest = std::max(brightest, B);
+  }
+  const double dark = 1e-12 * brightest;
   for (std::size_t k = 0; k < result.radiosity.size(); ++k)
   {
     const double B = result.radiosity[k], e = result.radiosityError[k];
-    if (B > 0)
+    if (B <= dark && e <= dark)
+    {
+      // dark: see above
+    }
+    else if (B > 0)
     {
       result.errorEstimate = std::max(result.errorEstimate, e / B);
     }

@@ -114,7 +114,8 @@ struct RadiosityResult
   /// Per patch and channel: estimated absolute radiosity error, from the form factors'
   /// own error estimates and the solver's residual, carried through the transport.
   std::vector<double> radiosityError;
-  /// Worst relative patch error, max over patches of radiosityError / radiosity.
+  /// Worst relative patch error, max over patches of radiosityError / radiosity (patches
+  /// darker than 1e-12 of the brightest, with an error as small, left out: no light).
   double errorEstimate = 0;
   /// The same over the whole scene: sum A radiosityError / sum A radiosity.
   double powerErrorEstimate = 0;
