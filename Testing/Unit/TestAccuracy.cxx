@@ -343,3 +343,147 @@ TEST(Accuracy, APatchATenThousandthOfItsNeighbours)
   EXPECT_NEAR(res.radiosity[tiny], 10.0, 1e-2);
   EXPECT_GE(res.radiosityError[tiny] + 1e-9, std::fabs(res.radiosity[tiny] - 10.0));
 }
+
+namespace
+{
+
+// The parallel unit squares with one blocker polygon (corners given) in between.
+sr::SceneInput parallelWithPolygons(const std::vector<std::vector<Vec3>>& blockers)
+{
+  sr::SceneInput in = parallelWithBlocker({ 0, 0, 0, 0 }, 0.5, 1);
+  in.polygons.pop_back(); // the degenerate placeholder blocker
+  in.emission.pop_back();
+  in.reflectance.pop_back();
+  for (const std::vector<Vec3>& polygon : blockers)
+  {
+    std::vector<std::int64_t> ids;
+    for (const Vec3& p : polygon)
+    {
+      ids.push_back(static_cast<std::int64_t>(in.points.size()));
+      in.points.push_back(p);
+    }
+    in.polygons.push_back(ids);
+    in.emission.push_back(0);
+    in.reflectance.push_back(0.5);
+  }
+  return in;
+}
+
+} // namespace
+
+TEST(Accuracy, WarpedQuadsNeverLetLightThrough)
+{
+  // A warped (non-planar) quad sheet, 0.3 out of plane, wider than the shaft: no point of
+  // the receiver sees the emitter past it, by any estimator or visibility mode, through
+  // the seam between its two triangles or anywhere else.
+  const std::vector<Vec3> sheet = { { -1, -1, 0.35 }, { 2, -1, 0.65 }, { 2, 2, 0.35 }, { -1, 2, 0.65 } };
+  const sr::Scene scene = srtest::buildScene(parallelWithPolygons({ sheet }));
+  int outlineCorners = -1;
+  EXPECT_EQ(scene.outline(2, outlineCorners), nullptr) << "a warped quad is not one polygon";
+  for (const sr::VisibilityEstimator estimator :
+    { sr::VisibilityEstimator::Exact, sr::VisibilityEstimator::Sampled })
+  {
+    for (const sr::VisibilityMode mode :
+      { sr::VisibilityMode::AllObjects, sr::VisibilityMode::Hierarchy, sr::VisibilityMode::Shaft })
+    {
+      sr::RadiosityOptions options;
+      options.estimator = estimator;
+      options.visibility = mode;
+      options.emitterSamples = 64;
+      const sr::PairFactor f = factor(scene, options, 1, 0);
+      // Exact: what is left is rounding, slivers of 1e-18 from the cone cuts.
+      EXPECT_LE(f.value, 1e-15) << sr::toString(mode) << ", estimator " << int(estimator);
+    }
+  }
+}
+
+TEST(Accuracy, AWarpedQuadHidesWhatItsTrianglesHide)
+{
+  // Partly in the way and 0.2 out of plane: the factor past the warped quad equals the
+  // factor past one of its two triangulations, given as plain triangles. (Seen from below
+  // both triangulations have the same silhouette here, so both must agree.)
+  const Vec3 a{ 0.1, 0.2, 0.3 }, b{ 0.8, 0.1, 0.5 }, c{ 0.9, 0.7, 0.3 }, d{ 0.3, 0.8, 0.5 };
+  sr::RadiosityOptions options;
+  options.maxSubdivision = 4;
+  const sr::PairFactor quad = factor(srtest::buildScene(parallelWithPolygons({ { a, b, c, d } })), options, 1, 0);
+  const sr::PairFactor alongAC =
+    factor(srtest::buildScene(parallelWithPolygons({ { a, b, c }, { a, c, d } })), options, 1, 0);
+  const sr::PairFactor alongBD =
+    factor(srtest::buildScene(parallelWithPolygons({ { a, b, d }, { b, c, d } })), options, 1, 0);
+  std::cout << "  warped quad " << quad.value << "; as triangles along ac " << alongAC.value
+            << ", along bd " << alongBD.value << "\n";
+  const double nearest = std::min(std::fabs(quad.value - alongAC.value), std::fabs(quad.value - alongBD.value));
+  EXPECT_LT(nearest, 1e-12);
+  EXPECT_LT(quad.value, parallelRectangles(1, 1, 1) - 1e-2) << "the quad must hide something";
+}
+
+
+TEST(Accuracy, ErrorEstimatesBracketTheTrueErrorOnASuite)
+{
+  // The rule: on scenes with known answers the estimate must cover the true error
+  // in at least 90% of them. Each case is one answer against its reference: an occluded
+  // pair against the independent integration, near parallel squares against Howell's
+  // closed form, and the worst patch of a furnace against 1 / (1 - rho), at several
+  // accuracy settings, the coarse ones included (where an estimate is most tempted to lie).
+  int cases = 0, covered = 0;
+  auto count = [&](const char* what, double error, double estimate) {
+    ++cases;
+    covered += estimate >= error ? 1 : 0;
+    if (estimate < error)
+    {
+      std::cout << "  not covered: " << what << ", error " << error << ", estimated " << estimate << "\n";
+    }
+  };
+  const std::pair<Rect, double> blockers[] = { { { 0.25, 0.75, 0.25, 0.75 }, 0.1 },
+    { { 0.1, 0.45, 0.3, 0.95 }, 0.05 }, { { 0.6, 1.4, -0.2, 0.5 }, 0.2 },
+    { { 0.3, 0.7, 0.3, 0.7 }, 0.9 }, { { -0.5, 0.5, -0.5, 1.5 }, 0.5 } };
+  for (const auto& [rect, height] : blockers)
+  {
+    const double ref = occludedParallelReference(rect, height, 1000);
+    const sr::Scene scene = srtest::buildScene(parallelWithBlocker(rect, height, 1));
+    for (const int depth : { 1, 2, 3, 5 })
+    {
+      for (const double target : { 1e-2, 1e-3 })
+      {
+        sr::RadiosityOptions options;
+        options.maxSubdivision = depth;
+        options.targetError = target;
+        const sr::PairFactor f = factor(scene, options, 1, 0);
+        count("occluded pair", std::fabs(f.value - ref), f.error);
+      }
+    }
+  }
+  for (const double gap : { 1e-3, 1e-2, 1e-1 })
+  {
+    sr::SceneInput in;
+    const double e[1] = { 1 }, r[1] = { 0.5 };
+    sr::appendGrid(in, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, 1, 1, e, r);
+    sr::appendGrid(in, { 0, 0, gap }, { 0, 1, gap }, { 1, 1, gap }, { 1, 0, gap }, 1, 1, e, r);
+    const sr::PairFactor f = factor(srtest::buildScene(in), sr::RadiosityOptions{}, 1, 0);
+    // The closed form itself is good to rounding: allow that much.
+    count("near squares", std::fabs(f.value - parallelRectangles(1, 1, gap)), f.error + 1e-14);
+  }
+  sr::Executor executor;
+  for (const double rho : { 0.5, 0.9, 0.99 })
+  {
+    for (const int depth : { 2, 3 })
+    {
+      for (const int boxes : { 0, 3 })
+      {
+        const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(rho, 0.01, boxes, 3));
+        sr::RadiosityOptions options;
+        options.maxSubdivision = depth;
+        const sr::RadiosityResult res = sr::solveRadiosity(scene, options, executor);
+        ASSERT_TRUE(res.ok) << res.error;
+        double worst = 0;
+        for (std::size_t p = 0; p < scene.patches().size(); ++p)
+        {
+          worst = std::max(worst, std::fabs(res.radiosity[p] * (1 - rho) - 1));
+        }
+        count("furnace", worst, res.errorEstimate);
+      }
+    }
+  }
+  std::cout << "  the estimate covers the true error in " << covered << " of " << cases << " cases\n";
+  EXPECT_GE(covered, 0.9 * cases);
+}
