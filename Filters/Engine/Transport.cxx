@@ -195,12 +195,11 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     dropTouchingBlockers(pair, shaft, scratch.blockers);
     pair.unblocked = scratch.blockers.empty();
     // Cutting many small blockers out of the emitter splits it into many fragments (a
-    // finely meshed box): past a few dozen, rays to emitter cells are cheaper.
-    pair.sampled = scratch.blockers.size() > static_cast<std::size_t>(MaxExactBlockers);
-    if (!pair.sampled)
-    {
-      gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
-    }
+    // finely meshed box): past a few dozen polygons, rays to emitter cells are cheaper.
+    // Counted in polygons, whole patches merged: counted in triangles, a furnace's long
+    // diagonal shafts fell to 4 rays a point and lost their light (2e-3 of a row).
+    gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
+    pair.sampled = scratch.polygons.size() > MaxExactBlockers;
   }
 }
 

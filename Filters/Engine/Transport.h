@@ -97,7 +97,7 @@ private:
   void dropTouchingBlockers(const Pair& pair, const Shaft& shaft, std::vector<int>& blockers) const;
   double pairFloor(const Pair& pair) const;
 
-  static constexpr int MaxExactBlockers = 24;
+  static constexpr int MaxExactBlockers = 48; ///< blocker polygons
   const Scene& TheScene;
   RadiosityOptions Options;
   Bvh Hierarchy;
