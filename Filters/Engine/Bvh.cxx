@@ -22,7 +22,6 @@ struct Builder
   std::vector<int>& order;
   std::vector<BvhNode>& nodes;
   int maxLeaf;
-  int depthReached = 0;
 
   Box boundsOf(int first, int count) const
   {
@@ -103,7 +102,6 @@ struct Builder
 
   void subdivide(int nodeIndex, int first, int count, int depth)
   {
-    depthReached = std::max(depthReached, depth);
     const Box box = boundsOf(first, count);
     nodes[nodeIndex].box = box;
     int left = count > 1 && depth < MaxDepth ? splitBySah(first, count, box) : 0;
@@ -155,7 +153,6 @@ void Bvh::build(std::vector<Box> itemBoxes, int maxLeafSize)
     builder.centroids[t] = TriangleBoxes[t].center();
     TriangleOrder[t] = t;
   }
-  Depth = 0;
   if (n == 0)
   {
     return;
@@ -163,7 +160,6 @@ void Bvh::build(std::vector<Box> itemBoxes, int maxLeafSize)
   Nodes.reserve(2 * n);
   Nodes.emplace_back();
   builder.subdivide(root, 0, n, 0);
-  Depth = builder.depthReached;
 }
 
 } // namespace sr

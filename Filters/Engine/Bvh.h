@@ -35,13 +35,11 @@ public:
   /// Box of each triangle, by triangle id (slightly padded, see Bvh.cxx).
   const std::vector<Box>& triangleBoxes() const { return TriangleBoxes; }
   static constexpr int root = 0;
-  int depth() const { return Depth; }
 
 private:
   std::vector<BvhNode> Nodes;
   std::vector<int> TriangleOrder;
   std::vector<Box> TriangleBoxes;
-  int Depth = 0;
 };
 
 } // namespace sr

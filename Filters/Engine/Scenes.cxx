@@ -84,9 +84,9 @@ void appendGrid(SceneInput& s, const Vec3& a, const Vec3& b, const Vec3& c, cons
   }
 }
 
-void appendBox(SceneInput& s, const Vec3& lo, const Vec3& hi, const double* e, const double* r, bool inward)
+void appendBox(SceneInput& s, const Vec3& lo, const Vec3& hi, const double* e, const double* r)
 {
-  appendBoxFaces(s, lo, hi, 1, inward, e, r);
+  appendBoxFaces(s, lo, hi, 1, false, e, r);
 }
 
 SceneInput cornellBox(int n)

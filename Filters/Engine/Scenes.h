@@ -27,7 +27,7 @@ SceneInput clutteredFurnace(double reflectance, double floorGap = 0.01, int boxe
 
 /// Appends an axis-aligned box's six outward-facing quads (no points shared with others).
 void appendBox(SceneInput& scene, const Vec3& lo, const Vec3& hi, const double* emission,
-  const double* reflectance, bool inward = false);
+  const double* reflectance);
 
 /// Appends the quad a, b, c, d (in order) split into n x m quads.
 void appendGrid(SceneInput& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
