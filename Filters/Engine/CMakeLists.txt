@@ -7,10 +7,11 @@ add_library(ShaftRadiosityEngine STATIC
   Executor.cxx
   FormFactor.cxx
   Radiosity.cxx
+  RayBox.cxx
   RayTriangle.cxx
   Sampling.cxx
   Scene.cxx
-  Scenes.cxx
+  SceneLibrary.cxx
   Shaft.cxx
   ShaftPolyhedron.cxx
   ShadowRay.cxx

@@ -22,9 +22,4 @@ struct WatertightRay
 bool intersectWatertight(const WatertightRay& ray, const Vec3& a, const Vec3& b,
   const Vec3& c, double tMin, double tMax, double& t);
 
-/// Slab test of a ray against a box, made robust by widening the far distance by a few
-/// ulps (Ize 2013) so that a box never hides a triangle the ray hits.
-bool intersectBox(const Vec3& origin, const Vec3& invDir, const struct Box& box,
-  double tMin, double tMax);
-
 } // namespace sr

@@ -3,6 +3,7 @@
 #include "ShadowRay.h"
 
 #include "Bvh.h"
+#include "RayBox.h"
 #include "RayTriangle.h"
 #include "Scene.h"
 

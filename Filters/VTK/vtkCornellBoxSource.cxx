@@ -10,7 +10,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
-#include "Scenes.h"
+#include "SceneLibrary.h"
 
 vtkStandardNewMacro(vtkCornellBoxSource);
 

@@ -1,4 +1,4 @@
-// Scenes: the built-in scenes (the demo's Cornell box, the benchmark's cluttered room),
+// SceneLibrary: the built-in scenes (the demo's Cornell box, the benchmark's cluttered room),
 // as plain polygons so that the engine tests, the VTK source and the benchmark share
 // one definition.
 #pragma once

@@ -1,4 +1,4 @@
-#include "Scenes.h"
+#include "SceneLibrary.h"
 
 #include <algorithm>
 #include <random>
