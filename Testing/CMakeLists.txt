@@ -1,5 +1,5 @@
 # Tests. Engine tests (GoogleTest, no VTK) in Unit/, filter tests through the Python
-# wrapping in Python/, plugin load tests in ParaView/. Benchmarks carry the label
+# wrapping in Python/, plugin tests (loading, proxies) in ParaView/. Benchmarks carry the label
 # `bench` and are left out of `./run test`.
 
 # Environment for anything that imports the build's `shaftradiosity` package or loads

@@ -8,7 +8,7 @@
 #include "IndependentReferences.h"
 #include "Radiosity.h"
 #include "Scene.h"
-#include "Scenes.h"
+#include "SceneLibrary.h"
 #include "Transport.h"
 
 #include <chrono>

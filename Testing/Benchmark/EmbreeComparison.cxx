@@ -31,7 +31,7 @@
 #include "FormFactor.h"
 #include "Radiosity.h"
 #include "Sampling.h"
-#include "Scenes.h"
+#include "SceneLibrary.h"
 #include "ShadowRay.h"
 #include "Shaft.h"
 #include "Transport.h"

@@ -8,7 +8,7 @@
 #include "BenchSupport.h"
 #include "Executor.h"
 #include "Radiosity.h"
-#include "Scenes.h"
+#include "SceneLibrary.h"
 
 #include <algorithm>
 #include <cmath>

@@ -45,3 +45,22 @@ if (PVPYTHON_EXECUTABLE)
     LABELS "paraview" TIMEOUT 300
     ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
 endif ()
+
+# The plugin's proxies, one test per Test*.py here (run by /usr/bin/python3, which starts
+# pvpython on a script; srtesting.py comes from ../Python).
+file(GLOB paraview_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Test*.py")
+list(SORT paraview_tests)
+set(paraview_test_environment ${SHAFTRADIOSITY_TEST_ENVIRONMENT})
+list(FILTER paraview_test_environment EXCLUDE REGEX "^PYTHONPATH=")
+list(APPEND paraview_test_environment
+  "PYTHONPATH=${SHAFTRADIOSITY_SITE_PACKAGES}:${PROJECT_SOURCE_DIR}/Testing/Python")
+foreach (test_file IN LISTS paraview_tests)
+  get_filename_component(test_name "${test_file}" NAME_WE)
+  add_test(NAME "ParaView.${test_name}"
+    COMMAND "${SHAFTRADIOSITY_PYTHON_EXECUTABLE}" "${test_file}"
+    WORKING_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  set_tests_properties("ParaView.${test_name}" PROPERTIES
+    ENVIRONMENT "${paraview_test_environment}"
+    LABELS "paraview"
+    TIMEOUT 300)
+endforeach ()

@@ -4,7 +4,7 @@
 #include "Executor.h"
 #include "Radiosity.h"
 #include "Scene.h"
-#include "Scenes.h"
+#include "SceneLibrary.h"
 #include "Transport.h"
 #include "IndependentReferences.h"
 #include "UnitTestSupport.h"

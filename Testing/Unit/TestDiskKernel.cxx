@@ -3,7 +3,7 @@
 // point-to-polygon kernel (the default) where surfaces touch.
 #include "Executor.h"
 #include "Radiosity.h"
-#include "Scenes.h"
+#include "SceneLibrary.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

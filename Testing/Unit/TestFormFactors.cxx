@@ -6,7 +6,7 @@
 #include "FormFactor.h"
 #include "Radiosity.h"
 #include "Scene.h"
-#include "Scenes.h"
+#include "SceneLibrary.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

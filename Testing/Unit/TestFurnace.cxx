@@ -5,7 +5,7 @@
 #include "Executor.h"
 #include "Radiosity.h"
 #include "Scene.h"
-#include "Scenes.h"
+#include "SceneLibrary.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

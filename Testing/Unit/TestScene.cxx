@@ -1,10 +1,10 @@
 // Scene input: bad input is refused with a message and leaves the scene empty;
 // degenerate cells are skipped with their reason; concave polygons are triangulated into
-// exactly their own area with one winding; the solver refuses what it cannot solve.
+// exactly their own area with one winding. (The solver's refusals: TestSolver.cxx.)
 #include "Executor.h"
 #include "Radiosity.h"
 #include "Scene.h"
-#include "Scenes.h"
+#include "SceneLibrary.h"
 
 #include <gtest/gtest.h>
 
@@ -567,89 +567,4 @@ TEST(SceneInput, ConcavePatchGeometry)
       }
     }
   }
-}
-
-// --- The solver's refusals ----------------------------------------------------------------
-TEST(SceneInput, SolverRefusesBadOptionsAndDarkScenes)
-{
-  sr::Scene scene;
-  std::string error;
-  ASSERT_TRUE(scene.build(goodInput(), error)) << error;
-  sr::Executor executor;
-  auto expectError = [&](const sr::Scene& s, const sr::RadiosityOptions& o, const char* what) {
-    const sr::RadiosityResult r = sr::solveRadiosity(s, o, executor);
-    EXPECT_FALSE(r.ok) << what;
-    EXPECT_FALSE(r.error.empty()) << what;
-    EXPECT_TRUE(r.radiosity.empty()) << what;
-    std::cout << "  " << what << ": \"" << r.error << "\"\n";
-  };
-  {
-    const sr::RadiosityResult r = sr::solveRadiosity(scene, sr::RadiosityOptions{}, executor);
-    EXPECT_TRUE(r.ok) << r.error;
-    EXPECT_TRUE(r.error.empty());
-  }
-  for (const int samples : { 2, 0, 4, 5, 8, -1 })
-  {
-    sr::RadiosityOptions o;
-    o.receiverSamples = samples;
-    expectError(scene, o, ("receiverSamples " + std::to_string(samples)).c_str());
-  }
-  for (const double tol : { 0.0, -1e-3, 1.0, std::numeric_limits<double>::quiet_NaN() })
-  {
-    sr::RadiosityOptions o;
-    o.tolerance = tol;
-    expectError(scene, o, ("tolerance " + std::to_string(tol)).c_str());
-  }
-  {
-    sr::RadiosityOptions o;
-    o.emitterSamples = 0;
-    expectError(scene, o, "emitterSamples 0");
-  }
-  {
-    sr::RadiosityOptions o;
-    o.maxIterations = -1;
-    expectError(scene, o, "maxIterations -1");
-  }
-  {
-    sr::SceneInput dark = goodInput();
-    dark.emission = { 0, 0 };
-    sr::Scene darkScene;
-    ASSERT_TRUE(darkScene.build(dark, error)) << error;
-    expectError(darkScene, sr::RadiosityOptions{}, "no emission");
-    sr::RadiosityOptions gathering;
-    gathering.solver = sr::SolverKind::Gathering;
-    expectError(darkScene, gathering, "no emission, gathering");
-  }
-  {
-    const sr::Scene empty;
-    expectError(empty, sr::RadiosityOptions{}, "empty scene");
-  }
-}
-
-TEST(SceneInput, ProgressCallbackCanAbort)
-{
-  sr::Scene scene;
-  std::string error;
-  ASSERT_TRUE(scene.build(sr::clutteredRoom(4, 2, 1), error)) << error;
-  sr::Executor executor;
-  int calls = 0;
-  for (const sr::SolverKind solver : { sr::SolverKind::ProgressiveRefinement, sr::SolverKind::Gathering })
-  {
-    sr::RadiosityOptions o;
-    o.solver = solver;
-    const sr::RadiosityResult r = sr::solveRadiosity(scene, o, executor, [&](double p) {
-      EXPECT_GE(p, 0);
-      EXPECT_LE(p, 1);
-      ++calls;
-      return false;
-    });
-    // Aborted at the first report (if the solve reported at all before finishing).
-    if (calls > 0)
-    {
-      EXPECT_TRUE(r.aborted);
-      EXPECT_FALSE(r.ok);
-      EXPECT_TRUE(r.radiosity.empty());
-    }
-  }
-  EXPECT_GT(calls, 0);
 }

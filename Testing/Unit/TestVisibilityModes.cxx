@@ -7,7 +7,7 @@
 #include "Executor.h"
 #include "Radiosity.h"
 #include "Scene.h"
-#include "Scenes.h"
+#include "SceneLibrary.h"
 #include "ShadowRay.h"
 #include "Shaft.h"
 #include "Transport.h"
