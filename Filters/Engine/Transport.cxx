@@ -129,6 +129,10 @@ bool Transport::occluded(
 {
   const ShadowSegment s = makeShadowSegment(from, pair.from->normal, to, pair.to->normal,
     TheScene.selfHitOffset(), pair.target, pair.integrated);
+  if (scratch.cast)
+  {
+    scratch.cast->push_back(s);
+  }
   switch (Options.visibility)
   {
     case VisibilityMode::AllObjects: return occludedByAllObjects(TheScene, s);
@@ -464,6 +468,14 @@ void Transport::formFactorsTo(int emitter, std::vector<float>& row, std::vector<
     std::lock_guard<std::mutex> lock(merge);
     stats.add(local);
   });
+}
+
+void Transport::shadowSegments(int emitter, int receiver, std::vector<ShadowSegment>& out) const
+{
+  PairScratch scratch;
+  scratch.cast = &out;
+  VisibilityStats stats;
+  pairFormFactor(emitter, receiver, scratch, stats);
 }
 
 } // namespace sr

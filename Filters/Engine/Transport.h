@@ -14,6 +14,7 @@
 #include "RadiosityTypes.h"
 #include "Sampling.h"
 #include "Scene.h"
+#include "ShadowRay.h"
 
 #include <vector>
 
@@ -37,6 +38,8 @@ struct PairScratch
   std::vector<int> blockers;
   ClipWorkspace clip;
   std::vector<double> mean, share; ///< per triangle of the integrated side
+  /// When set, every shadow segment the pair casts is appended here (see shadowSegments).
+  std::vector<ShadowSegment>* cast = nullptr;
 };
 
 class Transport
@@ -53,6 +56,11 @@ public:
   /// F(receiver -> emitter) for one pair, with its error estimate.
   PairFactor pairFormFactor(
     int emitter, int receiver, PairScratch& scratch, VisibilityStats& stats) const;
+
+  /// The shadow segments pairFormFactor(emitter, receiver) casts, in the order it casts
+  /// them: the solver's own rays, for benchmarks that replay them (EmbreeComparison).
+  /// Appends to `out`; the pair's factor is computed and dropped.
+  void shadowSegments(int emitter, int receiver, std::vector<ShadowSegment>& out) const;
 
   /// The patch of the pair whose area is integrated (the smaller; the lower id on ties).
   int integratedSide(int a, int b) const;

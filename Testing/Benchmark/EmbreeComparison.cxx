@@ -4,18 +4,17 @@
 //   ShaftRadiosityEmbreeBench [--repeats N] [--stride K] [--quick]
 //
 // The workload: for every K-th emitter patch i (i = 0, K, 2K, ...; K = 1 is every patch),
-// the shadow rays the solver casts for row i with default RadiosityOptions, generated
-// the way Transport::pairFormFactor does (exact point-to-polygon kernel): for every
-// receiver j != i that is not back-facing, every receiver sample point with a nonzero
-// unoccluded form factor, every emitter sample in front of both surfaces. The generator
-// is checked against the engine itself: Transport::formFactorsTo in Hierarchy and in Shaft
-// mode must report the same ray, shaft and empty-shaft counts for the same emitters.
+// the shadow rays the solver casts for row i with default RadiosityOptions, recorded by
+// the engine itself (sr::Transport::shadowSegments, the segments pairFormFactor casts).
+// Checked against Transport::formFactorsTo in Hierarchy and in Shaft mode, which must
+// report as many rays for the same emitters.
 //
 // One thread. Every method answers the same segment set; the methods run interleaved,
 // N times, and the table shows medians. Shared machines are noisy: compare the ratios.
 //   Hierarchy   sr::occludedByHierarchy per segment (traversal from the root)
 //   Shaft       per pair formPatchShaft + buildCandidateList (timed), then
-//               sr::occludedByCandidates per segment; pairs with an empty list cast nothing
+//               sr::occludedByCandidates per segment (pairs with an empty list cast no
+//               ray in the solver, so none is in the workload)
 //   Embree 1    rtcOccluded1 per segment, tnear/tfar = the segment's tMin/tMax, the
 //               segment's unnormalized direction; double -> float conversion timed
 //   Embree 16   rtcOccluded16 over 16 consecutive segments (same pair, mostly)
@@ -28,9 +27,7 @@
 #include "CandidateList.h"
 #include "BenchSupport.h"
 #include "Executor.h"
-#include "FormFactor.h"
 #include "Radiosity.h"
-#include "Sampling.h"
 #include "SceneLibrary.h"
 #include "ShadowRay.h"
 #include "Shaft.h"
@@ -84,55 +81,18 @@ struct Workload
   std::int64_t pairsConsidered = 0, backFacingPairs = 0;
 };
 
-// Transport::backFacing, verbatim in logic. (Since the Exact estimator this generator
-// no longer reproduces the engine's rays, which now go to emitter cells from adaptive
-// receiver points: the check below reports MISMATCH until it is rebuilt on
-// Transport's own enumeration, issue 7.)
-bool backFacing(const sr::Scene& scene, int emitter, int receiver)
-{
-  const double eps = scene.selfHitOffset();
-  auto behind = [&](const sr::Patch& plane, const sr::Patch& other) {
-    for (int t = other.firstTriangle; t < other.firstTriangle + other.triangleCount; ++t)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        if (sr::dot(plane.normal, scene.vertex(t, c) - plane.centroid) > eps)
-        {
-          return false;
-        }
-      }
-    }
-    return true;
-  };
-  const sr::Patch& e = scene.patches()[emitter];
-  const sr::Patch& r = scene.patches()[receiver];
-  return behind(e, r) || behind(r, e);
-}
-
-double pointToPatch(const sr::Scene& scene, const sr::Patch& emitter, const sr::Vec3& p, const sr::Vec3& n)
-{
-  double f = 0;
-  for (int t = emitter.firstTriangle; t < emitter.firstTriangle + emitter.triangleCount; ++t)
-  {
-    f += sr::pointToTriangle(p, n, scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2), emitter.normal);
-  }
-  return f;
-}
-
+// The solver's own shadow segments: for every emitter row i, every receiver j != i that
+// is not back-facing (Transport::backFacing), the segments Transport::pairFormFactor(i, j)
+// casts (Transport::shadowSegments). With the Exact estimator only pairs with too many
+// blockers to cut out cast rays: from the adaptive receiver points to emitter cells.
 Workload generate(const sr::Scene& scene, const sr::RadiosityOptions& options, int stride)
 {
   const int n = static_cast<int>(scene.patches().size());
-  std::vector<std::vector<sr::SamplePoint>> receiverPoints(n), emitterPoints(n);
-  for (int p = 0; p < n; ++p)
-  {
-    receiverPoints[p] = sr::receiverSamplePoints(scene, p, options.receiverSamples);
-    emitterPoints[p] = sr::emitterSamples(scene, p, options.emitterSamples);
-  }
+  const sr::Transport transport(scene, options);
   Workload w;
   for (int i = 0; i < n; i += stride)
   {
     w.emitters.push_back(i);
-    const sr::Patch& e = scene.patches()[i];
     for (int j = 0; j < n; ++j)
     {
       if (j == i)
@@ -140,30 +100,13 @@ Workload generate(const sr::Scene& scene, const sr::RadiosityOptions& options, i
         continue;
       }
       ++w.pairsConsidered;
-      if (backFacing(scene, i, j))
+      if (sr::Transport::backFacing(scene, i, j))
       {
         ++w.backFacingPairs;
         continue;
       }
-      const sr::Patch& r = scene.patches()[j];
       PairRays pair{ i, j, w.segments.size(), 0 };
-      for (const sr::SamplePoint& s : receiverPoints[j])
-      {
-        if (pointToPatch(scene, e, s.position, r.normal) <= 0)
-        {
-          continue;
-        }
-        for (const sr::SamplePoint& q : emitterPoints[i])
-        {
-          const sr::Vec3 d = q.position - s.position;
-          if (!(sr::dot(r.normal, d) > 0 && sr::dot(e.normal, d) < 0))
-          {
-            continue;
-          }
-          w.segments.push_back(sr::makeShadowSegment(
-            s.position, r.normal, q.position, e.normal, scene.selfHitOffset(), i, j));
-        }
-      }
+      transport.shadowSegments(i, j, w.segments);
       pair.count = w.segments.size() - pair.first;
       if (pair.count > 0)
       {
@@ -283,8 +226,10 @@ double runShaft(const sr::Scene& scene, const sr::Bvh& bvh, const Workload& w, A
   const Clock::time_point start = Clock::now();
   for (const PairRays& p : w.pairs)
   {
-    const sr::Shaft shaft = sr::formPatchShaft(scene.patches()[p.emitter], scene.patches()[p.receiver], offset);
-    sr::buildCandidateList(shaft, bvh, scene, p.emitter, p.receiver, list);
+    // As Transport forms it: from the target (excludeA) to the integrated side (excludeB).
+    const sr::ShadowSegment& s = w.segments[p.first];
+    const sr::Shaft shaft = sr::formPatchShaft(scene.patches()[s.excludeA], scene.patches()[s.excludeB], offset);
+    sr::buildCandidateList(shaft, bvh, scene, s.excludeA, s.excludeB, list);
     ++counts.shafts;
     counts.candidates += static_cast<std::int64_t>(list.size());
     if (list.empty())
@@ -495,20 +440,15 @@ void compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
     Answers a;
     ShaftCounts c;
     runShaft(scene, bvh, w, a, c);
+    // Only pairs that cast rays are in the workload, so shaft counts differ by design:
+    // the rays must be the same.
     const bool same = sh.raysCast == static_cast<std::int64_t>(w.segments.size()) &&
-      ss.raysCast == c.rays && ss.shaftsBuilt == c.shafts && ss.shaftsEmpty == c.empty &&
-      ss.candidates == c.candidates && sh.pairs == w.pairsConsidered &&
-      sh.backFacingPairs == w.backFacingPairs;
-    std::printf("\n%s: generator check against sr::Transport (%zu emitter rows): Hierarchy rays %lld vs %zu, "
-                "Shaft rays %lld vs %lld, shafts %lld vs %lld, empty %lld vs %lld: %s\n",
-      name, w.emitters.size(), (long long)sh.raysCast, w.segments.size(), (long long)ss.raysCast,
-      (long long)c.rays, (long long)ss.shaftsBuilt, (long long)c.shafts, (long long)ss.shaftsEmpty,
-      (long long)c.empty, same ? "identical" : "MISMATCH");
-    if (!same)
-    {
-      std::printf("(the generator predates the Exact and consistent Sampled estimators; its "
-                  "timings are for its own rays)\n");
-    }
+      ss.raysCast == static_cast<std::int64_t>(w.segments.size()) && c.rays == ss.raysCast &&
+      sh.pairs == w.pairsConsidered && sh.backFacingPairs == w.backFacingPairs;
+    std::printf("\n%s: generator check against sr::Transport (%zu emitter rows): Hierarchy rays %lld, "
+                "Shaft rays %lld, replayed %lld, generated %zu; shafts built %lld (%lld casting rays): %s\n",
+      name, w.emitters.size(), (long long)sh.raysCast, (long long)ss.raysCast, (long long)c.rays,
+      w.segments.size(), (long long)ss.shaftsBuilt, (long long)c.shafts, same ? "identical" : "MISMATCH");
   }
 
   enum { H, S, E1, E16, E1M, Methods };

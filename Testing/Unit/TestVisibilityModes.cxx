@@ -153,23 +153,8 @@ void checkScene(const sr::Scene& scene, unsigned seed, int rounds, const char* n
       const int e = patchDist(rng), r = patchDist(rng);
       // Pairs with one patch wholly on or behind the other's plane (to the self-hit
       // offset) exchange nothing and the solver casts no ray between them: skipped here,
-      // judged by the patches' own vertices.
-      auto behind = [&](int plane, int other) {
-        const sr::Patch& pp = scene.patches()[plane];
-        const sr::Patch& po = scene.patches()[other];
-        for (int t = po.firstTriangle; t < po.firstTriangle + po.triangleCount; ++t)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            if (sr::dot(pp.normal, scene.vertex(t, c) - pp.centroid) > offset)
-            {
-              return false;
-            }
-          }
-        }
-        return true;
-      };
-      if (e != r && !behind(e, r) && !behind(r, e))
+      // by the engine's own facing test.
+      if (e != r && !sr::Transport::backFacing(scene, e, r))
       {
         const sr::Patch& pe = scene.patches()[e];
         const sr::Patch& pr = scene.patches()[r];
