@@ -2,6 +2,7 @@
 add_library(ShaftRadiosityEngine STATIC
   Bvh.cxx
   CandidateList.cxx
+  CandidateListReferences.cxx
   ContourIntegral.cxx
   ExactVisibility.cxx
   Executor.cxx
@@ -13,6 +14,7 @@ add_library(ShaftRadiosityEngine STATIC
   Scene.cxx
   SceneLibrary.cxx
   Shaft.cxx
+  ShaftInspection.cxx
   ShaftPolyhedron.cxx
   ShadowRay.cxx
   Solver.cxx

@@ -4,6 +4,7 @@
 
 #include "Shaft.h"
 
+#include <set>
 #include <vector>
 
 namespace sr
@@ -48,5 +49,20 @@ struct VisitedItem
 /// When `visited` is given, every item the walk classified is appended to it.
 void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
   int excludeB, CandidateList& out, std::vector<VisitedItem>* visited = nullptr);
+
+/// The patches that make up the two reference items when an item is more than one patch
+/// (a ceiling light of many quads, a whole block): none of their triangles can shadow the
+/// exchange between the items, so none may be a candidate.
+using ReferencePatches = std::set<int>;
+
+/// buildCandidateList for reference items of any number of patches. With two patches it
+/// is the walk above. With more, the walk excludes two of them and the others' triangles
+/// are taken off the list afterwards: a node left closed that holds one (its whole subtree
+/// is inside the shaft) is opened down to the subtrees free of reference triangles, and
+/// `visited` records the opened items (as Inside) and marks every reference triangle.
+/// (CandidateListReferences.cxx)
+void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene,
+  const ReferencePatches& references, CandidateList& out,
+  std::vector<VisitedItem>* visited = nullptr);
 
 } // namespace sr

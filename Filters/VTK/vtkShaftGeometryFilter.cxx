@@ -1,5 +1,6 @@
 #include "vtkShaftGeometryFilter.h"
 
+#include "vtkShaftRadiosityFieldData.h"
 #include "vtkShaftRadiositySceneInput.h"
 
 #include "vtkCellArray.h"
@@ -17,15 +18,10 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
-#include "Bvh.h"
-#include "CandidateList.h"
 #include "Scene.h"
-#include "Shaft.h"
+#include "ShaftInspection.h"
 #include "ShaftPolyhedron.h"
 
-#include <algorithm>
-#include <set>
-#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkShaftGeometryFilter);
@@ -33,55 +29,14 @@ vtkStandardNewMacro(vtkShaftGeometryFilter);
 namespace
 {
 
-// True when each patch has a vertex in front of the other's plane: the pair can exchange
-// energy, and the solve forms a shaft between them.
-bool facing(const sr::Scene& scene, int a, int b)
-{
-  auto someInFront = [&](const sr::Patch& plane, const sr::Patch& other) {
-    for (int t = other.firstTriangle; t < other.firstTriangle + other.triangleCount; ++t)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        if (sr::dot(plane.normal, scene.vertex(t, c) - plane.centroid) > scene.selfHitOffset())
-        {
-          return true;
-        }
-      }
-    }
-    return false;
-  };
-  const sr::Patch& pa = scene.patches()[a];
-  const sr::Patch& pb = scene.patches()[b];
-  return someInFront(pa, pb) && someInFront(pb, pa);
-}
-
-template <typename ArrayT>
-vtkSmartPointer<ArrayT> namedArray(const char* name, int components = 1)
-{
-  auto a = vtkSmartPointer<ArrayT>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  return a;
-}
-
-template <typename ArrayT, typename T>
-void addField(vtkFieldData* fd, const char* name, T value)
-{
-  vtkNew<ArrayT> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(1);
-  a->SetValue(0, value);
-  fd->AddArray(a);
-}
+using shaftradiosity::addFieldTuple;
+using shaftradiosity::addFieldValue;
+using shaftradiosity::namedArray;
 
 void addBoxField(vtkFieldData* fd, const char* name, const sr::Box& b)
 {
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(6);
   const double v[6] = { b.lo.x, b.hi.x, b.lo.y, b.hi.y, b.lo.z, b.hi.z };
-  a->InsertNextTuple(v);
-  fd->AddArray(a);
+  addFieldTuple(fd, name, v, 6);
 }
 
 /// Output port 1 under construction: polygons with one tuple per cell of each array.
@@ -90,12 +45,12 @@ struct WalkGeometry
   WalkGeometry() { points->SetDataTypeToDouble(); } // the engine works in double: so do its pictures
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
-  vtkSmartPointer<vtkIntArray> classification = namedArray<vtkIntArray>("Classification");
-  vtkSmartPointer<vtkIntArray> depth = namedArray<vtkIntArray>("Depth");
-  vtkSmartPointer<vtkIntArray> isCandidate = namedArray<vtkIntArray>("IsCandidate");
-  vtkSmartPointer<vtkIntArray> itemType = namedArray<vtkIntArray>("ItemType");
-  vtkSmartPointer<vtkIntArray> itemId = namedArray<vtkIntArray>("ItemId");
-  vtkSmartPointer<vtkIdTypeArray> inputCell = namedArray<vtkIdTypeArray>("InputCellId");
+  vtkSmartPointer<vtkIntArray> classification = shaftradiosity::namedArray<vtkIntArray>("Classification");
+  vtkSmartPointer<vtkIntArray> depth = shaftradiosity::namedArray<vtkIntArray>("Depth");
+  vtkSmartPointer<vtkIntArray> isCandidate = shaftradiosity::namedArray<vtkIntArray>("IsCandidate");
+  vtkSmartPointer<vtkIntArray> itemType = shaftradiosity::namedArray<vtkIntArray>("ItemType");
+  vtkSmartPointer<vtkIntArray> itemId = shaftradiosity::namedArray<vtkIntArray>("ItemId");
+  vtkSmartPointer<vtkIdTypeArray> inputCell = shaftradiosity::namedArray<vtkIdTypeArray>("InputCellId");
 
   void tag(int cls, int dep, int cand, int type, int id, vtkIdType cell)
   {
@@ -171,110 +126,183 @@ int classificationOf(const sr::VisitedItem& v)
   }
 }
 
-/// Cell-list mode: the engine excludes only two patches from the candidate list, so the
-/// other patches of the reference items are taken off here. A node left closed that
-/// holds a reference triangle is opened (its whole subtree is inside the shaft) down to
-/// the subtrees free of reference triangles, and the walk record says so.
-class ReferenceExclusion
+// --- Convert: input cell ids -> reference items (sets of patches) ---------------------
+
+/// Input cell ids -> patch ids, with a message for the first id that names none.
+bool patchesOf(vtkShaftGeometryFilter* self, vtkPolyData* input, const sr::Scene& scene,
+  vtkIdType firstPoly, vtkIdType numPolys, const std::vector<vtkIdType>& cells, const char* role,
+  sr::ReferencePatches& patches)
 {
-public:
-  ReferenceExclusion(const sr::Bvh& bvh, const sr::Scene& scene, const std::set<int>& patches)
-    : Bvh(bvh), Scene(scene), Patches(patches)
+  if (cells.empty())
   {
+    vtkErrorWithObjectMacro(self, "The " << role << " cell list is empty.");
+    return false;
   }
-
-  bool isReferenceTriangle(int tri) const
+  for (vtkIdType cell : cells)
   {
-    return this->Patches.count(this->Scene.triangles()[tri].patch) > 0;
-  }
-
-  bool holdsReference(int node) const
-  {
-    const sr::BvhNode& n = this->Bvh.nodes()[node];
-    if (n.isLeaf())
+    const vtkIdType k = cell - firstPoly;
+    if (cell < 0 || cell >= input->GetNumberOfCells())
     {
-      for (int k = n.first; k < n.first + n.count; ++k)
-      {
-        if (this->isReferenceTriangle(this->Bvh.triangleOrder()[k]))
-        {
-          return true;
-        }
-      }
+      vtkErrorWithObjectMacro(self, "The " << role << " id " << cell
+                                           << " is out of range: the input has "
+                                           << input->GetNumberOfCells() << " cells.");
       return false;
     }
-    return this->holdsReference(n.first) || this->holdsReference(n.first + 1);
+    if (k < 0 || k >= numPolys)
+    {
+      vtkErrorWithObjectMacro(self, "The " << role << " id " << cell
+                                           << " is not a polygon (vertices, lines and strips "
+                                              "are not patches).");
+      return false;
+    }
+    const int patch = scene.patchOfCell()[k];
+    if (patch < 0)
+    {
+      vtkErrorWithObjectMacro(self, "The " << role << " cell " << cell
+                                           << " is degenerate (fewer than 3 points or zero "
+                                              "area) and was skipped: it has no shaft.");
+      return false;
+    }
+    patches.insert(patch);
   }
+  return true;
+}
 
-  /// Filters `list` in place and appends what it did to `visited`.
-  void apply(sr::CandidateList& list, std::vector<sr::VisitedItem>& visited,
-    const std::vector<int>& nodeDepth) const
+std::vector<vtkIdType> idsOf(vtkIdList* list)
+{
+  std::vector<vtkIdType> ids;
+  for (vtkIdType i = 0; i < list->GetNumberOfIds(); ++i)
   {
-    for (sr::VisitedItem& v : visited)
-    {
-      if (v.item.kind == sr::Candidate::Object && this->isReferenceTriangle(v.item.index))
-      {
-        v.reference = true;
-      }
-    }
-    sr::CandidateList out;
-    for (const sr::Candidate& c : list)
-    {
-      if (c.kind == sr::Candidate::Object)
-      {
-        if (!this->isReferenceTriangle(c.index))
-        {
-          out.push_back(c);
-        }
-      }
-      else if (this->holdsReference(c.index))
-      {
-        this->open(c.index, nodeDepth[c.index], out, visited);
-      }
-      else
-      {
-        out.push_back(c);
-      }
-    }
-    list.swap(out);
+    ids.push_back(list->GetId(i));
   }
+  return ids;
+}
 
-private:
-  // `node` is inside the shaft (its parent was) and holds a reference triangle.
-  void open(int node, int depth, sr::CandidateList& out, std::vector<sr::VisitedItem>& visited) const
+/// The emitter and receiver items: EmitterId/ReceiverId, or the cell lists.
+bool chooseReferenceItems(vtkShaftGeometryFilter* self, vtkPolyData* input,
+  const sr::Scene& scene, vtkIdType firstPoly, vtkIdType numPolys, sr::ReferencePatches& emitter,
+  sr::ReferencePatches& receiver)
+{
+  const bool lists = self->GetUseCellLists();
+  const std::vector<vtkIdType> emitterCells =
+    lists ? idsOf(self->GetEmitterCellIds()) : std::vector<vtkIdType>{ self->GetEmitterId() };
+  const std::vector<vtkIdType> receiverCells =
+    lists ? idsOf(self->GetReceiverCellIds()) : std::vector<vtkIdType>{ self->GetReceiverId() };
+  if (!patchesOf(self, input, scene, firstPoly, numPolys, emitterCells, "emitter", emitter) ||
+    !patchesOf(self, input, scene, firstPoly, numPolys, receiverCells, "receiver", receiver))
   {
-    const sr::BvhNode& n = this->Bvh.nodes()[node];
-    if (n.isLeaf())
+    return false;
+  }
+  for (int p : emitter)
+  {
+    if (receiver.count(p))
     {
-      for (int k = n.first; k < n.first + n.count; ++k)
-      {
-        const int tri = this->Bvh.triangleOrder()[k];
-        const bool ref = this->isReferenceTriangle(tri);
-        visited.push_back({ { sr::Candidate::Object, tri }, sr::Overlap::Inside, ref, depth + 1 });
-        if (!ref)
-        {
-          out.push_back({ sr::Candidate::Object, tri });
-        }
-      }
-      return;
-    }
-    for (int child : { n.first, n.first + 1 })
-    {
-      visited.push_back({ { sr::Candidate::Node, child }, sr::Overlap::Inside, false, depth + 1 });
-      if (this->holdsReference(child))
-      {
-        this->open(child, depth + 1, out, visited);
-      }
-      else
-      {
-        out.push_back({ sr::Candidate::Node, child });
-      }
+      vtkErrorWithObjectMacro(self, "Cell " << firstPoly + scene.patches()[p].inputCell
+                                            << " is both emitter and receiver: a shaft needs "
+                                               "two distinct reference items.");
+      return false;
     }
   }
+  return true;
+}
 
-  const sr::Bvh& Bvh;
-  const sr::Scene& Scene;
-  const std::set<int>& Patches;
-};
+// --- Write: the shaft polyhedron (port 0) and the walk (port 1) -----------------------
+
+/// Field data both outputs carry.
+void addWalkFields(vtkFieldData* fd, const sr::ShaftInspection& in)
+{
+  addFieldValue<vtkIdTypeArray>(fd, "CandidateCount", static_cast<vtkIdType>(in.candidates.size()));
+  addFieldValue<vtkIdTypeArray>(fd, "ItemsVisited", static_cast<vtkIdType>(in.visited.size()));
+  addFieldValue<vtkIntArray>(fd, "ShaftEmpty", in.candidates.empty() ? 1 : 0);
+  addFieldValue<vtkIntArray>(
+    fd, "ReferencePlanes", in.shaft.planeCount - in.shaft.joiningPlaneCount);
+}
+
+void writeShaft(const sr::Shaft& shaft, vtkFieldData* common, vtkPolyData* out)
+{
+  const sr::ShaftPolyhedron poly = sr::shaftPolyhedron(shaft);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const sr::Vec3& v : poly.vertices)
+  {
+    points->InsertNextPoint(v.x, v.y, v.z);
+  }
+  vtkNew<vtkCellArray> faces;
+  auto part = namedArray<vtkIntArray>("Part");
+  auto partIndex = namedArray<vtkIntArray>("PartIndex");
+  for (const sr::ShaftPolyhedronFace& f : poly.faces)
+  {
+    faces->InsertNextCell(static_cast<vtkIdType>(f.loop.size()));
+    for (int v : f.loop)
+    {
+      faces->InsertCellPoint(v);
+    }
+    part->InsertNextValue(f.source == sr::ShaftPolyhedronFace::Plane ? 1 : 0);
+    partIndex->InsertNextValue(f.index);
+  }
+  out->SetPoints(points);
+  out->SetPolys(faces);
+  out->GetCellData()->AddArray(part);
+  out->GetCellData()->AddArray(partIndex);
+
+  vtkNew<vtkFieldData> fd;
+  fd->DeepCopy(common);
+  addFieldValue<vtkIntArray>(fd, "PlaneCount", shaft.planeCount);
+  auto planes = namedArray<vtkDoubleArray>("PlaneEquations", 4);
+  auto slack = namedArray<vtkDoubleArray>("PlaneSlack"); // outside where n.p + d > slack
+  for (int k = 0; k < shaft.planeCount; ++k)
+  {
+    const sr::ShaftPlane& p = shaft.planes[k];
+    const double eq[4] = { p.normal.x, p.normal.y, p.normal.z, p.d };
+    planes->InsertNextTuple(eq);
+    slack->InsertNextValue(p.slack);
+  }
+  fd->AddArray(planes);
+  fd->AddArray(slack);
+  addFieldValue<vtkDoubleArray>(fd, "ShaftTolerance", shaft.tolerance);
+  addBoxField(fd, "ExtentBox", shaft.extent);
+  addBoxField(fd, "ReferenceBoxA", shaft.referenceA);
+  addBoxField(fd, "ReferenceBoxB", shaft.referenceB);
+  out->SetFieldData(fd);
+}
+
+void writeWalk(const sr::Scene& scene, const sr::ShaftInspection& in, vtkIdType firstPoly,
+  bool allVisited, vtkFieldData* common, vtkPolyData* out)
+{
+  std::vector<char> nodeCandidate(in.bvh.nodes().size(), 0);
+  std::vector<char> triCandidate(scene.triangles().size(), 0);
+  for (const sr::Candidate& c : in.candidates)
+  {
+    (c.kind == sr::Candidate::Node ? nodeCandidate : triCandidate)[c.index] = 1;
+  }
+  WalkGeometry walk;
+  walk.addBox(in.shaft.referenceA, vtkShaftGeometryFilter::CLASSIFICATION_REFERENCE, -1, 0, 0, 0);
+  walk.addBox(in.shaft.referenceB, vtkShaftGeometryFilter::CLASSIFICATION_REFERENCE, -1, 0, 0, 1);
+  for (const sr::VisitedItem& v : in.visited)
+  {
+    const bool isNode = v.item.kind == sr::Candidate::Node;
+    const int cand = (isNode ? nodeCandidate : triCandidate)[v.item.index];
+    if (!allVisited && !cand)
+    {
+      continue;
+    }
+    if (isNode)
+    {
+      walk.addBox(in.bvh.nodes()[v.item.index].box, classificationOf(v), v.depth, cand, 1,
+        v.item.index);
+    }
+    else
+    {
+      const int patch = scene.triangles()[v.item.index].patch;
+      walk.addTriangle(scene, v.item.index, classificationOf(v), v.depth, cand,
+        firstPoly + scene.patches()[patch].inputCell);
+    }
+  }
+  walk.moveTo(out);
+  vtkNew<vtkFieldData> fd;
+  fd->DeepCopy(common);
+  out->SetFieldData(fd);
+}
 
 } // namespace
 
@@ -374,227 +402,28 @@ int vtkShaftGeometryFilter::RequestData(vtkInformation* vtkNotUsed(request),
   shaftOut->Initialize();
   walkOut->Initialize();
 
-  // --- The scene and the two reference items -------------------------------------------
-  // Geometry only: the shaft needs no radiometry.
+  // Convert: the scene (geometry only: the shaft needs no radiometry) and the two
+  // reference items.
   sr::SceneInput sceneInput;
   vtkIdType firstPoly = 0;
   sr::Scene scene;
+  sr::ReferencePatches emitter, receiver;
   if (!shaftradiosity::toSceneInput(this, input, sceneInput, firstPoly) ||
-    !shaftradiosity::buildScene(this, sceneInput, scene))
+    !shaftradiosity::buildScene(this, sceneInput, scene) ||
+    !chooseReferenceItems(this, input, scene, firstPoly,
+      static_cast<vtkIdType>(sceneInput.polygons.size()), emitter, receiver))
   {
     return 1;
   }
 
-  const vtkIdType numPolys = static_cast<vtkIdType>(sceneInput.polygons.size());
-  // Input cell ids -> patch ids, with a message for the first id that names none.
-  auto patchesOf = [&](const std::vector<vtkIdType>& cells, const char* role,
-                     std::set<int>& patches) -> bool {
-    if (cells.empty())
-    {
-      vtkErrorMacro("The " << role << " cell list is empty.");
-      return false;
-    }
-    for (vtkIdType cell : cells)
-    {
-      const vtkIdType k = cell - firstPoly;
-      if (cell < 0 || cell >= input->GetNumberOfCells())
-      {
-        vtkErrorMacro("The " << role << " id " << cell << " is out of range: the input has "
-                             << input->GetNumberOfCells() << " cells.");
-        return false;
-      }
-      if (k < 0 || k >= numPolys)
-      {
-        vtkErrorMacro("The " << role << " id " << cell
-                             << " is not a polygon (vertices, lines and strips are not "
-                                "patches).");
-        return false;
-      }
-      const int patch = scene.patchOfCell()[k];
-      if (patch < 0)
-      {
-        vtkErrorMacro("The " << role << " cell " << cell
-                             << " is degenerate (fewer than 3 points or zero area) and was "
-                                "skipped: it has no shaft.");
-        return false;
-      }
-      patches.insert(patch);
-    }
-    return true;
-  };
-
-  std::vector<vtkIdType> emitterCells, receiverCells;
-  if (this->UseCellLists)
-  {
-    for (vtkIdType i = 0; i < this->EmitterCellIds->GetNumberOfIds(); ++i)
-    {
-      emitterCells.push_back(this->EmitterCellIds->GetId(i));
-    }
-    for (vtkIdType i = 0; i < this->ReceiverCellIds->GetNumberOfIds(); ++i)
-    {
-      receiverCells.push_back(this->ReceiverCellIds->GetId(i));
-    }
-  }
-  else
-  {
-    emitterCells.push_back(this->EmitterId);
-    receiverCells.push_back(this->ReceiverId);
-  }
-  std::set<int> emitterPatches, receiverPatches;
-  if (!patchesOf(emitterCells, "emitter", emitterPatches) ||
-    !patchesOf(receiverCells, "receiver", receiverPatches))
-  {
-    return 1;
-  }
-  for (int p : emitterPatches)
-  {
-    if (receiverPatches.count(p))
-    {
-      vtkErrorMacro("Cell " << firstPoly + scene.patches()[p].inputCell
-                            << " is both emitter and receiver: a shaft needs two distinct "
-                               "reference items.");
-      return 1;
-    }
-  }
-
-  // --- Part 1 and 2 of the paper: form the shaft, build the candidate list -------------
-  sr::Box boxA, boxB;
-  for (int p : emitterPatches)
-  {
-    boxA.expand(scene.patches()[p].box);
-  }
-  for (int p : receiverPatches)
-  {
-    boxB.expand(scene.patches()[p].box);
-  }
-  sr::Bvh bvh;
-  bvh.build(scene);
-  // One patch against one, facing each other: the very shaft the radiosity solve forms
-  // (with both patches' own planes). A back-facing or coplanar pair builds no shaft in the
-  // solve; it and lists of cells (not planar items) get the box shaft alone.
-  const bool single = emitterPatches.size() == 1 && receiverPatches.size() == 1 &&
-    facing(scene, *emitterPatches.begin(), *receiverPatches.begin());
-  const sr::Shaft shaft = single
-    ? sr::formPatchShaft(scene.patches()[*emitterPatches.begin()],
-        scene.patches()[*receiverPatches.begin()], scene.selfHitOffset())
-    : sr::formShaft(boxA, boxB, scene.selfHitOffset());
-  sr::CandidateList candidates;
-  std::vector<sr::VisitedItem> visited;
-  sr::buildCandidateList(shaft, bvh, scene, *emitterPatches.begin(), *receiverPatches.begin(),
-    candidates, &visited);
-  if (emitterPatches.size() > 1 || receiverPatches.size() > 1)
-  {
-    std::vector<int> nodeDepth(bvh.nodes().size(), 0);
-    for (const sr::VisitedItem& v : visited)
-    {
-      if (v.item.kind == sr::Candidate::Node)
-      {
-        nodeDepth[v.item.index] = v.depth;
-      }
-    }
-    std::set<int> all = emitterPatches;
-    all.insert(receiverPatches.begin(), receiverPatches.end());
-    const ReferenceExclusion exclusion(bvh, scene, all);
-    exclusion.apply(candidates, visited, nodeDepth);
-  }
+  // Run the engine: paper parts 1 and 2, form the shaft and build the candidate list.
+  const sr::ShaftInspection inspection = sr::inspectShaft(scene, emitter, receiver);
   this->UpdateProgress(0.5);
 
-  // --- Field data shared by both outputs ------------------------------------------------
+  // Write both outputs.
   vtkNew<vtkFieldData> common;
-  addField<vtkIdTypeArray>(common, "CandidateCount", static_cast<vtkIdType>(candidates.size()));
-  addField<vtkIdTypeArray>(common, "ItemsVisited", static_cast<vtkIdType>(visited.size()));
-  addField<vtkIntArray>(common, "ShaftEmpty", candidates.empty() ? 1 : 0);
-  addField<vtkIntArray>(common, "ReferencePlanes", shaft.planeCount - shaft.joiningPlaneCount);
-
-  // --- Output port 0: the shaft polyhedron ---------------------------------------------
-  {
-    const sr::ShaftPolyhedron poly = sr::shaftPolyhedron(shaft);
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    for (const sr::Vec3& v : poly.vertices)
-    {
-      points->InsertNextPoint(v.x, v.y, v.z);
-    }
-    vtkNew<vtkCellArray> faces;
-    auto part = namedArray<vtkIntArray>("Part");
-    auto partIndex = namedArray<vtkIntArray>("PartIndex");
-    for (const sr::ShaftPolyhedronFace& f : poly.faces)
-    {
-      faces->InsertNextCell(static_cast<vtkIdType>(f.loop.size()));
-      for (int v : f.loop)
-      {
-        faces->InsertCellPoint(v);
-      }
-      part->InsertNextValue(f.source == sr::ShaftPolyhedronFace::Plane ? 1 : 0);
-      partIndex->InsertNextValue(f.index);
-    }
-    shaftOut->SetPoints(points);
-    shaftOut->SetPolys(faces);
-    shaftOut->GetCellData()->AddArray(part);
-    shaftOut->GetCellData()->AddArray(partIndex);
-
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(common);
-    addField<vtkIntArray>(fd, "PlaneCount", shaft.planeCount);
-    vtkNew<vtkDoubleArray> planes;
-    planes->SetName("PlaneEquations");
-    planes->SetNumberOfComponents(4);
-    for (int k = 0; k < shaft.planeCount; ++k)
-    {
-      const sr::ShaftPlane& p = shaft.planes[k];
-      const double eq[4] = { p.normal.x, p.normal.y, p.normal.z, p.d };
-      planes->InsertNextTuple(eq);
-    }
-    fd->AddArray(planes);
-    vtkNew<vtkDoubleArray> slack;
-    slack->SetName("PlaneSlack"); // a point is outside a plane when n.p + d > slack
-    for (int k = 0; k < shaft.planeCount; ++k)
-    {
-      slack->InsertNextValue(shaft.planes[k].slack);
-    }
-    fd->AddArray(slack);
-    addField<vtkDoubleArray>(fd, "ShaftTolerance", shaft.tolerance);
-    addBoxField(fd, "ExtentBox", shaft.extent);
-    addBoxField(fd, "ReferenceBoxA", shaft.referenceA);
-    addBoxField(fd, "ReferenceBoxB", shaft.referenceB);
-    shaftOut->SetFieldData(fd);
-  }
-
-  // --- Output port 1: the candidate-list walk ------------------------------------------
-  {
-    std::vector<char> nodeCandidate(bvh.nodes().size(), 0);
-    std::vector<char> triCandidate(scene.triangles().size(), 0);
-    for (const sr::Candidate& c : candidates)
-    {
-      (c.kind == sr::Candidate::Node ? nodeCandidate : triCandidate)[c.index] = 1;
-    }
-    WalkGeometry walk;
-    walk.addBox(shaft.referenceA, CLASSIFICATION_REFERENCE, -1, 0, 0, 0);
-    walk.addBox(shaft.referenceB, CLASSIFICATION_REFERENCE, -1, 0, 0, 1);
-    for (const sr::VisitedItem& v : visited)
-    {
-      const bool isNode = v.item.kind == sr::Candidate::Node;
-      const int cand = (isNode ? nodeCandidate : triCandidate)[v.item.index];
-      if (!this->OutputVisitedItems && !cand)
-      {
-        continue;
-      }
-      if (isNode)
-      {
-        walk.addBox(bvh.nodes()[v.item.index].box, classificationOf(v), v.depth, cand, 1,
-          v.item.index);
-      }
-      else
-      {
-        const int patch = scene.triangles()[v.item.index].patch;
-        walk.addTriangle(scene, v.item.index, classificationOf(v), v.depth, cand,
-          firstPoly + scene.patches()[patch].inputCell);
-      }
-    }
-    walk.moveTo(walkOut);
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(common);
-    walkOut->SetFieldData(fd);
-  }
+  addWalkFields(common, inspection);
+  writeShaft(inspection.shaft, common, shaftOut);
+  writeWalk(scene, inspection, firstPoly, this->OutputVisitedItems, common, walkOut);
   return 1;
 }
