@@ -95,7 +95,7 @@
                          command="SetEmitterSamples"
                          number_of_elements="1"
                          default_values="4">
-        <IntRangeDomain name="range" min="1" max="64" />
+        <IntRangeDomain name="range" min="1" max="1024" />
         <Documentation>
           Shadow-ray targets per emitter patch.
         </Documentation>
@@ -185,7 +185,7 @@
                             command="SetConvergenceTolerance"
                             number_of_elements="1"
                             default_values="1e-4">
-        <DoubleRangeDomain name="range" min="0" max="1" />
+        <DoubleRangeDomain name="range" min="1e-12" max="0.5" />
         <Documentation>
           The solve stops when unshot power / total power falls below this.
         </Documentation>

@@ -1,6 +1,7 @@
 #include "Radiosity.h"
 
 #include "Executor.h"
+#include "OptionLimits.h"
 #include "Sampling.h"
 #include "Solver.h"
 #include "Transport.h"
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <sstream>
 
 namespace sr
 {
@@ -56,27 +58,33 @@ namespace
 
 std::string checkOptions(const RadiosityOptions& o)
 {
-  if (o.emitterSamples < 1 || o.emitterSamples > 1024)
+  namespace L = limits;
+  auto range = [](const char* name, double lo, double hi) {
+    std::ostringstream m;
+    m << name << " must lie in [" << lo << ", " << hi << "]";
+    return m.str();
+  };
+  if (o.emitterSamples < L::EmitterSamplesMin || o.emitterSamples > L::EmitterSamplesMax)
   {
-    return "EmitterSamples must lie in [1, 1024]";
+    return range("EmitterSamples", L::EmitterSamplesMin, L::EmitterSamplesMax);
   }
-  if (!isSupportedReceiverSampleCount(o.receiverSamples))
+  if (!L::isAllowedReceiverSamples(o.receiverSamples))
   {
     return "ReceiverSamples must be 1, 3, 6 or 7 (quadrature points per triangle)";
   }
-  if (!(o.tolerance > 0 && o.tolerance < 1))
+  if (!(o.tolerance >= L::ConvergenceToleranceMin && o.tolerance <= L::ConvergenceToleranceMax))
   {
-    return "ConvergenceTolerance must lie in (0, 1)";
+    return range("ConvergenceTolerance", L::ConvergenceToleranceMin, L::ConvergenceToleranceMax);
   }
-  if (!(o.targetError > 0 && o.targetError < 1))
+  if (!(o.targetError >= L::TargetErrorMin && o.targetError <= L::TargetErrorMax))
   {
-    return "TargetError must lie in (0, 1)";
+    return range("TargetError", L::TargetErrorMin, L::TargetErrorMax);
   }
-  if (o.maxSubdivision < 1 || o.maxSubdivision > 12)
+  if (o.maxSubdivision < L::MaxSubdivisionMin || o.maxSubdivision > L::MaxSubdivisionMax)
   {
-    return "maxSubdivision must lie in [1, 12]";
+    return range("maxSubdivision", L::MaxSubdivisionMin, L::MaxSubdivisionMax);
   }
-  if (o.maxIterations < 0)
+  if (o.maxIterations < L::MaxIterationsMin)
   {
     return "MaxIterations must not be negative";
   }

@@ -25,6 +25,13 @@ vtk_module_add_module(ShaftRadiosity::Filters
   PRIVATE_HEADERS ${private_headers}
   )
 
+# The wrapped vtkShaftRadiosityFilter.h clamps to the engine's OptionLimits.h (plain
+# constants, no other engine header reaches a wrapped one).
+vtk_module_include(ShaftRadiosity::Filters
+  PUBLIC
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../Engine>"
+  )
+
 # The engine is a static PIC library folded into this module. OpenVDB is private:
 # keep its headers out of every header the wrappers parse (one .cxx only).
 vtk_module_link(ShaftRadiosity::Filters

@@ -77,17 +77,8 @@ void vtkShaftRadiosityFilter::SetReflectanceArrayName(const char* name)
 //------------------------------------------------------------------------------
 void vtkShaftRadiosityFilter::SetReceiverSamples(int samples)
 {
-  // The quadrature rules the engine has: 1, 3, 6 or 7 points per triangle (no 4: its
-  // negative weight could make an average of positive values negative).
-  int allowed = 7;
-  for (int rule : { 1, 3, 6, 7 })
-  {
-    if (samples <= rule)
-    {
-      allowed = rule;
-      break;
-    }
-  }
+  // The quadrature rules the engine has (sr::limits::ReceiverSamplesAllowed).
+  const int allowed = sr::limits::roundUpReceiverSamples(samples);
   if (this->ReceiverSamples != allowed)
   {
     this->ReceiverSamples = allowed;

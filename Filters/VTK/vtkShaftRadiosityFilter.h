@@ -53,6 +53,7 @@
 #ifndef vtkShaftRadiosityFilter_h
 #define vtkShaftRadiosityFilter_h
 
+#include "OptionLimits.h"                // sr::limits, the allowed values (engine)
 #include "ShaftRadiosityFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
@@ -112,9 +113,9 @@ public:
 
   ///@{
   /**
-   * Shadow-ray targets per emitter patch. Default 4.
+   * Shadow-ray targets per emitter patch, in [1, 1024] (sr::limits). Default 4.
    */
-  vtkSetClampMacro(EmitterSamples, int, 1, 1024);
+  vtkSetClampMacro(EmitterSamples, int, sr::limits::EmitterSamplesMin, sr::limits::EmitterSamplesMax);
   vtkGetMacro(EmitterSamples, int);
   ///@}
 
@@ -125,6 +126,8 @@ public:
    */
   virtual void SetReceiverSamples(int samples);
   vtkGetMacro(ReceiverSamples, int);
+  int GetReceiverSamplesMinValue() { return sr::limits::ReceiverSamplesMin; }
+  int GetReceiverSamplesMaxValue() { return sr::limits::ReceiverSamplesMax; }
   ///@}
 
   ///@{
@@ -161,8 +164,9 @@ public:
   /**
    * Relative radiosity error aimed at (default 1e-3): each blocked pair's integral is
    * subdivided until its estimated error is below this times (1 - max reflectance).
+   * Clamped to [1e-9, 0.5] (sr::limits).
    */
-  vtkSetClampMacro(TargetError, double, 1e-9, 0.5);
+  vtkSetClampMacro(TargetError, double, sr::limits::TargetErrorMin, sr::limits::TargetErrorMax);
   vtkGetMacro(TargetError, double);
   ///@}
 
@@ -179,9 +183,11 @@ public:
 
   ///@{
   /**
-   * Stop when unshot power / total power falls below this. Default 1e-4.
+   * Stop when unshot power / total power falls below this, in [1e-12, 0.5]
+   * (sr::limits). Default 1e-4.
    */
-  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkSetClampMacro(ConvergenceTolerance, double, sr::limits::ConvergenceToleranceMin,
+    sr::limits::ConvergenceToleranceMax);
   vtkGetMacro(ConvergenceTolerance, double);
   ///@}
 
@@ -190,7 +196,7 @@ public:
    * Most shots (progressive refinement) or sweeps (gathering); 0 = automatic.
    * Default 0.
    */
-  vtkSetClampMacro(MaxIterations, int, 0, VTK_INT_MAX);
+  vtkSetClampMacro(MaxIterations, int, sr::limits::MaxIterationsMin, VTK_INT_MAX);
   vtkGetMacro(MaxIterations, int);
   ///@}
 
@@ -210,10 +216,11 @@ public:
 
   ///@{
   /**
-   * Reflectance of every patch when the input has no reflectance array, in [0, 1).
+   * Reflectance of every patch when the input has no reflectance array, in [0, 0.999].
    * Default 0.5.
    */
-  vtkSetClampMacro(DefaultReflectance, double, 0.0, 0.999);
+  vtkSetClampMacro(DefaultReflectance, double, sr::limits::DefaultReflectanceMin,
+    sr::limits::DefaultReflectanceMax);
   vtkGetMacro(DefaultReflectance, double);
   ///@}
 
@@ -221,7 +228,7 @@ public:
   /**
    * Threads for vtkSMPTools; 0 = all cores. Default 0.
    */
-  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkSetClampMacro(NumberOfThreads, int, sr::limits::NumberOfThreadsMin, VTK_INT_MAX);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 

@@ -2,8 +2,10 @@
 // (OptionLimits.h) and scenes it cannot solve with a message, and its progress callback
 // can abort a solve.
 #include "Executor.h"
+#include "OptionLimits.h"
 #include "Radiosity.h"
 #include "Scene.h"
+#include "Sampling.h"
 #include "SceneLibrary.h"
 
 #include <gtest/gtest.h>
@@ -112,4 +114,14 @@ TEST(Solver, ProgressCallbackCanAbort)
     }
   }
   EXPECT_GT(calls, 0);
+}
+
+// Every receiver sample count OptionLimits.h allows has a quadrature rule, and no other.
+TEST(Solver, AllowedReceiverSamplesAreTheQuadratureRules)
+{
+  for (int n = -2; n <= 12; ++n)
+  {
+    EXPECT_EQ(sr::limits::isAllowedReceiverSamples(n), sr::isSupportedReceiverSampleCount(n)) << n;
+    EXPECT_TRUE(sr::limits::isAllowedReceiverSamples(sr::limits::roundUpReceiverSamples(n))) << n;
+  }
 }

@@ -1,0 +1,14 @@
+# One home for each option's allowed values (Filters/Engine/OptionLimits.h): a tiny
+# program prints them, and the check compares them with the Plugin XML domains and with
+# the clamps of the wrapped VTK setters.
+add_executable(ShaftRadiosityOptionLimits PrintOptionLimits.cxx)
+target_link_libraries(ShaftRadiosityOptionLimits PRIVATE ShaftRadiosityEngine)
+set_target_properties(ShaftRadiosityOptionLimits PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+add_test(NAME Limits.PluginXmlMatchesEngine
+  COMMAND "${SHAFTRADIOSITY_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/CheckPluginLimits.py"
+    "$<TARGET_FILE:ShaftRadiosityOptionLimits>" "${PROJECT_SOURCE_DIR}/Plugin/ShaftRadiosityFilter.xml")
+set_tests_properties(Limits.PluginXmlMatchesEngine PROPERTIES
+  ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}"
+  LABELS "python"
+  TIMEOUT 120)
