@@ -28,3 +28,12 @@ target_compile_options(ShaftRadiosityEngine PRIVATE $<$<CXX_COMPILER_ID:GNU,Clan
 set_target_properties(ShaftRadiosityEngine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(Threads REQUIRED)
 target_link_libraries(ShaftRadiosityEngine PUBLIC Threads::Threads)
+
+# The occupancy grid (OpenVDB) for vtkOccupancyGridFilter: a library of its own, so that
+# the engine and its unit tests never link OpenVDB, and OpenVDB is compiled in this one
+# translation unit only.
+add_library(ShaftRadiosityOccupancy STATIC OccupancyVoxelizer.cxx VoxelSurface.cxx)
+target_include_directories(ShaftRadiosityOccupancy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(ShaftRadiosityOccupancy PUBLIC cxx_std_17)
+set_target_properties(ShaftRadiosityOccupancy PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(ShaftRadiosityOccupancy PRIVATE OpenVDB::openvdb)

@@ -9,12 +9,11 @@ set(classes
 
 # Not wrapped (they include engine headers): shared helpers for the wrappers.
 set(private_headers
-  vtkOccupancyVoxelizer.h
   vtkShaftRadiosityExecutor.h
+  vtkShaftRadiosityFieldData.h
   vtkShaftRadiositySceneInput.h
   )
 set(sources
-  vtkOccupancyVoxelizer.cxx
   vtkShaftRadiosityExecutor.cxx
   vtkShaftRadiositySceneInput.cxx
   )
@@ -32,10 +31,11 @@ vtk_module_include(ShaftRadiosity::Filters
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../Engine>"
   )
 
-# The engine is a static PIC library folded into this module. OpenVDB is private:
-# keep its headers out of every header the wrappers parse (one .cxx only).
+# The engine is a static PIC library folded into this module, and so is its OpenVDB
+# part (ShaftRadiosityOccupancy, which brings OpenVDB along): no OpenVDB header reaches
+# a header the wrappers parse.
 vtk_module_link(ShaftRadiosity::Filters
   PRIVATE
     ShaftRadiosityEngine
-    OpenVDB::openvdb
+    ShaftRadiosityOccupancy
   )

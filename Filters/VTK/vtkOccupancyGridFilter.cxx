@@ -1,8 +1,10 @@
 #include "vtkOccupancyGridFilter.h"
 
-#include "vtkOccupancyVoxelizer.h" // the OpenVDB side (OpenVDB headers stay there)
+#include "vtkShaftRadiosityFieldData.h"
 
-#include "Shaft.h" // sr::formShaft, sr::shaftContains (engine)
+#include "OccupancyVoxelizer.h" // the OpenVDB side (OpenVDB headers stay there)
+#include "Shaft.h"              // sr::formShaft, sr::shaftContains
+#include "VoxelSurface.h"       // sr::voxelSurface
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
@@ -20,12 +22,10 @@
 #include "vtkPolyData.h"
 #include "vtkTriangleFilter.h"
 
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 vtkStandardNewMacro(vtkOccupancyGridFilter);
@@ -38,7 +38,7 @@ constexpr double ProgressRestrict1 = 0.85, ProgressWrite1 = 0.9;
 
 /// Forwards the voxelizer's progress into [Lo, Hi] of the filter's, and its abort
 /// checks to the filter.
-class FilterMonitor : public vtkOccupancyVoxelizer::Monitor
+class FilterMonitor : public sr::OccupancyVoxelizer::Monitor
 {
 public:
   FilterMonitor(vtkOccupancyGridFilter* filter, double lo, double hi)
@@ -47,12 +47,12 @@ public:
     , Hi(hi)
   {
   }
-  bool Progress(double fraction) override
+  bool progress(double fraction) override
   {
     this->Filter->UpdateProgress(this->Lo + fraction * (this->Hi - this->Lo));
     return this->Filter->CheckAbort();
   }
-  bool AbortRequested() const override { return this->Filter->GetAbortExecute() != 0; }
+  bool abortRequested() const override { return this->Filter->GetAbortExecute() != 0; }
 
 private:
   vtkOccupancyGridFilter* Filter;
@@ -67,7 +67,6 @@ struct TriangleSoup
   double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
     VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   double area = 0;
-  bool finite = true;
 };
 
 /// True when every point a polygon or strip of `input` uses is finite (checked before
@@ -135,7 +134,6 @@ TriangleSoup triangulate(vtkPolyData* input)
         compact[pts[v]] = static_cast<vtkIdType>(soup.xyz.size() / 3);
         for (int a = 0; a < 3; ++a)
         {
-          soup.finite = soup.finite && std::isfinite(p[v][a]);
           soup.xyz.push_back(p[v][a]);
           soup.bounds[2 * a] = std::min(soup.bounds[2 * a], p[v][a]);
           soup.bounds[2 * a + 1] = std::max(soup.bounds[2 * a + 1], p[v][a]);
@@ -166,36 +164,6 @@ sr::Box cellBox(vtkPolyData* input, vtkIdType cellId)
   }
   return box;
 }
-
-/// Corner offsets (0/1 per axis) of the face `face` (0..5 = -x, +x, -y, +y, -z, +z) of
-/// a voxel cube, counter-clockwise seen from outside (outward normals).
-constexpr int FaceCorners[6][4][3] = {
-  { { 0, 0, 0 }, { 0, 0, 1 }, { 0, 1, 1 }, { 0, 1, 0 } },
-  { { 1, 0, 0 }, { 1, 1, 0 }, { 1, 1, 1 }, { 1, 0, 1 } },
-  { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 0, 1 }, { 0, 0, 1 } },
-  { { 0, 1, 0 }, { 0, 1, 1 }, { 1, 1, 1 }, { 1, 1, 0 } },
-  { { 0, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 }, { 1, 0, 0 } },
-  { { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } },
-};
-
-struct CornerHash
-{
-  std::size_t operator()(const std::array<int, 3>& c) const
-  {
-    std::size_t h = static_cast<std::uint32_t>(c[0]);
-    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(c[1]);
-    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(c[2]);
-    return h ^ (h >> 29);
-  }
-};
-
-void addCount(vtkFieldData* fd, const char* name, std::int64_t value)
-{
-  vtkNew<vtkIdTypeArray> a;
-  a->SetName(name);
-  a->InsertNextValue(static_cast<vtkIdType>(value));
-  fd->AddArray(a);
-}
 } // namespace
 
 vtkOccupancyGridFilter::vtkOccupancyGridFilter() = default;
@@ -211,37 +179,37 @@ int vtkOccupancyGridFilter::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-int vtkOccupancyGridFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  output->Initialize();
 
-  // --- Check the input and the properties before any heavy work -------------------
+// --- Check ------------------------------------------------------------------------------
+
+/// The properties against the input, before any heavy work.
+bool checkProperties(vtkOccupancyGridFilter* self, vtkPolyData* input)
+{
   if (!input || input->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro("Empty input: no points to voxelize.");
-    return 1;
+    vtkErrorWithObjectMacro(self, "Empty input: no points to voxelize.");
+    return false;
   }
-  if (!(this->VoxelSize >= 0) || !std::isfinite(this->VoxelSize))
+  const double voxelSize = self->GetVoxelSize();
+  if (!(voxelSize >= 0) || !std::isfinite(voxelSize))
   {
-    vtkErrorMacro("VoxelSize must be >= 0 (0 = automatic), got " << this->VoxelSize << ".");
-    return 1;
+    vtkErrorWithObjectMacro(
+      self, "VoxelSize must be >= 0 (0 = automatic), got " << voxelSize << ".");
+    return false;
   }
-  const bool shaftRequested = this->ShaftEmitterId >= 0 || this->ShaftReceiverId >= 0;
+  const vtkIdType emitter = self->GetShaftEmitterId(), receiver = self->GetShaftReceiverId();
   const vtkIdType cellCount = input->GetNumberOfCells();
-  if (shaftRequested &&
-    (this->ShaftEmitterId < 0 || this->ShaftReceiverId < 0 ||
-      this->ShaftEmitterId >= cellCount || this->ShaftReceiverId >= cellCount))
+  if ((emitter >= 0 || receiver >= 0) &&
+    (emitter < 0 || receiver < 0 || emitter >= cellCount || receiver >= cellCount))
   {
-    vtkErrorMacro("Shaft cell ids must both lie in [0, " << cellCount
-                                                          << ") or both be -1 (off); got emitter "
-                                                          << this->ShaftEmitterId << ", receiver "
-                                                          << this->ShaftReceiverId << ".");
-    return 1;
+    vtkErrorWithObjectMacro(self, "Shaft cell ids must both lie in [0, "
+        << cellCount << ") or both be -1 (off); got emitter " << emitter << ", receiver "
+        << receiver << ".");
+    return false;
   }
-  const std::string fileName = this->FileName ? this->FileName : "";
+  const std::string fileName = self->GetFileName() ? self->GetFileName() : "";
   if (!fileName.empty())
   {
     namespace fs = std::filesystem;
@@ -253,28 +221,38 @@ int vtkOccupancyGridFilter::RequestData(
     }
     if (!fs::is_directory(folder, ec) || fs::is_directory(fs::path(fileName), ec))
     {
-      vtkErrorMacro("Cannot write FileName " << fileName
-                                             << ": its folder does not exist or it is a folder.");
-      return 1;
+      vtkErrorWithObjectMacro(self, "Cannot write FileName "
+          << fileName << ": its folder does not exist or it is a folder.");
+      return false;
     }
   }
+  return true;
+}
 
+// --- Convert ----------------------------------------------------------------------------
+
+/// The input's polygons and strips as a triangle soup, refused when not finite or empty.
+bool toTriangleSoup(vtkOccupancyGridFilter* self, vtkPolyData* input, TriangleSoup& soup)
+{
   if (!polygonPointsFinite(input))
   {
-    vtkErrorMacro("Input polygons have non-finite point coordinates.");
-    return 1;
+    vtkErrorWithObjectMacro(self, "Input polygons have non-finite point coordinates.");
+    return false;
   }
-  const TriangleSoup soup = triangulate(input);
+  soup = triangulate(input);
   if (soup.triangles.empty())
   {
-    vtkErrorMacro("Input has no polygons (only polygons and triangle strips are voxelized).");
-    return 1;
+    vtkErrorWithObjectMacro(
+      self, "Input has no polygons (only polygons and triangle strips are voxelized).");
+    return false;
   }
-  if (!soup.finite)
-  {
-    vtkErrorMacro("Input polygons have non-finite point coordinates.");
-    return 1;
-  }
+  return true;
+}
+
+/// VoxelSize, or AutomaticVoxelFraction of the diagonal; refused when zero or when the
+/// grid would exceed MaxVoxels.
+bool chooseVoxelSize(vtkOccupancyGridFilter* self, const TriangleSoup& soup, double& h)
+{
   double extent[3], volume = 1, magnitude = 0;
   for (int a = 0; a < 3; ++a)
   {
@@ -283,11 +261,11 @@ int vtkOccupancyGridFilter::RequestData(
       std::fabs(soup.bounds[2 * a + 1]) });
   }
   const double diagonal = vtkMath::Norm(extent);
-  const double h = this->VoxelSize > 0 ? this->VoxelSize : this->AutomaticVoxelFraction * diagonal;
+  h = self->GetVoxelSize() > 0 ? self->GetVoxelSize() : self->GetAutomaticVoxelFraction() * diagonal;
   if (!(h > 0))
   {
-    vtkErrorMacro("The polygons have zero extent: set VoxelSize explicitly.");
-    return 1;
+    vtkErrorWithObjectMacro(self, "The polygons have zero extent: set VoxelSize explicitly.");
+    return false;
   }
   // Voxels OpenVDB touches: the distance band (3 voxels each side of the surface) and,
   // with FillInterior, up to the padded bounding box.
@@ -296,29 +274,121 @@ int vtkOccupancyGridFilter::RequestData(
     volume *= extent[a] + 2 * h;
   }
   const double estimate =
-    6.0 * soup.area / (h * h) + (this->FillInterior ? volume / (h * h * h) : 0.0);
-  if (!(estimate <= static_cast<double>(this->MaxVoxels)) || magnitude / h > 1e9)
+    6.0 * soup.area / (h * h) + (self->GetFillInterior() ? volume / (h * h * h) : 0.0);
+  if (!(estimate <= static_cast<double>(self->GetMaxVoxels())) || magnitude / h > 1e9)
   {
-    vtkErrorMacro("VoxelSize " << h << " is too small for this scene: about " << estimate
-                               << " voxels, more than MaxVoxels = " << this->MaxVoxels
-                               << " (or indices beyond 1e9).");
+    vtkErrorWithObjectMacro(self, "VoxelSize " << h << " is too small for this scene: about "
+        << estimate << " voxels, more than MaxVoxels = " << self->GetMaxVoxels()
+        << " (or indices beyond 1e9).");
+    return false;
+  }
+  return true;
+}
+
+/// The box-only shaft between two input cells: sr::formShaft of their bounding boxes,
+/// with no tolerance and no reference planes. Not the solve's patch shaft
+/// (sr::formPatchShaft, which adds both patches' own planes): any cell, polygon or not,
+/// can name an end of it.
+sr::Shaft cellBoxShaft(vtkPolyData* input, vtkIdType emitter, vtkIdType receiver)
+{
+  return sr::formShaft(cellBox(input, emitter), cellBox(input, receiver), 0.0);
+}
+
+// --- Write ------------------------------------------------------------------------------
+
+/// One vertex per voxel, at its centre.
+void writeVoxelCentres(const sr::OccupancyVoxelizer& grid, sr::OccupancyVoxelizer::Grid which,
+  double h, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType n = grid.activeVoxelCount(which);
+  points->Allocate(n);
+  cells->AllocateExact(n, n);
+  grid.forEachVoxel(which, [&](const int ijk[3], int) {
+    const vtkIdType id = points->InsertNextPoint(ijk[0] * h, ijk[1] * h, ijk[2] * h);
+    cells->InsertNextCell(1, &id);
+    return true;
+  });
+  output->SetVerts(cells);
+  output->SetPoints(points);
+}
+
+/// The boundary of the voxel cubes (sr::voxelSurface): one quad per exposed face.
+void writeVoxelCubes(const sr::OccupancyVoxelizer& grid, sr::OccupancyVoxelizer::Grid which,
+  double h, vtkPolyData* output)
+{
+  const sr::VoxelSurface surface = sr::voxelSurface(grid, which, h);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const sr::Vec3& p : surface.points)
+  {
+    points->InsertNextPoint(p.x, p.y, p.z);
+  }
+  vtkNew<vtkCellArray> cells;
+  // Cell normals: the quads share corner points across creases, so renderers must
+  // not average point normals; the face normal per quad shades the cubes flat.
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  for (std::size_t q = 0; q < surface.quads.size(); ++q)
+  {
+    const vtkIdType quad[4] = { surface.quads[q][0], surface.quads[q][1], surface.quads[q][2],
+      surface.quads[q][3] };
+    cells->InsertNextCell(4, quad);
+    const int f = surface.faces[q];
+    float n[3] = { 0, 0, 0 };
+    n[f / 2] = (f % 2) ? 1.0f : -1.0f;
+    normals->InsertNextTypedTuple(n);
+  }
+  output->SetPolys(cells);
+  output->GetCellData()->SetNormals(normals);
+  output->SetPoints(points);
+}
+
+void addFieldData(const sr::OccupancyVoxelizer& grid, double h, bool shaft, vtkFieldData* fd)
+{
+  using shaftradiosity::addFieldValue;
+  addFieldValue<vtkDoubleArray>(fd, "VoxelSize", h);
+  addFieldValue<vtkIdTypeArray>(
+    fd, "ActiveVoxelCount", grid.activeVoxelCount(sr::OccupancyVoxelizer::OCCUPANCY));
+  if (shaft)
+  {
+    addFieldValue<vtkIdTypeArray>(
+      fd, "ShaftVoxelCount", grid.activeVoxelCount(sr::OccupancyVoxelizer::RESTRICTED));
+  }
+}
+
+} // namespace
+
+int vtkOccupancyGridFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+
+  // Check, convert.
+  TriangleSoup soup;
+  double h = 0;
+  if (!checkProperties(this, input) || !toTriangleSoup(this, input, soup) ||
+    !chooseVoxelSize(this, soup, h))
+  {
     return 1;
   }
-
-  sr::Shaft shaft;
-  if (shaftRequested)
-  {
-    shaft = sr::formShaft(
-      cellBox(input, this->ShaftEmitterId), cellBox(input, this->ShaftReceiverId), 0.0);
-  }
+  const bool shaftRequested = this->ShaftEmitterId >= 0 || this->ShaftReceiverId >= 0;
+  const sr::Shaft shaft = shaftRequested
+    ? cellBoxShaft(input, this->ShaftEmitterId, this->ShaftReceiverId)
+    : sr::Shaft();
   this->UpdateProgress(ProgressVoxelize0);
 
-  // --- Voxelize, restrict, write ------------------------------------------------------
-  vtkOccupancyVoxelizer grid;
+  // Run the engine: voxelize, restrict to the shaft, write the file.
+  sr::OccupancyVoxelizer grid;
   std::string error;
   {
     FilterMonitor monitor(this, ProgressVoxelize0, ProgressVoxelize1);
-    if (!grid.Voxelize(soup.xyz, soup.triangles, h, this->FillInterior, monitor, error))
+    if (!grid.voxelize(soup.xyz, soup.triangles, h, this->FillInterior, monitor, error))
     {
       if (!error.empty())
       {
@@ -330,7 +400,7 @@ int vtkOccupancyGridFilter::RequestData(
   if (shaftRequested)
   {
     FilterMonitor monitor(this, ProgressVoxelize1, ProgressRestrict1);
-    if (!grid.Restrict(
+    if (!grid.restrictTo(
           [&shaft](const double c[3]) {
             return sr::shaftContains(shaft, sr::Vec3{ c[0], c[1], c[2] });
           },
@@ -339,9 +409,9 @@ int vtkOccupancyGridFilter::RequestData(
       return 1; // aborted
     }
   }
-  if (!fileName.empty())
+  if (this->FileName && *this->FileName)
   {
-    if (!grid.Write(fileName, error))
+    if (!grid.write(this->FileName, error))
     {
       vtkErrorMacro(<< error);
       return 1;
@@ -349,76 +419,18 @@ int vtkOccupancyGridFilter::RequestData(
     this->UpdateProgress(ProgressWrite1);
   }
 
-  // --- Output: voxel cubes' boundary or voxel centres --------------------------------
-  const vtkOccupancyVoxelizer::Grid which =
-    shaftRequested ? vtkOccupancyVoxelizer::RESTRICTED : vtkOccupancyVoxelizer::OCCUPANCY;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> cells;
+  // Write the output: voxel cubes' boundary or voxel centres, and the counts.
+  const sr::OccupancyVoxelizer::Grid which =
+    shaftRequested ? sr::OccupancyVoxelizer::RESTRICTED : sr::OccupancyVoxelizer::OCCUPANCY;
   if (this->OutputType == POINTS)
   {
-    const vtkIdType n = grid.ActiveVoxelCount(which);
-    points->Allocate(n);
-    cells->AllocateExact(n, n);
-    grid.ForEachVoxel(which, [&](const int ijk[3], int) {
-      const vtkIdType id = points->InsertNextPoint(ijk[0] * h, ijk[1] * h, ijk[2] * h);
-      cells->InsertNextCell(1, &id);
-      return true;
-    });
-    output->SetVerts(cells);
+    writeVoxelCentres(grid, which, h, output);
   }
   else
   {
-    std::unordered_map<std::array<int, 3>, vtkIdType, CornerHash> corners;
-    // Cell normals: the quads share corner points across creases, so renderers must
-    // not average point normals; the face normal per quad shades the cubes flat.
-    vtkNew<vtkFloatArray> normals;
-    normals->SetName("Normals");
-    normals->SetNumberOfComponents(3);
-    grid.ForEachVoxel(which, [&](const int ijk[3], int faces) {
-      for (int f = 0; f < 6; ++f)
-      {
-        if (!(faces & (1 << f)))
-        {
-          continue;
-        }
-        vtkIdType quad[4];
-        for (int v = 0; v < 4; ++v)
-        {
-          const std::array<int, 3> c = { ijk[0] + FaceCorners[f][v][0],
-            ijk[1] + FaceCorners[f][v][1], ijk[2] + FaceCorners[f][v][2] };
-          auto found = corners.find(c);
-          if (found == corners.end())
-          {
-            // Corner (i, j, k) of the corner lattice: voxel centres are at integers.
-            const vtkIdType id =
-              points->InsertNextPoint((c[0] - 0.5) * h, (c[1] - 0.5) * h, (c[2] - 0.5) * h);
-            found = corners.emplace(c, id).first;
-          }
-          quad[v] = found->second;
-        }
-        cells->InsertNextCell(4, quad);
-        float n[3] = { 0, 0, 0 };
-        n[f / 2] = (f % 2) ? 1.0f : -1.0f;
-        normals->InsertNextTypedTuple(n);
-      }
-      return true;
-    });
-    output->SetPolys(cells);
-    output->GetCellData()->SetNormals(normals);
+    writeVoxelCubes(grid, which, h, output);
   }
-  output->SetPoints(points);
-
-  vtkFieldData* fd = output->GetFieldData();
-  vtkNew<vtkDoubleArray> size;
-  size->SetName("VoxelSize");
-  size->InsertNextValue(h);
-  fd->AddArray(size);
-  addCount(fd, "ActiveVoxelCount", grid.ActiveVoxelCount(vtkOccupancyVoxelizer::OCCUPANCY));
-  if (shaftRequested)
-  {
-    addCount(fd, "ShaftVoxelCount", grid.ActiveVoxelCount(vtkOccupancyVoxelizer::RESTRICTED));
-  }
+  addFieldData(grid, h, shaftRequested, output->GetFieldData());
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -31,7 +31,10 @@
  *
  * Shaft restriction: with ShaftEmitterId and ShaftReceiverId both set to input cell
  * ids (not -1), only occupied voxels whose centre lies in the shaft between the two
- * cells' bounding boxes (sr::formShaft / sr::shaftContains of the engine) are output.
+ * cells' bounding boxes are output. This is the box-only shaft (sr::formShaft of the two
+ * boxes, no tolerance, no reference planes; sr::shaftContains), not the patch shaft the
+ * solve and vtkShaftGeometryFilter form between two facing patches (sr::formPatchShaft,
+ * which adds both patches' own planes): any cell, polygon or not, may name an end.
  *
  * Output: vtkPolyData. OutputType Cubes (default): the boundary of the union of the
  * output voxels' cubes, as quads (faces between two output voxels are left out: they

@@ -1,5 +1,5 @@
-// The only translation unit of ShaftRadiosity::Filters that includes OpenVDB.
-#include "vtkOccupancyVoxelizer.h"
+// The only translation unit of the project that includes OpenVDB.
+#include "OccupancyVoxelizer.h"
 
 #include <openvdb/openvdb.h>
 #include <openvdb/io/File.h>
@@ -15,6 +15,9 @@
 
 #include <unistd.h> // getpid: a temporary name no other process writes
 
+namespace sr
+{
+
 namespace
 {
 using openvdb::BoolGrid;
@@ -27,7 +30,7 @@ using openvdb::FloatGrid;
 constexpr float DistanceBandVoxels = 3.0f;
 // The level set used only for its sign (FillInterior).
 constexpr float SignBandVoxels = 2.0f;
-// How many voxels Restrict() visits between progress/abort checks.
+// How many voxels restrictTo() visits between progress/abort checks.
 constexpr std::int64_t VoxelsPerCheck = 1 << 16;
 
 /// OpenVDB's interrupter hook, forwarded to the filter: progress (mapped into
@@ -36,7 +39,7 @@ constexpr std::int64_t VoxelsPerCheck = 1 << 16;
 class ForwardingInterrupter : public openvdb::util::NullInterrupter
 {
 public:
-  ForwardingInterrupter(vtkOccupancyVoxelizer::Monitor& monitor, double lo, double hi)
+  ForwardingInterrupter(OccupancyVoxelizer::Monitor& monitor, double lo, double hi)
     : Monitor(monitor)
     , Lo(lo)
     , Hi(hi)
@@ -54,12 +57,12 @@ public:
     if (std::this_thread::get_id() == this->Caller)
     {
       const double f = percent >= 0 ? std::min(percent, 100) / 100.0 : 0.0;
-      stop = percent >= 0 ? this->Monitor.Progress(this->Lo + f * (this->Hi - this->Lo))
-                          : this->Monitor.AbortRequested();
+      stop = percent >= 0 ? this->Monitor.progress(this->Lo + f * (this->Hi - this->Lo))
+                          : this->Monitor.abortRequested();
     }
     else
     {
-      stop = this->Monitor.AbortRequested();
+      stop = this->Monitor.abortRequested();
     }
     if (stop)
     {
@@ -71,7 +74,7 @@ public:
   bool stopped() const { return this->Stopped.load(); }
 
 private:
-  vtkOccupancyVoxelizer::Monitor& Monitor;
+  OccupancyVoxelizer::Monitor& Monitor;
   double Lo, Hi;
   std::thread::id Caller;
   std::atomic<bool> Stopped{ false };
@@ -116,11 +119,11 @@ BoolGrid::Ptr newMask(const openvdb::math::Transform::Ptr& transform, const char
 }
 } // namespace
 
-struct vtkOccupancyVoxelizer::Internals
+struct OccupancyVoxelizer::Internals
 {
   openvdb::math::Transform::Ptr Transform;
   BoolGrid::Ptr Occupancy;
-  BoolGrid::Ptr Restricted; // null until Restrict() ran
+  BoolGrid::Ptr Restricted; // null until restrictTo() ran
 
   const BoolGrid* get(Grid which) const
   {
@@ -128,14 +131,14 @@ struct vtkOccupancyVoxelizer::Internals
   }
 };
 
-vtkOccupancyVoxelizer::vtkOccupancyVoxelizer()
+OccupancyVoxelizer::OccupancyVoxelizer()
   : Impl(new Internals)
 {
 }
 
-vtkOccupancyVoxelizer::~vtkOccupancyVoxelizer() = default;
+OccupancyVoxelizer::~OccupancyVoxelizer() = default;
 
-bool vtkOccupancyVoxelizer::Voxelize(const std::vector<double>& xyz,
+bool OccupancyVoxelizer::voxelize(const std::vector<double>& xyz,
   const std::vector<std::uint32_t>& triangles, double voxelSize, bool fillInterior,
   Monitor& monitor, std::string& error)
 {
@@ -218,7 +221,7 @@ bool vtkOccupancyVoxelizer::Voxelize(const std::vector<double>& xyz,
           : "voxel centre within voxel_size*sqrt(3)/2 of the surface"));
     this->Impl->Transform = transform;
     this->Impl->Occupancy = occupancy;
-    if (monitor.Progress(1.0))
+    if (monitor.progress(1.0))
     {
       this->Impl->Occupancy.reset();
       return false;
@@ -237,7 +240,7 @@ bool vtkOccupancyVoxelizer::Voxelize(const std::vector<double>& xyz,
   return false;
 }
 
-bool vtkOccupancyVoxelizer::Restrict(
+bool OccupancyVoxelizer::restrictTo(
   const std::function<bool(const double centre[3])>& keep, Monitor& monitor)
 {
   if (!this->Impl->Occupancy)
@@ -250,7 +253,7 @@ bool vtkOccupancyVoxelizer::Restrict(
   const double total = static_cast<double>(this->Impl->Occupancy->activeVoxelCount());
   std::int64_t visited = 0;
   const bool complete = forEachActive(*this->Impl->Occupancy, [&](const Coord& c) {
-    if (++visited % VoxelsPerCheck == 0 && monitor.Progress(visited / total))
+    if (++visited % VoxelsPerCheck == 0 && monitor.progress(visited / total))
     {
       return false;
     }
@@ -273,13 +276,13 @@ bool vtkOccupancyVoxelizer::Restrict(
   return true;
 }
 
-std::int64_t vtkOccupancyVoxelizer::ActiveVoxelCount(Grid which) const
+std::int64_t OccupancyVoxelizer::activeVoxelCount(Grid which) const
 {
   const BoolGrid* grid = this->Impl->get(which);
   return grid ? static_cast<std::int64_t>(grid->activeVoxelCount()) : 0;
 }
 
-bool vtkOccupancyVoxelizer::ForEachVoxel(
+bool OccupancyVoxelizer::forEachVoxel(
   Grid which, const std::function<bool(const int ijk[3], int exposedFaces)>& visit) const
 {
   const BoolGrid* grid = this->Impl->get(which);
@@ -303,7 +306,7 @@ bool vtkOccupancyVoxelizer::ForEachVoxel(
   });
 }
 
-bool vtkOccupancyVoxelizer::Write(const std::string& fileName, std::string& error) const
+bool OccupancyVoxelizer::write(const std::string& fileName, std::string& error) const
 {
   error.clear();
   if (!this->Impl->Occupancy)
@@ -349,3 +352,5 @@ bool vtkOccupancyVoxelizer::Write(const std::string& fileName, std::string& erro
   }
   return true;
 }
+
+} // namespace sr
