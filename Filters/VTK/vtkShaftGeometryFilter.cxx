@@ -45,12 +45,12 @@ struct WalkGeometry
   WalkGeometry() { points->SetDataTypeToDouble(); } // the engine works in double: so do its pictures
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
-  vtkSmartPointer<vtkIntArray> classification = shaftradiosity::namedArray<vtkIntArray>("Classification");
-  vtkSmartPointer<vtkIntArray> depth = shaftradiosity::namedArray<vtkIntArray>("Depth");
-  vtkSmartPointer<vtkIntArray> isCandidate = shaftradiosity::namedArray<vtkIntArray>("IsCandidate");
-  vtkSmartPointer<vtkIntArray> itemType = shaftradiosity::namedArray<vtkIntArray>("ItemType");
-  vtkSmartPointer<vtkIntArray> itemId = shaftradiosity::namedArray<vtkIntArray>("ItemId");
-  vtkSmartPointer<vtkIdTypeArray> inputCell = shaftradiosity::namedArray<vtkIdTypeArray>("InputCellId");
+  vtkSmartPointer<vtkIntArray> classification = namedArray<vtkIntArray>("Classification");
+  vtkSmartPointer<vtkIntArray> depth = namedArray<vtkIntArray>("Depth");
+  vtkSmartPointer<vtkIntArray> isCandidate = namedArray<vtkIntArray>("IsCandidate");
+  vtkSmartPointer<vtkIntArray> itemType = namedArray<vtkIntArray>("ItemType");
+  vtkSmartPointer<vtkIntArray> itemId = namedArray<vtkIntArray>("ItemId");
+  vtkSmartPointer<vtkIdTypeArray> inputCell = namedArray<vtkIdTypeArray>("InputCellId");
 
   void tag(int cls, int dep, int cand, int type, int id, vtkIdType cell)
   {

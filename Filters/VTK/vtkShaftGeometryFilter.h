@@ -7,8 +7,8 @@
  * Wallace, "Shaft Culling for Efficient Ray-Cast Radiosity", 1991) exactly as the
  * radiosity filter does, walks the same hierarchy to build the candidate list, and
  * outputs both as geometry. The algorithm lives in the engine (Filters/Engine:
- * sr::formShaft, sr::buildCandidateList, sr::shaftPolyhedron); this class only converts
- * data.
+ * sr::inspectShaft, which calls sr::formPatchShaft or sr::formShaft and
+ * sr::buildCandidateList; sr::shaftPolyhedron); this class only converts data.
  *
  * Input: the scene vtkShaftRadiosityFilter takes, a vtkPolyData whose polygons are the
  * patches (radiometry arrays are not needed). The reference items are chosen by input
@@ -19,12 +19,15 @@
  *   is the bounds of all its cells, and none of its cells can be a candidate.
  *
  * Output port 0 ("Shaft"): the shaft as a closed convex polyhedron, the extent box
- * clipped by every plane of the plane set, widened by the shaft's tolerance as its
- * tests are. Cell data "Part" (0 = extent-box face, 1 = plane of the plane set) and
- * "PartIndex" (face 0..5 = -x, +x, -y, +y, -z, +z, or plane index). Field data
- * "PlaneCount", "PlaneEquations" (PlaneCount tuples nx ny nz d, unit normals, a point p
- * is outside where n.p + d > "ShaftTolerance"), "ExtentBox", "ReferenceBoxA" and
- * "ReferenceBoxB" (xmin xmax ymin ymax zmin zmax).
+ * clipped by every plane of the plane set (sr::shaftPolyhedron). The shaft's tolerance
+ * is not drawn: its tests accept points up to "ShaftTolerance" (or a plane's
+ * "PlaneSlack") outside the faces shown. Cell data "Part" (0 = extent-box face, 1 =
+ * plane of the plane set) and "PartIndex" (face 0..5 = -x, +x, -y, +y, -z, +z, or plane
+ * index). Field data "PlaneCount", "PlaneEquations" (PlaneCount tuples nx ny nz d, unit
+ * normals; the joining planes first, then the reference planes), "PlaneSlack" (per
+ * plane: a point p is outside where n.p + d > slack; the tolerance for joining planes,
+ * minus half of it for reference planes), "ShaftTolerance", "ExtentBox",
+ * "ReferenceBoxA" and "ReferenceBoxB" (xmin xmax ymin ymax zmin zmax).
  *
  * Output port 1 ("Candidate Walk"): the two reference boxes and every hierarchy item
  * the candidate-list walk classified, bounding-volume nodes as boxes (six quads each)
@@ -35,8 +38,11 @@
  * "InputCellId" (the triangle's input cell, -1 for boxes). With OutputVisitedItems off,
  * only the reference boxes and the candidates are written.
  *
- * Both outputs carry the field data "CandidateCount", "ItemsVisited" and "ShaftEmpty"
- * (1 when the candidate list is empty: the two reference items see each other fully).
+ * Both outputs carry the field data "CandidateCount", "ItemsVisited", "ShaftEmpty"
+ * (1 when the candidate list is empty: the two reference items see each other fully)
+ * and "ReferencePlanes" (how many planes of the set are the patches' own planes: those
+ * of the solve's shaft for one facing patch against one; 0 for the box shaft of cell
+ * lists or of a pair that does not face).
  *
  * Bad input (an empty scene, no polygons, ids out of range or not naming polygons,
  * emitter equal to receiver, a degenerate reference cell, an empty cell list)

@@ -1,6 +1,7 @@
 #include "vtkShaftRadiosityFilter.h"
 
 #include "vtkShaftRadiosityExecutor.h"
+#include "vtkShaftRadiosityFieldData.h"
 #include "vtkShaftRadiositySceneInput.h"
 
 #include "vtkCellData.h"
@@ -30,6 +31,8 @@ vtkStandardNewMacro(vtkShaftRadiosityFilter);
 namespace
 {
 
+using shaftradiosity::addFieldValue;
+
 vtkSmartPointer<vtkDoubleArray> makeCellArray(
   const char* name, int channels, vtkIdType cells)
 {
@@ -41,14 +44,185 @@ vtkSmartPointer<vtkDoubleArray> makeCellArray(
   return a;
 }
 
-template <typename T, typename ArrayT>
-void addField(vtkFieldData* fd, const char* name, T value)
+/// The filter's properties as the engine's options.
+sr::RadiosityOptions toOptions(vtkShaftRadiosityFilter* self)
 {
-  vtkNew<ArrayT> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(1);
-  a->SetValue(0, value);
-  fd->AddArray(a);
+  sr::RadiosityOptions options;
+  options.visibility = static_cast<sr::VisibilityMode>(self->GetVisibilityMode());
+  options.solver = static_cast<sr::SolverKind>(self->GetSolver());
+  options.kernel = static_cast<sr::FormFactorKernel>(self->GetFormFactorKernel());
+  options.estimator = static_cast<sr::VisibilityEstimator>(self->GetVisibilityEstimator());
+  options.targetError = self->GetTargetError();
+  options.closureCorrection = self->GetClosureCorrection();
+  options.emitterSamples = self->GetEmitterSamples();
+  options.receiverSamples = self->GetReceiverSamples();
+  options.tolerance = self->GetConvergenceTolerance();
+  options.maxIterations = self->GetMaxIterations();
+  return options;
+}
+
+/// The solve's errors and warnings as VTK messages; false when there is nothing to
+/// write (failed or aborted).
+bool reportSolve(vtkShaftRadiosityFilter* self, const sr::RadiosityResult& result)
+{
+  if (result.aborted || self->GetAbortExecute())
+  {
+    return false;
+  }
+  if (!result.ok)
+  {
+    vtkErrorWithObjectMacro(self, "Radiosity solve failed: " << result.error);
+    return false;
+  }
+  for (const std::string& w : result.warnings)
+  {
+    vtkWarningWithObjectMacro(self, << w);
+  }
+  if (result.residual > self->GetConvergenceTolerance())
+  {
+    // A usable answer, but not as converged as asked: say so, and by how much.
+    vtkWarningWithObjectMacro(self, "Stopped after " << result.iterations
+        << " iterations at a residual of " << result.residual << ", above the tolerance "
+        << self->GetConvergenceTolerance() << "; raise MaxIterations for a closer answer.");
+  }
+  return true;
+}
+
+/// The per-patch results as cell data of every input cell (0 on cells that are no
+/// patch), and the point data "Radiosity": the area-weighted average over the patches
+/// using the point.
+void writeArrays(const sr::SceneInput& scene, const sr::Scene& built, vtkIdType firstPoly,
+  const sr::RadiosityResult& result, vtkPolyData* input, vtkPolyData* output)
+{
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  const vtkIdType numCells = input->GetNumberOfCells();
+  const auto numPolys = static_cast<vtkIdType>(scene.polygons.size());
+  const int channels = scene.channels;
+  auto cellRadiosity = makeCellArray("Radiosity", channels, numCells);
+  auto cellIrradiance = makeCellArray("Irradiance", channels, numCells);
+  auto cellError = makeCellArray("RadiosityError", channels, numCells);
+  auto cellRowSum = makeCellArray("FormFactorRowSum", 1, numCells);
+  auto pointRadiosity = makeCellArray("Radiosity", channels, numPoints);
+  std::vector<double> pointWeight(numPoints, 0.0);
+  const std::vector<int>& patchOfCell = built.patchOfCell();
+  const std::vector<sr::Patch>& patches = built.patches();
+  for (vtkIdType k = 0; k < numPolys; ++k)
+  {
+    const int patch = patchOfCell[k];
+    if (patch < 0)
+    {
+      continue;
+    }
+    const double* b = &result.radiosity[static_cast<std::size_t>(patch) * channels];
+    const double* h = &result.irradiance[static_cast<std::size_t>(patch) * channels];
+    const double area = patches[patch].area;
+    for (int c = 0; c < channels; ++c)
+    {
+      cellRadiosity->SetTypedComponent(firstPoly + k, c, b[c]);
+      cellIrradiance->SetTypedComponent(firstPoly + k, c, h[c]);
+      cellError->SetTypedComponent(
+        firstPoly + k, c, result.radiosityError[static_cast<std::size_t>(patch) * channels + c]);
+    }
+    cellRowSum->SetTypedComponent(firstPoly + k, 0, result.rowSum[patch]);
+    for (const std::int64_t pid : scene.polygons[k])
+    {
+      pointWeight[pid] += area;
+      for (int c = 0; c < channels; ++c)
+      {
+        pointRadiosity->SetTypedComponent(
+          pid, c, pointRadiosity->GetTypedComponent(pid, c) + area * b[c]);
+      }
+    }
+  }
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    if (pointWeight[i] > 0)
+    {
+      for (int c = 0; c < channels; ++c)
+      {
+        pointRadiosity->SetTypedComponent(
+          i, c, pointRadiosity->GetTypedComponent(i, c) / pointWeight[i]);
+      }
+    }
+  }
+  output->ShallowCopy(input);
+  output->GetCellData()->AddArray(cellRadiosity);
+  output->GetCellData()->AddArray(cellIrradiance);
+  output->GetCellData()->AddArray(cellError);
+  output->GetCellData()->AddArray(cellRowSum);
+  output->GetPointData()->AddArray(pointRadiosity);
+}
+
+/// The input's field data, then the solve's statistics and error estimates.
+void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
+  vtkPolyData* input, vtkPolyData* output)
+{
+  vtkNew<vtkFieldData> fd;
+  if (vtkFieldData* inFd = input->GetFieldData())
+  {
+    fd->ShallowCopy(inFd);
+  }
+  const sr::VisibilityStats& v = result.visibility;
+  addFieldValue<vtkIdTypeArray>(fd, "RaysCast", v.raysCast);
+  addFieldValue<vtkIdTypeArray>(fd, "ShaftsBuilt", v.shaftsBuilt);
+  addFieldValue<vtkIdTypeArray>(fd, "ShaftsEmpty", v.shaftsEmpty);
+  addFieldValue<vtkDoubleArray>(fd, "MeanCandidates", v.meanCandidates());
+  addFieldValue<vtkIdTypeArray>(fd, "BackFacingPairs", v.backFacingPairs);
+  addFieldValue<vtkIntArray>(fd, "Iterations", result.iterations);
+  addFieldValue<vtkDoubleArray>(fd, "Residual", result.residual);
+  addFieldValue<vtkDoubleArray>(fd, "ErrorBound", result.errorBound);
+  addFieldValue<vtkDoubleArray>(fd, "ErrorEstimate", result.errorEstimate);
+  addFieldValue<vtkDoubleArray>(fd, "PowerErrorEstimate", result.powerErrorEstimate);
+  addFieldValue<vtkDoubleArray>(fd, "ClosureError", result.closureError);
+  addFieldValue<vtkIntArray>(fd, "ErrorEstimateIsUniformBound", result.errorEstimateIsUniformBound ? 1 : 0);
+  addFieldValue<vtkIntArray>(fd, "SolverUsed", static_cast<int>(result.solverUsed));
+  addFieldValue<vtkIdTypeArray>(fd, "ContourPairs", v.contourPairs);
+  addFieldValue<vtkIdTypeArray>(fd, "PointEvaluations", v.pointEvaluations);
+  addFieldValue<vtkIdTypeArray>(fd, "PairsAtDepthLimit", v.pairsAtDepthLimit);
+  addFieldValue<vtkDoubleArray>(fd, "SolveSeconds", result.solveSeconds);
+  addFieldValue<vtkDoubleArray>(fd, "VisibilitySeconds", v.seconds);
+  vtkIdType tooFewPoints = 0;
+  for (const sr::SkippedCell& skipped : built.skipped())
+  {
+    tooFewPoints += skipped.reason == sr::SkipReason::TooFewPoints ? 1 : 0;
+  }
+  const auto numSkipped = static_cast<vtkIdType>(built.skipped().size());
+  addFieldValue<vtkIdTypeArray>(fd, "SkippedCells", numSkipped);
+  addFieldValue<vtkIdTypeArray>(fd, "SkippedTooFewPoints", tooFewPoints);
+  addFieldValue<vtkIdTypeArray>(fd, "SkippedZeroArea", numSkipped - tooFewPoints);
+  addFieldValue<vtkIdTypeArray>(fd, "Patches", static_cast<vtkIdType>(built.patches().size()));
+  addFieldValue<vtkIdTypeArray>(fd, "Triangles", static_cast<vtkIdType>(built.triangles().size()));
+  output->SetFieldData(fd);
+}
+
+/// Output port 1: the convergence history, one row per step.
+void writeHistory(const sr::RadiosityResult& result, vtkTable* history)
+{
+  vtkNew<vtkIntArray> step;
+  step->SetName("Step");
+  vtkNew<vtkDoubleArray> seconds;
+  seconds->SetName("Seconds");
+  vtkNew<vtkDoubleArray> residual;
+  residual->SetName("Residual");
+  vtkNew<vtkIdTypeArray> rays;
+  rays->SetName("RaysCast");
+  const vtkIdType steps = static_cast<vtkIdType>(result.history.size());
+  step->SetNumberOfTuples(steps);
+  seconds->SetNumberOfTuples(steps);
+  residual->SetNumberOfTuples(steps);
+  rays->SetNumberOfTuples(steps);
+  for (vtkIdType i = 0; i < steps; ++i)
+  {
+    const sr::ConvergenceStep& s = result.history[i];
+    step->SetValue(i, s.step);
+    seconds->SetValue(i, s.seconds);
+    residual->SetValue(i, s.residual);
+    rays->SetValue(i, static_cast<vtkIdType>(s.raysCast));
+  }
+  history->AddColumn(step);
+  history->AddColumn(seconds);
+  history->AddColumn(residual);
+  history->AddColumn(rays);
 }
 
 } // namespace
@@ -129,7 +303,7 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   output->Initialize();
   history->Initialize();
 
-  // --- The scene: points, polygons and radiometry, checked --------------------------
+  // Convert: points, polygons and radiometry, checked.
   sr::SceneInput scene;
   vtkIdType firstPoly = 0;
   sr::Scene built;
@@ -141,173 +315,24 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return 1;
   }
-  const vtkIdType numPoints = input->GetNumberOfPoints();
-  const auto numPolys = static_cast<vtkIdType>(scene.polygons.size());
-  const int channels = scene.channels;
 
-  // --- Solve --------------------------------------------------------------------------
-  sr::RadiosityOptions options;
-  options.visibility = static_cast<sr::VisibilityMode>(this->VisibilityMode);
-  options.solver = static_cast<sr::SolverKind>(this->Solver);
-  options.kernel = static_cast<sr::FormFactorKernel>(this->FormFactorKernel);
-  options.estimator = static_cast<sr::VisibilityEstimator>(this->VisibilityEstimator);
-  options.targetError = this->TargetError;
-  options.closureCorrection = this->ClosureCorrection;
-  options.emitterSamples = this->EmitterSamples;
-  options.receiverSamples = this->ReceiverSamples;
-  options.tolerance = this->ConvergenceTolerance;
-  options.maxIterations = this->MaxIterations;
-
+  // Run the engine.
   const vtkShaftRadiosityExecutor executor(this->NumberOfThreads);
-  const sr::RadiosityResult result = sr::solveRadiosity(built, options, executor,
+  const sr::RadiosityResult result = sr::solveRadiosity(built, toOptions(this), executor,
     [this](double progress)
     {
       this->UpdateProgress(progress);
       return !this->CheckAbort();
     });
-  if (result.aborted || this->GetAbortExecute())
+  if (!reportSolve(this, result))
   {
     return 1; // outputs stay empty
   }
-  if (!result.ok)
-  {
-    vtkErrorMacro("Radiosity solve failed: " << result.error);
-    return 1;
-  }
-  for (const std::string& w : result.warnings)
-  {
-    vtkWarningMacro(<< w);
-  }
-  if (result.residual > this->ConvergenceTolerance)
-  {
-    // A usable answer, but not as converged as asked: say so, and by how much.
-    vtkWarningMacro("Stopped after " << result.iterations << " iterations at a residual of "
-                                     << result.residual << ", above the tolerance "
-                                     << this->ConvergenceTolerance
-                                     << "; raise MaxIterations for a closer answer.");
-  }
 
-  // --- Write the outputs --------------------------------------------------------------
-  const vtkIdType numCells = input->GetNumberOfCells();
-  auto cellRadiosity = makeCellArray("Radiosity", channels, numCells);
-  auto cellIrradiance = makeCellArray("Irradiance", channels, numCells);
-  auto cellError = makeCellArray("RadiosityError", channels, numCells);
-  auto cellRowSum = makeCellArray("FormFactorRowSum", 1, numCells);
-  auto pointRadiosity = makeCellArray("Radiosity", channels, numPoints);
-  std::vector<double> pointWeight(numPoints, 0.0);
-  const std::vector<int>& patchOfCell = built.patchOfCell();
-  const std::vector<sr::Patch>& patches = built.patches();
-  for (vtkIdType k = 0; k < numPolys; ++k)
-  {
-    const int patch = patchOfCell[k];
-    if (patch < 0)
-    {
-      continue;
-    }
-    const double* b = &result.radiosity[static_cast<std::size_t>(patch) * channels];
-    const double* h = &result.irradiance[static_cast<std::size_t>(patch) * channels];
-    const double area = patches[patch].area;
-    for (int c = 0; c < channels; ++c)
-    {
-      cellRadiosity->SetTypedComponent(firstPoly + k, c, b[c]);
-      cellIrradiance->SetTypedComponent(firstPoly + k, c, h[c]);
-      cellError->SetTypedComponent(
-        firstPoly + k, c, result.radiosityError[static_cast<std::size_t>(patch) * channels + c]);
-    }
-    cellRowSum->SetTypedComponent(firstPoly + k, 0, result.rowSum[patch]);
-    for (const std::int64_t pid : scene.polygons[k])
-    {
-      pointWeight[pid] += area;
-      for (int c = 0; c < channels; ++c)
-      {
-        pointRadiosity->SetTypedComponent(
-          pid, c, pointRadiosity->GetTypedComponent(pid, c) + area * b[c]);
-      }
-    }
-  }
-  for (vtkIdType i = 0; i < numPoints; ++i)
-  {
-    if (pointWeight[i] > 0)
-    {
-      for (int c = 0; c < channels; ++c)
-      {
-        pointRadiosity->SetTypedComponent(
-          i, c, pointRadiosity->GetTypedComponent(i, c) / pointWeight[i]);
-      }
-    }
-  }
-
-  output->ShallowCopy(input);
-  output->GetCellData()->AddArray(cellRadiosity);
-  output->GetCellData()->AddArray(cellIrradiance);
-  output->GetCellData()->AddArray(cellError);
-  output->GetCellData()->AddArray(cellRowSum);
-  output->GetPointData()->AddArray(pointRadiosity);
-
-  vtkNew<vtkFieldData> fd;
-  if (vtkFieldData* inFd = input->GetFieldData())
-  {
-    fd->ShallowCopy(inFd);
-  }
-  const sr::VisibilityStats& v = result.visibility;
-  addField<vtkIdType, vtkIdTypeArray>(fd, "RaysCast", v.raysCast);
-  addField<vtkIdType, vtkIdTypeArray>(fd, "ShaftsBuilt", v.shaftsBuilt);
-  addField<vtkIdType, vtkIdTypeArray>(fd, "ShaftsEmpty", v.shaftsEmpty);
-  addField<double, vtkDoubleArray>(fd, "MeanCandidates", v.meanCandidates());
-  addField<vtkIdType, vtkIdTypeArray>(fd, "BackFacingPairs", v.backFacingPairs);
-  addField<int, vtkIntArray>(fd, "Iterations", result.iterations);
-  addField<double, vtkDoubleArray>(fd, "Residual", result.residual);
-  addField<double, vtkDoubleArray>(fd, "ErrorBound", result.errorBound);
-  addField<double, vtkDoubleArray>(fd, "ErrorEstimate", result.errorEstimate);
-  addField<double, vtkDoubleArray>(fd, "PowerErrorEstimate", result.powerErrorEstimate);
-  addField<double, vtkDoubleArray>(fd, "ClosureError", result.closureError);
-  addField<int, vtkIntArray>(fd, "ErrorEstimateIsUniformBound", result.errorEstimateIsUniformBound ? 1 : 0);
-  addField<int, vtkIntArray>(fd, "SolverUsed", static_cast<int>(result.solverUsed));
-  addField<vtkIdType, vtkIdTypeArray>(fd, "ContourPairs", v.contourPairs);
-  addField<vtkIdType, vtkIdTypeArray>(fd, "PointEvaluations", v.pointEvaluations);
-  addField<vtkIdType, vtkIdTypeArray>(fd, "PairsAtDepthLimit", v.pairsAtDepthLimit);
-  addField<double, vtkDoubleArray>(fd, "SolveSeconds", result.solveSeconds);
-  addField<double, vtkDoubleArray>(fd, "VisibilitySeconds", v.seconds);
-  vtkIdType tooFewPoints = 0;
-  for (const sr::SkippedCell& skipped : built.skipped())
-  {
-    tooFewPoints += skipped.reason == sr::SkipReason::TooFewPoints ? 1 : 0;
-  }
-  const auto numSkipped = static_cast<vtkIdType>(built.skipped().size());
-  addField<vtkIdType, vtkIdTypeArray>(fd, "SkippedCells", numSkipped);
-  addField<vtkIdType, vtkIdTypeArray>(fd, "SkippedTooFewPoints", tooFewPoints);
-  addField<vtkIdType, vtkIdTypeArray>(fd, "SkippedZeroArea", numSkipped - tooFewPoints);
-  addField<vtkIdType, vtkIdTypeArray>(
-    fd, "Patches", static_cast<vtkIdType>(built.patches().size()));
-  addField<vtkIdType, vtkIdTypeArray>(
-    fd, "Triangles", static_cast<vtkIdType>(built.triangles().size()));
-  output->SetFieldData(fd);
-
-  vtkNew<vtkIntArray> step;
-  step->SetName("Step");
-  vtkNew<vtkDoubleArray> seconds;
-  seconds->SetName("Seconds");
-  vtkNew<vtkDoubleArray> residual;
-  residual->SetName("Residual");
-  vtkNew<vtkIdTypeArray> rays;
-  rays->SetName("RaysCast");
-  const vtkIdType steps = static_cast<vtkIdType>(result.history.size());
-  step->SetNumberOfTuples(steps);
-  seconds->SetNumberOfTuples(steps);
-  residual->SetNumberOfTuples(steps);
-  rays->SetNumberOfTuples(steps);
-  for (vtkIdType i = 0; i < steps; ++i)
-  {
-    const sr::ConvergenceStep& s = result.history[i];
-    step->SetValue(i, s.step);
-    seconds->SetValue(i, s.seconds);
-    residual->SetValue(i, s.residual);
-    rays->SetValue(i, static_cast<vtkIdType>(s.raysCast));
-  }
-  history->AddColumn(step);
-  history->AddColumn(seconds);
-  history->AddColumn(residual);
-  history->AddColumn(rays);
+  // Write arrays, field data and the convergence history.
+  writeArrays(scene, built, firstPoly, result, input, output);
+  writeFieldData(built, result, input, output);
+  writeHistory(result, history);
   return 1;
 }
 

@@ -10,7 +10,8 @@
  * candidates are cut out of the emitter exactly and unblocked pairs get the double
  * contour integral, so every factor converges to the true one and carries an error
  * estimate; Sampled casts shadow rays instead. The algorithm lives in the engine
- * (Filters/Engine); this class only converts data.
+ * (Filters/Engine, sr::solveRadiosity); this class only converts data. The allowed
+ * value of every option is in the engine's OptionLimits.h, which the setters clamp to.
  *
  * Input: vtkPolyData. Polygons (and triangles, quads) are patches; vertices, lines and
  * triangle strips are ignored (strips with a warning). Cell data, chosen with
@@ -32,9 +33,12 @@
  *   (the same, area-weighted over the scene), ClosureError
  *   (worst excess of a row sum over 1), ErrorEstimateIsUniformBound, SolverUsed,
  *   RaysCast, ShaftsBuilt, ShaftsEmpty, MeanCandidates, BackFacingPairs, ContourPairs,
- *   PointEvaluations, PairsAtDepthLimit, Iterations, Residual, ErrorBound (the
- *   solver's part alone), SolveSeconds, VisibilitySeconds, SkippedCells (of which
- *   SkippedTooFewPoints and SkippedZeroArea), Patches, Triangles.
+ *   PointEvaluations, PairsAtDepthLimit, Iterations, Residual (unshot power / emitted
+ *   power where the solve stopped), ErrorBound (bound on the power still missing from
+ *   the answer relative to the emitted power, Residual / (1 - max reflectance): the
+ *   solver's part alone, form-factor errors are in ErrorEstimate), SolveSeconds,
+ *   VisibilitySeconds, SkippedCells (of which SkippedTooFewPoints and SkippedZeroArea),
+ *   Patches, Triangles.
  * Output port 1: a vtkTable, the convergence history (Step, Seconds, Residual,
  * RaysCast).
  *
