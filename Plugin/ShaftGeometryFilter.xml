@@ -1,6 +1,6 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
-    <SourceProxy name="ShaftGeometryFilter"
+    <SourceProxy name="ShaftGeometry"
                  class="vtkShaftGeometryFilter"
                  label="Radiosity Shaft">
       <Documentation

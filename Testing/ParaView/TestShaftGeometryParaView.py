@@ -16,6 +16,10 @@ SCRIPT = textwrap.dedent(r"""
         print("FAIL", message); sys.exit(1)
     box = make("CornellBox")()
     shaft = make("RadiosityShaft")(Input=box)
+    # Proxy names as the other proxies': no "Filter" suffix.
+    names = (box.GetXMLName(), shaft.GetXMLName())
+    if names != ("CornellBox", "ShaftGeometry"):
+        fail("proxy names %r" % (names,))
     defaults = dict(EmitterId=0, ReceiverId=1, UseCellLists=0, OutputVisitedItems=1)
     for name, value in defaults.items():
         got = shaft.GetPropertyValue(name)
