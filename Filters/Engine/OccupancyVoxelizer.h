@@ -26,12 +26,38 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace sr
 {
+
+/// Triangles over points, the voxelizer's input: `triangles` holds 3 point indices per
+/// triangle into `xyz` (3 coordinates per point).
+struct TriangleSoup
+{
+  std::vector<double> xyz;
+  std::vector<std::uint32_t> triangles;
+  double bounds[6] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
+  double area = 0; ///< sum of the triangles' areas
+};
+
+/// About how many voxels voxelize() touches at voxel size h: the distance band (3 voxels
+/// each side of the surface) and, with fillInterior, up to the padded bounding box.
+/// A voxel budget is checked against it before any work.
+inline double estimatedVoxelCount(const TriangleSoup& soup, double h, bool fillInterior)
+{
+  double volume = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    volume *= soup.bounds[2 * a + 1] - soup.bounds[2 * a] + 2 * h;
+  }
+  return 6.0 * soup.area / (h * h) + (fillInterior ? volume / (h * h * h) : 0.0);
+}
 
 class OccupancyVoxelizer
 {

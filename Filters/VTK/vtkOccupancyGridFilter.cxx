@@ -1,6 +1,7 @@
 #include "vtkOccupancyGridFilter.h"
 
 #include "vtkShaftRadiosityFieldData.h"
+#include "vtkShaftRadiositySceneInput.h"
 
 #include "OccupancyVoxelizer.h" // the OpenVDB side (OpenVDB headers stay there)
 #include "Shaft.h"              // sr::formShaft, sr::shaftContains
@@ -20,7 +21,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkTriangleFilter.h"
 
 #include <cmath>
 #include <cstdint>
@@ -58,97 +58,6 @@ private:
   vtkOccupancyGridFilter* Filter;
   double Lo, Hi;
 };
-
-/// The triangles of the input's polygons and strips, over the points they use only.
-struct TriangleSoup
-{
-  std::vector<double> xyz;
-  std::vector<std::uint32_t> triangles;
-  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  double area = 0;
-};
-
-/// True when every point a polygon or strip of `input` uses is finite (checked before
-/// triangulating: vtkTriangleFilter may silently drop polygons with NaN corners).
-bool polygonPointsFinite(vtkPolyData* input)
-{
-  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
-  {
-    if (!cells)
-    {
-      continue;
-    }
-    vtkIdType npts = 0;
-    const vtkIdType* pts = nullptr;
-    for (cells->InitTraversal(); cells->GetNextCell(npts, pts);)
-    {
-      for (vtkIdType v = 0; v < npts; ++v)
-      {
-        double p[3];
-        input->GetPoint(pts[v], p);
-        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-        {
-          return false;
-        }
-      }
-    }
-  }
-  return true;
-}
-
-TriangleSoup triangulate(vtkPolyData* input)
-{
-  TriangleSoup soup;
-  vtkNew<vtkPolyData> surface;
-  surface->SetPoints(input->GetPoints());
-  surface->SetPolys(input->GetPolys());
-  surface->SetStrips(input->GetStrips());
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputData(surface);
-  triangles->PassVertsOff();
-  triangles->PassLinesOff();
-  triangles->Update();
-  vtkPolyData* mesh = triangles->GetOutput();
-  vtkPoints* points = mesh->GetPoints();
-  if (!points)
-  {
-    return soup;
-  }
-  std::vector<vtkIdType> compact(points->GetNumberOfPoints(), -1);
-  vtkCellArray* polys = mesh->GetPolys();
-  vtkIdType npts = 0;
-  const vtkIdType* pts = nullptr;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
-  {
-    if (npts != 3)
-    {
-      continue;
-    }
-    double p[3][3];
-    for (int v = 0; v < 3; ++v)
-    {
-      points->GetPoint(pts[v], p[v]);
-      if (compact[pts[v]] < 0)
-      {
-        compact[pts[v]] = static_cast<vtkIdType>(soup.xyz.size() / 3);
-        for (int a = 0; a < 3; ++a)
-        {
-          soup.xyz.push_back(p[v][a]);
-          soup.bounds[2 * a] = std::min(soup.bounds[2 * a], p[v][a]);
-          soup.bounds[2 * a + 1] = std::max(soup.bounds[2 * a + 1], p[v][a]);
-        }
-      }
-      soup.triangles.push_back(static_cast<std::uint32_t>(compact[pts[v]]));
-    }
-    double e1[3], e2[3], n[3];
-    vtkMath::Subtract(p[1], p[0], e1);
-    vtkMath::Subtract(p[2], p[0], e2);
-    vtkMath::Cross(e1, e2, n);
-    soup.area += 0.5 * vtkMath::Norm(n);
-  }
-  return soup;
-}
 
 /// Axis-aligned box of one input cell's points, as the engine's sr::Box.
 sr::Box cellBox(vtkPolyData* input, vtkIdType cellId)
@@ -231,29 +140,11 @@ bool checkProperties(vtkOccupancyGridFilter* self, vtkPolyData* input)
 
 // --- Convert ----------------------------------------------------------------------------
 
-/// The input's polygons and strips as a triangle soup, refused when not finite or empty.
-bool toTriangleSoup(vtkOccupancyGridFilter* self, vtkPolyData* input, TriangleSoup& soup)
-{
-  if (!polygonPointsFinite(input))
-  {
-    vtkErrorWithObjectMacro(self, "Input polygons have non-finite point coordinates.");
-    return false;
-  }
-  soup = triangulate(input);
-  if (soup.triangles.empty())
-  {
-    vtkErrorWithObjectMacro(
-      self, "Input has no polygons (only polygons and triangle strips are voxelized).");
-    return false;
-  }
-  return true;
-}
-
 /// VoxelSize, or AutomaticVoxelFraction of the diagonal; refused when zero or when the
 /// grid would exceed MaxVoxels.
-bool chooseVoxelSize(vtkOccupancyGridFilter* self, const TriangleSoup& soup, double& h)
+bool chooseVoxelSize(vtkOccupancyGridFilter* self, const sr::TriangleSoup& soup, double& h)
 {
-  double extent[3], volume = 1, magnitude = 0;
+  double extent[3], magnitude = 0;
   for (int a = 0; a < 3; ++a)
   {
     extent[a] = soup.bounds[2 * a + 1] - soup.bounds[2 * a];
@@ -267,14 +158,7 @@ bool chooseVoxelSize(vtkOccupancyGridFilter* self, const TriangleSoup& soup, dou
     vtkErrorWithObjectMacro(self, "The polygons have zero extent: set VoxelSize explicitly.");
     return false;
   }
-  // Voxels OpenVDB touches: the distance band (3 voxels each side of the surface) and,
-  // with FillInterior, up to the padded bounding box.
-  for (int a = 0; a < 3; ++a)
-  {
-    volume *= extent[a] + 2 * h;
-  }
-  const double estimate =
-    6.0 * soup.area / (h * h) + (self->GetFillInterior() ? volume / (h * h * h) : 0.0);
+  const double estimate = sr::estimatedVoxelCount(soup, h, self->GetFillInterior());
   if (!(estimate <= static_cast<double>(self->GetMaxVoxels())) || magnitude / h > 1e9)
   {
     vtkErrorWithObjectMacro(self, "VoxelSize " << h << " is too small for this scene: about "
@@ -370,9 +254,9 @@ int vtkOccupancyGridFilter::RequestData(
   output->Initialize();
 
   // Check, convert.
-  TriangleSoup soup;
+  sr::TriangleSoup soup;
   double h = 0;
-  if (!checkProperties(this, input) || !toTriangleSoup(this, input, soup) ||
+  if (!checkProperties(this, input) || !shaftradiosity::toTriangleSoup(this, input, soup) ||
     !chooseVoxelSize(this, soup, h))
   {
     return 1;

@@ -3,10 +3,15 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObject.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -177,6 +182,111 @@ bool buildScene(vtkObject* filter, const sr::SceneInput& in, sr::Scene& out)
     vtkErrorWithObjectMacro(filter, "Every polygon is degenerate ("
                                       << out.skipped().size()
                                       << " skipped): the scene has no patches.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The occupancy grid's input: triangles, not patches.
+namespace
+{
+
+/// True when every point a polygon or strip of `input` uses is finite (checked before
+/// triangulating: vtkTriangleFilter may silently drop polygons with NaN corners).
+bool polygonPointsFinite(vtkPolyData* input)
+{
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    for (cells->InitTraversal(); cells->GetNextCell(npts, pts);)
+    {
+      for (vtkIdType v = 0; v < npts; ++v)
+      {
+        double p[3];
+        input->GetPoint(pts[v], p);
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+sr::TriangleSoup triangulate(vtkPolyData* input)
+{
+  sr::TriangleSoup soup;
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(input->GetPoints());
+  surface->SetPolys(input->GetPolys());
+  surface->SetStrips(input->GetStrips());
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(surface);
+  triangles->PassVertsOff();
+  triangles->PassLinesOff();
+  triangles->Update();
+  vtkPolyData* mesh = triangles->GetOutput();
+  vtkPoints* points = mesh->GetPoints();
+  if (!points)
+  {
+    return soup;
+  }
+  std::vector<vtkIdType> compact(points->GetNumberOfPoints(), -1);
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  {
+    if (npts != 3)
+    {
+      continue;
+    }
+    double p[3][3];
+    for (int v = 0; v < 3; ++v)
+    {
+      points->GetPoint(pts[v], p[v]);
+      if (compact[pts[v]] < 0)
+      {
+        compact[pts[v]] = static_cast<vtkIdType>(soup.xyz.size() / 3);
+        for (int a = 0; a < 3; ++a)
+        {
+          soup.xyz.push_back(p[v][a]);
+          soup.bounds[2 * a] = std::min(soup.bounds[2 * a], p[v][a]);
+          soup.bounds[2 * a + 1] = std::max(soup.bounds[2 * a + 1], p[v][a]);
+        }
+      }
+      soup.triangles.push_back(static_cast<std::uint32_t>(compact[pts[v]]));
+    }
+    double e1[3], e2[3], n[3];
+    vtkMath::Subtract(p[1], p[0], e1);
+    vtkMath::Subtract(p[2], p[0], e2);
+    vtkMath::Cross(e1, e2, n);
+    soup.area += 0.5 * vtkMath::Norm(n);
+  }
+  return soup;
+}
+
+} // namespace
+
+bool toTriangleSoup(vtkObject* filter, vtkPolyData* input, sr::TriangleSoup& out)
+{
+  if (!polygonPointsFinite(input))
+  {
+    vtkErrorWithObjectMacro(filter, "Input polygons have non-finite point coordinates.");
+    return false;
+  }
+  out = triangulate(input);
+  if (out.triangles.empty())
+  {
+    vtkErrorWithObjectMacro(
+      filter, "Input has no polygons (only polygons and triangle strips are voxelized).");
     return false;
   }
   return true;

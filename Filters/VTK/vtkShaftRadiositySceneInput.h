@@ -5,7 +5,8 @@
  * The one place where a filter's input becomes the engine's scene: points, the polygon
  * cells (one patch each) and their radiometry. Cell ids of polydata run verts, lines,
  * polys, strips, so polygon k of the scene is input cell `firstPolyCellId + k`; every
- * message about a cell names that VTK cell id. Strips are not read.
+ * message about a cell names that VTK cell id. Strips are not read, except by
+ * toTriangleSoup (the occupancy grid's input).
  *
  * Each function reports through `filter` as its own vtkErrorMacro / vtkWarningMacro
  * would (the message, and an ErrorEvent on it) and returns false on an error, so a
@@ -17,7 +18,8 @@
 
 #include "vtkType.h" // vtkIdType
 
-#include "Scene.h" // sr::SceneInput
+#include "OccupancyVoxelizer.h" // sr::TriangleSoup
+#include "Scene.h"              // sr::SceneInput
 
 class vtkDataArray;
 class vtkObject;
@@ -43,6 +45,12 @@ bool setRadiometry(vtkObject* filter, vtkDataArray* emission, vtkDataArray* refl
 
 /// sr::Scene::build, failing also when every polygon is degenerate (no patch).
 bool buildScene(vtkObject* filter, const sr::SceneInput& in, sr::Scene& out);
+
+/// The occupancy grid's input, which is triangles, not patches: the polygons and
+/// triangle strips of `input` triangulated by vtkTriangleFilter, over the points they use
+/// only. Fails when a point of a polygon or strip is not finite (checked before
+/// triangulating, which may silently drop such polygons) or there is no triangle.
+bool toTriangleSoup(vtkObject* filter, vtkPolyData* input, sr::TriangleSoup& out);
 
 } // namespace shaftradiosity
 
