@@ -10,6 +10,7 @@
 #include "Bvh.h"
 #include "CandidateList.h"
 #include "Scene.h"
+#include "SceneLibrary.h"
 #include "Shaft.h"
 #include "UnitTestSupport.h"
 
@@ -740,4 +741,99 @@ TEST(ShaftClassify, AddReferencePlane)
   EXPECT_FALSE(sr::shaftContains(shaft, { 1, 1, 1 }));
   EXPECT_FALSE(sr::shaftContains(shaft, { 1, 1, 0.5 }));
   EXPECT_TRUE(sr::shaftContains(shaft, { 1, 1, 1.5 }));
+}
+
+// Reference items of many patches (ReferencePatches): no triangle of any of them is a
+// candidate, closed nodes hold none, and with two patches the set is the plain walk.
+TEST(CandidateList, ReferencePatchesNeverBecomeCandidates)
+{
+  sr::Scene scene;
+  std::string error;
+  ASSERT_TRUE(scene.build(sr::cornellBox(4), error)) << error;
+  sr::Bvh bvh;
+  bvh.build(scene);
+  const int patches = static_cast<int>(scene.patches().size());
+  auto isRef = [&](const sr::ReferencePatches& refs, int tri) {
+    return refs.count(scene.triangles()[tri].patch) > 0;
+  };
+  auto holdsRef = [&](const sr::ReferencePatches& refs, int node, auto&& self) -> bool {
+    const sr::BvhNode& n = bvh.nodes()[node];
+    if (n.isLeaf())
+    {
+      for (int k = n.first; k < n.first + n.count; ++k)
+      {
+        if (isRef(refs, bvh.triangleOrder()[k]))
+        {
+          return true;
+        }
+      }
+      return false;
+    }
+    return self(refs, n.first, self) || self(refs, n.first + 1, self);
+  };
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> pick(0, patches - 1);
+  for (int round = 0; round < 40; ++round)
+  {
+    sr::ReferencePatches emitter, receiver;
+    const int ne = 1 + round % 4, nr = 1 + (round / 4) % 3;
+    while (static_cast<int>(emitter.size()) < ne)
+    {
+      emitter.insert(pick(rng));
+    }
+    while (static_cast<int>(receiver.size()) < nr)
+    {
+      const int p = pick(rng);
+      if (!emitter.count(p))
+      {
+        receiver.insert(p);
+      }
+    }
+    sr::Box a, b;
+    for (int p : emitter)
+    {
+      a.expand(scene.patches()[p].box);
+    }
+    for (int p : receiver)
+    {
+      b.expand(scene.patches()[p].box);
+    }
+    const sr::Shaft shaft = sr::formShaft(a, b, scene.selfHitOffset());
+    sr::ReferencePatches refs = emitter;
+    refs.insert(receiver.begin(), receiver.end());
+    sr::CandidateList list;
+    std::vector<sr::VisitedItem> visited;
+    sr::buildCandidateList(shaft, bvh, scene, refs, list, &visited);
+    for (const sr::Candidate& c : list)
+    {
+      if (c.kind == sr::Candidate::Object)
+      {
+        EXPECT_FALSE(isRef(refs, c.index)) << "round " << round;
+      }
+      else
+      {
+        EXPECT_FALSE(holdsRef(refs, c.index, holdsRef)) << "round " << round;
+        EXPECT_EQ(c.box.lo, bvh.nodes()[c.index].box.lo);
+        EXPECT_EQ(c.box.hi, bvh.nodes()[c.index].box.hi);
+      }
+    }
+    for (const sr::VisitedItem& v : visited)
+    {
+      if (v.item.kind == sr::Candidate::Object)
+      {
+        EXPECT_EQ(v.reference, isRef(refs, v.item.index)) << "round " << round;
+      }
+    }
+    if (refs.size() == 2)
+    {
+      sr::CandidateList plain;
+      sr::buildCandidateList(shaft, bvh, scene, *refs.begin(), *refs.rbegin(), plain);
+      ASSERT_EQ(plain.size(), list.size());
+      for (std::size_t k = 0; k < list.size(); ++k)
+      {
+        EXPECT_EQ(plain[k].kind, list[k].kind);
+        EXPECT_EQ(plain[k].index, list[k].index);
+      }
+    }
+  }
 }
