@@ -1,5 +1,5 @@
 # Tests. Engine tests (GoogleTest, no VTK) in Unit/, filter tests through the Python
-# wrapping in Python/, plugin load tests in ParaView/. Benchmarks carry the label
+# wrapping in Python/, plugin tests (loading, proxies) in ParaView/. Benchmarks carry the label
 # `bench` and are left out of `./run test`.
 
 # Environment for anything that imports the build's `shaftradiosity` package or loads
@@ -18,9 +18,7 @@ file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 add_subdirectory(Unit)
 add_subdirectory(Python)
 add_subdirectory(ParaView)
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/CMakeLists.txt")
-  add_subdirectory(Cxx)
-endif ()
+add_subdirectory(Limits)
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Benchmark/CMakeLists.txt")
   add_subdirectory(Benchmark)
 endif ()
