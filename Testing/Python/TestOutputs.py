@@ -92,7 +92,9 @@ class TestOutputs(unittest.TestCase):
             self.assertIsNotNone(a, name)
             self.assertEqual(a.GetNumberOfTuples(), 1, name)
         get = lambda name: fd.GetArray(name).GetTuple1(0)
-        self.assertGreater(get("RaysCast"), 0)
+        # The Exact estimator cuts blockers out of the emitter: the box casts no ray.
+        self.assertEqual(get("RaysCast"), 0)
+        self.assertGreater(get("PointEvaluations"), 0)
         self.assertGreater(get("ShaftsBuilt"), 0)
         self.assertLessEqual(get("ShaftsEmpty"), get("ShaftsBuilt"))
         self.assertGreater(get("MeanCandidates"), 0)
