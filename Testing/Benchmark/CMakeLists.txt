@@ -24,3 +24,10 @@ add_executable(ShaftRadiosityAccuracyBench AccuracyBench.cxx)
 target_link_libraries(ShaftRadiosityAccuracyBench PRIVATE ShaftRadiosityEngine)
 target_include_directories(ShaftRadiosityAccuracyBench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 set_target_properties(ShaftRadiosityAccuracyBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+# The whole default solve of the demo's Cornell box and of issue 6's cluttered furnace.
+add_executable(ShaftRadiosityDefaultSolveBench DefaultSolveBench.cxx)
+target_link_libraries(ShaftRadiosityDefaultSolveBench PRIVATE ShaftRadiosityEngine)
+set_target_properties(ShaftRadiosityDefaultSolveBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+add_test(NAME Bench.DefaultSolve COMMAND ShaftRadiosityDefaultSolveBench --quick)
+set_tests_properties(Bench.DefaultSolve PROPERTIES LABELS bench)
