@@ -12,9 +12,18 @@ root = os.environ["SHAFTRADIOSITY_SOURCE_DIR"]
 png = os.path.join(out, "paraview_cornell.png")
 if os.path.exists(png):
     os.remove(png)
-subprocess.run([pvpython, "--force-offscreen-rendering",
-                os.path.join(root, "Examples", "paraview_cornell_box.py"),
-                "--output", out, "--size", "300"], check=True)
+command = [pvpython, "--force-offscreen-rendering",
+           os.path.join(root, "Examples", "paraview_cornell_box.py"),
+           "--output", out, "--size", "300"]
+# pvpython has aborted at its first render with "bad X server connection" while other
+# sessions' Xvfb servers started and stopped on this shared machine (never when alone):
+# one more try when, and only when, it died by a signal before writing anything.
+run = subprocess.run(command)
+if run.returncode < 0 and not os.path.exists(png):
+    print("pvpython died by signal %d; retrying once" % -run.returncode, flush=True)
+    run = subprocess.run(command)
+if run.returncode != 0:
+    raise SystemExit("pvpython failed with %d" % run.returncode)
 reader = vtkPNGReader()
 reader.SetFileName(png)
 reader.Update()
