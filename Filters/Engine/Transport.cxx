@@ -343,6 +343,19 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
   // modes would integrate different points: only "no visibility at all" counts as smooth.
   const bool smooth = Options.visibility == VisibilityMode::None;
   e.error = std::fabs(e.fine - coarse) / (smooth ? 3.0 : 1.0);
+  if (coarse == 0 && e.fine == 0)
+  {
+    // All fifteen points in the dark: the element may still reach past the umbra's edge
+    // between them (its points are all inside it), and the light there would never be
+    // seen. A convex blocker's umbra is convex, so where the corners are dark too the
+    // element is dark; a lit corner is an error of up to its factor, which sends the
+    // element to refinement. Without this a blocker 0.1 above a receiver converged to a
+    // factor 2.5e-4 short, whatever the depth, with an estimate of a tenth of that.
+    for (const Vec3* corner : { &a, &b, &c })
+    {
+      e.error = std::max(e.error, pointFactor(pair, *corner, scratch, stats));
+    }
+  }
   return e;
 }
 
@@ -354,53 +367,57 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
   // straddled element keeps an error of the order of the jump whatever its size, so a
   // per-element criterion would drive every such element to the depth limit; summed,
   // those errors shrink with the elements' shares, and the budget goes where it pays.
-  std::vector<Element>& elements = scratch.elements;
-  double total = 0;
-  for (const Element& e : elements)
-  {
-    total += e.share * e.error;
-  }
   // Rays to emitter cells make the integrand a step function at the cells' scale, which
   // refinement chases in vain: the Exact estimator's sampled pairs (too many blockers)
   // stop at the first level, for speed; their error estimate still counts the steps.
   // A Sampled solve asked for by the user refines like any other.
   const bool smooth = Options.visibility == VisibilityMode::None;
   const int limit = pair.sampled && !smooth ? 1 : Options.maxSubdivision;
-  while (total > tolerance)
+  // `open` is a max-heap on each element's share of the error; elements at the depth
+  // limit go to `closed`, and their error is `locked`: nothing done elsewhere lowers it.
+  std::vector<Element>& open = scratch.elements;
+  std::vector<Element>& closed = scratch.closed;
+  closed.clear();
+  const auto smaller = [](const Element& a, const Element& b) {
+    return a.share * a.error < b.share * b.error;
+  };
+  double total = 0, locked = 0;
+  auto place = [&](const Element& e) {
+    total += e.share * e.error;
+    if (e.depth >= limit)
+    {
+      locked += e.share * e.error;
+      closed.push_back(e);
+    }
+    else
+    {
+      open.push_back(e);
+      std::push_heap(open.begin(), open.end(), smaller);
+    }
+  };
+  std::vector<Element>& first = scratch.staged;
+  first.swap(open);
+  open.clear();
+  for (const Element& e : first)
   {
-    std::size_t worst = elements.size();
-    double worstError = 0, locked = 0;
-    for (std::size_t k = 0; k < elements.size(); ++k)
-    {
-      const double err = elements[k].share * elements[k].error;
-      if (elements[k].depth >= limit)
-      {
-        locked += err;
-      }
-      else if (err > worstError)
-      {
-        worst = k;
-        worstError = err;
-      }
-    }
-    // Elements at the depth limit keep their error whatever is done elsewhere: stop once
-    // what refinement can still remove is within the tolerance.
-    if (worst == elements.size() || total - locked <= tolerance)
-    {
-      break;
-    }
-    const Element e = elements[worst];
-    elements[worst] = elements.back();
-    elements.pop_back();
+    place(e);
+  }
+  // Stop once what refinement can still remove is within the tolerance, or at the element
+  // budget (a deep maxSubdivision on a hard pair would otherwise run for hours).
+  while (total > tolerance && total - locked > tolerance && !open.empty() &&
+    open.size() + closed.size() < MaxElements)
+  {
+    std::pop_heap(open.begin(), open.end(), smaller);
+    const Element e = open.back();
+    open.pop_back();
     total -= e.share * e.error;
     const Vec3 &a = e.corners[0], &b = e.corners[1], &c = e.corners[2];
     const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
     const Vec3 child[4][3] = { { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
     for (int k = 0; k < 4; ++k)
     {
-      elements.push_back(makeElement(pair, child[k][0], child[k][1], child[k][2], 0.25 * e.share,
-        e.part[k], e.depth + 1, scratch, stats));
-      total += elements.back().share * elements.back().error;
+      place(makeElement(pair, child[k][0], child[k][1], child[k][2], 0.25 * e.share, e.part[k],
+        e.depth + 1, scratch, stats));
     }
   }
   // Unresolved at the depth limit: the two estimates may both miss part of a feature (a
@@ -412,11 +429,15 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
   {
     ++stats.pairsAtDepthLimit;
   }
+  const bool overBudget = open.size() + closed.size() >= MaxElements;
   PairFactor f;
-  for (const Element& e : elements)
+  for (const std::vector<Element>* set : { &open, &closed })
   {
-    f.value += e.share * e.fine;
-    f.error += e.share * e.error * (unresolved && e.depth >= limit ? 4.0 : 1.0);
+    for (const Element& e : *set)
+    {
+      f.value += e.share * e.fine;
+      f.error += e.share * e.error * (unresolved && (e.depth >= limit || overBudget) ? 4.0 : 1.0);
+    }
   }
   return f;
 }

@@ -52,7 +52,7 @@ struct PairScratch
   std::vector<int> sorted;
   ClipWorkspace clip;
   std::vector<double> mean, share; ///< per triangle of the integrated side
-  std::vector<QuadratureElement> elements;
+  std::vector<QuadratureElement> elements, closed, staged;
   /// When set, every shadow segment the pair casts is appended here (see shadowSegments).
   std::vector<ShadowSegment>* cast = nullptr;
 };
@@ -86,6 +86,10 @@ public:
   /// True when neither patch faces the other (one lies wholly on or behind the other's
   /// plane): then no energy moves between them. The one facing test of the engine.
   static bool backFacing(const Scene& scene, int a, int b);
+
+  /// Quadrature elements one pair may use: past it, the pair stops refining and reports
+  /// what is left four times (as at the depth limit), so that no setting runs for hours.
+  static constexpr std::size_t MaxElements = 1 << 16;
 
 private:
   struct Pair;

@@ -98,19 +98,20 @@ TEST(Accuracy, SampledEstimatorConvergesToTheTrueFactor)
   const Rect blocker{ 0.25, 0.75, 0.25, 0.75 };
   const double ref = occludedParallelReference(blocker, 0.1, 1000);
   const sr::Scene scene = srtest::buildScene(parallelWithBlocker(blocker, 0.1, 1));
-  double previous = 1e9;
+  // Few cells can land close by cancellation, so the sequence need not fall at every
+  // step; the finest must be accurate, and better than the coarsest.
+  std::vector<double> errors;
   for (const int cells : { 8, 128, 2048 })
   {
     sr::RadiosityOptions options;
     options.estimator = sr::VisibilityEstimator::Sampled;
     options.emitterSamples = cells;
     options.maxSubdivision = 6;
-    const double error = std::fabs(factor(scene, options, 1, 0).value - ref);
-    std::cout << "  " << cells << " emitter cells: error " << error / ref << " (relative)\n";
-    EXPECT_LT(error, previous);
-    previous = error;
+    errors.push_back(std::fabs(factor(scene, options, 1, 0).value - ref));
+    std::cout << "  " << cells << " emitter cells: error " << errors.back() / ref << " (relative)\n";
   }
-  EXPECT_LT(previous, 2e-3 * ref);
+  EXPECT_LT(errors.back(), errors.front());
+  EXPECT_LT(errors.back(), 2e-3 * ref);
 }
 
 TEST(Accuracy, NearFieldParallelSquaresAtAThousandthOfTheirSize)
@@ -486,4 +487,28 @@ TEST(Accuracy, ErrorEstimatesBracketTheTrueErrorOnASuite)
   }
   std::cout << "  the estimate covers the true error in " << covered << " of " << cases << " cases\n";
   EXPECT_GE(covered, 0.9 * cases);
+}
+
+TEST(Accuracy, TheDeepestSubdivisionStaysWithinItsBudget)
+{
+  // maxSubdivision 12 with an unreachable TargetError: 4^12 triangles per receiver
+  // triangle if nothing stopped it. The per-pair element budget does, and the answer
+  // keeps an estimate that covers its error.
+  const Rect blocker{ 0.25, 0.75, 0.25, 0.75 };
+  const sr::Scene scene = srtest::buildScene(parallelWithBlocker(blocker, 0.1, 1));
+  sr::RadiosityOptions options;
+  options.maxSubdivision = 12;
+  options.targetError = 1e-9;
+  const sr::Transport transport(scene, options);
+  sr::PairScratch scratch;
+  sr::VisibilityStats stats;
+  const sr::PairFactor f = transport.pairFormFactor(1, 0, scratch, stats);
+  const double ref = occludedParallelReference(blocker, 0.1, 1000);
+  std::cout << "  " << stats.pointEvaluations << " points, error " << std::fabs(f.value - ref)
+            << ", estimated " << f.error << "\n";
+
+  // A split replaces one element by four, each costing its halves' rules (12 points): 16
+  // points per element gained, plus 3 corners for a dark one.
+  EXPECT_LE(stats.pointEvaluations, 19 * static_cast<std::int64_t>(sr::Transport::MaxElements + 8));
+  EXPECT_GE(f.error + 1e-6 * ref, std::fabs(f.value - ref));
 }
