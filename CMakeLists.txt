@@ -35,6 +35,21 @@ find_package(OpenVDB REQUIRED)
 set(SHAFTRADIOSITY_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
   "Python interpreter that imports ParaView's vtkmodules")
 
+# --- Sanitizers and fuzzing (issue 9): instrument everything built here ----------------
+# `./run test-sanitize` (build-sanitize, GCC) and `./run fuzz` (build-fuzz, clang).
+# ParaView, VTK and Python are not instrumented: Testing/Sanitizers/ says how tests
+# that load our libraries into them are run.
+option(SHAFTRADIOSITY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHAFTRADIOSITY_FUZZ "Build the libFuzzer target (clang; instruments for coverage)" OFF)
+if (SHAFTRADIOSITY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+if (SHAFTRADIOSITY_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif ()
+
 # --- The engine: plain C++, no VTK -----------------------------------------------------
 add_subdirectory(Filters/Engine)
 

@@ -1,6 +1,7 @@
 #include "vtkOccupancyGridFilter.h"
 
 #include "vtkOccupancyVoxelizer.h" // the OpenVDB side (OpenVDB headers stay there)
+#include "vtkShaftRadiositySceneInput.h" // checkCellPointIds
 
 #include "Shaft.h" // sr::formShaft, sr::shaftContains (engine)
 
@@ -259,6 +260,10 @@ int vtkOccupancyGridFilter::RequestData(
     }
   }
 
+  if (!shaftradiosity::checkCellPointIds(this, input))
+  {
+    return 1;
+  }
   if (!polygonPointsFinite(input))
   {
     vtkErrorMacro("Input polygons have non-finite point coordinates.");

@@ -143,8 +143,8 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   vtkIdType firstPoly = 0;
   sr::Scene built;
   if (!shaftradiosity::toSceneInput(this, input, scene, firstPoly) ||
-    !shaftradiosity::setRadiometry(this, this->GetInputArrayToProcess(0, inputVector),
-      this->GetInputArrayToProcess(1, inputVector), this->DefaultReflectance, firstPoly,
+    !shaftradiosity::setRadiometry(this, this->GetInputAbstractArrayToProcess(0, inputVector),
+      this->GetInputAbstractArrayToProcess(1, inputVector), this->DefaultReflectance, firstPoly,
       scene) ||
     !shaftradiosity::buildScene(this, scene, built))
   {

@@ -1,5 +1,6 @@
 #include "vtkShaftRadiositySceneInput.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
@@ -32,18 +33,43 @@ void readPatchValues(vtkDataArray* array, vtkIdType firstCell, vtkIdType count,
   }
 }
 
-/// True when `array` has 1 (grey) or 3 (RGB) components; else says so through `filter`.
-bool greyOrRgb(vtkObject* filter, const char* role, vtkDataArray* array)
+/// The array's name for messages ("" when it has none).
+const char* nameOf(vtkAbstractArray* array)
 {
+  return array->GetName() ? array->GetName() : "";
+}
+
+/// `array` as a numeric array with 1 (grey) or 3 (RGB) components and a tuple for every
+/// cell it is read for (`cellsRead`: the verts, lines and polygons); else nullptr, said
+/// through `filter`. More tuples are let through (strips follow the polygons and are not
+/// read; nothing is read out of bounds).
+vtkDataArray* greyOrRgb(vtkObject* filter, const char* role, vtkAbstractArray* abstract,
+  vtkIdType cellsRead)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+  if (!array)
+  {
+    vtkErrorWithObjectMacro(filter, << role << " array \"" << nameOf(abstract) << "\" is a "
+                                    << abstract->GetClassName()
+                                    << ", not a numeric array: it cannot give radiometry.");
+    return nullptr;
+  }
   const int n = array->GetNumberOfComponents();
   if (n != 1 && n != 3)
   {
-    vtkErrorWithObjectMacro(filter, << role << " array \""
-                                    << (array->GetName() ? array->GetName() : "") << "\" has "
-                                    << n << " components; 1 (grey) or 3 (RGB) expected.");
-    return false;
+    vtkErrorWithObjectMacro(filter, << role << " array \"" << nameOf(array) << "\" has " << n
+                                    << " components; 1 (grey) or 3 (RGB) expected.");
+    return nullptr;
   }
-  return true;
+  const vtkIdType tuples = array->GetNumberOfTuples();
+  if (tuples < cellsRead)
+  {
+    vtkErrorWithObjectMacro(filter, << role << " array \"" << nameOf(array) << "\" has "
+                                    << tuples << " tuples but the input has at least "
+                                    << cellsRead << " cells: one tuple per cell expected.");
+    return nullptr;
+  }
+  return array;
 }
 
 } // namespace
@@ -99,17 +125,55 @@ bool toSceneInput(vtkObject* filter, vtkPolyData* input, sr::SceneInput& out,
 }
 
 //------------------------------------------------------------------------------
-bool setRadiometry(vtkObject* filter, vtkDataArray* emission, vtkDataArray* reflectance,
-  double defaultReflectance, vtkIdType firstPolyCellId, sr::SceneInput& scene)
+bool checkCellPointIds(vtkObject* filter, vtkPolyData* input)
 {
-  if (!emission)
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  vtkIdType cellId = 0; // VTK's cell numbering: verts, lines, polys, strips
+  for (vtkCellArray* cells :
+    { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cellId)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      it->GetCurrentCell(npts, pts);
+      for (vtkIdType v = 0; v < npts; ++v)
+      {
+        if (pts[v] < 0 || pts[v] >= numPoints)
+        {
+          vtkErrorWithObjectMacro(filter, "Cell " << cellId << " uses point id " << pts[v]
+                                                  << ", but the input has " << numPoints
+                                                  << " points.");
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool setRadiometry(vtkObject* filter, vtkAbstractArray* emissionArray,
+  vtkAbstractArray* reflectanceArray, double defaultReflectance, vtkIdType firstPolyCellId,
+  sr::SceneInput& scene)
+{
+  if (!emissionArray)
   {
     vtkErrorWithObjectMacro(filter, "No emission cell array (input array 0, default "
                                     "\"Emission\"): nothing emits light.");
     return false;
   }
-  if (!greyOrRgb(filter, "Emission", emission) ||
-    (reflectance && !greyOrRgb(filter, "Reflectance", reflectance)))
+  const auto numPolys = static_cast<vtkIdType>(scene.polygons.size());
+  const vtkIdType cellsRead = firstPolyCellId + numPolys;
+  vtkDataArray* emission = greyOrRgb(filter, "Emission", emissionArray, cellsRead);
+  vtkDataArray* reflectance =
+    reflectanceArray ? greyOrRgb(filter, "Reflectance", reflectanceArray, cellsRead) : nullptr;
+  if (!emission || (reflectanceArray && !reflectance))
   {
     return false;
   }
@@ -118,7 +182,6 @@ bool setRadiometry(vtkObject* filter, vtkDataArray* emission, vtkDataArray* refl
       (reflectance && reflectance->GetNumberOfComponents() == 3))
     ? 3
     : 1;
-  const auto numPolys = static_cast<vtkIdType>(scene.polygons.size());
   scene.channels = channels;
   readPatchValues(emission, firstPolyCellId, numPolys, channels, scene.emission);
   if (reflectance)

@@ -19,7 +19,7 @@
 
 #include "Scene.h" // sr::SceneInput
 
-class vtkDataArray;
+class vtkAbstractArray;
 class vtkObject;
 class vtkPolyData;
 
@@ -33,13 +33,21 @@ namespace shaftradiosity
 bool toSceneInput(vtkObject* filter, vtkPolyData* input, sr::SceneInput& out,
   vtkIdType& firstPolyCellId);
 
+/// True when every point id of every cell of `input` (verts, lines, polygons, strips)
+/// names one of its points; else says which cell does not, and is false. For a filter
+/// that reads cells itself (sr::Scene::build checks the polygons it gets).
+bool checkCellPointIds(vtkObject* filter, vtkPolyData* input);
+
 /// Emission and reflectance cell arrays (1 or 3 components; grey broadcast to RGB) into
 /// `scene`, whose polygons are the input cells from `firstPolyCellId`. Without a
 /// reflectance array every patch gets `defaultReflectance`. Fails when there is no
-/// emission array, a count of components is wrong, a value is out of range (naming the
-/// cell) or nothing emits.
-bool setRadiometry(vtkObject* filter, vtkDataArray* emission, vtkDataArray* reflectance,
-  double defaultReflectance, vtkIdType firstPolyCellId, sr::SceneInput& scene);
+/// emission array, an array is not numeric (a vtkStringArray, say: pass
+/// GetInputAbstractArrayToProcess so that this is said, not taken for a missing array),
+/// has fewer tuples than cells or a wrong count of components, a value is out of range
+/// (naming the cell) or nothing emits.
+bool setRadiometry(vtkObject* filter, vtkAbstractArray* emission,
+  vtkAbstractArray* reflectance, double defaultReflectance, vtkIdType firstPolyCellId,
+  sr::SceneInput& scene);
 
 /// sr::Scene::build, failing also when every polygon is degenerate (no patch).
 bool buildScene(vtkObject* filter, const sr::SceneInput& in, sr::Scene& out);

@@ -1,8 +1,12 @@
-"""Bad input: an error event, empty outputs, no crash; degenerate cells are skipped."""
+"""Bad input: an error event, empty outputs, no crash; degenerate cells are skipped.
+Every input array of every filter: too few tuples, wrong component counts, non-numeric
+types; point ids out of range on all three filters."""
 import unittest
 
 import shaftradiosity
-from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonCore import (vtkDoubleArray, vtkIntArray, vtkStringArray,
+                                      vtkUnsignedCharArray)
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 from srtesting import ErrorCounter, cube, polydata
 
@@ -105,6 +109,142 @@ class TestBadInput(unittest.TestCase):
         self.assertEqual(b.GetValue(cells - 1), 0.0)
         self.assertEqual(b.GetValue(cells - 2), 0.0)
         self.assertGreater(b.GetValue(0), 0.0)
+
+    # --- Arrays that do not fit the mesh (issue 9) -----------------------------------
+    def cube_with(self, emission=None, reflectance=None):
+        """The 24-cell cube with the given cell arrays (vtkAbstractArray or None)."""
+        points, polys, _ = cube(2)
+        data = polydata(points, polys=polys)
+        for name, array in (("Emission", emission), ("Reflectance", reflectance)):
+            if array is not None:
+                array.SetName(name)
+                data.GetCellData().AddArray(array)
+        return data
+
+    @staticmethod
+    def doubles(tuples, components=1, value=0.5):
+        a = vtkDoubleArray()
+        a.SetNumberOfComponents(components)
+        a.SetNumberOfTuples(tuples)
+        a.Fill(value)
+        return a
+
+    def test_short_emission_array(self):
+        # The issue's case: 4 tuples on a mesh of more cells must not be read past.
+        messages = self.assert_rejected(self.cube_with(self.doubles(4, value=1.0)),
+                                        "4-tuple emission")
+        self.assertTrue(any("4 tuples" in m for m in messages), messages)
+
+    def test_empty_emission_array(self):
+        self.assert_rejected(self.cube_with(self.doubles(0, value=1.0)), "0-tuple emission")
+
+    def test_short_rgb_emission_array(self):
+        self.assert_rejected(self.cube_with(self.doubles(23, 3, 1.0)), "23-tuple RGB emission")
+
+    def test_short_reflectance_array(self):
+        self.assert_rejected(self.cube_with(self.doubles(24, value=1.0), self.doubles(5)),
+                             "5-tuple reflectance")
+
+    def test_long_arrays_are_fine(self):
+        # More tuples than cells reads nothing out of bounds: accepted.
+        f, errors = self.run_filter(self.cube_with(self.doubles(30, value=1.0),
+                                                   self.doubles(30)))
+        self.assertEqual(errors.count, 0, errors.messages)
+        self.assertEqual(f.GetOutput().GetNumberOfCells(), 24)
+
+    def test_wrong_component_counts(self):
+        for n in (2, 4, 9):
+            with self.subTest(components=n):
+                self.assert_rejected(self.cube_with(self.doubles(24, n, 1.0)),
+                                     "%d-component emission" % n)
+                self.assert_rejected(self.cube_with(self.doubles(24, value=1.0),
+                                                    self.doubles(24, n)),
+                                     "%d-component reflectance" % n)
+
+    def test_string_arrays(self):
+        text = vtkStringArray()
+        text.SetNumberOfTuples(24)
+        for i in range(24):
+            text.SetValue(i, "1")
+        messages = self.assert_rejected(self.cube_with(text), "string emission")
+        self.assertTrue(any("not a numeric array" in m for m in messages), messages)
+        text2 = vtkStringArray()
+        text2.SetNumberOfTuples(24)
+        self.assert_rejected(self.cube_with(self.doubles(24, value=1.0), text2),
+                             "string reflectance")
+
+    def test_integer_arrays_are_numbers(self):
+        e = vtkIntArray()
+        e.SetNumberOfTuples(24)
+        e.Fill(1)
+        r = vtkUnsignedCharArray()
+        r.SetNumberOfTuples(24)
+        r.Fill(0)
+        f, errors = self.run_filter(self.cube_with(e, r))
+        self.assertEqual(errors.count, 0, errors.messages)
+        self.assertEqual(f.GetOutput().GetNumberOfCells(), 24)
+
+    def test_nan_and_inf_values(self):
+        for value in (float("nan"), float("inf"), -float("inf"), 1e308 * 10):
+            with self.subTest(value=value):
+                self.assert_rejected(self.cube_with(self.doubles(24, value=value)),
+                                     "emission %r" % value)
+                self.assert_rejected(self.cube_with(self.doubles(24, value=1.0),
+                                                    self.doubles(24, value=value)),
+                                     "reflectance %r" % value)
+
+    # --- Point ids out of range: every filter -----------------------------------------
+    @staticmethod
+    def bad_point_id(point_id):
+        data = two_quads([(1,), (0,)], [(0.5,), (0.5,)])
+        polys = vtkCellArray()
+        polys.InsertNextCell(4, [0, 1, 2, 3])
+        polys.InsertNextCell(4, [4, 5, point_id, 7])
+        data.SetPolys(polys)
+        return data
+
+    def test_point_id_out_of_range(self):
+        for pid in (8, 1000000, -1):
+            with self.subTest(point_id=pid):
+                self.assert_rejected(self.bad_point_id(pid), "point id %d" % pid)
+
+                g = shaftradiosity.vtkShaftGeometryFilter()
+                g.SetInputData(self.bad_point_id(pid))
+                g.SetEmitterId(0)
+                g.SetReceiverId(1)
+                errors = ErrorCounter(g)
+                g.Update()
+                self.assertGreaterEqual(errors.count, 1)
+                self.assertEqual(g.GetOutput(0).GetNumberOfCells(), 0)
+                self.assertEqual(g.GetOutput(1).GetNumberOfCells(), 0)
+
+                o = shaftradiosity.vtkOccupancyGridFilter()
+                o.SetInputData(self.bad_point_id(pid))
+                o.SetVoxelSize(0.25)
+                o.SetShaftEmitterId(0)
+                o.SetShaftReceiverId(1)
+                errors = ErrorCounter(o)
+                o.Update()
+                self.assertGreaterEqual(errors.count, 1)
+                self.assertEqual(o.GetOutput().GetNumberOfPoints(), 0)
+
+    def test_other_filters_ignore_radiometry(self):
+        # The geometry and occupancy filters read no arrays: bad ones change nothing.
+        data = self.cube_with(vtkStringArray(), self.doubles(3, 7))
+        g = shaftradiosity.vtkShaftGeometryFilter()
+        g.SetInputData(data)
+        g.SetEmitterId(0)
+        g.SetReceiverId(5)
+        errors = ErrorCounter(g)
+        g.Update()
+        self.assertEqual(errors.count, 0, errors.messages)
+        o = shaftradiosity.vtkOccupancyGridFilter()
+        o.SetInputData(data)
+        o.SetVoxelSize(0.25)
+        errors = ErrorCounter(o)
+        o.Update()
+        self.assertEqual(errors.count, 0, errors.messages)
+        self.assertGreater(o.GetOutput().GetNumberOfPoints(), 0)
 
 
 if __name__ == "__main__":

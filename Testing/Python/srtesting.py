@@ -8,7 +8,7 @@ import subprocess
 import sys
 import tempfile
 
-from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 
@@ -17,12 +17,13 @@ class ErrorCounter:
 
     def __init__(self, obj):
         self.messages = []
+        # VTK looks for CallDataType on the observer itself (the instance), not on
+        # __call__: without it the message arrives as None.
+        self.CallDataType = VTK_STRING
         obj.AddObserver(vtkCommand.ErrorEvent, self)
 
     def __call__(self, caller, event, calldata=None):
         self.messages.append(str(calldata))
-
-    __call__.CallDataType = 8  # VTK_STRING: the message comes as calldata
 
     @property
     def count(self):
