@@ -138,6 +138,19 @@
         </Documentation>
       </IdTypeVectorProperty>
 
+      <DoubleVectorProperty name="MemoryBudget"
+                            label="Memory Budget (MiB)"
+                            command="SetMemoryBudget"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Refuse (error, empty output) when the estimated voxels times 64 bytes exceed
+          this many MiB; 0 = a quarter of physical memory.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <Hints>
         <ShowInMenu category="Radiosity" />
       </Hints>

@@ -95,7 +95,7 @@
                          command="SetEmitterSamples"
                          number_of_elements="1"
                          default_values="4">
-        <IntRangeDomain name="range" min="1" max="64" />
+        <IntRangeDomain name="range" min="1" max="1024" />
         <Documentation>
           Shadow-ray targets per emitter patch.
         </Documentation>
@@ -242,6 +242,21 @@
           Threads for vtkSMPTools (STDThread backend); 0 = all cores.
         </Documentation>
       </IntVectorProperty>
+
+      <DoubleVectorProperty name="MemoryBudget"
+                            label="Memory Budget (MiB)"
+                            command="SetMemoryBudget"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Memory the solve may use, in MiB; 0 = a quarter of physical memory. The
+          gathering solver's matrix and the row cache get what the per-patch state
+          leaves (Automatic then solves progressively); a scene that does not fit at
+          all is refused with an error.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <Hints>
         <ShowInMenu category="Radiosity" />

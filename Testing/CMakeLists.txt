@@ -15,6 +15,28 @@ set(SHAFTRADIOSITY_TEST_ENVIRONMENT
   "SHAFTRADIOSITY_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
+# With SHAFTRADIOSITY_SANITIZE (./run test-sanitize): our libraries are instrumented,
+# python3, pvpython and paraview are not, so the ASan runtime is preloaded into every
+# test process (it must come first); the C++ executables have it linked anyway. The
+# runtime options (suppressions: Testing/Sanitizers/) come from ./run's environment.
+# shaftradiosity_sanitize_tests() applies it to the tests of the calling directory
+# (set_property(TEST) reaches only those before CMake 3.28).
+set(SHAFTRADIOSITY_SANITIZER_ENVIRONMENT)
+if (SHAFTRADIOSITY_SANITIZE)
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
+    OUTPUT_VARIABLE shaftradiosity_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(SHAFTRADIOSITY_SANITIZER_ENVIRONMENT "LD_PRELOAD=${shaftradiosity_libasan}")
+endif ()
+function (shaftradiosity_sanitize_tests)
+  if (NOT SHAFTRADIOSITY_SANITIZE)
+    return ()
+  endif ()
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  if (tests)
+    set_property(TEST ${tests} APPEND PROPERTY ENVIRONMENT ${SHAFTRADIOSITY_SANITIZER_ENVIRONMENT})
+  endif ()
+endfunction ()
+
 add_subdirectory(Unit)
 add_subdirectory(Python)
 add_subdirectory(ParaView)

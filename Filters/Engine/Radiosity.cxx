@@ -8,6 +8,10 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <thread>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 namespace sr
 {
@@ -98,6 +102,11 @@ bool emitsAnything(const Scene& scene)
   return false;
 }
 
+double mebibytes(std::size_t bytes)
+{
+  return double(bytes) / 1048576.0;
+}
+
 // Automatic: the stored symmetric matrix (each pair once, conjugate gradients, exact
 // error propagation) wherever it fits the budget; progressive refinement beyond.
 SolverKind chooseSolver(const Scene& scene, const RadiosityOptions& options)
@@ -140,13 +149,52 @@ void summarizeErrors(const Scene& scene, RadiosityResult& result)
 
 } // namespace
 
-RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& options,
+std::size_t defaultMemoryBudgetBytes()
+{
+  double bytes = 0;
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long pageSize = sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && pageSize > 0)
+  {
+    bytes = double(pages) * double(pageSize);
+  }
+  for (const int resource : { RLIMIT_AS, RLIMIT_DATA })
+  {
+    rlimit limit{};
+    if (getrlimit(resource, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      (bytes == 0 || double(limit.rlim_cur) < bytes))
+    {
+      bytes = double(limit.rlim_cur);
+    }
+  }
+  if (!(bytes > 0))
+  {
+    return std::size_t(256) << 20;
+  }
+  return static_cast<std::size_t>(std::min(bytes / 4, double(std::numeric_limits<std::size_t>::max() / 2)));
+}
+
+std::size_t solveBaseBytes(const Scene& scene, int threads)
+{
+  if (threads <= 0)
+  {
+    threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
+  const std::size_t n = scene.patches().size();
+  const std::size_t ch = static_cast<std::size_t>(scene.channels());
+  // Per patch: about 16 doubles per channel of solver state (radiosity, unshot power,
+  // errors, row sums, ...) and the transport's per-patch data; per thread a scratch row
+  // of a few values per patch; 1 MiB for everything of fixed size.
+  return n * (16 * 8 * ch + 256) + std::size_t(threads) * n * 32 + (std::size_t(1) << 20);
+}
+
+RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& requested,
   const Executor& executor, const ProgressCallback& progress)
 {
   const auto start = std::chrono::steady_clock::now();
   RadiosityResult result;
   result.channels = scene.channels();
-  result.error = checkOptions(options);
+  result.error = checkOptions(requested);
   if (result.error.empty() && scene.patches().empty())
   {
     result.error = "the scene has no polygon of non-zero area";
@@ -159,13 +207,31 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& optio
   {
     return result;
   }
+  // The memory budget: refuse a scene whose per-patch state alone does not fit; the
+  // stored matrix and the row cache get what is left (Automatic falls back to
+  // progressive refinement when the matrix does not fit; the row cache just shrinks).
+  RadiosityOptions options = requested;
+  const std::size_t budget =
+    requested.memoryBudgetBytes > 0 ? requested.memoryBudgetBytes : defaultMemoryBudgetBytes();
+  const std::size_t base = solveBaseBytes(scene, executor.threads);
+  if (base > budget)
+  {
+    result.error = "the scene's " + std::to_string(scene.patches().size()) +
+      " patches need about " + std::to_string(mebibytes(base)) +
+      " MiB even without a stored matrix or row cache, more than the memory budget of " +
+      std::to_string(mebibytes(budget)) +
+      " MiB (MemoryBudget): raise it or use fewer patches";
+    return result;
+  }
+  options.formFactorCacheBytes = std::min(options.formFactorCacheBytes, budget - base);
   const Transport transport(scene, options);
   result.solverUsed = chooseSolver(scene, options);
   if (options.solver == SolverKind::Gathering && result.solverUsed != SolverKind::Gathering)
   {
     result.warnings.push_back("the gathering solver's matrix would need " +
-      std::to_string(double(storedMatrixBytes(scene.patches().size())) / 1048576.0) +
-      " MiB, more than the budget; solved by progressive refinement instead");
+      std::to_string(mebibytes(storedMatrixBytes(scene.patches().size()))) +
+      " MiB, more than the " + std::to_string(mebibytes(options.formFactorCacheBytes)) +
+      " MiB the memory budget leaves for it; solved by progressive refinement instead");
   }
   if (result.solverUsed == SolverKind::Gathering)
   {

@@ -10,6 +10,15 @@ namespace sr
 
 class Executor;
 
+/// A quarter of physical memory (sysconf), or of the address-space / data-segment
+/// limit (getrlimit) when that is lower; 256 MiB when neither can be read.
+std::size_t defaultMemoryBudgetBytes();
+
+/// Bytes a solve of `scene` needs besides the stored matrix and the row cache: the
+/// per-patch state of the solver and transport, per thread scratch rows included (an
+/// estimate, on the high side). Linear in patches.
+std::size_t solveBaseBytes(const Scene& scene, int threads);
+
 RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& options,
   const Executor& executor, const ProgressCallback& progress = {});
 

@@ -65,6 +65,10 @@ struct RadiosityOptions
   int maxIterations = 0;   ///< shots (progressive) or sweeps (gathering); 0 = automatic
   /// Form-factor rows kept for reuse when a patch shoots again, in bytes.
   std::size_t formFactorCacheBytes = std::size_t(1) << 30;
+  /// All the solve may allocate, in bytes; 0 = defaultMemoryBudgetBytes() (a quarter of
+  /// physical memory). The stored matrix and the row cache get what the per-patch state
+  /// (solveBaseBytes) leaves; a scene whose per-patch state alone exceeds it is refused.
+  std::size_t memoryBudgetBytes = 0;
 };
 
 struct ConvergenceStep

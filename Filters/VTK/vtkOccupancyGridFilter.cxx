@@ -3,6 +3,7 @@
 #include "vtkOccupancyVoxelizer.h" // the OpenVDB side (OpenVDB headers stay there)
 #include "vtkShaftRadiositySceneInput.h" // checkCellPointIds
 
+#include "Radiosity.h" // sr::defaultMemoryBudgetBytes (engine)
 #include "Shaft.h" // sr::formShaft, sr::shaftContains (engine)
 
 #include "vtkCellArray.h"
@@ -36,6 +37,9 @@ namespace
 // Share of the progress bar per stage.
 constexpr double ProgressVoxelize0 = 0.05, ProgressVoxelize1 = 0.75;
 constexpr double ProgressRestrict1 = 0.85, ProgressWrite1 = 0.9;
+// Bytes per estimated voxel against MemoryBudget: the OpenVDB grid, its restricted copy
+// and the output polydata (a point and a vertex cell, or a share of the boundary quads).
+constexpr double BytesPerVoxel = 64;
 
 /// Forwards the voxelizer's progress into [Lo, Hi] of the filter's, and its abort
 /// checks to the filter.
@@ -307,6 +311,16 @@ int vtkOccupancyGridFilter::RequestData(
     vtkErrorMacro("VoxelSize " << h << " is too small for this scene: about " << estimate
                                << " voxels, more than MaxVoxels = " << this->MaxVoxels
                                << " (or indices beyond 1e9).");
+    return 1;
+  }
+  const double budget = this->MemoryBudget > 0 ? this->MemoryBudget * 1048576.0
+                                                : double(sr::defaultMemoryBudgetBytes());
+  if (!(estimate * BytesPerVoxel <= budget))
+  {
+    vtkErrorMacro("VoxelSize " << h << " needs about " << estimate << " voxels, about "
+                               << estimate * BytesPerVoxel / 1048576.0
+                               << " MiB, more than the memory budget of "
+                               << budget / 1048576.0 << " MiB (MemoryBudget).");
     return 1;
   }
 

@@ -113,6 +113,17 @@ public:
 
   ///@{
   /**
+   * Memory the grid and its output may use, in MiB; 0 (the default) = a quarter of
+   * physical memory. Refuse (error, empty output) when the estimated voxel count times
+   * 64 bytes (the OpenVDB grid, its restricted copy and the output polydata, estimated)
+   * is above it.
+   */
+  vtkSetClampMacro(MemoryBudget, double, 0.0, 1e12);
+  vtkGetMacro(MemoryBudget, double);
+  ///@}
+
+  ///@{
+  /**
    * The .vdb file to write (grid "occupancy"); empty or null (default) = none.
    */
   vtkSetStringMacro(FileName);
@@ -152,6 +163,7 @@ protected:
   double AutomaticVoxelFraction = 0.01;
   bool FillInterior = false;
   vtkIdType MaxVoxels = 200000000;
+  double MemoryBudget = 0.0;
   char* FileName = nullptr;
   vtkIdType ShaftEmitterId = -1;
   vtkIdType ShaftReceiverId = -1;

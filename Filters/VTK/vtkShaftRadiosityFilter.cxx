@@ -22,6 +22,7 @@
 #include "Radiosity.h"
 #include "Scene.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -166,6 +167,9 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   options.receiverSamples = this->ReceiverSamples;
   options.tolerance = this->ConvergenceTolerance;
   options.maxIterations = this->MaxIterations;
+  options.memoryBudgetBytes = this->MemoryBudget > 0 // NaN and 0: automatic
+    ? std::max<std::size_t>(1, static_cast<std::size_t>(this->MemoryBudget * 1048576.0))
+    : 0;
 
   const vtkShaftRadiosityExecutor executor(this->NumberOfThreads);
   const sr::RadiosityResult result = sr::solveRadiosity(built, options, executor,
@@ -338,4 +342,5 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
      << this->GetFormFactorKernelAsString() << ")\n";
   os << indent << "DefaultReflectance: " << this->DefaultReflectance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "MemoryBudget: " << this->MemoryBudget << " MiB\n";
 }

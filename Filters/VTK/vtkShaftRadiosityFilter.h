@@ -225,6 +225,18 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /**
+   * Memory the solve may use, in MiB; 0 (the default) = a quarter of physical memory
+   * (or of the process's address-space limit, when lower). The gathering solver's
+   * stored matrix and the progressive solver's row cache get what the per-patch state
+   * leaves (Automatic then solves progressively); a scene whose per-patch state alone
+   * exceeds the budget is refused with an error and empty outputs.
+   */
+  vtkSetClampMacro(MemoryBudget, double, 0.0, 1e12);
+  vtkGetMacro(MemoryBudget, double);
+  ///@}
+
 protected:
   vtkShaftRadiosityFilter();
   ~vtkShaftRadiosityFilter() override = default;
@@ -244,6 +256,7 @@ protected:
   int FormFactorKernel = KERNEL_POINT_TO_POLYGON;
   double DefaultReflectance = 0.5;
   int NumberOfThreads = 0;
+  double MemoryBudget = 0.0;
 
 private:
   vtkShaftRadiosityFilter(const vtkShaftRadiosityFilter&) = delete;

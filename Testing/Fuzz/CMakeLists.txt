@@ -19,3 +19,5 @@ if (SHAFTRADIOSITY_FUZZ)
   target_link_libraries(ShaftRadiosityFuzzScene PRIVATE ShaftRadiosity::Filters)
   target_link_options(ShaftRadiosityFuzzScene PRIVATE -fsanitize=fuzzer)
 endif ()
+
+shaftradiosity_sanitize_tests()

@@ -91,13 +91,13 @@ public:
 
   double raw()
   {
-    std::uint8_t b[8];
-    for (auto& x : b)
+    std::uint64_t bits = 0;
+    for (int k = 0; k < 8; ++k)
     {
-      x = this->u8();
+      bits |= std::uint64_t(this->u8()) << (8 * k);
     }
     double d;
-    std::memcpy(&d, b, sizeof d);
+    std::memcpy(&d, &bits, sizeof d);
     return d;
   }
 

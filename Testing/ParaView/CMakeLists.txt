@@ -45,3 +45,5 @@ if (PVPYTHON_EXECUTABLE)
     LABELS "paraview" TIMEOUT 300
     ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
 endif ()
+
+shaftradiosity_sanitize_tests()

@@ -13,3 +13,5 @@ foreach (test_file IN LISTS python_tests)
     LABELS "python"
     TIMEOUT 300)
 endforeach ()
+
+shaftradiosity_sanitize_tests()

@@ -8,7 +8,7 @@ from vtkmodules.vtkCommonCore import (vtkDoubleArray, vtkIntArray, vtkStringArra
                                       vtkUnsignedCharArray)
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
-from srtesting import ErrorCounter, cube, polydata
+from srtesting import ErrorCounter, WarningCounter, cube, polydata
 
 QUAD = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)]
 FACING = [(0, 0, 1), (0, 1, 1), (1, 1, 1), (1, 0, 1)]  # faces -z, towards QUAD
@@ -244,6 +244,68 @@ class TestBadInput(unittest.TestCase):
         errors = ErrorCounter(o)
         o.Update()
         self.assertEqual(errors.count, 0, errors.messages)
+        self.assertGreater(o.GetOutput().GetNumberOfPoints(), 0)
+
+    # --- Memory budget (issue 9) ------------------------------------------------------
+    def test_memory_budget_refuses(self):
+        # A budget far below what the scene needs: a clear error, empty outputs, no
+        # attempt to allocate.
+        points, polys, _ = cube(4)
+        data = polydata(points, polys=polys, emission=[(1,)] * len(polys),
+                        reflectance=[(0.5,)] * len(polys))
+        f = shaftradiosity.vtkShaftRadiosityFilter()
+        f.SetMemoryBudget(0.01)  # MiB
+        f.SetInputData(data)
+        errors = ErrorCounter(f)
+        f.Update()
+        self.assertGreaterEqual(errors.count, 1)
+        self.assertTrue(any("memory budget" in m for m in errors.messages), errors.messages)
+        self.assertEqual(f.GetOutput(0).GetNumberOfCells(), 0)
+        self.assertEqual(f.GetOutputDataObject(1).GetNumberOfRows(), 0)
+
+    def test_memory_budget_gathering_falls_back(self):
+        # 96 patches: the stored matrix needs 72 KiB; a 1.1 MiB budget leaves less than
+        # that after the per-patch state, so Gathering falls back to progressive
+        # refinement and says so; Automatic does the same silently.
+        points, polys, _ = cube(4)
+        data = polydata(points, polys=polys, emission=[(1,)] * len(polys),
+                        reflectance=[(0.5,)] * len(polys))
+        for solver, warned in (("Gathering", True), ("Automatic", False)):
+            with self.subTest(solver=solver):
+                f = shaftradiosity.vtkShaftRadiosityFilter()
+                getattr(f, "SetSolverTo" + solver)()
+                f.SetNumberOfThreads(1)
+                f.SetMemoryBudget(1.05)
+                f.SetInputData(data)
+                errors = ErrorCounter(f)
+                warnings = WarningCounter(f)
+                f.Update()
+                self.assertEqual(errors.count, 0, errors.messages)
+                used = f.GetOutput().GetFieldData().GetArray("SolverUsed").GetValue(0)
+                self.assertEqual(used, f.SOLVER_PROGRESSIVE_REFINEMENT)
+                self.assertEqual(any("progressive refinement instead" in m
+                                     for m in warnings.messages), warned, warnings.messages)
+                f2 = shaftradiosity.vtkShaftRadiosityFilter()
+                getattr(f2, "SetSolverTo" + solver)()
+                f2.SetInputData(data)
+                f2.Update()
+                self.assertEqual(
+                    f2.GetOutput().GetFieldData().GetArray("SolverUsed").GetValue(0),
+                    f.SOLVER_GATHERING)
+
+    def test_occupancy_memory_budget(self):
+        points, polys, _ = cube(2)
+        o = shaftradiosity.vtkOccupancyGridFilter()
+        o.SetInputData(polydata(points, polys=polys))
+        o.SetVoxelSize(0.01)  # about 60000 voxels: about 3.7 MiB
+        o.SetMemoryBudget(1.0)
+        errors = ErrorCounter(o)
+        o.Update()
+        self.assertTrue(any("memory budget" in m for m in errors.messages), errors.messages)
+        self.assertEqual(o.GetOutput().GetNumberOfPoints(), 0)
+        o.SetMemoryBudget(0)  # automatic: fits
+        o.Update()
+        self.assertEqual(errors.count, 1, errors.messages)
         self.assertGreater(o.GetOutput().GetNumberOfPoints(), 0)
 
 

@@ -30,6 +30,15 @@ class ErrorCounter:
         return len(self.messages)
 
 
+class WarningCounter(ErrorCounter):
+    """Counts WarningEvents of a VTK object (and keeps the messages)."""
+
+    def __init__(self, obj):
+        self.messages = []
+        self.CallDataType = VTK_STRING
+        obj.AddObserver(vtkCommand.WarningEvent, self)
+
+
 def cell_array(name, tuples):
     a = vtkDoubleArray()
     a.SetName(name)
