@@ -16,25 +16,37 @@ set(SHAFTRADIOSITY_TEST_ENVIRONMENT
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
 # With SHAFTRADIOSITY_SANITIZE (./run test-sanitize): our libraries are instrumented,
-# python3, pvpython and paraview are not, so the ASan runtime is preloaded into every
-# test process (it must come first); the C++ executables have it linked anyway. The
-# runtime options (suppressions: Testing/Sanitizers/) come from ./run's environment.
-# shaftradiosity_sanitize_tests() applies it to the tests of the calling directory
-# (set_property(TEST) reaches only those before CMake 3.28).
+# python3, pvpython and paraview are not, so the ASan runtime is preloaded into those
+# test processes (it must come first; the C++ executables have it linked). There leak
+# detection is off: at exit CPython, numpy, boost.python (pyopenvdb), OpenMPI's hwloc
+# and modules already unloaded (no name to suppress) leave thousands of allocations,
+# none of them ours (checked: no frame of ours or of VTK in any of them, 2026-12-15).
+# Leaks are checked in the C++ executables: the unit tests and Fuzz.Replay, which runs
+# all three filters over the fuzz corpus. Addressability and UB are checked everywhere.
+# Runtime options otherwise come from ./run's environment (Testing/Sanitizers/).
+# shaftradiosity_sanitize_tests([INTERPRETER]) applies this to the tests of the calling
+# directory (set_property(TEST) reaches only those before CMake 3.28).
 set(SHAFTRADIOSITY_SANITIZER_ENVIRONMENT)
 if (SHAFTRADIOSITY_SANITIZE)
   execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
     OUTPUT_VARIABLE shaftradiosity_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(SHAFTRADIOSITY_SANITIZER_ENVIRONMENT "LD_PRELOAD=${shaftradiosity_libasan}")
+  set(SHAFTRADIOSITY_SANITIZER_ENVIRONMENT
+    "LD_PRELOAD=${shaftradiosity_libasan}"
+    "ASAN_OPTIONS=detect_leaks=0:detect_stack_use_after_return=0:check_initialization_order=1")
 endif ()
 function (shaftradiosity_sanitize_tests)
   if (NOT SHAFTRADIOSITY_SANITIZE)
     return ()
   endif ()
   get_property(tests DIRECTORY PROPERTY TESTS)
-  if (tests)
+  if (NOT tests)
+    return ()
+  endif ()
+  if ("INTERPRETER" IN_LIST ARGN)
     set_property(TEST ${tests} APPEND PROPERTY ENVIRONMENT ${SHAFTRADIOSITY_SANITIZER_ENVIRONMENT})
   endif ()
+  # Instrumented code runs 5 to 12 times slower (OpenVDB's templates are compiled in).
+  set_property(TEST ${tests} PROPERTY TIMEOUT 1800)
 endfunction ()
 
 add_subdirectory(Unit)

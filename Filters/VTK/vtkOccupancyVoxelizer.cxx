@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <thread>
 
 #include <unistd.h> // getpid: a temporary name no other process writes
@@ -114,6 +115,25 @@ BoolGrid::Ptr newMask(const openvdb::math::Transform::Ptr& transform, const char
   mask->setCreator("ShaftRadiosity vtkOccupancyGridFilter");
   return mask;
 }
+/// openvdb::io::File::write leaves its std::ofstream's failures unchecked: a write that
+/// fails part way (a full disk, RLIMIT_FSIZE) leaves a truncated file whose header still
+/// reads back. This writes the same seekable format (io::File::write is this very
+/// Archive::write on an ofstream) through a stream that throws on any failure,
+/// closing included.
+class CheckedArchive : public openvdb::io::Archive
+{
+public:
+  void WriteFile(const std::string& path, const openvdb::GridPtrVec& grids) const
+  {
+    std::ofstream out;
+    out.exceptions(std::ios::failbit | std::ios::badbit);
+    out.open(path, std::ios::out | std::ios::binary | std::ios::trunc);
+    this->Archive::write(out, grids, /*seekable=*/true);
+    out.flush();
+    out.close();
+  }
+};
+
 } // namespace
 
 struct vtkOccupancyVoxelizer::Internals
@@ -321,9 +341,7 @@ bool vtkOccupancyVoxelizer::Write(const std::string& fileName, std::string& erro
     {
       grids.push_back(this->Impl->Restricted);
     }
-    openvdb::io::File file(temporary);
-    file.write(grids);
-    file.close();
+    CheckedArchive().WriteFile(temporary, grids);
 
     // Read the grid descriptors back: a file OpenVDB cannot open is never renamed in.
     openvdb::io::File check(temporary);

@@ -46,4 +46,4 @@ if (PVPYTHON_EXECUTABLE)
     ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
 endif ()
 
-shaftradiosity_sanitize_tests()
+shaftradiosity_sanitize_tests(INTERPRETER)

@@ -14,4 +14,4 @@ foreach (test_file IN LISTS python_tests)
     TIMEOUT 300)
 endforeach ()
 
-shaftradiosity_sanitize_tests()
+shaftradiosity_sanitize_tests(INTERPRETER)
