@@ -42,8 +42,15 @@ set(SHAFTRADIOSITY_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
 option(SHAFTRADIOSITY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHAFTRADIOSITY_FUZZ "Build the libFuzzer target (clang; instruments for coverage)" OFF)
 if (SHAFTRADIOSITY_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  if (CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # clang (./run fuzz): UBSan stays recoverable so that Testing/Sanitizers/ubsan.supp
+    # applies (TBB header code); ./run sets halt_on_error=1, so every finding not
+    # suppressed still stops the run. GCC (./run test-sanitize): any UB halts, no
+    # suppression (none was needed).
+  else ()
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif ()
   add_link_options(-fsanitize=address,undefined)
 endif ()
 if (SHAFTRADIOSITY_FUZZ)
