@@ -72,6 +72,7 @@ struct TriangleSoup
   double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
     VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   double area = 0;
+  double longestEdge = 0; ///< over all triangles
   bool finite = true;
 };
 
@@ -109,7 +110,22 @@ TriangleSoup triangulate(vtkPolyData* input)
   vtkNew<vtkPolyData> surface;
   surface->SetPoints(input->GetPoints());
   surface->SetPolys(input->GetPolys());
-  surface->SetStrips(input->GetStrips());
+  // Strips of fewer than 3 points hold no triangle, and vtkTriangleStrip::DecomposeStrip
+  // reads past such a strip (a crash found by Testing/Fuzz): pass only the others.
+  vtkNew<vtkCellArray> strips;
+  if (vtkCellArray* in = input->GetStrips())
+  {
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    for (in->InitTraversal(); in->GetNextCell(npts, pts);)
+    {
+      if (npts >= 3)
+      {
+        strips->InsertNextCell(npts, pts);
+      }
+    }
+  }
+  surface->SetStrips(strips);
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(surface);
   triangles->PassVertsOff();
@@ -153,6 +169,10 @@ TriangleSoup triangulate(vtkPolyData* input)
     vtkMath::Subtract(p[2], p[0], e2);
     vtkMath::Cross(e1, e2, n);
     soup.area += 0.5 * vtkMath::Norm(n);
+    double e3[3];
+    vtkMath::Subtract(p[2], p[1], e3);
+    soup.longestEdge =
+      std::max({ soup.longestEdge, vtkMath::Norm(e1), vtkMath::Norm(e2), vtkMath::Norm(e3) });
   }
   return soup;
 }
@@ -304,8 +324,12 @@ int vtkOccupancyGridFilter::RequestData(
   {
     volume *= extent[a] + 2 * h;
   }
-  const double estimate =
-    6.0 * soup.area / (h * h) + (this->FillInterior ? volume / (h * h * h) : 0.0);
+  // The band around a long thin triangle is voxelized whatever its area (a sliver of
+  // zero area and 1e6 voxels' length kept OpenVDB busy for minutes, found by
+  // Testing/Fuzz): the longest edge's band (radius 3 voxels, about 28 voxels per voxel
+  // of length) is counted too.
+  const double estimate = 6.0 * soup.area / (h * h) + 28.0 * soup.longestEdge / h +
+    (this->FillInterior ? volume / (h * h * h) : 0.0);
   if (!(estimate <= static_cast<double>(this->MaxVoxels)) || magnitude / h > 1e9)
   {
     vtkErrorMacro("VoxelSize " << h << " is too small for this scene: about " << estimate
