@@ -308,6 +308,36 @@ class TestBadInput(unittest.TestCase):
         self.assertEqual(errors.count, 1, errors.messages)
         self.assertGreater(o.GetOutput().GetNumberOfPoints(), 0)
 
+    # --- Fuzzing findings (Testing/Fuzz/regressions), as plain cases -----------------
+    def test_occupancy_short_strips(self):
+        # Strips of 0, 1 and 2 points crashed vtkTriangleStrip::DecomposeStrip.
+        points, polys, _ = cube(2)
+        data = polydata(points, polys=polys)
+        strips = vtkCellArray()
+        for ids in ([], [0], [0, 1], [0, 1, 2, 3]):
+            strips.InsertNextCell(len(ids), ids)
+        data.SetStrips(strips)
+        o = shaftradiosity.vtkOccupancyGridFilter()
+        o.SetInputData(data)
+        o.SetVoxelSize(0.25)
+        errors = ErrorCounter(o)
+        o.Update()
+        self.assertEqual(errors.count, 0, errors.messages)
+        self.assertGreater(o.GetOutput().GetNumberOfPoints(), 0)
+
+    def test_occupancy_long_sliver(self):
+        # A zero-area triangle 1e6 voxels long: the area estimate said 0 voxels and
+        # OpenVDB worked for minutes; now refused at once.
+        data = polydata([(0, 0, 0), (1, 0, 0), (0.5, 0, 0)], polys=[[0, 1, 2]])
+        o = shaftradiosity.vtkOccupancyGridFilter()
+        o.SetInputData(data)
+        o.SetVoxelSize(1e-6)
+        o.SetMaxVoxels(1000000)
+        errors = ErrorCounter(o)
+        o.Update()
+        self.assertGreaterEqual(errors.count, 1)
+        self.assertEqual(o.GetOutput().GetNumberOfPoints(), 0)
+
 
 if __name__ == "__main__":
     unittest.main()
