@@ -27,6 +27,7 @@
  * through the same function: ctest replays the seed corpus and every crash found.
  */
 #include "vtkBitArray.h"
+#include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -294,6 +295,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     r->SetName("Reflectance");
     scene->GetCellData()->AddArray(r);
+  }
+
+  if (std::getenv("SHAFTRADIOSITY_FUZZ_VERBOSE"))
+  {
+    vtkIdType largest = 0;
+    for (vtkIdType c = 0; c < scene->GetNumberOfCells(); ++c)
+    {
+      largest = std::max(largest, scene->GetCell(c)->GetNumberOfPoints());
+    }
+    std::printf("  scene: %lld points, %lld cells, largest %lld points\n",
+      static_cast<long long>(numPoints), static_cast<long long>(numCells),
+      static_cast<long long>(largest));
   }
 
   // --- Radiosity ------------------------------------------------------------------
