@@ -30,8 +30,13 @@ set(SHAFTRADIOSITY_SANITIZER_ENVIRONMENT)
 if (SHAFTRADIOSITY_SANITIZE)
   execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
     OUTPUT_VARIABLE shaftradiosity_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  # libstdc++ too: python3 is not C++, and without it loaded when ASan starts, ASan's
+  # __cxa_throw interceptor finds no real __cxa_throw and aborts at the first C++
+  # exception (a std::ios_base::failure of the .vdb writer, say).
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libstdc++.so
+    OUTPUT_VARIABLE shaftradiosity_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(SHAFTRADIOSITY_SANITIZER_ENVIRONMENT
-    "LD_PRELOAD=${shaftradiosity_libasan}"
+    "LD_PRELOAD=${shaftradiosity_libasan}:${shaftradiosity_libstdcxx}"
     "ASAN_OPTIONS=detect_leaks=0:detect_stack_use_after_return=0:check_initialization_order=1")
 endif ()
 function (shaftradiosity_sanitize_tests)
