@@ -43,7 +43,8 @@ struct TriangleSoup
   double bounds[6] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
-  double area = 0; ///< sum of the triangles' areas
+  double area = 0;        ///< sum of the triangles' areas
+  double longestEdge = 0; ///< over all triangles
 };
 
 /// About how many voxels voxelize() touches at voxel size h: the distance band (3 voxels
@@ -56,7 +57,11 @@ inline double estimatedVoxelCount(const TriangleSoup& soup, double h, bool fillI
   {
     volume *= soup.bounds[2 * a + 1] - soup.bounds[2 * a] + 2 * h;
   }
-  return 6.0 * soup.area / (h * h) + (fillInterior ? volume / (h * h * h) : 0.0);
+  // The band around a long thin triangle is voxelized whatever its area (a sliver of zero
+  // area and 1e6 voxels' length kept OpenVDB busy for minutes, found by Testing/Fuzz):
+  // the longest edge's band (radius 3 voxels, about 28 voxels per voxel of length) too.
+  return 6.0 * soup.area / (h * h) + 28.0 * soup.longestEdge / h +
+    (fillInterior ? volume / (h * h * h) : 0.0);
 }
 
 class OccupancyVoxelizer

@@ -6,6 +6,7 @@
 #include "OccupancyVoxelizer.h" // the OpenVDB side (OpenVDB headers stay there)
 #include "Shaft.h"              // sr::formShaft, sr::shaftContains
 #include "VoxelSurface.h"       // sr::voxelSurface
+#include "Radiosity.h"          // sr::defaultMemoryBudgetBytes
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
@@ -35,6 +36,9 @@ namespace
 // Share of the progress bar per stage.
 constexpr double ProgressVoxelize0 = 0.05, ProgressVoxelize1 = 0.75;
 constexpr double ProgressRestrict1 = 0.85, ProgressWrite1 = 0.9;
+// Bytes per estimated voxel against MemoryBudget: the OpenVDB grid, its restricted copy
+// and the output polydata (a point and a vertex cell, or a share of the boundary quads).
+constexpr double BytesPerVoxel = 64;
 
 /// Forwards the voxelizer's progress into [Lo, Hi] of the filter's, and its abort
 /// checks to the filter.
@@ -166,6 +170,15 @@ bool chooseVoxelSize(vtkOccupancyGridFilter* self, const sr::TriangleSoup& soup,
         << " (or indices beyond 1e9).");
     return false;
   }
+  const double budget = self->GetMemoryBudget() > 0 ? self->GetMemoryBudget() * 1048576.0
+                                                    : double(sr::defaultMemoryBudgetBytes());
+  if (!(estimate * BytesPerVoxel <= budget))
+  {
+    vtkErrorWithObjectMacro(self, "VoxelSize " << h << " needs about " << estimate
+        << " voxels, about " << estimate * BytesPerVoxel / 1048576.0
+        << " MiB, more than the memory budget of " << budget / 1048576.0 << " MiB (MemoryBudget).");
+    return false;
+  }
   return true;
 }
 
@@ -256,7 +269,8 @@ int vtkOccupancyGridFilter::RequestData(
   // Check, convert.
   sr::TriangleSoup soup;
   double h = 0;
-  if (!checkProperties(this, input) || !shaftradiosity::toTriangleSoup(this, input, soup) ||
+  if (!checkProperties(this, input) || !shaftradiosity::checkCellPointIds(this, input) ||
+    !shaftradiosity::toTriangleSoup(this, input, soup) ||
     !chooseVoxelSize(this, soup, h))
   {
     return 1;

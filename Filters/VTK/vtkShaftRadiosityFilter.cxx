@@ -23,6 +23,7 @@
 #include "Radiosity.h"
 #include "Scene.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,10 @@ sr::RadiosityOptions toOptions(vtkShaftRadiosityFilter* self)
   options.receiverSamples = self->GetReceiverSamples();
   options.tolerance = self->GetConvergenceTolerance();
   options.maxIterations = self->GetMaxIterations();
+  const double budget = self->GetMemoryBudget();
+  options.memoryBudgetBytes = budget > 0 // NaN and 0: automatic
+    ? std::max<std::size_t>(1, static_cast<std::size_t>(budget * 1048576.0))
+    : 0;
   return options;
 }
 
@@ -308,8 +313,8 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   vtkIdType firstPoly = 0;
   sr::Scene built;
   if (!shaftradiosity::toSceneInput(this, input, scene, firstPoly) ||
-    !shaftradiosity::setRadiometry(this, this->GetInputArrayToProcess(0, inputVector),
-      this->GetInputArrayToProcess(1, inputVector), this->DefaultReflectance, firstPoly,
+    !shaftradiosity::setRadiometry(this, this->GetInputAbstractArrayToProcess(0, inputVector),
+      this->GetInputAbstractArrayToProcess(1, inputVector), this->DefaultReflectance, firstPoly,
       scene) ||
     !shaftradiosity::buildScene(this, scene, built))
   {
@@ -354,4 +359,5 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
      << this->GetFormFactorKernelAsString() << ")\n";
   os << indent << "DefaultReflectance: " << this->DefaultReflectance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "MemoryBudget: " << this->MemoryBudget << " MiB\n";
 }

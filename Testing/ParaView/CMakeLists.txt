@@ -64,3 +64,4 @@ foreach (test_file IN LISTS paraview_tests)
     LABELS "paraview"
     TIMEOUT 300)
 endforeach ()
+shaftradiosity_sanitize_tests(INTERPRETER)
