@@ -144,7 +144,7 @@
                             number_of_elements="1"
                             default_values="0"
                             panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" />
+        <DoubleRangeDomain name="range" min="0" max="1e12" />
         <Documentation>
           Refuse (error, empty output) when the estimated voxels times 64 bytes exceed
           this many MiB; 0 = a quarter of physical memory.

@@ -249,7 +249,7 @@
                             number_of_elements="1"
                             default_values="0"
                             panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" />
+        <DoubleRangeDomain name="range" min="0" max="1e12" />
         <Documentation>
           Memory the solve may use, in MiB; 0 = a quarter of physical memory. The
           gathering solver's matrix and the row cache get what the per-patch state

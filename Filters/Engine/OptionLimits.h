@@ -72,5 +72,9 @@ constexpr double DefaultReflectanceMax = 0.999;
 /// Threads; 0 = all cores.
 constexpr int NumberOfThreadsMin = 0;
 
+/// The filters' memory budget in MiB; 0 = automatic (a quarter of physical memory).
+constexpr double MemoryBudgetMin = 0.0;
+constexpr double MemoryBudgetMax = 1e12;
+
 } // namespace limits
 } // namespace sr

@@ -60,6 +60,7 @@
 #ifndef vtkOccupancyGridFilter_h
 #define vtkOccupancyGridFilter_h
 
+#include "OptionLimits.h"                // sr::limits::MemoryBudget* (engine)
 #include "ShaftRadiosityFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
@@ -121,7 +122,7 @@ public:
    * 64 bytes (the OpenVDB grid, its restricted copy and the output polydata, estimated)
    * is above it.
    */
-  vtkSetClampMacro(MemoryBudget, double, 0.0, 1e12);
+  vtkSetClampMacro(MemoryBudget, double, sr::limits::MemoryBudgetMin, sr::limits::MemoryBudgetMax);
   vtkGetMacro(MemoryBudget, double);
   ///@}
 

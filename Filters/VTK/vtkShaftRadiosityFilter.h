@@ -244,7 +244,7 @@ public:
    * leaves (Automatic then solves progressively); a scene whose per-patch state alone
    * exceeds the budget is refused with an error and empty outputs.
    */
-  vtkSetClampMacro(MemoryBudget, double, 0.0, 1e12);
+  vtkSetClampMacro(MemoryBudget, double, sr::limits::MemoryBudgetMin, sr::limits::MemoryBudgetMax);
   vtkGetMacro(MemoryBudget, double);
   ///@}
 

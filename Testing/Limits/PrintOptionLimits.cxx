@@ -23,7 +23,9 @@ int main()
   std::printf("  \"MaxIterations\": {\"min\": %d},\n", L::MaxIterationsMin);
   std::printf("  \"DefaultReflectance\": {\"min\": %.17g, \"max\": %.17g},\n",
     L::DefaultReflectanceMin, L::DefaultReflectanceMax);
-  std::printf("  \"NumberOfThreads\": {\"min\": %d}\n", L::NumberOfThreadsMin);
+  std::printf("  \"NumberOfThreads\": {\"min\": %d},\n", L::NumberOfThreadsMin);
+  std::printf("  \"MemoryBudget\": {\"min\": %.17g, \"max\": %.17g}\n", L::MemoryBudgetMin,
+    L::MemoryBudgetMax);
   std::printf("}\n");
   return 0;
 }
