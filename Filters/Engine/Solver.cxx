@@ -311,7 +311,11 @@ bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Exe
   m.n = n;
   m.G.assign(n * n, 0.0f);
   m.error.assign(n * n, 0.0f);
-  const std::size_t block = std::max<std::size_t>(1, std::min<std::size_t>(n, 64));
+  // Rows go out in blocks, the progress callback (and so an abort) between blocks: about
+  // 8192 pairs a block, so that an abort is seen after a fraction of a second even in a
+  // large scene, and at least 4 rows, so that every thread has work.
+  const std::size_t block = std::min<std::size_t>(std::max<std::size_t>(1, n),
+    std::max<std::size_t>(4, 8192 / std::max<std::size_t>(1, n)));
   std::mutex merge;
   for (std::size_t first = 0; first < n; first += block)
   {
