@@ -160,7 +160,7 @@ void writeArrays(const sr::SceneInput& scene, const sr::Scene& built, vtkIdType 
 
 /// The input's field data, then the solve's statistics and error estimates.
 void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
-  vtkPolyData* input, vtkPolyData* output)
+  double tolerance, vtkPolyData* input, vtkPolyData* output)
 {
   vtkNew<vtkFieldData> fd;
   if (vtkFieldData* inFd = input->GetFieldData())
@@ -174,6 +174,9 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkDoubleArray>(fd, "MeanCandidates", v.meanCandidates());
   addFieldValue<vtkIdTypeArray>(fd, "BackFacingPairs", v.backFacingPairs);
   addFieldValue<vtkIntArray>(fd, "Iterations", result.iterations);
+  // 0 when MaxIterations stopped the solver above ConvergenceTolerance: a partial answer,
+  // consistent (B = E + rho H for what was gathered) but not as close as asked.
+  addFieldValue<vtkIntArray>(fd, "Converged", result.residual <= tolerance ? 1 : 0);
   addFieldValue<vtkDoubleArray>(fd, "Residual", result.residual);
   addFieldValue<vtkDoubleArray>(fd, "ErrorBound", result.errorBound);
   addFieldValue<vtkDoubleArray>(fd, "ErrorEstimate", result.errorEstimate);
@@ -336,7 +339,7 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
 
   // Write arrays, field data and the convergence history.
   writeArrays(scene, built, firstPoly, result, input, output);
-  writeFieldData(built, result, input, output);
+  writeFieldData(built, result, this->ConvergenceTolerance, input, output);
   writeHistory(result, history);
   return 1;
 }

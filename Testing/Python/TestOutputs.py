@@ -100,8 +100,31 @@ class TestOutputs(unittest.TestCase):
         self.assertGreater(get("MeanCandidates"), 0)
         self.assertGreater(get("Iterations"), 0)
         self.assertLessEqual(get("Residual"), 1e-3)
+        self.assertEqual(get("Converged"), 1)
         self.assertEqual(get("SkippedCells"), 0)
         self.assertGreater(get("BackFacingPairs"), 0)  # the blocks' faces see each other's backs
+
+    def test_stopped_by_max_iterations_is_marked_partial(self):
+        # Three shots of progressive refinement: a warning, Converged 0, an estimate that
+        # says the answer cannot be bounded, and still B = E + rho H on every patch.
+        _, f = cornell(3, Solver=0, MaxIterations=3)
+        errors = ErrorCounter(f)
+        f.Update()
+        out = f.GetOutput()
+        fd = out.GetFieldData()
+        self.assertEqual(errors.count, 0, errors.messages)
+        self.assertEqual(fd.GetArray("Converged").GetTuple1(0), 0)
+        self.assertEqual(fd.GetArray("Iterations").GetTuple1(0), 3)
+        self.assertGreater(fd.GetArray("Residual").GetTuple1(0), 1e-4)
+        self.assertGreater(fd.GetArray("ErrorEstimate").GetTuple1(0), 0.1)
+        cd = out.GetCellData()
+        b, h = cd.GetArray("Radiosity"), cd.GetArray("Irradiance")
+        e, r = cd.GetArray("Emission"), cd.GetArray("Reflectance")
+        for i in range(out.GetNumberOfCells()):
+            for c in range(3):
+                expect = e.GetComponent(i, c) + r.GetComponent(i, c) * h.GetComponent(i, c)
+                self.assertAlmostEqual(b.GetComponent(i, c), expect,
+                                       delta=1e-9 * max(1.0, expect))
 
     def test_history(self):
         table = self.filter.GetOutputDataObject(1)
