@@ -181,7 +181,7 @@ double edgePairsSum(const Vec3* polyA, int countA, const Vec3* polyB, int countB
       }
       // inner() differences two closed-form terms of size about lv (2 + |ln R|).
       const double roundoff = 1e-13 * lv * (2 + std::fabs(std::log(reach * reach)));
-      const EdgePair e{ p0, u, q0, v / lv, lv, roundoff };
+      const EdgePair e{ p0, u, q0, unitV, lv, roundoff };
       const double tol = 1e-11 * lv * (2 + std::fabs(std::log(reach * reach)));
       double edgeError = 0;
       const double integral = e.adaptive(0, 1, e.gauss(0, 1), tol, 0, edgeError) * lu;

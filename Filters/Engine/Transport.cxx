@@ -317,6 +317,19 @@ double Transport::ruleEstimate(const Pair& pair, const Vec3& a, const Vec3& b, c
   return sum;
 }
 
+namespace
+{
+
+// Midpoint subdivision of triangle abc: three corner triangles and the middle one.
+void quarters(const Vec3& a, const Vec3& b, const Vec3& c, Vec3 (&child)[4][3])
+{
+  const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
+  const Vec3 table[4][3] = { { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
+  std::copy(&table[0][0], &table[0][0] + 12, &child[0][0]);
+}
+
+} // namespace
+
 Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const Vec3& b,
   const Vec3& c, double share, double coarse, int depth, PairScratch& scratch,
   VisibilityStats& stats) const
@@ -332,8 +345,8 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
   e.corners[2] = c;
   e.share = share;
   e.depth = depth;
-  const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
-  const Vec3 child[4][3] = { { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
+  Vec3 child[4][3];
+  quarters(a, b, c, child);
   for (int k = 0; k < 4; ++k)
   {
     e.part[k] = ruleEstimate(pair, child[k][0], child[k][1], child[k][2], scratch, stats);
@@ -377,6 +390,7 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
   // limit go to `closed`, and their error is `locked`: nothing done elsewhere lowers it.
   std::vector<Element>& open = scratch.elements;
   std::vector<Element>& closed = scratch.closed;
+  open.clear();
   closed.clear();
   const auto smaller = [](const Element& a, const Element& b) {
     return a.share * a.error < b.share * b.error;
@@ -395,10 +409,7 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
       std::push_heap(open.begin(), open.end(), smaller);
     }
   };
-  std::vector<Element>& first = scratch.staged;
-  first.swap(open);
-  open.clear();
-  for (const Element& e : first)
+  for (const Element& e : scratch.first)
   {
     place(e);
   }
@@ -411,9 +422,8 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
     const Element e = open.back();
     open.pop_back();
     total -= e.share * e.error;
-    const Vec3 &a = e.corners[0], &b = e.corners[1], &c = e.corners[2];
-    const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
-    const Vec3 child[4][3] = { { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
+    Vec3 child[4][3];
+    quarters(e.corners[0], e.corners[1], e.corners[2], child);
     for (int k = 0; k < 4; ++k)
     {
       place(makeElement(pair, child[k][0], child[k][1], child[k][2], 0.25 * e.share, e.part[k],
@@ -512,12 +522,12 @@ PairFactor Transport::pairFormFactor(
   }
   const double tolerance = PairTolerance * std::fabs(estimate) * 0.5 + pairFloor(pair);
   const std::int64_t pointsBefore = stats.pointEvaluations;
-  std::vector<Element>& elements = scratch.elements;
-  elements.clear();
+  std::vector<Element>& first = scratch.first;
+  first.clear();
   for (int t = 0; t < count; ++t)
   {
     const int id = from.firstTriangle + t;
-    elements.push_back(makeElement(pair, TheScene.vertex(id, 0), TheScene.vertex(id, 1),
+    first.push_back(makeElement(pair, TheScene.vertex(id, 0), TheScene.vertex(id, 1),
       TheScene.vertex(id, 2), share[t], mean[t], 1, scratch, stats));
   }
   const PairFactor f = integrateAdaptively(pair, tolerance, scratch, stats);

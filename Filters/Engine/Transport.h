@@ -52,7 +52,9 @@ struct PairScratch
   std::vector<int> sorted;
   ClipWorkspace clip;
   std::vector<double> mean, share; ///< per triangle of the integrated side
-  std::vector<QuadratureElement> elements, closed, staged;
+  /// The adaptive integration's elements: the first level, then those that may still be
+  /// split (a max-heap) and those at the depth limit.
+  std::vector<QuadratureElement> first, elements, closed;
   /// When set, every shadow segment the pair casts is appended here (see shadowSegments).
   std::vector<ShadowSegment>* cast = nullptr;
 };

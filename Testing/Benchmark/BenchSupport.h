@@ -1,4 +1,4 @@
-// What both benchmark programs need: medians of repeated timings, and a scene that
+// What the benchmark programs need: medians of repeated timings, and a scene that
 // must build (a benchmark has no use for a scene that does not).
 #pragma once
 

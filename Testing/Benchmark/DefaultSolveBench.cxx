@@ -4,6 +4,7 @@
 // the floor), whose exact answer is 1 / (1 - rho) everywhere. Medians of --repeats runs.
 //
 //   build/bin/ShaftRadiosityDefaultSolveBench [--repeats N] [--threads T] [--quick]
+#include "BenchSupport.h"
 #include "Executor.h"
 #include "Radiosity.h"
 #include "SceneLibrary.h"
@@ -51,11 +52,10 @@ void report(const char* name, const sr::Scene& scene, int repeats, int threads, 
     }
     seconds.push_back(run.seconds);
   }
-  std::sort(seconds.begin(), seconds.end());
   const sr::VisibilityStats& v = run.result.visibility;
   std::printf("%-28s %5zu patches  %7.2f s  points %9lld  contour pairs %6lld  rays %8lld  "
               "depth-limited pairs %6lld  estimate %.3g",
-    name, scene.patches().size(), seconds[seconds.size() / 2], (long long)v.pointEvaluations,
+    name, scene.patches().size(), srbench::median(seconds), (long long)v.pointEvaluations,
     (long long)v.contourPairs, (long long)v.raysCast, (long long)v.pairsAtDepthLimit,
     run.result.errorEstimate);
   if (rho > 0)
@@ -68,18 +68,6 @@ void report(const char* name, const sr::Scene& scene, int repeats, int threads, 
     std::printf("  true worst error %.3g", worst);
   }
   std::printf("\n");
-}
-
-sr::Scene build(const sr::SceneInput& input)
-{
-  sr::Scene scene;
-  std::string error;
-  if (!scene.build(input, error))
-  {
-    std::fprintf(stderr, "scene: %s\n", error.c_str());
-    std::exit(1);
-  }
-  return scene;
 }
 
 } // namespace
@@ -105,15 +93,15 @@ int main(int argc, char** argv)
   }
   if (quick)
   {
-    report("Cornell box, subdivisions 2", build(sr::cornellBox(2)), 1, threads, 0);
-    report("cluttered furnace 3x3, rho 0.9", build(sr::clutteredFurnace(0.9, 0.01, 3, 3)), 1, threads, 0.9);
+    report("Cornell box, subdivisions 2", srbench::build(sr::cornellBox(2)), 1, threads, 0);
+    report("cluttered furnace 3x3, rho 0.9", srbench::build(sr::clutteredFurnace(0.9, 0.01, 3, 3)), 1, threads, 0.9);
     return 0;
   }
-  report("Cornell box (the demo)", build(sr::cornellBox(8)), repeats, threads, 0);
+  report("Cornell box (the demo)", srbench::build(sr::cornellBox(8)), repeats, threads, 0);
   for (const double rho : { 0.9, 0.99, 0.999 })
   {
     const std::string name = "cluttered furnace, rho " + std::to_string(rho).substr(0, 5);
-    report(name.c_str(), build(sr::clutteredFurnace(rho, 0.01, 10, 6)), repeats, threads, rho);
+    report(name.c_str(), srbench::build(sr::clutteredFurnace(rho, 0.01, 10, 6)), repeats, threads, rho);
   }
   return 0;
 }

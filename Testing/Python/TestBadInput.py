@@ -36,6 +36,16 @@ class TestBadInput(unittest.TestCase):
         self.assertEqual(f.GetOutputDataObject(1).GetNumberOfRows(), 0, what + ": table not empty")
         return errors.messages
 
+
+    def assert_voxelizes(self, data):
+        """The occupancy filter takes `data` without an error and outputs voxels."""
+        o = shaftradiosity.vtkOccupancyGridFilter()
+        o.SetInputData(data)
+        o.SetVoxelSize(0.25)
+        errors = ErrorCounter(o)
+        o.Update()
+        self.assertEqual(errors.count, 0, errors.messages)
+        self.assertGreater(o.GetOutput().GetNumberOfPoints(), 0)
     def test_good_input_passes(self):
         # The reference the bad cases differ from: it must work.
         f, errors = self.run_filter(two_quads([(1,), (0,)], [(0.5,), (0.5,)]))
@@ -238,13 +248,7 @@ class TestBadInput(unittest.TestCase):
         errors = ErrorCounter(g)
         g.Update()
         self.assertEqual(errors.count, 0, errors.messages)
-        o = shaftradiosity.vtkOccupancyGridFilter()
-        o.SetInputData(data)
-        o.SetVoxelSize(0.25)
-        errors = ErrorCounter(o)
-        o.Update()
-        self.assertEqual(errors.count, 0, errors.messages)
-        self.assertGreater(o.GetOutput().GetNumberOfPoints(), 0)
+        self.assert_voxelizes(data)
 
     # --- Memory budget (issue 9) ------------------------------------------------------
     def test_memory_budget_refuses(self):
@@ -317,13 +321,7 @@ class TestBadInput(unittest.TestCase):
         for ids in ([], [0], [0, 1], [0, 1, 2, 3]):
             strips.InsertNextCell(len(ids), ids)
         data.SetStrips(strips)
-        o = shaftradiosity.vtkOccupancyGridFilter()
-        o.SetInputData(data)
-        o.SetVoxelSize(0.25)
-        errors = ErrorCounter(o)
-        o.Update()
-        self.assertEqual(errors.count, 0, errors.messages)
-        self.assertGreater(o.GetOutput().GetNumberOfPoints(), 0)
+        self.assert_voxelizes(data)
 
     def test_occupancy_long_sliver(self):
         # A zero-area triangle 1e6 voxels long: the area estimate said 0 voxels and

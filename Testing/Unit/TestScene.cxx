@@ -5,6 +5,7 @@
 #include "Radiosity.h"
 #include "Scene.h"
 #include "SceneLibrary.h"
+#include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -24,17 +25,7 @@ using sr::Vec3;
 
 constexpr double Pi = 3.14159265358979323846;
 
-// Two unit squares facing each other; the first emits.
-sr::SceneInput goodInput()
-{
-  sr::SceneInput in;
-  in.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0, 1, 1 },
-    { 1, 1, 1 }, { 1, 0, 1 } };
-  in.polygons = { { 0, 1, 2, 3 }, { 4, 5, 6, 7 } };
-  in.emission = { 1, 0 };
-  in.reflectance = { 0.5, 0.5 };
-  return in;
-}
+using srtest::goodInput;
 
 void expectRefused(const sr::SceneInput& in, const char* what)
 {

@@ -7,6 +7,7 @@
 #include "Scene.h"
 #include "Sampling.h"
 #include "SceneLibrary.h"
+#include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -14,22 +15,7 @@
 #include <limits>
 #include <string>
 
-namespace
-{
-
-// Two unit squares facing each other; the first emits.
-sr::SceneInput goodInput()
-{
-  sr::SceneInput in;
-  in.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0, 1, 1 },
-    { 1, 1, 1 }, { 1, 0, 1 } };
-  in.polygons = { { 0, 1, 2, 3 }, { 4, 5, 6, 7 } };
-  in.emission = { 1, 0 };
-  in.reflectance = { 0.5, 0.5 };
-  return in;
-}
-
-} // namespace
+using srtest::goodInput;
 
 // --- The solver's refusals ----------------------------------------------------------------
 TEST(Solver, RefusesBadOptionsAndDarkScenes)

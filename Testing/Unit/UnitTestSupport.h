@@ -26,6 +26,18 @@ inline sr::Scene buildScene(const sr::SceneInput& in)
   return scene;
 }
 
+/// Two unit squares facing each other; the first emits.
+inline sr::SceneInput goodInput()
+{
+  sr::SceneInput in;
+  in.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0, 1, 1 },
+    { 1, 1, 1 }, { 1, 0, 1 } };
+  in.polygons = { { 0, 1, 2, 3 }, { 4, 5, 6, 7 } };
+  in.emission = { 1, 0 };
+  in.reflectance = { 0.5, 0.5 };
+  return in;
+}
+
 /// A uniformly random point of the box `b`.
 inline sr::Vec3 randomPointIn(const sr::Box& b, std::mt19937& rng)
 {
