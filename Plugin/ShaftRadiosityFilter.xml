@@ -80,13 +80,16 @@
           <Entry value="1" text="All Objects" />
           <Entry value="2" text="Hierarchy" />
           <Entry value="3" text="Shaft" />
+          <Entry value="4" text="Embree" />
         </EnumerationDomain>
         <Documentation>
           How visibility between patches is found. None: no occlusion (every pair fully
           visible). All Objects: every shadow ray tests every triangle (the naive
           reference). Hierarchy: every shadow ray traverses the bounding-volume
           hierarchy from its root (the paper's baseline). Shaft (default): shaft culling
-          with candidate lists and a shadow cache.
+          with candidate lists and a shadow cache. Embree: the shadow rays are answered by
+          Intel Embree 3 (float32, packets of 16), for comparison; only where the plugin
+          was built with Embree, an error otherwise.
         </Documentation>
       </IntVectorProperty>
 

@@ -1,6 +1,7 @@
 # The engine: plain C++17, no VTK. Unit-tested with GoogleTest (Testing/Unit).
 add_library(ShaftRadiosityEngine STATIC
   Bvh.cxx
+  EmbreeVisibility.cxx
   CandidateList.cxx
   CandidateListReferences.cxx
   ContourIntegral.cxx
@@ -28,6 +29,17 @@ target_compile_options(ShaftRadiosityEngine PRIVATE $<$<CXX_COMPILER_ID:GNU,Clan
 set_target_properties(ShaftRadiosityEngine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(Threads REQUIRED)
 target_link_libraries(ShaftRadiosityEngine PUBLIC Threads::Threads)
+
+# VisibilityMode::Embree: Intel Embree 3 (Debian: libembree-dev, which ./run installs).
+# Optional: without it the mode is refused with a message and everything else works.
+find_package(embree 3 QUIET)
+if (embree_FOUND)
+  target_link_libraries(ShaftRadiosityEngine PRIVATE embree)
+  target_compile_definitions(ShaftRadiosityEngine PRIVATE SR_WITH_EMBREE)
+  message(STATUS "ShaftRadiosity: Embree ${embree_VERSION} found, VisibilityMode Embree built")
+else ()
+  message(STATUS "ShaftRadiosity: Embree 3 not found, VisibilityMode Embree not built")
+endif ()
 
 # The occupancy grid (OpenVDB) for vtkOccupancyGridFilter: a library of its own, so that
 # the engine and its unit tests never link OpenVDB, and OpenVDB is compiled in this one

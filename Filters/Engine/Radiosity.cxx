@@ -1,5 +1,6 @@
 #include "Radiosity.h"
 
+#include "EmbreeVisibility.h"
 #include "Executor.h"
 #include "OptionLimits.h"
 #include "Sampling.h"
@@ -42,6 +43,7 @@ const char* toString(VisibilityMode mode)
     case VisibilityMode::AllObjects: return "AllObjects";
     case VisibilityMode::Hierarchy: return "Hierarchy";
     case VisibilityMode::Shaft: return "Shaft";
+    case VisibilityMode::Embree: return "Embree";
   }
   return "?";
 }
@@ -87,6 +89,11 @@ std::string checkOptions(const RadiosityOptions& o)
   if (o.maxSubdivision < L::MaxSubdivisionMin || o.maxSubdivision > L::MaxSubdivisionMax)
   {
     return range("maxSubdivision", L::MaxSubdivisionMin, L::MaxSubdivisionMax);
+  }
+  if (o.visibility == VisibilityMode::Embree && !EmbreeVisibility::available())
+  {
+    return "VisibilityMode Embree: this build has no Embree (install Debian's "
+           "libembree-dev and rebuild)";
   }
   if (o.maxIterations < L::MaxIterationsMin)
   {
@@ -247,6 +254,11 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
   }
   options.formFactorCacheBytes = std::min(options.formFactorCacheBytes, budget - base);
   const Transport transport(scene, options);
+  if (!transport.error().empty())
+  {
+    result.error = transport.error();
+    return result;
+  }
   result.solverUsed = chooseSolver(scene, options);
   if (options.solver == SolverKind::Gathering && result.solverUsed != SolverKind::Gathering)
   {

@@ -19,6 +19,10 @@ enum class VisibilityMode
   AllObjects = 1, ///< every triangle tested per ray (the naive reference)
   Hierarchy = 2,  ///< traversal from the hierarchy's root per ray (the paper's baseline)
   Shaft = 3,      ///< shaft culling with candidate lists and shadow cache (default)
+  /// Shadow rays answered by Intel Embree 3 (float32, packets of 16; see
+  /// EmbreeVisibility.h). Exact pairs get their blockers from the shaft, as in Hierarchy
+  /// mode. Only where the build found Embree.
+  Embree = 4,
 };
 
 enum class SolverKind

@@ -72,6 +72,10 @@ Transport::Transport(const Scene& scene, const RadiosityOptions& options)
   , Rule(quadratureRule(options.receiverSamples))
 {
   Hierarchy.build(scene);
+  if (options.visibility == VisibilityMode::Embree)
+  {
+    Embree = std::make_shared<const EmbreeVisibility>(scene, 0);
+  }
   // A relative error t on every form factor moves a radiosity by up to t / (1 - rho):
   // in a closed white scene every row's error adds up in the same direction.
   PairTolerance = options.targetError * std::clamp(1.0 - scene.maxReflectance(), 1e-2, 1.0);
@@ -92,6 +96,12 @@ Transport::Transport(const Scene& scene, const RadiosityOptions& options)
       Cells[p] = emitterCells(scene, p, options.emitterSamples);
     }
   }
+}
+
+const std::string& Transport::error() const
+{
+  static const std::string none;
+  return Embree ? Embree->error() : none;
 }
 
 int Transport::integratedSide(int a, int b) const
@@ -127,8 +137,13 @@ bool Transport::backFacing(const Scene& scene, int a, int b)
 bool Transport::occluded(
   const Vec3& from, const Vec3& to, const Pair& pair, PairScratch& scratch) const
 {
-  const ShadowSegment s = makeShadowSegment(from, pair.from->normal, to, pair.to->normal,
-    TheScene.selfHitOffset(), pair.target, pair.integrated);
+  return occluded(makeShadowSegment(from, pair.from->normal, to, pair.to->normal,
+                    TheScene.selfHitOffset(), pair.target, pair.integrated),
+    scratch);
+}
+
+bool Transport::occluded(const ShadowSegment& s, PairScratch& scratch) const
+{
   if (scratch.cast)
   {
     scratch.cast->push_back(s);
@@ -137,6 +152,7 @@ bool Transport::occluded(
   {
     case VisibilityMode::AllObjects: return occludedByAllObjects(TheScene, s);
     case VisibilityMode::Hierarchy: return occludedByHierarchy(TheScene, Hierarchy, s);
+    case VisibilityMode::Embree: return Embree->occluded(s);
     default: return occludedByCandidates(TheScene, Hierarchy, scratch.list, s);
   }
 }
@@ -291,6 +307,10 @@ double Transport::sampledFactor(
   const Pair& pair, const Vec3& x, PairScratch& scratch, VisibilityStats& stats) const
 {
   // Each visible cell counts with its own exact factor: consistent as cells shrink.
+  if (Embree && !pair.unblocked && !scratch.cast)
+  {
+    return sampledFactorInPackets(pair, x, scratch, stats);
+  }
   const Vec3& n = pair.from->normal;
   const Patch& e = *pair.to;
   double f = 0;
@@ -301,6 +321,49 @@ double Transport::sampledFactor(
     {
       f += term;
     }
+  }
+  return f;
+}
+
+double Transport::sampledFactorInPackets(
+  const Pair& pair, const Vec3& x, PairScratch& scratch, VisibilityStats& stats) const
+{
+  // The same sum as sampledFactor, in the same order, with one receiver point's rays
+  // handed to Embree 16 at a time (its packets are about twice as fast as single rays).
+  constexpr int P = EmbreeVisibility::PacketSize;
+  const Vec3& n = pair.from->normal;
+  const Patch& e = *pair.to;
+  ShadowSegment segments[P];
+  double terms[P];
+  bool blocked[P];
+  int count = 0;
+  double f = 0;
+  auto flush = [&] {
+    Embree->occluded(segments, count, blocked);
+    for (int k = 0; k < count; ++k)
+    {
+      f += blocked[k] ? 0.0 : terms[k];
+    }
+    stats.raysCast += count;
+    count = 0;
+  };
+  for (const EmitterCell& cell : Cells[pair.target])
+  {
+    const double term = pointToTriangle(x, n, cell.a, cell.b, cell.c, e.normal);
+    if (term > 0)
+    {
+      segments[count] = makeShadowSegment(x, n, cell.centre, e.normal, TheScene.selfHitOffset(),
+        pair.target, pair.integrated);
+      terms[count++] = term;
+      if (count == P)
+      {
+        flush();
+      }
+    }
+  }
+  if (count > 0)
+  {
+    flush();
   }
   return f;
 }

@@ -10,12 +10,15 @@
 
 #include "Bvh.h"
 #include "CandidateList.h"
+#include "EmbreeVisibility.h"
 #include "ExactVisibility.h"
 #include "RadiosityTypes.h"
 #include "Sampling.h"
 #include "Scene.h"
 #include "ShadowRay.h"
 
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace sr
@@ -64,6 +67,9 @@ class Transport
 public:
   Transport(const Scene& scene, const RadiosityOptions& options);
 
+  /// Empty unless the transport cannot work (VisibilityMode::Embree without a scene).
+  const std::string& error() const;
+
   /// row[j] = F(j -> emitter) and error[j] its error estimate, for every patch j (0 for
   /// j == emitter). Receivers run in parallel; each writes only its own entries, so the
   /// row is the same on any thread count.
@@ -107,6 +113,9 @@ private:
   double ruleEstimate(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
     PairScratch& scratch, VisibilityStats& stats) const;
   bool occluded(const Vec3& from, const Vec3& to, const Pair& pair, PairScratch& scratch) const;
+  bool occluded(const ShadowSegment& s, PairScratch& scratch) const;
+  double sampledFactorInPackets(const Pair& pair, const Vec3& x, PairScratch& scratch,
+    VisibilityStats& stats) const;
   void prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;
   void dropTouchingBlockers(const Pair& pair, const Shaft& shaft, std::vector<int>& blockers) const;
   double pairFloor(const Pair& pair) const;
@@ -119,6 +128,7 @@ private:
   double PairTolerance = 1e-3;
   std::vector<std::vector<EmitterCell>> Cells;         ///< per patch (Sampled estimator)
   std::vector<std::vector<SamplePoint>> DiskSamples;   ///< per patch (Disk kernel)
+  std::shared_ptr<const EmbreeVisibility> Embree;      ///< VisibilityMode::Embree only
 };
 
 } // namespace sr

@@ -74,7 +74,8 @@ public:
     VISIBILITY_NONE = 0,        ///< no occlusion: every pair fully visible
     VISIBILITY_ALL_OBJECTS = 1, ///< every ray tests every triangle (naive reference)
     VISIBILITY_HIERARCHY = 2,   ///< every ray traverses the hierarchy from its root
-    VISIBILITY_SHAFT = 3        ///< shaft culling with candidate lists (default)
+    VISIBILITY_SHAFT = 3,       ///< shaft culling with candidate lists (default)
+    VISIBILITY_EMBREE = 4       ///< shadow rays by Intel Embree 3 (where the build has it)
   };
 
   /// Values match sr::SolverKind.
@@ -106,12 +107,15 @@ public:
   /**
    * How visibility between patches is determined. Default VISIBILITY_SHAFT.
    */
-  vtkSetClampMacro(VisibilityMode, int, VISIBILITY_NONE, VISIBILITY_SHAFT);
+  vtkSetClampMacro(VisibilityMode, int, VISIBILITY_NONE, VISIBILITY_EMBREE);
   vtkGetMacro(VisibilityMode, int);
   void SetVisibilityModeToNone() { this->SetVisibilityMode(VISIBILITY_NONE); }
   void SetVisibilityModeToAllObjects() { this->SetVisibilityMode(VISIBILITY_ALL_OBJECTS); }
   void SetVisibilityModeToHierarchy() { this->SetVisibilityMode(VISIBILITY_HIERARCHY); }
   void SetVisibilityModeToShaft() { this->SetVisibilityMode(VISIBILITY_SHAFT); }
+  /// Embree answers the shadow rays (float32; see README, "Against Embree"). A build
+  /// without Embree reports an error when the filter runs.
+  void SetVisibilityModeToEmbree() { this->SetVisibilityMode(VISIBILITY_EMBREE); }
   const char* GetVisibilityModeAsString();
   ///@}
 

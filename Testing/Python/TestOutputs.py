@@ -166,6 +166,27 @@ class TestOutputs(unittest.TestCase):
         f.Update()
         self.assertEqual(f.GetOutput().GetFieldData().GetArray("RaysCast").GetValue(0), 0)
 
+    def test_embree_mode(self):
+        # Embree answers the same rays in float32 (./run installs libembree-dev, so the
+        # plugin is built with it). A ray whose float32 answer flips can steer the adaptive
+        # integration elsewhere, so the ray counts agree closely, not exactly.
+        _, ref = cornell(3, ConvergenceTolerance=1e-3, VisibilityEstimator=1, VisibilityMode=2)
+        ref.Update()
+        _, f = cornell(3, ConvergenceTolerance=1e-3, VisibilityEstimator=1)
+        f.SetVisibilityModeToEmbree()
+        errors = ErrorCounter(f)
+        f.Update()
+        self.assertEqual(errors.count, 0, errors.messages)
+        self.assertEqual(f.GetVisibilityModeAsString(), "Embree")
+        rays = lambda g: g.GetOutput().GetFieldData().GetArray("RaysCast").GetValue(0)
+        self.assertGreater(rays(f), 0)
+        self.assertLess(abs(rays(f) - rays(ref)), 1e-3 * rays(ref))
+        a = ref.GetOutput().GetCellData().GetArray("Radiosity")
+        b = f.GetOutput().GetCellData().GetArray("Radiosity")
+        worst = max(abs(b.GetValue(i) - a.GetValue(i)) / max(a.GetValue(i), 1e-3)
+                    for i in range(a.GetNumberOfValues()))
+        self.assertLess(worst, 1e-4)
+
     def test_abort_gives_empty_outputs(self):
         _, f = cornell(3)
         def abort(caller, event):

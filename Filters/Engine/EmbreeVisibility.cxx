@@ -1,0 +1,227 @@
+#include "EmbreeVisibility.h"
+
+#include "Scene.h"
+#include "ShadowRay.h"
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#ifdef SR_WITH_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
+namespace sr
+{
+
+#ifdef SR_WITH_EMBREE
+
+namespace
+{
+
+// Each ray carries in RTCRay::id the index of its segment in the call's array; the
+// filter looks up the segment's two reference patches there. Embree hands the context
+// pointer back to the filter, so the context must come first.
+struct ExcludeContext
+{
+  RTCIntersectContext context;
+  const int* patchOfTriangle;
+  const ShadowSegment* segments;
+};
+
+void excludeReferencePatches(const RTCFilterFunctionNArguments* args)
+{
+  const ExcludeContext* c = reinterpret_cast<const ExcludeContext*>(args->context);
+  for (unsigned k = 0; k < args->N; ++k)
+  {
+    if (args->valid[k] != -1)
+    {
+      continue;
+    }
+    const ShadowSegment& s = c->segments[RTCRayN_id(args->ray, args->N, k)];
+    const int patch = c->patchOfTriangle[RTCHitN_primID(args->hit, args->N, k)];
+    if (patch == s.excludeA || patch == s.excludeB)
+    {
+      args->valid[k] = 0;
+    }
+  }
+}
+
+ExcludeContext makeContext(const int* patchOfTriangle, const ShadowSegment* segments)
+{
+  ExcludeContext c;
+  rtcInitIntersectContext(&c.context);
+  c.patchOfTriangle = patchOfTriangle;
+  c.segments = segments;
+  return c;
+}
+
+} // namespace
+
+struct EmbreeVisibility::Impl
+{
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<int> patchOfTriangle;
+  ~Impl()
+  {
+    if (scene)
+    {
+      rtcReleaseScene(scene);
+    }
+    if (device)
+    {
+      rtcReleaseDevice(device);
+    }
+  }
+};
+
+bool EmbreeVisibility::available()
+{
+  return true;
+}
+
+EmbreeVisibility::EmbreeVisibility(const Scene& scene, int threads)
+  : TheImpl(new Impl)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const std::string config = "threads=" + std::to_string(threads > 0 ? threads : 0);
+  TheImpl->device = rtcNewDevice(config.c_str());
+  if (!TheImpl->device)
+  {
+    Error = "Embree could not create a device (error " +
+      std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")";
+    return;
+  }
+  RTCScene es = rtcNewScene(TheImpl->device);
+  rtcSetSceneFlags(es, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(es, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry g = rtcNewGeometry(TheImpl->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
+  const std::size_t nt = scene.triangles().size();
+  float* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+    g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * nt));
+  unsigned* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+    g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
+  if (!v || !idx)
+  {
+    rtcReleaseGeometry(g);
+    rtcReleaseScene(es);
+    Error = "Embree could not allocate the scene's " + std::to_string(nt) + " triangles";
+    return;
+  }
+  TheImpl->patchOfTriangle.resize(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    TheImpl->patchOfTriangle[t] = scene.triangles()[t].patch;
+    for (int c = 0; c < 3; ++c)
+    {
+      const Vec3& p = scene.vertex(static_cast<int>(t), c);
+      v[9 * t + 3 * c + 0] = static_cast<float>(p.x);
+      v[9 * t + 3 * c + 1] = static_cast<float>(p.y);
+      v[9 * t + 3 * c + 2] = static_cast<float>(p.z);
+      idx[3 * t + c] = static_cast<unsigned>(3 * t + c);
+    }
+  }
+  rtcSetGeometryOccludedFilterFunction(g, excludeReferencePatches);
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(es, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(es);
+  if (rtcGetDeviceError(TheImpl->device) != RTC_ERROR_NONE)
+  {
+    rtcReleaseScene(es);
+    Error = "Embree could not build the scene";
+    return;
+  }
+  TheImpl->scene = es;
+  BuildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+EmbreeVisibility::~EmbreeVisibility() = default;
+
+bool EmbreeVisibility::occluded(const ShadowSegment& s) const
+{
+  ExcludeContext c = makeContext(TheImpl->patchOfTriangle.data(), &s);
+  RTCRay ray;
+  ray.org_x = static_cast<float>(s.origin.x);
+  ray.org_y = static_cast<float>(s.origin.y);
+  ray.org_z = static_cast<float>(s.origin.z);
+  ray.tnear = static_cast<float>(s.tMin);
+  ray.dir_x = static_cast<float>(s.dir.x);
+  ray.dir_y = static_cast<float>(s.dir.y);
+  ray.dir_z = static_cast<float>(s.dir.z);
+  ray.time = 0;
+  ray.tfar = static_cast<float>(s.tMax);
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+  rtcOccluded1(TheImpl->scene, &c.context, &ray);
+  return ray.tfar < 0; // Embree sets tfar to -inf on a hit
+}
+
+void EmbreeVisibility::occluded(const ShadowSegment* s, int count, bool* blocked) const
+{
+  ExcludeContext c = makeContext(TheImpl->patchOfTriangle.data(), s);
+  c.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT; // one receiver point's rays
+  alignas(64) int valid[PacketSize];
+  alignas(64) RTCRay16 rays;
+  for (int k = 0; k < PacketSize; ++k)
+  {
+    const bool live = k < count;
+    valid[k] = live ? -1 : 0;
+    const ShadowSegment& q = s[live ? k : 0];
+    rays.org_x[k] = static_cast<float>(q.origin.x);
+    rays.org_y[k] = static_cast<float>(q.origin.y);
+    rays.org_z[k] = static_cast<float>(q.origin.z);
+    rays.tnear[k] = static_cast<float>(q.tMin);
+    rays.dir_x[k] = static_cast<float>(q.dir.x);
+    rays.dir_y[k] = static_cast<float>(q.dir.y);
+    rays.dir_z[k] = static_cast<float>(q.dir.z);
+    rays.time[k] = 0;
+    rays.tfar[k] = static_cast<float>(q.tMax);
+    rays.mask[k] = 0xFFFFFFFFu;
+    rays.id[k] = static_cast<unsigned>(live ? k : 0);
+    rays.flags[k] = 0;
+  }
+  rtcOccluded16(valid, TheImpl->scene, &c.context, &rays);
+  for (int k = 0; k < count; ++k)
+  {
+    blocked[k] = rays.tfar[k] < 0;
+  }
+}
+
+#else // no Embree in this build
+
+struct EmbreeVisibility::Impl
+{
+};
+
+bool EmbreeVisibility::available()
+{
+  return false;
+}
+
+EmbreeVisibility::EmbreeVisibility(const Scene&, int)
+  : Error("this build has no Embree (install Debian's libembree-dev and rebuild)")
+{
+}
+
+EmbreeVisibility::~EmbreeVisibility() = default;
+
+bool EmbreeVisibility::occluded(const ShadowSegment&) const
+{
+  return false;
+}
+
+void EmbreeVisibility::occluded(const ShadowSegment*, int count, bool* blocked) const
+{
+  for (int k = 0; k < count; ++k)
+  {
+    blocked[k] = false;
+  }
+}
+
+#endif
+
+} // namespace sr
