@@ -2,6 +2,7 @@
 add_library(ShaftRadiosityEngine STATIC
   Bvh.cxx
   EmbreeVisibility.cxx
+  CandidateHierarchy.cxx
   CandidateList.cxx
   CandidateListReferences.cxx
   ContourIntegral.cxx
@@ -9,7 +10,6 @@ add_library(ShaftRadiosityEngine STATIC
   Executor.cxx
   FormFactor.cxx
   Radiosity.cxx
-  RayBox.cxx
   RayTriangle.cxx
   Sampling.cxx
   Scene.cxx

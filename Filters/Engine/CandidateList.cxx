@@ -54,14 +54,15 @@ struct WalkEntry
 
 } // namespace
 
-void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
+int buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
   int excludeB, CandidateList& out, std::vector<VisitedItem>* visited)
 {
   out.clear();
   if (bvh.nodes().empty())
   {
-    return;
+    return 0;
   }
+  int classified = 0;
   const std::vector<BvhNode>& nodes = bvh.nodes();
   auto keepObject = [&](int tri, int depth) {
     const bool reference = isReference(scene, tri, excludeA, excludeB);
@@ -85,6 +86,7 @@ void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, 
     const WalkEntry entry = stack[--top];
     const BvhNode& node = nodes[entry.node];
     const Overlap overlap = classifyBox(shaft, node.box);
+    ++classified;
     if (visited)
     {
       visited->push_back({ { Candidate::Node, entry.node, node.box }, overlap, false, entry.depth });
@@ -113,6 +115,7 @@ void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, 
       keepObject(bvh.triangleOrder()[k], entry.depth + 1);
     }
   }
+  return classified;
 }
 
 } // namespace sr

@@ -47,7 +47,8 @@ struct VisitedItem
 /// reference items see each other fully and no ray need be cast.
 /// Nodes whose box encloses a reference box are always opened: every ray would enter them.
 /// When `visited` is given, every item the walk classified is appended to it.
-void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
+/// Returns the number of hierarchy nodes the walk classified (its cost, for statistics).
+int buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
   int excludeB, CandidateList& out, std::vector<VisitedItem>* visited = nullptr);
 
 /// The patches that make up the two reference items when an item is more than one patch

@@ -27,6 +27,7 @@ void VisibilityStats::add(const VisibilityStats& o)
   shaftsBuilt += o.shaftsBuilt;
   shaftsEmpty += o.shaftsEmpty;
   candidates += o.candidates;
+  walkNodes += o.walkNodes;
   pointEvaluations += o.pointEvaluations;
   contourPairs += o.contourPairs;
   sampledPairs += o.sampledPairs;

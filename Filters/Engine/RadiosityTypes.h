@@ -62,6 +62,10 @@ struct RadiosityOptions
   /// its estimated error is below this times (1 - max reflectance) of its value.
   double targetError = 1e-3;
   int maxSubdivision = 3;  ///< depth limit of that subdivision (4^depth triangles)
+  /// Shaft mode: candidate lists at least this long get a hierarchy of their own before
+  /// rays are cast through them (CandidateHierarchy.h). The break-even measured by
+  /// ShaftRadiosityScalingBench; engine only (benchmarks set it to compare).
+  int candidateTreeMin = 16;
   /// Closed scenes only: scale the stored matrix (symmetrically, so reciprocity stays)
   /// until every row sums to 1. Off by default; ignored by progressive refinement.
   bool closureCorrection = false;
@@ -91,6 +95,7 @@ struct VisibilityStats
   std::int64_t shaftsBuilt = 0;       ///< emitter-to-receiver-patch shafts formed
   std::int64_t shaftsEmpty = 0;       ///< of those, no candidates: visible without rays
   std::int64_t candidates = 0;        ///< summed over shafts built
+  std::int64_t walkNodes = 0;         ///< hierarchy nodes classified, summed over shafts built
   std::int64_t contourPairs = 0;      ///< unblocked pairs done by the contour integral
   std::int64_t pointEvaluations = 0;  ///< receiver points integrated (blocked pairs)
   std::int64_t sampledPairs = 0;      ///< Exact estimator: pairs with too many blockers, sampled

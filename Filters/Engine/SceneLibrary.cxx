@@ -180,4 +180,64 @@ SceneInput clutteredFurnace(
   return s;
 }
 
+SceneInput scalingRoom(int boxes, int n, unsigned seed)
+{
+  n = std::max(1, n);
+  SceneInput s;
+  const double black = 0, wall = 0.6, light = 20, boxR = 0.5;
+  appendBoxFaces(s, { 0, 0, 0 }, { 1, 1, 1 }, n, true, &black, &wall);
+  appendFacing(s, { 0.4, 0.4, 0.995 }, { 0.6, 0.4, 0.995 }, { 0.6, 0.6, 0.995 }, { 0.4, 0.6, 0.995 },
+    { 0.5, 0.5, 0 }, 2, 2, &light, &wall);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(0.02, 0.9), size(0.02, 0.08);
+  for (int b = 0; b < boxes; ++b)
+  {
+    const Vec3 corner(pos(rng), pos(rng), pos(rng));
+    appendBox(s, corner, corner + Vec3(size(rng), size(rng), size(rng)), &black, &boxR);
+  }
+  return s;
+}
+
+SceneInput openGround(int objects, int n, unsigned seed)
+{
+  n = std::max(1, n);
+  SceneInput s;
+  const double black = 0, ground = 0.5, light = 5, objectR = 0.7;
+  appendFacing(s, { 0, 0, 0 }, { 10, 0, 0 }, { 10, 10, 0 }, { 0, 10, 0 }, { 5, 5, 1 }, n, n, &black, &ground);
+  appendFacing(s, { 2, 2, 8 }, { 8, 2, 8 }, { 8, 8, 8 }, { 2, 8, 8 }, { 5, 5, 0 }, 4, 4, &light, &objectR);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(1, 8), size(0.3, 1.0), height(0.5, 2.5);
+  for (int k = 0; k < objects; ++k)
+  {
+    const Vec3 corner(pos(rng), pos(rng), 0);
+    const double w = size(rng), d = size(rng);
+    appendBoxFaces(s, corner, corner + Vec3(w, d, height(rng)), 2, false, &black, &objectR);
+  }
+  return s;
+}
+
+SceneInput partitionedRoom(int partitions, int n)
+{
+  n = std::max(1, n);
+  partitions = std::max(0, partitions);
+  SceneInput s;
+  const double black = 0, wall = 0.6, light = 20;
+  appendBoxFaces(s, { 0, 0, 0 }, { 1, 1, 1 }, n, true, &black, &wall);
+  const double bay = 1.0 / (partitions + 1);
+  appendFacing(s, { 0.3 * bay, 0.4, 0.995 }, { 0.7 * bay, 0.4, 0.995 }, { 0.7 * bay, 0.6, 0.995 },
+    { 0.3 * bay, 0.6, 0.995 }, { 0.5 * bay, 0.5, 0 }, 2, 2, &light, &wall);
+  // Each partition: a slab 0.01 thick across the room, from the floor to the ceiling,
+  // built as four boxes around a door 0.2 wide and 0.3 high; its faces meshed like walls.
+  const int m = std::max(1, n / 2);
+  for (int k = 1; k <= partitions; ++k)
+  {
+    const double x = k * bay;
+    const double x0 = x - 0.005, x1 = x + 0.005;
+    appendBoxFaces(s, { x0, 0.001, 0.3 }, { x1, 0.999, 0.999 }, m, false, &black, &wall);
+    appendBoxFaces(s, { x0, 0.001, 0.001 }, { x1, 0.4, 0.3 }, std::max(1, m / 2), false, &black, &wall);
+    appendBoxFaces(s, { x0, 0.6, 0.001 }, { x1, 0.999, 0.3 }, std::max(1, m / 2), false, &black, &wall);
+  }
+  return s;
+}
+
 } // namespace sr

@@ -25,6 +25,22 @@ SceneInput clutteredRoom(int boxes = 200, int subdivisions = 8, unsigned seed = 
 SceneInput clutteredFurnace(double reflectance, double floorGap = 0.01, int boxes = 10,
   int subdivisions = 6, unsigned seed = 7);
 
+/// Issue 7's scaling room: a unit cube room, `subdivisions` x `subdivisions` quads per wall
+/// facing in, a 2 x 2-quad ceiling light, and `boxes` boxes of 0.02 to 0.08 at random
+/// (from `seed`; they may overlap). 200 / 1000 / 5000 boxes give 2 068 / 6 868 / 30 868
+/// patches.
+SceneInput scalingRoom(int boxes, int subdivisions = 12, unsigned seed = 1);
+
+/// An open scene: a ground plane of n x n quads, a large sky-side light above it facing
+/// down, and `objects` boxes standing on the ground (most shafts between ground patches
+/// and the light are empty).
+SceneInput openGround(int objects = 6, int n = 24, unsigned seed = 3);
+
+/// Large planar occluders: a unit room (n x n quads per wall, a ceiling light over the
+/// first bay) cut into bays by `partitions` thin walls across x, each with a small door
+/// at the floor. Most shafts between two bays are blocked whole by a partition.
+SceneInput partitionedRoom(int partitions = 3, int n = 12);
+
 /// Appends an axis-aligned box's six outward-facing quads (no points shared with others).
 void appendBox(SceneInput& scene, const Vec3& lo, const Vec3& hi, const double* emission,
   const double* reflectance);

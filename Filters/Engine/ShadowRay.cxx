@@ -3,6 +3,7 @@
 #include "ShadowRay.h"
 
 #include "Bvh.h"
+#include "CandidateHierarchy.h"
 #include "RayBox.h"
 #include "RayTriangle.h"
 #include "Scene.h"
@@ -163,6 +164,66 @@ bool occludedByCandidates(
     {
       std::swap(list[0], list[k]); // shadow cache: the last blocker is tested first
       return true;
+    }
+  }
+  return false;
+}
+
+namespace
+{
+
+bool hitsCandidate(
+  const Scene& scene, const Bvh& bvh, const PreparedRay& r, const Candidate& c)
+{
+  if (!intersectBox(r.segment.origin, r.invDir, c.box, r.segment.tMin, r.segment.tMax))
+  {
+    return false;
+  }
+  return c.kind == Candidate::Object ? hitsTriangle(scene, r, c.index)
+                                     : hitsSubtree(scene, bvh, r, c.index);
+}
+
+} // namespace
+
+bool occludedByCandidateHierarchy(const Scene& scene, const Bvh& bvh, const CandidateList& list,
+  CandidateHierarchy& hierarchy, const ShadowSegment& s)
+{
+  if (!(s.tMin < s.tMax) || list.empty())
+  {
+    return false;
+  }
+  const PreparedRay r(s);
+  // Shadow cache: neighbouring rays of a shaft are mostly blocked by the same item.
+  if (hierarchy.cached >= 0 && hitsCandidate(scene, bvh, r, list[hierarchy.cached]))
+  {
+    return true;
+  }
+  const std::vector<BvhNode>& nodes = hierarchy.tree.nodes();
+  const std::vector<int>& order = hierarchy.tree.triangleOrder();
+  int stack[128];
+  int top = 0;
+  stack[top++] = Bvh::root;
+  while (top > 0)
+  {
+    const BvhNode& node = nodes[stack[--top]];
+    if (!intersectBox(s.origin, r.invDir, node.box, s.tMin, s.tMax))
+    {
+      continue;
+    }
+    if (!node.isLeaf())
+    {
+      stack[top++] = node.first + 1;
+      stack[top++] = node.first;
+      continue;
+    }
+    for (int k = node.first; k < node.first + node.count; ++k)
+    {
+      const int item = order[k];
+      if (item != hierarchy.cached && hitsCandidate(scene, bvh, r, list[item]))
+      {
+        hierarchy.cached = item;
+        return true;
+      }
     }
   }
   return false;

@@ -11,6 +11,7 @@ namespace sr
 
 class Bvh;
 class Scene;
+struct CandidateHierarchy;
 
 /// A shadow ray: the open segment origin + t * dir for t in (tMin, tMax). The reference
 /// patches' own triangles are never tested (a planar patch cannot shadow itself).
@@ -48,5 +49,11 @@ bool occludedByHierarchy(const Scene& scene, const Bvh& bvh, const ShadowSegment
 /// shadow cache (Haines & Greenberg 1986), so the next ray of the shaft tests it first.
 bool occludedByCandidates(
   const Scene& scene, const Bvh& bvh, CandidateList& list, const ShadowSegment& s);
+
+/// Part 3 through a hierarchy over the candidate list (CandidateHierarchy.h): the cached
+/// blocker first, then an any-hit walk of the small tree, closed nodes descending into
+/// the scene's hierarchy. The same answer as occludedByCandidates, bit for bit.
+bool occludedByCandidateHierarchy(const Scene& scene, const Bvh& bvh, const CandidateList& list,
+  CandidateHierarchy& hierarchy, const ShadowSegment& s);
 
 } // namespace sr

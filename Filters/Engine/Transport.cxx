@@ -153,13 +153,17 @@ bool Transport::occluded(const ShadowSegment& s, PairScratch& scratch) const
     case VisibilityMode::AllObjects: return occludedByAllObjects(TheScene, s);
     case VisibilityMode::Hierarchy: return occludedByHierarchy(TheScene, Hierarchy, s);
     case VisibilityMode::Embree: return Embree->occluded(s);
-    default: return occludedByCandidates(TheScene, Hierarchy, scratch.list, s);
+    default:
+      return scratch.listTree.built
+        ? occludedByCandidateHierarchy(TheScene, Hierarchy, scratch.list, scratch.listTree, s)
+        : occludedByCandidates(TheScene, Hierarchy, scratch.list, s);
   }
 }
 
 void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const
 {
   scratch.list.clear();
+  scratch.listTree.built = false;
   scratch.blockers.clear();
   const bool exact = Options.kernel == FormFactorKernel::PointToPolygon &&
     Options.estimator == VisibilityEstimator::Exact;
@@ -190,7 +194,8 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
   // The shaft always runs from the target (emitter side) to the integrated side, so a
   // pair gets the same list whichever direction asked for it.
   const Shaft shaft = formPatchShaft(*pair.to, *pair.from, TheScene.selfHitOffset());
-  buildCandidateList(shaft, Hierarchy, TheScene, pair.target, pair.integrated, scratch.list);
+  stats.walkNodes +=
+    buildCandidateList(shaft, Hierarchy, TheScene, pair.target, pair.integrated, scratch.list);
   ++stats.shaftsBuilt;
   stats.candidates += static_cast<std::int64_t>(scratch.list.size());
   if (scratch.list.empty())
@@ -220,6 +225,12 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     // diagonal shafts fell to 4 rays a point and lost their light (2e-3 of a row).
     gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
     pair.sampled = scratch.polygons.size() > MaxExactBlockers;
+  }
+  const bool castsRays = !exact || pair.sampled;
+  if (castsRays && Options.visibility == VisibilityMode::Shaft &&
+    static_cast<int>(scratch.list.size()) >= Options.candidateTreeMin)
+  {
+    buildCandidateHierarchy(scratch.list, scratch.listTree);
   }
 }
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "Bvh.h"
+#include "CandidateHierarchy.h"
 #include "CandidateList.h"
 #include "EmbreeVisibility.h"
 #include "ExactVisibility.h"
@@ -50,6 +51,7 @@ struct QuadratureElement
 struct PairScratch
 {
   CandidateList list;
+  CandidateHierarchy listTree;    ///< over `list` when it is long and rays will be cast
   std::vector<int> blockers;      ///< triangle ids
   BlockerPolygons polygons;        ///< the same, whole convex patches merged
   std::vector<int> sorted;
@@ -121,6 +123,7 @@ private:
   double pairFloor(const Pair& pair) const;
 
   static constexpr int MaxExactBlockers = 48; ///< blocker polygons
+
   const Scene& TheScene;
   RadiosityOptions Options;
   Bvh Hierarchy;

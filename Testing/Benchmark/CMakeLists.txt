@@ -31,3 +31,11 @@ target_link_libraries(ShaftRadiosityDefaultSolveBench PRIVATE ShaftRadiosityEngi
 set_target_properties(ShaftRadiosityDefaultSolveBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 add_test(NAME Bench.DefaultSolve COMMAND ShaftRadiosityDefaultSolveBench --quick)
 set_tests_properties(Bench.DefaultSolve PROPERTIES LABELS bench)
+
+# Visibility modes against scene size (issue 7): rooms of 200 to 5000 boxes, an open
+# scene and large occluders, emitter rows in every mode; `./run bench-scaling` (CSV + plot).
+add_executable(ShaftRadiosityScalingBench ScalingBench.cxx)
+target_link_libraries(ShaftRadiosityScalingBench PRIVATE ShaftRadiosityEngine)
+set_target_properties(ShaftRadiosityScalingBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+add_test(NAME Bench.Scaling COMMAND ShaftRadiosityScalingBench --quick)
+set_tests_properties(Bench.Scaling PROPERTIES LABELS bench)

@@ -3,6 +3,7 @@
 // list (Haines & Wallace 1991, part 3). Checked ray by ray on cluttered scenes and random
 // triangle soups, then through the whole solver.
 #include "Bvh.h"
+#include "CandidateHierarchy.h"
 #include "CandidateList.h"
 #include "Executor.h"
 #include "Radiosity.h"
@@ -109,12 +110,20 @@ void expectAgree(const sr::Scene& scene, const sr::Bvh& bvh, sr::CandidateList& 
   const bool all = sr::occludedByAllObjects(scene, s);
   const bool hier = sr::occludedByHierarchy(scene, bvh, s);
   const bool cand = sr::occludedByCandidates(scene, bvh, list, s);
+  // The candidate hierarchy (long lists in Transport), over the list as it now stands,
+  // asked twice so that the second answer goes through its shadow cache.
+  sr::CandidateHierarchy tree;
+  sr::buildCandidateHierarchy(list, tree);
+  const bool treeFirst = sr::occludedByCandidateHierarchy(scene, bvh, list, tree, s);
+  const bool treeCached = sr::occludedByCandidateHierarchy(scene, bvh, list, tree, s);
   ++tally.rays;
   tally.occluded += all ? 1 : 0;
   ASSERT_EQ(all, hier) << what << ": hierarchy disagrees with every-object test, origin ("
                        << s.origin.x << ", " << s.origin.y << ", " << s.origin.z << ")";
   ASSERT_EQ(all, cand) << what << ": candidate list disagrees with every-object test, origin ("
                        << s.origin.x << ", " << s.origin.y << ", " << s.origin.z << ")";
+  ASSERT_EQ(all, treeFirst) << what << ": candidate hierarchy disagrees with every-object test";
+  ASSERT_EQ(all, treeCached) << what << ": candidate hierarchy (cached) disagrees";
 }
 
 // Segments between random points, between points on patches facing each other, and aimed
