@@ -1,5 +1,7 @@
 #include "CandidateHierarchy.h"
 
+#include <algorithm>
+#include <iterator>
 #include <vector>
 
 namespace sr
@@ -15,7 +17,7 @@ void buildCandidateHierarchy(const CandidateList& list, CandidateHierarchy& out)
   }
   // Leaves of up to 4: a box test per candidate is cheap next to a level of the tree.
   out.tree.build(std::move(boxes), 4);
-  out.cached = -1;
+  std::fill(std::begin(out.cached), std::end(out.cached), -1);
   out.built = true;
 }
 

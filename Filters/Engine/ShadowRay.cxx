@@ -8,6 +8,7 @@
 #include "RayTriangle.h"
 #include "Scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -193,10 +194,16 @@ bool occludedByCandidateHierarchy(const Scene& scene, const Bvh& bvh, const Cand
     return false;
   }
   const PreparedRay r(s);
-  // Shadow cache: neighbouring rays of a shaft are mostly blocked by the same item.
-  if (hierarchy.cached >= 0 && hitsCandidate(scene, bvh, r, list[hierarchy.cached]))
+  // Shadow cache: neighbouring rays of a shaft are mostly blocked by the same few items.
+  int* cache = hierarchy.cached;
+  constexpr int C = CandidateHierarchy::CacheSize;
+  for (int c = 0; c < C && cache[c] >= 0; ++c)
   {
-    return true;
+    if (hitsCandidate(scene, bvh, r, list[cache[c]]))
+    {
+      std::rotate(cache, cache + c, cache + c + 1); // most recent first
+      return true;
+    }
   }
   const std::vector<BvhNode>& nodes = hierarchy.tree.nodes();
   const std::vector<int>& order = hierarchy.tree.triangleOrder();
@@ -219,9 +226,10 @@ bool occludedByCandidateHierarchy(const Scene& scene, const Bvh& bvh, const Cand
     for (int k = node.first; k < node.first + node.count; ++k)
     {
       const int item = order[k];
-      if (item != hierarchy.cached && hitsCandidate(scene, bvh, r, list[item]))
+      if (std::find(cache, cache + C, item) == cache + C && hitsCandidate(scene, bvh, r, list[item]))
       {
-        hierarchy.cached = item;
+        std::copy_backward(cache, cache + C - 1, cache + C); // evict the oldest
+        cache[0] = item;
         return true;
       }
     }

@@ -154,10 +154,23 @@ bool Transport::occluded(const ShadowSegment& s, PairScratch& scratch) const
     case VisibilityMode::Hierarchy: return occludedByHierarchy(TheScene, Hierarchy, s);
     case VisibilityMode::Embree: return Embree->occluded(s);
     default:
-      return scratch.listTree.built
-        ? occludedByCandidateHierarchy(TheScene, Hierarchy, scratch.list, scratch.listTree, s)
-        : occludedByCandidates(TheScene, Hierarchy, scratch.list, s);
+      return occludedThroughShaft(s, scratch);
   }
+}
+
+bool Transport::occludedThroughShaft(const ShadowSegment& s, PairScratch& scratch) const
+{
+  // A long list that keeps serving rays gets a hierarchy of its own (the break-even in
+  // CandidateHierarchy.h); until then, and for short lists, the flat list in order.
+  CandidateHierarchy& tree = scratch.listTree;
+  if (!tree.built && static_cast<int>(scratch.list.size()) >= Options.candidateTreeMin &&
+    ++tree.raysThroughList > CandidateTreeMinRays)
+  {
+    buildCandidateHierarchy(scratch.list, tree);
+  }
+  return tree.built
+    ? occludedByCandidateHierarchy(TheScene, Hierarchy, scratch.list, tree, s)
+    : occludedByCandidates(TheScene, Hierarchy, scratch.list, s);
 }
 
 void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const
@@ -226,12 +239,7 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
     pair.sampled = scratch.polygons.size() > MaxExactBlockers;
   }
-  const bool castsRays = !exact || pair.sampled;
-  if (castsRays && Options.visibility == VisibilityMode::Shaft &&
-    static_cast<int>(scratch.list.size()) >= Options.candidateTreeMin)
-  {
-    buildCandidateHierarchy(scratch.list, scratch.listTree);
-  }
+  scratch.listTree.raysThroughList = 0;
 }
 
 void Transport::dropTouchingBlockers(

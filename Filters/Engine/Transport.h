@@ -116,6 +116,7 @@ private:
     PairScratch& scratch, VisibilityStats& stats) const;
   bool occluded(const Vec3& from, const Vec3& to, const Pair& pair, PairScratch& scratch) const;
   bool occluded(const ShadowSegment& s, PairScratch& scratch) const;
+  bool occludedThroughShaft(const ShadowSegment& s, PairScratch& scratch) const;
   double sampledFactorInPackets(const Pair& pair, const Vec3& x, PairScratch& scratch,
     VisibilityStats& stats) const;
   void prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;

@@ -191,7 +191,8 @@ void table(const char* name, const sr::Scene& scene, const std::vector<int>& row
 // The rows' shadow segments, pair by pair, as the solver casts them (Transport::
 // shadowSegments, Sampled estimator), each pair answered by every method in turn. Only
 // the visibility is timed: Shaft's time includes forming the pair's shaft, its candidate
-// list and (from 16 candidates) its candidate hierarchy; Embree's, the float conversion.
+// list and (from 16 candidates and 256 rays) its candidate hierarchy; Embree's, the float
+// conversion.
 
 enum Method
 {
@@ -244,18 +245,20 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
     start = Clock::now();
     const sr::Shaft shaft = sr::formPatchShaft(scene.patches()[a], scene.patches()[b], scene.selfHitOffset());
     const int walked = sr::buildCandidateList(shaft, bvh, scene, a, b, list);
-    const bool useTree = m == MShaft && list.size() >= 16;
-    if (useTree)
-    {
-      sr::buildCandidateHierarchy(list, tree);
-    }
+    // As Transport::occludedThroughShaft: the tree once a long list has served enough rays.
+    const bool mayTree = m == MShaft && list.size() >= 16;
+    tree.built = false;
     std::int64_t off = 0;
     if (!list.empty())
     {
       for (std::size_t k = 0; k < n; ++k)
       {
-        const bool hit = useTree ? sr::occludedByCandidateHierarchy(scene, bvh, list, tree, segs[k])
-                                 : sr::occludedByCandidates(scene, bvh, list, segs[k]);
+        if (mayTree && !tree.built && static_cast<int>(k) >= sr::CandidateTreeMinRays)
+        {
+          sr::buildCandidateHierarchy(list, tree);
+        }
+        const bool hit = tree.built ? sr::occludedByCandidateHierarchy(scene, bvh, list, tree, segs[k])
+                                    : sr::occludedByCandidates(scene, bvh, list, segs[k]);
         off += hit != (truth[k] != 0) ? 1 : 0;
       }
       t.rays[m] += static_cast<std::int64_t>(n);
@@ -341,6 +344,10 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
       {
         continue;
       }
+      // One untimed pass first, so that every method finds the pair's data in cache (else
+      // whichever runs second after another shaft method would find its walk warm).
+      ReplayTotals warmUp;
+      replayPair(scene, bvh, embree.get(), segs, list, tree, truth, warmUp);
       for (ReplayTotals& t : runs) // interleaved: every repeat of every method on this pair
       {
         replayPair(scene, bvh, embree.get(), segs, list, tree, truth, t);
