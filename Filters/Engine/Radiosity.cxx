@@ -26,6 +26,7 @@ void VisibilityStats::add(const VisibilityStats& o)
   backFacingPairs += o.backFacingPairs;
   shaftsBuilt += o.shaftsBuilt;
   shaftsEmpty += o.shaftsEmpty;
+  shaftsOnlyTouched += o.shaftsOnlyTouched;
   candidates += o.candidates;
   walkNodes += o.walkNodes;
   pointEvaluations += o.pointEvaluations;

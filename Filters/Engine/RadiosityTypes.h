@@ -94,6 +94,9 @@ struct VisibilityStats
   std::int64_t backFacingPairs = 0;   ///< skipped: one faces away from the other
   std::int64_t shaftsBuilt = 0;       ///< emitter-to-receiver-patch shafts formed
   std::int64_t shaftsEmpty = 0;       ///< of those, no candidates: visible without rays
+  /// Of those, candidates that only touch the shaft's hull (neighbours on adjacent walls,
+  /// proven unable to block, Transport::dropTouchingBlockers): visible without rays too.
+  std::int64_t shaftsOnlyTouched = 0;
   std::int64_t candidates = 0;        ///< summed over shafts built
   std::int64_t walkNodes = 0;         ///< hierarchy nodes classified, summed over shafts built
   std::int64_t contourPairs = 0;      ///< unblocked pairs done by the contour integral

@@ -217,21 +217,29 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     pair.unblocked = true;
     return;
   }
+  for (const Candidate& c : scratch.list)
+  {
+    if (c.kind == Candidate::Object)
+    {
+      scratch.blockers.push_back(c.index);
+    }
+    else
+    {
+      appendTriangles(Hierarchy, c.index, scratch.blockers);
+    }
+  }
+  dropTouchingBlockers(pair, shaft, scratch.blockers);
+  pair.unblocked = scratch.blockers.empty();
+  if (pair.unblocked)
+  {
+    // Only neighbours touching the shaft's hull: no ray can be blocked, in any mode (a
+    // convex enclosure casts none). The rays' answers would all be "visible" anyway, so
+    // the radiosity stays bit for bit that of the other modes.
+    ++stats.shaftsOnlyTouched;
+    return;
+  }
   if (exact)
   {
-    for (const Candidate& c : scratch.list)
-    {
-      if (c.kind == Candidate::Object)
-      {
-        scratch.blockers.push_back(c.index);
-      }
-      else
-      {
-        appendTriangles(Hierarchy, c.index, scratch.blockers);
-      }
-    }
-    dropTouchingBlockers(pair, shaft, scratch.blockers);
-    pair.unblocked = scratch.blockers.empty();
     // Cutting many small blockers out of the emitter splits it into many fragments (a
     // finely meshed box): past a few dozen polygons, rays to emitter cells are cheaper.
     // Counted in polygons, whole patches merged: counted in triangles, a furnace's long

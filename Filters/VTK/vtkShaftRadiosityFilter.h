@@ -32,7 +32,8 @@
  * - field data ErrorEstimate (worst relative patch error estimated), PowerErrorEstimate
  *   (the same, area-weighted over the scene), ClosureError
  *   (worst excess of a row sum over 1), ErrorEstimateIsUniformBound, SolverUsed,
- *   RaysCast, ShaftsBuilt, ShaftsEmpty, MeanCandidates, BackFacingPairs, ContourPairs,
+ *   RaysCast, ShaftsBuilt, ShaftsEmpty, ShaftsOnlyTouched (shafts whose candidates only
+ *   touch them: no ray cast), MeanCandidates, BackFacingPairs, ContourPairs,
  *   PointEvaluations, PairsAtDepthLimit, Iterations, Residual (unshot power / emitted
  *   power where the solve stopped), ErrorBound (bound on the power still missing from
  *   the answer relative to the emitted power, Residual / (1 - max reflectance): the
