@@ -258,6 +258,42 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <StringVectorProperty name="FormFactorFileName"
+                            label="Form Factor File Name"
+                            command="SetFormFactorFileName"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <FileListDomain name="files" />
+        <Hints>
+          <FileChooser extensions="mtx txt vf" file_description="View factors (Matrix Market .mtx or View3D text)" />
+          <AcceptAnyFile />
+        </Hints>
+        <Documentation>
+          Writes the view-factor matrix among patches F(i -> j), with each patch's area
+          and emissivity (1 - reflectance), for thermal tools; empty = no export. ".mtx":
+          sparse Matrix Market (patch cell ids in its comment header); anything else:
+          View3D's text output format. Written through a temporary file renamed on
+          success, so a failure never leaves a partial file.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="FormFactorFormat"
+                         label="Form Factor Format"
+                         command="SetFormFactorFormat"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic (.mtx: Matrix Market, else View3D)" />
+          <Entry value="1" text="View3D text" />
+          <Entry value="2" text="Matrix Market" />
+        </EnumerationDomain>
+        <Documentation>
+          Format of the form-factor file; Automatic chooses by the file's extension.
+        </Documentation>
+      </IntVectorProperty>
+
       <Hints>
         <ShowInMenu category="Radiosity" />
         <View type="SpreadSheetView" port="1" />

@@ -7,6 +7,7 @@ add_library(ShaftRadiosityEngine STATIC
   ExactVisibility.cxx
   Executor.cxx
   FormFactor.cxx
+  FormFactorExport.cxx
   Radiosity.cxx
   RayBox.cxx
   RayTriangle.cxx
@@ -26,6 +27,9 @@ target_compile_features(ShaftRadiosityEngine PUBLIC cxx_std_17)
 # triangle test relies on for shared edges.
 target_compile_options(ShaftRadiosityEngine PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 set_target_properties(ShaftRadiosityEngine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The exported form-factor files name the version that wrote them.
+set_source_files_properties(FormFactorExport.cxx PROPERTIES
+  COMPILE_DEFINITIONS "SHAFTRADIOSITY_VERSION=\"${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}\"")
 find_package(Threads REQUIRED)
 target_link_libraries(ShaftRadiosityEngine PUBLIC Threads::Threads)
 

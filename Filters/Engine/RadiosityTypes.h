@@ -69,6 +69,11 @@ struct RadiosityOptions
   /// physical memory). The stored matrix and the row cache get what the per-patch state
   /// (solveBaseBytes) leaves; a scene whose per-patch state alone exceeds it is refused.
   std::size_t memoryBudgetBytes = 0;
+  /// Keep the matrix A_i F_ij the solve used in RadiosityResult::areaFormFactors (for
+  /// exporting it, FormFactorExport.h). Gathering hands over its stored matrix;
+  /// progressive refinement fills the rows it did not shoot with the same
+  /// Transport::formFactorsTo its shots use. Costs n^2 floats.
+  bool keepFormFactors = false;
 };
 
 struct ConvergenceStep
@@ -133,6 +138,10 @@ struct RadiosityResult
   /// exactly (every progressive solve: its rows are not all known): the estimate is then
   /// the uniform bound max / (1 - max reflectance).
   bool errorEstimateIsUniformBound = false;
+  /// With RadiosityOptions::keepFormFactors: n * n floats, row-major, entry (i, j) =
+  /// A_i F(i -> j), symmetric; the matrix the solve used (after ClosureCorrection).
+  /// Empty otherwise, or when it did not fit the memory budget (then a warning says so).
+  std::vector<float> areaFormFactors;
   double solveSeconds = 0;
   VisibilityStats visibility;
   std::vector<ConvergenceStep> history;

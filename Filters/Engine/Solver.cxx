@@ -178,6 +178,53 @@ void progressiveErrorEstimate(const Scene& scene,
   result.errorEstimateIsUniformBound = true;
 }
 
+// The whole matrix A_i F(i -> j) for an export (keepFormFactors): the rows that shot
+// come from the cache, the others from the same Transport::formFactorsTo the shots use
+// (row[j] = F(j -> i), so row i fills column i). Each cache row is released once copied,
+// so the peak is the matrix plus what the cache held. The extra rows are the export's
+// work, not the solve's: they stay out of the solve's statistics.
+void keepProgressiveMatrix(const Scene& scene, const Transport& transport,
+  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
+  std::vector<std::unique_ptr<std::vector<float>>>& cache,
+  std::vector<std::unique_ptr<std::vector<float>>>& errorCache, RadiosityResult& result)
+{
+  const std::vector<Patch>& patches = scene.patches();
+  const std::size_t n = patches.size();
+  const std::size_t bytes = n * n * sizeof(float);
+  if (bytes > options.formFactorCacheBytes)
+  {
+    result.warnings.push_back("the form-factor matrix for the export would need " +
+      std::to_string(double(bytes) / 1048576.0) + " MiB, more than the " +
+      std::to_string(double(options.formFactorCacheBytes) / 1048576.0) +
+      " MiB the memory budget leaves for it: not kept");
+    return;
+  }
+  std::vector<float> G(n * n, 0.0f);
+  std::vector<float> row, rowError;
+  VisibilityStats exportStats;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::vector<float>* r = cache[i].get();
+    if (!r)
+    {
+      transport.formFactorsTo(static_cast<int>(i), row, rowError, exportStats, executor);
+      r = &row;
+      if (progress && !progress(1.0))
+      {
+        result.aborted = true;
+        return;
+      }
+    }
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      G[j * n + i] = static_cast<float>(patches[j].area * double((*r)[j]));
+    }
+    cache[i].reset();
+    errorCache[i].reset();
+  }
+  result.areaFormFactors = std::move(G);
+}
+
 } // namespace
 
 void solveProgressive(const Scene& scene, const Transport& transport,
@@ -285,6 +332,10 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   result.residual = residual;
   st.record(step, residual, true);
   progressiveErrorEstimate(scene, cache, errorCache, unshot, result);
+  if (options.keepFormFactors)
+  {
+    keepProgressiveMatrix(scene, transport, options, executor, progress, cache, errorCache, result);
+  }
 }
 
 namespace
@@ -637,6 +688,10 @@ void solveGathering(const Scene& scene, const Transport& transport,
   result.iterations = total;
   result.residual = emitted > 0 ? residual / emitted : 0;
   st.record(total, result.residual, true);
+  if (options.keepFormFactors)
+  {
+    result.areaFormFactors = std::move(m.G); // the matrix solved, already in memory
+  }
 }
 
 } // namespace sr

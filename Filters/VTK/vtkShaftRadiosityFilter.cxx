@@ -20,6 +20,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
+#include "FormFactorExport.h"
 #include "Radiosity.h"
 #include "Scene.h"
 
@@ -63,7 +64,35 @@ sr::RadiosityOptions toOptions(vtkShaftRadiosityFilter* self)
   options.memoryBudgetBytes = budget > 0 // NaN and 0: automatic
     ? std::max<std::size_t>(1, static_cast<std::size_t>(budget * 1048576.0))
     : 0;
+  options.keepFormFactors = self->GetFormFactorFileName() && *self->GetFormFactorFileName();
   return options;
+}
+
+/// FormFactorFileName, when set: the matrix the solve kept, written by the engine. False
+/// (with an error) when it was not kept or cannot be written.
+bool exportFormFactors(vtkShaftRadiosityFilter* self, const sr::Scene& built,
+  vtkIdType firstPoly, const sr::RadiosityResult& result)
+{
+  const char* fileName = self->GetFormFactorFileName();
+  if (!fileName || !*fileName)
+  {
+    return true;
+  }
+  if (result.areaFormFactors.empty())
+  {
+    vtkErrorWithObjectMacro(self, "FormFactorFileName " << fileName
+        << ": the form-factor matrix was not kept (see the warning above); raise MemoryBudget.");
+    return false;
+  }
+  std::string error;
+  if (!sr::writeFormFactors(fileName, static_cast<sr::FormFactorFormat>(self->GetFormFactorFormat()),
+        sr::formFactorPatches(built, firstPoly), result.areaFormFactors,
+        /*enclosure=*/self->GetClosureCorrection(), error))
+  {
+    vtkErrorWithObjectMacro(self, << error);
+    return false;
+  }
+  return true;
 }
 
 /// The solve's errors and warnings as VTK messages; false when there is nothing to
@@ -245,6 +274,11 @@ vtkShaftRadiosityFilter::vtkShaftRadiosityFilter()
     1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
 }
 
+vtkShaftRadiosityFilter::~vtkShaftRadiosityFilter()
+{
+  this->SetFormFactorFileName(nullptr);
+}
+
 //------------------------------------------------------------------------------
 void vtkShaftRadiosityFilter::SetEmissionArrayName(const char* name)
 {
@@ -324,6 +358,17 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
     return 1;
   }
 
+  // A form-factor file that cannot be written is refused before the solve, not after.
+  if (this->FormFactorFileName && *this->FormFactorFileName)
+  {
+    const std::string bad = sr::checkFormFactorFileName(this->FormFactorFileName);
+    if (!bad.empty())
+    {
+      vtkErrorMacro("Cannot write FormFactorFileName: " << bad << ".");
+      return 1;
+    }
+  }
+
   // Run the engine.
   const vtkShaftRadiosityExecutor executor(this->NumberOfThreads);
   const sr::RadiosityResult result = sr::solveRadiosity(built, toOptions(this), executor,
@@ -332,7 +377,7 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
       this->UpdateProgress(progress);
       return !this->CheckAbort();
     });
-  if (!reportSolve(this, result))
+  if (!reportSolve(this, result) || !exportFormFactors(this, built, firstPoly, result))
   {
     return 1; // outputs stay empty
   }
@@ -363,4 +408,7 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DefaultReflectance: " << this->DefaultReflectance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "MemoryBudget: " << this->MemoryBudget << " MiB\n";
+  os << indent << "FormFactorFileName: "
+     << (this->FormFactorFileName ? this->FormFactorFileName : "(none)") << "\n";
+  os << indent << "FormFactorFormat: " << this->FormFactorFormat << "\n";
 }

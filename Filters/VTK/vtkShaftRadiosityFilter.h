@@ -248,9 +248,37 @@ public:
   vtkGetMacro(MemoryBudget, double);
   ///@}
 
+  /// Values match sr::FormFactorFormat.
+  enum FormFactorFormats
+  {
+    FORM_FACTOR_FORMAT_AUTOMATIC = 0,    ///< ".mtx": Matrix Market, anything else View3D
+    FORM_FACTOR_FORMAT_VIEW3D = 1,       ///< View3D's text output format (format 0)
+    FORM_FACTOR_FORMAT_MATRIX_MARKET = 2 ///< sparse coordinate real general
+  };
+
+  ///@{
+  /**
+   * Export of the view-factor matrix among patches for thermal tools: F(i -> j) for
+   * every pair of patches, with each patch's area and emissivity (1 - reflectance, the
+   * mean over the channels when RGB). Empty (the default) = no export. Patch k (row and
+   * column k, 1-based) is the k-th polygon of non-zero area in cell order; the Matrix
+   * Market file lists each patch's output cell id. The matrix is the one the solve used
+   * (ClosureCorrection included); progressive refinement computes the rows it did not
+   * shoot. A folder that does not exist, or a write that fails, is an error with empty
+   * outputs, and leaves no partial file (written to a temporary, then renamed).
+   */
+  vtkSetStringMacro(FormFactorFileName);
+  vtkGetStringMacro(FormFactorFileName);
+  vtkSetClampMacro(FormFactorFormat, int, FORM_FACTOR_FORMAT_AUTOMATIC, FORM_FACTOR_FORMAT_MATRIX_MARKET);
+  vtkGetMacro(FormFactorFormat, int);
+  void SetFormFactorFormatToAutomatic() { this->SetFormFactorFormat(FORM_FACTOR_FORMAT_AUTOMATIC); }
+  void SetFormFactorFormatToView3D() { this->SetFormFactorFormat(FORM_FACTOR_FORMAT_VIEW3D); }
+  void SetFormFactorFormatToMatrixMarket() { this->SetFormFactorFormat(FORM_FACTOR_FORMAT_MATRIX_MARKET); }
+  ///@}
+
 protected:
   vtkShaftRadiosityFilter();
-  ~vtkShaftRadiosityFilter() override = default;
+  ~vtkShaftRadiosityFilter() override;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -268,6 +296,8 @@ protected:
   double DefaultReflectance = 0.5;
   int NumberOfThreads = 0;
   double MemoryBudget = 0.0;
+  char* FormFactorFileName = nullptr;
+  int FormFactorFormat = FORM_FACTOR_FORMAT_AUTOMATIC;
 
 private:
   vtkShaftRadiosityFilter(const vtkShaftRadiosityFilter&) = delete;

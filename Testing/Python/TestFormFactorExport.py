@@ -1,0 +1,257 @@
+"""The view-factor export of vtkShaftRadiosityFilter (FormFactorFileName), read back
+independently: the Matrix Market file with scipy.io.mmread, the View3D text file by
+plain parsing of its documented layout. Checked against closed forms (a 1 x 1 x 2 room,
+one patch per face: perpendicular rectangles sharing an edge and parallel opposed
+rectangles, Howell's catalogue as in /work/shared/reference/analytic.md, computed here
+from the formulas), for reciprocity A_i F_ij = A_j F_ji, and for row sums against the
+solve's own FormFactorRowSum cell data and ClosureError field data; the patch -> cell
+map of the .mtx header against the output's cells; bad paths refused before the solve."""
+import math
+import os
+import unittest
+
+import numpy
+import scipy.io
+import shaftradiosity
+from vtkmodules.vtkCommonCore import vtkIdList
+
+from srtesting import ErrorCounter, cube, polydata, temporary_folder
+
+
+# --- Closed forms (Howell; Incropera Table 13.2) -------------------------------------------
+def parallel_rectangles(a, b, c):
+    """F between directly opposed a x b rectangles at distance c."""
+    X, Y = a / c, b / c
+    return 2 / (math.pi * X * Y) * (
+        math.log(math.sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y)))
+        + X * math.sqrt(1 + Y * Y) * math.atan(X / math.sqrt(1 + Y * Y))
+        + Y * math.sqrt(1 + X * X) * math.atan(Y / math.sqrt(1 + X * X))
+        - X * math.atan(X) - Y * math.atan(Y))
+
+
+def perpendicular_rectangles(l, w, h):
+    """F from the l x w rectangle to the l x h one, sharing the edge of length l."""
+    H, W = h / l, w / l
+    S = H * H + W * W
+    log_term = math.log((1 + W * W) * (1 + H * H) / (1 + S)
+                        * (W * W * (1 + S) / ((1 + W * W) * S)) ** (W * W)
+                        * (H * H * (1 + S) / ((1 + H * H) * S)) ** (H * H))
+    return 1 / (math.pi * W) * (W * math.atan(1 / W) + H * math.atan(1 / H)
+                                - math.sqrt(S) * math.atan(1 / math.sqrt(S)) + log_term / 4)
+
+
+# --- Reading the files back ---------------------------------------------------------------
+def read_view3d(path):
+    """View3D's text format 0 (savevf.c SaveF0): header line, areas, n rows, emissivities."""
+    with open(path) as f:
+        header = f.readline()
+        numbers = f.read().split()
+    program, version, fmt, encl, didemit, n = header.split()
+    n = int(n)
+    values = [float(x) for x in numbers]
+    assert len(values) == n + n * n + n, (len(values), n)
+    area = numpy.array(values[:n])
+    F = numpy.array(values[n:n + n * n]).reshape(n, n)
+    emissivity = numpy.array(values[n + n * n:])
+    return dict(header=header, program=program, format=int(fmt), encl=int(encl),
+                didemit=int(didemit), area=area, F=F, emissivity=emissivity)
+
+
+def read_matrix_market(path):
+    """scipy reads the matrix; the "% patch k cell area emissivity" comment lines the rest."""
+    F = scipy.io.mmread(path).toarray()
+    patches = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("% patch "):
+                k, cell, area, emissivity = line.split()[2:6]
+                patches.append((int(k), int(cell), float(area), float(emissivity)))
+            elif not line.startswith("%"):
+                break
+    return F, patches
+
+
+# --- Scenes -------------------------------------------------------------------------------
+def room(n, height=2.0, reflectance_of_face=lambda f: 0.5, extra=None):
+    """The 1 x 1 x height room, n x n quads per face facing in, the top face (z = height)
+    emitting; `extra`: (points, polys) appended (outward boxes)."""
+    points, polys, faces = cube(n, inward=True)
+    points = [(x, y, z * height) for (x, y, z) in points]
+    emission = [(1.0,) if f == 1 else (0.0,) for f in faces]
+    reflectance = [(reflectance_of_face(f),) for f in faces]
+    if extra:
+        base = len(points)
+        points += extra[0]
+        polys += [[base + i for i in p] for p in extra[1]]
+        emission += [(0.0,)] * len(extra[1])
+        reflectance += [(0.5,)] * len(extra[1])
+    return polydata(points, polys, emission=emission, reflectance=reflectance), faces
+
+
+def solve(pd, path=None, **options):
+    f = shaftradiosity.vtkShaftRadiosityFilter()
+    f.SetInputData(pd)
+    if path:
+        f.SetFormFactorFileName(path)
+    for name, value in options.items():
+        getattr(f, "Set" + name)(value)
+    errors = ErrorCounter(f)
+    f.Update()
+    return f, errors
+
+
+def field(out, name):
+    return out.GetFieldData().GetArray(name).GetTuple1(0)
+
+
+class TestFormFactorExport(unittest.TestCase):
+    def test_closed_forms_check_themselves(self):
+        # The formulas above against the tabulated values (analytic.md).
+        self.assertAlmostEqual(parallel_rectangles(1, 1, 1), 0.1998249, places=6)
+        self.assertAlmostEqual(parallel_rectangles(1, 1.5, 0.5), 0.4756, places=4)
+        self.assertAlmostEqual(perpendicular_rectangles(1, 1, 1), 0.2000438, places=6)
+        self.assertAlmostEqual(perpendicular_rectangles(1, 2, 1), 0.116426, places=6)
+        self.assertAlmostEqual(perpendicular_rectangles(1, 1, 2), 0.232853, places=6)
+
+    def test_room_against_closed_forms(self):
+        # One patch per face of the 1 x 1 x 2 room: faces 0/1 the 1 x 1 floor and top,
+        # 2..5 the 1 x 2 sides (cube's order: -z, +z, -x, +x, -y, +y).
+        rho = lambda f: 0.1 + 0.1 * f
+        pd, faces = room(1, reflectance_of_face=rho)
+        self.assertEqual(faces, [0, 1, 2, 3, 4, 5])
+        square_side = perpendicular_rectangles(1, 1, 2)   # floor -> side
+        side_square = perpendicular_rectangles(1, 2, 1)   # side -> floor
+        side_side = perpendicular_rectangles(2, 1, 1)     # side -> adjacent side
+        expected = numpy.zeros((6, 6))
+        for i in range(6):
+            for j in range(6):
+                if i == j:
+                    continue
+                square_i, square_j = i < 2, j < 2
+                if square_i and square_j:
+                    expected[i, j] = parallel_rectangles(1, 1, 2)
+                elif square_i:
+                    expected[i, j] = square_side
+                elif square_j:
+                    expected[i, j] = side_square
+                elif {i, j} in ({2, 3}, {4, 5}):
+                    expected[i, j] = parallel_rectangles(1, 2, 1)
+                else:
+                    expected[i, j] = side_side
+        with temporary_folder("formfactors") as folder:
+            mtx = os.path.join(folder, "room.mtx")
+            vf = os.path.join(folder, "room.txt")
+            for path in (mtx, vf):
+                f, errors = solve(pd, path)
+                self.assertEqual(errors.count, 0, errors.messages)
+            self.assertEqual(sorted(os.listdir(folder)), ["room.mtx", "room.txt"])  # no temporary
+            F, patches = read_matrix_market(mtx)
+            v3 = read_view3d(vf)
+        print("worst |F - closed form|: %.2e" % abs(F - expected).max())
+        self.assertLess(abs(F - expected).max(), 1e-6)
+        # The two files hold the same numbers (9 digits each).
+        self.assertLess(abs(v3["F"] - F).max(), 1e-8)
+        areas = numpy.array([p[2] for p in patches])
+        numpy.testing.assert_allclose(areas, [1, 1, 2, 2, 2, 2], rtol=1e-12)
+        numpy.testing.assert_allclose(v3["area"], areas, rtol=1e-8)
+        # emissivity = 1 - reflectance
+        emissivity = [1 - rho(face) for face in faces]
+        numpy.testing.assert_allclose([p[3] for p in patches], emissivity, rtol=1e-8)
+        numpy.testing.assert_allclose(v3["emissivity"], emissivity, rtol=1e-8)
+        # View3D's header: 30 characters padded, format 0, not emissivity-scaled, not
+        # declared an enclosure (ClosureCorrection off).
+        self.assertEqual(len(v3["header"]), 31)
+        self.assertEqual((v3["program"], v3["format"], v3["didemit"], v3["encl"]),
+                         ("ShaftRadiosity", 0, 0, 0))
+
+    def test_reciprocity_and_row_sums(self):
+        # A subdivided room with a floating box (blocked pairs); a line cell first and
+        # a zero-area polygon so that patch k, polygon k and cell k all differ.
+        box_points, box_polys, _ = cube(1, inward=False, size=0.4)
+        box_points = [(x + 0.3, y + 0.3, z + 0.6) for (x, y, z) in box_points]
+        pd, faces = room(3, extra=(box_points, box_polys))
+        points = [pd.GetPoint(i) for i in range(pd.GetNumberOfPoints())]
+        polys = []
+        ids = pd.GetPolys()
+        ids.InitTraversal()
+        cell = vtkIdList()
+        while ids.GetNextCell(cell):
+            polys.append([cell.GetId(k) for k in range(cell.GetNumberOfIds())])
+        n_polys = len(polys)
+        points += [(5, 5, 5), (6, 5, 5), (7, 5, 5)]
+        polys.insert(4, [len(points) - 3, len(points) - 2, len(points) - 1])  # zero area
+        emission = [tuple(pd.GetCellData().GetArray("Emission").GetTuple(i)) for i in range(n_polys)]
+        reflectance = [tuple(pd.GetCellData().GetArray("Reflectance").GetTuple(i)) for i in range(n_polys)]
+        emission.insert(4, (0.0,))
+        reflectance.insert(4, (0.5,))
+        scene = polydata(points, polys, lines=[[0, 1]], emission=[(0.0,)] + emission,
+                         reflectance=[(0.5,)] + reflectance)
+        with temporary_folder("formfactors") as folder:
+            mtx = os.path.join(folder, "scene.mtx")
+            vf = os.path.join(folder, "scene.vf")
+            f, errors = solve(scene, mtx)
+            self.assertEqual(errors.count, 0, errors.messages)
+            out = f.GetOutput()
+            g, errors = solve(scene, vf)
+            self.assertEqual(errors.count, 0, errors.messages)
+            F, patches = read_matrix_market(mtx)
+            v3 = read_view3d(vf)
+        n = len(patches)
+        self.assertEqual(n, field(out, "Patches"))
+        self.assertEqual(n, n_polys)  # the zero-area polygon is no patch
+        self.assertEqual(field(out, "SkippedZeroArea"), 1)
+        self.assertEqual(F.shape, (n, n))
+        self.assertLess(abs(v3["F"] - F).max(), 1e-8)
+        area = numpy.array([p[2] for p in patches])
+        AF = area[:, None] * F
+        asymmetry = abs(AF - AF.T).max()
+        print("%d patches, max A F %.3g, worst |A_i F_ij - A_j F_ji| %.2e" % (n, AF.max(), asymmetry))
+        self.assertLess(asymmetry, 1e-7 * AF.max())
+        # Row sums: the solve's FormFactorRowSum of the patch's cell, and ClosureError.
+        row_sums = F.sum(axis=1)
+        row_sum_cells = out.GetCellData().GetArray("FormFactorRowSum")
+        cells = [p[1] for p in patches]
+        self.assertEqual(cells, [1, 2, 3, 4] + list(range(6, n + 2)))  # the line is cell 0
+        for k, c in enumerate(cells):
+            self.assertAlmostEqual(row_sums[k], row_sum_cells.GetTuple1(c), delta=1e-7)
+        self.assertEqual(row_sum_cells.GetTuple1(5), 0.0)  # the zero-area polygon
+        closure = max(0.0, row_sums.max() - 1)
+        print("row sums in [%.7f, %.7f]; ClosureError %.3g" % (
+            row_sums.min(), row_sums.max(), field(out, "ClosureError")))
+        self.assertAlmostEqual(closure, field(out, "ClosureError"), delta=1e-7)
+        # A closed room: every row sums to 1 within the solve's own error estimate.
+        self.assertLess(abs(row_sums - 1).max(), 1e-3)
+
+    def test_progressive_refinement_exports_the_same_matrix(self):
+        pd, _ = room(2)
+        with temporary_folder("formfactors") as folder:
+            a, b = os.path.join(folder, "g.mtx"), os.path.join(folder, "p.mtx")
+            solve(pd, a, Solver=1)
+            f, errors = solve(pd, b, Solver=0)
+            self.assertEqual(errors.count, 0, errors.messages)
+            self.assertEqual(field(f.GetOutput(), "SolverUsed"), 0)
+            Fg, _ = read_matrix_market(a)
+            Fp, _ = read_matrix_market(b)
+        self.assertLess(abs(Fg - Fp).max(), 1e-6 * Fg.max())
+
+    def test_bad_paths_are_refused_before_the_solve(self):
+        pd, _ = room(1)
+        with temporary_folder("formfactors") as folder:
+            for path in (os.path.join(folder, "missing", "f.mtx"), folder):
+                f, errors = solve(pd, path)
+                self.assertEqual(errors.count, 1, path)
+                self.assertIn("FormFactorFileName", errors.messages[0])
+                self.assertEqual(f.GetOutput().GetNumberOfCells(), 0)
+                self.assertEqual(f.GetOutputDataObject(1).GetNumberOfRows(), 0)
+            self.assertEqual(os.listdir(folder), [])
+            # The same filter writes once the path is good: the error was the path's.
+            good = os.path.join(folder, "f.mtx")
+            f.SetFormFactorFileName(good)
+            f.Update()
+            self.assertEqual(errors.count, 1)
+            self.assertGreater(f.GetOutput().GetNumberOfCells(), 0)
+            self.assertTrue(os.path.exists(good))
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,338 @@
+// The form-factor export (FormFactorExport.h): the two file layouts read back by an
+// independent parser here, the format chosen by extension, a write that fails part way
+// (file size limit) leaving the earlier file and no temporary, and the matrix the solve
+// keeps: the gathering solver's and progressive refinement's agree, are symmetric, sum
+// to the solve's own row sums, and give the closed-form factor of two facing squares.
+#include "Executor.h"
+#include "FormFactorExport.h"
+#include "Radiosity.h"
+#include "SceneLibrary.h"
+#include "UnitTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace
+{
+
+namespace fs = std::filesystem;
+
+// Three patches of different areas (so a transposed write shows) and a symmetric G.
+struct Table
+{
+  sr::FormFactorPatches patches;
+  std::vector<float> G;
+};
+
+Table smallTable()
+{
+  Table t;
+  t.patches.area = { 1.0, 2.0, 4.0 };
+  t.patches.emissivity = { 0.5, 0.25, 1.0 };
+  t.patches.cell = { 3, 4, 7 };
+  // A_i F_ij, symmetric; F_00 = 0 (a flat patch), one pair (1, 2) that does not see.
+  t.G = { 0.0f, 0.3f, 0.6f, 0.3f, 0.0f, 0.0f, 0.6f, 0.0f, 1.0f };
+  return t;
+}
+
+fs::path scratchFolder(const std::string& name)
+{
+  const fs::path folder = fs::temp_directory_path() /
+    ("sr_ffexport_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+std::string readAll(const fs::path& path)
+{
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The files a folder holds, by name.
+std::vector<std::string> listing(const fs::path& folder)
+{
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder))
+  {
+    names.push_back(e.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+} // namespace
+
+TEST(FormFactorExport, View3DTextLayout)
+{
+  const fs::path folder = scratchFolder("v3d");
+  const Table t = smallTable();
+  std::string error;
+  const fs::path path = folder / "factors.txt";
+  ASSERT_TRUE(sr::writeFormFactors(path.string(), sr::FormFactorFormat::Automatic, t.patches,
+    t.G, /*enclosure=*/true, error)) << error;
+  const std::string text = readAll(path);
+  // The header as View3D's SaveVF pads it: 30 characters and a newline.
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_EQ(header.size(), 30u) << "'" << header << "'";
+  std::istringstream in(text);
+  std::string program, version;
+  int format = -1, encl = -1, didemit = -1, n = -1;
+  in >> program >> version >> format >> encl >> didemit >> n;
+  EXPECT_EQ(program, "ShaftRadiosity");
+  EXPECT_EQ(format, 0);
+  EXPECT_EQ(encl, 1);
+  EXPECT_EQ(didemit, 0);
+  ASSERT_EQ(n, 3);
+  for (int i = 0; i < n; ++i)
+  {
+    double a = 0;
+    in >> a;
+    EXPECT_DOUBLE_EQ(a, t.patches.area[i]);
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      double f = -1;
+      in >> f;
+      // Row i is from patch i: F_ij = G_ij / A_i (9 digits).
+      EXPECT_NEAR(f, double(t.G[i * n + j]) / t.patches.area[i], 1e-8) << i << " " << j;
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    double e = -1;
+    in >> e;
+    EXPECT_DOUBLE_EQ(e, t.patches.emissivity[i]);
+  }
+  std::string rest;
+  in >> rest;
+  EXPECT_TRUE(in.eof() && rest.empty()) << "trailing '" << rest << "'";
+  EXPECT_EQ(listing(folder), std::vector<std::string>{ "factors.txt" });
+  fs::remove_all(folder);
+}
+
+TEST(FormFactorExport, MatrixMarketLayout)
+{
+  const fs::path folder = scratchFolder("mtx");
+  const Table t = smallTable();
+  std::string error;
+  const fs::path path = folder / "factors.MTX"; // the extension in any case
+  ASSERT_TRUE(sr::writeFormFactors(path.string(), sr::FormFactorFormat::Automatic, t.patches,
+    t.G, /*enclosure=*/false, error)) << error;
+  std::istringstream in(readAll(path));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "%%MatrixMarket matrix coordinate real general");
+  int patchLines = 0;
+  while (std::getline(in, line) && !line.empty() && line[0] == '%')
+  {
+    if (line.rfind("% patch ", 0) == 0)
+    {
+      std::istringstream p(line.substr(8));
+      long k = 0, cell = 0;
+      double area = 0, emissivity = 0;
+      p >> k >> cell >> area >> emissivity;
+      ASSERT_GE(k, 1);
+      ASSERT_LE(k, 3);
+      EXPECT_EQ(k, ++patchLines);
+      EXPECT_EQ(cell, t.patches.cell[k - 1]);
+      EXPECT_DOUBLE_EQ(area, t.patches.area[k - 1]);
+      EXPECT_DOUBLE_EQ(emissivity, t.patches.emissivity[k - 1]);
+    }
+  }
+  EXPECT_EQ(patchLines, 3);
+  std::istringstream size(line);
+  int rows = 0, cols = 0, entries = 0;
+  size >> rows >> cols >> entries;
+  EXPECT_EQ(rows, 3);
+  EXPECT_EQ(cols, 3);
+  EXPECT_EQ(entries, 5); // the non-zero G entries only
+  std::vector<double> F(9, 0.0);
+  for (int k = 0; k < entries; ++k)
+  {
+    int i = 0, j = 0;
+    double f = 0;
+    ASSERT_TRUE(in >> i >> j >> f);
+    ASSERT_TRUE(i >= 1 && i <= 3 && j >= 1 && j <= 3);
+    F[(i - 1) * 3 + (j - 1)] = f;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      EXPECT_NEAR(F[i * 3 + j], double(t.G[i * 3 + j]) / t.patches.area[i], 1e-8);
+    }
+  }
+  fs::remove_all(folder);
+}
+
+TEST(FormFactorExport, FormatFromExtension)
+{
+  using sr::FormFactorFormat;
+  EXPECT_EQ(sr::resolveFormFactorFormat(FormFactorFormat::Automatic, "a/b.mtx"), FormFactorFormat::MatrixMarket);
+  EXPECT_EQ(sr::resolveFormFactorFormat(FormFactorFormat::Automatic, "b.Mtx"), FormFactorFormat::MatrixMarket);
+  EXPECT_EQ(sr::resolveFormFactorFormat(FormFactorFormat::Automatic, "b.vf"), FormFactorFormat::View3DText);
+  EXPECT_EQ(sr::resolveFormFactorFormat(FormFactorFormat::Automatic, "b"), FormFactorFormat::View3DText);
+  EXPECT_EQ(sr::resolveFormFactorFormat(FormFactorFormat::View3DText, "b.mtx"), FormFactorFormat::View3DText);
+  EXPECT_EQ(sr::resolveFormFactorFormat(FormFactorFormat::MatrixMarket, "b.txt"), FormFactorFormat::MatrixMarket);
+}
+
+TEST(FormFactorExport, RefusesBadPathsAndInconsistentInput)
+{
+  const fs::path folder = scratchFolder("bad");
+  Table t = smallTable();
+  std::string error;
+  EXPECT_FALSE(sr::writeFormFactors((folder / "missing" / "f.mtx").string(),
+    sr::FormFactorFormat::Automatic, t.patches, t.G, false, error));
+  EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
+  EXPECT_FALSE(sr::writeFormFactors(folder.string(), sr::FormFactorFormat::Automatic,
+    t.patches, t.G, false, error));
+  EXPECT_NE(error.find("is a folder"), std::string::npos) << error;
+  t.G.pop_back();
+  EXPECT_FALSE(sr::writeFormFactors((folder / "f.mtx").string(),
+    sr::FormFactorFormat::Automatic, t.patches, t.G, false, error));
+  EXPECT_NE(error.find("size"), std::string::npos) << error;
+  EXPECT_TRUE(listing(folder).empty());
+  fs::remove_all(folder);
+}
+
+// A write that fails part way (the file size limit, as a full disk: SIGXFSZ ignored so
+// that write() fails with EFBIG) returns false and leaves the earlier file byte for byte
+// and no temporary. In a child process, so the limit does not outlive the test.
+TEST(FormFactorExport, FailedWriteLeavesEarlierFile)
+{
+  const fs::path folder = scratchFolder("fsize");
+  const fs::path path = folder / "factors.mtx";
+  const Table t = smallTable();
+  std::string error;
+  ASSERT_TRUE(sr::writeFormFactors(path.string(), sr::FormFactorFormat::Automatic, t.patches,
+    t.G, false, error)) << error;
+  const std::string before = readAll(path);
+  // A matrix of 300 patches: tens of KiB of text, past a 4 KiB limit.
+  const std::size_t n = 300;
+  sr::FormFactorPatches big;
+  std::vector<float> G(n * n, 0.001f);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    big.area.push_back(1.0);
+    big.emissivity.push_back(0.5);
+    big.cell.push_back(static_cast<std::int64_t>(i));
+  }
+  for (const bool limited : { true, false })
+  {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0)
+    {
+      std::signal(SIGXFSZ, SIG_IGN);
+      if (limited)
+      {
+        rlimit limit{ 4096, 4096 };
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+      }
+      std::string childError;
+      const bool ok = sr::writeFormFactors(path.string(), sr::FormFactorFormat::Automatic, big,
+        G, false, childError);
+      ::_exit(ok ? 0 : 3);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(listing(folder), std::vector<std::string>{ "factors.mtx" }) << "a temporary was left";
+    if (limited)
+    {
+      EXPECT_EQ(WEXITSTATUS(status), 3) << "the limited write did not fail";
+      EXPECT_EQ(readAll(path), before) << "the earlier file was changed";
+    }
+    else
+    {
+      // The same child without the limit writes: the failure above is the limit's.
+      EXPECT_EQ(WEXITSTATUS(status), 0);
+      EXPECT_GT(readAll(path).size(), 4096u);
+    }
+  }
+  fs::remove_all(folder);
+}
+
+// Two unit squares facing each other at distance 1: F = 0.1998249 (Howell; the shared
+// reference analytic.md). The kept matrix holds A_i F_ij.
+TEST(FormFactorExport, SolveKeepsAnalyticFactor)
+{
+  const sr::Scene scene = srtest::buildScene(srtest::goodInput());
+  sr::Executor executor;
+  sr::RadiosityOptions options;
+  EXPECT_TRUE(sr::solveRadiosity(scene, options, executor).areaFormFactors.empty())
+    << "kept without being asked";
+  options.keepFormFactors = true;
+  for (const sr::SolverKind solver : { sr::SolverKind::Gathering, sr::SolverKind::ProgressiveRefinement })
+  {
+    options.solver = solver;
+    const sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_EQ(r.areaFormFactors.size(), 4u) << sr::toString(solver);
+    EXPECT_NEAR(r.areaFormFactors[1], 0.1998249, 2e-4) << sr::toString(solver);
+    EXPECT_NEAR(r.areaFormFactors[2], 0.1998249, 2e-4) << sr::toString(solver);
+    EXPECT_EQ(r.areaFormFactors[0], 0.0f);
+    EXPECT_EQ(r.areaFormFactors[3], 0.0f);
+  }
+}
+
+// A closed furnace with blocked pairs: progressive refinement's matrix (cached shooter
+// rows plus the rows it fills in) equals the gathering solver's stored matrix, both are
+// symmetric, and each row over its area is the solve's own FormFactorRowSum.
+TEST(FormFactorExport, GatheringAndProgressiveKeepTheSameMatrix)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.5, 0.01, 2, 3));
+  const std::size_t n = scene.patches().size();
+  sr::Executor executor;
+  sr::RadiosityOptions options;
+  options.keepFormFactors = true;
+  options.solver = sr::SolverKind::Gathering;
+  const sr::RadiosityResult g = sr::solveRadiosity(scene, options, executor);
+  options.solver = sr::SolverKind::ProgressiveRefinement;
+  const sr::RadiosityResult p = sr::solveRadiosity(scene, options, executor);
+  ASSERT_TRUE(g.ok && p.ok) << g.error << p.error;
+  ASSERT_EQ(g.areaFormFactors.size(), n * n);
+  ASSERT_EQ(p.areaFormFactors.size(), n * n);
+  double largest = 0, worstRowSum = 0, worstSymmetry = 0, worstAgreement = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    double sum = 0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const double gij = g.areaFormFactors[i * n + j], pij = p.areaFormFactors[i * n + j];
+      largest = std::max(largest, gij);
+      sum += gij;
+      worstSymmetry = std::max(worstSymmetry, std::fabs(pij - p.areaFormFactors[j * n + i]));
+      EXPECT_EQ(g.areaFormFactors[i * n + j], g.areaFormFactors[j * n + i]);
+      worstAgreement = std::max(worstAgreement, std::fabs(gij - pij));
+    }
+    worstRowSum = std::max(worstRowSum, std::fabs(sum / scene.patches()[i].area - g.rowSum[i]));
+  }
+  std::cout << "  " << n << " patches: |G - G^T| (progressive) " << worstSymmetry
+            << ", |G_gathering - G_progressive| " << worstAgreement << " of max " << largest
+            << ", row sums off by " << worstRowSum << "\n";
+  // float storage: a few units in the last place of the largest entry.
+  EXPECT_LT(worstSymmetry, 1e-6 * largest);
+  EXPECT_LT(worstAgreement, 1e-6 * largest);
+  EXPECT_LT(worstRowSum, 1e-9);
+}
