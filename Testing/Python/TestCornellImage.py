@@ -1,36 +1,18 @@
 """Regression image: the Cornell box as the demo renders it (Examples/cornell_box.py),
-compared by VTK's image comparison with Testing/Data/Baseline/cornell.png.
-Needs a display (./run test runs ctest inside one Xvfb)."""
+compared with Testing/Data/Baseline/cornell.png by srtesting.assert_matches_baseline
+(VTK's comparison, then no pixel off by more than 3 levels). A render without shadows
+(one shadow ray per emitter cell, EmitterSamples 1, instead of the exact visibility)
+must fail the same comparison. Needs a display (./run test runs
+ctest inside one Xvfb); SR_REGENERATE_BASELINES=1 rewrites the baseline instead."""
 import os
 import sys
 
 from vtkmodules.test import Testing
-from vtkmodules.vtkImagingCore import vtkImageDifference
-from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
-ROOT = os.environ.get("SHAFTRADIOSITY_SOURCE_DIR",
-                      os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "Examples"))
+from srtesting import SOURCE_DIR, assert_differs_from_baseline, assert_matches_baseline
+
+sys.path.insert(0, os.path.join(SOURCE_DIR, "Examples"))
 import cornell_box  # noqa: E402
-
-
-def strict_difference(window, baseline, per_pixel=3):
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    reader = vtkPNGReader()
-    reader.SetFileName(baseline)
-    reader.Update()
-    diff = vtkImageDifference()
-    diff.SetInputConnection(grab.GetOutputPort())
-    diff.SetImageConnection(reader.GetOutputPort())
-    diff.SetThreshold(per_pixel)
-    diff.AllowShiftOff()
-    diff.AveragingOff()
-    diff.Update()
-    return diff.GetThresholdedError()
 
 
 class TestCornellImage(Testing.vtkTest):
@@ -38,15 +20,17 @@ class TestCornellImage(Testing.vtkTest):
         radiosity = cornell_box.light_cornell_box(8)
         out = radiosity.GetOutput()
         self.assertGreater(out.GetNumberOfCells(), 0)
-        window = cornell_box.render(out, 400, 400)
-        baseline = os.path.join(ROOT, "Testing", "Data", "Baseline", "cornell.png")
-        Testing.compareImage(window, baseline, threshold=10)
-        # compareImage forgives every pixel that is off by less than 105 (summed over
-        # the channels): made for differing GPUs, it passes even a render without shadows.
-        # Mesa under Xvfb renders the same bytes every time, so this test also asks that
-        # no pixel be off by more than 3 levels: one emitter sample instead of four, or a
-        # tolerance of 0.05 instead of 1e-4, fails it (checked by hand when it was written).
-        self.assertLess(strict_difference(window, baseline), 1.0)
+        assert_matches_baseline(self, cornell_box.render(out, 400, 400), "cornell")
+
+    def testOneShadowRayFails(self):
+        # The same box lit with one shadow ray per emitter cell (Sampled, EmitterSamples
+        # 1): hard-edged, biased shadows (2 s). By hand, VisibilityMode None (no shadows at
+        # all; 16 s, too slow to run every time) failed too, by 4.7e3.
+        radiosity = cornell_box.light_cornell_box(8, VisibilityEstimator=1, EmitterSamples=1)
+        out = radiosity.GetOutput()
+        self.assertGreater(out.GetNumberOfCells(), 0)
+        assert_differs_from_baseline(self, cornell_box.render(out, 400, 400), "cornell",
+                                     "one_shadow_ray")
 
 
 if __name__ == "__main__":

@@ -132,3 +132,102 @@ def run_plugin_script(test, folder, script, *args):
     sys.stderr.write(run.stderr[-2000:])
     test.assertEqual(run.returncode, 0)
     test.assertIn("OK", run.stdout)
+
+
+# --- Regression images ----------------------------------------------------------------------
+# Every image test compares its render with Testing/Data/Baseline/<name>.png twice: VTK's
+# own comparison (Testing.compareImage, made for differing GPUs: it forgives every pixel
+# off by less than about 105 summed over the channels, so it passes even a render without
+# shadows), then strictly: no pixel may be off by more than 3 levels in any channel. Mesa's
+# llvmpipe under Xvfb renders the same bytes every time, so strict is safe here.
+#
+# Regenerating: SR_REGENERATE_BASELINES=1 makes every image test write its render over
+# its baseline instead of comparing (and skip the checks that a perturbed render fails):
+#     cd build && SR_REGENERATE_BASELINES=1 xvfb-run -a ctest -R Image
+# Then LOOK at every changed PNG (git diff --stat Testing/Data/Baseline) before committing.
+SOURCE_DIR = os.environ.get("SHAFTRADIOSITY_SOURCE_DIR",
+                            os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+BASELINE_DIR = os.path.join(SOURCE_DIR, "Testing", "Data", "Baseline")
+STRICT_LEVELS = 3
+
+
+def regenerating_baselines():
+    return os.environ.get("SR_REGENERATE_BASELINES", "") not in ("", "0")
+
+
+def grab_image(window):
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    return grab
+
+
+def write_png(window, path):
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    grab = grab_image(window)  # kept: a port does not keep its algorithm alive
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+
+
+def strict_difference(window, baseline, per_pixel=STRICT_LEVELS):
+    """vtkImageDifference's thresholded error of the render against the PNG `baseline`:
+    below 1 when no pixel is off by more than `per_pixel` levels (no shift, no averaging)."""
+    from vtkmodules.vtkImagingCore import vtkImageDifference
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    reader = vtkPNGReader()
+    reader.SetFileName(baseline)
+    reader.Update()
+    grab = grab_image(window)
+    diff = vtkImageDifference()
+    diff.SetInputConnection(grab.GetOutputPort())
+    diff.SetImageConnection(reader.GetOutputPort())
+    diff.SetThreshold(per_pixel)
+    diff.AllowShiftOff()
+    diff.AveragingOff()
+    diff.Update()
+    return diff.GetThresholdedError()
+
+
+def baseline_path(name):
+    return os.path.join(BASELINE_DIR, name + ".png")
+
+
+def keep_render(window, name):
+    """The render as <test output>/<name>.png, to look at (and to copy by hand)."""
+    folder = os.environ.get("SHAFTRADIOSITY_TEST_OUTPUT", os.getcwd())
+    path = os.path.join(folder, name + ".png")
+    write_png(window, path)
+    return path
+
+
+def assert_matches_baseline(test, window, name):
+    """The render equals Testing/Data/Baseline/<name>.png within STRICT_LEVELS per pixel
+    (or, with SR_REGENERATE_BASELINES=1, becomes that baseline)."""
+    from vtkmodules.test import Testing
+    baseline = baseline_path(name)
+    kept = keep_render(window, name)
+    if regenerating_baselines():
+        write_png(window, baseline)
+        print("regenerated", baseline)
+        return
+    test.assertTrue(os.path.exists(baseline), "no baseline %s (the render is %s; "
+                    "SR_REGENERATE_BASELINES=1 makes it the baseline)" % (baseline, kept))
+    Testing.compareImage(window, baseline, threshold=10)
+    error = strict_difference(window, baseline)
+    print("%s: strict difference %.3g (render %s)" % (name, error, kept))
+    test.assertLess(error, 1.0, "render %s differs from %s" % (kept, baseline))
+
+
+def assert_differs_from_baseline(test, window, name, label):
+    """A deliberately broken render (`label` says how) fails the strict comparison with
+    <name>.png: the comparison can fail."""
+    if regenerating_baselines():
+        test.skipTest("regenerating baselines")
+    kept = keep_render(window, name + "_" + label)
+    error = strict_difference(window, baseline_path(name))
+    print("%s, %s: strict difference %.3g (render %s)" % (name, label, error, kept))
+    test.assertGreaterEqual(error, 1.0, "the %s render %s passes as %s" % (label, kept, name))
