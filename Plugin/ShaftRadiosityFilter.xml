@@ -285,12 +285,14 @@
                          default_values="0"
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="Automatic (.mtx: Matrix Market, else View3D)" />
-          <Entry value="1" text="View3D text" />
-          <Entry value="2" text="Matrix Market" />
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="View3D" />
+          <Entry value="2" text="MatrixMarket" />
         </EnumerationDomain>
         <Documentation>
-          Format of the form-factor file; Automatic chooses by the file's extension.
+          Format of the form-factor file: Automatic (".mtx": Matrix Market, any other
+          name: View3D text), View3D (View3D's text output, format 0) or MatrixMarket
+          (sparse coordinate real general).
         </Documentation>
       </IntVectorProperty>
 
