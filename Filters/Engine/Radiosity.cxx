@@ -255,6 +255,18 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
       " MiB, more than the " + std::to_string(mebibytes(options.formFactorCacheBytes)) +
       " MiB the memory budget leaves for it; solved by progressive refinement instead");
   }
+  // The export's matrix: the gathering solver's own (no extra memory), or n^2 floats
+  // besides progressive refinement's row cache; refused before the solve, not after it.
+  const std::size_t exportBytes = scene.patches().size() * scene.patches().size() * sizeof(float);
+  if (options.keepFormFactors && result.solverUsed != SolverKind::Gathering &&
+    exportBytes > options.formFactorCacheBytes)
+  {
+    result.error = "the form-factor export needs the whole matrix, " +
+      std::to_string(mebibytes(exportBytes)) + " MiB, more than the " +
+      std::to_string(mebibytes(options.formFactorCacheBytes)) +
+      " MiB the memory budget leaves for it (MemoryBudget): raise it or use fewer patches";
+    return result;
+  }
   if (result.solverUsed == SolverKind::Gathering)
   {
     solveGathering(scene, transport, options, executor, progress, result);

@@ -8,6 +8,9 @@ solve's own FormFactorRowSum cell data and ClosureError field data; the patch ->
 map of the .mtx header against the output's cells; bad paths refused before the solve."""
 import math
 import os
+import subprocess
+import sys
+import textwrap
 import unittest
 
 import numpy
@@ -16,6 +19,20 @@ import shaftradiosity
 from vtkmodules.vtkCommonCore import vtkIdList
 
 from srtesting import ErrorCounter, cube, polydata, temporary_folder
+
+# A child that writes the View3D file of room(3) (54 patches: about 30 KB) under a file
+# size limit (SIGXFSZ ignored, so that write() fails with EFBIG as on a full disk).
+CHILD = textwrap.dedent('''
+    import resource, signal, sys
+    sys.path.insert(0, sys.argv[3])
+    import TestFormFactorExport as t
+    path, limit = sys.argv[1], int(sys.argv[2])
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    if limit > 0:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+    f, errors = t.solve(t.room(3)[0], path)
+    print("errors", errors.count, "cells", f.GetOutput().GetNumberOfCells())
+''')
 
 
 # --- Closed forms (Howell; Incropera Table 13.2) -------------------------------------------
@@ -233,6 +250,52 @@ class TestFormFactorExport(unittest.TestCase):
             Fg, _ = read_matrix_market(a)
             Fp, _ = read_matrix_market(b)
         self.assertLess(abs(Fg - Fp).max(), 1e-6 * Fg.max())
+
+    def test_failed_write_leaves_earlier_file_and_empty_outputs(self):
+        with temporary_folder("formfactors") as folder:
+            path = os.path.join(folder, "room.txt")
+            solve(room(1)[0], path)
+            with open(path) as f:
+                before = f.read()
+            script = os.path.join(folder, "child.py")
+            with open(script, "w") as f:
+                f.write(CHILD)
+            here = os.path.dirname(os.path.abspath(__file__))
+            for limit in (4096, 0):
+                run = subprocess.run([sys.executable, script, path, str(limit), here],
+                                     capture_output=True, text=True, timeout=240)
+                self.assertEqual(run.returncode, 0, run.stderr)
+                self.assertEqual(sorted(os.listdir(folder)), ["child.py", "room.txt"])
+                with open(path) as f:
+                    after = f.read()
+                if limit:
+                    self.assertIn("errors 1 cells 0", run.stdout, run.stdout + run.stderr)
+                    self.assertEqual(after, before, "the earlier file was changed")
+                else:
+                    # Without the limit the same child writes: the failure was the limit's.
+                    self.assertIn("errors 0 cells 54", run.stdout, run.stdout + run.stderr)
+                    self.assertEqual(read_view3d(path)["F"].shape, (54, 54))
+
+    def test_matrix_past_the_memory_budget_is_an_error(self):
+        # 384 patches: the per-patch state (about 1.2 MiB) fits 1.3 MiB, the gathering
+        # matrix does not (progressive instead), nor the export's 576 KiB of floats:
+        # refused before the solve, with empty outputs.
+        pd, _ = room(8)
+        with temporary_folder("formfactors") as folder:
+            path = os.path.join(folder, "room.mtx")
+            f = shaftradiosity.vtkShaftRadiosityFilter()
+            f.SetInputData(pd)
+            f.SetFormFactorFileName(path)
+            f.SetMemoryBudget(1.3)
+            f.SetNumberOfThreads(1)
+            errors = ErrorCounter(f)
+            f.Update()
+            self.assertEqual(errors.count, 1)
+            self.assertIn("form-factor export needs the whole matrix", errors.messages[0])
+            self.assertEqual(f.GetOutput().GetNumberOfCells(), 0)
+            # Refused before the solve: no field data, no convergence history.
+            self.assertEqual(f.GetOutputDataObject(1).GetNumberOfRows(), 0)
+            self.assertEqual(os.listdir(folder), [])
 
     def test_bad_paths_are_refused_before_the_solve(self):
         pd, _ = room(1)
