@@ -264,8 +264,9 @@ public:
    * column k, 1-based) is the k-th polygon of non-zero area in cell order; the Matrix
    * Market file lists each patch's output cell id. The matrix is the one the solve used
    * (ClosureCorrection included); progressive refinement computes the rows it did not
-   * shoot. A folder that does not exist, or a write that fails, is an error with empty
-   * outputs, and leaves no partial file (written to a temporary, then renamed).
+   * shoot, and then the n^2 floats must fit MemoryBudget (checked before the solve). A
+   * folder that does not exist, or a write that fails, is an error with empty outputs,
+   * and leaves no partial file (written to a temporary, then renamed).
    */
   vtkSetStringMacro(FormFactorFileName);
   vtkGetStringMacro(FormFactorFileName);
