@@ -256,16 +256,20 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
       " MiB the memory budget leaves for it; solved by progressive refinement instead");
   }
   // The export's matrix: the gathering solver's own (no extra memory), or n^2 floats
-  // besides progressive refinement's row cache; refused before the solve, not after it.
+  // taken out of progressive refinement's row-cache share (the cache gets the rest);
+  // refused before the solve, not after it.
   const std::size_t exportBytes = scene.patches().size() * scene.patches().size() * sizeof(float);
-  if (options.keepFormFactors && result.solverUsed != SolverKind::Gathering &&
-    exportBytes > options.formFactorCacheBytes)
+  if (options.keepFormFactors && result.solverUsed != SolverKind::Gathering)
   {
-    result.error = "the form-factor export needs the whole matrix, " +
-      std::to_string(mebibytes(exportBytes)) + " MiB, more than the " +
-      std::to_string(mebibytes(options.formFactorCacheBytes)) +
-      " MiB the memory budget leaves for it (MemoryBudget): raise it or use fewer patches";
-    return result;
+    if (exportBytes > options.formFactorCacheBytes)
+    {
+      result.error = "the form-factor export needs the whole matrix, " +
+        std::to_string(mebibytes(exportBytes)) + " MiB, more than the " +
+        std::to_string(mebibytes(options.formFactorCacheBytes)) +
+        " MiB the memory budget leaves for it (MemoryBudget): raise it or use fewer patches";
+      return result;
+    }
+    options.formFactorCacheBytes -= exportBytes;
   }
   if (result.solverUsed == SolverKind::Gathering)
   {

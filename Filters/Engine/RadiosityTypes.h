@@ -72,7 +72,8 @@ struct RadiosityOptions
   /// Keep the matrix A_i F_ij the solve used in RadiosityResult::areaFormFactors (for
   /// exporting it, FormFactorExport.h). Gathering hands over its stored matrix;
   /// progressive refinement fills the rows it did not shoot with the same
-  /// Transport::formFactorsTo its shots use. Costs n^2 floats.
+  /// Transport::formFactorsTo its shots use; those n^2 floats come out of the row
+  /// cache's share of the memory budget, and a solve where they do not fit is refused.
   bool keepFormFactors = false;
 };
 
@@ -140,7 +141,7 @@ struct RadiosityResult
   bool errorEstimateIsUniformBound = false;
   /// With RadiosityOptions::keepFormFactors: n * n floats, row-major, entry (i, j) =
   /// A_i F(i -> j), symmetric; the matrix the solve used (after ClosureCorrection).
-  /// Empty otherwise, or when it did not fit the memory budget (then a warning says so).
+  /// Empty otherwise.
   std::vector<float> areaFormFactors;
   double solveSeconds = 0;
   VisibilityStats visibility;

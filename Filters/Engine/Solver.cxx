@@ -180,25 +180,17 @@ void progressiveErrorEstimate(const Scene& scene,
 
 // The whole matrix A_i F(i -> j) for an export (keepFormFactors): the rows that shot
 // come from the cache, the others from the same Transport::formFactorsTo the shots use
-// (row[j] = F(j -> i), so row i fills column i). Each cache row is released once copied,
-// so the peak is the matrix plus what the cache held. The extra rows are the export's
-// work, not the solve's: they stay out of the solve's statistics.
+// (row[j] = F(j -> i), so row i fills column i). solveRadiosity has taken the matrix's
+// bytes out of the row cache's share of the budget, so cache and matrix together stay
+// inside it. The extra rows are the export's work, not the solve's: they stay out of the
+// solve's statistics.
 void keepProgressiveMatrix(const Scene& scene, const Transport& transport,
-  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
+  const Executor& executor, const ProgressCallback& progress,
   std::vector<std::unique_ptr<std::vector<float>>>& cache,
   std::vector<std::unique_ptr<std::vector<float>>>& errorCache, RadiosityResult& result)
 {
   const std::vector<Patch>& patches = scene.patches();
   const std::size_t n = patches.size();
-  const std::size_t bytes = n * n * sizeof(float);
-  if (bytes > options.formFactorCacheBytes)
-  {
-    result.warnings.push_back("the form-factor matrix for the export would need " +
-      std::to_string(double(bytes) / 1048576.0) + " MiB, more than the " +
-      std::to_string(double(options.formFactorCacheBytes) / 1048576.0) +
-      " MiB the memory budget leaves for it: not kept");
-    return;
-  }
   std::vector<float> G(n * n, 0.0f);
   std::vector<float> row, rowError;
   VisibilityStats exportStats;
@@ -334,7 +326,7 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   progressiveErrorEstimate(scene, cache, errorCache, unshot, result);
   if (options.keepFormFactors)
   {
-    keepProgressiveMatrix(scene, transport, options, executor, progress, cache, errorCache, result);
+    keepProgressiveMatrix(scene, transport, executor, progress, cache, errorCache, result);
   }
 }
 

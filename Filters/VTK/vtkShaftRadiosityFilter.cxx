@@ -80,8 +80,9 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, const sr::Scene& built,
   }
   if (result.areaFormFactors.empty())
   {
+    // solveRadiosity keeps it whenever asked and refuses the solve where it cannot.
     vtkErrorWithObjectMacro(self, "FormFactorFileName " << fileName
-        << ": the form-factor matrix was not kept (see the warning above); raise MemoryBudget.");
+        << ": the solve kept no form-factor matrix.");
     return false;
   }
   std::string error;
