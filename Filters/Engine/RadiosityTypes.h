@@ -77,6 +77,12 @@ struct RadiosityOptions
   /// physical memory). The stored matrix and the row cache get what the per-patch state
   /// (solveBaseBytes) leaves; a scene whose per-patch state alone exceeds it is refused.
   std::size_t memoryBudgetBytes = 0;
+  /// Keep the matrix A_i F_ij the solve used in RadiosityResult::areaFormFactors (for
+  /// exporting it, FormFactorExport.h). Gathering hands over its stored matrix;
+  /// progressive refinement fills the rows it did not shoot with the same
+  /// Transport::formFactorsTo its shots use; those n^2 floats come out of the row
+  /// cache's share of the memory budget, and a solve where they do not fit is refused.
+  bool keepFormFactors = false;
 };
 
 struct ConvergenceStep
@@ -145,6 +151,10 @@ struct RadiosityResult
   /// exactly (every progressive solve: its rows are not all known): the estimate is then
   /// the uniform bound max / (1 - max reflectance).
   bool errorEstimateIsUniformBound = false;
+  /// With RadiosityOptions::keepFormFactors: n * n floats, row-major, entry (i, j) =
+  /// A_i F(i -> j), symmetric; the matrix the solve used (after ClosureCorrection).
+  /// Empty otherwise.
+  std::vector<float> areaFormFactors;
   double solveSeconds = 0;
   VisibilityStats visibility;
   std::vector<ConvergenceStep> history;
