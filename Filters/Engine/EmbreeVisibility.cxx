@@ -160,13 +160,18 @@ bool EmbreeVisibility::occluded(const ShadowSegment& s) const
   return ray.tfar < 0; // Embree sets tfar to -inf on a hit
 }
 
-void EmbreeVisibility::occluded(const ShadowSegment* s, int count, bool* blocked) const
+namespace
 {
-  ExcludeContext c = makeContext(TheImpl->patchOfTriangle.data(), s);
-  c.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT; // one receiver point's rays
-  alignas(64) int valid[PacketSize];
-  alignas(64) RTCRay16 rays;
-  for (int k = 0; k < PacketSize; ++k)
+
+// One packet of W lanes (RTCRay4, RTCRay8 or RTCRay16): `count` live lanes, the rest
+// masked off.
+template <int W, typename Packet, typename Occluded>
+void occludedPacket(RTCScene scene, ExcludeContext& c, const ShadowSegment* s, int count,
+  bool* blocked, Occluded occluded)
+{
+  alignas(64) int valid[W];
+  alignas(64) Packet rays;
+  for (int k = 0; k < W; ++k)
   {
     const bool live = k < count;
     valid[k] = live ? -1 : 0;
@@ -184,10 +189,32 @@ void EmbreeVisibility::occluded(const ShadowSegment* s, int count, bool* blocked
     rays.id[k] = static_cast<unsigned>(live ? k : 0);
     rays.flags[k] = 0;
   }
-  rtcOccluded16(valid, TheImpl->scene, &c.context, &rays);
+  occluded(valid, scene, &c.context, &rays);
   for (int k = 0; k < count; ++k)
   {
     blocked[k] = rays.tfar[k] < 0;
+  }
+}
+
+} // namespace
+
+void EmbreeVisibility::occluded(const ShadowSegment* s, int count, bool* blocked) const
+{
+  ExcludeContext c = makeContext(TheImpl->patchOfTriangle.data(), s);
+  c.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT; // one receiver point's rays
+  // The narrowest packet that holds them: a receiver point often has only 4 emitter
+  // cells, and a packet of 16 with 4 live lanes costs nearly what 16 rays do.
+  if (count <= 4)
+  {
+    occludedPacket<4, RTCRay4>(TheImpl->scene, c, s, count, blocked, rtcOccluded4);
+  }
+  else if (count <= 8)
+  {
+    occludedPacket<8, RTCRay8>(TheImpl->scene, c, s, count, blocked, rtcOccluded8);
+  }
+  else
+  {
+    occludedPacket<16, RTCRay16>(TheImpl->scene, c, s, count, blocked, rtcOccluded16);
   }
 }
 

@@ -1,6 +1,6 @@
 // EmbreeVisibility: shadow rays answered by Intel Embree 3 (VisibilityMode::Embree), as a
 // user with an Embree script would answer them: float32 triangles, a robust high-quality
-// BVH, packets of 16 rays, and a geometry filter that rejects the two reference patches'
+// BVH, packets of 4 to 16 rays (one receiver point's), and a geometry filter that rejects the two reference patches'
 // triangles (the engine's own modes never test them). It puts the comparison with the
 // fastest CPU ray caster inside the product, on the solver's own rays.
 //
@@ -41,7 +41,8 @@ public:
   /// One segment (rtcOccluded1).
   bool occluded(const ShadowSegment& segment) const;
 
-  /// Up to PacketSize segments at once (rtcOccluded16): blocked[k] for segments[k].
+  /// Up to PacketSize segments at once (rtcOccluded4, 8 or 16, the narrowest that holds
+  /// them): blocked[k] for segments[k].
   void occluded(const ShadowSegment* segments, int count, bool* blocked) const;
 
   static constexpr int PacketSize = 16;
