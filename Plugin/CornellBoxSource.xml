@@ -59,6 +59,24 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="OpenSide"
+                         label="Open Side"
+                         command="SetOpenSide"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="-Z (published coordinates)" />
+          <Entry value="1" text="+Z (toward the default camera)" />
+        </EnumerationDomain>
+        <Documentation>
+          Which way the Cornell box's open side faces. +Z (default here; the VTK class
+          defaults to -Z): the box turned half a turn about its vertical axis, so that
+          ParaView's default camera, which looks along -Z, looks in through the open
+          side with the red wall on the left. -Z: the published coordinates (a camera at
+          z = -800 looking along +Z). The cluttered room is closed and never turned.
+        </Documentation>
+      </IntVectorProperty>
+
       <Hints>
         <ShowInMenu category="Radiosity" />
       </Hints>

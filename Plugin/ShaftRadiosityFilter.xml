@@ -258,9 +258,26 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="Exposure"
+                            label="Exposure"
+                            command="SetExposure"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1e12" />
+        <Documentation>
+          Brightness of the RadiosityColor array, the colours shown on Apply: the
+          radiosity times Exposure, clamped to white, gamma 2.2. 0 (default) = automatic:
+          the brightest non-emitting patch is white; the exposure used is the field data
+          Exposure.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <Hints>
         <ShowInMenu category="Radiosity" />
         <View type="SpreadSheetView" port="1" />
+        <!-- The lit mesh shows its RadiosityColor as light (ShaftRadiosityRepresentation.xml). -->
+        <Representation view="RenderView" type="ShaftRadiosityLitRepresentation" port="0" />
+        <RepresentationType view="RenderView" type="Surface" port="0" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -7,6 +7,7 @@ add_library(ShaftRadiosityEngine STATIC
   ExactVisibility.cxx
   Executor.cxx
   FormFactor.cxx
+  RadiometryTable.cxx
   Radiosity.cxx
   RayBox.cxx
   RayTriangle.cxx
@@ -18,6 +19,7 @@ add_library(ShaftRadiosityEngine STATIC
   ShaftPolyhedron.cxx
   ShadowRay.cxx
   Solver.cxx
+  ToneMap.cxx
   Transport.cxx
   )
 target_include_directories(ShaftRadiosityEngine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -76,5 +76,10 @@ constexpr int NumberOfThreadsMin = 0;
 constexpr double MemoryBudgetMin = 0.0;
 constexpr double MemoryBudgetMax = 1e12;
 
+/// The display exposure of RadiosityColor (a factor on the radiosity before the clamp to
+/// white); 0 = automatic (the brightest non-emitting patch maps to white, ToneMap.h).
+constexpr double ExposureMin = 0.0;
+constexpr double ExposureMax = 1e12;
+
 } // namespace limits
 } // namespace sr

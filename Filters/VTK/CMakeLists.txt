@@ -1,6 +1,7 @@
 # The VTK module ShaftRadiosity::Filters: thin VTK wrappers over the engine
 # (Filters/Engine). One class per filter; add new filters to `classes`.
 set(classes
+  vtkAssignRadiometryFilter
   vtkCornellBoxSource
   vtkOccupancyGridFilter
   vtkShaftGeometryFilter
@@ -9,11 +10,13 @@ set(classes
 
 # Not wrapped (they include engine headers): shared helpers for the wrappers.
 set(private_headers
+  vtkShaftRadiosityColor.h
   vtkShaftRadiosityExecutor.h
   vtkShaftRadiosityFieldData.h
   vtkShaftRadiositySceneInput.h
   )
 set(sources
+  vtkShaftRadiosityColor.cxx
   vtkShaftRadiosityExecutor.cxx
   vtkShaftRadiositySceneInput.cxx
   )

@@ -12,7 +12,38 @@
 
 #include "SceneLibrary.h"
 
+#include <algorithm>
+#include <vector>
+
 vtkStandardNewMacro(vtkCornellBoxSource);
+
+namespace
+{
+
+/// Half a turn about the vertical (y) axis through the bounding box's centre: a rotation,
+/// so the winding, and with it every patch's facing, stays right.
+void turnHalfAboutVertical(std::vector<sr::Vec3>& points)
+{
+  if (points.empty())
+  {
+    return;
+  }
+  double x0 = points[0].x, x1 = x0, z0 = points[0].z, z1 = z0;
+  for (const sr::Vec3& p : points)
+  {
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    z0 = std::min(z0, p.z);
+    z1 = std::max(z1, p.z);
+  }
+  for (sr::Vec3& p : points)
+  {
+    p.x = x0 + x1 - p.x;
+    p.z = z0 + z1 - p.z;
+  }
+}
+
+} // namespace
 
 //------------------------------------------------------------------------------
 vtkCornellBoxSource::vtkCornellBoxSource()
@@ -29,9 +60,14 @@ int vtkCornellBoxSource::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return 0;
   }
-  const sr::SceneInput scene = this->Scene == SCENE_CLUTTERED_ROOM
+  sr::SceneInput scene = this->Scene == SCENE_CLUTTERED_ROOM
     ? sr::clutteredRoom(this->Boxes, this->Subdivisions, static_cast<unsigned>(this->Seed))
     : sr::cornellBox(this->Subdivisions);
+
+  if (this->Scene == SCENE_CORNELL_BOX && this->OpenSide == OPEN_SIDE_PLUS_Z)
+  {
+    turnHalfAboutVertical(scene.points);
+  }
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -89,4 +125,5 @@ void vtkCornellBoxSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Subdivisions: " << this->Subdivisions << "\n";
   os << indent << "Boxes: " << this->Boxes << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "OpenSide: " << (this->OpenSide == OPEN_SIDE_PLUS_Z ? "+Z" : "-Z") << "\n";
 }

@@ -35,6 +35,13 @@ public:
     SCENE_CLUTTERED_ROOM = 1
   };
 
+  /// Which way the Cornell box's open side faces.
+  enum OpenSides
+  {
+    OPEN_SIDE_MINUS_Z = 0, ///< the published data: a camera at z = -800 looks in along +z
+    OPEN_SIDE_PLUS_Z = 1   ///< turned half a turn about the vertical axis through its centre
+  };
+
   ///@{
   /**
    * Which scene to produce. Default SCENE_CORNELL_BOX.
@@ -69,6 +76,19 @@ public:
   vtkGetMacro(Seed, int);
   ///@}
 
+  ///@{
+  /**
+   * Which way the Cornell box's open side faces (the cluttered room is closed and is
+   * never turned). Default OPEN_SIDE_MINUS_Z, the published coordinates. ParaView's
+   * Cornell Box defaults to OPEN_SIDE_PLUS_Z: ParaView's default camera looks along -z,
+   * so it then looks in through the open side, the red wall on the left, as in the
+   * photograph. The turn is a rotation (x, z -> x0 + x1 - x, z0 + z1 - z over the
+   * bounding box): the same box, every patch facing the same way into it.
+   */
+  vtkSetClampMacro(OpenSide, int, OPEN_SIDE_MINUS_Z, OPEN_SIDE_PLUS_Z);
+  vtkGetMacro(OpenSide, int);
+  ///@}
+
 protected:
   vtkCornellBoxSource();
   ~vtkCornellBoxSource() override = default;
@@ -79,6 +99,7 @@ protected:
   int Subdivisions = 8;
   int Boxes = 200;
   int Seed = 1;
+  int OpenSide = OPEN_SIDE_MINUS_Z;
 
 private:
   vtkCornellBoxSource(const vtkCornellBoxSource&) = delete;

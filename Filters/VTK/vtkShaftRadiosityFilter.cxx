@@ -1,5 +1,6 @@
 #include "vtkShaftRadiosityFilter.h"
 
+#include "vtkShaftRadiosityColor.h"
 #include "vtkShaftRadiosityExecutor.h"
 #include "vtkShaftRadiosityFieldData.h"
 #include "vtkShaftRadiositySceneInput.h"
@@ -341,6 +342,9 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   writeArrays(scene, built, firstPoly, result, input, output);
   writeFieldData(built, result, this->ConvergenceTolerance, input, output);
   writeHistory(result, history);
+  // The display colours (and the exposure they were made with) for a first look.
+  addFieldValue<vtkDoubleArray>(output->GetFieldData(), "Exposure",
+    shaftradiosity::addRadiosityColor(built, result.radiosity, this->Exposure, output));
   return 1;
 }
 
@@ -363,4 +367,5 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DefaultReflectance: " << this->DefaultReflectance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "MemoryBudget: " << this->MemoryBudget << " MiB\n";
+  os << indent << "Exposure: " << this->Exposure << (this->Exposure > 0 ? "\n" : " (automatic)\n");
 }

@@ -29,6 +29,9 @@
  *   errors and solver residual carried through the transport) and "FormFactorRowSum"
  *   (sum of the patch's form factors; 1 in a closed scene; -1 where not computed),
  * - point data "Radiosity" (area-weighted average over the patches using the point),
+ * - point and cell data "RadiosityColor": the radiosity as display colours (unsigned
+ *   char RGB, round(255 * clamp(Exposure * B, 0, 1)^(1/2.2)), the point array the active
+ *   scalars) and field data Exposure, the exposure used (see SetExposure),
  * - field data ErrorEstimate (worst relative patch error estimated), PowerErrorEstimate
  *   (the same, area-weighted over the scene), ClosureError
  *   (worst excess of a row sum over 1), ErrorEstimateIsUniformBound, SolverUsed,
@@ -248,6 +251,17 @@ public:
   vtkGetMacro(MemoryBudget, double);
   ///@}
 
+  ///@{
+  /**
+   * Exposure of the output colour array RadiosityColor: the factor on the radiosity
+   * before it is clamped to white. 0 (the default) = automatic: the brightest channel
+   * of the brightest non-emitting patch maps to white (sr::automaticExposure). In
+   * [0, 1e12] (sr::limits). Changes only the colours, but re-runs the solve.
+   */
+  vtkSetClampMacro(Exposure, double, sr::limits::ExposureMin, sr::limits::ExposureMax);
+  vtkGetMacro(Exposure, double);
+  ///@}
+
 protected:
   vtkShaftRadiosityFilter();
   ~vtkShaftRadiosityFilter() override = default;
@@ -268,6 +282,7 @@ protected:
   double DefaultReflectance = 0.5;
   int NumberOfThreads = 0;
   double MemoryBudget = 0.0;
+  double Exposure = 0.0;
 
 private:
   vtkShaftRadiosityFilter(const vtkShaftRadiosityFilter&) = delete;

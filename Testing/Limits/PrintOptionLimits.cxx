@@ -26,6 +26,9 @@ int main()
   std::printf("  \"NumberOfThreads\": {\"min\": %d},\n", L::NumberOfThreadsMin);
   std::printf("  \"MemoryBudget\": {\"min\": %.17g, \"max\": %.17g}\n", L::MemoryBudgetMin,
     L::MemoryBudgetMax);
+  // Later entries start with their comma: each is added without touching the one before.
+  std::printf("  ,\"Exposure\": {\"min\": %.17g, \"max\": %.17g}\n", L::ExposureMin,
+    L::ExposureMax);
   std::printf("}\n");
   return 0;
 }
