@@ -64,4 +64,15 @@ foreach (test_file IN LISTS paraview_tests)
     LABELS "paraview"
     TIMEOUT 300)
 endforeach ()
+
+# The first Apply in the GUI shows the lit scene: a photograph of the whole window
+# (xwd -root, Debian's x11-apps), checked for the red and green walls and the light.
+if (PARAVIEW_EXECUTABLE)
+  add_test(NAME ParaView.GUI.FirstApplyScreenshot
+    COMMAND "${SHAFTRADIOSITY_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/GuiScreenshot.py"
+      "${PARAVIEW_EXECUTABLE}" "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  set_tests_properties(ParaView.GUI.FirstApplyScreenshot PROPERTIES
+    LABELS "paraview" TIMEOUT 300
+    ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
+endif ()
 shaftradiosity_sanitize_tests(INTERPRETER)
