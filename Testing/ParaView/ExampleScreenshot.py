@@ -1,6 +1,6 @@
 """Runs Examples/paraview_cornell_box.py in pvpython (plugin auto-loaded) and checks
-its screenshot: the red wall left, the green wall right, the light white, the room
-not black. Usage: ExampleScreenshot.py PVPYTHON OUTPUT_DIR"""
+its screenshot, taken with the default display and camera of a first Apply: the red
+wall left, the green wall right, the light white, the room not black. Usage: ExampleScreenshot.py PVPYTHON OUTPUT_DIR"""
 import os
 import subprocess
 import sys
@@ -39,10 +39,13 @@ def pixel(fx, fy):
     return t[:3]
 
 
-left, right, light, back = pixel(0.05, 0.5), pixel(0.95, 0.5), pixel(0.5, 0.14), pixel(0.5, 0.3)
+# ParaView's default camera fits the whole box in: its open side fills the middle.
+left, right, light, back = pixel(0.21, 0.5), pixel(0.79, 0.5), pixel(0.5, 0.223), pixel(0.5, 0.33)
 print("left wall", left, "right wall", right, "light", light, "back wall", back)
 assert left[0] > 2 * left[1] and left[0] > 60, "left wall not red: %s" % (left,)
-assert right[1] > 1.5 * right[0] and right[1] > 40, "right wall not green: %s" % (right,)
+# (gamma 2.2 brings the channels closer: green is 1.4 times red there)
+assert right[1] > 1.25 * right[0] and right[1] > 2 * right[2] and right[1] > 40, \
+    "right wall not green: %s" % (right,)
 assert min(light) > 240, "light not white: %s" % (light,)
 assert sum(back) > 150, "back wall too dark: %s" % (back,)
 print("ok")

@@ -1,0 +1,68 @@
+"""paraview.simple, as a user types it: Show(ShaftRadiosity(Input=CornellBox())) gives the
+lit representation (RadiosityColor as colours, no second shading) without another
+step, the default camera looks in through the Cornell box's open side, the Exposure
+property reaches the filter, and Assign Radiometry lights an OBJ file read by
+ParaView's own reader."""
+import os
+import sys
+import textwrap
+import unittest
+
+from srtesting import run_plugin_script, temporary_folder
+
+SCRIPT = textwrap.dedent(r"""
+    import sys
+    import paraview.simple as simple
+    simple.LoadPlugin(sys.argv[1], remote=False, ns=globals())
+    make = lambda name: getattr(simple, name, None) or globals()[name]
+    def fail(message):
+        print("FAIL", message); sys.exit(1)
+    box = make("CornellBox")(Subdivisions=2)
+    lit = make("ShaftRadiosity")(Input=box, ReceiverSamples=1)
+    view = simple.GetActiveViewOrCreate("RenderView")
+    d = simple.Show(lit, view)
+    simple.Render(view)
+    got = (d.GetXMLName(), d.Representation, d.Ambient, d.Diffuse, d.MapScalars,
+           list(d.ColorArrayName))
+    want = ("ShaftRadiosityLitRepresentation", "Surface", 1.0, 0.0, 0,
+            ["POINTS", "RadiosityColor"])
+    if got != want:
+        fail("display %r, expected %r" % (got, want))
+    # The default camera looks along -z; the turned box's open side faces +z.
+    bounds = box.GetDataInformation().GetBounds()
+    if box.SMProxy.GetProperty("OpenSide").GetElement(0) != 1 or not view.CameraPosition[2] > bounds[5]:
+        fail("camera %r does not look in from +z (box z up to %g, OpenSide %r)"
+             % (view.CameraPosition, bounds[5], box.OpenSide))
+    # The light is brightest and saturates; the exposure field says what was used.
+    auto = lit.FieldData["Exposure"].GetRange()[0]
+    lit.Exposure = 2 * auto
+    lit.UpdatePipeline()
+    if abs(lit.FieldData["Exposure"].GetRange()[0] - 2 * auto) > 1e-12 * auto:
+        fail("Exposure property not used")
+    # A user's mesh: ParaView's OBJ reader, Assign Radiometry, Shaft Radiosity.
+    obj, table = sys.argv[2], sys.argv[3]
+    mesh = simple.OpenDataFile(obj)
+    assign = make("AssignRadiometry")(Input=mesh, KeyArray="GroupIds", TableFile=table)
+    office = make("ShaftRadiosity")(Input=assign, ReceiverSamples=1, TargetError=0.05)
+    office.UpdatePipeline()
+    cells = mesh.GetDataInformation().GetNumberOfCells()
+    if office.GetDataInformation().GetNumberOfCells() != cells or cells == 0:
+        fail("office: %d cells lit of %d" % (office.GetDataInformation().GetNumberOfCells(), cells))
+    if office.CellData["RadiosityColor"] is None:
+        fail("office: no RadiosityColor")
+    print("OK")
+""")
+
+
+class TestFirstApplyParaView(unittest.TestCase):
+    def test_first_apply(self):
+        sys.path.insert(0, os.path.join(os.environ["SHAFTRADIOSITY_SOURCE_DIR"], "Examples"))
+        import make_office
+        with temporary_folder("firstapply") as folder:
+            obj = make_office.write(make_office.office(1.0), folder)
+            run_plugin_script(self, folder, SCRIPT, obj,
+                              os.path.join(folder, "office_radiometry.csv"))
+
+
+if __name__ == "__main__":
+    unittest.main()
