@@ -8,15 +8,35 @@
 namespace sr
 {
 
+std::vector<char> emittingPatches(const Scene& scene)
+{
+  std::vector<char> emits;
+  emits.reserve(scene.patches().size());
+  for (const Patch& patch : scene.patches())
+  {
+    const auto& e = patch.emission;
+    emits.push_back(e[0] > 0 || e[1] > 0 || e[2] > 0 ? 1 : 0);
+  }
+  return emits;
+}
+
 double automaticExposure(const Scene& scene, const std::vector<double>& radiosity, int channels)
 {
+  return automaticExposure(emittingPatches(scene), radiosity, channels);
+}
+
+double automaticExposure(
+  const std::vector<char>& emits, const std::vector<double>& radiosity, int channels)
+{
+  if (channels < 1)
+  {
+    return 1.0;
+  }
   double brightestReflector = 0.0;
   double brightest = 0.0;
-  const std::vector<Patch>& patches = scene.patches();
-  for (std::size_t p = 0; p < patches.size(); ++p)
+  const std::size_t patches = std::min(emits.size(), radiosity.size() / channels);
+  for (std::size_t p = 0; p < patches; ++p)
   {
-    const auto& e = patches[p].emission;
-    const bool emits = e[0] > 0 || e[1] > 0 || e[2] > 0;
     for (int c = 0; c < channels; ++c)
     {
       const double b = radiosity[p * channels + c];
@@ -25,7 +45,7 @@ double automaticExposure(const Scene& scene, const std::vector<double>& radiosit
         continue;
       }
       brightest = std::max(brightest, b);
-      if (!emits)
+      if (!emits[p])
       {
         brightestReflector = std::max(brightestReflector, b);
       }

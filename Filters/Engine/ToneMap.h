@@ -14,10 +14,18 @@ class Scene;
 /// The display gamma the bytes are encoded for (about sRGB).
 constexpr double DisplayGamma = 2.2;
 
+/// One flag per patch of `scene`: 1 where any channel of its emission is > 0.
+std::vector<char> emittingPatches(const Scene& scene);
+
 /// The exposure that maps the brightest channel of the brightest non-emitting patch to
 /// white (emitters then saturate, as a light does in a photograph). `radiosity` holds
-/// patches * channels values, as sr::RadiosityResult::radiosity. Where no non-emitting
-/// patch is lit, the brightest patch of all maps to white; where nothing is lit, 1.
+/// patches * channels values, as sr::RadiosityResult::radiosity, `emits` one flag per
+/// patch. Where no non-emitting patch is lit, the brightest patch of all maps to white;
+/// where nothing is lit, 1.
+double automaticExposure(
+  const std::vector<char>& emits, const std::vector<double>& radiosity, int channels);
+
+/// The same with the flags taken from `scene`.
 double automaticExposure(const Scene& scene, const std::vector<double>& radiosity, int channels);
 
 /// One channel: round(255 * clamp(exposure * radiosity, 0, 1) ^ (1 / DisplayGamma)).

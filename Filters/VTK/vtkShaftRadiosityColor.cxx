@@ -1,10 +1,14 @@
 #include "vtkShaftRadiosityColor.h"
 
+#include "vtkShaftRadiosityFieldData.h"
+
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkSmartPointer.h"
+#include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "Scene.h"
@@ -38,16 +42,51 @@ vtkSmartPointer<vtkUnsignedCharArray> toneMapped(vtkDataArray* radiosity, double
 namespace shaftradiosity
 {
 
-double addRadiosityColor(
-  const sr::Scene& built, const std::vector<double>& radiosity, double exposure, vtkPolyData* output)
+void addRadiosityColor(const std::vector<char>& emits, const std::vector<double>& radiosity,
+  double exposure, vtkPolyData* output)
 {
   vtkDataArray* cellRadiosity = output->GetCellData()->GetArray("Radiosity");
   const int channels = cellRadiosity ? cellRadiosity->GetNumberOfComponents() : 1;
-  const double used = exposure > 0 ? exposure : sr::automaticExposure(built, radiosity, channels);
+  const double used = exposure > 0 ? exposure : sr::automaticExposure(emits, radiosity, channels);
   output->GetCellData()->AddArray(toneMapped(cellRadiosity, used));
-  auto pointColor = toneMapped(output->GetPointData()->GetArray("Radiosity"), used);
-  output->GetPointData()->SetScalars(pointColor);
-  return used;
+  output->GetPointData()->SetScalars(toneMapped(output->GetPointData()->GetArray("Radiosity"), used));
+  addFieldValue<vtkDoubleArray>(output->GetFieldData(), "Exposure", used);
+}
+
+std::unique_ptr<ColoredSolve> keepSolve(const sr::Scene& built,
+  const std::vector<double>& radiosity, const vtkPolyData* input, vtkMTimeType filterMTime,
+  vtkPolyData* output, vtkTable* history)
+{
+  auto kept = std::make_unique<ColoredSolve>();
+  kept->output = vtkSmartPointer<vtkPolyData>::New();
+  kept->output->ShallowCopy(output);
+  kept->history = vtkSmartPointer<vtkTable>::New();
+  kept->history->ShallowCopy(history);
+  kept->radiosity = radiosity;
+  kept->emits = sr::emittingPatches(built);
+  kept->input = input;
+  kept->inputMTime = const_cast<vtkPolyData*>(input)->GetMTime();
+  kept->filterMTime = filterMTime;
+  return kept;
+}
+
+bool recolorLastSolve(const ColoredSolve* last, const vtkPolyData* input,
+  vtkMTimeType filterMTime, double exposure, vtkPolyData* output, vtkTable* history)
+{
+  if (!last || last->input != input ||
+    last->inputMTime != const_cast<vtkPolyData*>(input)->GetMTime() ||
+    last->filterMTime != filterMTime)
+  {
+    return false;
+  }
+  output->ShallowCopy(last->output);
+  // Field data is shared by a shallow copy: a fresh one, so the kept solve's stays.
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(last->output->GetFieldData());
+  output->SetFieldData(fd);
+  history->ShallowCopy(last->history);
+  addRadiosityColor(last->emits, last->radiosity, exposure, output);
+  return true;
 }
 
 } // namespace shaftradiosity

@@ -246,6 +246,27 @@ vtkShaftRadiosityFilter::vtkShaftRadiosityFilter()
     1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
 }
 
+vtkShaftRadiosityFilter::~vtkShaftRadiosityFilter() = default;
+
+//------------------------------------------------------------------------------
+void vtkShaftRadiosityFilter::SetExposure(double exposure)
+{
+  exposure = exposure >= sr::limits::ExposureMin ? exposure : sr::limits::ExposureMin; // NaN too
+  exposure = std::min(exposure, sr::limits::ExposureMax);
+  if (exposure == this->Exposure)
+  {
+    return;
+  }
+  // Unmodified since the last solve but for this: the solve stays valid.
+  const bool onlyColours = this->LastSolve && this->LastSolve->filterMTime == this->GetMTime();
+  this->Exposure = exposure;
+  this->Modified();
+  if (onlyColours)
+  {
+    this->LastSolve->filterMTime = this->GetMTime();
+  }
+}
+
 //------------------------------------------------------------------------------
 void vtkShaftRadiosityFilter::SetEmissionArrayName(const char* name)
 {
@@ -311,6 +332,12 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   // Every early return below leaves both outputs empty.
   output->Initialize();
   history->Initialize();
+  if (shaftradiosity::recolorLastSolve(
+        this->LastSolve.get(), input, this->GetMTime(), this->Exposure, output, history))
+  {
+    return 1; // only Exposure changed since the last solve
+  }
+  this->LastSolve.reset();
 
   // Convert: points, polygons and radiometry, checked.
   sr::SceneInput scene;
@@ -342,9 +369,12 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   writeArrays(scene, built, firstPoly, result, input, output);
   writeFieldData(built, result, this->ConvergenceTolerance, input, output);
   writeHistory(result, history);
-  // The display colours (and the exposure they were made with) for a first look.
-  addFieldValue<vtkDoubleArray>(output->GetFieldData(), "Exposure",
-    shaftradiosity::addRadiosityColor(built, result.radiosity, this->Exposure, output));
+  // The display colours (and the exposure they were made with) for a first look; the
+  // solve is kept for a later change of Exposure.
+  this->LastSolve = shaftradiosity::keepSolve(
+    built, result.radiosity, input, this->GetMTime(), output, history);
+  shaftradiosity::addRadiosityColor(
+    this->LastSolve->emits, this->LastSolve->radiosity, this->Exposure, output);
   return 1;
 }
 

@@ -64,6 +64,13 @@
 #include "ShaftRadiosityFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for LastSolve
+
+namespace shaftradiosity
+{
+struct ColoredSolve;
+}
+
 class SHAFTRADIOSITYFILTERS_EXPORT vtkShaftRadiosityFilter : public vtkPolyDataAlgorithm
 {
 public:
@@ -256,15 +263,18 @@ public:
    * Exposure of the output colour array RadiosityColor: the factor on the radiosity
    * before it is clamped to white. 0 (the default) = automatic: the brightest channel
    * of the brightest non-emitting patch maps to white (sr::automaticExposure). In
-   * [0, 1e12] (sr::limits). Changes only the colours, but re-runs the solve.
+   * [0, 1e12] (sr::limits). It changes only the colours: after a change of Exposure
+   * alone, the next update re-colours the last solve instead of solving again.
    */
-  vtkSetClampMacro(Exposure, double, sr::limits::ExposureMin, sr::limits::ExposureMax);
+  virtual void SetExposure(double exposure);
   vtkGetMacro(Exposure, double);
+  double GetExposureMinValue() { return sr::limits::ExposureMin; }
+  double GetExposureMaxValue() { return sr::limits::ExposureMax; }
   ///@}
 
 protected:
   vtkShaftRadiosityFilter();
-  ~vtkShaftRadiosityFilter() override = default;
+  ~vtkShaftRadiosityFilter() override;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -283,6 +293,8 @@ protected:
   int NumberOfThreads = 0;
   double MemoryBudget = 0.0;
   double Exposure = 0.0;
+  /// The last solve, kept so that a change of Exposure alone only re-colours it.
+  std::unique_ptr<shaftradiosity::ColoredSolve> LastSolve;
 
 private:
   vtkShaftRadiosityFilter(const vtkShaftRadiosityFilter&) = delete;

@@ -68,10 +68,51 @@ class TestRadiosityColor(unittest.TestCase):
                 for c in range(3):
                     self.assertEqual(colour.GetComponent(i, c), expected_byte(b.GetComponent(i, c), 2.0))
 
+    def test_exposure_change_recolours_without_solving(self):
+        box = shaftradiosity.vtkCornellBoxSource()
+        box.SetSubdivisions(2)
+        f = shaftradiosity.vtkShaftRadiosityFilter()
+        f.SetInputConnection(box.GetOutputPort())
+        f.SetReceiverSamples(1)
+        f.Update()
+        seconds = lambda: f.GetOutput().GetFieldData().GetArray("SolveSeconds").GetValue(0)
+        first = seconds()
+        f.SetExposure(3.0)
+        f.Update()
+        # The same solve (its own time is reported), re-coloured with the new exposure.
+        self.assertEqual(seconds(), first)
+        self.assertEqual(f.GetOutput().GetFieldData().GetArray("Exposure").GetValue(0), 3.0)
+        self.assertGreater(f.GetOutputDataObject(1).GetNumberOfRows(), 0, "history kept")
+        _, fresh = lit_box(exposure=3.0)
+        for data, ref in ((f.GetOutput().GetCellData(), fresh.GetCellData()),
+                          (f.GetOutput().GetPointData(), fresh.GetPointData())):
+            a, b = data.GetArray("RadiosityColor"), ref.GetArray("RadiosityColor")
+            for i in range(a.GetNumberOfTuples()):
+                self.assertEqual(a.GetTuple3(i), b.GetTuple3(i))
+        self.assertEqual(f.GetOutput().GetPointData().GetScalars().GetName(), "RadiosityColor")
+        f.SetExposure(0.0)  # back to automatic, still no solve
+        f.Update()
+        self.assertEqual(seconds(), first)
+        self.assertEqual(f.GetOutput().GetFieldData().GetArray("Exposure").GetValue(0),
+                         self.out.GetFieldData().GetArray("Exposure").GetValue(0))
+        # Anything else solves again: another property, or a changed input.
+        f.SetTargetError(0.01)
+        f.Update()
+        second = seconds()
+        self.assertNotEqual(second, first)
+        box.SetSubdivisions(1)
+        f.Update()
+        self.assertNotEqual(seconds(), second)
+        self.assertEqual(f.GetOutput().GetNumberOfCells(), box.GetOutput().GetNumberOfCells())
+
     def test_exposure_clamped(self):
         f = shaftradiosity.vtkShaftRadiosityFilter()
         f.SetExposure(-1)
         self.assertEqual(f.GetExposure(), 0.0)
+        f.SetExposure(float("nan"))
+        self.assertEqual(f.GetExposure(), 0.0)
+        f.SetExposure(1e300)
+        self.assertEqual(f.GetExposure(), f.GetExposureMaxValue())
         self.assertEqual(f.GetExposureMinValue(), 0.0)
 
     def test_open_side_turns_the_box_not_the_light(self):
