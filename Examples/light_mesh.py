@@ -20,6 +20,7 @@ import os
 import sys
 
 import shaftradiosity
+from vtkmodules.vtkCommonCore import VTK_STRING
 from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
 from vtkmodules.vtkIOLegacy import vtkGenericDataObjectReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
@@ -57,9 +58,21 @@ def light(mesh, table_file, key="", **options):
     """mesh (an algorithm: a reader) -> Assign Radiometry -> Shaft Radiosity; returns
     both filters, updated (the pipeline keeps the reader alive).
     options: Shaft Radiosity properties by name (ReceiverSamples=1, ...). Raises
-    RuntimeError with VTK's message when either filter reports an error."""
+    RuntimeError with the first error message when either filter reports one."""
     errors = []
-    watch = lambda obj: obj.AddObserver("ErrorEvent", lambda o, e: errors.append(o.GetClassName()))
+
+    class Watch:
+        """Keeps the first error message of a filter (with an observer VTK does not
+        print it, so it is handed on in the exception)."""
+        CallDataType = VTK_STRING
+
+        def __init__(self, obj):
+            obj.AddObserver("ErrorEvent", self)
+
+        def __call__(self, obj, event, message=None):
+            errors.append("%s: %s" % (obj.GetClassName(), str(message).strip()))
+
+    watch = Watch
     assign = shaftradiosity.vtkAssignRadiometryFilter()
     assign.SetInputConnection(mesh.GetOutputPort())
     assign.SetTableFileName(table_file)
@@ -72,7 +85,8 @@ def light(mesh, table_file, key="", **options):
     watch(radiosity)
     radiosity.Update()
     if errors or radiosity.GetOutput().GetNumberOfCells() == 0:
-        raise RuntimeError("lighting failed in %s (see the error above)" % (errors or ["the solve"]))
+        # The first error is the cause; what follows from an empty output is not.
+        raise RuntimeError(errors[0] if errors else "the solve gave no output")
     return assign, radiosity
 
 

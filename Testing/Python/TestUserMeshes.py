@@ -109,19 +109,34 @@ class UserMeshes(unittest.TestCase):
                                                delta=rel * abs(ref.GetComponent(i, c)) + 1e-12)
 
     def test_example_script_writes_picture(self):
-        out = os.path.join(self.dir, "out")
-        run = subprocess.run([sys.executable, os.path.join(ROOT, "Examples", "light_mesh.py"),
-                              self.files["ply"], os.path.join(self.dir, "office_cells.csv"),
-                              "--output", out, "--size", "200"], capture_output=True, text=True)
-        self.assertEqual(run.returncode, 0, run.stderr)
-        for f in ("office_lit.vtp", "office_lit.png"):
-            self.assertGreater(os.path.getsize(os.path.join(out, f)), 1000, f)
+        # Examples/light_mesh.py as a user runs it, once per format.
+        script = os.path.join(ROOT, "Examples", "light_mesh.py")
+        for ext, path in self.files.items():
+            with self.subTest(format=ext):
+                out = os.path.join(self.dir, "out_" + ext)
+                keep_groups = ext in ("obj", "vtk", "vtp")
+                table = os.path.join(self.dir, "office_radiometry.csv" if keep_groups else "office_cells.csv")
+                run = subprocess.run([sys.executable, script, path, table, "--key",
+                                      "GroupIds" if keep_groups else "", "--output", out,
+                                      "--size", "120"], capture_output=True, text=True)
+                self.assertEqual(run.returncode, 0, run.stderr)
+                self.assertIn("%d cells" % self.cells, run.stdout)
+                for f in ("office_lit.vtp", "office_lit.png"):
+                    self.assertGreater(os.path.getsize(os.path.join(out, f)), 1000, f)
         # An unknown format is refused with a message, no traceback.
-        bad = subprocess.run([sys.executable, os.path.join(ROOT, "Examples", "light_mesh.py"),
+        bad = subprocess.run([sys.executable, script,
                               os.path.join(self.dir, "office.xyz"), "t.csv"],
                              capture_output=True, text=True)
         self.assertEqual(bad.returncode, 1)
         self.assertIn("no reader for '.xyz'", bad.stderr)
+        # A table naming a group the mesh lacks: the filter's message, exit 1.
+        wrong = os.path.join(self.dir, "wrong.csv")
+        with open(wrong, "w") as f:
+            f.write("*, rest, 0, 0.5\n42, ghost, 1, 0.5\n")
+        bad = subprocess.run([sys.executable, script, self.files["obj"], wrong, "--key", "GroupIds"],
+                             capture_output=True, text=True)
+        self.assertEqual(bad.returncode, 1)
+        self.assertIn("'ghost'): no cell has this key", bad.stderr)
 
 
 if __name__ == "__main__":
