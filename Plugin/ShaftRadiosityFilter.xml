@@ -231,6 +231,20 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="Exposure"
+                            label="Exposure"
+                            command="SetExposure"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1e12" />
+        <Documentation>
+          Brightness of the RadiosityColor array, the colours shown on Apply: the
+          radiosity times Exposure, clamped to white, gamma 2.2. 0 (default) = automatic:
+          the brightest non-emitting patch is white; the exposure used is the field data
+          Exposure.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="NumberOfThreads"
                          label="Number Of Threads"
                          command="SetNumberOfThreads"
@@ -255,20 +269,6 @@
           gathering solver's matrix and the row cache get what the per-patch state
           leaves (Automatic then solves progressively); a scene that does not fit at
           all is refused with an error.
-        </Documentation>
-      </DoubleVectorProperty>
-
-      <DoubleVectorProperty name="Exposure"
-                            label="Exposure"
-                            command="SetExposure"
-                            number_of_elements="1"
-                            default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="1e12" />
-        <Documentation>
-          Brightness of the RadiosityColor array, the colours shown on Apply: the
-          radiosity times Exposure, clamped to white, gamma 2.2. 0 (default) = automatic:
-          the brightest non-emitting patch is white; the exposure used is the field data
-          Exposure.
         </Documentation>
       </DoubleVectorProperty>
 

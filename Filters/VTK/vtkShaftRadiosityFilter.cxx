@@ -395,7 +395,7 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FormFactorKernel: " << this->FormFactorKernel << " ("
      << this->GetFormFactorKernelAsString() << ")\n";
   os << indent << "DefaultReflectance: " << this->DefaultReflectance << "\n";
+  os << indent << "Exposure: " << this->Exposure << (this->Exposure > 0 ? "\n" : " (automatic)\n");
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "MemoryBudget: " << this->MemoryBudget << " MiB\n";
-  os << indent << "Exposure: " << this->Exposure << (this->Exposure > 0 ? "\n" : " (automatic)\n");
 }

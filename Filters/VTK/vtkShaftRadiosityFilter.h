@@ -240,6 +240,20 @@ public:
 
   ///@{
   /**
+   * Exposure of the output colour array RadiosityColor: the factor on the radiosity
+   * before it is clamped to white. 0 (the default) = automatic: the brightest channel
+   * of the brightest non-emitting patch maps to white (sr::automaticExposure). In
+   * [0, 1e12] (sr::limits). It changes only the colours: after a change of Exposure
+   * alone, the next update re-colours the last solve instead of solving again.
+   */
+  virtual void SetExposure(double exposure);
+  vtkGetMacro(Exposure, double);
+  double GetExposureMinValue() { return sr::limits::ExposureMin; }
+  double GetExposureMaxValue() { return sr::limits::ExposureMax; }
+  ///@}
+
+  ///@{
+  /**
    * Threads for vtkSMPTools; 0 = all cores. Default 0.
    */
   vtkSetClampMacro(NumberOfThreads, int, sr::limits::NumberOfThreadsMin, VTK_INT_MAX);
@@ -256,20 +270,6 @@ public:
    */
   vtkSetClampMacro(MemoryBudget, double, sr::limits::MemoryBudgetMin, sr::limits::MemoryBudgetMax);
   vtkGetMacro(MemoryBudget, double);
-  ///@}
-
-  ///@{
-  /**
-   * Exposure of the output colour array RadiosityColor: the factor on the radiosity
-   * before it is clamped to white. 0 (the default) = automatic: the brightest channel
-   * of the brightest non-emitting patch maps to white (sr::automaticExposure). In
-   * [0, 1e12] (sr::limits). It changes only the colours: after a change of Exposure
-   * alone, the next update re-colours the last solve instead of solving again.
-   */
-  virtual void SetExposure(double exposure);
-  vtkGetMacro(Exposure, double);
-  double GetExposureMinValue() { return sr::limits::ExposureMin; }
-  double GetExposureMaxValue() { return sr::limits::ExposureMax; }
   ///@}
 
 protected:
@@ -290,11 +290,11 @@ protected:
   int MaxIterations = 0;
   int FormFactorKernel = KERNEL_POINT_TO_POLYGON;
   double DefaultReflectance = 0.5;
-  int NumberOfThreads = 0;
-  double MemoryBudget = 0.0;
   double Exposure = 0.0;
   /// The last solve, kept so that a change of Exposure alone only re-colours it.
   std::unique_ptr<shaftradiosity::ColoredSolve> LastSolve;
+  int NumberOfThreads = 0;
+  double MemoryBudget = 0.0;
 
 private:
   vtkShaftRadiosityFilter(const vtkShaftRadiosityFilter&) = delete;
