@@ -53,11 +53,11 @@ void addRadiosityColor(const std::vector<char>& emits, const std::vector<double>
   addFieldValue<vtkDoubleArray>(output->GetFieldData(), "Exposure", used);
 }
 
-std::unique_ptr<ColoredSolve> keepSolve(const sr::Scene& built,
+std::shared_ptr<ColoredSolve> keepSolve(const sr::Scene& built,
   const std::vector<double>& radiosity, const vtkPolyData* input, vtkMTimeType filterMTime,
   vtkPolyData* output, vtkTable* history)
 {
-  auto kept = std::make_unique<ColoredSolve>();
+  auto kept = std::make_shared<ColoredSolve>();
   kept->output = vtkSmartPointer<vtkPolyData>::New();
   kept->output->ShallowCopy(output);
   kept->history = vtkSmartPointer<vtkTable>::New();

@@ -51,7 +51,7 @@ void addRadiosityColor(const std::vector<char>& emits, const std::vector<double>
   double exposure, vtkPolyData* output);
 
 /// Keeps what addRadiosityColor needs to re-colour this solve later.
-std::unique_ptr<ColoredSolve> keepSolve(const sr::Scene& built,
+std::shared_ptr<ColoredSolve> keepSolve(const sr::Scene& built,
   const std::vector<double>& radiosity, const vtkPolyData* input, vtkMTimeType filterMTime,
   vtkPolyData* output, vtkTable* history);
 

@@ -246,27 +246,6 @@ vtkShaftRadiosityFilter::vtkShaftRadiosityFilter()
     1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
 }
 
-vtkShaftRadiosityFilter::~vtkShaftRadiosityFilter() = default;
-
-//------------------------------------------------------------------------------
-void vtkShaftRadiosityFilter::SetExposure(double exposure)
-{
-  exposure = exposure >= sr::limits::ExposureMin ? exposure : sr::limits::ExposureMin; // NaN too
-  exposure = std::min(exposure, sr::limits::ExposureMax);
-  if (exposure == this->Exposure)
-  {
-    return;
-  }
-  // Unmodified since the last solve but for this: the solve stays valid.
-  const bool onlyColours = this->LastSolve && this->LastSolve->filterMTime == this->GetMTime();
-  this->Exposure = exposure;
-  this->Modified();
-  if (onlyColours)
-  {
-    this->LastSolve->filterMTime = this->GetMTime();
-  }
-}
-
 //------------------------------------------------------------------------------
 void vtkShaftRadiosityFilter::SetEmissionArrayName(const char* name)
 {
@@ -287,6 +266,25 @@ void vtkShaftRadiosityFilter::SetReceiverSamples(int samples)
   {
     this->ReceiverSamples = allowed;
     this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkShaftRadiosityFilter::SetExposure(double exposure)
+{
+  exposure = exposure >= sr::limits::ExposureMin ? exposure : sr::limits::ExposureMin; // NaN too
+  exposure = std::min(exposure, sr::limits::ExposureMax);
+  if (exposure == this->Exposure)
+  {
+    return;
+  }
+  // Unmodified since the last solve but for this: the solve stays valid.
+  const bool onlyColours = this->LastSolve && this->LastSolve->filterMTime == this->GetMTime();
+  this->Exposure = exposure;
+  this->Modified();
+  if (onlyColours)
+  {
+    this->LastSolve->filterMTime = this->GetMTime();
   }
 }
 

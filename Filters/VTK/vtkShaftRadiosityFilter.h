@@ -274,7 +274,7 @@ public:
 
 protected:
   vtkShaftRadiosityFilter();
-  ~vtkShaftRadiosityFilter() override;
+  ~vtkShaftRadiosityFilter() override = default;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -291,8 +291,9 @@ protected:
   int FormFactorKernel = KERNEL_POINT_TO_POLYGON;
   double DefaultReflectance = 0.5;
   double Exposure = 0.0;
-  /// The last solve, kept so that a change of Exposure alone only re-colours it.
-  std::unique_ptr<shaftradiosity::ColoredSolve> LastSolve;
+  /// The last solve, kept so that a change of Exposure alone only re-colours it
+  /// (shared_ptr: its deleter comes with it, so this header needs no complete type).
+  std::shared_ptr<shaftradiosity::ColoredSolve> LastSolve;
   int NumberOfThreads = 0;
   double MemoryBudget = 0.0;
 
