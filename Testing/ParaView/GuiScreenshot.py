@@ -67,24 +67,41 @@ def write_png(rgb, path):
 
 
 env = dict(os.environ, SHAFTRADIOSITY_GUI_MARKER=marker)
-gui = subprocess.Popen([paraview, "--dr", "--script=" + os.path.join(here, "GuiFirstApply.py")],
-                       env=env)
-try:
-    deadline = time.time() + 200
-    while not os.path.exists(marker):
-        if gui.poll() is not None:
-            sys.exit("FAIL: paraview exited %d before the script's marker" % gui.returncode)
-        if time.time() > deadline:
-            sys.exit("FAIL: no marker from the GUI script within 200 s")
-        time.sleep(0.5)
-    time.sleep(0.5)  # the marker may be half written
-    if open(marker).read().startswith("FAIL"):
-        raise SystemExit(open(marker).read())
-    time.sleep(4)  # the script ran inside the event loop: let the window repaint
-    subprocess.run(["xwd", "-root", "-silent", "-out", xwd_file], check=True)
-finally:
-    gui.kill()
-    gui.wait()
+
+
+def photograph():
+    """Starts the GUI on the script, waits for its marker, photographs the screen.
+    Returns paraview's exit status when it died first, else None."""
+    gui = subprocess.Popen([paraview, "--dr", "--script=" + os.path.join(here, "GuiFirstApply.py")],
+                           env=env)
+    try:
+        deadline = time.time() + 200
+        while not os.path.exists(marker):
+            if gui.poll() is not None:
+                return gui.returncode
+            if time.time() > deadline:
+                sys.exit("FAIL: no marker from the GUI script within 200 s")
+            time.sleep(0.5)
+        time.sleep(0.5)  # the marker may be half written
+        if open(marker).read().startswith("FAIL"):
+            raise SystemExit(open(marker).read())
+        time.sleep(4)  # the script ran inside the event loop: let the window repaint
+        subprocess.run(["xwd", "-root", "-silent", "-out", xwd_file], check=True)
+        return None
+    finally:
+        gui.kill()
+        gui.wait()
+
+
+died = photograph()
+# The X connection of a new window has failed (SIGABRT) while other sessions' Xvfb
+# servers started and stopped on this shared machine: one more try for a death by a
+# signal before the script's marker, never for a failed check.
+if died is not None and died < 0:
+    print("paraview died by signal %d before the marker; retrying once" % -died, flush=True)
+    died = photograph()
+if died is not None:
+    sys.exit("FAIL: paraview exited %d before the script's marker" % died)
 report = open(marker).read().strip()
 print(report)
 if report.startswith("FAIL"):

@@ -4,11 +4,13 @@ step, the default camera looks in through the Cornell box's open side, the Expos
 property reaches the filter, and Assign Radiometry lights an OBJ file read by
 ParaView's own reader."""
 import os
+import shutil
+import subprocess
 import sys
 import textwrap
 import unittest
 
-from srtesting import run_plugin_script, temporary_folder
+from srtesting import temporary_folder
 
 SCRIPT = textwrap.dedent(r"""
     import sys
@@ -54,14 +56,36 @@ SCRIPT = textwrap.dedent(r"""
 """)
 
 
+def run_pvpython(folder, *args):
+    """SCRIPT in pvpython with the built plugin. pvpython has aborted in its first
+    render window's X connection (vtkXOpenGLRenderWindow::CreateAWindow, SIGABRT) while
+    other sessions' Xvfb servers started and stopped on this shared machine, as
+    ExampleScreenshot.py records: one more try when, and only when, it died by a signal
+    before any check spoke (a check that fails prints FAIL and exits 1)."""
+    path = os.path.join(folder, "script.py")
+    with open(path, "w") as f:
+        f.write(SCRIPT)
+    plugin = os.path.join(os.environ["SHAFTRADIOSITY_PLUGIN_DIR"], "ShaftRadiosity.so")
+    command = [shutil.which("pvpython"), "--force-offscreen-rendering", path, plugin, *args]
+    env = dict(os.environ, PV_PLUGIN_PATH="")
+    run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=240)
+    if run.returncode < 0 and "FAIL" not in run.stdout and "OK" not in run.stdout:
+        print("pvpython died by signal %d before any check; retrying once" % -run.returncode)
+        run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=240)
+    sys.stdout.write(run.stdout[-2000:])
+    sys.stderr.write(run.stderr[-2000:])
+    return run
+
+
 class TestFirstApplyParaView(unittest.TestCase):
     def test_first_apply(self):
         sys.path.insert(0, os.path.join(os.environ["SHAFTRADIOSITY_SOURCE_DIR"], "Examples"))
         import make_office
         with temporary_folder("firstapply") as folder:
             obj = make_office.write(make_office.office(1.0), folder)
-            run_plugin_script(self, folder, SCRIPT, obj,
-                              os.path.join(folder, "office_radiometry.csv"))
+            run = run_pvpython(folder, obj, os.path.join(folder, "office_radiometry.csv"))
+        self.assertEqual(run.returncode, 0)
+        self.assertIn("OK", run.stdout)
 
 
 if __name__ == "__main__":
