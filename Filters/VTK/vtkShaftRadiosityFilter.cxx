@@ -1,5 +1,6 @@
 #include "vtkShaftRadiosityFilter.h"
 
+#include "vtkShaftRadiosityColor.h"
 #include "vtkShaftRadiosityExecutor.h"
 #include "vtkShaftRadiosityFieldData.h"
 #include "vtkShaftRadiositySceneInput.h"
@@ -305,6 +306,25 @@ void vtkShaftRadiosityFilter::SetReceiverSamples(int samples)
 }
 
 //------------------------------------------------------------------------------
+void vtkShaftRadiosityFilter::SetExposure(double exposure)
+{
+  exposure = exposure >= sr::limits::ExposureMin ? exposure : sr::limits::ExposureMin; // NaN too
+  exposure = std::min(exposure, sr::limits::ExposureMax);
+  if (exposure == this->Exposure)
+  {
+    return;
+  }
+  // Unmodified since the last solve but for this: the solve stays valid.
+  const bool onlyColours = this->LastSolve && this->LastSolve->filterMTime == this->GetMTime();
+  this->Exposure = exposure;
+  this->Modified();
+  if (onlyColours)
+  {
+    this->LastSolve->filterMTime = this->GetMTime();
+  }
+}
+
+//------------------------------------------------------------------------------
 const char* vtkShaftRadiosityFilter::GetVisibilityModeAsString()
 {
   return sr::toString(static_cast<sr::VisibilityMode>(this->VisibilityMode));
@@ -346,6 +366,12 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   // Every early return below leaves both outputs empty.
   output->Initialize();
   history->Initialize();
+  if (shaftradiosity::recolorLastSolve(
+        this->LastSolve.get(), input, this->GetMTime(), this->Exposure, output, history))
+  {
+    return 1; // only Exposure changed since the last solve
+  }
+  this->LastSolve.reset();
 
   // Convert: points, polygons and radiometry, checked.
   sr::SceneInput scene;
@@ -388,6 +414,12 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   writeArrays(scene, built, firstPoly, result, input, output);
   writeFieldData(built, result, this->ConvergenceTolerance, input, output);
   writeHistory(result, history);
+  // The display colours (and the exposure they were made with) for a first look; the
+  // solve is kept for a later change of Exposure.
+  this->LastSolve = shaftradiosity::keepSolve(
+    built, result.radiosity, input, this->GetMTime(), output, history);
+  shaftradiosity::addRadiosityColor(
+    this->LastSolve->emits, this->LastSolve->radiosity, this->Exposure, output);
   return 1;
 }
 
@@ -408,6 +440,7 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FormFactorKernel: " << this->FormFactorKernel << " ("
      << this->GetFormFactorKernelAsString() << ")\n";
   os << indent << "DefaultReflectance: " << this->DefaultReflectance << "\n";
+  os << indent << "Exposure: " << this->Exposure << (this->Exposure > 0 ? "\n" : " (automatic)\n");
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "MemoryBudget: " << this->MemoryBudget << " MiB\n";
   os << indent << "FormFactorFileName: "

@@ -29,6 +29,9 @@
  *   errors and solver residual carried through the transport) and "FormFactorRowSum"
  *   (sum of the patch's form factors; 1 in a closed scene; -1 where not computed),
  * - point data "Radiosity" (area-weighted average over the patches using the point),
+ * - point and cell data "RadiosityColor": the radiosity as display colours (unsigned
+ *   char RGB, round(255 * clamp(Exposure * B, 0, 1)^(1/2.2)), the point array the active
+ *   scalars) and field data Exposure, the exposure used (see SetExposure),
  * - field data ErrorEstimate (worst relative patch error estimated), PowerErrorEstimate
  *   (the same, area-weighted over the scene), ClosureError
  *   (worst excess of a row sum over 1), ErrorEstimateIsUniformBound, SolverUsed,
@@ -61,6 +64,13 @@
 #include "OptionLimits.h"                // sr::limits, the allowed values (engine)
 #include "ShaftRadiosityFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for LastSolve
+
+namespace shaftradiosity
+{
+struct ColoredSolve;
+}
 
 class SHAFTRADIOSITYFILTERS_EXPORT vtkShaftRadiosityFilter : public vtkPolyDataAlgorithm
 {
@@ -235,6 +245,20 @@ public:
 
   ///@{
   /**
+   * Exposure of the output colour array RadiosityColor: the factor on the radiosity
+   * before it is clamped to white. 0 (the default) = automatic: the brightest channel
+   * of the brightest non-emitting patch maps to white (sr::automaticExposure). In
+   * [0, 1e12] (sr::limits). It changes only the colours: after a change of Exposure
+   * alone, the next update re-colours the last solve instead of solving again.
+   */
+  virtual void SetExposure(double exposure);
+  vtkGetMacro(Exposure, double);
+  double GetExposureMinValue() { return sr::limits::ExposureMin; }
+  double GetExposureMaxValue() { return sr::limits::ExposureMax; }
+  ///@}
+
+  ///@{
+  /**
    * Threads for vtkSMPTools; 0 = all cores. Default 0.
    */
   vtkSetClampMacro(NumberOfThreads, int, sr::limits::NumberOfThreadsMin, VTK_INT_MAX);
@@ -300,6 +324,10 @@ protected:
   int MaxIterations = 0;
   int FormFactorKernel = KERNEL_POINT_TO_POLYGON;
   double DefaultReflectance = 0.5;
+  double Exposure = 0.0;
+  /// The last solve, kept so that a change of Exposure alone only re-colours it
+  /// (shared_ptr: its deleter comes with it, so this header needs no complete type).
+  std::shared_ptr<shaftradiosity::ColoredSolve> LastSolve;
   int NumberOfThreads = 0;
   double MemoryBudget = 0.0;
   char* FormFactorFileName = nullptr;
