@@ -2,21 +2,47 @@
 
 #include <algorithm>
 #include <iterator>
-#include <vector>
 
 namespace sr
 {
 
 void buildCandidateHierarchy(const CandidateList& list, CandidateHierarchy& out)
 {
-  std::vector<Box> boxes;
-  boxes.reserve(list.size());
-  for (const Candidate& c : list)
+  std::vector<BvhNode>& nodes = out.nodes;
+  nodes.clear();
+  const int n = static_cast<int>(list.size());
+  for (int first = 0; first < n; first += CandidateHierarchy::LeafSize)
   {
-    boxes.push_back(c.box);
+    BvhNode leaf;
+    leaf.first = first;
+    leaf.count = std::min(CandidateHierarchy::LeafSize, n - first);
+    for (int k = first; k < first + leaf.count; ++k)
+    {
+      leaf.box.expand(list[k].box);
+    }
+    nodes.push_back(leaf);
   }
-  // Leaves of up to 4: a box test per candidate is cheap next to a level of the tree.
-  out.tree.build(std::move(boxes), 4);
+  // Pair neighbours level by level; an odd one out moves up as it is (a copy).
+  std::size_t begin = 0, end = nodes.size();
+  while (end - begin > 1)
+  {
+    for (std::size_t k = begin; k < end; k += 2)
+    {
+      if (k + 1 == end)
+      {
+        nodes.push_back(nodes[k]);
+        continue;
+      }
+      BvhNode parent;
+      parent.first = static_cast<int>(k);
+      parent.count = 0;
+      parent.box = nodes[k].box;
+      parent.box.expand(nodes[k + 1].box);
+      nodes.push_back(parent);
+    }
+    begin = end;
+    end = nodes.size();
+  }
   std::fill(std::begin(out.cached), std::end(out.cached), -1);
   out.built = true;
 }

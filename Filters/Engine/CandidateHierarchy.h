@@ -13,12 +13,19 @@
 #include "Bvh.h"
 #include "CandidateList.h"
 
+#include <cstddef>
+#include <vector>
+
 namespace sr
 {
 
 struct CandidateHierarchy
 {
-  Bvh tree;        ///< over the candidates' boxes; its items are indices into the list
+  /// Binary tree over the list in its order: leaves of up to LeafSize consecutive
+  /// candidates (BvhNode::first, count index the list), inner nodes with adjacent children
+  /// (BvhNode::first and first + 1), the root last.
+  std::vector<BvhNode> nodes;
+  static constexpr int LeafSize = 4;
   /// Shadow cache: the candidates that blocked the latest rays, most recent first, tested
   /// before the tree. Several, not one: rays across a finely meshed wall hit its triangles
   /// in turn (the flat list gets the same from moving each blocker to its front).
@@ -29,13 +36,25 @@ struct CandidateHierarchy
 };
 
 /// The break-even, measured (ShaftRadiosityScalingBench --only ...): a list gets its tree
-/// once it has 16 candidates (RadiosityOptions::candidateTreeMin) and has answered this
-/// many rays flat. Built at once, or after 256 rays, the tree lost 15-30% in the room cut
-/// by partitions (400 rays a shaft, most blocked by the same wall); after 1024 rays it
-/// is 10% ahead there and 18% ahead in the 200-box room (2000 rays a shaft).
-constexpr int CandidateTreeMinRays = 1024;
+/// once it has 16 candidates (RadiosityOptions::candidateTreeMin) and the rays it has
+/// answered flat, times its length, pass this: what the flat list has cost in box tests.
+/// Counted in rays alone it could not fit both ends: in the room cut by partitions (23
+/// candidates, 400 rays a shaft, most blocked by the same wall) a tree after 256 rays
+/// lost 15-30% and after 1024 won 10%; in the 5000-box room (479 candidates, 400 rays)
+/// 1024 rays never came and the flat lists cost a fifth more than the tree.
+constexpr int CandidateTreeMinWork = 32768;
 
-/// Builds `out` over `list` (the candidates' own boxes).
+/// True when a list of `length` candidates that has answered `rays` rays flat should get
+/// its tree now.
+inline bool candidateTreePays(std::size_t length, int rays)
+{
+  return static_cast<double>(rays) * static_cast<double>(length) > CandidateTreeMinWork;
+}
+
+/// Builds `out` over `list` (the candidates' own boxes), bottom up in the list's order.
+/// The walk that made the list went depth first through the scene's hierarchy, so runs
+/// of the list are already near each other: no sort, no surface-area heuristic (a binned
+/// SAH build over 480 candidates took 150 us, more than the rays it saved).
 void buildCandidateHierarchy(const CandidateList& list, CandidateHierarchy& out);
 
 // Shadow rays through it: occludedByCandidateHierarchy (ShadowRay.h).

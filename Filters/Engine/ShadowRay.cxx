@@ -205,11 +205,10 @@ bool occludedByCandidateHierarchy(const Scene& scene, const Bvh& bvh, const Cand
       return true;
     }
   }
-  const std::vector<BvhNode>& nodes = hierarchy.tree.nodes();
-  const std::vector<int>& order = hierarchy.tree.triangleOrder();
+  const std::vector<BvhNode>& nodes = hierarchy.nodes;
   int stack[128];
   int top = 0;
-  stack[top++] = Bvh::root;
+  stack[top++] = static_cast<int>(nodes.size()) - 1; // the root
   while (top > 0)
   {
     const BvhNode& node = nodes[stack[--top]];
@@ -225,7 +224,7 @@ bool occludedByCandidateHierarchy(const Scene& scene, const Bvh& bvh, const Cand
     }
     for (int k = node.first; k < node.first + node.count; ++k)
     {
-      const int item = order[k];
+      const int item = k;
       if (std::find(cache, cache + C, item) == cache + C && hitsCandidate(scene, bvh, r, list[item]))
       {
         std::copy_backward(cache, cache + C - 1, cache + C); // evict the oldest

@@ -164,7 +164,7 @@ bool Transport::occludedThroughShaft(const ShadowSegment& s, PairScratch& scratc
   // CandidateHierarchy.h); until then, and for short lists, the flat list in order.
   CandidateHierarchy& tree = scratch.listTree;
   if (!tree.built && static_cast<int>(scratch.list.size()) >= Options.candidateTreeMin &&
-    ++tree.raysThroughList > CandidateTreeMinRays)
+    candidateTreePays(scratch.list.size(), ++tree.raysThroughList))
   {
     buildCandidateHierarchy(scratch.list, tree);
   }
@@ -177,6 +177,7 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
 {
   scratch.list.clear();
   scratch.listTree.built = false;
+  scratch.listTree.raysThroughList = 0;
   scratch.blockers.clear();
   const bool exact = Options.kernel == FormFactorKernel::PointToPolygon &&
     Options.estimator == VisibilityEstimator::Exact;
@@ -217,6 +218,12 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     pair.unblocked = true;
     return;
   }
+  // Rays only (no exact cut): a long list is never all neighbours touching the hull, and
+  // expanding it would cost more than the rays it might save.
+  if (!exact && scratch.list.size() > MaxTouchingProof)
+  {
+    return;
+  }
   for (const Candidate& c : scratch.list)
   {
     if (c.kind == Candidate::Object)
@@ -247,7 +254,6 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
     pair.sampled = scratch.polygons.size() > MaxExactBlockers;
   }
-  scratch.listTree.raysThroughList = 0;
 }
 
 void Transport::dropTouchingBlockers(

@@ -124,6 +124,8 @@ private:
   double pairFloor(const Pair& pair) const;
 
   static constexpr int MaxExactBlockers = 48; ///< blocker polygons
+  /// Candidates past which rays-only pairs skip the touching-is-not-blocking proof.
+  static constexpr std::size_t MaxTouchingProof = 32;
 
   const Scene& TheScene;
   RadiosityOptions Options;

@@ -42,13 +42,17 @@ inline Vec3 normalize(const Vec3& a)
   const double l = length(a);
   return l > 0 ? a / l : Vec3{};
 }
+// Plain comparisons, not std::fmin / fmax: those are library calls at -O2 without
+// -ffast-math, and box growing (BVH builds, candidate hierarchies) spent a sixth of a
+// large scene's time in them. Scene coordinates are checked finite, so the NaN rules of
+// fmin do not matter here.
 inline Vec3 vmin(const Vec3& a, const Vec3& b)
 {
-  return { std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z) };
+  return { b.x < a.x ? b.x : a.x, b.y < a.y ? b.y : a.y, b.z < a.z ? b.z : a.z };
 }
 inline Vec3 vmax(const Vec3& a, const Vec3& b)
 {
-  return { std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z) };
+  return { b.x > a.x ? b.x : a.x, b.y > a.y ? b.y : a.y, b.z > a.z ? b.z : a.z };
 }
 inline bool isFinite(const Vec3& a)
 {

@@ -174,7 +174,7 @@ void table(const char* name, const sr::Scene& scene, const std::vector<int>& row
       walk, median(m[k].visibility), median(m[k].total), shaftVis > 0 ? median(m[k].visibility) / shaftVis : 0.0);
     if (csv.file)
     {
-      std::fprintf(csv.file, "%s,%zu,%s,%s,%d,%zu,%lld,%lld,%lld,%.3f,%.3f,%.6f,%.6f\n", name,
+      std::fprintf(csv.file, "\"%s\",%zu,\"%s\",%s,%d,%zu,%lld,%lld,%lld,%.3f,%.3f,%.6f,%.6f\n", name,
         scene.patches().size(), variants[k].label.c_str(), est, threads, rows.size(),
         (long long)s.raysCast, (long long)s.shaftsBuilt, (long long)s.shaftsEmpty,
         s.meanCandidates(), walk, median(m[k].visibility), median(m[k].total));
@@ -191,8 +191,8 @@ void table(const char* name, const sr::Scene& scene, const std::vector<int>& row
 // The rows' shadow segments, pair by pair, as the solver casts them (Transport::
 // shadowSegments, Sampled estimator), each pair answered by every method in turn. Only
 // the visibility is timed: Shaft's time includes forming the pair's shaft, its candidate
-// list and (from 16 candidates and 256 rays) its candidate hierarchy; Embree's, the float
-// conversion.
+// list and (by the break-even of CandidateHierarchy.h) its candidate hierarchy; Embree's,
+// the float conversion.
 
 enum Method
 {
@@ -253,7 +253,7 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
     {
       for (std::size_t k = 0; k < n; ++k)
       {
-        if (mayTree && !tree.built && static_cast<int>(k) >= sr::CandidateTreeMinRays)
+        if (mayTree && !tree.built && sr::candidateTreePays(list.size(), static_cast<int>(k) + 1))
         {
           sr::buildCandidateHierarchy(list, tree);
         }
@@ -382,7 +382,7 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
       double(t0.segments) / med(m) / 1e6, (long long)t0.disagree[m], med(m) / med(MShaft));
     if (csv.file)
     {
-      std::fprintf(csv.file, "%s,%zu,%s,replay,1,%zu,%lld,%lld,%lld,%.3f,%.3f,%.6f,%.6f\n", name,
+      std::fprintf(csv.file, "\"%s\",%zu,\"%s\",replay,1,%zu,%lld,%lld,%lld,%.3f,%.3f,%.6f,%.6f\n", name,
         scene.patches().size(), methodName(m), rows.size(), (long long)t0.rays[m], (long long)t0.shafts,
         (long long)t0.empty, double(t0.candidates) / double(std::max<std::int64_t>(1, t0.shafts)),
         double(t0.walkNodes) / double(std::max<std::int64_t>(1, t0.shafts)), med(m), med(m));
