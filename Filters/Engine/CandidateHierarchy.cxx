@@ -6,11 +6,34 @@
 namespace sr
 {
 
-void buildCandidateHierarchy(const CandidateList& list, CandidateHierarchy& out)
+namespace
+{
+
+void buildBySah(const CandidateList& list, CandidateHierarchy& out)
+{
+  std::vector<Box> boxes;
+  boxes.reserve(list.size());
+  for (const Candidate& c : list)
+  {
+    boxes.push_back(c.box);
+  }
+  Bvh tree;
+  tree.build(std::move(boxes), CandidateHierarchy::LeafSize);
+  out.nodes = tree.nodes();
+  out.order = tree.triangleOrder();
+  out.root = Bvh::root;
+}
+
+void buildInListOrder(const CandidateList& list, CandidateHierarchy& out)
 {
   std::vector<BvhNode>& nodes = out.nodes;
   nodes.clear();
   const int n = static_cast<int>(list.size());
+  out.order.resize(n);
+  for (int k = 0; k < n; ++k)
+  {
+    out.order[k] = k;
+  }
   for (int first = 0; first < n; first += CandidateHierarchy::LeafSize)
   {
     BvhNode leaf;
@@ -42,6 +65,21 @@ void buildCandidateHierarchy(const CandidateList& list, CandidateHierarchy& out)
     }
     begin = end;
     end = nodes.size();
+  }
+  out.root = static_cast<int>(nodes.size()) - 1;
+}
+
+} // namespace
+
+void buildCandidateHierarchy(const CandidateList& list, CandidateHierarchy& out)
+{
+  if (list.size() <= CandidateHierarchy::SahMaxCandidates)
+  {
+    buildBySah(list, out);
+  }
+  else
+  {
+    buildInListOrder(list, out);
   }
   std::fill(std::begin(out.cached), std::end(out.cached), -1);
   out.built = true;

@@ -21,11 +21,15 @@ namespace sr
 
 struct CandidateHierarchy
 {
-  /// Binary tree over the list in its order: leaves of up to LeafSize consecutive
-  /// candidates (BvhNode::first, count index the list), inner nodes with adjacent children
-  /// (BvhNode::first and first + 1), the root last.
+  /// Binary tree over the list: leaves hold order[first .. first + count) (indices into
+  /// the list), inner nodes have adjacent children (BvhNode::first and first + 1).
   std::vector<BvhNode> nodes;
+  std::vector<int> order;
+  int root = 0;
   static constexpr int LeafSize = 4;
+  /// Up to this many candidates the tree is a binned-SAH BVH (better trees, 18% faster
+  /// rays in the 200-box room); past it, built bottom up in the list's order (cheap).
+  static constexpr std::size_t SahMaxCandidates = 64;
   /// Shadow cache: the candidates that blocked the latest rays, most recent first, tested
   /// before the tree. Several, not one: rays across a finely meshed wall hit its triangles
   /// in turn (the flat list gets the same from moving each blocker to its front).
@@ -51,10 +55,10 @@ inline bool candidateTreePays(std::size_t length, int rays)
   return static_cast<double>(rays) * static_cast<double>(length) > CandidateTreeMinWork;
 }
 
-/// Builds `out` over `list` (the candidates' own boxes), bottom up in the list's order.
-/// The walk that made the list went depth first through the scene's hierarchy, so runs
-/// of the list are already near each other: no sort, no surface-area heuristic (a binned
-/// SAH build over 480 candidates took 150 us, more than the rays it saved).
+/// Builds `out` over `list` (the candidates' own boxes). Short lists get a binned-SAH
+/// tree. Long ones are built bottom up in the list's order: the walk that made the list
+/// went depth first through the scene's hierarchy, so runs of the list are already near
+/// each other, and a SAH build over 480 candidates took 150 us, more than its rays saved.
 void buildCandidateHierarchy(const CandidateList& list, CandidateHierarchy& out);
 
 // Shadow rays through it: occludedByCandidateHierarchy (ShadowRay.h).

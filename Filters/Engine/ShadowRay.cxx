@@ -208,7 +208,7 @@ bool occludedByCandidateHierarchy(const Scene& scene, const Bvh& bvh, const Cand
   const std::vector<BvhNode>& nodes = hierarchy.nodes;
   int stack[128];
   int top = 0;
-  stack[top++] = static_cast<int>(nodes.size()) - 1; // the root
+  stack[top++] = hierarchy.root;
   while (top > 0)
   {
     const BvhNode& node = nodes[stack[--top]];
@@ -224,7 +224,7 @@ bool occludedByCandidateHierarchy(const Scene& scene, const Bvh& bvh, const Cand
     }
     for (int k = node.first; k < node.first + node.count; ++k)
     {
-      const int item = k;
+      const int item = hierarchy.order[k];
       if (std::find(cache, cache + C, item) == cache + C && hitsCandidate(scene, bvh, r, list[item]))
       {
         std::copy_backward(cache, cache + C - 1, cache + C); // evict the oldest
