@@ -9,11 +9,13 @@ set(classes
 
 # Not wrapped (they include engine headers): shared helpers for the wrappers.
 set(private_headers
+  vtkShaftRadiosityDistributed.h
   vtkShaftRadiosityExecutor.h
   vtkShaftRadiosityFieldData.h
   vtkShaftRadiositySceneInput.h
   )
 set(sources
+  vtkShaftRadiosityDistributed.cxx
   vtkShaftRadiosityExecutor.cxx
   vtkShaftRadiositySceneInput.cxx
   )

@@ -1,6 +1,7 @@
 #include "vtkOccupancyGridFilter.h"
 
 #include "vtkShaftRadiosityFieldData.h"
+#include "vtkShaftRadiosityDistributed.h"
 #include "vtkShaftRadiositySceneInput.h"
 
 #include "OccupancyVoxelizer.h" // the OpenVDB side (OpenVDB headers stay there)
@@ -18,10 +19,12 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <cmath>
 #include <cstdint>
@@ -265,6 +268,19 @@ int vtkOccupancyGridFilter::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
+  // Under MPI: the grid covers every rank's cells; rank 0 gathers them, voxelizes and
+  // writes the file, the other ranks' outputs stay empty.
+  vtkSmartPointer<vtkPolyData> gathered;
+  vtkMultiProcessController* controller = shaftradiosity::distributedController();
+  if (input && controller)
+  {
+    gathered = shaftradiosity::gatherOnRankZero(controller, input);
+    if (!gathered)
+    {
+      return 1;
+    }
+    input = gathered;
+  }
 
   // Check, convert.
   sr::TriangleSoup soup;

@@ -1,6 +1,7 @@
 #include "vtkShaftGeometryFilter.h"
 
 #include "vtkShaftRadiosityFieldData.h"
+#include "vtkShaftRadiosityDistributed.h"
 #include "vtkShaftRadiositySceneInput.h"
 
 #include "vtkCellArray.h"
@@ -12,6 +13,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
@@ -401,6 +403,18 @@ int vtkShaftGeometryFilter::RequestData(vtkInformation* vtkNotUsed(request),
   // Every early return below leaves both outputs empty.
   shaftOut->Initialize();
   walkOut->Initialize();
+  // Under MPI: the shaft needs every rank's cells; rank 0 gathers them and draws the
+  // shaft, the other ranks' outputs stay empty (cell ids count the pieces in rank order).
+  vtkSmartPointer<vtkPolyData> gathered;
+  if (vtkMultiProcessController* controller = shaftradiosity::distributedController())
+  {
+    gathered = shaftradiosity::gatherOnRankZero(controller, input);
+    if (!gathered)
+    {
+      return 1;
+    }
+    input = gathered;
+  }
 
   // Convert: the scene (geometry only: the shaft needs no radiometry) and the two
   // reference items.

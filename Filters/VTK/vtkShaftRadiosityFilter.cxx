@@ -1,5 +1,6 @@
 #include "vtkShaftRadiosityFilter.h"
 
+#include "vtkShaftRadiosityDistributed.h"
 #include "vtkShaftRadiosityExecutor.h"
 #include "vtkShaftRadiosityFieldData.h"
 #include "vtkShaftRadiositySceneInput.h"
@@ -12,6 +13,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -264,6 +266,56 @@ void writeHistory(const sr::RadiosityResult& result, vtkTable* history)
   history->AddColumn(rays);
 }
 
+/// The serial solve of `input` (the filter's input, or under MPI the whole scene on
+/// rank 0) into `output` and `history`; false (said, outputs empty) on bad input, a
+/// failed or aborted solve.
+bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractArray* emission,
+  vtkAbstractArray* reflectance, vtkPolyData* output, vtkTable* history)
+{
+  // Convert: points, polygons and radiometry, checked.
+  sr::SceneInput scene;
+  vtkIdType firstPoly = 0;
+  sr::Scene built;
+  if (!shaftradiosity::toSceneInput(self, input, scene, firstPoly) ||
+    !shaftradiosity::setRadiometry(
+      self, emission, reflectance, self->GetDefaultReflectance(), firstPoly, scene) ||
+    !shaftradiosity::buildScene(self, scene, built))
+  {
+    return false;
+  }
+
+  // A form-factor file that cannot be written is refused before the solve, not after.
+  const char* fileName = self->GetFormFactorFileName();
+  if (fileName && *fileName)
+  {
+    const std::string bad = sr::checkFormFactorFileName(fileName);
+    if (!bad.empty())
+    {
+      vtkErrorWithObjectMacro(self, "Cannot write FormFactorFileName: " << bad << ".");
+      return false;
+    }
+  }
+
+  // Run the engine.
+  const vtkShaftRadiosityExecutor executor(self->GetNumberOfThreads());
+  const sr::RadiosityResult result = sr::solveRadiosity(built, toOptions(self), executor,
+    [self](double progress)
+    {
+      self->UpdateProgress(progress);
+      return !self->CheckAbort();
+    });
+  if (!reportSolve(self, result) || !exportFormFactors(self, built, firstPoly, result))
+  {
+    return false; // outputs stay empty
+  }
+
+  // Write arrays, field data and the convergence history.
+  writeArrays(scene, built, firstPoly, result, input, output);
+  writeFieldData(built, result, self->GetConvergenceTolerance(), input, output);
+  writeHistory(result, history);
+  return true;
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -347,47 +399,25 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   output->Initialize();
   history->Initialize();
 
-  // Convert: points, polygons and radiometry, checked.
-  sr::SceneInput scene;
-  vtkIdType firstPoly = 0;
-  sr::Scene built;
-  if (!shaftradiosity::toSceneInput(this, input, scene, firstPoly) ||
-    !shaftradiosity::setRadiometry(this, this->GetInputAbstractArrayToProcess(0, inputVector),
-      this->GetInputAbstractArrayToProcess(1, inputVector), this->DefaultReflectance, firstPoly,
-      scene) ||
-    !shaftradiosity::buildScene(this, scene, built))
+  vtkAbstractArray* emission = this->GetInputAbstractArrayToProcess(0, inputVector);
+  vtkAbstractArray* reflectance = this->GetInputAbstractArrayToProcess(1, inputVector);
+  if (vtkMultiProcessController* controller = shaftradiosity::distributedController())
   {
+    // Under MPI each rank holds a piece, but visibility needs the whole scene: rank 0
+    // gathers it, solves it as a serial run would and sends every rank the results of
+    // its own cells and points. Collective: every rank passes here, empty piece or not,
+    // so "Empty input" and "No emitter" are judged on the whole scene. The history
+    // (port 1) is rank 0's alone, so ParaView shows it once.
+    shaftradiosity::DistributedScene distributed(controller);
+    vtkPolyData* whole = distributed.gather(this, input, emission, reflectance);
+    vtkNew<vtkPolyData> wholeResult;
+    const bool solved = whole &&
+      solveScene(this, whole, distributed.wholeEmission(), distributed.wholeReflectance(),
+        wholeResult, history);
+    distributed.scatter(solved ? wholeResult.GetPointer() : nullptr, input, output);
     return 1;
   }
-
-  // A form-factor file that cannot be written is refused before the solve, not after.
-  if (this->FormFactorFileName && *this->FormFactorFileName)
-  {
-    const std::string bad = sr::checkFormFactorFileName(this->FormFactorFileName);
-    if (!bad.empty())
-    {
-      vtkErrorMacro("Cannot write FormFactorFileName: " << bad << ".");
-      return 1;
-    }
-  }
-
-  // Run the engine.
-  const vtkShaftRadiosityExecutor executor(this->NumberOfThreads);
-  const sr::RadiosityResult result = sr::solveRadiosity(built, toOptions(this), executor,
-    [this](double progress)
-    {
-      this->UpdateProgress(progress);
-      return !this->CheckAbort();
-    });
-  if (!reportSolve(this, result) || !exportFormFactors(this, built, firstPoly, result))
-  {
-    return 1; // outputs stay empty
-  }
-
-  // Write arrays, field data and the convergence history.
-  writeArrays(scene, built, firstPoly, result, input, output);
-  writeFieldData(built, result, this->ConvergenceTolerance, input, output);
-  writeHistory(result, history);
+  solveScene(this, input, emission, reflectance, output, history);
   return 1;
 }
 

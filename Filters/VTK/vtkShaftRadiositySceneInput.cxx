@@ -163,6 +163,13 @@ bool checkCellPointIds(vtkObject* filter, vtkPolyData* input)
 }
 
 //------------------------------------------------------------------------------
+bool checkRadiometryArray(vtkObject* filter, const char* role, vtkAbstractArray* array,
+  vtkIdType cellsRead)
+{
+  return greyOrRgb(filter, role, array, cellsRead) != nullptr;
+}
+
+//------------------------------------------------------------------------------
 bool setRadiometry(vtkObject* filter, vtkAbstractArray* emissionArray,
   vtkAbstractArray* reflectanceArray, double defaultReflectance, vtkIdType firstPolyCellId,
   sr::SceneInput& scene)

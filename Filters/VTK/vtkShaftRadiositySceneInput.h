@@ -51,6 +51,12 @@ bool setRadiometry(vtkObject* filter, vtkAbstractArray* emission,
   vtkAbstractArray* reflectance, double defaultReflectance, vtkIdType firstPolyCellId,
   sr::SceneInput& scene);
 
+/// The checks setRadiometry makes of one array's form (numeric, 1 or 3 components, a
+/// tuple for each of the `cellsRead` cells), said the same way; for a rank that checks
+/// its own piece before the pieces are gathered (vtkShaftRadiosityDistributed).
+bool checkRadiometryArray(vtkObject* filter, const char* role, vtkAbstractArray* array,
+  vtkIdType cellsRead);
+
 /// sr::Scene::build, failing also when every polygon is degenerate (no patch).
 bool buildScene(vtkObject* filter, const sr::SceneInput& in, sr::Scene& out);
 

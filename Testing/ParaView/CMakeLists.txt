@@ -46,6 +46,20 @@ if (PVPYTHON_EXECUTABLE)
     ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
 endif ()
 
+# The filters under MPI: mpirun -np 2 and 3 pvbatch --sym against a serial pvbatch run
+# (RunMpiTest.py says what it compares). OpenMPI's launcher, which ParaView is built with.
+find_program(SHAFTRADIOSITY_MPIEXEC NAMES mpiexec.openmpi mpiexec mpirun
+  HINTS /usr/bin ${MPIEXEC_EXECUTABLE})
+if (PVBATCH_EXECUTABLE AND SHAFTRADIOSITY_MPIEXEC)
+  add_test(NAME ParaView.MPI
+    COMMAND "${SHAFTRADIOSITY_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunMpiTest.py"
+      "${PVBATCH_EXECUTABLE}" "${SHAFTRADIOSITY_MPIEXEC}" "${plugin_file}"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/mpi")
+  set_tests_properties(ParaView.MPI PROPERTIES
+    LABELS "paraview;mpi" TIMEOUT 600
+    ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
+endif ()
+
 # The plugin's proxies, one test per Test*.py here (run by /usr/bin/python3, which starts
 # pvpython on a script; srtesting.py comes from ../Python).
 file(GLOB paraview_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Test*.py")

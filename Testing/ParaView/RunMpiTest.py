@@ -1,0 +1,191 @@
+"""ParaView.MPI: the filters under `mpirun -np N pvbatch --sym` against an independent
+serial pvbatch run of the same pipeline (MpiPieces.py writes what each rank outputs).
+
+    RunMpiTest.py PVBATCH MPIEXEC PLUGIN WORKDIR
+
+Runs, each in its own folder: serial; 2 ranks with the whole scene on rank 0 (rank 1's
+piece empty); 2 and 3 ranks with the cells redistributed. Then checks, per run:
+- no rank printed an error (an empty piece must not say "Empty input", a piece without
+  the light must not say "No emitter"),
+- Shaft Radiosity: every serial cell comes back exactly once over the ranks, each rank
+  outputs its own piece only, and every cell array (Radiosity, Irradiance,
+  RadiosityError, FormFactorRowSum) and the point data Radiosity (also on points that
+  several ranks' pieces share) equal serial to 1e-9 relative; the field data too,
+- Radiosity Shaft and Occupancy Grid: rank 0 outputs what serial does (the shaft only
+  where cell ids are serial ones: whole scene on rank 0), every other rank nothing.
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+pvbatch, mpiexec, plugin, workdir = sys.argv[1:5]
+script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "MpiPieces.py")
+RTOL = 1e-9
+CELL_ARRAYS = ("Radiosity", "Irradiance", "RadiosityError", "FormFactorRowSum")
+TIMINGS = ("SolveSeconds", "VisibilitySeconds")  # differ from run to run
+failures = []
+
+
+def fail(message):
+    print("FAIL", message, flush=True)
+    failures.append(message)
+
+
+def run(mode, ranks):
+    folder = os.path.join(workdir, "%s_%d" % (mode, ranks))
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    command = [pvbatch, "--force-offscreen-rendering", script, plugin, folder, mode]
+    if ranks > 1:
+        launcher = [mpiexec, "--oversubscribe", "-np", str(ranks)]
+        if os.getuid() == 0:
+            launcher.append("--allow-run-as-root")
+        command = launcher + [pvbatch, "--sym"] + command[1:]
+    env = dict(os.environ, PV_PLUGIN_PATH="",
+               OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    done = subprocess.run(command, capture_output=True, text=True, env=env, timeout=400)
+    sys.stdout.write(done.stdout[-3000:])
+    log = done.stdout + done.stderr
+    if done.returncode != 0:
+        fail("%s on %d ranks exited %d:\n%s" % (mode, ranks, done.returncode, done.stderr[-3000:]))
+    for marker in ("ERR|", "ERROR", "Empty input", "No emitter", "Traceback"):
+        if marker in log:
+            fail("%s on %d ranks printed %r:\n%s" % (mode, ranks, marker, log[-3000:]))
+    for r in range(ranks):
+        if not os.path.exists(os.path.join(folder, "done_%d" % r)):
+            fail("%s: rank %d did not finish" % (mode, r))
+    return folder
+
+
+def read(folder, name, rank):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join(folder, "%s_%d.vtp" % (name, rank)))
+    reader.Update()
+    return reader.GetOutput()
+
+
+def array(attributes, name):
+    a = attributes.GetArray(name)
+    if a is None:
+        return None
+    values = vtk_to_numpy(a).astype(float)
+    return values.reshape(a.GetNumberOfTuples(), a.GetNumberOfComponents())
+
+
+def close(got, want):
+    """Relative 1e-9, value by value (exact zeros must stay zero)."""
+    return got.shape == want.shape and bool(
+        np.all(np.abs(got - want) <= RTOL * np.maximum(np.abs(got), np.abs(want))))
+
+
+def field_values(data):
+    fd = data.GetFieldData()
+    out = {}
+    for i in range(fd.GetNumberOfArrays()):
+        a = fd.GetArray(i)
+        if a is not None and a.GetName() not in TIMINGS:
+            out[a.GetName()] = vtk_to_numpy(a).astype(float)
+    return out
+
+
+def check_radiosity(serial, folder, mode, ranks):
+    ref = read(serial, "radiosity", 0)
+    n = ref.GetNumberOfCells()
+    ref_fields = field_values(ref)
+    seen = np.zeros(n, dtype=int)
+    points_seen = {}  # serial point -> ranks holding a copy
+    nonempty = 0
+    for r in range(ranks):
+        piece = read(folder, "radiosity", r)
+        given = read(folder, "input", r)
+        tag = "%s/%d ranks, rank %d" % (mode, ranks, r)
+        if piece.GetNumberOfCells() != given.GetNumberOfCells() or \
+                piece.GetNumberOfPoints() != given.GetNumberOfPoints():
+            fail("%s: output has %d cells, %d points; its piece %d, %d" % (
+                tag, piece.GetNumberOfCells(), piece.GetNumberOfPoints(),
+                given.GetNumberOfCells(), given.GetNumberOfPoints()))
+            continue
+        if piece.GetNumberOfCells() == 0:
+            continue
+        nonempty += 1
+        if mode == "redistribute":
+            cells = array(piece.GetCellData(), "SerialCellId")
+            points = array(piece.GetPointData(), "SerialPointId")
+            if cells is None or points is None:
+                fail("%s: the serial ids did not come through" % tag)
+                continue
+            cells = cells[:, 0].astype(int)
+            points = points[:, 0].astype(int)
+        else:
+            cells = np.arange(piece.GetNumberOfCells())
+            points = np.arange(piece.GetNumberOfPoints())
+        np.add.at(seen, cells, 1)
+        for p in points:
+            points_seen.setdefault(p, set()).add(r)
+        for name in CELL_ARRAYS:
+            got, want = array(piece.GetCellData(), name), array(ref.GetCellData(), name)
+            if got is None or not close(got, want[cells]):
+                fail("%s: cell %s differs from serial" % (tag, name))
+        got, want = array(piece.GetPointData(), "Radiosity"), array(ref.GetPointData(), "Radiosity")
+        if got is None or not close(got, want[points]):
+            fail("%s: point Radiosity differs from serial" % tag)
+        fields = field_values(piece)
+        for name, want in ref_fields.items():
+            if name not in fields or not close(fields[name], want):
+                fail("%s: field %s = %s, serial %s" % (tag, name, fields.get(name), want))
+    if not np.all(seen == 1):
+        fail("%s/%d ranks: serial cells seen %s times" % (mode, ranks, sorted(set(seen.tolist()))))
+    shared = sum(1 for owners in points_seen.values() if len(owners) > 1)
+    print("%s/%d ranks: %d ranks with cells, %d points on piece boundaries" % (
+        mode, ranks, nonempty, shared), flush=True)
+    # The runs must test what they say they test.
+    if mode == "redistribute" and (nonempty != ranks or shared == 0):
+        fail("%s/%d ranks: the cells were not spread over every rank" % (mode, ranks))
+    if mode == "whole-on-0" and nonempty != 1:
+        fail("whole-on-0: %d ranks had cells" % nonempty)
+
+
+def check_rank_zero_output(serial, folder, mode, ranks, name, compare_geometry):
+    ref = read(serial, name, 0)
+    for r in range(ranks):
+        got = read(folder, name, r)
+        tag = "%s/%d ranks, rank %d, %s" % (mode, ranks, r, name)
+        if r > 0:
+            if got.GetNumberOfCells() != 0:
+                fail("%s: %d cells, expected none (rank 0 outputs it)" % (tag, got.GetNumberOfCells()))
+            continue
+        if got.GetNumberOfCells() != ref.GetNumberOfCells():
+            fail("%s: %d cells, serial %d" % (tag, got.GetNumberOfCells(), ref.GetNumberOfCells()))
+        elif compare_geometry:
+            if not close(vtk_to_numpy(got.GetPoints().GetData()).astype(float),
+                         vtk_to_numpy(ref.GetPoints().GetData()).astype(float)):
+                fail("%s: points differ from serial" % tag)
+            for field, want in field_values(ref).items():
+                have = field_values(got).get(field)
+                if have is None or not close(have, want):
+                    fail("%s: field %s = %s, serial %s" % (tag, field, have, want))
+
+
+# The comparison itself must see a difference of 1e-8 relative.
+a = np.array([[1.0, 2.0]])
+if close(a * (1 + 1e-8), a) or not close(a, a.copy()):
+    fail("the comparison does not discriminate")
+
+serial = run("serial", 1)
+for mode, ranks in (("whole-on-0", 2), ("redistribute", 2), ("redistribute", 3)):
+    folder = run(mode, ranks)
+    if failures:
+        break
+    check_radiosity(serial, folder, mode, ranks)
+    check_rank_zero_output(serial, folder, mode, ranks, "shaft", mode == "whole-on-0")
+    check_rank_zero_output(serial, folder, mode, ranks, "occupancy", True)
+
+if failures:
+    sys.exit("%d failures" % len(failures))
+print("OK")
