@@ -33,8 +33,9 @@ class TestImport(unittest.TestCase):
         f = shaftradiosity.vtkShaftRadiosityFilter()
         f.SetVisibilityModeToHierarchy()
         self.assertEqual(f.GetVisibilityMode(), 2)
-        f.SetVisibilityMode(99)  # clamped
-        self.assertEqual(f.GetVisibilityMode(), 3)
+        f.SetVisibilityMode(99)  # clamped to the last mode, Embree
+        self.assertEqual(f.GetVisibilityMode(), 4)
+        self.assertEqual(f.GetVisibilityModeAsString(), "Embree")
         f.SetSolverToGathering()
         self.assertEqual(f.GetSolverAsString(), "Gathering")
         f.SetFormFactorKernelToDisk()
