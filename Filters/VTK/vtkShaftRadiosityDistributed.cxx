@@ -18,6 +18,7 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
+#include <array>
 #include <string>
 #include <utility>
 
@@ -30,6 +31,7 @@ namespace
 constexpr const char* InfoName = "__sr_piece";          // field data: the piece's counts
 constexpr const char* GlobalCellIdName = "__sr_gcid";   // cell data, per polygon
 constexpr const char* GlobalPointIdName = "__sr_gpid";  // point data
+constexpr const char* OriginalCellIdName = "__sr_ocid"; // cell data, per polygon
 constexpr const char* FailedName = "__sr_failed";       // field data: no result
 constexpr int ResultTag = 940017;
 
@@ -45,6 +47,7 @@ enum Info
   HasReflectance,
   HasCellIds,
   HasPointIds,
+  HasOriginalIds,
   InfoSize
 };
 
@@ -213,6 +216,16 @@ vtkPolyData* DistributedScene::gather(vtkObject* filter, vtkPolyData* input,
   {
     piece->GetCellData()->AddArray(cellIds);
   }
+  // Without global ids: RedistributeDataSet's vtkOriginalCellIds (the cell's index in
+  // the data it redistributed) order the cells as serial did when that data was on one
+  // rank (a reader's, a source's), the usual case; rank 0 checks they are unique.
+  auto originalIds = cellIds ? nullptr
+                             : globalIds(input->GetCellData()->GetArray("vtkOriginalCellIds"),
+                                 firstPoly, numPolys, OriginalCellIdName);
+  if (numPolys > 0 && originalIds)
+  {
+    piece->GetCellData()->AddArray(originalIds);
+  }
   auto pointIds = globalIds(
     input->GetPointData()->GetGlobalIds(), 0, input->GetNumberOfPoints(), GlobalPointIdName);
   if (pointIds)
@@ -231,6 +244,7 @@ vtkPolyData* DistributedScene::gather(vtkObject* filter, vtkPolyData* input,
   info->SetValue(HasReflectance, reflectance && !refused ? 1 : 0);
   info->SetValue(HasCellIds, cellIds ? 1 : 0);
   info->SetValue(HasPointIds, pointIds ? 1 : 0);
+  info->SetValue(HasOriginalIds, originalIds ? 1 : 0);
   piece->GetFieldData()->AddArray(info);
 
   std::vector<vtkSmartPointer<vtkDataObject>> received;
@@ -248,6 +262,7 @@ vtkPolyData* DistributedScene::gather(vtkObject* filter, vtkPolyData* input,
   this->PointOfRank.assign(ranks, {});
   vtkIdType totalCells = 0;
   bool allCellIds = true;
+  bool allOriginalIds = true;
   bool allPointIds = true;
   bool anyPoints = false;
   std::vector<std::pair<int, vtkIdType>> order; // (rank, polygon of its piece)
@@ -276,6 +291,7 @@ vtkPolyData* DistributedScene::gather(vtkObject* filter, vtkPolyData* input,
       order.emplace_back(r, k);
     }
     allCellIds = allCellIds && (polys == 0 || infoOf(pieces[r], HasCellIds));
+    allOriginalIds = allOriginalIds && (polys == 0 || infoOf(pieces[r], HasOriginalIds));
     if (this->RankPoints[r] > 0)
     {
       anyPoints = true;
@@ -294,15 +310,28 @@ vtkPolyData* DistributedScene::gather(vtkObject* filter, vtkPolyData* input,
   // order of the data it distributed), else rank by rank. The solve is not invariant to
   // the patch order to 1e-9 (equal-area pairs are integrated from the lower index, the
   // hierarchy splits ties by index), so this is what makes pieces equal serial.
-  if (allCellIds && !order.empty())
+  const char* orderName = allCellIds ? GlobalCellIdName : allOriginalIds ? OriginalCellIdName : nullptr;
+  if (orderName && !order.empty())
   {
-    auto gcid = [&](const std::pair<int, vtkIdType>& e)
+    auto id = [&](const std::pair<int, vtkIdType>& e)
     {
       return vtkIdTypeArray::SafeDownCast(
-        pieces[e.first]->GetCellData()->GetAbstractArray(GlobalCellIdName))->GetValue(e.second);
+        pieces[e.first]->GetCellData()->GetAbstractArray(orderName))->GetValue(e.second);
     };
-    std::stable_sort(order.begin(), order.end(),
-      [&](const auto& a, const auto& b) { return gcid(a) < gcid(b); });
+    auto sorted = order;
+    std::stable_sort(sorted.begin(), sorted.end(),
+      [&](const auto& a, const auto& b) { return id(a) < id(b); });
+    // Original ids repeat when the redistributed data came from several ranks: then
+    // they say nothing about the serial order, and the rank order is kept.
+    bool unique = true;
+    for (std::size_t i = 1; i < sorted.size() && orderName == OriginalCellIdName; ++i)
+    {
+      unique = unique && id(sorted[i - 1]) != id(sorted[i]);
+    }
+    if (unique)
+    {
+      order.swap(sorted);
+    }
   }
 
   // Points: shared by global point id (a point on a piece boundary is one point again,
@@ -341,13 +370,39 @@ vtkPolyData* DistributedScene::gather(vtkObject* filter, vtkPolyData* input,
   }
   else
   {
+    // Without global point ids two ranks' copies of one point cannot be told from two
+    // points that merely coincide (the Cornell box's walls meet in such points, each
+    // averaged alone in serial), so each piece keeps its own: say where that differs
+    // from serial, the points at one position in several pieces.
+    std::vector<std::pair<std::array<double, 3>, int>> positions; // (point, rank)
     for (int r = 0; r < ranks; ++r)
     {
       this->PointOfRank[r].assign(this->RankPoints[r], -1);
       for (vtkIdType p = 0; p < this->RankPoints[r]; ++p)
       {
-        this->PointOfRank[r][p] = points->InsertNextPoint(pieces[r]->GetPoint(p));
+        double x[3];
+        pieces[r]->GetPoint(p, x);
+        this->PointOfRank[r][p] = points->InsertNextPoint(x);
+        positions.push_back({ { x[0], x[1], x[2] }, r });
       }
+    }
+    std::sort(positions.begin(), positions.end());
+    vtkIdType shared = 0;
+    for (std::size_t begin = 0, end = 0; begin < positions.size(); begin = end)
+    {
+      // One run of equal positions, its ranks ascending: shared when they differ.
+      for (end = begin + 1; end < positions.size() && positions[end].first == positions[begin].first; ++end)
+      {
+      }
+      shared += positions[end - 1].second != positions[begin].second ? 1 : 0;
+    }
+    if (shared > 0)
+    {
+      vtkWarningWithObjectMacro(filter, "The input has no global point ids: point data Radiosity "
+                                        "at the "
+          << shared
+          << " positions that several ranks' pieces share averages each piece's own cells. Give "
+             "the points global ids before distributing them for the serial values there.");
     }
   }
 

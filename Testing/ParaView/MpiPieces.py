@@ -11,6 +11,10 @@ MODE:
   redistribute  ids on rank 0 (cell and point index, as the global ids of a
                 partitioned reader), then RedistributeDataSet and ExtractSurface spread
                 the cells over every rank, then Shaft Radiosity
+  redistribute-plain  the same without the ids (the issue's pipeline): the cells
+                carry only RedistributeDataSet's vtkOriginalCellIds
+  no-emitter    redistribute-plain with the emission zeroed: an error, judged globally
+  empty         an empty scene on every rank: an error, judged globally
 
 Writes OUTDIR/radiosity_<rank>.vtp (this rank's piece of the Shaft Radiosity output),
 OUTDIR/shaft_<rank>.vtp (Radiosity Shaft, port 0), OUTDIR/occupancy_<rank>.vtp (the
@@ -56,6 +60,21 @@ for count, attributes, name in ((inp.GetNumberOfCells(), out.GetCellData(), "Ser
 """
     redistributed = simple.RedistributeDataSet(Input=ids)
     scene = simple.ExtractSurface(Input=redistributed)
+elif mode in ("redistribute-plain", "no-emitter"):
+    if mode == "no-emitter":
+        box = simple.ProgrammableFilter(Input=box)
+        box.Script = """
+out = self.GetPolyDataOutput()
+out.ShallowCopy(self.GetPolyDataInput())
+e = out.GetCellData().GetArray("Emission")
+if e is not None:
+    e = e.NewInstance(); e.DeepCopy(out.GetCellData().GetArray("Emission")); e.Fill(0.0)
+    out.GetCellData().AddArray(e)
+"""
+    scene = simple.ExtractSurface(Input=simple.RedistributeDataSet(Input=box))
+elif mode == "empty":
+    box = scene = simple.ProgrammableFilter(Input=box)
+    box.Script = "self.GetPolyDataOutput().Initialize()"
 elif mode not in ("serial", "whole-on-0"):
     sys.exit("unknown mode " + mode)
 
@@ -81,8 +100,9 @@ def write(proxy, name):
         rank, ranks, name, data.GetNumberOfCells(), data.GetNumberOfPoints()), flush=True)
 
 
-write(scene if mode == "redistribute" else box, "input")
+write(scene, "input")
 write(lit, "radiosity")
-write(shaft, "shaft")
-write(grid, "occupancy")
+if mode not in ("no-emitter", "empty"):
+    write(shaft, "shaft")
+    write(grid, "occupancy")
 open(os.path.join(outdir, "done_%d" % rank), "w").close()

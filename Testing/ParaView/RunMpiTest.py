@@ -4,15 +4,21 @@ serial pvbatch run of the same pipeline (MpiPieces.py writes what each rank outp
     RunMpiTest.py PVBATCH MPIEXEC PLUGIN WORKDIR
 
 Runs, each in its own folder: serial; 2 ranks with the whole scene on rank 0 (rank 1's
-piece empty); 2 and 3 ranks with the cells redistributed. Then checks, per run:
+piece empty); 2 and 3 ranks with the cells redistributed, with global ids and (2 ranks)
+without, as RedistributeDataSet leaves them. Then checks, per run:
 - no rank printed an error (an empty piece must not say "Empty input", a piece without
   the light must not say "No emitter"),
 - Shaft Radiosity: every serial cell comes back exactly once over the ranks, each rank
   outputs its own piece only, and every cell array (Radiosity, Irradiance,
   RadiosityError, FormFactorRowSum) and the point data Radiosity (also on points that
-  several ranks' pieces share) equal serial to 1e-9 relative; the field data too,
+  several ranks' pieces share) equal serial to 1e-9 relative; the field data too;
+  without global point ids the points that pieces share by position are left out and
+  the filter must have warned about them,
 - Radiosity Shaft and Occupancy Grid: rank 0 outputs what serial does (the shaft only
-  where cell ids are serial ones: whole scene on rank 0), every other rank nothing.
+  where cell ids are serial ones: whole scene on rank 0), every other rank nothing,
+- bad input judged on the whole scene: no emitter anywhere (the light zeroed, pieces
+  spread), an empty scene on every rank: the error said once (by rank 0), every output
+  empty, the run itself fine.
 """
 import os
 import shutil
@@ -36,7 +42,7 @@ def fail(message):
     failures.append(message)
 
 
-def run(mode, ranks):
+def run(mode, ranks, expect_errors=()):
     folder = os.path.join(workdir, "%s_%d" % (mode, ranks))
     shutil.rmtree(folder, ignore_errors=True)
     os.makedirs(folder)
@@ -54,13 +60,20 @@ def run(mode, ranks):
     log = done.stdout + done.stderr
     if done.returncode != 0:
         fail("%s on %d ranks exited %d:\n%s" % (mode, ranks, done.returncode, done.stderr[-3000:]))
-    for marker in ("ERR|", "ERROR", "Empty input", "No emitter", "Traceback"):
+    for message in expect_errors:
+        if log.count(message) != 1:
+            fail("%s on %d ranks printed %r %d times, expected once:\n%s" % (
+                mode, ranks, message, log.count(message), log[-3000:]))
+    markers = ("ERR|", "ERROR", "Empty input", "No emitter", "Traceback")
+    if expect_errors:
+        markers = ("Traceback", "refused")
+    for marker in markers:
         if marker in log:
             fail("%s on %d ranks printed %r:\n%s" % (mode, ranks, marker, log[-3000:]))
     for r in range(ranks):
         if not os.path.exists(os.path.join(folder, "done_%d" % r)):
             fail("%s: rank %d did not finish" % (mode, r))
-    return folder
+    return folder, log
 
 
 def read(folder, name, rank):
@@ -98,6 +111,7 @@ def check_radiosity(serial, folder, mode, ranks):
     ref = read(serial, "radiosity", 0)
     n = ref.GetNumberOfCells()
     ref_fields = field_values(ref)
+    boundary_positions[0] = 0
     seen = np.zeros(n, dtype=int)
     points_seen = {}  # serial point -> ranks holding a copy
     nonempty = 0
@@ -122,6 +136,15 @@ def check_radiosity(serial, folder, mode, ranks):
                 continue
             cells = cells[:, 0].astype(int)
             points = points[:, 0].astype(int)
+        elif mode == "redistribute-plain":
+            # Cells by vtkOriginalCellIds (the box was whole on rank 0), points through
+            # the cells: vertex j of a cell is vertex j of its serial cell.
+            cells = array(piece.GetCellData(), "vtkOriginalCellIds")[:, 0].astype(int)
+            points = np.full(piece.GetNumberOfPoints(), -1)
+            for i, s in enumerate(cells):
+                mine, theirs = piece.GetCell(i).GetPointIds(), ref.GetCell(s).GetPointIds()
+                for j in range(mine.GetNumberOfIds()):
+                    points[mine.GetId(j)] = theirs.GetId(j)
         else:
             cells = np.arange(piece.GetNumberOfCells())
             points = np.arange(piece.GetNumberOfPoints())
@@ -133,6 +156,18 @@ def check_radiosity(serial, folder, mode, ranks):
             if got is None or not close(got, want[cells]):
                 fail("%s: cell %s differs from serial" % (tag, name))
         got, want = array(piece.GetPointData(), "Radiosity"), array(ref.GetPointData(), "Radiosity")
+        if mode == "redistribute-plain":
+            # Positions in other ranks' pieces: the documented difference, left out.
+            xyz = vtk_to_numpy(piece.GetPoints().GetData())
+            others = set()
+            for o in range(ranks):
+                if o != r:
+                    other = read(folder, "input", o)
+                    if other.GetNumberOfPoints():
+                        others |= set(map(tuple, vtk_to_numpy(other.GetPoints().GetData()).tolist()))
+            keep = np.array([tuple(x) not in others for x in xyz.tolist()]) & (points >= 0)
+            boundary_positions[0] += int((~keep).sum())
+            got, points = (None if got is None else got[keep]), points[keep]
         if got is None or not close(got, want[points]):
             fail("%s: point Radiosity differs from serial" % tag)
         fields = field_values(piece)
@@ -142,10 +177,12 @@ def check_radiosity(serial, folder, mode, ranks):
     if not np.all(seen == 1):
         fail("%s/%d ranks: serial cells seen %s times" % (mode, ranks, sorted(set(seen.tolist()))))
     shared = sum(1 for owners in points_seen.values() if len(owners) > 1)
+    if mode == "redistribute-plain":
+        shared = boundary_positions[0]
     print("%s/%d ranks: %d ranks with cells, %d points on piece boundaries" % (
         mode, ranks, nonempty, shared), flush=True)
     # The runs must test what they say they test.
-    if mode == "redistribute" and (nonempty != ranks or shared == 0):
+    if mode.startswith("redistribute") and (nonempty != ranks or shared == 0):
         fail("%s/%d ranks: the cells were not spread over every rank" % (mode, ranks))
     if mode == "whole-on-0" and nonempty != 1:
         fail("whole-on-0: %d ranks had cells" % nonempty)
@@ -177,14 +214,29 @@ a = np.array([[1.0, 2.0]])
 if close(a * (1 + 1e-8), a) or not close(a, a.copy()):
     fail("the comparison does not discriminate")
 
-serial = run("serial", 1)
-for mode, ranks in (("whole-on-0", 2), ("redistribute", 2), ("redistribute", 3)):
-    folder = run(mode, ranks)
+boundary_positions = [0]
+serial, _ = run("serial", 1)
+for mode, ranks in (("whole-on-0", 2), ("redistribute", 2), ("redistribute", 3),
+                    ("redistribute-plain", 2)):
+    folder, log = run(mode, ranks)
     if failures:
         break
     check_radiosity(serial, folder, mode, ranks)
     check_rank_zero_output(serial, folder, mode, ranks, "shaft", mode == "whole-on-0")
     check_rank_zero_output(serial, folder, mode, ranks, "occupancy", True)
+    warned = "no global point ids" in log
+    if warned != (mode == "redistribute-plain"):
+        fail("%s/%d ranks: the warning about global point ids %s" % (
+            mode, ranks, "missing" if not warned else "given where ids exist"))
+
+# Bad input, judged on the whole scene.
+for mode, message in (("no-emitter", "No emitter"), ("empty", "Empty input")):
+    folder, _ = run(mode, 2, expect_errors=(message,))
+    for r in range(2):
+        if read(folder, "radiosity", r).GetNumberOfCells() != 0:
+            fail("%s: rank %d output is not empty" % (mode, r))
+    if mode == "no-emitter" and read(folder, "input", 1).GetNumberOfCells() == 0:
+        fail("no-emitter: rank 1 had no cells, so the error was not judged over pieces")
 
 if failures:
     sys.exit("%d failures" % len(failures))
