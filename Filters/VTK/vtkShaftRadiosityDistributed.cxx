@@ -10,6 +10,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkMPICommunicator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
@@ -19,7 +20,9 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <string>
+#include <thread>
 #include <utility>
 
 namespace shaftradiosity
@@ -155,6 +158,21 @@ vtkSmartPointer<vtkDoubleArray> concatenate(vtkObject* filter, const char* role,
       pieces[order[i].first]->GetCellData()->GetArray(index));
   }
   return out;
+}
+
+/// Waits, sleeping, until a message from `source` with `tag` has arrived. Rank 0 solves
+/// alone while the others wait for their results, and MPI's blocking receive spins
+/// (OpenMPI polls): with as many ranks as cores that takes a core from rank 0's solver
+/// threads (measured: 2 ranks took 30 s where 1 took 12 to 21 s). Polled every 5 ms.
+void waitSleeping(vtkMultiProcessController* controller, int source, int tag)
+{
+  auto* mpi = vtkMPICommunicator::SafeDownCast(controller->GetCommunicator());
+  int arrived = 0;
+  int from = -1;
+  while (mpi && mpi->Iprobe(source, tag, &arrived, &from) && !arrived)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 } // namespace
@@ -544,6 +562,7 @@ void DistributedScene::scatter(vtkPolyData* wholeResult, vtkPolyData* input, vtk
   }
   else
   {
+    waitSleeping(this->Controller, 0, ResultTag);
     this->Controller->Receive(mine, 0, ResultTag);
   }
 
