@@ -52,6 +52,13 @@
  * (ParaView's VTK defaults to Sequential) unless VTK_SMP_BACKEND_IN_USE is set, and
  * initializes it with NumberOfThreads. Results do not depend on the thread count.
  *
+ * @warning
+ * Under MPI (the global controller has several ranks: pvbatch, pvserver) every rank
+ * must execute the filter, as ParaView does: rank 0 gathers all pieces, solves the
+ * whole scene and sends each rank the arrays of its own cells and points, so each
+ * rank outputs its own piece lit as in serial (see README "MPI"). The field data
+ * describe the whole solve; the history (port 1) is on rank 0 only.
+ *
  * @sa
  * vtkCornellBoxSource vtkSMPTools
  */
