@@ -15,6 +15,8 @@ MODE:
                 carry only RedistributeDataSet's vtkOriginalCellIds
   no-emitter    redistribute-plain with the emission zeroed: an error, judged globally
   empty         an empty scene on every rank: an error, judged globally
+  two-components  redistribute-plain, then a 2-component Emission on rank 1's piece
+                only: refused there
 
 Writes OUTDIR/radiosity_<rank>.vtp (this rank's piece of the Shaft Radiosity output),
 OUTDIR/shaft_<rank>.vtp (Radiosity Shaft, port 0), OUTDIR/occupancy_<rank>.vtp (the
@@ -60,7 +62,7 @@ for count, attributes, name in ((inp.GetNumberOfCells(), out.GetCellData(), "Ser
 """
     redistributed = simple.RedistributeDataSet(Input=ids)
     scene = simple.ExtractSurface(Input=redistributed)
-elif mode in ("redistribute-plain", "no-emitter"):
+elif mode in ("redistribute-plain", "no-emitter", "two-components"):
     if mode == "no-emitter":
         box = simple.ProgrammableFilter(Input=box)
         box.Script = """
@@ -72,6 +74,18 @@ if e is not None:
     out.GetCellData().AddArray(e)
 """
     scene = simple.ExtractSurface(Input=simple.RedistributeDataSet(Input=box))
+    if mode == "two-components":
+        scene = simple.ProgrammableFilter(Input=scene)
+        scene.Script = """
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+out = self.GetPolyDataOutput()
+out.ShallowCopy(self.GetPolyDataInput())
+if vtkMultiProcessController.GetGlobalController().GetLocalProcessId() == 1:
+    e = vtkDoubleArray(); e.SetName("Emission"); e.SetNumberOfComponents(2)
+    e.SetNumberOfTuples(out.GetNumberOfCells()); e.Fill(1.0)
+    out.GetCellData().AddArray(e)
+"""
 elif mode == "empty":
     box = scene = simple.ProgrammableFilter(Input=box)
     box.Script = "self.GetPolyDataOutput().Initialize()"
@@ -102,7 +116,7 @@ def write(proxy, name):
 
 write(scene, "input")
 write(lit, "radiosity")
-if mode not in ("no-emitter", "empty"):
+if mode not in ("no-emitter", "empty", "two-components"):
     write(shaft, "shaft")
     write(grid, "occupancy")
 open(os.path.join(outdir, "done_%d" % rank), "w").close()

@@ -18,7 +18,8 @@ without, as RedistributeDataSet leaves them. Then checks, per run:
   where cell ids are serial ones: whole scene on rank 0), every other rank nothing,
 - bad input judged on the whole scene: no emitter anywhere (the light zeroed, pieces
   spread), an empty scene on every rank: the error said once (by rank 0), every output
-  empty, the run itself fine.
+  empty, the run itself fine; a 2-component Emission on rank 1's piece: refused
+  there, rank 0 says rank 1 refused, every output empty.
 """
 import os
 import shutil
@@ -42,7 +43,7 @@ def fail(message):
     failures.append(message)
 
 
-def run(mode, ranks, expect_errors=()):
+def run(mode, ranks, expect_errors=None):
     folder = os.path.join(workdir, "%s_%d" % (mode, ranks))
     shutil.rmtree(folder, ignore_errors=True)
     os.makedirs(folder)
@@ -60,13 +61,13 @@ def run(mode, ranks, expect_errors=()):
     log = done.stdout + done.stderr
     if done.returncode != 0:
         fail("%s on %d ranks exited %d:\n%s" % (mode, ranks, done.returncode, done.stderr[-3000:]))
-    for message in expect_errors:
-        if log.count(message) != 1:
-            fail("%s on %d ranks printed %r %d times, expected once:\n%s" % (
-                mode, ranks, message, log.count(message), log[-3000:]))
+    for message, times in (expect_errors or {}).items():
+        if log.count(message) != times:
+            fail("%s on %d ranks printed %r %d times, expected %d:\n%s" % (
+                mode, ranks, message, log.count(message), times, log[-3000:]))
     markers = ("ERR|", "ERROR", "Empty input", "No emitter", "Traceback")
     if expect_errors:
-        markers = ("Traceback", "refused")
+        markers = ("Traceback",) + (() if "refused" in "".join(expect_errors) else ("refused",))
     for marker in markers:
         if marker in log:
             fail("%s on %d ranks printed %r:\n%s" % (mode, ranks, marker, log[-3000:]))
@@ -230,8 +231,9 @@ for mode, ranks in (("whole-on-0", 2), ("redistribute", 2), ("redistribute", 3),
             mode, ranks, "missing" if not warned else "given where ids exist"))
 
 # Bad input, judged on the whole scene.
-for mode, message in (("no-emitter", "No emitter"), ("empty", "Empty input")):
-    folder, _ = run(mode, 2, expect_errors=(message,))
+for mode, expected in (("no-emitter", {"No emitter": 1}), ("empty", {"Empty input": 1}),
+                       ("two-components", {"has 2 components": 1, "Rank 1 refused": 1})):
+    folder, _ = run(mode, 2, expect_errors=expected)
     for r in range(2):
         if read(folder, "radiosity", r).GetNumberOfCells() != 0:
             fail("%s: rank %d output is not empty" % (mode, r))
