@@ -45,7 +45,8 @@ public:
    * arrays to process, may be null) and its global cell and point ids, if it has them,
    * to rank 0. Returns, on rank 0, the whole scene: polygons only, ordered by global
    * cell id when every piece has them (so a partitioned scene comes back in its serial
-   * order) else by rank, points shared by global point id when every piece has them
+   * order), else by RedistributeDataSet's vtkOriginalCellIds when they are unique, else
+   * by rank, points shared by global point id when every piece has them
    * (else each piece's points stay its own), the arrays under their own names at
    * `wholeEmission` / `wholeReflectance`. Returns nullptr on every other rank, and on
    * rank 0 when a rank refused its piece (said there) or the pieces disagree (said
