@@ -11,12 +11,14 @@ set(classes
 # Not wrapped (they include engine headers): shared helpers for the wrappers.
 set(private_headers
   vtkShaftRadiosityColor.h
+  vtkShaftRadiosityDistributed.h
   vtkShaftRadiosityExecutor.h
   vtkShaftRadiosityFieldData.h
   vtkShaftRadiositySceneInput.h
   )
 set(sources
   vtkShaftRadiosityColor.cxx
+  vtkShaftRadiosityDistributed.cxx
   vtkShaftRadiosityExecutor.cxx
   vtkShaftRadiositySceneInput.cxx
   )
