@@ -68,11 +68,15 @@ vtk_module_scan(
   ENABLE_TESTS      OFF
   HIDE_MODULES_FROM_CACHE ON)
 
+# INSTALL_HEADERS: the headers, the targets file (ShaftRadiosity::Filters) and the module
+# properties go into the install too (CMake/ShaftRadiosityInstall.cmake adds the config).
 vtk_module_build(
   MODULES             ${shaftradiosity_modules}
   PACKAGE             ShaftRadiosity
   INSTALL_EXPORT      ShaftRadiosity
-  INSTALL_HEADERS     OFF
+  INSTALL_HEADERS     ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/ShaftRadiosity"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/ShaftRadiosity"
   TEST_DIRECTORY_NAME NONE)
 
 # --- Python wrapping: package `shaftradiosity` -----------------------------------------
@@ -112,6 +116,9 @@ paraview_plugin_build(
   TARGET               ShaftRadiosity::Plugins
   INSTALL_HEADERS      OFF
   DISABLE_XML_DOCUMENTATION ON)
+
+# --- Install: find_package(ShaftRadiosity) ---------------------------------------------
+include(CMake/ShaftRadiosityInstall.cmake)
 
 # --- Tests ------------------------------------------------------------------------------
 include(CTest)

@@ -30,6 +30,8 @@ vtk_module_include(ShaftRadiosity::Filters
   PUBLIC
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../Engine>"
   )
+# Installed beside the module's headers, where the installed header finds it.
+vtk_module_install_headers(FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Engine/OptionLimits.h")
 
 # The engine is a static PIC library folded into this module, and so is its OpenVDB
 # part (ShaftRadiosityOccupancy, which brings OpenVDB along): no OpenVDB header reaches
