@@ -36,6 +36,17 @@ if (PARAVIEW_EXECUTABLE)
     ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
 endif ()
 
+# Examples/cornell_box.pvsm opened in the GUI: its screenshot must show the lit box.
+if (PARAVIEW_EXECUTABLE)
+  add_test(NAME ParaView.GUI.StateFile
+    COMMAND "${SHAFTRADIOSITY_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/RunGuiScript.py"
+      "${PARAVIEW_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/GuiLoadState.py"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary/ParaViewGUIState.marker")
+  set_tests_properties(ParaView.GUI.StateFile PROPERTIES
+    LABELS "paraview" TIMEOUT 300
+    ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
+endif ()
+
 # The ParaView example as a user runs it, and a look at its picture.
 if (PVPYTHON_EXECUTABLE)
   add_test(NAME ParaView.pvpython.ExampleScreenshot

@@ -6,11 +6,13 @@ pipeline Examples/make_cornell_box_state.py builds (Cornell Box -> Shaft Radiosi
 Light), so the script and the file have not drifted apart."""
 import os
 import re
+import shutil
 import unittest
 
+import statecheck
 from srtesting import SOURCE_DIR, run_plugin_script, temporary_folder
 
-STATE = os.path.join(SOURCE_DIR, "Examples", "cornell_box.pvsm")
+STATE = statecheck.STATE
 SIZE = 400
 
 SCRIPT = r"""
@@ -22,7 +24,7 @@ simple.LoadState(state)
 view = simple.GetActiveView() or simple.GetRenderViews()[0]
 kinds = sorted(s.GetXMLName() for s in simple.GetSources().values())
 print("sources", kinds)
-if kinds != ["Calculator", "CornellBox", "ShaftRadiosity"]:
+if kinds != sorted(%r):
     print("FAIL sources"); sys.exit(1)
 lit = simple.FindSource("Shaft Radiosity")
 # Not simple.Render: paraview.simple resets the camera at a session's first Render(),
@@ -35,7 +37,7 @@ if cells == 0:
     print("FAIL no cells"); sys.exit(1)
 simple.SaveScreenshot(png, view, ImageResolution=[size, size])
 print("OK")
-"""
+""" % statecheck.PIPELINE
 
 
 def pipeline(path):
@@ -52,42 +54,13 @@ def pipeline(path):
 
 class TestStateFile(unittest.TestCase):
     def test_state_renders_lit_box(self):
-        from vtkmodules.vtkIOImage import vtkPNGReader
         with temporary_folder("state") as folder:
             png = os.path.join(folder, "state.png")
             run_plugin_script(self, folder, SCRIPT, STATE, png, str(SIZE))
             keep = os.environ.get("SHAFTRADIOSITY_TEST_OUTPUT")
-            reader = vtkPNGReader()
-            reader.SetFileName(png)
-            reader.Update()
-            image = reader.GetOutput()
-            w, h, _ = image.GetDimensions()
-            self.assertEqual((w, h), (SIZE, SIZE))
-            scalars = image.GetPointData().GetScalars()
-            pixels = [tuple(int(v) for v in scalars.GetTuple(i)[:3])
-                      for i in range(w * h)]
             if keep:  # the screenshot stays for a look (Testing/Temporary/state.png)
-                import shutil
                 shutil.copy(png, os.path.join(keep, "state.png"))
-
-        def pixel(fx, fy):
-            # VTK image rows run bottom-up; fy = 0 is the top of the picture.
-            return pixels[int((1 - fy) * (h - 1)) * w + int(fx * (w - 1))]
-
-        distinct = len(set(pixels))
-        commonest = max(pixels.count(p) for p in set(pixels[::97]))
-        left, right, light, back = (pixel(0.05, 0.5), pixel(0.95, 0.5),
-                                    pixel(0.5, 0.14), pixel(0.5, 0.3))
-        print("distinct colours", distinct, "commonest colour's pixels", commonest,
-              "left", left, "right", right, "light", light, "back", back)
-        # A flat square (the box seen from outside, one solid colour) has a handful of
-        # colours; the lit box has smooth gradients on every wall.
-        self.assertGreater(distinct, 1000)
-        self.assertLess(commonest, 0.2 * w * h)
-        self.assertTrue(left[0] > 2 * left[1] and left[0] > 60, "left wall not red")
-        self.assertTrue(right[1] > 1.5 * right[0] and right[1] > 40, "right wall not green")
-        self.assertGreater(min(light), 240, "light not white")
-        self.assertGreater(sum(back), 150, "back wall too dark")
+            statecheck.check_lit_screenshot(png, SIZE)
 
     def test_state_matches_generator(self):
         with temporary_folder("state_gen") as folder:
