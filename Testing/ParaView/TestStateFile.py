@@ -7,10 +7,12 @@ Light), so the script and the file have not drifted apart."""
 import os
 import re
 import shutil
+import subprocess
+import sys
 import unittest
 
 import statecheck
-from srtesting import SOURCE_DIR, run_plugin_script, temporary_folder
+from srtesting import SOURCE_DIR, temporary_folder
 
 STATE = statecheck.STATE
 SIZE = 400
@@ -35,6 +37,8 @@ cells = lit.GetDataInformation(0).GetNumberOfCells()
 print("camera", list(view.CameraPosition), "cells", cells)
 if cells == 0:
     print("FAIL no cells"); sys.exit(1)
+if list(view.CameraPosition) != [278, 273, -800]:
+    print("FAIL camera not the state's"); sys.exit(1)
 simple.SaveScreenshot(png, view, ImageResolution=[size, size])
 print("OK")
 """ % statecheck.PIPELINE
@@ -50,6 +54,30 @@ def pipeline(path):
     block = re.search(r'<ProxyCollection name="sources">(.*?)</ProxyCollection>', text, re.S)
     items = re.findall(r'<Item id="(\d+)" name="([^"]+)"', block.group(1)) if block else []
     return sorted((name, types.get(i)) for i, name in items)
+
+
+def run_plugin_script(test, folder, script, *args):
+    """srtesting.run_plugin_script (pvpython on `script plugin args...`, exit 0 and OK
+    printed), with one more try when, and only when, pvpython died by a signal before
+    printing OK: it has aborted creating its render window ("bad X server connection")
+    while other sessions' Xvfb servers started and stopped on this shared machine (seen
+    here once in four runs), as ExampleScreenshot.py says."""
+    pvpython = shutil.which("pvpython")
+    test.assertIsNotNone(pvpython, "pvpython not found")
+    plugin = os.path.join(os.environ["SHAFTRADIOSITY_PLUGIN_DIR"], "ShaftRadiosity.so")
+    path = os.path.join(folder, "script.py")
+    with open(path, "w") as f:
+        f.write(script)
+    command = [pvpython, "--force-offscreen-rendering", path, plugin, *args]
+    env = dict(os.environ, PV_PLUGIN_PATH="")
+    run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=240)
+    if run.returncode < 0 and "OK" not in run.stdout:
+        print("pvpython died by signal %d; retrying once" % -run.returncode, flush=True)
+        run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=240)
+    sys.stdout.write(run.stdout[-2000:])
+    sys.stderr.write(run.stderr[-2000:])
+    test.assertEqual(run.returncode, 0)
+    test.assertIn("OK", run.stdout)
 
 
 class TestStateFile(unittest.TestCase):
