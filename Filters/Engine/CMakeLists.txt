@@ -1,15 +1,16 @@
 # The engine: plain C++17, no VTK. Unit-tested with GoogleTest (Testing/Unit).
 add_library(ShaftRadiosityEngine STATIC
   Bvh.cxx
-  EmbreeVisibility.cxx
   CandidateHierarchy.cxx
   CandidateList.cxx
   CandidateListReferences.cxx
   ContourIntegral.cxx
+  EmbreeVisibility.cxx
   ExactVisibility.cxx
   Executor.cxx
   FormFactor.cxx
   FormFactorExport.cxx
+  RadiometryTable.cxx
   Radiosity.cxx
   RayTriangle.cxx
   Sampling.cxx
@@ -20,6 +21,7 @@ add_library(ShaftRadiosityEngine STATIC
   ShaftPolyhedron.cxx
   ShadowRay.cxx
   Solver.cxx
+  ToneMap.cxx
   Transport.cxx
   )
 target_include_directories(ShaftRadiosityEngine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
