@@ -24,7 +24,9 @@ set(install_test_environment
 add_test(NAME Install.Prefix
   COMMAND "${SHAFTRADIOSITY_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/InstallPrefix.py"
     "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${install_prefix}"
-    "${CMAKE_INSTALL_LIBDIR}" "${install_plugin_dir}" "${SHAFTRADIOSITY_PYTHON_DESTINATION}")
+    "${CMAKE_INSTALL_LIBDIR}" "${install_plugin_dir}" "${SHAFTRADIOSITY_PYTHON_DESTINATION}"
+    "${CMAKE_CXX_COMPILER}"
+    "$<TARGET_PROPERTY:VTK::CommonExecutionModel,INTERFACE_INCLUDE_DIRECTORIES>")
 set_tests_properties(Install.Prefix PROPERTIES
   FIXTURES_SETUP ShaftRadiosityInstall
   LABELS "install" TIMEOUT 300)

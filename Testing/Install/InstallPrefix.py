@@ -1,7 +1,7 @@
 """Installs the build into a fresh prefix with `cmake --install` (the fixture of the
 other Install.* tests) and checks what lands where, as README.md's "Installing" says.
 
-  InstallPrefix.py CMAKE BUILD_DIR PREFIX LIBDIR PLUGIN_DIR PYTHON_DIR
+  InstallPrefix.py CMAKE BUILD_DIR PREFIX LIBDIR PLUGIN_DIR PYTHON_DIR CXX VTK_INCLUDES
 """
 import glob
 import os
@@ -9,7 +9,7 @@ import shutil
 import subprocess
 import sys
 
-cmake, build, prefix, libdir, plugin_dir, python_dir = sys.argv[1:7]
+cmake, build, prefix, libdir, plugin_dir, python_dir, cxx, vtk_includes = sys.argv[1:9]
 if os.path.exists(prefix):
     shutil.rmtree(prefix)  # stale files of an earlier install would hide a missing one
 subprocess.run([cmake, "--install", build, "--prefix", prefix], check=True,
@@ -39,6 +39,19 @@ engine = [h for h in ("Scene.h", "Radiosity.h", "Executor.h")
           if os.path.exists(os.path.join(prefix, "include/ShaftRadiosity", h))]
 if engine:
     raise SystemExit("FAIL: engine headers installed: %s" % engine)
+
+# Every installed header compiles on its own with only the install and VTK's headers
+# on the include path: none reaches for an engine header left in the source tree.
+include = os.path.join(prefix, "include", "ShaftRadiosity")
+flags = ["-std=c++17", "-fsyntax-only", "-I" + include] + [
+    "-I" + d for d in vtk_includes.split(";") if d]
+for header in sorted(os.listdir(include)):
+    run = subprocess.run([cxx, *flags, "-x", "c++", os.path.join(include, header)],
+                         capture_output=True, text=True)
+    if run.returncode != 0:
+        raise SystemExit("FAIL: installed %s does not compile alone:\n%s"
+                         % (header, run.stderr[-2000:]))
+print("headers compile alone:", ", ".join(sorted(os.listdir(include))))
 
 # Installed binaries find each other inside the prefix, never through the build tree.
 build_real = os.path.realpath(build)

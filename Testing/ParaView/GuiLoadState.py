@@ -15,7 +15,8 @@ kinds = sorted(s.GetXMLName() for s in simple.GetSources().values())
 assert kinds == sorted(statecheck.PIPELINE), kinds
 view = simple.GetActiveView()
 print("camera", list(view.CameraPosition))
-assert list(view.CameraPosition) == [278, 273, -800], "camera not the state's"
+assert max(abs(a - b) for a, b in zip(view.CameraPosition, statecheck.CAMERA_POSITION)) < 1e-6, \
+    "camera not the state's"
 simple.SaveScreenshot(png, view, ImageResolution=[400, 400])
 statecheck.check_lit_screenshot(png, 400)
 with open(marker, "w") as f:

@@ -2,8 +2,8 @@
 user does), renders, and its screenshot shows the lit Cornell box: many distinct
 colours, the red wall on the left, the green wall on the right, the light white, the
 back wall lit; not a flat square of one colour. Also: the committed state holds the
-pipeline Examples/make_cornell_box_state.py builds (Cornell Box -> Shaft Radiosity ->
-Light), so the script and the file have not drifted apart."""
+pipeline Examples/make_cornell_box_state.py builds (Cornell Box -> Shaft Radiosity),
+so the script and the file have not drifted apart."""
 import os
 import re
 import shutil
@@ -37,11 +37,11 @@ cells = lit.GetDataInformation(0).GetNumberOfCells()
 print("camera", list(view.CameraPosition), "cells", cells)
 if cells == 0:
     print("FAIL no cells"); sys.exit(1)
-if list(view.CameraPosition) != [278, 273, -800]:
+if max(abs(a - b) for a, b in zip(view.CameraPosition, %r)) > 1e-6:
     print("FAIL camera not the state's"); sys.exit(1)
 simple.SaveScreenshot(png, view, ImageResolution=[size, size])
 print("OK")
-""" % statecheck.PIPELINE
+""" % (statecheck.PIPELINE, statecheck.CAMERA_POSITION)
 
 
 def pipeline(path):
@@ -103,7 +103,6 @@ class TestStateFile(unittest.TestCase):
             run_plugin_script(self, folder, script)
             self.assertEqual(pipeline(fresh), pipeline(STATE))
             self.assertEqual(pipeline(STATE), [("Cornell Box", "CornellBox"),
-                                               ("Light", "Calculator"),
                                                ("Shaft Radiosity", "ShaftRadiosity")])
 
 

@@ -7,7 +7,9 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 
 STATE = os.path.join(os.environ.get("SHAFTRADIOSITY_SOURCE_DIR", os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "..", "..")), "Examples", "cornell_box.pvsm")
-PIPELINE = ["CornellBox", "Calculator", "ShaftRadiosity"]
+PIPELINE = ["CornellBox", "ShaftRadiosity"]
+# Examples/make_cornell_box_state.py's camera: the published one turned with the box.
+CAMERA_POSITION = [278, 273, 1359.2]
 
 
 def check_lit_screenshot(png, size):
@@ -39,6 +41,8 @@ def check_lit_screenshot(png, size):
     assert distinct > 1000, "only %d distinct colours" % distinct
     assert commonest < 0.2 * w * h, "one colour covers %d pixels" % commonest
     assert left[0] > 2 * left[1] and left[0] > 60, "left wall not red: %s" % (left,)
-    assert right[1] > 1.5 * right[0] and right[1] > 40, "right wall not green: %s" % (right,)
+    # RadiosityColor's gamma 2.2 brings the channels closer: ExampleScreenshot.py's bounds.
+    assert right[1] > 1.25 * right[0] and right[1] > 2 * right[2] and right[1] > 40, \
+        "right wall not green: %s" % (right,)
     assert min(light) > 240, "light not white: %s" % (light,)
     assert sum(back) > 150, "back wall too dark: %s" % (back,)
