@@ -1,7 +1,9 @@
 """Plots out/bench/scaling.csv (ShaftRadiosityScalingBench): left, seconds per emitter row
 of shadow-ray queries (the solver's rays replayed) against patches, one curve per method,
 for the scaling rooms; right, whole-pair seconds per row at 1 and 2 threads (the
-1000-box room). Usage: plot_scaling.py CSV PNG"""
+1000-box room), from THREADS_CSV when given (a run of its own on an idle machine:
+`ShaftRadiosityScalingBench --only "1000 boxes" --csv ...`).
+Usage: plot_scaling.py CSV PNG [THREADS_CSV]"""
 import csv
 import sys
 from collections import defaultdict
@@ -29,7 +31,8 @@ left.grid(True, which="both", alpha=0.3)
 left.legend(fontsize=7)
 
 bars = defaultdict(dict)
-for r in rows:
+thread_rows = list(csv.DictReader(open(sys.argv[3]))) if len(sys.argv) > 3 else rows
+for r in thread_rows:
     if r["scene"] == "scaling room, 1000 boxes" and r["estimator"] in ("Sampled", "Exact"):
         key = "%s, %s" % (r["mode"], r["estimator"])
         bars[key][int(r["threads"])] = float(r["total_s"]) / int(r["rows"])
