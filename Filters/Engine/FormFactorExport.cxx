@@ -1,5 +1,6 @@
 #include "FormFactorExport.h"
 
+#include "ReplaceFile.h"
 #include "Scene.h"
 
 #include <cctype>
@@ -11,7 +12,6 @@
 #include <locale>
 #include <stdexcept>
 
-#include <unistd.h> // getpid: a temporary name no other process writes
 
 #ifndef SHAFTRADIOSITY_VERSION
 #define SHAFTRADIOSITY_VERSION "0"
@@ -199,40 +199,27 @@ bool writeFormFactors(const std::string& fileName, FormFactorFormat format,
     return false;
   }
   format = resolveFormFactorFormat(format, fileName);
-  // Same folder as the target, so the final rename is atomic and never crosses devices.
-  const std::string temporary = fileName + ".tmp" + std::to_string(::getpid());
-  try
-  {
-    std::ofstream out;
-    out.exceptions(std::ios::failbit | std::ios::badbit);
-    out.open(temporary, std::ios::out | std::ios::trunc);
-    // "C" numbers whatever the process's locale (a decimal comma would break readers).
-    out.imbue(std::locale::classic());
-    out << std::setprecision(Digits);
-    if (format == FormFactorFormat::MatrixMarket)
+  return replaceFile(fileName, "cannot write form factors to ",
+    [&](const std::string& temporary)
     {
-      writeMatrixMarket(out, patches, areaFormFactors, enclosure);
-    }
-    else
-    {
-      writeView3D(out, patches, areaFormFactors, enclosure);
-    }
-    out.flush();
-    out.close();
-  }
-  catch (const std::exception& e)
-  {
-    std::remove(temporary.c_str());
-    error = "cannot write form factors to " + fileName + ": " + e.what();
-    return false;
-  }
-  if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    error = "cannot rename " + temporary + " to " + fileName;
-    return false;
-  }
-  return true;
+      std::ofstream out;
+      out.exceptions(std::ios::failbit | std::ios::badbit);
+      out.open(temporary, std::ios::out | std::ios::trunc);
+      // "C" numbers whatever the process's locale (a decimal comma would break readers).
+      out.imbue(std::locale::classic());
+      out << std::setprecision(Digits);
+      if (format == FormFactorFormat::MatrixMarket)
+      {
+        writeMatrixMarket(out, patches, areaFormFactors, enclosure);
+      }
+      else
+      {
+        writeView3D(out, patches, areaFormFactors, enclosure);
+      }
+      out.flush();
+      out.close();
+    },
+    error);
 }
 
 } // namespace sr

@@ -1,6 +1,8 @@
 // The only translation unit of the project that includes OpenVDB.
 #include "OccupancyVoxelizer.h"
 
+#include "ReplaceFile.h"
+
 #include <openvdb/openvdb.h>
 #include <openvdb/io/File.h>
 #include <openvdb/tools/LevelSetUtil.h>
@@ -14,7 +16,6 @@
 #include <fstream>
 #include <thread>
 
-#include <unistd.h> // getpid: a temporary name no other process writes
 
 namespace sr
 {
@@ -334,41 +335,28 @@ bool OccupancyVoxelizer::write(const std::string& fileName, std::string& error) 
     error = "no occupancy grid to write";
     return false;
   }
-  // Same folder as the target, so the final rename is atomic and never crosses devices.
-  const std::string temporary = fileName + ".tmp" + std::to_string(::getpid());
-  try
-  {
-    openvdb::GridPtrVec grids;
-    grids.push_back(this->Impl->Occupancy);
-    if (this->Impl->Restricted)
+  return replaceFile(fileName, "cannot write ",
+    [&](const std::string& temporary)
     {
-      grids.push_back(this->Impl->Restricted);
-    }
-    CheckedArchive().WriteFile(temporary, grids);
+      openvdb::GridPtrVec grids;
+      grids.push_back(this->Impl->Occupancy);
+      if (this->Impl->Restricted)
+      {
+        grids.push_back(this->Impl->Restricted);
+      }
+      CheckedArchive().WriteFile(temporary, grids);
 
-    // Read the grid descriptors back: a file OpenVDB cannot open is never renamed in.
-    openvdb::io::File check(temporary);
-    check.open(/*delayLoad=*/false);
-    const bool ok = check.hasGrid("occupancy");
-    check.close();
-    if (!ok)
-    {
-      throw std::runtime_error("the written file has no grid 'occupancy'");
-    }
-  }
-  catch (const std::exception& e)
-  {
-    std::remove(temporary.c_str());
-    error = "cannot write " + fileName + ": " + e.what();
-    return false;
-  }
-  if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    error = "cannot rename " + temporary + " to " + fileName;
-    return false;
-  }
-  return true;
+      // Read the grid descriptors back: a file OpenVDB cannot open is never renamed in.
+      openvdb::io::File check(temporary);
+      check.open(/*delayLoad=*/false);
+      const bool ok = check.hasGrid("occupancy");
+      check.close();
+      if (!ok)
+      {
+        throw std::runtime_error("the written file has no grid 'occupancy'");
+      }
+    },
+    error);
 }
 
 } // namespace sr
