@@ -11,10 +11,10 @@ import shaftradiosity
 from vtkmodules.test import Testing
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkElevationFilter, vtkTriangleFilter
 from vtkmodules.vtkFiltersSources import vtkConeSource, vtkCubeSource, vtkSphereSource
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkRenderWindow
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
-from srtesting import assert_differs_from_baseline, assert_matches_baseline
+from srtesting import assert_differs_from_baseline, assert_matches_baseline, render_offscreen
 
 
 def small_scene():
@@ -70,13 +70,7 @@ def render(grid, width=480, height=400):
     camera.SetFocalPoint(0, 0, 0.2)
     camera.SetViewUp(0, 0, 1)
     camera.SetViewAngle(35)
-    renderer.ResetCameraClippingRange()
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetSize(width, height)
-    window.AddRenderer(renderer)
-    window.Render()
-    return window
+    return render_offscreen(renderer, width, height)
 
 
 class TestOccupancyImage(Testing.vtkTest):

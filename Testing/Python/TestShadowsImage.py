@@ -16,10 +16,10 @@ from vtkmodules.test import Testing
 from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkPlaneSource
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkRenderWindow
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
-from srtesting import SOURCE_DIR, assert_differs_from_baseline, assert_matches_baseline
+from srtesting import SOURCE_DIR, assert_differs_from_baseline, assert_matches_baseline, render_offscreen
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "Examples"))
 import cornell_box  # noqa: E402  (tone_map)
@@ -103,13 +103,7 @@ def render(lit, width=480, height=360):
     camera.SetFocalPoint(0.05, 0.0, 0.1)
     camera.SetViewUp(0, 0, 1)
     camera.SetViewAngle(40)
-    renderer.ResetCameraClippingRange()
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetSize(width, height)
-    window.AddRenderer(renderer)
-    window.Render()
-    return window
+    return render_offscreen(renderer, width, height)
 
 
 class TestShadowsImage(Testing.vtkTest):

@@ -13,10 +13,10 @@ from vtkmodules.test import Testing
 from vtkmodules.vtkCommonDataModel import vtkDataObject
 from vtkmodules.vtkFiltersCore import vtkThreshold
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkRenderWindow
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
-from srtesting import assert_differs_from_baseline, assert_matches_baseline
+from srtesting import assert_differs_from_baseline, assert_matches_baseline, render_offscreen
 
 CLASS_COLOURS = {1: (1.0, 0.5, 0.0), 2: (0.1, 0.7, 0.2)}  # overlapping, inside
 
@@ -89,13 +89,7 @@ def render(scene, shaft, width=480, height=400):
     camera.SetViewUp(0, 1, 0)
     renderer.ResetCamera()
     camera.Zoom(1.1)
-    renderer.ResetCameraClippingRange()
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetSize(width, height)
-    window.AddRenderer(renderer)
-    window.Render()
-    return window
+    return render_offscreen(renderer, width, height)
 
 
 def field(data, name):

@@ -155,6 +155,19 @@ def regenerating_baselines():
     return os.environ.get("SR_REGENERATE_BASELINES", "") not in ("", "0")
 
 
+def render_offscreen(renderer, width, height):
+    """An off-screen window of width x height showing `renderer`, rendered once (the
+    camera set by the caller; its clipping range is fitted here)."""
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+    renderer.ResetCameraClippingRange()
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(width, height)
+    window.AddRenderer(renderer)
+    window.Render()
+    return window
+
+
 def grab_image(window):
     from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
     grab = vtkWindowToImageFilter()
