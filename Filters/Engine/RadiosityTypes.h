@@ -83,6 +83,19 @@ struct RadiosityOptions
   /// Transport::formFactorsTo its shots use; those n^2 floats come out of the row
   /// cache's share of the memory budget, and a solve where they do not fit is refused.
   bool keepFormFactors = false;
+  /// Several processes solving one scene together (MPI ranks under ParaView): each
+  /// computes the stored matrix's rows of its share (every `ranks`-th block of rows),
+  /// and `sum` adds a buffer up over all of them in place, so that every process then
+  /// holds the whole matrix, as a single process would have computed it. `sum` is
+  /// called the same number of times on every process, whatever happens (an abort is
+  /// carried through it), so that none waits for another forever. Gathering only:
+  /// progressive refinement does all its work on every process.
+  struct Distribution
+  {
+    int rank = 0;
+    int ranks = 1;
+    std::function<void(double* values, std::size_t count)> sum;
+  } distribution;
 };
 
 struct ConvergenceStep

@@ -347,8 +347,51 @@ std::size_t balancedRow(std::size_t k, std::size_t n)
   return k % 2 == 0 ? k / 2 : n - 1 - k / 2;
 }
 
+// The counters of a solve's visibility, as doubles (exact below 2^53) for a sum across
+// processes, and back.
+std::vector<double> packStats(const VisibilityStats& v)
+{
+  return { double(v.raysCast), double(v.pairs), double(v.backFacingPairs), double(v.shaftsBuilt),
+    double(v.shaftsEmpty), double(v.shaftsOnlyTouched), double(v.candidates), double(v.walkNodes),
+    double(v.contourPairs), double(v.pointEvaluations), double(v.sampledPairs),
+    double(v.pairsSubdivided), double(v.pairsAtDepthLimit), v.seconds };
+}
+
+VisibilityStats unpackStats(const std::vector<double>& p)
+{
+  VisibilityStats v;
+  std::int64_t* counts[] = { &v.raysCast, &v.pairs, &v.backFacingPairs, &v.shaftsBuilt,
+    &v.shaftsEmpty, &v.shaftsOnlyTouched, &v.candidates, &v.walkNodes, &v.contourPairs,
+    &v.pointEvaluations, &v.sampledPairs, &v.pairsSubdivided, &v.pairsAtDepthLimit };
+  for (std::size_t k = 0; k < sizeof(counts) / sizeof(counts[0]); ++k)
+  {
+    *counts[k] = static_cast<std::int64_t>(p[k]);
+  }
+  v.seconds = p.back();
+  return v;
+}
+
+// Adds the float matrix up over the processes, in chunks (doubles: a float plus zeros is
+// that float again, so the sum is exactly what one process would have stored).
+void sumMatrix(std::vector<float>& values, const RadiosityOptions::Distribution& d)
+{
+  std::vector<double> chunk;
+  const std::size_t step = std::size_t(1) << 20;
+  for (std::size_t first = 0; first < values.size(); first += step)
+  {
+    const std::size_t count = std::min(step, values.size() - first);
+    chunk.assign(values.begin() + first, values.begin() + first + count);
+    d.sum(chunk.data(), count);
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      values[first + k] = static_cast<float>(chunk[k]);
+    }
+  }
+}
+
 bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Executor& executor,
-  const ProgressCallback& progress, RadiosityResult& result, StoredMatrix& m)
+  const ProgressCallback& progress, const RadiosityOptions::Distribution& d,
+  RadiosityResult& result, StoredMatrix& m)
 {
   const std::size_t n = scene.patches().size();
   m.n = n;
@@ -360,8 +403,15 @@ bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Exe
   const std::size_t block = std::min<std::size_t>(std::max<std::size_t>(1, n),
     std::max<std::size_t>(4, 8192 / std::max<std::size_t>(1, n)));
   std::mutex merge;
+  const bool distributed = d.ranks > 1 && d.sum;
+  VisibilityStats mine; // this process's pairs (summed over the processes below)
+  bool aborted = false;
   for (std::size_t first = 0; first < n; first += block)
   {
+    if (distributed && (first / block) % static_cast<std::size_t>(d.ranks) != static_cast<std::size_t>(d.rank))
+    {
+      continue; // another process's block
+    }
     const std::size_t count = std::min(block, n - first);
     executor.parallelFor(count, [&](std::size_t begin, std::size_t end) {
       VisibilityStats local;
@@ -382,15 +432,33 @@ bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Exe
         }
       }
       std::lock_guard<std::mutex> lock(merge);
-      result.visibility.add(local);
+      mine.add(local);
     });
     if (progress && !progress(0.5 * double(first + count) / double(n)))
     {
-      result.aborted = true;
-      return false;
+      aborted = true;
+      break;
     }
   }
-  return true;
+  if (distributed)
+  {
+    // Every process gets here exactly once, aborted or not: the sums below are what
+    // the others wait on.
+    double flag = aborted ? 1.0 : 0.0;
+    d.sum(&flag, 1);
+    aborted = flag > 0;
+    std::vector<double> stats = packStats(mine);
+    d.sum(stats.data(), stats.size());
+    mine = unpackStats(stats);
+    if (!aborted)
+    {
+      sumMatrix(m.G, d);
+      sumMatrix(m.error, d);
+    }
+  }
+  result.visibility.add(mine);
+  result.aborted = aborted;
+  return !aborted;
 }
 
 // Solves (D - G_UU) x = b by conjugate gradients with the Jacobi preconditioner, where
@@ -561,7 +629,7 @@ void solveGathering(const Scene& scene, const Transport& transport,
   const int ch = st.channels;
   const std::vector<Patch>& patches = scene.patches();
   StoredMatrix m;
-  if (!buildStoredMatrix(scene, transport, executor, progress, result, m))
+  if (!buildStoredMatrix(scene, transport, executor, progress, options.distribution, result, m))
   {
     return;
   }

@@ -1,0 +1,129 @@
+// RadiosityOptions::distribution: several processes (here threads standing in for MPI
+// ranks) share the stored matrix's rows and add it up; each must end with the very
+// answer one process gives alone, and an abort on one must reach them all.
+#include "Executor.h"
+#include "Radiosity.h"
+#include "SceneLibrary.h"
+#include "UnitTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace
+{
+
+// An all-reduce (sum) among `ranks` threads: each call blocks until every rank has made
+// its own, then all get the sum. Calls must come in the same order on every rank.
+class ThreadSum
+{
+public:
+  explicit ThreadSum(int ranks) : Ranks(ranks) {}
+  void sum(int rank, double* values, std::size_t count)
+  {
+    std::unique_lock<std::mutex> lock(Mutex);
+    const long generation = Generation;
+    if (Arrived == 0)
+    {
+      Total.assign(values, values + count);
+    }
+    else
+    {
+      for (std::size_t k = 0; k < count; ++k)
+      {
+        Total[k] += values[k];
+      }
+    }
+    (void)rank;
+    if (++Arrived == Ranks)
+    {
+      Result = Total;
+      Arrived = 0;
+      ++Generation;
+      Changed.notify_all();
+    }
+    else
+    {
+      Changed.wait(lock, [&] { return Generation != generation; });
+    }
+    std::copy(Result.begin(), Result.end(), values);
+  }
+
+private:
+  int Ranks;
+  std::mutex Mutex;
+  std::condition_variable Changed;
+  std::vector<double> Total, Result;
+  int Arrived = 0;
+  long Generation = 0;
+};
+
+std::vector<sr::RadiosityResult> solveOnRanks(const sr::Scene& scene, sr::RadiosityOptions options,
+  int ranks, int abortOnRank = -1)
+{
+  ThreadSum reducer(ranks);
+  std::vector<sr::RadiosityResult> results(ranks);
+  std::vector<std::thread> threads;
+  for (int r = 0; r < ranks; ++r)
+  {
+    threads.emplace_back([&, r] {
+      sr::RadiosityOptions mine = options;
+      mine.distribution.rank = r;
+      mine.distribution.ranks = ranks;
+      mine.distribution.sum = [&reducer, r](double* v, std::size_t n) { reducer.sum(r, v, n); };
+      sr::Executor one;
+      one.threads = 1;
+      results[r] = sr::solveRadiosity(scene, mine, one,
+        [r, abortOnRank](double) { return r != abortOnRank; });
+    });
+  }
+  for (std::thread& t : threads)
+  {
+    t.join();
+  }
+  return results;
+}
+
+} // namespace
+
+TEST(DistributedSolve, EveryRankGetsTheSerialAnswerBitForBit)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.9, 0.01, 6, 3));
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  sr::Executor one;
+  one.threads = 1;
+  const sr::RadiosityResult serial = sr::solveRadiosity(scene, options, one);
+  ASSERT_TRUE(serial.ok) << serial.error;
+  for (int ranks : { 2, 3 })
+  {
+    const std::vector<sr::RadiosityResult> got = solveOnRanks(scene, options, ranks);
+    for (int r = 0; r < ranks; ++r)
+    {
+      ASSERT_TRUE(got[r].ok) << got[r].error;
+      EXPECT_TRUE(got[r].radiosity == serial.radiosity) << ranks << " ranks, rank " << r;
+      EXPECT_TRUE(got[r].radiosityError == serial.radiosityError) << ranks << " ranks, rank " << r;
+      EXPECT_EQ(got[r].visibility.pairs, serial.visibility.pairs);
+      EXPECT_EQ(got[r].visibility.pointEvaluations, serial.visibility.pointEvaluations);
+      EXPECT_EQ(got[r].iterations, serial.iterations);
+    }
+  }
+}
+
+TEST(DistributedSolve, AnAbortOnOneRankStopsThemAll)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.9, 0.01, 6, 3));
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  // Rank 0 aborts at its first progress call; rank 1 (with no block of its own in this
+  // small scene, or with some) must stop too, not wait for it.
+  const std::vector<sr::RadiosityResult> got = solveOnRanks(scene, options, 2, 0);
+  for (const sr::RadiosityResult& r : got)
+  {
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.aborted);
+  }
+}
