@@ -160,8 +160,9 @@ vtkSmartPointer<vtkDoubleArray> concatenate(vtkObject* filter, const char* role,
   return out;
 }
 
-/// Waits, sleeping, until a message from `source` with `tag` has arrived. Rank 0 solves
-/// alone while the others wait for their results, and MPI's blocking receive spins
+/// Waits, sleeping, until a message from `source` with `tag` has arrived. Rank 0 finishes
+/// the solve (colours, statistics) while the others wait for their results, and MPI's
+/// blocking receive spins
 /// (OpenMPI polls): with as many ranks as cores that takes a core from rank 0's solver
 /// threads (measured: 2 ranks took 30 s where 1 took 12 to 21 s). Polled every 5 ms.
 void waitSleeping(vtkMultiProcessController* controller, int source, int tag)

@@ -4,9 +4,10 @@
  *          one scene on rank 0 (private, not wrapped)
  *
  * Visibility needs the whole scene: a shadow on one rank's floor may be cast by a box
- * on another rank. So every rank sends its piece to rank 0, rank 0 solves the whole
- * scene exactly as a serial run would, and sends each rank the results of its own
- * cells and points back (DistributedScene). The geometry filters (shaft, occupancy
+ * on another rank. So every rank sends its piece to rank 0, which puts the whole scene
+ * together (and the filter broadcasts it, so that all ranks share the solve's matrix
+ * rows), and sends each rank the results of its own cells and points back
+ * (DistributedScene). The geometry filters (shaft, occupancy
  * grid) run on the gathered scene on rank 0 and leave the other ranks' outputs empty
  * (gatherOnRankZero).
  *

@@ -14,6 +14,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkCommunicator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -272,9 +273,17 @@ void writeHistory(const sr::RadiosityResult& result, vtkTable* history)
 /// empty) on bad input, a failed or aborted solve. When `kept` is given, the solve is
 /// kept there for a later change of Exposure alone (serial runs only: under MPI each
 /// rank's output is its own piece, not the scene solved here).
+/// Which part of a distributed solve this process plays (serial: the default).
+struct SolveRole
+{
+  bool lead = true; ///< rank 0: writes the form-factor file (the others only compute)
+  sr::RadiosityOptions::Distribution distribution;
+  std::size_t memoryBudgetBytes = 0; ///< when set, instead of the filter's (rank 0's, for all)
+};
+
 bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractArray* emission,
   vtkAbstractArray* reflectance, vtkPolyData* output, vtkTable* history,
-  std::shared_ptr<shaftradiosity::ColoredSolve>* kept)
+  std::shared_ptr<shaftradiosity::ColoredSolve>* kept, const SolveRole& role = SolveRole())
 {
   // Convert: points, polygons and radiometry, checked.
   sr::SceneInput scene;
@@ -288,9 +297,10 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
     return false;
   }
 
-  // A form-factor file that cannot be written is refused before the solve, not after.
+  // A form-factor file that cannot be written is refused before the solve, not after
+  // (by the lead only: under MPI rank 0 has checked it for every rank).
   const char* fileName = self->GetFormFactorFileName();
-  if (fileName && *fileName)
+  if (role.lead && fileName && *fileName)
   {
     const std::string bad = sr::checkFormFactorFileName(fileName);
     if (!bad.empty())
@@ -302,13 +312,19 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
 
   // Run the engine.
   const vtkShaftRadiosityExecutor executor(self->GetNumberOfThreads());
-  const sr::RadiosityResult result = sr::solveRadiosity(built, toOptions(self), executor,
+  sr::RadiosityOptions options = toOptions(self);
+  options.distribution = role.distribution;
+  if (role.memoryBudgetBytes > 0)
+  {
+    options.memoryBudgetBytes = role.memoryBudgetBytes;
+  }
+  const sr::RadiosityResult result = sr::solveRadiosity(built, options, executor,
     [self](double progress)
     {
       self->UpdateProgress(progress);
       return !self->CheckAbort();
     });
-  if (!reportSolve(self, result) || !exportFormFactors(self, built, firstPoly, result))
+  if (!reportSolve(self, result) || (role.lead && !exportFormFactors(self, built, firstPoly, result)))
   {
     return false; // outputs stay empty
   }
@@ -326,6 +342,75 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
     *kept = solve;
   }
   return true;
+}
+
+/// Under MPI: rank 0 hands the gathered scene to every rank, and all solve it together,
+/// each computing its share of the stored matrix's rows (RadiosityOptions::
+/// distribution, summed with AllReduce). Only rank 0 speaks, writes the history and the
+/// form-factor file, and returns true with `wholeResult` (the others return false:
+/// scatter() takes the result from rank 0). Collective: every rank must call it.
+bool solveOnEveryRank(vtkShaftRadiosityFilter* self, vtkMultiProcessController* controller,
+  vtkPolyData* whole, shaftradiosity::DistributedScene& distributed, vtkPolyData* wholeResult,
+  vtkTable* history)
+{
+  const int rank = controller->GetLocalProcessId();
+  // Rank 0 says whether there is a scene, and the memory budget every rank must use (the
+  // solver's choices depend on it, and differing choices would leave ranks waiting).
+  double header[2] = { whole ? 1.0 : 0.0, 0.0 };
+  if (rank == 0)
+  {
+    // A form-factor file rank 0 cannot write stops every rank here, before the solve
+    // (only rank 0 writes it; the others must not wait for a rank that gave up).
+    const char* fileName = self->GetFormFactorFileName();
+    const std::string bad = fileName && *fileName ? sr::checkFormFactorFileName(fileName) : "";
+    if (whole && !bad.empty())
+    {
+      vtkErrorWithObjectMacro(self, "Cannot write FormFactorFileName: " << bad << ".");
+      header[0] = 0;
+    }
+    const double mib = self->GetMemoryBudget();
+    header[1] = mib > 0 ? mib * 1048576.0 : static_cast<double>(sr::defaultMemoryBudgetBytes());
+  }
+  controller->Broadcast(header, 2, 0);
+  if (header[0] == 0)
+  {
+    return false; // the gather failed (said on rank 0)
+  }
+  vtkSmartPointer<vtkPolyData> scene = whole;
+  if (rank != 0)
+  {
+    scene = vtkSmartPointer<vtkPolyData>::New();
+  }
+  controller->Broadcast(scene, 0);
+  vtkAbstractArray* emission =
+    rank == 0 ? distributed.wholeEmission() : scene->GetCellData()->GetAbstractArray("Emission");
+  vtkAbstractArray* reflectance = rank == 0
+    ? distributed.wholeReflectance()
+    : scene->GetCellData()->GetAbstractArray("Reflectance");
+
+  SolveRole role;
+  role.lead = rank == 0;
+  role.memoryBudgetBytes = static_cast<std::size_t>(header[1]);
+  role.distribution.rank = rank;
+  role.distribution.ranks = controller->GetNumberOfProcesses();
+  role.distribution.sum = [controller](double* values, std::size_t count)
+  {
+    std::vector<double> mine(values, values + count);
+    controller->AllReduce(mine.data(), values, static_cast<vtkIdType>(count),
+      vtkCommunicator::SUM_OP);
+  };
+  if (rank == 0)
+  {
+    return solveScene(self, scene, emission, reflectance, wholeResult, history, nullptr, role);
+  }
+  // The other ranks repeat rank 0's checks and messages: keep them quiet.
+  vtkNew<vtkPolyData> unused;
+  vtkNew<vtkTable> unusedHistory;
+  const int display = vtkObject::GetGlobalWarningDisplay();
+  vtkObject::GlobalWarningDisplayOff();
+  solveScene(self, scene, emission, reflectance, unused, unusedHistory, nullptr, role);
+  vtkObject::SetGlobalWarningDisplay(display);
+  return false;
 }
 
 } // namespace
@@ -441,16 +526,15 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   if (vtkMultiProcessController* controller = shaftradiosity::distributedController())
   {
     // Under MPI each rank holds a piece, but visibility needs the whole scene: rank 0
-    // gathers it, solves it as a serial run would and sends every rank the results of
-    // its own cells and points. Collective: every rank passes here, empty piece or not,
+    // gathers it and broadcasts it, all ranks share the matrix rows of the solve
+    // (solveOnEveryRank), and rank 0 sends every rank the results of its own cells and
+    // points. Collective: every rank passes here, empty piece or not,
     // so "Empty input" and "No emitter" are judged on the whole scene. The history
     // (port 1) is rank 0's alone, so ParaView shows it once.
     shaftradiosity::DistributedScene distributed(controller);
     vtkPolyData* whole = distributed.gather(this, input, emission, reflectance);
     vtkNew<vtkPolyData> wholeResult;
-    const bool solved = whole &&
-      solveScene(this, whole, distributed.wholeEmission(), distributed.wholeReflectance(),
-        wholeResult, history, nullptr);
+    const bool solved = solveOnEveryRank(this, controller, whole, distributed, wholeResult, history);
     distributed.scatter(solved ? wholeResult.GetPointer() : nullptr, input, output);
     // Colour by the scattered display colours, as a serial run does.
     if (output->GetPointData()->GetArray("RadiosityColor"))

@@ -57,8 +57,9 @@
  *
  * @warning
  * Under MPI (the global controller has several ranks: pvbatch, pvserver) every rank
- * must execute the filter, as ParaView does: rank 0 gathers all pieces, solves the
- * whole scene and sends each rank the arrays of its own cells and points, so each
+ * must execute the filter, as ParaView does: rank 0 gathers all pieces, every rank
+ * gets the whole scene and computes its share of the stored matrix's rows, and rank 0
+ * sends each rank the arrays of its own cells and points, so each
  * rank outputs its own piece lit as in serial (see README "MPI"). The field data
  * describe the whole solve; the history (port 1) is on rank 0 only.
  *
