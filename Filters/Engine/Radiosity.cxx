@@ -21,19 +21,10 @@ namespace sr
 
 void VisibilityStats::add(const VisibilityStats& o)
 {
-  raysCast += o.raysCast;
-  pairs += o.pairs;
-  backFacingPairs += o.backFacingPairs;
-  shaftsBuilt += o.shaftsBuilt;
-  shaftsEmpty += o.shaftsEmpty;
-  shaftsOnlyTouched += o.shaftsOnlyTouched;
-  candidates += o.candidates;
-  walkNodes += o.walkNodes;
-  pointEvaluations += o.pointEvaluations;
-  contourPairs += o.contourPairs;
-  sampledPairs += o.sampledPairs;
-  pairsSubdivided += o.pairsSubdivided;
-  pairsAtDepthLimit += o.pairsAtDepthLimit;
+  for (std::int64_t VisibilityStats::*c : Counters)
+  {
+    this->*c += o.*c;
+  }
   seconds += o.seconds;
 }
 

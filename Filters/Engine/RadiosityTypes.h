@@ -129,6 +129,14 @@ struct VisibilityStats
     return shaftsBuilt > 0 ? double(candidates) / double(shaftsBuilt) : 0;
   }
   void add(const VisibilityStats& o);
+  /// Every counter above, once: add() and the sums across processes (Solver.cxx) go
+  /// through this list, so a new counter is added in one place.
+  static constexpr std::int64_t VisibilityStats::*Counters[] = { &VisibilityStats::raysCast,
+    &VisibilityStats::pairs, &VisibilityStats::backFacingPairs, &VisibilityStats::shaftsBuilt,
+    &VisibilityStats::shaftsEmpty, &VisibilityStats::shaftsOnlyTouched,
+    &VisibilityStats::candidates, &VisibilityStats::walkNodes, &VisibilityStats::contourPairs,
+    &VisibilityStats::pointEvaluations, &VisibilityStats::sampledPairs,
+    &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit };
 };
 
 struct RadiosityResult

@@ -351,23 +351,24 @@ std::size_t balancedRow(std::size_t k, std::size_t n)
 // processes, and back.
 std::vector<double> packStats(const VisibilityStats& v)
 {
-  return { double(v.raysCast), double(v.pairs), double(v.backFacingPairs), double(v.shaftsBuilt),
-    double(v.shaftsEmpty), double(v.shaftsOnlyTouched), double(v.candidates), double(v.walkNodes),
-    double(v.contourPairs), double(v.pointEvaluations), double(v.sampledPairs),
-    double(v.pairsSubdivided), double(v.pairsAtDepthLimit), v.seconds };
+  std::vector<double> p;
+  for (std::int64_t VisibilityStats::*c : VisibilityStats::Counters)
+  {
+    p.push_back(double(v.*c));
+  }
+  p.push_back(v.seconds);
+  return p;
 }
 
 VisibilityStats unpackStats(const std::vector<double>& p)
 {
   VisibilityStats v;
-  std::int64_t* counts[] = { &v.raysCast, &v.pairs, &v.backFacingPairs, &v.shaftsBuilt,
-    &v.shaftsEmpty, &v.shaftsOnlyTouched, &v.candidates, &v.walkNodes, &v.contourPairs,
-    &v.pointEvaluations, &v.sampledPairs, &v.pairsSubdivided, &v.pairsAtDepthLimit };
-  for (std::size_t k = 0; k < sizeof(counts) / sizeof(counts[0]); ++k)
+  std::size_t k = 0;
+  for (std::int64_t VisibilityStats::*c : VisibilityStats::Counters)
   {
-    *counts[k] = static_cast<std::int64_t>(p[k]);
+    v.*c = static_cast<std::int64_t>(p[k++]);
   }
-  v.seconds = p.back();
+  v.seconds = p[k];
   return v;
 }
 
