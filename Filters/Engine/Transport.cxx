@@ -186,9 +186,23 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     pair.unblocked = true;
     return;
   }
+  if (!exact && Options.visibility != VisibilityMode::Shaft)
+  {
+    return; // rays from the root or against everything: no shaft to build
+  }
+  const bool touchingOnly = shaftBlockers(pair, scratch, stats, exact);
+  // Which side to integrate follows from the shaft's blockers in every mode (the naive
+  // reference's too), so that the modes integrate the same points.
+  if (exact && softerShadowsOnTarget(pair, scratch.blockers))
+  {
+    std::swap(pair.integrated, pair.target);
+    std::swap(pair.from, pair.to);
+  }
   if (exact && Options.visibility == VisibilityMode::AllObjects)
   {
     // The naive reference: every other triangle is a blocker.
+    scratch.list.clear();
+    scratch.blockers.clear();
     for (int t = 0; t < static_cast<int>(TheScene.triangles().size()); ++t)
     {
       const int patch = TheScene.triangles()[t].patch;
@@ -197,14 +211,31 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
         scratch.blockers.push_back(t);
       }
     }
-    pair.unblocked = scratch.blockers.empty();
-    gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
+  }
+  else if (scratch.list.empty() || touchingOnly)
+  {
+    pair.unblocked = true;
     return;
   }
-  if (!exact && Options.visibility != VisibilityMode::Shaft)
+  else if (!exact && scratch.blockers.empty())
   {
-    return; // rays from the root or against everything: no shaft to build
+    return; // rays through the candidate list
   }
+  pair.unblocked = scratch.blockers.empty();
+  if (exact)
+  {
+    // Cutting many small blockers out of the emitter splits it into many fragments (a
+    // finely meshed box): past a few dozen polygons, rays to emitter cells are cheaper.
+    // Counted in polygons, whole patches merged: counted in triangles, a furnace's long
+    // diagonal shafts fell to 4 rays a point and lost their light (2e-3 of a row).
+    gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
+    pair.sampled = scratch.polygons.size() > MaxExactBlockers;
+  }
+}
+
+bool Transport::shaftBlockers(
+  const Pair& pair, PairScratch& scratch, VisibilityStats& stats, bool exact) const
+{
   // The shaft always runs from the target (emitter side) to the integrated side, so a
   // pair gets the same list whichever direction asked for it.
   const Shaft shaft = formPatchShaft(*pair.to, *pair.from, TheScene.selfHitOffset());
@@ -215,14 +246,13 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
   if (scratch.list.empty())
   {
     ++stats.shaftsEmpty;
-    pair.unblocked = true;
-    return;
+    return false;
   }
   // Rays only (no exact cut): a long list is never all neighbours touching the hull, and
   // expanding it would cost more than the rays it might save.
   if (!exact && scratch.list.size() > MaxTouchingProof)
   {
-    return;
+    return false;
   }
   for (const Candidate& c : scratch.list)
   {
@@ -236,24 +266,15 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     }
   }
   dropTouchingBlockers(pair, shaft, scratch.blockers);
-  pair.unblocked = scratch.blockers.empty();
-  if (pair.unblocked)
+  if (scratch.blockers.empty())
   {
     // Only neighbours touching the shaft's hull: no ray can be blocked, in any mode (a
     // convex enclosure casts none). The rays' answers would all be "visible" anyway, so
     // the radiosity stays bit for bit that of the other modes.
     ++stats.shaftsOnlyTouched;
-    return;
+    return true;
   }
-  if (exact)
-  {
-    // Cutting many small blockers out of the emitter splits it into many fragments (a
-    // finely meshed box): past a few dozen polygons, rays to emitter cells are cheaper.
-    // Counted in polygons, whole patches merged: counted in triangles, a furnace's long
-    // diagonal shafts fell to 4 rays a point and lost their light (2e-3 of a row).
-    gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
-    pair.sampled = scratch.polygons.size() > MaxExactBlockers;
-  }
+  return false;
 }
 
 void Transport::dropTouchingBlockers(
@@ -546,6 +567,56 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
     }
   }
   return f;
+}
+
+namespace
+{
+
+// A lower bound on the distance from triangle t to patch p: the larger of the gap
+// between their boxes and the gap between the triangle and the patch's plane (zero when
+// the triangle reaches through it).
+double gapToPatch(const Scene& scene, int t, const Patch& p)
+{
+  Box box;
+  double lo = 1e300, hi = -1e300;
+  for (int c = 0; c < 3; ++c)
+  {
+    const Vec3& v = scene.vertex(t, c);
+    box.expand(v);
+    const double h = dot(p.normal, v - p.centroid);
+    lo = std::min(lo, h);
+    hi = std::max(hi, h);
+  }
+  const double plane = lo > 0 ? lo : (hi < 0 ? -hi : 0.0);
+  const Vec3 apart = vmax(vmax(p.box.lo - box.hi, box.lo - p.box.hi), Vec3(0, 0, 0));
+  return std::max(plane, length(apart));
+}
+
+} // namespace
+
+bool Transport::softerShadowsOnTarget(const Pair& pair, const std::vector<int>& blockers) const
+{
+  // A blocker at distance d_s from side s and d_o from the other throws a penumbra on s
+  // about size(o) d_s / d_o wide: it is this width, against s's own size, that the
+  // receiver quadrature must resolve. A box resting 0.01 above a floor patch makes the
+  // floor's shadows a hundred times sharper than the ceiling's, and the floor's points
+  // missed the slit of light under it (a furnace row 2e-3 off, its estimate 1e-6). The
+  // area rule stands unless the other side's sharpest shadow is four times softer.
+  if (blockers.empty())
+  {
+    return false;
+  }
+  const double tiny = 1e-12 * (1 + TheScene.selfHitOffset());
+  double onFrom = 1e300, onTo = 1e300;
+  for (const int t : blockers)
+  {
+    const double dFrom = std::max(gapToPatch(TheScene, t, *pair.from), tiny);
+    const double dTo = std::max(gapToPatch(TheScene, t, *pair.to), tiny);
+    onFrom = std::min(onFrom, dFrom / dTo);
+    onTo = std::min(onTo, dTo / dFrom);
+  }
+  const double sizes = std::sqrt(pair.to->area / pair.from->area);
+  return onTo / sizes > 4.0 * onFrom * sizes;
 }
 
 double Transport::pairFloor(const Pair& pair) const

@@ -1,9 +1,10 @@
 // Transport: form factors with visibility between patches, each with an error estimate.
 //
-// One integral per unordered pair: the smaller patch (the *integrated side*) is
-// integrated point by point against the exact visible factor of the other, and the
-// other direction follows by reciprocity, A_i F_ij = A_j F_ji, which therefore holds
-// exactly. The integral over the integrated side is adaptive: each triangle's estimate
+// One integral per unordered pair: one patch (the *integrated side*) is integrated
+// point by point against the exact visible factor of the other, and the other direction
+// follows by reciprocity, A_i F_ij = A_j F_ji, which therefore holds exactly. The
+// integrated side is the smaller patch, unless the pair's blockers throw shadows four
+// times softer on the other (a box resting just above a floor: integrate the ceiling). The integral over the integrated side is adaptive: each triangle's estimate
 // is compared with that of its four halves, and refined where the two disagree by more
 // than the pair's share of the target error (Walton's adaptive scheme, as in View3D).
 #pragma once
@@ -87,7 +88,8 @@ public:
   /// Appends to `out`; the pair's factor is computed and dropped.
   void shadowSegments(int emitter, int receiver, std::vector<ShadowSegment>& out) const;
 
-  /// The patch of the pair whose area is integrated (the smaller; the lower id on ties).
+  /// The patch of the pair whose area is integrated when nothing blocks (the smaller;
+  /// the lower id on ties). A blocked pair may take the other (softerShadowsOnTarget).
   int integratedSide(int a, int b) const;
 
   /// Relative error each pair's integral is refined to.
@@ -120,8 +122,12 @@ private:
   double sampledFactorInPackets(const Pair& pair, const Vec3& x, PairScratch& scratch,
     VisibilityStats& stats) const;
   void prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;
+  /// The shaft's candidate list and, unless a rays-only list is long, its triangles less
+  /// those that only touch the hull; true when there were candidates and all only touched.
+  bool shaftBlockers(const Pair& pair, PairScratch& scratch, VisibilityStats& stats, bool exact) const;
   void dropTouchingBlockers(const Pair& pair, const Shaft& shaft, std::vector<int>& blockers) const;
   double pairFloor(const Pair& pair) const;
+  bool softerShadowsOnTarget(const Pair& pair, const std::vector<int>& blockers) const;
 
   static constexpr int MaxExactBlockers = 48; ///< blocker polygons
   /// Candidates past which rays-only pairs skip the touching-is-not-blocking proof.
