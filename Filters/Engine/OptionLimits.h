@@ -57,8 +57,8 @@ constexpr double TargetErrorMax = 0.5;
 constexpr double ConvergenceToleranceMin = 1e-12;
 constexpr double ConvergenceToleranceMax = 0.5;
 
-/// Subdivision levels of a pair's integral (engine only; not a VTK property).
-constexpr int MaxSubdivisionMin = 1;
+/// Subdivision levels of a pair's integral (engine only; not a VTK property); 0 = automatic.
+constexpr int MaxSubdivisionMin = 0;
 constexpr int MaxSubdivisionMax = 12;
 
 /// Shots or sweeps; 0 = automatic. No upper limit but the type's.

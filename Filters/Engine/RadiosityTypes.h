@@ -61,7 +61,9 @@ struct RadiosityOptions
   /// Relative radiosity error aimed at: each pair's receiver integral is subdivided until
   /// its estimated error is below this times (1 - max reflectance) of its value.
   double targetError = 1e-3;
-  int maxSubdivision = 3;  ///< depth limit of that subdivision (4^depth triangles)
+  /// Depth limit of that subdivision (4^depth triangles). 0 = automatic
+  /// (Transport::automaticDepth): 3, and 4 where the reflectance passes 0.95.
+  int maxSubdivision = 0;
   /// Shaft mode: candidate lists at least this long get a hierarchy of their own before
   /// rays are cast through them (CandidateHierarchy.h). The break-even measured by
   /// ShaftRadiosityScalingBench; engine only (benchmarks set it to compare).

@@ -79,6 +79,7 @@ Transport::Transport(const Scene& scene, const RadiosityOptions& options)
   // A relative error t on every form factor moves a radiosity by up to t / (1 - rho):
   // in a closed white scene every row's error adds up in the same direction.
   PairTolerance = options.targetError * std::clamp(1.0 - scene.maxReflectance(), 1e-2, 1.0);
+  Depth = options.maxSubdivision > 0 ? options.maxSubdivision : automaticDepth(scene);
   const int n = static_cast<int>(scene.patches().size());
   if (options.kernel == FormFactorKernel::Disk)
   {
@@ -102,6 +103,14 @@ const std::string& Transport::error() const
 {
   static const std::string none;
   return Embree ? Embree->error() : none;
+}
+
+int Transport::automaticDepth(const Scene& scene)
+{
+  // A stiff scene multiplies every row's error by up to 1 / (1 - rho): the cluttered
+  // white furnace at rho 0.99 came within 2.3e-3 of 1 / (1 - rho) at depth 3 and 4.8e-4
+  // at depth 4 (twice the time), while at rho 0.9 depth 3 already gave 7e-4.
+  return scene.maxReflectance() > 0.95 ? 4 : 3;
 }
 
 int Transport::integratedSide(int a, int b) const
@@ -502,7 +511,7 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
   // stop at the first level, for speed; their error estimate still counts the steps.
   // A Sampled solve asked for by the user refines like any other.
   const bool smooth = Options.visibility == VisibilityMode::None;
-  const int limit = pair.sampled && !smooth ? 1 : Options.maxSubdivision;
+  const int limit = pair.sampled && !smooth ? 1 : Depth;
   // `open` is a max-heap on each element's share of the error; elements at the depth
   // limit go to `closed`, and their error is `locked`: nothing done elsewhere lowers it.
   std::vector<Element>& open = scratch.elements;

@@ -92,6 +92,12 @@ public:
   /// the lower id on ties). A blocked pair may take the other (softerShadowsOnTarget).
   int integratedSide(int a, int b) const;
 
+  /// The depth limit maxSubdivision = 0 stands for: 3, and 4 where the reflectance passes
+  /// 0.95 (a stiff scene multiplies each row's error by up to 1 / (1 - rho)).
+  static int automaticDepth(const Scene& scene);
+  /// The depth limit in force (RadiosityOptions::maxSubdivision, or automaticDepth).
+  int depthLimit() const { return Depth; }
+
   /// Relative error each pair's integral is refined to.
   double pairTolerance() const { return PairTolerance; }
 
@@ -138,6 +144,7 @@ private:
   Bvh Hierarchy;
   QuadratureRule Rule;
   double PairTolerance = 1e-3;
+  int Depth = 3;
   std::vector<std::vector<EmitterCell>> Cells;         ///< per patch (Sampled estimator)
   std::vector<std::vector<SamplePoint>> DiskSamples;   ///< per patch (Disk kernel)
   std::shared_ptr<const EmbreeVisibility> Embree;      ///< VisibilityMode::Embree only

@@ -2,10 +2,13 @@
 // answers, written as CSV (scene, family, setting, seconds, rays, points, true error,
 // reported error). `./run bench-accuracy` runs it and plots the CSV.
 //   ShaftRadiosityAccuracyBench [--quick] [--csv FILE]
-// References: closed forms (white furnaces: 1 / (1 - rho)), or an independent
-// integration (Testing/Support/IndependentReferences.h) for the occluded pair.
+// References: closed forms (white furnaces: 1 / (1 - rho)), an independent integration
+// (Testing/Support/IndependentReferences.h) for the occluded pair, and for the Cornell box
+// and the cluttered room, which have neither, an independent Monte Carlo solve of our own
+// (Testing/Support/MonteCarloReference.h) whose standard error is written beside it.
 #include "Executor.h"
 #include "IndependentReferences.h"
+#include "MonteCarloReference.h"
 #include "Radiosity.h"
 #include "Scene.h"
 #include "SceneLibrary.h"
@@ -25,6 +28,7 @@ struct Setting
 {
   std::string family, label;
   sr::RadiosityOptions options;
+  bool heavy = false; ///< minutes on the reference scenes: swept on the small ones only
 };
 
 std::vector<Setting> settings(bool quick)
@@ -35,6 +39,7 @@ std::vector<Setting> settings(bool quick)
     Setting s{ "Exact: TargetError (depth 6)", "TargetError=" + std::to_string(t), {} };
     s.options.targetError = t;
     s.options.maxSubdivision = 6;
+    s.heavy = t < 3e-3;
     out.push_back(s);
   }
   for (const int d : { 1, 2, 3, 4, 5 })
@@ -42,6 +47,7 @@ std::vector<Setting> settings(bool quick)
     Setting s{ "Exact: maxSubdivision (TargetError 1e-4)", "maxSubdivision=" + std::to_string(d), {} };
     s.options.targetError = 1e-4;
     s.options.maxSubdivision = d;
+    s.heavy = d > 4;
     out.push_back(s);
   }
   for (const int n : { 4, 16, 64, 256 })
@@ -49,6 +55,7 @@ std::vector<Setting> settings(bool quick)
     Setting s{ "Sampled: EmitterSamples (depth 3)", "EmitterSamples=" + std::to_string(n), {} };
     s.options.estimator = sr::VisibilityEstimator::Sampled;
     s.options.emitterSamples = n;
+    s.heavy = n > 64;
     out.push_back(s);
   }
   for (const int r : { 1, 3, 7 })
@@ -97,7 +104,8 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "cannot write %s\n", csv.c_str());
     return 1;
   }
-  std::fprintf(f, "scene,reference,family,setting,seconds,rays,points,true_error,reported_error\n");
+  std::fprintf(f, "scene,reference,family,setting,seconds,rays,points,true_error,reported_error,"
+                 "reference_error\n");
   sr::Executor executor;
   executor.threads = 1;
 
@@ -120,7 +128,7 @@ int main(int argc, char** argv)
       sr::PairScratch scratch;
       sr::VisibilityStats stats;
       const sr::PairFactor p = t.pairFormFactor(1, 0, scratch, stats);
-      std::fprintf(f, "occluded pair,independent integration,%s,%s,%.6g,%lld,%lld,%.6g,%.6g\n",
+      std::fprintf(f, "occluded pair,independent integration,%s,%s,%.6g,%lld,%lld,%.6g,%.6g,0\n",
         s.family.c_str(), s.label.c_str(), seconds(start), (long long)stats.raysCast,
         (long long)stats.pointEvaluations, std::fabs(p.value - ref) / ref, p.error / ref);
     }
@@ -151,9 +159,56 @@ int main(int argc, char** argv)
       {
         worst = std::fmax(worst, std::fabs(res.radiosity[p] * (1 - fu.rho) - 1));
       }
-      std::fprintf(f, "%s,closed form,%s,%s,%.6g,%lld,%lld,%.6g,%.6g\n", fu.name,
+      std::fprintf(f, "%s,closed form,%s,%s,%.6g,%lld,%lld,%.6g,%.6g,0\n", fu.name,
         s.family.c_str(), s.label.c_str(), res.solveSeconds, (long long)res.visibility.raysCast,
         (long long)res.visibility.pointEvaluations, worst, res.errorEstimate);
+      std::fflush(f);
+    }
+  }
+  // 3. No closed form: the Cornell box and a cluttered room against the Monte Carlo
+  // reference. True error: area-weighted, sum A |B - B_ref| / sum A B_ref over patches
+  // and channels (a worst patch would measure the reference's noise); reported: the
+  // solver's power error estimate, the same measure.
+  struct Reference
+  {
+    const char* name;
+    sr::SceneInput input;
+  };
+  const Reference scenes[] = { { "Cornell box 154 patches", sr::cornellBox(4) },
+    { "cluttered room 40 boxes", sr::clutteredRoom(40, 4) } };
+  for (const Reference& sc : scenes)
+  {
+    sr::Scene scene;
+    std::string error;
+    scene.build(sc.input, error);
+    const int rays = quick ? 1 << 14 : 1 << 18;
+    const srref::MonteCarloRadiosity ref = srref::monteCarloRadiosity(scene, rays, 8, 0);
+    double power = 0, uncertainty = 0;
+    const int channels = scene.channels();
+    for (std::size_t k = 0; k < ref.radiosity.size(); ++k)
+    {
+      const double area = scene.patches()[k / channels].area;
+      power += area * ref.radiosity[k];
+      uncertainty += area * ref.standardError[k];
+    }
+    std::printf("%s: Monte Carlo reference, %lld rays, %.1f s, standard error %.2g\n", sc.name,
+      (long long)ref.rays, ref.seconds, uncertainty / power);
+    for (const Setting& s : settings(quick))
+    {
+      if (s.heavy)
+      {
+        continue;
+      }
+      const sr::RadiosityResult res = sr::solveRadiosity(scene, s.options, executor);
+      double off = 0;
+      for (std::size_t k = 0; k < ref.radiosity.size(); ++k)
+      {
+        off += scene.patches()[k / channels].area * std::fabs(res.radiosity[k] - ref.radiosity[k]);
+      }
+      std::fprintf(f, "%s,Monte Carlo (ours),%s,%s,%.6g,%lld,%lld,%.6g,%.6g,%.6g\n", sc.name,
+        s.family.c_str(), s.label.c_str(), res.solveSeconds, (long long)res.visibility.raysCast,
+        (long long)res.visibility.pointEvaluations, off / power, res.powerErrorEstimate,
+        uncertainty / power);
       std::fflush(f);
     }
   }

@@ -23,6 +23,11 @@ endif ()
 add_executable(ShaftRadiosityAccuracyBench AccuracyBench.cxx)
 target_link_libraries(ShaftRadiosityAccuracyBench PRIVATE ShaftRadiosityEngine)
 target_include_directories(ShaftRadiosityAccuracyBench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+if (embree_FOUND)
+  # The Monte Carlo reference's rays (Testing/Support/MonteCarloReference.h).
+  target_link_libraries(ShaftRadiosityAccuracyBench PRIVATE embree)
+  target_compile_definitions(ShaftRadiosityAccuracyBench PRIVATE SR_REFERENCE_EMBREE)
+endif ()
 set_target_properties(ShaftRadiosityAccuracyBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 # The whole default solve of the demo's Cornell box and of issue 6's cluttered furnace.

@@ -306,3 +306,34 @@ TEST(Furnace, StiffReflectanceAndExtremeScales)
     }
   }
 }
+
+// Issue 6's own furnace at default options: a unit room of 6 x 6 quads per wall and ten
+// boxes, half of them resting 0.01 above the floor, every patch E = 1 and rho, so that
+// 1 / (1 - rho) is exact everywhere. It must come within 1e-3 at rho 0.9 and 0.99 and
+// within 5e-3 at rho 0.999, and the reported error must cover what is left.
+TEST(Furnace, ClutteredFurnaceMeetsItsTargetsAtDefaults)
+{
+  struct Case
+  {
+    double rho, target;
+  };
+  for (const Case c : { Case{ 0.9, 1e-3 }, Case{ 0.99, 1e-3 }, Case{ 0.999, 5e-3 } })
+  {
+    sr::Scene scene;
+    std::string error;
+    ASSERT_TRUE(scene.build(sr::clutteredFurnace(c.rho, 0.01, 10, 6), error)) << error;
+    sr::Executor executor;
+    const sr::RadiosityResult res = sr::solveRadiosity(scene, sr::RadiosityOptions{}, executor);
+    ASSERT_TRUE(res.ok) << res.error;
+    double worst = 0;
+    for (std::size_t p = 0; p < scene.patches().size(); ++p)
+    {
+      worst = std::max(worst, std::fabs(res.radiosity[p] * (1 - c.rho) - 1));
+    }
+    EXPECT_LT(worst, c.target) << "rho " << c.rho;
+    EXPECT_GE(res.errorEstimate, worst) << "rho " << c.rho;
+    std::cout << "  rho " << c.rho << ": worst relative error " << worst << " (target "
+              << c.target << "), estimate " << res.errorEstimate << ", " << res.solveSeconds
+              << " s\n";
+  }
+}

@@ -1,0 +1,345 @@
+// MonteCarloReference: an independent reference radiosity for scenes with no closed form
+// (the Cornell box, the cluttered room), for the accuracy benchmark.
+//
+// Form factors by Monte Carlo from each patch: points spread over its
+// triangles in proportion to their areas, cosine-weighted directions, and the first patch
+// each ray meets from its front (a patch's back is black, as in the engine). The rays are
+// Embree's closest-hit rays where the build has Embree, else a closest-hit walk of the
+// engine's Bvh with its watertight ray-triangle test. That is all it shares with the
+// engine: no shaft, no candidate list, no contour integral, no cone cut, no adaptive quadrature, no reciprocity. Each row sums
+// to 1 less what escapes, so a closed scene conserves energy exactly; the radiosity is
+// solved with that matrix by Gauss-Seidel to 1e-13.
+//
+// `batches` independent batches give as many unbiased estimates of the matrix; the
+// spread of their solutions gives each patch's standard error (the reference's own
+// uncertainty, reported beside it).
+#pragma once
+
+#include "Bvh.h"
+#include "RayBox.h"
+#include "RayTriangle.h"
+#include "Scene.h"
+
+#ifdef SR_REFERENCE_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <thread>
+#include <vector>
+
+namespace srref
+{
+
+struct MonteCarloRadiosity
+{
+  int channels = 1;
+  std::vector<double> radiosity;     ///< per patch and channel, from the mean matrix
+  std::vector<double> standardError; ///< per patch and channel, across the batches
+  std::int64_t rays = 0;
+  double seconds = 0;
+};
+
+namespace detail
+{
+
+/// splitmix64: a fast generator whose streams, seeded per patch and batch, make the
+/// reference the same on any thread count.
+struct SplitMix
+{
+  std::uint64_t state;
+  double next()
+  {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
+  }
+};
+
+/// The patch the ray (o, d) meets first, -1 when it escapes; triangles of `self` skipped.
+/// The engine's Bvh, walked nearer child first, in doubles.
+inline int firstPatchHit(
+  const sr::Scene& scene, const sr::Bvh& bvh, const sr::Vec3& o, const sr::Vec3& d, int self)
+{
+  const sr::WatertightRay ray(o, d);
+  const sr::Vec3 inv(1.0 / d.x, 1.0 / d.y, 1.0 / d.z);
+  double tMax = 1e300;
+  int hit = -1;
+  int stack[256];
+  int top = 0;
+  stack[top++] = sr::Bvh::root;
+  const std::vector<sr::BvhNode>& nodes = bvh.nodes();
+  while (top > 0)
+  {
+    const sr::BvhNode& node = nodes[stack[--top]];
+    if (!sr::intersectBox(o, inv, node.box, 0.0, tMax))
+    {
+      continue;
+    }
+    if (!node.isLeaf())
+    {
+      // Nearer child last, so that it is walked first and shortens tMax for the other.
+      const sr::Vec3 toLeft = nodes[node.first].box.center() - o;
+      const sr::Vec3 toRight = nodes[node.first + 1].box.center() - o;
+      const bool leftFirst = sr::dot(toLeft, d) < sr::dot(toRight, d);
+      stack[top++] = leftFirst ? node.first + 1 : node.first;
+      stack[top++] = leftFirst ? node.first : node.first + 1;
+      continue;
+    }
+    for (int k = node.first; k < node.first + node.count; ++k)
+    {
+      const int t = bvh.triangleOrder()[k];
+      const int patch = scene.triangles()[t].patch;
+      double th = 0;
+      if (patch != self &&
+        sr::intersectWatertight(ray, scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2),
+          0.0, tMax, th))
+      {
+        tMax = th;
+        hit = patch;
+      }
+    }
+  }
+  return hit;
+}
+
+/// First hits: Embree's closest-hit rays (float32) where the build has Embree, ten times
+/// the engine's Bvh walk here; that walk otherwise. Either shares nothing with the
+/// transport's visibility.
+class FirstHit
+{
+public:
+  explicit FirstHit(const sr::Scene& scene) : TheScene(scene)
+  {
+    TheBvh.build(scene);
+#ifdef SR_REFERENCE_EMBREE
+    Device = rtcNewDevice("threads=1");
+    Rtc = rtcNewScene(Device);
+    rtcSetSceneFlags(Rtc, RTC_SCENE_FLAG_ROBUST);
+    RTCGeometry g = rtcNewGeometry(Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    const std::size_t nt = scene.triangles().size();
+    float* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * nt));
+    unsigned* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
+    for (std::size_t t = 0; t < nt; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const sr::Vec3& p = scene.vertex(static_cast<int>(t), c);
+        v[9 * t + 3 * c + 0] = static_cast<float>(p.x);
+        v[9 * t + 3 * c + 1] = static_cast<float>(p.y);
+        v[9 * t + 3 * c + 2] = static_cast<float>(p.z);
+        idx[3 * t + c] = static_cast<unsigned>(3 * t + c);
+      }
+    }
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(Rtc, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(Rtc);
+    // Rays leave a patch past float32 rounding of the scene's coordinates.
+    Start = 1e-6 * scene.bounds().magnitude();
+#endif
+  }
+  FirstHit(const FirstHit&) = delete;
+  FirstHit& operator=(const FirstHit&) = delete;
+  ~FirstHit()
+  {
+#ifdef SR_REFERENCE_EMBREE
+    rtcReleaseScene(Rtc);
+    rtcReleaseDevice(Device);
+#endif
+  }
+
+  int operator()(const sr::Vec3& o, const sr::Vec3& d, int self) const
+  {
+#ifdef SR_REFERENCE_EMBREE
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    float tnear = static_cast<float>(Start);
+    for (int tries = 0; tries < 4; ++tries)
+    {
+      RTCRayHit rh;
+      rh.ray.org_x = static_cast<float>(o.x);
+      rh.ray.org_y = static_cast<float>(o.y);
+      rh.ray.org_z = static_cast<float>(o.z);
+      rh.ray.dir_x = static_cast<float>(d.x);
+      rh.ray.dir_y = static_cast<float>(d.y);
+      rh.ray.dir_z = static_cast<float>(d.z);
+      rh.ray.tnear = tnear;
+      rh.ray.tfar = 1e30f;
+      rh.ray.mask = ~0u;
+      rh.ray.flags = 0;
+      rh.ray.time = 0;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(Rtc, &context, &rh);
+      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+      {
+        return -1;
+      }
+      const int patch = TheScene.triangles()[rh.hit.primID].patch;
+      if (patch != self)
+      {
+        return patch;
+      }
+      tnear = rh.ray.tfar * 1.0001f + static_cast<float>(Start); // met itself: go on
+    }
+    return -1;
+#else
+    return firstPatchHit(TheScene, TheBvh, o, d, self);
+#endif
+  }
+
+private:
+  const sr::Scene& TheScene;
+  sr::Bvh TheBvh;
+#ifdef SR_REFERENCE_EMBREE
+  RTCDevice Device = nullptr;
+  RTCScene Rtc = nullptr;
+  double Start = 0;
+#endif
+};
+
+/// Row i of one shift's matrix: F(i -> j) for every j.
+inline void monteCarloRow(const sr::Scene& scene, const FirstHit& firstHit, int i,
+  int raysPerPatch, std::uint64_t seed, std::vector<double>& row)
+{
+  // A Kronecker (R4) lattice, shifted at random per patch and batch (Cranley-Patterson):
+  // each batch stays unbiased, and the lattice covers the 4-d space of (point, direction)
+  // more evenly than independent samples (measured: half the standard error per second).
+  SplitMix random{ seed * 0x100000001B3ull + static_cast<std::uint64_t>(i) };
+  const double phi = 1.1673039782614187; // x^5 = x + 1
+  const double step[4] = { 1 / phi, 1 / (phi * phi), 1 / (phi * phi * phi), 1 / (phi * phi * phi * phi) };
+  double q[4] = { random.next(), random.next(), random.next(), random.next() };
+  const sr::Patch& p = scene.patches()[i];
+  const sr::Vec3 n = p.normal;
+  const sr::Vec3 helper = std::fabs(n.x) < 0.6 ? sr::Vec3(1, 0, 0) : sr::Vec3(0, 1, 0);
+  const sr::Vec3 u = sr::normalize(sr::cross(helper, n)), v = sr::cross(n, u);
+  for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
+  {
+    const sr::Vec3 &a = scene.vertex(t, 0), &b = scene.vertex(t, 1), &c = scene.vertex(t, 2);
+    const double share = 0.5 * sr::length(sr::cross(b - a, c - a)) / p.area;
+    const int count = std::max(1, static_cast<int>(std::lround(share * raysPerPatch)));
+    const double weight = share / count;
+    for (int k = 0; k < count; ++k)
+    {
+      for (int d = 0; d < 4; ++d)
+      {
+        q[d] += step[d];
+        q[d] -= q[d] >= 1 ? 1 : 0;
+      }
+      const double s = std::sqrt(q[0]);
+      const sr::Vec3 x = a * (1 - s) + b * (s * (1 - q[1])) + c * (s * q[1]);
+      const double r = std::sqrt(q[2]), phi = 2 * 3.14159265358979323846 * q[3];
+      const sr::Vec3 dir = u * (r * std::cos(phi)) + v * (r * std::sin(phi)) +
+        n * std::sqrt(std::max(0.0, 1 - q[2]));
+      const int hit = firstHit(x + n * scene.selfHitOffset(), dir, i);
+      // A patch met from behind (the inside of a box standing on the floor) is one-sided:
+      // it sends nothing that way, as in the engine.
+      if (hit >= 0 && sr::dot(dir, scene.patches()[hit].normal) < 0)
+      {
+        row[hit] += weight;
+      }
+    }
+  }
+}
+
+/// Gauss-Seidel on B = E + rho F B, per channel, to a relative change of 1e-13.
+inline std::vector<double> solve(const sr::Scene& scene, const std::vector<double>& F)
+{
+  const int n = static_cast<int>(scene.patches().size()), channels = scene.channels();
+  std::vector<double> B(static_cast<std::size_t>(n) * channels, 0.0);
+  for (int c = 0; c < channels; ++c)
+  {
+    for (int sweep = 0; sweep < 100000; ++sweep)
+    {
+      double change = 0, size = 0;
+      for (int i = 0; i < n; ++i)
+      {
+        const sr::Patch& p = scene.patches()[i];
+        double gathered = 0;
+        for (int j = 0; j < n; ++j)
+        {
+          gathered += F[static_cast<std::size_t>(i) * n + j] * B[j * channels + c];
+        }
+        const double b = p.emission[c] + p.reflectance[c] * gathered;
+        change = std::max(change, std::fabs(b - B[i * channels + c]));
+        size = std::max(size, std::fabs(b));
+        B[i * channels + c] = b;
+      }
+      if (change <= 1e-13 * size)
+      {
+        break;
+      }
+    }
+  }
+  return B;
+}
+
+} // namespace detail
+
+/// The reference: `batches` independent batches of `raysPerPatch` rays from every patch,
+/// on `threads` threads (0: one per core).
+inline MonteCarloRadiosity monteCarloRadiosity(
+  const sr::Scene& scene, int raysPerPatch, int batches, int threads, std::uint64_t seed = 7)
+{
+  threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(scene.patches().size());
+  const detail::FirstHit firstHit(scene);
+  MonteCarloRadiosity out;
+  out.channels = scene.channels();
+  std::vector<double> mean(static_cast<std::size_t>(n) * n, 0.0);
+  std::vector<std::vector<double>> solutions;
+  for (int s = 0; s < batches; ++s)
+  {
+    std::vector<double> F(static_cast<std::size_t>(n) * n, 0.0);
+    std::vector<std::thread> pool;
+    for (int w = 0; w < threads; ++w)
+    {
+      pool.emplace_back([&, w] {
+        std::vector<double> row(n);
+        for (int i = w; i < n; i += threads)
+        {
+          std::fill(row.begin(), row.end(), 0.0);
+          detail::monteCarloRow(scene, firstHit, i, raysPerPatch, seed + s, row);
+          std::copy(row.begin(), row.end(), F.begin() + static_cast<std::ptrdiff_t>(i) * n);
+        }
+      });
+    }
+    for (std::thread& t : pool)
+    {
+      t.join();
+    }
+    for (std::size_t k = 0; k < F.size(); ++k)
+    {
+      mean[k] += F[k] / batches;
+    }
+    solutions.push_back(detail::solve(scene, F));
+  }
+  out.radiosity = detail::solve(scene, mean);
+  out.standardError.assign(out.radiosity.size(), 0.0);
+  for (std::size_t k = 0; k < out.radiosity.size() && batches > 1; ++k)
+  {
+    double m = 0, var = 0;
+    for (const std::vector<double>& b : solutions)
+    {
+      m += b[k] / batches;
+    }
+    for (const std::vector<double>& b : solutions)
+    {
+      var += (b[k] - m) * (b[k] - m) / (batches - 1);
+    }
+    out.standardError[k] = std::sqrt(var / batches);
+  }
+  out.rays = static_cast<std::int64_t>(n) * batches * raysPerPatch;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+} // namespace srref
