@@ -194,7 +194,8 @@ double edgePairsSum(const Vec3* polyA, int countA, const Vec3* polyB, int countB
 
 } // namespace
 
-ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b)
+ContourResult unoccludedAreaFactor(
+  const Scene& scene, int a, int b, const std::atomic<bool>* cancel)
 {
   const Patch& pa = scene.patches()[a];
   const Patch& pb = scene.patches()[b];
@@ -208,6 +209,10 @@ ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b)
   {
     const Vec3& normalA = polysA.normals[i];
     const Vec3* cornersA = polysA.corners[i].data();
+    if (cancel && cancel->load(std::memory_order_relaxed))
+    {
+      break;
+    }
     for (std::size_t j = 0; j < polysB.counts.size(); ++j)
     {
       // Each clipped to the front of the other: what lies behind sees nothing.

@@ -8,6 +8,8 @@
 
 #include "Vec3.h"
 
+#include <atomic>
+
 namespace sr
 {
 
@@ -22,6 +24,9 @@ struct ContourResult
 /// A_a F(a -> b) between patches `a` and `b` with nothing in between. Each triangle of one
 /// is first clipped to the front of each triangle of the other (the formula assumes every
 /// point of each sees the front of the other).
-ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b);
+/// `cancel`, when given and set, stops it between triangle pairs (an abort: the result is
+/// then meaningless).
+ContourResult unoccludedAreaFactor(
+  const Scene& scene, int a, int b, const std::atomic<bool>* cancel = nullptr);
 
 } // namespace sr

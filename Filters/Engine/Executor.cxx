@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -39,6 +42,36 @@ void Executor::parallelFor(
   {
     t.join();
   }
+}
+
+void parallelForPolling(const Executor& executor, std::size_t n,
+  const std::function<void(std::size_t, std::size_t)>& body, const std::function<void()>& poll,
+  double interval)
+{
+  if (!poll)
+  {
+    executor.parallelFor(n, body);
+    return;
+  }
+  std::mutex m;
+  std::condition_variable finished;
+  bool done = false;
+  std::thread loop([&] {
+    executor.parallelFor(n, body);
+    std::lock_guard<std::mutex> lock(m);
+    done = true;
+    finished.notify_one();
+  });
+  const auto wait = std::chrono::duration<double>(interval);
+  std::unique_lock<std::mutex> lock(m);
+  while (!finished.wait_for(lock, wait, [&] { return done; }))
+  {
+    lock.unlock();
+    poll();
+    lock.lock();
+  }
+  lock.unlock();
+  loop.join();
 }
 
 } // namespace sr

@@ -21,4 +21,13 @@ public:
   int threads = 0;
 };
 
+/// executor.parallelFor(n, body), while the calling thread calls `poll` about every
+/// `interval` seconds until the loop is done (the loop runs on a thread of its own
+/// meanwhile). A solve's progress callback, where ParaView sees an abort, must run on
+/// the thread that called the solve, and one pair can take minutes (a polygon of
+/// thousands of vertices): this is how it still runs several times a second.
+void parallelForPolling(const Executor& executor, std::size_t n,
+  const std::function<void(std::size_t, std::size_t)>& body, const std::function<void()>& poll,
+  double interval = 0.25);
+
 } // namespace sr

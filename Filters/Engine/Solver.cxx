@@ -199,9 +199,9 @@ void keepProgressiveMatrix(const Scene& scene, const Transport& transport,
     const std::vector<float>* r = cache[i].get();
     if (!r)
     {
-      transport.formFactorsTo(static_cast<int>(i), row, rowError, exportStats, executor);
+      transport.formFactorsTo(static_cast<int>(i), row, rowError, exportStats, executor, progress, 1.0);
       r = &row;
-      if (progress && !progress(1.0))
+      if (transport.cancelled() || (progress && !progress(1.0)))
       {
         result.aborted = true;
         return;
@@ -270,8 +270,13 @@ void solveProgressive(const Scene& scene, const Transport& transport,
     const std::vector<float>* row = cache[shooter].get();
     if (!row)
     {
-      transport.formFactorsTo(
-        static_cast<int>(shooter), scratch, scratchError, result.visibility, executor);
+      transport.formFactorsTo(static_cast<int>(shooter), scratch, scratchError,
+        result.visibility, executor, progress, SolveState::logProgress(residual, options.tolerance));
+      if (transport.cancelled())
+      {
+        result.aborted = true;
+        return;
+      }
       const std::size_t bytes = 2 * scratch.size() * sizeof(float);
       if (cachedBytes + bytes <= options.formFactorCacheBytes)
       {
@@ -414,10 +419,10 @@ bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Exe
       continue; // another process's block
     }
     const std::size_t count = std::min(block, n - first);
-    executor.parallelFor(count, [&](std::size_t begin, std::size_t end) {
+    parallelForPolling(executor, count, [&](std::size_t begin, std::size_t end) {
       VisibilityStats local;
       PairScratch scratch;
-      for (std::size_t k = first + begin; k < first + end; ++k)
+      for (std::size_t k = first + begin; k < first + end && !transport.cancelled(); ++k)
       {
         const std::size_t i = balancedRow(k, n);
         const double area = scene.patches()[i].area;
@@ -434,8 +439,8 @@ bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Exe
       }
       std::lock_guard<std::mutex> lock(merge);
       mine.add(local);
-    });
-    if (progress && !progress(0.5 * double(first + count) / double(n)))
+    }, transport.abortPoll(progress, 0.5 * double(first) / double(n)));
+    if (transport.cancelled() || (progress && !progress(0.5 * double(first + count) / double(n))))
     {
       aborted = true;
       break;

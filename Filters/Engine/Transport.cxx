@@ -542,7 +542,7 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
   // Stop once what refinement can still remove is within the tolerance, or at the element
   // budget (a deep maxSubdivision on a hard pair would otherwise run for hours).
   while (total > tolerance && total - locked > tolerance && !open.empty() &&
-    open.size() + closed.size() < MaxElements)
+    open.size() + closed.size() < MaxElements && !cancelled())
   {
     std::pop_heap(open.begin(), open.end(), smaller);
     const Element e = open.back();
@@ -647,7 +647,7 @@ double Transport::pairFloor(const Pair& pair) const
 PairFactor Transport::pairFormFactor(
   int emitter, int receiver, PairScratch& scratch, VisibilityStats& stats) const
 {
-  if (emitter == receiver)
+  if (emitter == receiver || cancelled())
   {
     return {};
   }
@@ -669,7 +669,7 @@ PairFactor Transport::pairFormFactor(
   {
     // Nothing in between: the double contour integral, exact for touching and near pairs.
     ++stats.contourPairs;
-    const ContourResult c = unoccludedAreaFactor(TheScene, pair.integrated, pair.target);
+    const ContourResult c = unoccludedAreaFactor(TheScene, pair.integrated, pair.target, &Cancelled);
     if (Options.visibility != VisibilityMode::None)
     {
       stats.seconds += secondsSince(start);
@@ -688,7 +688,7 @@ PairFactor Transport::pairFormFactor(
   mean.assign(count, 0.0);
   share.assign(count, 0.0);
   double estimate = 0;
-  for (int t = 0; t < count; ++t)
+  for (int t = 0; t < count && !cancelled(); ++t)
   {
     const int id = from.firstTriangle + t;
     const Vec3 &a = TheScene.vertex(id, 0), &b = TheScene.vertex(id, 1), &c = TheScene.vertex(id, 2);
@@ -700,7 +700,7 @@ PairFactor Transport::pairFormFactor(
   const std::int64_t pointsBefore = stats.pointEvaluations;
   std::vector<Element>& first = scratch.first;
   first.clear();
-  for (int t = 0; t < count; ++t)
+  for (int t = 0; t < count && !cancelled(); ++t)
   {
     const int id = from.firstTriangle + t;
     first.push_back(makeElement(pair, TheScene.vertex(id, 0), TheScene.vertex(id, 1),
@@ -728,17 +728,32 @@ PairFactor Transport::pairFormFactor(
   return { f.value * scale, f.error * scale };
 }
 
+std::function<void()> Transport::abortPoll(const ProgressCallback& progress, double fraction) const
+{
+  if (!progress)
+  {
+    return {};
+  }
+  return [this, &progress, fraction] {
+    if (!cancelled() && !progress(fraction))
+    {
+      cancel();
+    }
+  };
+}
+
 void Transport::formFactorsTo(int emitter, std::vector<float>& row, std::vector<float>& error,
-  VisibilityStats& stats, const Executor& executor) const
+  VisibilityStats& stats, const Executor& executor, const ProgressCallback& progress,
+  double fraction) const
 {
   const std::size_t n = TheScene.patches().size();
   row.assign(n, 0.0f);
   error.assign(n, 0.0f);
   std::mutex merge;
-  executor.parallelFor(n, [&](std::size_t begin, std::size_t end) {
+  parallelForPolling(executor, n, [&](std::size_t begin, std::size_t end) {
     VisibilityStats local;
     PairScratch scratch;
-    for (std::size_t j = begin; j < end; ++j)
+    for (std::size_t j = begin; j < end && !cancelled(); ++j)
     {
       const PairFactor f = pairFormFactor(emitter, static_cast<int>(j), scratch, local);
       row[j] = static_cast<float>(f.value);
@@ -746,7 +761,7 @@ void Transport::formFactorsTo(int emitter, std::vector<float>& row, std::vector<
     }
     std::lock_guard<std::mutex> lock(merge);
     stats.add(local);
-  });
+  }, abortPoll(progress, fraction));
 }
 
 void Transport::shadowSegments(int emitter, int receiver, std::vector<ShadowSegment>& out) const

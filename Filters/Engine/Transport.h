@@ -19,6 +19,7 @@
 #include "Scene.h"
 #include "ShadowRay.h"
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,9 +76,20 @@ public:
 
   /// row[j] = F(j -> emitter) and error[j] its error estimate, for every patch j (0 for
   /// j == emitter). Receivers run in parallel; each writes only its own entries, so the
-  /// row is the same on any thread count.
+  /// row is the same on any thread count. With `progress`, the calling thread asks it
+  /// (at `fraction`) several times a second whether to go on, and cancels when told not.
   void formFactorsTo(int emitter, std::vector<float>& row, std::vector<float>& error,
-    VisibilityStats& stats, const Executor& executor) const;
+    VisibilityStats& stats, const Executor& executor, const ProgressCallback& progress = {},
+    double fraction = 0) const;
+
+  /// An abort: every pair in flight stops at its next check (between quadrature elements,
+  /// between triangle pairs of a contour integral) and returns a meaningless value, which
+  /// the caller, seeing cancelled(), drops. Any thread may call it.
+  void cancel() const { Cancelled.store(true, std::memory_order_relaxed); }
+  bool cancelled() const { return Cancelled.load(std::memory_order_relaxed); }
+  /// The calling thread's poll while a loop of pairs runs (parallelForPolling): asks
+  /// `progress` at `fraction`, and cancels when it says stop.
+  std::function<void()> abortPoll(const ProgressCallback& progress, double fraction) const;
 
   /// F(receiver -> emitter) for one pair, with its error estimate.
   PairFactor pairFormFactor(
@@ -148,6 +160,7 @@ private:
   std::vector<std::vector<EmitterCell>> Cells;         ///< per patch (Sampled estimator)
   std::vector<std::vector<SamplePoint>> DiskSamples;   ///< per patch (Disk kernel)
   std::shared_ptr<const EmbreeVisibility> Embree;      ///< VisibilityMode::Embree only
+  mutable std::atomic<bool> Cancelled{ false };
 };
 
 } // namespace sr

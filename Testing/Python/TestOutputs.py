@@ -196,6 +196,47 @@ class TestOutputs(unittest.TestCase):
         self.assertEqual(f.GetOutput().GetNumberOfCells(), 0)
         self.assertEqual(f.GetOutputDataObject(1).GetNumberOfRows(), 0)
 
+    def test_abort_inside_one_long_pair(self):
+        # Two facing combs of 2400 vertices: their one pair takes over a minute. The
+        # progress events must keep coming while it runs (on this, the calling thread),
+        # so that an abort set after 0.5 s stops the filter within about a second.
+        import time
+        from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+        from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+        teeth, points, cells = 1200, vtkPoints(), vtkCellArray()
+        emission, reflectance = vtkDoubleArray(), vtkDoubleArray()
+        emission.SetName("Emission")
+        reflectance.SetName("Reflectance")
+        for side in (0, 1):
+            base = points.GetNumberOfPoints()
+            for k in range(2 * teeth + 1):
+                points.InsertNextPoint(k / (2 * teeth), 1.0 if k % 2 else 0.8, side)
+            points.InsertNextPoint(1, 0, side)
+            points.InsertNextPoint(0, 0, side)
+            ids = list(range(base, points.GetNumberOfPoints()))
+            cells.InsertNextCell(len(ids), ids if side else ids[::-1])
+            emission.InsertNextValue(1.0 if side == 0 else 0.0)
+            reflectance.InsertNextValue(0.5)
+        mesh = vtkPolyData()
+        mesh.SetPoints(points)
+        mesh.SetPolys(cells)
+        mesh.GetCellData().AddArray(emission)
+        mesh.GetCellData().AddArray(reflectance)
+        f = shaftradiosity.vtkShaftRadiosityFilter()
+        f.SetInputData(mesh)
+        start = time.monotonic()
+        events = []
+        def abort(caller, event):
+            events.append(time.monotonic() - start)
+            if events[-1] > 0.5:
+                caller.SetAbortExecute(1)
+        f.AddObserver(vtkCommand.ProgressEvent, abort)
+        f.Update()
+        took = time.monotonic() - start
+        print("stopped after %.2f s, %d progress events" % (took, len(events)))
+        self.assertLess(took, 2.0)
+        self.assertEqual(f.GetOutput().GetNumberOfCells(), 0)
+
 
 if __name__ == "__main__":
     unittest.main()

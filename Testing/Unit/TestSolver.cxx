@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -109,5 +110,64 @@ TEST(Solver, AllowedReceiverSamplesAreTheQuadratureRules)
   {
     EXPECT_EQ(sr::limits::isAllowedReceiverSamples(n), sr::isSupportedReceiverSampleCount(n)) << n;
     EXPECT_TRUE(sr::limits::isAllowedReceiverSamples(sr::limits::roundUpReceiverSamples(n))) << n;
+  }
+}
+
+// Two facing comb-shaped polygons of 2400 vertices each (about 2400 triangles a patch):
+// their one pair's contour integral takes over a minute (8 s at 400 teeth, quadratic
+// in the teeth), with no block boundary inside it. An abort asked for by the progress
+// callback after 0.3 s must still stop the solve within a second, by either solver and
+// on one thread or two: the callback keeps being asked from the calling thread while
+// the pair runs, and the pair stops at its next check.
+TEST(Solver, AnAbortStopsOneLongPairWithinASecond)
+{
+  sr::SceneInput in;
+  const int teeth = 1200;
+  for (int side = 0; side < 2; ++side)
+  {
+    const std::int64_t base = static_cast<std::int64_t>(in.points.size());
+    for (int k = 0; k <= 2 * teeth; ++k)
+    {
+      in.points.push_back({ double(k) / (2 * teeth), k % 2 ? 1.0 : 0.8, double(side) });
+    }
+    in.points.push_back({ 1, 0, double(side) });
+    in.points.push_back({ 0, 0, double(side) });
+    const std::int64_t m = static_cast<std::int64_t>(in.points.size()) - base;
+    std::vector<std::int64_t> polygon;
+    for (std::int64_t k = 0; k < m; ++k)
+    {
+      polygon.push_back(base + (side == 1 ? k : m - 1 - k)); // facing each other
+    }
+    in.polygons.push_back(polygon);
+    in.emission.push_back(side == 0 ? 1.0 : 0.0);
+    in.reflectance.push_back(0.5);
+  }
+  const sr::Scene scene = srtest::buildScene(in);
+  ASSERT_GT(scene.patches()[0].triangleCount, 2000);
+  for (const sr::SolverKind solver : { sr::SolverKind::Gathering, sr::SolverKind::ProgressiveRefinement })
+  {
+    for (const int threads : { 1, 2 })
+    {
+      sr::RadiosityOptions options;
+      options.solver = solver;
+      sr::Executor executor;
+      executor.threads = threads;
+      const auto start = std::chrono::steady_clock::now();
+      auto seconds = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      };
+      int calls = 0;
+      const sr::RadiosityResult res = sr::solveRadiosity(scene, options, executor, [&](double) {
+        ++calls;
+        return seconds() < 0.3;
+      });
+      const double took = seconds();
+      EXPECT_TRUE(res.aborted) << sr::toString(solver) << ", " << threads << " threads";
+      EXPECT_FALSE(res.ok);
+      EXPECT_TRUE(res.radiosity.empty());
+      EXPECT_LT(took, 1.3) << sr::toString(solver) << ", " << threads << " threads";
+      std::cout << "  " << sr::toString(solver) << ", " << threads << " threads: stopped after "
+                << took << " s, " << calls << " progress calls\n";
+    }
   }
 }
