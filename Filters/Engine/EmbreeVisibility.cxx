@@ -8,6 +8,8 @@
 #include <vector>
 
 #ifdef SR_WITH_EMBREE
+#include "EmbreeTriangles.h"
+
 #include <embree3/rtcore.h>
 #endif
 
@@ -99,11 +101,7 @@ EmbreeVisibility::EmbreeVisibility(const Scene& scene, int threads)
   RTCGeometry g = rtcNewGeometry(TheImpl->device, RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
   const std::size_t nt = scene.triangles().size();
-  float* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-    g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * nt));
-  unsigned* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-    g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
-  if (!v || !idx)
+  if (!uploadTriangles(g, scene))
   {
     rtcReleaseGeometry(g);
     rtcReleaseScene(es);
@@ -114,14 +112,6 @@ EmbreeVisibility::EmbreeVisibility(const Scene& scene, int threads)
   for (std::size_t t = 0; t < nt; ++t)
   {
     TheImpl->patchOfTriangle[t] = scene.triangles()[t].patch;
-    for (int c = 0; c < 3; ++c)
-    {
-      const Vec3& p = scene.vertex(static_cast<int>(t), c);
-      v[9 * t + 3 * c + 0] = static_cast<float>(p.x);
-      v[9 * t + 3 * c + 1] = static_cast<float>(p.y);
-      v[9 * t + 3 * c + 2] = static_cast<float>(p.z);
-      idx[3 * t + c] = static_cast<unsigned>(3 * t + c);
-    }
   }
   rtcSetGeometryOccludedFilterFunction(g, excludeReferencePatches);
   rtcCommitGeometry(g);

@@ -1,7 +1,7 @@
 // Error against run time: what trades time for accuracy, swept on scenes with known
 // answers, written as CSV (scene, family, setting, seconds, rays, points, true error,
 // reported error). `./run bench-accuracy` runs it and plots the CSV.
-//   ShaftRadiosityAccuracyBench [--quick] [--csv FILE]
+//   ShaftRadiosityAccuracyBench [--quick] [--csv FILE] [--family TEXT] [--append]
 // References: closed forms (white furnaces: 1 / (1 - rho)), an independent integration
 // (Testing/Support/IndependentReferences.h) for the occluded pair, and for the Cornell box
 // and the cluttered room, which have neither, an independent Monte Carlo solve of our own
@@ -31,7 +31,23 @@ struct Setting
   bool heavy = false; ///< minutes on the reference scenes: swept on the small ones only
 };
 
-std::vector<Setting> settings(bool quick)
+std::vector<Setting> all(bool quick);
+
+/// The settings swept: all of them, or the families whose name contains `only`.
+std::vector<Setting> settings(bool quick, const std::string& only)
+{
+  std::vector<Setting> out;
+  for (const Setting& s : all(quick))
+  {
+    if (only.empty() || s.family.find(only) != std::string::npos)
+    {
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+std::vector<Setting> all(bool quick)
 {
   std::vector<Setting> out;
   for (const double t : { 1e-1, 3e-2, 1e-2, 3e-3, 1e-3 })
@@ -64,6 +80,22 @@ std::vector<Setting> settings(bool quick)
     s.options.receiverSamples = r;
     out.push_back(s);
   }
+  for (const int n : { 4, 16, 64 })
+  {
+    // Wallace et al.'s disk approximation per emitter sample (with rays): the kernel the
+    // classic ray-traced radiosity codes use.
+    Setting s{ "Disk kernel: EmitterSamples (depth 3)", "EmitterSamples=" + std::to_string(n), {} };
+    s.options.kernel = sr::FormFactorKernel::Disk;
+    s.options.emitterSamples = n;
+    s.heavy = n > 16;
+    out.push_back(s);
+  }
+  for (const double t : { 1e-2, 1e-3, 1e-5, 1e-7 })
+  {
+    Setting s{ "Exact: solver tolerance (defaults)", "tolerance=" + std::to_string(t), {} };
+    s.options.tolerance = t;
+    out.push_back(s);
+  }
   if (quick)
   {
     std::vector<Setting> few;
@@ -85,8 +117,8 @@ double seconds(std::chrono::steady_clock::time_point start)
 
 int main(int argc, char** argv)
 {
-  bool quick = false;
-  std::string csv = "out/bench/accuracy.csv";
+  bool quick = false, append = false;
+  std::string csv = "out/bench/accuracy.csv", only;
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--quick"))
@@ -97,15 +129,27 @@ int main(int argc, char** argv)
     {
       csv = argv[++i];
     }
+    else if (!std::strcmp(argv[i], "--family") && i + 1 < argc)
+    {
+      only = argv[++i];
+    }
+    else if (!std::strcmp(argv[i], "--append"))
+    {
+      append = true;
+    }
   }
-  std::FILE* f = std::fopen(csv.c_str(), "w");
+  // --family TEXT: only the families whose name contains TEXT; --append: add to the CSV.
+  std::FILE* f = std::fopen(csv.c_str(), append ? "a" : "w");
   if (!f)
   {
     std::fprintf(stderr, "cannot write %s\n", csv.c_str());
     return 1;
   }
-  std::fprintf(f, "scene,reference,family,setting,seconds,rays,points,true_error,reported_error,"
-                 "reference_error\n");
+  if (!append)
+  {
+    std::fprintf(f, "scene,reference,family,setting,seconds,rays,points,true_error,"
+                    "reported_error,reference_error\n");
+  }
   sr::Executor executor;
   executor.threads = 1;
 
@@ -121,7 +165,7 @@ int main(int argc, char** argv)
     sr::Scene scene;
     std::string error;
     scene.build(in, error);
-    for (const Setting& s : settings(quick))
+    for (const Setting& s : settings(quick, only))
     {
       const auto start = std::chrono::steady_clock::now();
       const sr::Transport t(scene, s.options);
@@ -151,7 +195,7 @@ int main(int argc, char** argv)
     sr::Scene scene;
     std::string error;
     scene.build(sr::clutteredFurnace(fu.rho, 0.01, fu.boxes, fu.walls), error);
-    for (const Setting& s : settings(quick))
+    for (const Setting& s : settings(quick, only))
     {
       const sr::RadiosityResult res = sr::solveRadiosity(scene, s.options, executor);
       double worst = 0;
@@ -193,7 +237,7 @@ int main(int argc, char** argv)
     }
     std::printf("%s: Monte Carlo reference, %lld rays, %.1f s, standard error %.2g\n", sc.name,
       (long long)ref.rays, ref.seconds, uncertainty / power);
-    for (const Setting& s : settings(quick))
+    for (const Setting& s : settings(quick, only))
     {
       if (s.heavy)
       {

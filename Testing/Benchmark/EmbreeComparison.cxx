@@ -25,6 +25,7 @@
 // on every 97th segment, the naive reference being slow). Embree works in float32.
 #include "Bvh.h"
 #include "CandidateList.h"
+#include "EmbreeTriangles.h"
 #include "BenchSupport.h"
 #include "Executor.h"
 #include "Radiosity.h"
@@ -153,23 +154,7 @@ RTCScene buildEmbreeScene(RTCDevice device, const sr::Scene& scene, bool withFil
   rtcSetSceneBuildQuality(es, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
-  const std::size_t nt = scene.triangles().size();
-  // Three float vertices per triangle, in the scene's own corner order (Scene::vertex).
-  float* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-    g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * nt));
-  unsigned* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-    g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
-  for (std::size_t t = 0; t < nt; ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const sr::Vec3& p = scene.vertex(static_cast<int>(t), c);
-      v[9 * t + 3 * c + 0] = static_cast<float>(p.x);
-      v[9 * t + 3 * c + 1] = static_cast<float>(p.y);
-      v[9 * t + 3 * c + 2] = static_cast<float>(p.z);
-      idx[3 * t + c] = static_cast<unsigned>(3 * t + c);
-    }
-  }
+  sr::uploadTriangles(g, scene);
   if (withFilter)
   {
     rtcSetGeometryOccludedFilterFunction(g, excludeReferencePatches);

@@ -1,6 +1,8 @@
 """Plots out/bench/accuracy.csv (ShaftRadiosityAccuracyBench): true error against seconds,
 log-log, one panel per scene, one curve per settings family; hollow markers are the
-error the solver reported for the same run. Usage: plot_accuracy.py CSV PNG"""
+error the solver reported for the same run; a dashed line is the reference's own
+standard error where it has one (Monte Carlo): true errors below it are the reference's
+noise, not the solver's. Usage: plot_accuracy.py CSV PNG"""
 import csv
 import sys
 from collections import defaultdict
@@ -12,8 +14,12 @@ import matplotlib.pyplot as plt
 
 rows = list(csv.DictReader(open(sys.argv[1])))
 scenes = list(dict.fromkeys(r["scene"] for r in rows))
-fig, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 4.2), squeeze=False)
-for ax, scene in zip(axes[0], scenes):
+columns = 3
+panels = (len(scenes) + columns - 1) // columns
+fig, axes = plt.subplots(panels, columns, figsize=(5.2 * columns, 4.4 * panels), squeeze=False)
+for ax in axes.flat[len(scenes):]:
+    ax.axis("off")
+for ax, scene in zip(axes.flat, scenes):
     families = defaultdict(list)
     for r in rows:
         if r["scene"] == scene:
@@ -25,11 +31,18 @@ for ax, scene in zip(axes[0], scenes):
         rep = [max(float(r["reported_error"]), 1e-16) for r in runs]
         ax.loglog(t, e, "o-", color=colour, label=family)
         ax.loglog(t, rep, "o", color=colour, mfc="none", alpha=0.6)
+    noise = float(runs[0].get("reference_error") or 0)
+    if noise > 0:
+        ax.axhline(noise, color="k", ls="--", lw=0.8, label="reference's standard error")
     ax.set_title("%s (reference: %s)" % (scene, runs[0]["reference"]), fontsize=9)
     ax.set_xlabel("seconds (1 thread)")
     ax.set_ylabel("true relative error (filled), reported (hollow)")
     ax.grid(True, which="both", alpha=0.3)
-axes[0][0].legend(fontsize=7)
+handles = {}
+for ax in axes.flat:
+    for h, l in zip(*ax.get_legend_handles_labels()):
+        handles.setdefault(l, h)
+axes.flat[0].legend(list(handles.values()), list(handles.keys()), fontsize=7)
 fig.tight_layout()
 fig.savefig(sys.argv[2], dpi=90)
 print("wrote", sys.argv[2])
@@ -39,7 +52,12 @@ print("\n| scene | target | cheapest settings reaching it | seconds | true error
 print("|---|---|---|---|---|---|")
 for scene in scenes:
     runs = [r for r in rows if r["scene"] == scene]
+    noise = float(runs[0].get("reference_error") or 0)
     for target in (1e-2, 1e-3, 1e-4):
+        if 2 * noise > target:
+            print("| %s | %g | below what the reference resolves (standard error %.1g) | | | |"
+                  % (scene, target, noise))
+            continue
         ok = [r for r in runs if float(r["true_error"]) <= target]
         if not ok:
             print("| %s | %g | none of the settings swept | | | |" % (scene, target))
@@ -48,3 +66,15 @@ for scene in scenes:
         print("| %s | %g | %s (%s) | %.3g | %.2g | %.2g |" % (
             scene, target, best["setting"], best["family"], float(best["seconds"]),
             float(best["true_error"]), float(best["reported_error"])))
+
+# How often the reported error covers the true error (within the reference's noise).
+covered = [r for r in rows
+           if float(r["reported_error"]) + 2 * float(r.get("reference_error") or 0)
+           >= float(r["true_error"])]
+print("\nreported error covers the true error (plus twice the reference's standard error): "
+      "%d of %d runs" % (len(covered), len(rows)))
+for r in rows:
+    if r not in covered:
+        print("  not covered: %s, %s, %s: true %.3g, reported %.3g"
+              % (r["scene"], r["family"], r["setting"], float(r["true_error"]),
+                 float(r["reported_error"])))

@@ -21,7 +21,7 @@
 #include "Scene.h"
 
 #ifdef SR_REFERENCE_EMBREE
-#include <embree3/rtcore.h>
+#include "EmbreeTriangles.h"
 #endif
 
 #include <algorithm>
@@ -122,22 +122,7 @@ public:
     Rtc = rtcNewScene(Device);
     rtcSetSceneFlags(Rtc, RTC_SCENE_FLAG_ROBUST);
     RTCGeometry g = rtcNewGeometry(Device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    const std::size_t nt = scene.triangles().size();
-    float* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * nt));
-    unsigned* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
-    for (std::size_t t = 0; t < nt; ++t)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const sr::Vec3& p = scene.vertex(static_cast<int>(t), c);
-        v[9 * t + 3 * c + 0] = static_cast<float>(p.x);
-        v[9 * t + 3 * c + 1] = static_cast<float>(p.y);
-        v[9 * t + 3 * c + 2] = static_cast<float>(p.z);
-        idx[3 * t + c] = static_cast<unsigned>(3 * t + c);
-      }
-    }
+    sr::uploadTriangles(g, scene);
     rtcCommitGeometry(g);
     rtcAttachGeometry(Rtc, g);
     rtcReleaseGeometry(g);
