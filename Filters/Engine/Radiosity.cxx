@@ -295,6 +295,19 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
     return result;
   }
   summarizeErrors(scene, result);
+  if (options.kernel == FormFactorKernel::Disk)
+  {
+    // The disk approximation converges to the disk kernel's value, not to the form
+    // factor: its quadrature error is estimated, its model error is not (the white
+    // furnaces of bench-accuracy came out 64% to 99% low against a reported 0.3% to 20%).
+    // No bound is better than a false one.
+    const double unbounded = std::numeric_limits<double>::infinity();
+    std::fill(result.radiosityError.begin(), result.radiosityError.end(), unbounded);
+    result.errorEstimate = result.powerErrorEstimate = unbounded;
+    result.warnings.push_back("the Disk kernel is an approximation whose own error is not "
+                              "estimated: ErrorEstimate is infinite (use PointToPolygon, the "
+                              "default, for a bounded answer)");
+  }
   return result;
 }
 

@@ -33,6 +33,13 @@ struct Setting
 
 std::vector<Setting> all(bool quick);
 
+std::string number(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
 /// The settings swept: all of them, or the families whose name contains `only`.
 std::vector<Setting> settings(bool quick, const std::string& only)
 {
@@ -52,7 +59,7 @@ std::vector<Setting> all(bool quick)
   std::vector<Setting> out;
   for (const double t : { 1e-1, 3e-2, 1e-2, 3e-3, 1e-3 })
   {
-    Setting s{ "Exact: TargetError (depth 6)", "TargetError=" + std::to_string(t), {} };
+    Setting s{ "Exact: TargetError (depth 6)", "TargetError=" + number(t), {} };
     s.options.targetError = t;
     s.options.maxSubdivision = 6;
     s.heavy = t < 3e-3;
@@ -92,7 +99,7 @@ std::vector<Setting> all(bool quick)
   }
   for (const double t : { 1e-2, 1e-3, 1e-5, 1e-7 })
   {
-    Setting s{ "Exact: solver tolerance (defaults)", "tolerance=" + std::to_string(t), {} };
+    Setting s{ "Exact: solver tolerance (defaults)", "tolerance=" + number(t), {} };
     s.options.tolerance = t;
     out.push_back(s);
   }

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -61,4 +62,28 @@ TEST(DiskKernel, ExactKernelIsCloserWhereSurfacesTouch)
             << reference << "\n";
   EXPECT_NEAR(disk, reference, 5e-2 * reference); // the disk kernel is an approximation
   EXPECT_LT(std::fabs(exact - reference), std::fabs(disk - reference));
+}
+
+// The disk kernel's own (model) error is not estimated, so no bound is claimed for it:
+// in a white furnace, where the true error is large, the reported one is infinite, not
+// the small quadrature difference it once was (0.3% against 88% in bench-accuracy).
+TEST(DiskKernel, ClaimsNoErrorBound)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.9, 0.01, 0, 3));
+  sr::RadiosityOptions options;
+  options.kernel = sr::FormFactorKernel::Disk;
+  sr::Executor executor;
+  const sr::RadiosityResult res = sr::solveRadiosity(scene, options, executor);
+  ASSERT_TRUE(res.ok) << res.error;
+  double worst = 0;
+  for (std::size_t p = 0; p < scene.patches().size(); ++p)
+  {
+    worst = std::max(worst, std::fabs(res.radiosity[p] * (1 - 0.9) - 1));
+    EXPECT_TRUE(std::isinf(res.radiosityError[p]));
+  }
+  EXPECT_GT(worst, 1e-2) << "the disk kernel is not accurate here";
+  EXPECT_TRUE(std::isinf(res.errorEstimate));
+  EXPECT_FALSE(res.warnings.empty());
+  std::cout << "  disk kernel, empty white furnace at rho 0.9: worst error " << worst
+            << ", reported " << res.errorEstimate << "\n";
 }
