@@ -12,3 +12,4 @@ set_tests_properties(Limits.PluginXmlMatchesEngine PROPERTIES
   ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}"
   LABELS "python"
   TIMEOUT 120)
+shaftradiosity_sanitize_tests(INTERPRETER)

@@ -16,8 +16,15 @@ target_link_libraries(ShaftRadiosityUnitTests
     GTest::gtest_main)
 target_include_directories(ShaftRadiosityUnitTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 
-# One ctest test per gtest case; discovered after the build.
+# One ctest test per gtest case; discovered after the build. Under the sanitizers
+# (./run test-sanitize) the engine runs five to ten times slower: issue 6's furnace at
+# defaults (50 s here) passed 300 s there.
+if (SHAFTRADIOSITY_SANITIZE)
+  set(unit_timeout 1800)
+else ()
+  set(unit_timeout 300)
+endif ()
 gtest_discover_tests(ShaftRadiosityUnitTests
   TEST_PREFIX "Unit."
   DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS "unit" TIMEOUT 300)
+  PROPERTIES LABELS "unit" TIMEOUT ${unit_timeout})
