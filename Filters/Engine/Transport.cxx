@@ -615,12 +615,14 @@ bool Transport::softerShadowsOnTarget(const Pair& pair, const std::vector<int>& 
   {
     return false;
   }
-  const double tiny = 1e-12 * (1 + TheScene.selfHitOffset());
+  // Gaps below the self-hit offset (a blocker standing on a patch) count as that offset:
+  // it follows the scene's size, so the ratios do not depend on the units.
+  const double floor = TheScene.selfHitOffset();
   double onFrom = 1e300, onTo = 1e300;
   for (const int t : blockers)
   {
-    const double dFrom = std::max(gapToPatch(TheScene, t, *pair.from), tiny);
-    const double dTo = std::max(gapToPatch(TheScene, t, *pair.to), tiny);
+    const double dFrom = std::max(gapToPatch(TheScene, t, *pair.from), floor);
+    const double dTo = std::max(gapToPatch(TheScene, t, *pair.to), floor);
     onFrom = std::min(onFrom, dFrom / dTo);
     onTo = std::min(onTo, dTo / dFrom);
   }

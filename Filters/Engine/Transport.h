@@ -4,9 +4,10 @@
 // point by point against the exact visible factor of the other, and the other direction
 // follows by reciprocity, A_i F_ij = A_j F_ji, which therefore holds exactly. The
 // integrated side is the smaller patch, unless the pair's blockers throw shadows four
-// times softer on the other (a box resting just above a floor: integrate the ceiling). The integral over the integrated side is adaptive: each triangle's estimate
-// is compared with that of its four halves, and refined where the two disagree by more
-// than the pair's share of the target error (Walton's adaptive scheme, as in View3D).
+// times softer on the other (a box resting just above a floor: integrate the ceiling).
+// The integral over the integrated side is adaptive: each triangle's estimate is compared
+// with that of its four halves, and refined where the two disagree by more than the
+// pair's share of the target error (Walton's adaptive scheme, as in View3D).
 #pragma once
 
 #include "Bvh.h"
@@ -107,8 +108,6 @@ public:
   /// The depth limit maxSubdivision = 0 stands for: 3, and 4 where the reflectance passes
   /// 0.95 (a stiff scene multiplies each row's error by up to 1 / (1 - rho)).
   static int automaticDepth(const Scene& scene);
-  /// The depth limit in force (RadiosityOptions::maxSubdivision, or automaticDepth).
-  int depthLimit() const { return Depth; }
 
   /// Relative error each pair's integral is refined to.
   double pairTolerance() const { return PairTolerance; }
@@ -156,7 +155,7 @@ private:
   Bvh Hierarchy;
   QuadratureRule Rule;
   double PairTolerance = 1e-3;
-  int Depth = 3;
+  int Depth = 3; ///< the depth limit in force (maxSubdivision, or automaticDepth)
   std::vector<std::vector<EmitterCell>> Cells;         ///< per patch (Sampled estimator)
   std::vector<std::vector<SamplePoint>> DiskSamples;   ///< per patch (Disk kernel)
   std::shared_ptr<const EmbreeVisibility> Embree;      ///< VisibilityMode::Embree only

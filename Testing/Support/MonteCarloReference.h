@@ -108,16 +108,17 @@ inline int firstPatchHit(
   return hit;
 }
 
-/// First hits: Embree's closest-hit rays (float32) where the build has Embree, ten times
-/// the engine's Bvh walk here; that walk otherwise. Either shares nothing with the
+/// First hits: Embree's closest-hit rays (float32) where the build has Embree (about four
+/// times the rate of the engine's Bvh walk here, measured); that walk otherwise. Either shares nothing with the
 /// transport's visibility.
 class FirstHit
 {
 public:
   explicit FirstHit(const sr::Scene& scene) : TheScene(scene)
   {
+#ifndef SR_REFERENCE_EMBREE
     TheBvh.build(scene);
-#ifdef SR_REFERENCE_EMBREE
+#else
     Device = rtcNewDevice("threads=1");
     Rtc = rtcNewScene(Device);
     rtcSetSceneFlags(Rtc, RTC_SCENE_FLAG_ROBUST);
@@ -190,7 +191,7 @@ private:
 #endif
 };
 
-/// Row i of one shift's matrix: F(i -> j) for every j.
+/// Row i of one batch's matrix: F(i -> j) for every j.
 inline void monteCarloRow(const sr::Scene& scene, const FirstHit& firstHit, int i,
   int raysPerPatch, std::uint64_t seed, std::vector<double>& row)
 {
