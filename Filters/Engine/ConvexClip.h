@@ -15,12 +15,19 @@ namespace sr
 inline int clipConvexPolygon(
   const Vec3* in, int count, const Vec3& normal, double d, Vec3* out, int capacity)
 {
+  if (count <= 0)
+  {
+    return 0;
+  }
   int kept = 0;
+  const double first = dot(normal, in[0]) + d;
+  double ds = first;
   for (int i = 0; i < count; ++i)
   {
     const Vec3& s = in[i];
-    const Vec3& e = in[(i + 1) % count];
-    const double ds = dot(normal, s) + d, de = dot(normal, e) + d;
+    const int next = i + 1 == count ? 0 : i + 1;
+    const Vec3& e = in[next];
+    const double de = next == 0 ? first : dot(normal, e) + d; // each corner's once
     if (ds >= 0 && kept < capacity)
     {
       out[kept++] = s;
@@ -29,8 +36,51 @@ inline int clipConvexPolygon(
     {
       out[kept++] = s + (e - s) * (ds / (ds - de));
     }
+    ds = de;
   }
   return kept >= 3 ? kept : 0;
+}
+
+/// Both sides of the plane dot(normal, y) = 0 in one pass: `front` gets what
+/// clipConvexPolygon(in, count, normal, 0, ...) keeps and `back` what it keeps for
+/// -normal, bit for bit, from one dot product per corner instead of two.
+inline void splitConvexPolygon(const Vec3* in, int count, const Vec3& normal, Vec3* front,
+  int& frontCount, Vec3* back, int& backCount, int capacity)
+{
+  frontCount = backCount = 0;
+  if (count <= 0)
+  {
+    return;
+  }
+  const double first = dot(normal, in[0]);
+  double ds = first;
+  for (int i = 0; i < count; ++i)
+  {
+    const Vec3& s = in[i];
+    const int next = i + 1 == count ? 0 : i + 1;
+    const Vec3& e = in[next];
+    const double de = next == 0 ? first : dot(normal, e);
+    const double bs = -ds, be = -de; // what dot(-normal, y) gives, exactly
+    if (ds >= 0 && frontCount < capacity)
+    {
+      front[frontCount++] = s;
+    }
+    if ((ds >= 0) != (de >= 0) && frontCount < capacity)
+    {
+      front[frontCount++] = s + (e - s) * (ds / (ds - de));
+    }
+    if (bs >= 0 && backCount < capacity)
+    {
+      back[backCount++] = s;
+    }
+    if ((bs >= 0) != (be >= 0) && backCount < capacity)
+    {
+      back[backCount++] = s + (e - s) * (bs / (bs - be));
+    }
+    ds = de;
+  }
+  frontCount = frontCount >= 3 ? frontCount : 0;
+  backCount = backCount >= 3 ? backCount : 0;
 }
 
 } // namespace sr

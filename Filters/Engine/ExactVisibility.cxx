@@ -46,13 +46,12 @@ bool makeCone(const Vec3* blocker, int count, double offset, Cone& cone)
   cone.count = 0;
   for (int k = 0; k < count; ++k)
   {
-    Vec3 c = cross(blocker[k], blocker[(k + 1) % count]);
-    const double len = length(c);
-    if (!(len > 0))
+    // Not normalised: the cuts only read signs and ratios of these dot products.
+    const Vec3 c = cross(blocker[k], blocker[(k + 1) % count]);
+    if (!(dot(c, c) > 0))
     {
       continue; // an edge seen end-on bounds nothing
     }
-    c = c / len;
     cone.planes[cone.count++] = dot(c, centre) > 0 ? -c : c;
   }
   return cone.count >= 3;
@@ -94,15 +93,15 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspac
   int current = 0;
   for (int k = 0; k < cone.count && restCount > 0; ++k)
   {
-    const Vec3& plane = cone.planes[k];
     // The part outside this plane is visible; the rest goes on to the next plane.
-    const int kept = clipConvexPolygon(rest[current], restCount, plane, 0, piece, MaxCorners);
+    int kept = 0;
+    splitConvexPolygon(
+      rest[current], restCount, cone.planes[k], piece, kept, rest[1 - current], restCount, MaxCorners);
     if (kept > 0 && kept <= MaxFragmentCorners)
     {
       outStarts.push_back(static_cast<int>(out.size()));
       out.insert(out.end(), piece, piece + kept);
     }
-    restCount = clipConvexPolygon(rest[current], restCount, -plane, 0, rest[1 - current], MaxCorners);
     current = 1 - current;
   }
   // What is left lies inside every plane: hidden.
@@ -116,16 +115,24 @@ int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double h
 {
   // h(y) = height + dot(emitterNormal, y) is the distance of y in front of the emitter.
   const double lo = offset, hi = height - offset;
-  bool allLow = true, allHigh = true;
+  bool allLow = true, allHigh = true, inside = true;
   for (int k = 0; k < count; ++k)
   {
-    const double h = height + dot(emitterNormal, in[k]);
+    const double along = dot(emitterNormal, in[k]);
+    const double h = height + along;
     allLow = allLow && h <= lo;
     allHigh = allHigh && h >= hi;
+    // what the two clips below test, so that skipping them changes nothing
+    inside = inside && along + (height - lo) >= 0 && -along + (hi - height) >= 0;
   }
   if (allLow || allHigh)
   {
     return 0;
+  }
+  if (inside)
+  {
+    std::copy(in, in + count, out); // wholly between the planes: most blockers
+    return count;
   }
   const int kept = clipConvexPolygon(in, count, emitterNormal, height - lo, low, MaxCorners);
   return clipConvexPolygon(low, kept, -emitterNormal, hi - height, out, MaxCorners);
@@ -227,6 +234,8 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
   std::sort(sorted.begin(), sorted.end());
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
   // A patch's triangles are consecutive ids: a run of the patch's full count is all of it.
+  const PlanarFaces& faces = scene.planarFaces();
+  const int emitterFace = faces.faceOfPatch[emitter];
   const std::size_t size = sorted.size();
   for (std::size_t i = 0; i < size;)
   {
@@ -238,9 +247,14 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
     }
     int count = 0;
     const Vec3* outline = scene.outline(patch, count);
-    if (patch == emitter)
+    const int face = faces.faceOfPatch[patch];
+    if (patch == emitter || (face >= 0 && face == emitterFace))
     {
-      // the emitter does not hide itself
+      // the emitter does not hide itself, nor does its own plane
+    }
+    else if (face >= 0)
+    {
+      sorted.push_back(face); // the whole face, once, below
     }
     else if (outline && static_cast<int>(j - i) == scene.patches()[patch].triangleCount)
     {
@@ -256,6 +270,15 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
       }
     }
     i = j;
+  }
+  // Faces after the lone patches, each once however many of its patches the list holds.
+  std::sort(sorted.begin() + size, sorted.end());
+  const auto last = std::unique(sorted.begin() + size, sorted.end());
+  for (auto f = sorted.begin() + size; f != last; ++f)
+  {
+    int count = 0;
+    const Vec3* outline = faces.outline(*f, count);
+    appendPolygon(outline, count, out);
   }
 }
 

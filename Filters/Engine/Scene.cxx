@@ -312,6 +312,7 @@ bool Scene::build(const SceneInput& in, std::string& error)
     appendOutline(poly, patch, SelfHitOffset, OutlineCorners);
     OutlineStart.push_back(static_cast<int>(OutlineCorners.size()));
   }
+  Faces = mergePlanarFaces(*this, SelfHitOffset, MaxOutlineCorners);
   return true;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "Box.h"
+#include "PlanarFaces.h"
 #include "Vec3.h"
 
 #include <array>
@@ -93,6 +94,10 @@ public:
   }
   static constexpr int MaxOutlineCorners = 6;
 
+  /// Coplanar neighbouring patches merged into the convex polygons they tile: what the
+  /// exact visibility cuts out instead of their patches one by one (PlanarFaces.h).
+  const PlanarFaces& planarFaces() const { return Faces; }
+
 private:
   int Channels = 1;
   std::vector<Vec3> Points;
@@ -106,6 +111,7 @@ private:
   double MaxReflectance = 0;
   std::vector<Vec3> OutlineCorners;
   std::vector<int> OutlineStart{ 0 }; ///< per patch, plus an end
+  PlanarFaces Faces;
 };
 
 /// Splits a planar polygon (convex or concave, given in order) into triangles by ear
