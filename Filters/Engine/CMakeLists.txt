@@ -10,6 +10,7 @@ add_library(ShaftRadiosityEngine STATIC
   Executor.cxx
   FormFactor.cxx
   FormFactorExport.cxx
+  FullyBlocked.cxx
   PlanarFaces.cxx
   RadiometryTable.cxx
   Radiosity.cxx

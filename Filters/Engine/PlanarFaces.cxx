@@ -43,11 +43,24 @@ bool coplanar(const Scene& scene, int p, int q, double offset)
   return true;
 }
 
-// Patches that share a point id and are coplanar end up with one root.
+struct CornerOf
+{
+  Vec3 position;
+  int patch;
+  bool operator<(const CornerOf& o) const
+  {
+    const Vec3 &a = position, &b = o.position;
+    return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && (a.z < b.z || (a.z == b.z && patch < o.patch)))));
+  }
+};
+
+// Patches that share a corner and are coplanar end up with one root. Corners are
+// matched by position, not point id: an STL file, or pieces redistributed without
+// their global ids, repeat the points of a mesh, and must merge the same faces.
 std::vector<int> groupNeighbours(const Scene& scene, double offset)
 {
   const int patches = static_cast<int>(scene.patches().size());
-  std::vector<std::pair<int, int>> pointPatch; // (point id, patch)
+  std::vector<CornerOf> pointPatch;
   for (int p = 0; p < patches; ++p)
   {
     int count = 0;
@@ -58,20 +71,19 @@ std::vector<int> groupNeighbours(const Scene& scene, double offset)
     const Patch& patch = scene.patches()[p];
     for (int t = patch.firstTriangle; t < patch.firstTriangle + patch.triangleCount; ++t)
     {
-      for (const int v : scene.triangles()[t].v)
+      for (int c = 0; c < 3; ++c)
       {
-        pointPatch.emplace_back(v, p);
+        pointPatch.push_back({ scene.vertex(t, c), p });
       }
     }
   }
   std::sort(pointPatch.begin(), pointPatch.end());
-  pointPatch.erase(std::unique(pointPatch.begin(), pointPatch.end()), pointPatch.end());
   std::vector<int> parent(patches);
   std::iota(parent.begin(), parent.end(), 0);
   for (std::size_t i = 0; i < pointPatch.size();)
   {
     std::size_t j = i;
-    while (j < pointPatch.size() && pointPatch[j].first == pointPatch[i].first)
+    while (j < pointPatch.size() && pointPatch[j].position == pointPatch[i].position)
     {
       ++j;
     }
@@ -79,7 +91,7 @@ std::vector<int> groupNeighbours(const Scene& scene, double offset)
     {
       for (std::size_t b = i; b < a; ++b)
       {
-        const int p = pointPatch[b].second, q = pointPatch[a].second;
+        const int p = pointPatch[b].patch, q = pointPatch[a].patch;
         if (findRoot(parent, p) != findRoot(parent, q) && coplanar(scene, p, q, offset))
         {
           parent[findRoot(parent, q)] = findRoot(parent, p);

@@ -118,6 +118,9 @@ struct VisibilityStats
   /// Of those, candidates that only touch the shaft's hull (neighbours on adjacent walls,
   /// proven unable to block, Transport::dropTouchingBlockers): visible without rays too.
   std::int64_t shaftsOnlyTouched = 0;
+  /// Of those, closed by one convex blocker (a partition wall): the factor is 0 without
+  /// rays or receiver points (FullyBlocked.h).
+  std::int64_t shaftsFullyBlocked = 0;
   std::int64_t candidates = 0;        ///< summed over shafts built
   std::int64_t walkNodes = 0;         ///< hierarchy nodes classified, summed over shafts built
   std::int64_t contourPairs = 0;      ///< unblocked pairs done by the contour integral
@@ -136,6 +139,7 @@ struct VisibilityStats
   static constexpr std::int64_t VisibilityStats::*Counters[] = { &VisibilityStats::raysCast,
     &VisibilityStats::pairs, &VisibilityStats::backFacingPairs, &VisibilityStats::shaftsBuilt,
     &VisibilityStats::shaftsEmpty, &VisibilityStats::shaftsOnlyTouched,
+    &VisibilityStats::shaftsFullyBlocked,
     &VisibilityStats::candidates, &VisibilityStats::walkNodes, &VisibilityStats::contourPairs,
     &VisibilityStats::pointEvaluations, &VisibilityStats::sampledPairs,
     &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit };

@@ -3,6 +3,7 @@
 #include "ContourIntegral.h"
 #include "Executor.h"
 #include "FormFactor.h"
+#include "FullyBlocked.h"
 #include "ShadowRay.h"
 
 #include <algorithm>
@@ -64,6 +65,7 @@ struct Transport::Pair
   const Patch* to = nullptr;   ///< the target side
   bool unblocked = false;      ///< empty shaft (or no visibility): exact without blockers
   bool sampled = false;        ///< too many blockers to cut out: rays to emitter cells
+  bool fullyBlocked = false;   ///< one blocker crosses every segment: the factor is 0
 };
 
 Transport::Transport(const Scene& scene, const RadiosityOptions& options)
@@ -231,15 +233,59 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     return; // rays through the candidate list
   }
   pair.unblocked = scratch.blockers.empty();
+  const bool gathered = !pair.unblocked && Options.visibility != VisibilityMode::AllObjects &&
+    (exact || Options.visibility == VisibilityMode::Shaft);
+  if (gathered)
+  {
+    gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
+    pair.fullyBlocked = closedByOneBlocker(pair, scratch);
+    if (pair.fullyBlocked)
+    {
+      return;
+    }
+  }
   if (exact)
   {
     // Cutting many small blockers out of the emitter splits it into many fragments (a
     // finely meshed box): past a few dozen polygons, rays to emitter cells are cheaper.
     // Counted in polygons, whole patches merged: counted in triangles, a furnace's long
     // diagonal shafts fell to 4 rays a point and lost their light (2e-3 of a row).
-    gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
+    if (!gathered)
+    {
+      gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
+    }
     pair.sampled = scratch.polygons.size() > MaxExactBlockers;
   }
+}
+
+bool Transport::closedByOneBlocker(const Pair& pair, PairScratch& scratch) const
+{
+  // Exact, so every mode may use it: rays in any mode would all be blocked, and the
+  // receiver points all dark. The patches' triangle corners bound them, concave or not.
+  auto corners = [&](const Patch& p, std::vector<Vec3>& out) {
+    out.clear();
+    for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out.push_back(TheScene.vertex(t, c));
+      }
+    }
+  };
+  corners(*pair.from, scratch.fromCorners);
+  corners(*pair.to, scratch.toCorners);
+  const BlockerPolygons& polygons = scratch.polygons;
+  for (int b = 0; b < polygons.size(); ++b)
+  {
+    const int first = polygons.starts[b];
+    if (blocksEverySegment(&polygons.corners[first], polygons.starts[b + 1] - first,
+          scratch.fromCorners, pair.from->normal, scratch.toCorners, pair.to->normal,
+          TheScene.selfHitOffset()))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool Transport::shaftBlockers(
@@ -286,6 +332,37 @@ bool Transport::shaftBlockers(
   return false;
 }
 
+bool Transport::bothPatchesOnOneSide(const Pair& pair, int t) const
+{
+  const Vec3 &a = TheScene.vertex(t, 0), &b = TheScene.vertex(t, 1), &c = TheScene.vertex(t, 2);
+  const Vec3 n = cross(b - a, c - a);
+  const double scale = length(n);
+  if (!(scale > 0))
+  {
+    return false;
+  }
+  // Signed distances times |n|; on the plane within the self-hit offset counts as both.
+  const double eps = TheScene.selfHitOffset() * scale;
+  bool above = false, below = false;
+  for (const Patch* p : { pair.from, pair.to })
+  {
+    for (int k = p->firstTriangle; k < p->firstTriangle + p->triangleCount; ++k)
+    {
+      for (int corner = 0; corner < 3; ++corner)
+      {
+        const double h = dot(n, TheScene.vertex(k, corner) - a);
+        above = above || h > eps;
+        below = below || h < -eps;
+      }
+    }
+    if (above && below)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 void Transport::dropTouchingBlockers(
   const Pair& pair, const Shaft& shaft, std::vector<int>& blockers) const
 {
@@ -322,6 +399,9 @@ void Transport::dropTouchingBlockers(
       n[axis] = 1;
       drop = outsidePlane(t, n, -shaft.extent.hi[axis]) || outsidePlane(t, -n, shaft.extent.lo[axis]);
     }
+    // Both patches on one side of its own plane: a box's side that both see edge-on or
+    // from outside, which the shaft's planes cannot tell from one standing in between.
+    drop = drop || bothPatchesOnOneSide(pair, t);
     if (!drop)
     {
       blockers[kept++] = t;
@@ -666,6 +746,15 @@ PairFactor Transport::pairFormFactor(
   pair.to = &TheScene.patches()[pair.target];
   const Clock::time_point start = Clock::now();
   prepareBlockers(pair, scratch, stats);
+  if (pair.fullyBlocked)
+  {
+    ++stats.shaftsFullyBlocked;
+    if (Options.visibility != VisibilityMode::None)
+    {
+      stats.seconds += secondsSince(start);
+    }
+    return {};
+  }
   if (pair.unblocked && Options.kernel == FormFactorKernel::PointToPolygon &&
     Options.estimator == VisibilityEstimator::Exact)
   {

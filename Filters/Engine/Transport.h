@@ -58,6 +58,7 @@ struct PairScratch
   std::vector<int> blockers;      ///< triangle ids
   BlockerPolygons polygons;        ///< the same, whole convex patches merged
   std::vector<int> sorted;
+  std::vector<Vec3> fromCorners, toCorners; ///< the pair's triangle corners
   ClipWorkspace clip;
   std::vector<double> mean, share; ///< per triangle of the integrated side
   /// The adaptive integration's elements: the first level, then those that may still be
@@ -144,6 +145,11 @@ private:
   bool shaftBlockers(const Pair& pair, PairScratch& scratch, VisibilityStats& stats, bool exact) const;
   void dropTouchingBlockers(const Pair& pair, const Shaft& shaft, std::vector<int>& blockers) const;
   double pairFloor(const Pair& pair) const;
+  /// Both patches of the pair on one side of triangle t's plane (or on it): t cannot
+  /// cross a segment between them.
+  bool bothPatchesOnOneSide(const Pair& pair, int t) const;
+  /// One of the gathered blocker polygons crosses every segment of the pair (FullyBlocked.h).
+  bool closedByOneBlocker(const Pair& pair, PairScratch& scratch) const;
   bool softerShadowsOnTarget(const Pair& pair, const std::vector<int>& blockers) const;
 
   static constexpr int MaxExactBlockers = 48; ///< blocker polygons

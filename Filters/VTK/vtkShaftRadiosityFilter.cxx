@@ -206,6 +206,7 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkIdTypeArray>(fd, "ShaftsBuilt", v.shaftsBuilt);
   addFieldValue<vtkIdTypeArray>(fd, "ShaftsEmpty", v.shaftsEmpty);
   addFieldValue<vtkIdTypeArray>(fd, "ShaftsOnlyTouched", v.shaftsOnlyTouched);
+  addFieldValue<vtkIdTypeArray>(fd, "ShaftsFullyBlocked", v.shaftsFullyBlocked);
   addFieldValue<vtkDoubleArray>(fd, "MeanCandidates", v.meanCandidates());
   addFieldValue<vtkIdTypeArray>(fd, "BackFacingPairs", v.backFacingPairs);
   addFieldValue<vtkIntArray>(fd, "Iterations", result.iterations);

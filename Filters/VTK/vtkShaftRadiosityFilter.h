@@ -36,7 +36,8 @@
  *   (the same, area-weighted over the scene), ClosureError
  *   (worst excess of a row sum over 1), ErrorEstimateIsUniformBound, SolverUsed,
  *   RaysCast, ShaftsBuilt, ShaftsEmpty, ShaftsOnlyTouched (shafts whose candidates only
- *   touch them: no ray cast), MeanCandidates, BackFacingPairs, ContourPairs,
+ *   touch them: no ray cast), ShaftsFullyBlocked (shafts closed by one convex blocker:
+ *   factor 0, no ray cast, no point integrated), MeanCandidates, BackFacingPairs, ContourPairs,
  *   PointEvaluations, PairsAtDepthLimit, Iterations, Residual (unshot power / emitted
  *   power where the solve stopped), ErrorBound (bound on the power still missing from
  *   the answer relative to the emitted power, Residual / (1 - max reflectance): the

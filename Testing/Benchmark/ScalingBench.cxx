@@ -155,8 +155,8 @@ void table(const char* name, const sr::Scene& scene, const std::vector<int>& row
   std::printf("\n#### %s: %zu patches, %zu triangles, %zu rows, %s estimator, %d thread(s), "
               "medians of %d\n\n", name, scene.patches().size(), scene.triangles().size(),
     rows.size(), est, threads, repeats);
-  std::printf("| mode | rays | shafts built | empty | mean candidates | walk nodes per shaft | visibility s | total s | visibility / Shaft's |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| mode | rays | points | shafts built | empty | fully blocked | mean candidates | walk nodes per shaft | visibility s | total s | visibility / Shaft's |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   double shaftVis = 0;
   for (std::size_t k = 0; k < variants.size(); ++k)
   {
@@ -169,15 +169,17 @@ void table(const char* name, const sr::Scene& scene, const std::vector<int>& row
   {
     const sr::VisibilityStats& s = m[k].stats;
     const double walk = s.shaftsBuilt > 0 ? double(s.walkNodes) / double(s.shaftsBuilt) : 0;
-    std::printf("| %s | %lld | %lld | %lld | %.1f | %.1f | %.3f | %.3f | %.2f |\n", variants[k].label.c_str(),
-      (long long)s.raysCast, (long long)s.shaftsBuilt, (long long)s.shaftsEmpty, s.meanCandidates(),
+    std::printf("| %s | %lld | %lld | %lld | %lld | %lld | %.1f | %.1f | %.3f | %.3f | %.2f |\n", variants[k].label.c_str(),
+      (long long)s.raysCast, (long long)s.pointEvaluations, (long long)s.shaftsBuilt,
+      (long long)s.shaftsEmpty, (long long)s.shaftsFullyBlocked, s.meanCandidates(),
       walk, median(m[k].visibility), median(m[k].total), shaftVis > 0 ? median(m[k].visibility) / shaftVis : 0.0);
     if (csv.file)
     {
-      std::fprintf(csv.file, "\"%s\",%zu,\"%s\",%s,%d,%zu,%lld,%lld,%lld,%.3f,%.3f,%.6f,%.6f\n", name,
+      std::fprintf(csv.file, "\"%s\",%zu,\"%s\",%s,%d,%zu,%lld,%lld,%lld,%.3f,%.3f,%.6f,%.6f,%lld,%lld\n", name,
         scene.patches().size(), variants[k].label.c_str(), est, threads, rows.size(),
         (long long)s.raysCast, (long long)s.shaftsBuilt, (long long)s.shaftsEmpty,
-        s.meanCandidates(), walk, median(m[k].visibility), median(m[k].total));
+        s.meanCandidates(), walk, median(m[k].visibility), median(m[k].total),
+        (long long)s.shaftsFullyBlocked, (long long)s.pointEvaluations);
       std::fflush(csv.file);
     }
   }
@@ -432,7 +434,8 @@ int main(int argc, char** argv)
         return 2;
       }
       std::fprintf(csv.file, "scene,patches,mode,estimator,threads,rows,rays,shafts,empty,"
-                             "mean_candidates,walk_nodes_per_shaft,visibility_s,total_s\n");
+                             "mean_candidates,walk_nodes_per_shaft,visibility_s,total_s,"
+                             "fully_blocked,points\n");
     }
     else if (!std::strcmp(argv[i], "--quick"))
     {

@@ -69,6 +69,26 @@ TEST(PlanarFaces, AGridBecomesOneQuad)
   }
 }
 
+// An STL file (or pieces redistributed without global ids) repeats every point: the
+// neighbours are found by position, and the same face comes out.
+TEST(PlanarFaces, RepeatedPointsMergeTheSame)
+{
+  sr::SceneInput shared = grid(4, 3), soup = shared;
+  soup.points.clear();
+  for (std::vector<std::int64_t>& polygon : soup.polygons)
+  {
+    for (std::int64_t& id : polygon)
+    {
+      soup.points.push_back(shared.points[id]);
+      id = static_cast<std::int64_t>(soup.points.size()) - 1;
+    }
+  }
+  const sr::Scene a = srtest::buildScene(shared), b = srtest::buildScene(soup);
+  ASSERT_EQ(b.planarFaces().size(), 1);
+  EXPECT_EQ(a.planarFaces().corners, b.planarFaces().corners);
+  EXPECT_EQ(a.planarFaces().faceOfPatch, b.planarFaces().faceOfPatch);
+}
+
 TEST(PlanarFaces, WhatDoesNotTileAConvexPolygonStaysApart)
 {
   // An L (a 2 x 2 grid less one square): its hull is larger than its area.

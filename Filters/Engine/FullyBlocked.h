@@ -1,0 +1,33 @@
+// FullyBlocked: a shaft that one convex blocker closes completely. Then every segment
+// between the two patches crosses the blocker, the form factor is exactly 0, and no ray
+// is cast and no receiver point integrated (a partition wall between two rooms).
+//
+// Why the corners suffice: with the two patches strictly on opposite sides of the
+// blocker's plane, the crossing point of segment (a, b) is, for a fixed a, a projective
+// image of b, which maps convex sets to convex sets; so every crossing point lies in the
+// convex hull of the crossings of the corner-to-corner segments. If those all lie inside
+// the convex blocker, so do all the others.
+//
+// The solver trims a segment to where it is more than the self-hit offset in front of
+// both patches, and the exact cut drops what of a blocker lies within that offset of
+// the two planes: so the crossings must also keep that distance, or a grazing pair that
+// the rays or the cut see as lit (its segments trimmed to nothing) would be called dark.
+// Bounds on the crossing's fraction along each segment and on the patches' heights in
+// front of each other give that distance for every segment at once.
+#pragma once
+
+#include "Vec3.h"
+
+#include <vector>
+
+namespace sr
+{
+
+/// True when every segment from a point of conv(`a`) to a point of conv(`b`) crosses the
+/// convex polygon `blocker` (`count` corners, in order) at least `margin` inside its
+/// edges and more than `margin` from the planes of `a` and `b` (through their first
+/// corner, unit normals `aNormal` and `bNormal`, each facing the other set).
+bool blocksEverySegment(const Vec3* blocker, int count, const std::vector<Vec3>& a,
+  const Vec3& aNormal, const std::vector<Vec3>& b, const Vec3& bNormal, double margin);
+
+} // namespace sr
