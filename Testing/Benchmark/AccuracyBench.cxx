@@ -2,10 +2,13 @@
 // answers, written as CSV (scene, family, setting, seconds, rays, points, true error,
 // reported error). `./run bench-accuracy` runs it and plots the CSV.
 //   ShaftRadiosityAccuracyBench [--quick] [--csv FILE] [--family TEXT] [--append]
+// The per-visibility-mode families run only when asked for (--family "mode:"; ./run
+// bench-accuracy does, into out/bench/accuracy_modes.csv).
 // References: closed forms (white furnaces: 1 / (1 - rho)), an independent integration
 // (Testing/Support/IndependentReferences.h) for the occluded pair, and for the Cornell box
 // and the cluttered room, which have neither, an independent Monte Carlo solve of our own
 // (Testing/Support/MonteCarloReference.h) whose standard error is written beside it.
+#include "EmbreeVisibility.h"
 #include "Executor.h"
 #include "IndependentReferences.h"
 #include "MonteCarloReference.h"
@@ -15,6 +18,7 @@
 #include "Transport.h"
 
 #include <chrono>
+#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -40,13 +44,15 @@ std::string number(double value)
   return text;
 }
 
-/// The settings swept: all of them, or the families whose name contains `only`.
+/// The settings swept: all of them but the per-mode families (a figure of their own, by
+/// --family "mode:"), or the families whose name contains `only`.
 std::vector<Setting> settings(bool quick, const std::string& only)
 {
   std::vector<Setting> out;
   for (const Setting& s : all(quick))
   {
-    if (only.empty() || s.family.find(only) != std::string::npos)
+    const bool perMode = s.family.find(" mode: ") != std::string::npos;
+    if (only.empty() ? !perMode : s.family.find(only) != std::string::npos)
     {
       out.push_back(s);
     }
@@ -102,6 +108,34 @@ std::vector<Setting> all(bool quick)
     Setting s{ "Exact: solver tolerance (defaults)", "tolerance=" + number(t), {} };
     s.options.tolerance = t;
     out.push_back(s);
+  }
+  // Time to the same error per visibility mode (issue 7): "what a user feels". The modes
+  // answer every shadow query alike (Embree to float32 rounding), so the curves differ
+  // in time only; under Exact the rays are few, under Sampled they are the cost.
+  // Selected together by --family "mode:".
+  std::vector<std::pair<std::string, sr::VisibilityMode>> modes = {
+    { "Hierarchy", sr::VisibilityMode::Hierarchy }, { "Shaft", sr::VisibilityMode::Shaft } };
+  if (sr::EmbreeVisibility::available())
+  {
+    modes.push_back({ "Embree", sr::VisibilityMode::Embree });
+  }
+  for (const auto& mode : modes)
+  {
+    for (const int n : { 4, 16, 64 })
+    {
+      Setting s{ mode.first + " mode: Sampled (EmitterSamples)", "EmitterSamples=" + std::to_string(n), {} };
+      s.options.visibility = mode.second;
+      s.options.estimator = sr::VisibilityEstimator::Sampled;
+      s.options.emitterSamples = n;
+      out.push_back(s);
+    }
+    for (const double t : { 1e-1, 1e-2, 1e-3 })
+    {
+      Setting s{ mode.first + " mode: Exact (TargetError)", "TargetError=" + number(t), {} };
+      s.options.visibility = mode.second;
+      s.options.targetError = t;
+      out.push_back(s);
+    }
   }
   if (quick)
   {
