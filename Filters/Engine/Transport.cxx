@@ -819,6 +819,27 @@ PairFactor Transport::pairFormFactor(
   return { f.value * scale, f.error * scale };
 }
 
+Transport::ShaftProof Transport::shaftProof(
+  int emitter, int receiver, PairScratch& scratch, VisibilityStats& stats) const
+{
+  if (Options.visibility != VisibilityMode::Shaft || emitter == receiver ||
+    backFacing(TheScene, emitter, receiver))
+  {
+    return ShaftProof::None;
+  }
+  Pair pair;
+  pair.integrated = integratedSide(emitter, receiver);
+  pair.target = pair.integrated == emitter ? receiver : emitter;
+  pair.from = &TheScene.patches()[pair.integrated];
+  pair.to = &TheScene.patches()[pair.target];
+  prepareBlockers(pair, scratch, stats);
+  if (pair.fullyBlocked)
+  {
+    return ShaftProof::Blocked;
+  }
+  return pair.unblocked ? ShaftProof::Visible : ShaftProof::None;
+}
+
 std::function<void()> Transport::abortPoll(const ProgressCallback& progress, double fraction) const
 {
   if (!progress)

@@ -102,6 +102,19 @@ public:
   /// Appends to `out`; the pair's factor is computed and dropped.
   void shadowSegments(int emitter, int receiver, std::vector<ShadowSegment>& out) const;
 
+  /// What Shaft mode proves about a pair before any ray: its shaft is empty or only
+  /// touched (every ray would say visible), closed by one blocker (every ray would say
+  /// blocked), or neither (rays are cast). For benchmarks that replay the solver's rays
+  /// (ScalingBench), so that Shaft there skips what the product skips. The pair's
+  /// candidate list is left in scratch.list, its walk counted in `stats`.
+  enum class ShaftProof
+  {
+    None,
+    Visible,
+    Blocked
+  };
+  ShaftProof shaftProof(int emitter, int receiver, PairScratch& scratch, VisibilityStats& stats) const;
+
   /// The patch of the pair whose area is integrated when nothing blocks (the smaller;
   /// the lower id on ties). A blocked pair may take the other (softerShadowsOnTarget).
   int integratedSide(int a, int b) const;

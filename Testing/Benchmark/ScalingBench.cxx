@@ -219,13 +219,15 @@ struct ReplayTotals
   std::int64_t rays[MethodCount] = {};
   std::int64_t disagree[MethodCount] = {};
   std::int64_t shafts = 0, empty = 0, candidates = 0, walkNodes = 0, segments = 0, blocked = 0;
+  std::int64_t touched = 0, closed = 0; ///< Shaft's pairs answered by a proof, no ray cast
 };
 
 void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisibility* embree,
-  const std::vector<sr::ShadowSegment>& segs, sr::CandidateList& list, sr::CandidateHierarchy& tree,
-  std::vector<char>& truth, ReplayTotals& t)
+  const sr::Transport& proofs, const std::vector<sr::ShadowSegment>& segs, sr::CandidateList& flatList,
+  sr::CandidateHierarchy& tree, std::vector<char>& truth, ReplayTotals& t)
 {
   using Clock = std::chrono::steady_clock;
+  static sr::PairScratch proofScratch; // the benchmark runs on one thread
   const std::size_t n = segs.size();
   truth.assign(n, 0);
   Clock::time_point start = Clock::now();
@@ -245,13 +247,38 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
   for (int m : { MShaftFlat, MShaft })
   {
     start = Clock::now();
-    const sr::Shaft shaft = sr::formPatchShaft(scene.patches()[a], scene.patches()[b], scene.selfHitOffset());
-    const int walked = sr::buildCandidateList(shaft, bvh, scene, a, b, list);
+    // Shaft as the product: Transport's own shaft, list and proofs (a shaft only touched
+    // or closed by one blocker answers every ray without casting it), all timed.
+    // The flat lists of before: the shaft and list alone.
+    int walked = 0;
+    sr::Transport::ShaftProof proof = sr::Transport::ShaftProof::None;
+    if (m == MShaft)
+    {
+      sr::VisibilityStats walk;
+      proof = proofs.shaftProof(a, b, proofScratch, walk);
+      walked = static_cast<int>(walk.walkNodes);
+    }
+    else
+    {
+      const sr::Shaft shaft = sr::formPatchShaft(scene.patches()[a], scene.patches()[b], scene.selfHitOffset());
+      walked = sr::buildCandidateList(shaft, bvh, scene, a, b, flatList);
+    }
+    sr::CandidateList& list = m == MShaft ? proofScratch.list : flatList;
     // As Transport::occludedThroughShaft: the tree once a long list has served enough rays.
     const bool mayTree = m == MShaft && list.size() >= 16;
     tree.built = false;
     std::int64_t off = 0;
-    if (!list.empty())
+    if (proof != sr::Transport::ShaftProof::None)
+    {
+      const char answer = proof == sr::Transport::ShaftProof::Blocked ? 1 : 0;
+      for (char bk : truth)
+      {
+        off += bk != answer ? 1 : 0;
+      }
+      t.closed += proof == sr::Transport::ShaftProof::Blocked ? 1 : 0;
+      t.touched += proof == sr::Transport::ShaftProof::Visible && !list.empty() ? 1 : 0;
+    }
+    else if (!list.empty())
     {
       for (std::size_t k = 0; k < n; ++k)
       {
@@ -319,6 +346,9 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
   options.visibility = sr::VisibilityMode::Hierarchy;
   options.estimator = sr::VisibilityEstimator::Sampled;
   const sr::Transport transport(scene, options);
+  sr::RadiosityOptions shaftOptions = options;
+  shaftOptions.visibility = sr::VisibilityMode::Shaft;
+  const sr::Transport proofs(scene, shaftOptions); // what Shaft mode proves before rays
   sr::Bvh bvh;
   bvh.build(scene);
   std::unique_ptr<sr::EmbreeVisibility> embree;
@@ -349,10 +379,10 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
       // One untimed pass first, so that every method finds the pair's data in cache (else
       // whichever runs second after another shaft method would find its walk warm).
       ReplayTotals warmUp;
-      replayPair(scene, bvh, embree.get(), segs, list, tree, truth, warmUp);
+      replayPair(scene, bvh, embree.get(), proofs, segs, list, tree, truth, warmUp);
       for (ReplayTotals& t : runs) // interleaved: every repeat of every method on this pair
       {
-        replayPair(scene, bvh, embree.get(), segs, list, tree, truth, t);
+        replayPair(scene, bvh, embree.get(), proofs, segs, list, tree, truth, t);
       }
     }
   }
@@ -360,8 +390,10 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
   std::printf("\n#### %s, per query: %lld segments (%.0f%% blocked) of %zu rows, 1 thread, medians of %d\n\n",
     name, (long long)t0.segments, 100.0 * double(t0.blocked) / double(std::max<std::int64_t>(1, t0.segments)),
     rows.size(), repeats);
-  std::printf("Shaft: %lld shafts, %lld empty, %.1f candidates and %.1f walk nodes a shaft, %.0f rays a shaft.\n\n",
-    (long long)t0.shafts, (long long)t0.empty, double(t0.candidates) / double(std::max<std::int64_t>(1, t0.shafts)),
+  std::printf("Shaft: %lld shafts, %lld empty, %lld only touched and %lld closed by one blocker (no rays), "
+              "%.1f candidates and %.1f walk nodes a shaft, %.0f rays a shaft.\n\n",
+    (long long)t0.shafts, (long long)t0.empty, (long long)t0.touched, (long long)t0.closed,
+    double(t0.candidates) / double(std::max<std::int64_t>(1, t0.shafts)),
     double(t0.walkNodes) / double(std::max<std::int64_t>(1, t0.shafts)),
     double(t0.segments) / double(std::max<std::int64_t>(1, t0.shafts)));
   std::printf("| method | rays traced | seconds | Mrays/s (segments / s) | disagreements with Hierarchy | seconds / Shaft's |\n");
