@@ -25,7 +25,8 @@ double lowest(const std::vector<Vec3>& points, const Vec3& origin, const Vec3& n
 bool blocksEverySegment(const Vec3* blocker, int count, const std::vector<Vec3>& a,
   const Vec3& aNormal, const std::vector<Vec3>& b, const Vec3& bNormal, double margin)
 {
-  if (count < 3 || a.empty() || b.empty())
+  constexpr int MaxCorners = 16; // the solver's blockers have at most 6
+  if (count < 3 || count > MaxCorners || a.empty() || b.empty())
   {
     return false;
   }
@@ -77,6 +78,13 @@ bool blocksEverySegment(const Vec3* blocker, int count, const std::vector<Vec3>&
   // Each corner-to-corner crossing inside every edge. `normal` came from the corners'
   // own winding, so the polygon turns counter-clockwise about it and cross(normal, edge)
   // points inward.
+  Vec3 inward[MaxCorners];
+  double reach[MaxCorners]; // margin times the inward vector's length
+  for (int k = 0; k < count; ++k)
+  {
+    inward[k] = cross(normal, blocker[k + 1 == count ? 0 : k + 1] - blocker[k]);
+    reach[k] = margin * length(inward[k]);
+  }
   for (const Vec3& p : a)
   {
     const double hp = height(p);
@@ -86,11 +94,7 @@ bool blocksEverySegment(const Vec3* blocker, int count, const std::vector<Vec3>&
       const Vec3 x = p + (q - p) * (hp / (hp - hq));
       for (int k = 0; k < count; ++k)
       {
-        const Vec3& s = blocker[k];
-        const Vec3& e = blocker[k + 1 == count ? 0 : k + 1];
-        const Vec3 inward = cross(normal, e - s);
-        const double il = length(inward);
-        if (!(dot(inward, x - s) > margin * il))
+        if (!(dot(inward[k], x - blocker[k]) > reach[k]))
         {
           return false;
         }

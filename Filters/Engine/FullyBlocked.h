@@ -26,7 +26,8 @@ namespace sr
 /// True when every segment from a point of conv(`a`) to a point of conv(`b`) crosses the
 /// convex polygon `blocker` (`count` corners, in order) at least `margin` inside its
 /// edges and more than `margin` from the planes of `a` and `b` (through their first
-/// corner, unit normals `aNormal` and `bNormal`, each facing the other set).
+/// corner, unit normals `aNormal` and `bNormal`, each facing the other set). False,
+/// the safe answer, for a blocker of more than 16 corners.
 bool blocksEverySegment(const Vec3* blocker, int count, const std::vector<Vec3>& a,
   const Vec3& aNormal, const std::vector<Vec3>& b, const Vec3& bNormal, double margin);
 

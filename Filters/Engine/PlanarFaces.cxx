@@ -246,7 +246,6 @@ PlanarFaces mergePlanarFaces(const Scene& scene, double offset, int maxCorners)
     }
     faces.corners.insert(faces.corners.end(), outline.begin(), outline.end());
     faces.starts.push_back(static_cast<int>(faces.corners.size()));
-    faces.patchCount.push_back(static_cast<int>(group.size()));
   }
   return faces;
 }

@@ -23,7 +23,6 @@ struct PlanarFaces
   std::vector<int> faceOfPatch;  ///< per patch: its face, or -1 where it stands alone
   std::vector<Vec3> corners;     ///< each face's outline: convex, in order
   std::vector<int> starts{ 0 };  ///< start of each face in `corners`, plus an end
-  std::vector<int> patchCount;   ///< per face: how many patches tile it
 
   int size() const { return static_cast<int>(starts.size()) - 1; }
   const Vec3* outline(int face, int& count) const

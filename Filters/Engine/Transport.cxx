@@ -739,11 +739,7 @@ PairFactor Transport::pairFormFactor(
     ++stats.backFacingPairs;
     return {};
   }
-  Pair pair;
-  pair.integrated = integratedSide(emitter, receiver);
-  pair.target = pair.integrated == emitter ? receiver : emitter;
-  pair.from = &TheScene.patches()[pair.integrated];
-  pair.to = &TheScene.patches()[pair.target];
+  Pair pair = makePair(emitter, receiver);
   const Clock::time_point start = Clock::now();
   prepareBlockers(pair, scratch, stats);
   if (pair.fullyBlocked)
@@ -819,6 +815,16 @@ PairFactor Transport::pairFormFactor(
   return { f.value * scale, f.error * scale };
 }
 
+Transport::Pair Transport::makePair(int emitter, int receiver) const
+{
+  Pair pair;
+  pair.integrated = integratedSide(emitter, receiver);
+  pair.target = pair.integrated == emitter ? receiver : emitter;
+  pair.from = &TheScene.patches()[pair.integrated];
+  pair.to = &TheScene.patches()[pair.target];
+  return pair;
+}
+
 Transport::ShaftProof Transport::shaftProof(
   int emitter, int receiver, PairScratch& scratch, VisibilityStats& stats) const
 {
@@ -827,11 +833,7 @@ Transport::ShaftProof Transport::shaftProof(
   {
     return ShaftProof::None;
   }
-  Pair pair;
-  pair.integrated = integratedSide(emitter, receiver);
-  pair.target = pair.integrated == emitter ? receiver : emitter;
-  pair.from = &TheScene.patches()[pair.integrated];
-  pair.to = &TheScene.patches()[pair.target];
+  Pair pair = makePair(emitter, receiver);
   prepareBlockers(pair, scratch, stats);
   if (pair.fullyBlocked)
   {

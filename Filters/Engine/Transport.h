@@ -152,6 +152,8 @@ private:
   bool occludedThroughShaft(const ShadowSegment& s, PairScratch& scratch) const;
   double sampledFactorInPackets(const Pair& pair, const Vec3& x, PairScratch& scratch,
     VisibilityStats& stats) const;
+  /// The pair before its blockers are known: the integrated side by area (integratedSide).
+  Pair makePair(int emitter, int receiver) const;
   void prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;
   /// The shaft's candidate list and, unless a rays-only list is long, its triangles less
   /// those that only touch the hull; true when there were candidates and all only touched.

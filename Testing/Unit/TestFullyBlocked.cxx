@@ -102,7 +102,6 @@ TEST(FullyBlocked, PartitionsCloseShaftsAndChangeNoNumber)
 TEST(FullyBlocked, ClosedPairsAreDarkEverywhere)
 {
   const sr::Scene scene = srtest::buildScene(sr::partitionedRoom(2, 3));
-  sr::BlockerPolygons everything;
   sr::ClipWorkspace work;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -152,19 +151,7 @@ TEST(FullyBlocked, ClosedPairsAreDarkEverywhere)
         continue;
       }
       ++closed;
-      everything.corners.clear();
-      everything.starts.assign(1, 0);
-      for (int t = 0; t < static_cast<int>(scene.triangles().size()); ++t)
-      {
-        if (scene.triangles()[t].patch != e && scene.triangles()[t].patch != r)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            everything.corners.push_back(scene.vertex(t, c));
-          }
-          everything.starts.push_back(static_cast<int>(everything.corners.size()));
-        }
-      }
+      const sr::BlockerPolygons everything = srtest::everyTriangleBut(scene, e, r);
       for (int k = 0; k < 8; ++k)
       {
         double u = unit(rng), v = unit(rng);

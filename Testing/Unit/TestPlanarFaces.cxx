@@ -142,7 +142,6 @@ TEST(PlanarFaces, TheCornellBoxFacesAreItsSidesAndTheyTileExactly)
     const sr::Vec3* corners = faces.outline(f, count);
     EXPECT_EQ(count, 4);
     EXPECT_NEAR(polygonArea(corners, count), tiled[f], 1e-9 * tiled[f]);
-    EXPECT_EQ(patches[f], faces.patchCount[f]);
     of64 += patches[f] == 64;
     of9 += patches[f] == 9;
     of25 += patches[f] == 25;
@@ -161,7 +160,6 @@ TEST(PlanarFaces, WholeFacesHideWhatTheirTrianglesHide)
   ASSERT_GT(scene.planarFaces().size(), 10);
   sr::Bvh bvh;
   bvh.build(scene);
-  sr::BlockerPolygons everything;
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> pick(0, static_cast<int>(scene.patches().size()) - 1);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -181,34 +179,8 @@ TEST(PlanarFaces, WholeFacesHideWhatTheirTrianglesHide)
     const sr::Shaft shaft = sr::formPatchShaft(pe, pr, offset);
     sr::CandidateList list;
     sr::buildCandidateList(shaft, bvh, scene, e, r, list);
-    std::vector<int> triangles;
-    std::vector<int> stack;
-    for (const sr::Candidate& c : list)
-    {
-      if (c.kind == sr::Candidate::Object)
-      {
-        triangles.push_back(c.index);
-        continue;
-      }
-      stack.assign(1, c.index);
-      while (!stack.empty())
-      {
-        const sr::BvhNode& n = bvh.nodes()[stack.back()];
-        stack.pop_back();
-        if (n.isLeaf())
-        {
-          for (int k = n.first; k < n.first + n.count; ++k)
-          {
-            triangles.push_back(bvh.triangleOrder()[k]);
-          }
-        }
-        else
-        {
-          stack.push_back(n.first);
-          stack.push_back(n.first + 1);
-        }
-      }
-    }
+    const std::set<int> reachable = srtest::candidateTriangles(bvh, list);
+    const std::vector<int> triangles(reachable.begin(), reachable.end());
     if (triangles.empty())
     {
       continue;
@@ -216,19 +188,7 @@ TEST(PlanarFaces, WholeFacesHideWhatTheirTrianglesHide)
     sr::BlockerPolygons gathered;
     std::vector<int> sorted;
     sr::gatherBlockerPolygons(scene, triangles, e, sorted, gathered);
-    everything.corners.clear();
-    everything.starts.assign(1, 0);
-    for (int t = 0; t < static_cast<int>(scene.triangles().size()); ++t)
-    {
-      if (scene.triangles()[t].patch != e && scene.triangles()[t].patch != r)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          everything.corners.push_back(scene.vertex(t, c));
-        }
-        everything.starts.push_back(static_cast<int>(everything.corners.size()));
-      }
-    }
+    const sr::BlockerPolygons everything = srtest::everyTriangleBut(scene, e, r);
     merged += gathered.size() < static_cast<int>(triangles.size());
     const int t = pr.firstTriangle;
     double u = unit(rng), v = unit(rng);

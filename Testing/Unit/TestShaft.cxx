@@ -624,39 +624,6 @@ void addPoly(sr::SceneInput& in, const std::vector<Vec3>& pts)
   in.reflectance.push_back(0.5);
 }
 
-// Triangles reachable from the candidate list (closed nodes opened).
-std::set<int> candidateTriangles(const sr::Bvh& bvh, const sr::CandidateList& list)
-{
-  std::set<int> out;
-  std::vector<int> stack;
-  for (const sr::Candidate& c : list)
-  {
-    if (c.kind == sr::Candidate::Object)
-    {
-      out.insert(c.index);
-      continue;
-    }
-    stack.push_back(c.index);
-    while (!stack.empty())
-    {
-      const sr::BvhNode& n = bvh.nodes()[stack.back()];
-      stack.pop_back();
-      if (n.isLeaf())
-      {
-        for (int k = n.first; k < n.first + n.count; ++k)
-        {
-          out.insert(bvh.triangleOrder()[k]);
-        }
-      }
-      else
-      {
-        stack.push_back(n.first);
-        stack.push_back(n.first + 1);
-      }
-    }
-  }
-  return out;
-}
 
 } // namespace
 
@@ -699,7 +666,7 @@ TEST(ShaftClassify, ReferencePlanesDropWhatIsOnOrBehindAPatch)
     EXPECT_EQ(shaft.planeCount, shaft.joiningPlaneCount + 2);
     sr::CandidateList list;
     sr::buildCandidateList(shaft, bvh, scene, 0, 1, list);
-    const std::set<int> tris = candidateTriangles(bvh, list);
+    const std::set<int> tris = srtest::candidateTriangles(bvh, list);
     std::set<int> patches;
     for (int t : tris)
     {

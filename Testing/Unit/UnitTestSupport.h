@@ -3,6 +3,9 @@
 #pragma once
 
 #include "Box.h"
+#include "Bvh.h"
+#include "CandidateList.h"
+#include "ExactVisibility.h"
 #include "Scene.h"
 #include "Vec3.h"
 
@@ -11,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -133,6 +137,59 @@ inline std::vector<SupportingPlane> supportingPlanes(
         planes.push_back({ { n, d }, allBelow && allAbove });
       }
   return planes;
+}
+
+// Triangles reachable from the candidate list (closed nodes opened).
+inline std::set<int> candidateTriangles(const sr::Bvh& bvh, const sr::CandidateList& list)
+{
+  std::set<int> out;
+  std::vector<int> stack;
+  for (const sr::Candidate& c : list)
+  {
+    if (c.kind == sr::Candidate::Object)
+    {
+      out.insert(c.index);
+      continue;
+    }
+    stack.push_back(c.index);
+    while (!stack.empty())
+    {
+      const sr::BvhNode& n = bvh.nodes()[stack.back()];
+      stack.pop_back();
+      if (n.isLeaf())
+      {
+        for (int k = n.first; k < n.first + n.count; ++k)
+        {
+          out.insert(bvh.triangleOrder()[k]);
+        }
+      }
+      else
+      {
+        stack.push_back(n.first);
+        stack.push_back(n.first + 1);
+      }
+    }
+  }
+  return out;
+}
+
+/// Every triangle of the scene but those of patches `a` and `b`, each a blocker polygon of
+/// its own: the exact cut's reference, with nothing merged and no shaft.
+inline sr::BlockerPolygons everyTriangleBut(const sr::Scene& scene, int a, int b)
+{
+  sr::BlockerPolygons out;
+  for (int t = 0; t < static_cast<int>(scene.triangles().size()); ++t)
+  {
+    if (scene.triangles()[t].patch != a && scene.triangles()[t].patch != b)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out.corners.push_back(scene.vertex(t, c));
+      }
+      out.starts.push_back(static_cast<int>(out.corners.size()));
+    }
+  }
+  return out;
 }
 
 } // namespace srtest
