@@ -5,6 +5,7 @@ add_library(ShaftRadiosityEngine STATIC
   CandidateList.cxx
   CandidateListReferences.cxx
   ContourIntegral.cxx
+  ElementBlockers.cxx
   EmbreeVisibility.cxx
   ExactVisibility.cxx
   Executor.cxx

@@ -139,8 +139,11 @@ struct PatchPolygons
 };
 
 // Sum over the edge pairs of two convex polygons (each in front of the other) of
-// cos * double line integral of ln r; the adaptive error goes to `error`.
-double edgePairsSum(const Vec3* polyA, int countA, const Vec3* polyB, int countB, double& error)
+// cos * double line integral of ln r; the adaptive error goes to `error`. Each edge
+// pair's term may err by `share` (absolute, in the units of the sum), or by its rounding
+// level where that is larger.
+double edgePairsSum(
+  const Vec3* polyA, int countA, const Vec3* polyB, int countB, double share, double& error)
 {
   double sum = 0;
   for (int i = 0; i < countA; ++i)
@@ -182,7 +185,8 @@ double edgePairsSum(const Vec3* polyA, int countA, const Vec3* polyB, int countB
       // inner() differences two closed-form terms of size about lv (2 + |ln R|).
       const double roundoff = 1e-13 * lv * (2 + std::fabs(std::log(reach * reach)));
       const EdgePair e{ p0, u, q0, unitV, lv, roundoff };
-      const double tol = 1e-11 * lv * (2 + std::fabs(std::log(reach * reach)));
+      const double tol = std::max(
+        1e-11 * lv * (2 + std::fabs(std::log(reach * reach))), share / (std::fabs(cosine) * lu));
       double edgeError = 0;
       const double integral = e.adaptive(0, 1, e.gauss(0, 1), tol, 0, edgeError) * lu;
       sum += cosine * integral;
@@ -195,7 +199,7 @@ double edgePairsSum(const Vec3* polyA, int countA, const Vec3* polyB, int countB
 } // namespace
 
 ContourResult unoccludedAreaFactor(
-  const Scene& scene, int a, int b, const std::atomic<bool>* cancel)
+  const Scene& scene, int a, int b, const std::atomic<bool>* cancel, double tolerance)
 {
   const Patch& pa = scene.patches()[a];
   const Patch& pb = scene.patches()[b];
@@ -205,6 +209,17 @@ ContourResult unoccludedAreaFactor(
   // absolute coordinates would cost the digits the logarithms need.
   const Vec3 origin = scene.vertex(pa.firstTriangle, 0);
   const PatchPolygons polysA(scene, a, origin), polysB(scene, b, origin);
+  // The tolerance shared out evenly over every edge pair, in the units of the edge sums
+  // (2 pi A_a F). Clipping adds at most one corner to each polygon.
+  int edgePairs = 0;
+  for (const int countA : polysA.counts)
+  {
+    for (const int countB : polysB.counts)
+    {
+      edgePairs += (countA + 1) * (countB + 1);
+    }
+  }
+  const double share = 2 * Pi * std::max(tolerance, 0.0) / std::max(edgePairs, 1);
   for (std::size_t i = 0; i < polysA.counts.size(); ++i)
   {
     const Vec3& normalA = polysA.normals[i];
@@ -225,7 +240,7 @@ ContourResult unoccludedAreaFactor(
         cornersB, polysB.counts[j], normalA, -dot(normalA, cornersA[0]), clippedB, 8);
       if (countA > 0 && countB > 0)
       {
-        sum += edgePairsSum(clippedA, countA, clippedB, countB, error);
+        sum += edgePairsSum(clippedA, countA, clippedB, countB, share, error);
       }
     }
   }

@@ -25,8 +25,10 @@ struct ContourResult
 /// is first clipped to the front of each triangle of the other (the formula assumes every
 /// point of each sees the front of the other).
 /// `cancel`, when given and set, stops it between triangle pairs (an abort: the result is
-/// then meaningless).
-ContourResult unoccludedAreaFactor(
-  const Scene& scene, int a, int b, const std::atomic<bool>* cancel = nullptr);
+/// then meaningless). `tolerance` is the absolute error of A_a F(a -> b) aimed at; at 0
+/// the outer integrals are refined to rounding level (about 1e-11 of each edge pair's
+/// term), far past what a solve needs and several times slower.
+ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b,
+  const std::atomic<bool>* cancel = nullptr, double tolerance = 0);
 
 } // namespace sr

@@ -31,8 +31,16 @@ bool makeCone(const Vec3* blocker, int count, double offset, Cone& cone)
     return false;
   }
   // A blocker whose plane passes (nearly) through the point hides only a set of measure
-  // zero; its edge planes would not bound a proper cone.
-  const Vec3 normal = normalize(cross(blocker[1] - blocker[0], blocker[2] - blocker[0]));
+  // zero; its edge planes would not bound a proper cone. The plane from the whole fan,
+  // not from the first three corners: the slab's clip can leave those nearly collinear,
+  // and their normal then pointed anywhere (a wall through a receiver's corner hid the
+  // whole emitter from it).
+  Vec3 area;
+  for (int k = 1; k + 1 < count; ++k)
+  {
+    area += cross(blocker[k] - blocker[0], blocker[k + 1] - blocker[0]);
+  }
+  const Vec3 normal = normalize(area);
   if (!(std::fabs(dot(normal, blocker[0])) > offset))
   {
     return false;

@@ -125,6 +125,8 @@ struct VisibilityStats
   std::int64_t walkNodes = 0;         ///< hierarchy nodes classified, summed over shafts built
   std::int64_t contourPairs = 0;      ///< unblocked pairs done by the contour integral
   std::int64_t pointEvaluations = 0;  ///< receiver points integrated (blocked pairs)
+  /// Exact cut: quadrature elements one blocker closes (ElementBlockers.h), 0 without points.
+  std::int64_t elementsDark = 0;
   std::int64_t sampledPairs = 0;      ///< Exact estimator: pairs with too many blockers, sampled
   std::int64_t pairsSubdivided = 0;   ///< pairs refined past the first subdivision
   std::int64_t pairsAtDepthLimit = 0; ///< pairs whose error stopped only at maxSubdivision
@@ -141,7 +143,7 @@ struct VisibilityStats
     &VisibilityStats::shaftsEmpty, &VisibilityStats::shaftsOnlyTouched,
     &VisibilityStats::shaftsFullyBlocked,
     &VisibilityStats::candidates, &VisibilityStats::walkNodes, &VisibilityStats::contourPairs,
-    &VisibilityStats::pointEvaluations, &VisibilityStats::sampledPairs,
+    &VisibilityStats::pointEvaluations, &VisibilityStats::elementsDark, &VisibilityStats::sampledPairs,
     &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit };
 };
 

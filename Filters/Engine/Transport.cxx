@@ -66,6 +66,7 @@ struct Transport::Pair
   bool unblocked = false;      ///< empty shaft (or no visibility): exact without blockers
   bool sampled = false;        ///< too many blockers to cut out: rays to emitter cells
   bool fullyBlocked = false;   ///< one blocker crosses every segment: the factor is 0
+  bool culled = false;         ///< exact cut: each element cuts only its own blockers
 };
 
 Transport::Transport(const Scene& scene, const RadiosityOptions& options)
@@ -442,8 +443,8 @@ double Transport::pointFactor(
   {
     return sampledFactor(pair, x, scratch, stats);
   }
-  return visiblePointToPatch(
-    TheScene, pair.target, x, n, scratch.polygons, TheScene.selfHitOffset(), scratch.clip);
+  return visiblePointToPatch(TheScene, pair.target, x, n,
+    scratch.active ? *scratch.active : scratch.polygons, TheScene.selfHitOffset(), scratch.clip);
 }
 
 double Transport::sampledFactor(
@@ -536,8 +537,23 @@ void quarters(const Vec3& a, const Vec3& b, const Vec3& c, Vec3 (&child)[4][3])
 
 } // namespace
 
+ElementView Transport::elementView(const Pair& pair, const Vec3& a, const Vec3& b,
+  const Vec3& c, PairScratch& scratch) const
+{
+  if (!pair.culled)
+  {
+    scratch.active = nullptr;
+    return ElementView::Partial;
+  }
+  const Vec3 triangle[3] = { a, b, c };
+  formElementHull(triangle, pair.from->normal, scratch.targetPoints.data(),
+    static_cast<int>(scratch.targetPoints.size()), scratch.targetGroup, pair.to->normal, scratch.hull);
+  scratch.active = &scratch.elementPolygons;
+  return cullBlockers(scratch.hull, scratch.polygons, TheScene.selfHitOffset(), scratch.elementPolygons);
+}
+
 Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const Vec3& b,
-  const Vec3& c, double share, double coarse, int depth, PairScratch& scratch,
+  const Vec3& c, double share, double coarse, int depth, ElementView view, PairScratch& scratch,
   VisibilityStats& stats) const
 {
   // The four halves (midpoint subdivision), each with its own rule estimate; their mean
@@ -553,6 +569,16 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
   e.depth = depth;
   Vec3 child[4][3];
   quarters(a, b, c, child);
+  // The exact cut (elementView): a dark element is 0 without a point, as its points
+  // would all give exactly 0; the others' points cut only the element's own blockers.
+  // Measured on the Cornell box: culling again for each quarter cost more than it saved.
+  if (view == ElementView::Dark)
+  {
+    ++stats.elementsDark;
+    e.error = std::fabs(coarse);
+    scratch.active = nullptr;
+    return e;
+  }
   for (int k = 0; k < 4; ++k)
   {
     e.part[k] = ruleEstimate(pair, child[k][0], child[k][1], child[k][2], scratch, stats);
@@ -575,6 +601,7 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
       e.error = std::max(e.error, pointFactor(pair, *corner, scratch, stats));
     }
   }
+  scratch.active = nullptr;
   return e;
 }
 
@@ -621,9 +648,11 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
   }
   // Stop once what refinement can still remove is within the tolerance, or at the element
   // budget (a deep maxSubdivision on a hard pair would otherwise run for hours).
+  bool split = false;
   while (total > tolerance && total - locked > tolerance && !open.empty() &&
     open.size() + closed.size() < MaxElements && !cancelled())
   {
+    split = true;
     std::pop_heap(open.begin(), open.end(), smaller);
     const Element e = open.back();
     open.pop_back();
@@ -632,14 +661,20 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
     quarters(e.corners[0], e.corners[1], e.corners[2], child);
     for (int k = 0; k < 4; ++k)
     {
+      const ElementView view = elementView(pair, child[k][0], child[k][1], child[k][2], scratch);
       place(makeElement(pair, child[k][0], child[k][1], child[k][2], 0.25 * e.share, e.part[k],
-        e.depth + 1, scratch, stats));
+        e.depth + 1, view, scratch, stats));
     }
   }
   // Unresolved at the depth limit: the two estimates may both miss part of a feature (a
   // shadow edge, a slit of light under a box), so their difference is no longer a fair
   // measure. Four times it, the safe side (checked on the cluttered furnace). Sampled
   // pairs, stopped early by design, keep their plain difference.
+  scratch.active = nullptr;
+  if (split)
+  {
+    ++stats.pairsSubdivided;
+  }
   const bool unresolved = total > tolerance && !pair.sampled;
   if (unresolved)
   {
@@ -756,7 +791,7 @@ PairFactor Transport::pairFormFactor(
   {
     // Nothing in between: the double contour integral, exact for touching and near pairs.
     ++stats.contourPairs;
-    const ContourResult c = unoccludedAreaFactor(TheScene, pair.integrated, pair.target, &Cancelled);
+    const ContourResult c = contourFactor(pair);
     if (Options.visibility != VisibilityMode::None)
     {
       stats.seconds += secondsSince(start);
@@ -765,6 +800,7 @@ PairFactor Transport::pairFormFactor(
     return { c.areaFactor / area, c.error / area };
   }
 
+  prepareElementCulling(pair, scratch);
   // First estimate per triangle of the integrated side (the mean of the point factor
   // over it), then the adaptive refinement. Errors are in units of a triangle's mean, so
   // a tolerance kept the same for every triangle and every child bounds the pair's.
@@ -775,29 +811,21 @@ PairFactor Transport::pairFormFactor(
   mean.assign(count, 0.0);
   share.assign(count, 0.0);
   double estimate = 0;
-  for (int t = 0; t < count && !cancelled(); ++t)
-  {
-    const int id = from.firstTriangle + t;
-    const Vec3 &a = TheScene.vertex(id, 0), &b = TheScene.vertex(id, 1), &c = TheScene.vertex(id, 2);
-    mean[t] = ruleEstimate(pair, a, b, c, scratch, stats);
-    share[t] = 0.5 * length(cross(b - a, c - a)) / from.area;
-    estimate += share[t] * mean[t];
-  }
-  const double tolerance = PairTolerance * std::fabs(estimate) * 0.5 + pairFloor(pair);
-  const std::int64_t pointsBefore = stats.pointEvaluations;
   std::vector<Element>& first = scratch.first;
   first.clear();
   for (int t = 0; t < count && !cancelled(); ++t)
   {
     const int id = from.firstTriangle + t;
-    first.push_back(makeElement(pair, TheScene.vertex(id, 0), TheScene.vertex(id, 1),
-      TheScene.vertex(id, 2), share[t], mean[t], 1, scratch, stats));
+    const Vec3 &a = TheScene.vertex(id, 0), &b = TheScene.vertex(id, 1), &c = TheScene.vertex(id, 2);
+    const ElementView view = elementView(pair, a, b, c, scratch);
+    mean[t] = view == ElementView::Dark ? 0.0 : ruleEstimate(pair, a, b, c, scratch, stats);
+    share[t] = 0.5 * length(cross(b - a, c - a)) / from.area;
+    estimate += share[t] * mean[t];
+    first.push_back(makeElement(pair, a, b, c, share[t], mean[t], 1, view, scratch, stats));
   }
+  scratch.active = nullptr;
+  const double tolerance = PairTolerance * std::fabs(estimate) * 0.5 + pairFloor(pair);
   const PairFactor f = integrateAdaptively(pair, tolerance, scratch, stats);
-  if (stats.pointEvaluations - pointsBefore > static_cast<std::int64_t>(Rule.count) * 5 * count)
-  {
-    ++stats.pairsSubdivided;
-  }
   if (Options.visibility != VisibilityMode::None)
   {
     stats.seconds += secondsSince(start);
@@ -813,6 +841,55 @@ PairFactor Transport::pairFormFactor(
   // Reciprocity: F(receiver -> emitter) = A_e F(emitter -> receiver) / A_r.
   const double scale = TheScene.patches()[emitter].area / TheScene.patches()[receiver].area;
   return { f.value * scale, f.error * scale };
+}
+
+void Transport::prepareElementCulling(Pair& pair, PairScratch& scratch) const
+{
+  // Only the exact cut has blockers to cull; a pair without any is exact already.
+  pair.culled = Options.kernel == FormFactorKernel::PointToPolygon &&
+    Options.estimator == VisibilityEstimator::Exact && !pair.unblocked && !pair.sampled &&
+    Options.visibility != VisibilityMode::None;
+  if (!pair.culled)
+  {
+    return;
+  }
+  int count = 0;
+  if (const Vec3* outline = TheScene.outline(pair.target, count))
+  {
+    scratch.targetPoints.assign(outline, outline + count);
+    scratch.targetGroup = count;
+    return;
+  }
+  scratch.targetPoints.clear();
+  for (int t = pair.to->firstTriangle; t < pair.to->firstTriangle + pair.to->triangleCount; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      scratch.targetPoints.push_back(TheScene.vertex(t, c));
+    }
+  }
+  scratch.targetGroup = 3;
+}
+
+ContourResult Transport::contourFactor(const Pair& pair) const
+{
+  // The contour integral's outer quadrature need only be as fine as the pair may err: an
+  // eighth of the pair's tolerance (in A F), set from a first guess of the factor (at
+  // the integrated side's centroid) and checked against the result. Refined to rounding
+  // level it cost a third of a Cornell box solve.
+  const double area = pair.from->area;
+  auto tolerance = [&](double factor) {
+    return 0.125 * area * (0.5 * PairTolerance * std::fabs(factor) + pairFloor(pair));
+  };
+  const double guess = pointToPatch(TheScene, pair.target, pair.from->centroid, pair.from->normal);
+  ContourResult c =
+    unoccludedAreaFactor(TheScene, pair.integrated, pair.target, &Cancelled, tolerance(guess));
+  const double needed = tolerance(c.areaFactor / area);
+  if (c.error > needed)
+  {
+    c = unoccludedAreaFactor(TheScene, pair.integrated, pair.target, &Cancelled, needed);
+  }
+  return c;
 }
 
 Transport::Pair Transport::makePair(int emitter, int receiver) const

@@ -13,6 +13,8 @@
 #include "Bvh.h"
 #include "CandidateHierarchy.h"
 #include "CandidateList.h"
+#include "ContourIntegral.h"
+#include "ElementBlockers.h"
 #include "EmbreeVisibility.h"
 #include "ExactVisibility.h"
 #include "RadiosityTypes.h"
@@ -57,6 +59,13 @@ struct PairScratch
   CandidateHierarchy listTree;    ///< over `list` when it is long and rays will be cast
   std::vector<int> blockers;      ///< triangle ids
   BlockerPolygons polygons;        ///< the same, whole convex patches merged
+  /// Exact cut: the blockers of the element being integrated (ElementBlockers.h), and
+  /// the polygon list the receiver points cut (`active`; null: all of `polygons`).
+  BlockerPolygons elementPolygons;
+  const BlockerPolygons* active = nullptr;
+  ElementHull hull;
+  std::vector<Vec3> targetPoints; ///< the target's outline, or its triangles' corners
+  int targetGroup = 3;            ///< corners per convex piece of targetPoints
   std::vector<int> sorted;
   std::vector<Vec3> fromCorners, toCorners; ///< the pair's triangle corners
   ClipWorkspace clip;
@@ -140,7 +149,8 @@ private:
   double pointFactor(const Pair& pair, const Vec3& x, PairScratch& scratch,
     VisibilityStats& stats) const;
   Element makeElement(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
-    double share, double coarse, int depth, PairScratch& scratch, VisibilityStats& stats) const;
+    double share, double coarse, int depth, ElementView view, PairScratch& scratch,
+    VisibilityStats& stats) const;
   PairFactor integrateAdaptively(
     const Pair& pair, double tolerance, PairScratch& scratch, VisibilityStats& stats) const;
   double sampledFactor(const Pair& pair, const Vec3& x, PairScratch& scratch,
@@ -160,6 +170,13 @@ private:
   bool shaftBlockers(const Pair& pair, PairScratch& scratch, VisibilityStats& stats, bool exact) const;
   void dropTouchingBlockers(const Pair& pair, const Shaft& shaft, std::vector<int>& blockers) const;
   double pairFloor(const Pair& pair) const;
+  /// The unoccluded pair's contour integral, refined as far as the pair's tolerance asks.
+  ContourResult contourFactor(const Pair& pair) const;
+  /// Exact cut: the pair's blockers that may reach the hull of element abc and the
+  /// target (ElementBlockers.h), made the receiver points' `active` list.
+  ElementView elementView(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
+    PairScratch& scratch) const;
+  void prepareElementCulling(Pair& pair, PairScratch& scratch) const;
   /// Both patches of the pair on one side of triangle t's plane (or on it): t cannot
   /// cross a segment between them.
   bool bothPatchesOnOneSide(const Pair& pair, int t) const;

@@ -1,0 +1,172 @@
+#include "ElementBlockers.h"
+
+#include "Box.h"
+#include "FullyBlocked.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sr
+{
+namespace
+{
+
+// Adds `axis` (any length) when the hull lies wholly on one side of the plane through
+// `origin` normal to it: a face of the hull, or near enough to one to separate well.
+// Any direction would be a valid separating axis; only supporting ones are worth the
+// test per blocker.
+void addSupportingAxis(ElementHull& hull, Vec3 axis, const Vec3& origin, double tolerance)
+{
+  const double len = length(axis);
+  if (!(len > 0) || hull.count >= ElementHull::MaxAxes)
+  {
+    return;
+  }
+  axis = axis / len;
+  double lo = 1e300, hi = -1e300;
+  for (const std::vector<Vec3>* set : { &hull.triangle, &hull.target })
+  {
+    for (const Vec3& p : *set)
+    {
+      const double s = dot(axis, p - origin);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+  }
+  if (hi <= tolerance)
+  {
+    hull.axes[hull.count] = axis;
+    hull.top[hull.count++] = hi + dot(axis, origin);
+  }
+  else if (lo >= -tolerance)
+  {
+    hull.axes[hull.count] = -axis;
+    hull.top[hull.count++] = -lo - dot(axis, origin);
+  }
+}
+
+// Faces through an edge (a, b) of one set and a corner of the other.
+void addEdgeFaces(ElementHull& hull, const Vec3& a, const Vec3& b, const std::vector<Vec3>& other,
+  double tolerance)
+{
+  for (const Vec3& c : other)
+  {
+    addSupportingAxis(hull, cross(b - a, c - a), a, tolerance);
+  }
+}
+
+// True when the plane of the polygon has every corner of the hull on one side of it, or
+// within `margin` of it: the polygon can cross no segment of the hull (what grazes it
+// within the offset does not count, as for the pair).
+bool hullOnOneSide(const ElementHull& hull, const Vec3* polygon, int count, double margin)
+{
+  Vec3 normal;
+  for (int k = 1; k + 1 < count; ++k)
+  {
+    normal += cross(polygon[k] - polygon[0], polygon[k + 1] - polygon[0]);
+  }
+  const double len = length(normal);
+  if (!(len > 0))
+  {
+    return false;
+  }
+  normal = normal / len;
+  bool above = false, below = false;
+  for (const std::vector<Vec3>* set : { &hull.triangle, &hull.target })
+  {
+    for (const Vec3& p : *set)
+    {
+      const double h = dot(normal, p - polygon[0]);
+      above = above || h > margin;
+      below = below || h < -margin;
+    }
+  }
+  return !(above && below);
+}
+
+bool separated(const ElementHull& hull, const Vec3* polygon, int count, double margin)
+{
+  for (int k = 0; k < hull.count; ++k)
+  {
+    double low = 1e300;
+    for (int j = 0; j < count; ++j)
+    {
+      low = std::min(low, dot(hull.axes[k], polygon[j]));
+    }
+    if (low >= hull.top[k] - margin)
+    {
+      return true;
+    }
+  }
+  return hullOnOneSide(hull, polygon, count, margin);
+}
+
+} // namespace
+
+void formElementHull(const Vec3 (&triangle)[3], const Vec3& triangleNormal, const Vec3* target,
+  int targetCount, int edgeGroup, const Vec3& targetNormal, ElementHull& hull)
+{
+  hull.count = 0;
+  hull.triangle.assign(triangle, triangle + 3);
+  hull.target.assign(target, target + targetCount);
+  hull.triangleNormal = triangleNormal;
+  hull.targetNormal = targetNormal;
+  Box box;
+  for (const std::vector<Vec3>* set : { &hull.triangle, &hull.target })
+  {
+    for (const Vec3& p : *set)
+    {
+      box.expand(p);
+    }
+  }
+  // The extent box first: the cheapest and often enough.
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    Vec3 n;
+    n[axis] = 1;
+    hull.axes[hull.count] = n;
+    hull.top[hull.count++] = box.hi[axis];
+    hull.axes[hull.count] = -n;
+    hull.top[hull.count++] = -box.lo[axis];
+  }
+  // Rounding of the cross products, relative to the hull's size.
+  const double tolerance = 1e-9 * length(box.hi - box.lo);
+  for (int k = 0; k < 3; ++k)
+  {
+    addEdgeFaces(hull, triangle[k], triangle[(k + 1) % 3], hull.target, tolerance);
+  }
+  for (int first = 0; first + edgeGroup <= targetCount; first += edgeGroup)
+  {
+    for (int k = 0; k < edgeGroup; ++k)
+    {
+      addEdgeFaces(hull, target[first + k], target[first + (k + 1) % edgeGroup], hull.triangle, tolerance);
+    }
+  }
+}
+
+ElementView cullBlockers(const ElementHull& hull, const BlockerPolygons& all, double margin,
+  BlockerPolygons& kept)
+{
+  kept.corners.clear();
+  kept.starts.assign(1, 0);
+  for (int b = 0; b < all.size(); ++b)
+  {
+    const int first = all.starts[b];
+    const int count = all.starts[b + 1] - first;
+    const Vec3* polygon = &all.corners[first];
+    if (separated(hull, polygon, count, margin))
+    {
+      continue;
+    }
+    if (blocksEverySegment(polygon, count, hull.triangle, hull.triangleNormal, hull.target,
+          hull.targetNormal, margin))
+    {
+      return ElementView::Dark;
+    }
+    kept.corners.insert(kept.corners.end(), polygon, polygon + count);
+    kept.starts.push_back(static_cast<int>(kept.corners.size()));
+  }
+  return kept.size() == 0 ? ElementView::Lit : ElementView::Partial;
+}
+
+} // namespace sr
