@@ -222,6 +222,7 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkIntArray>(fd, "SolverUsed", static_cast<int>(result.solverUsed));
   addFieldValue<vtkIdTypeArray>(fd, "ContourPairs", v.contourPairs);
   addFieldValue<vtkIdTypeArray>(fd, "PointEvaluations", v.pointEvaluations);
+  addFieldValue<vtkIdTypeArray>(fd, "ElementsDark", v.elementsDark);
   addFieldValue<vtkIdTypeArray>(fd, "PairsAtDepthLimit", v.pairsAtDepthLimit);
   addFieldValue<vtkDoubleArray>(fd, "SolveSeconds", result.solveSeconds);
   addFieldValue<vtkDoubleArray>(fd, "VisibilitySeconds", v.seconds);

@@ -38,7 +38,8 @@
  *   RaysCast, ShaftsBuilt, ShaftsEmpty, ShaftsOnlyTouched (shafts whose candidates only
  *   touch them: no ray cast), ShaftsFullyBlocked (shafts closed by one convex blocker:
  *   factor 0, no ray cast, no point integrated), MeanCandidates, BackFacingPairs, ContourPairs,
- *   PointEvaluations, PairsAtDepthLimit, Iterations, Residual (unshot power / emitted
+ *   PointEvaluations, ElementsDark (quadrature elements one blocker closes: 0 without
+ *   a point), PairsAtDepthLimit, Iterations, Residual (unshot power / emitted
  *   power where the solve stopped), ErrorBound (bound on the power still missing from
  *   the answer relative to the emitted power, Residual / (1 - max reflectance): the
  *   solver's part alone, form-factor errors are in ErrorEstimate), SolveSeconds,

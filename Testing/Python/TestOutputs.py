@@ -9,7 +9,7 @@ from srtesting import ErrorCounter, finite
 
 FIELDS = ("RaysCast", "ShaftsBuilt", "ShaftsEmpty", "MeanCandidates", "Iterations",
           "Residual", "SolveSeconds", "VisibilitySeconds", "SkippedCells",
-          "BackFacingPairs")
+          "BackFacingPairs", "ElementsDark")
 
 
 def cornell(subdivisions=3, **options):
@@ -95,6 +95,8 @@ class TestOutputs(unittest.TestCase):
         # The Exact estimator cuts blockers out of the emitter: the box casts no ray.
         self.assertEqual(get("RaysCast"), 0)
         self.assertGreater(get("PointEvaluations"), 0)
+        # Floor elements in the blocks' umbra: proven dark, skipped without a point.
+        self.assertGreater(get("ElementsDark"), 0)
         self.assertGreater(get("ShaftsBuilt"), 0)
         self.assertLessEqual(get("ShaftsEmpty"), get("ShaftsBuilt"))
         self.assertGreater(get("MeanCandidates"), 0)
