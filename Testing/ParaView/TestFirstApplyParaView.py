@@ -9,6 +9,7 @@ import subprocess
 import sys
 import textwrap
 import unittest
+import time
 
 from srtesting import temporary_folder
 
@@ -61,7 +62,7 @@ def run_pvpython(folder, *args):
     render window's X connection (vtkXOpenGLRenderWindow::CreateAWindow, SIGABRT) while
     other sessions' Xvfb servers started and stopped on this shared machine, as
     ExampleScreenshot.py records: one more try when, and only when, it died by a signal
-    before any check spoke (a check that fails prints FAIL and exits 1)."""
+    before any check spoke (a check that fails prints FAIL and exits 1); up to two more."""
     path = os.path.join(folder, "script.py")
     with open(path, "w") as f:
         f.write(SCRIPT)
@@ -69,8 +70,13 @@ def run_pvpython(folder, *args):
     command = [shutil.which("pvpython"), "--force-offscreen-rendering", path, plugin, *args]
     env = dict(os.environ, PV_PLUGIN_PATH="")
     run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=240)
-    if run.returncode < 0 and "FAIL" not in run.stdout and "OK" not in run.stdout:
-        print("pvpython died by signal %d before any check; retrying once" % -run.returncode)
+    # Two tries in a row have died so, 4 s apart, while other jobs loaded the machine:
+    # up to two more, a few seconds apart.
+    for retry in range(2):
+        if not (run.returncode < 0 and "FAIL" not in run.stdout and "OK" not in run.stdout):
+            break
+        print("pvpython died by signal %d before any check; trying again" % -run.returncode)
+        time.sleep(3)
         run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=240)
     sys.stdout.write(run.stdout[-2000:])
     sys.stderr.write(run.stderr[-2000:])

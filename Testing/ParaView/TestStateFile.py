@@ -10,6 +10,7 @@ import shutil
 import subprocess
 import sys
 import unittest
+import time
 
 import statecheck
 from srtesting import SOURCE_DIR, temporary_folder
@@ -58,7 +59,7 @@ def pipeline(path):
 
 def run_plugin_script(test, folder, script, *args):
     """srtesting.run_plugin_script (pvpython on `script plugin args...`, exit 0 and OK
-    printed), with one more try when, and only when, pvpython died by a signal before
+    printed), with up to two more tries when, and only when, pvpython died by a signal before
     printing OK: it has aborted creating its render window ("bad X server connection")
     while other sessions' Xvfb servers started and stopped on this shared machine (seen
     here once in four runs), as ExampleScreenshot.py says."""
@@ -71,8 +72,13 @@ def run_plugin_script(test, folder, script, *args):
     command = [pvpython, "--force-offscreen-rendering", path, plugin, *args]
     env = dict(os.environ, PV_PLUGIN_PATH="")
     run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=240)
-    if run.returncode < 0 and "OK" not in run.stdout:
-        print("pvpython died by signal %d; retrying once" % -run.returncode, flush=True)
+    # Two tries in a row have died so, 4 s apart, while other jobs loaded the machine:
+    # up to two more, a few seconds apart.
+    for retry in range(2):
+        if not (run.returncode < 0 and "OK" not in run.stdout):
+            break
+        print("pvpython died by signal %d; trying again" % -run.returncode, flush=True)
+        time.sleep(3)
         run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=240)
     sys.stdout.write(run.stdout[-2000:])
     sys.stderr.write(run.stderr[-2000:])
