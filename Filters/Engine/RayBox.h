@@ -15,7 +15,7 @@ namespace sr
 /// ulps (Ize 2013) so that a box never hides a triangle the ray hits. Inline: it is the
 /// innermost test of every shadow ray (a fifth of a Sampled solve's time, measured).
 inline bool intersectBox(const Vec3& origin, const Vec3& invDir, const Box& box, double tMin,
-  double tMax)
+  double tMax, double* entry = nullptr)
 {
   // Widening each far distance by 1 + 2 gamma(3) makes the slab test conservative under
   // rounding (Ize 2013): a box is never missed where its contents are hit.
@@ -46,7 +46,33 @@ inline bool intersectBox(const Vec3& origin, const Vec3& invDir, const Box& box,
       return false;
     }
   }
+  if (entry)
+  {
+    *entry = tNear; // where the ray enters the box: the order in which to visit boxes
+  }
   return true;
+}
+
+/// Pushes the children of inner node `node` that the ray meets, the nearer last (popped
+/// first): a shadow ray stops at its first hit, and a blocker near the ray's start is
+/// found before the far boxes are opened. Which child is tested first never changes
+/// whether a hit is found, only how soon.
+template <typename Node>
+inline void pushChildrenHit(const Node* nodes, const Node& node, const Vec3& origin,
+  const Vec3& invDir, double tMin, double tMax, int* stack, int& top)
+{
+  double near0 = 0, near1 = 0;
+  const bool hit0 = intersectBox(origin, invDir, nodes[node.first].box, tMin, tMax, &near0);
+  const bool hit1 = intersectBox(origin, invDir, nodes[node.first + 1].box, tMin, tMax, &near1);
+  if (hit0 && hit1)
+  {
+    stack[top++] = near0 <= near1 ? node.first + 1 : node.first;
+    stack[top++] = near0 <= near1 ? node.first : node.first + 1;
+  }
+  else if (hit0 || hit1)
+  {
+    stack[top++] = hit0 ? node.first : node.first + 1;
+  }
 }
 
 } // namespace sr

@@ -51,16 +51,17 @@ bool hitsTriangle(const Scene& scene, const PreparedRay& r, int triangle)
 bool hitsSubtree(const Scene& scene, const Bvh& bvh, const PreparedRay& r, int start)
 {
   const std::vector<BvhNode>& nodes = bvh.nodes();
+  const ShadowSegment& s = r.segment;
+  if (!intersectBox(s.origin, r.invDir, nodes[start].box, s.tMin, s.tMax))
+  {
+    return false;
+  }
   int stack[128];
   int top = 0;
   stack[top++] = start;
   while (top > 0)
   {
-    const BvhNode& node = nodes[stack[--top]];
-    if (!intersectBox(r.segment.origin, r.invDir, node.box, r.segment.tMin, r.segment.tMax))
-    {
-      continue;
-    }
+    const BvhNode& node = nodes[stack[--top]]; // its box is met (tested before the push)
     if (node.isLeaf())
     {
       for (int k = node.first; k < node.first + node.count; ++k)
@@ -73,8 +74,7 @@ bool hitsSubtree(const Scene& scene, const Bvh& bvh, const PreparedRay& r, int s
     }
     else
     {
-      stack[top++] = node.first + 1;
-      stack[top++] = node.first;
+      pushChildrenHit(nodes.data(), node, s.origin, r.invDir, s.tMin, s.tMax, stack, top);
     }
   }
   return false;
@@ -206,20 +206,19 @@ bool occludedByCandidateHierarchy(const Scene& scene, const Bvh& bvh, const Cand
     }
   }
   const std::vector<BvhNode>& nodes = hierarchy.nodes;
+  if (!intersectBox(s.origin, r.invDir, nodes[hierarchy.root].box, s.tMin, s.tMax))
+  {
+    return false;
+  }
   int stack[128];
   int top = 0;
   stack[top++] = hierarchy.root;
   while (top > 0)
   {
-    const BvhNode& node = nodes[stack[--top]];
-    if (!intersectBox(s.origin, r.invDir, node.box, s.tMin, s.tMax))
-    {
-      continue;
-    }
+    const BvhNode& node = nodes[stack[--top]]; // its box is met (tested before the push)
     if (!node.isLeaf())
     {
-      stack[top++] = node.first + 1;
-      stack[top++] = node.first;
+      pushChildrenHit(nodes.data(), node, s.origin, r.invDir, s.tMin, s.tMax, stack, top);
       continue;
     }
     for (int k = node.first; k < node.first + node.count; ++k)
