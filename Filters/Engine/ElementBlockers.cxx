@@ -2,6 +2,7 @@
 
 #include "Box.h"
 #include "FullyBlocked.h"
+#include "Scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,11 +61,7 @@ void addEdgeFaces(ElementHull& hull, const Vec3& a, const Vec3& b, const std::ve
 // within the offset does not count, as for the pair).
 bool hullOnOneSide(const ElementHull& hull, const Vec3* polygon, int count, double margin)
 {
-  Vec3 normal;
-  for (int k = 1; k + 1 < count; ++k)
-  {
-    normal += cross(polygon[k] - polygon[0], polygon[k + 1] - polygon[0]);
-  }
+  Vec3 normal = areaVector(polygon, count);
   const double len = length(normal);
   if (!(len > 0))
   {
@@ -103,14 +100,33 @@ bool separated(const ElementHull& hull, const Vec3* polygon, int count, double m
 
 } // namespace
 
-void formElementHull(const Vec3 (&triangle)[3], const Vec3& triangleNormal, const Vec3* target,
-  int targetCount, int edgeGroup, const Vec3& targetNormal, ElementHull& hull)
+void setElementTarget(const Scene& scene, int patch, ElementHull& hull)
+{
+  const Patch& p = scene.patches()[patch];
+  hull.targetNormal = p.normal;
+  int count = 0;
+  if (const Vec3* outline = scene.outline(patch, count))
+  {
+    hull.target.assign(outline, outline + count);
+    hull.targetGroup = count;
+    return;
+  }
+  hull.target.clear();
+  for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      hull.target.push_back(scene.vertex(t, c));
+    }
+  }
+  hull.targetGroup = 3;
+}
+
+void formElementHull(const Vec3 (&triangle)[3], const Vec3& triangleNormal, ElementHull& hull)
 {
   hull.count = 0;
   hull.triangle.assign(triangle, triangle + 3);
-  hull.target.assign(target, target + targetCount);
   hull.triangleNormal = triangleNormal;
-  hull.targetNormal = targetNormal;
   Box box;
   for (const std::vector<Vec3>* set : { &hull.triangle, &hull.target })
   {
@@ -135,11 +151,13 @@ void formElementHull(const Vec3 (&triangle)[3], const Vec3& triangleNormal, cons
   {
     addEdgeFaces(hull, triangle[k], triangle[(k + 1) % 3], hull.target, tolerance);
   }
-  for (int first = 0; first + edgeGroup <= targetCount; first += edgeGroup)
+  const std::vector<Vec3>& target = hull.target;
+  const int group = hull.targetGroup;
+  for (std::size_t first = 0; first + group <= target.size(); first += group)
   {
-    for (int k = 0; k < edgeGroup; ++k)
+    for (int k = 0; k < group; ++k)
     {
-      addEdgeFaces(hull, target[first + k], target[first + (k + 1) % edgeGroup], hull.triangle, tolerance);
+      addEdgeFaces(hull, target[first + k], target[first + (k + 1) % group], hull.triangle, tolerance);
     }
   }
 }

@@ -21,6 +21,8 @@
 namespace sr
 {
 
+class Scene;
+
 /// Separating planes of one element's hull: conv(triangle, target polygon).
 struct ElementHull
 {
@@ -29,14 +31,17 @@ struct ElementHull
   double top[MaxAxes]; ///< ...up to here: max over the hull's corners of dot(axis, p)
   int count = 0;
   std::vector<Vec3> triangle, target; ///< the hull's corners, for blocksEverySegment
+  int targetGroup = 3; ///< target corners per convex piece: its outline whole, or triangles
   Vec3 triangleNormal, targetNormal;
 };
 
-/// Builds the hull of `triangle` (3 corners, normal `triangleNormal`) and the target's
-/// points (`target`, `targetCount` of them, grouped in `edgeGroup`s of consecutive
-/// corners: a convex outline as one group, a triangle soup in groups of 3).
-void formElementHull(const Vec3 (&triangle)[3], const Vec3& triangleNormal, const Vec3* target,
-  int targetCount, int edgeGroup, const Vec3& targetNormal, ElementHull& hull);
+/// Sets the hull's target, once per pair: patch `patch` of `scene`, as its convex outline
+/// where it has one, else as its triangles.
+void setElementTarget(const Scene& scene, int patch, ElementHull& hull);
+
+/// Builds the separating planes of the hull of `triangle` (3 corners, normal
+/// `triangleNormal`) and the target set by setElementTarget.
+void formElementHull(const Vec3 (&triangle)[3], const Vec3& triangleNormal, ElementHull& hull);
 
 enum class ElementView
 {

@@ -35,12 +35,7 @@ bool makeCone(const Vec3* blocker, int count, double offset, Cone& cone)
   // not from the first three corners: the slab's clip can leave those nearly collinear,
   // and their normal then pointed anywhere (a wall through a receiver's corner hid the
   // whole emitter from it).
-  Vec3 area;
-  for (int k = 1; k + 1 < count; ++k)
-  {
-    area += cross(blocker[k] - blocker[0], blocker[k + 1] - blocker[0]);
-  }
-  const Vec3 normal = normalize(area);
+  const Vec3 normal = normalize(areaVector(blocker, count));
   if (!(std::fabs(dot(normal, blocker[0])) > offset))
   {
     return false;

@@ -30,11 +30,7 @@ bool blocksEverySegment(const Vec3* blocker, int count, const std::vector<Vec3>&
   {
     return false;
   }
-  Vec3 normal;
-  for (int k = 1; k + 1 < count; ++k)
-  {
-    normal += cross(blocker[k] - blocker[0], blocker[k + 1] - blocker[0]);
-  }
+  Vec3 normal = areaVector(blocker, count);
   const double len = length(normal);
   if (!(len > 0))
   {

@@ -47,15 +47,12 @@ bool hitsTriangle(const Scene& scene, const PreparedRay& r, int triangle)
     scene.vertex(triangle, 2), r.segment.tMin, r.segment.tMax, t);
 }
 
-// Ordinary any-hit traversal of the subtree under `start`.
+// Ordinary any-hit traversal of the subtree under `start`, whose box the caller has
+// found the ray to meet (a closed candidate's box is its node's).
 bool hitsSubtree(const Scene& scene, const Bvh& bvh, const PreparedRay& r, int start)
 {
   const std::vector<BvhNode>& nodes = bvh.nodes();
   const ShadowSegment& s = r.segment;
-  if (!intersectBox(s.origin, r.invDir, nodes[start].box, s.tMin, s.tMax))
-  {
-    return false;
-  }
   int stack[128];
   int top = 0;
   stack[top++] = start;
@@ -138,7 +135,9 @@ bool occludedByHierarchy(const Scene& scene, const Bvh& bvh, const ShadowSegment
   {
     return false;
   }
-  return hitsSubtree(scene, bvh, PreparedRay(s), Bvh::root);
+  const PreparedRay r(s);
+  return intersectBox(s.origin, r.invDir, bvh.nodes()[Bvh::root].box, s.tMin, s.tMax) &&
+    hitsSubtree(scene, bvh, r, Bvh::root);
 }
 
 bool occludedByCandidates(

@@ -546,8 +546,7 @@ ElementView Transport::elementView(const Pair& pair, const Vec3& a, const Vec3& 
     return ElementView::Partial;
   }
   const Vec3 triangle[3] = { a, b, c };
-  formElementHull(triangle, pair.from->normal, scratch.targetPoints.data(),
-    static_cast<int>(scratch.targetPoints.size()), scratch.targetGroup, pair.to->normal, scratch.hull);
+  formElementHull(triangle, pair.from->normal, scratch.hull);
   scratch.active = &scratch.elementPolygons;
   return cullBlockers(scratch.hull, scratch.polygons, TheScene.selfHitOffset(), scratch.elementPolygons);
 }
@@ -576,7 +575,6 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
   {
     ++stats.elementsDark;
     e.error = std::fabs(coarse);
-    scratch.active = nullptr;
     return e;
   }
   for (int k = 0; k < 4; ++k)
@@ -601,7 +599,6 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
       e.error = std::max(e.error, pointFactor(pair, *corner, scratch, stats));
     }
   }
-  scratch.active = nullptr;
   return e;
 }
 
@@ -670,7 +667,6 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
   // shadow edge, a slit of light under a box), so their difference is no longer a fair
   // measure. Four times it, the safe side (checked on the cluttered furnace). Sampled
   // pairs, stopped early by design, keep their plain difference.
-  scratch.active = nullptr;
   if (split)
   {
     ++stats.pairsSubdivided;
@@ -806,10 +802,6 @@ PairFactor Transport::pairFormFactor(
   // a tolerance kept the same for every triangle and every child bounds the pair's.
   const Patch& from = *pair.from;
   const int count = from.triangleCount;
-  std::vector<double>& mean = scratch.mean;
-  std::vector<double>& share = scratch.share;
-  mean.assign(count, 0.0);
-  share.assign(count, 0.0);
   double estimate = 0;
   std::vector<Element>& first = scratch.first;
   first.clear();
@@ -818,12 +810,11 @@ PairFactor Transport::pairFormFactor(
     const int id = from.firstTriangle + t;
     const Vec3 &a = TheScene.vertex(id, 0), &b = TheScene.vertex(id, 1), &c = TheScene.vertex(id, 2);
     const ElementView view = elementView(pair, a, b, c, scratch);
-    mean[t] = view == ElementView::Dark ? 0.0 : ruleEstimate(pair, a, b, c, scratch, stats);
-    share[t] = 0.5 * length(cross(b - a, c - a)) / from.area;
-    estimate += share[t] * mean[t];
-    first.push_back(makeElement(pair, a, b, c, share[t], mean[t], 1, view, scratch, stats));
+    const double mean = view == ElementView::Dark ? 0.0 : ruleEstimate(pair, a, b, c, scratch, stats);
+    const double share = 0.5 * length(cross(b - a, c - a)) / from.area;
+    estimate += share * mean;
+    first.push_back(makeElement(pair, a, b, c, share, mean, 1, view, scratch, stats));
   }
-  scratch.active = nullptr;
   const double tolerance = PairTolerance * std::fabs(estimate) * 0.5 + pairFloor(pair);
   const PairFactor f = integrateAdaptively(pair, tolerance, scratch, stats);
   if (Options.visibility != VisibilityMode::None)
@@ -849,26 +840,10 @@ void Transport::prepareElementCulling(Pair& pair, PairScratch& scratch) const
   pair.culled = Options.kernel == FormFactorKernel::PointToPolygon &&
     Options.estimator == VisibilityEstimator::Exact && !pair.unblocked && !pair.sampled &&
     Options.visibility != VisibilityMode::None;
-  if (!pair.culled)
+  if (pair.culled)
   {
-    return;
+    setElementTarget(TheScene, pair.target, scratch.hull);
   }
-  int count = 0;
-  if (const Vec3* outline = TheScene.outline(pair.target, count))
-  {
-    scratch.targetPoints.assign(outline, outline + count);
-    scratch.targetGroup = count;
-    return;
-  }
-  scratch.targetPoints.clear();
-  for (int t = pair.to->firstTriangle; t < pair.to->firstTriangle + pair.to->triangleCount; ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      scratch.targetPoints.push_back(TheScene.vertex(t, c));
-    }
-  }
-  scratch.targetGroup = 3;
 }
 
 ContourResult Transport::contourFactor(const Pair& pair) const

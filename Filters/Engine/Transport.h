@@ -60,16 +60,14 @@ struct PairScratch
   std::vector<int> blockers;      ///< triangle ids
   BlockerPolygons polygons;        ///< the same, whole convex patches merged
   /// Exact cut: the blockers of the element being integrated (ElementBlockers.h), and
-  /// the polygon list the receiver points cut (`active`; null: all of `polygons`).
+  /// the polygon list its receiver points cut (`active`, set by elementView before the
+  /// element's points; null: all of `polygons`).
   BlockerPolygons elementPolygons;
   const BlockerPolygons* active = nullptr;
-  ElementHull hull;
-  std::vector<Vec3> targetPoints; ///< the target's outline, or its triangles' corners
-  int targetGroup = 3;            ///< corners per convex piece of targetPoints
+  ElementHull hull; ///< its target the pair's, set once per pair
   std::vector<int> sorted;
   std::vector<Vec3> fromCorners, toCorners; ///< the pair's triangle corners
   ClipWorkspace clip;
-  std::vector<double> mean, share; ///< per triangle of the integrated side
   /// The adaptive integration's elements: the first level, then those that may still be
   /// split (a max-heap) and those at the depth limit.
   std::vector<QuadratureElement> first, elements, closed;

@@ -46,6 +46,19 @@ inline Vec3 normalize(const Vec3& a)
 // -ffast-math, and box growing (BVH builds, candidate hierarchies) spent a sixth of a
 // large scene's time in them. Scene coordinates are checked finite, so the NaN rules of
 // fmin do not matter here.
+// A planar polygon's area vector (twice its area along its normal, by the corners'
+// winding), summed over the whole fan from its first corner: unlike the cross product
+// of two edges, it stays right where some corners are nearly collinear (a clip's output).
+inline Vec3 areaVector(const Vec3* polygon, int count)
+{
+  Vec3 sum;
+  for (int k = 1; k + 1 < count; ++k)
+  {
+    sum += cross(polygon[k] - polygon[0], polygon[k + 1] - polygon[0]);
+  }
+  return sum;
+}
+
 inline Vec3 vmin(const Vec3& a, const Vec3& b)
 {
   return { b.x < a.x ? b.x : a.x, b.y < a.y ? b.y : a.y, b.z < a.z ? b.z : a.z };

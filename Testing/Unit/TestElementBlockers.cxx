@@ -70,28 +70,11 @@ void checkScene(const sr::Scene& scene, int elements, unsigned seed, Tally& tall
     {
       continue;
     }
-    std::vector<sr::Vec3> target;
-    int count = 0, group = 3;
-    if (const sr::Vec3* outline = scene.outline(e, count))
-    {
-      target.assign(outline, outline + count);
-      group = count;
-    }
-    else
-    {
-      for (int t = pe.firstTriangle; t < pe.firstTriangle + pe.triangleCount; ++t)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          target.push_back(scene.vertex(t, c));
-        }
-      }
-    }
     const sr::BlockerPolygons all = srtest::everyTriangleBut(scene, e, r);
     sr::Vec3 element[3];
     randomElement(scene, pr, rng, element);
-    sr::formElementHull(element, pr.normal, target.data(), static_cast<int>(target.size()), group,
-      pe.normal, hull);
+    sr::setElementTarget(scene, e, hull);
+    sr::formElementHull(element, pr.normal, hull);
     const sr::ElementView view = sr::cullBlockers(hull, all, offset, kept);
     tally.dark += view == sr::ElementView::Dark;
     tally.lit += view == sr::ElementView::Lit;
