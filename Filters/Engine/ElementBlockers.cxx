@@ -81,7 +81,9 @@ bool hullOnOneSide(const ElementHull& hull, const Vec3* polygon, int count, doub
   return !(above && below);
 }
 
-bool separated(const ElementHull& hull, const Vec3* polygon, int count, double margin)
+} // namespace
+
+bool outsideHull(const ElementHull& hull, const Vec3* polygon, int count, double margin)
 {
   for (int k = 0; k < hull.count; ++k)
   {
@@ -98,35 +100,36 @@ bool separated(const ElementHull& hull, const Vec3* polygon, int count, double m
   return hullOnOneSide(hull, polygon, count, margin);
 }
 
-} // namespace
-
-void setElementTarget(const Scene& scene, int patch, ElementHull& hull)
+namespace
 {
-  const Patch& p = scene.patches()[patch];
-  hull.targetNormal = p.normal;
+
+// Corners of patch `patch`: its convex outline (one piece) where it has one, else its
+// triangles (pieces of 3).
+void patchCorners(const Scene& scene, int patch, std::vector<Vec3>& out, int& group)
+{
   int count = 0;
   if (const Vec3* outline = scene.outline(patch, count))
   {
-    hull.target.assign(outline, outline + count);
-    hull.targetGroup = count;
+    out.assign(outline, outline + count);
+    group = count;
     return;
   }
-  hull.target.clear();
+  const Patch& p = scene.patches()[patch];
+  out.clear();
   for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
   {
     for (int c = 0; c < 3; ++c)
     {
-      hull.target.push_back(scene.vertex(t, c));
+      out.push_back(scene.vertex(t, c));
     }
   }
-  hull.targetGroup = 3;
+  group = 3;
 }
 
-void formElementHull(const Vec3 (&triangle)[3], const Vec3& triangleNormal, ElementHull& hull)
+// The separating planes of conv(hull.triangle, hull.target), both already set.
+void formHullAxes(ElementHull& hull)
 {
   hull.count = 0;
-  hull.triangle.assign(triangle, triangle + 3);
-  hull.triangleNormal = triangleNormal;
   Box box;
   for (const std::vector<Vec3>* set : { &hull.triangle, &hull.target })
   {
@@ -147,19 +150,41 @@ void formElementHull(const Vec3 (&triangle)[3], const Vec3& triangleNormal, Elem
   }
   // Rounding of the cross products, relative to the hull's size.
   const double tolerance = 1e-9 * length(box.hi - box.lo);
-  for (int k = 0; k < 3; ++k)
-  {
-    addEdgeFaces(hull, triangle[k], triangle[(k + 1) % 3], hull.target, tolerance);
-  }
-  const std::vector<Vec3>& target = hull.target;
-  const int group = hull.targetGroup;
-  for (std::size_t first = 0; first + group <= target.size(); first += group)
-  {
-    for (int k = 0; k < group; ++k)
+  // Faces through an edge of one side's pieces and a corner of the other's.
+  auto edgesAgainst = [&](const std::vector<Vec3>& side, int group, const std::vector<Vec3>& other) {
+    for (std::size_t first = 0; first + group <= side.size(); first += group)
     {
-      addEdgeFaces(hull, target[first + k], target[first + (k + 1) % group], hull.triangle, tolerance);
+      for (int k = 0; k < group; ++k)
+      {
+        addEdgeFaces(hull, side[first + k], side[first + (k + 1) % group], other, tolerance);
+      }
     }
-  }
+  };
+  edgesAgainst(hull.triangle, hull.triangleGroup, hull.target);
+  edgesAgainst(hull.target, hull.targetGroup, hull.triangle);
+}
+
+} // namespace
+
+void setElementTarget(const Scene& scene, int patch, ElementHull& hull)
+{
+  hull.targetNormal = scene.patches()[patch].normal;
+  patchCorners(scene, patch, hull.target, hull.targetGroup);
+}
+
+void formElementHull(const Vec3 (&triangle)[3], const Vec3& triangleNormal, ElementHull& hull)
+{
+  hull.triangle.assign(triangle, triangle + 3);
+  hull.triangleGroup = 3;
+  hull.triangleNormal = triangleNormal;
+  formHullAxes(hull);
+}
+
+void formPairHull(const Scene& scene, int patch, ElementHull& hull)
+{
+  hull.triangleNormal = scene.patches()[patch].normal;
+  patchCorners(scene, patch, hull.triangle, hull.triangleGroup);
+  formHullAxes(hull);
 }
 
 ElementView cullBlockers(const ElementHull& hull, const BlockerPolygons& all, double margin,
@@ -172,7 +197,7 @@ ElementView cullBlockers(const ElementHull& hull, const BlockerPolygons& all, do
     const int first = all.starts[b];
     const int count = all.starts[b + 1] - first;
     const Vec3* polygon = &all.corners[first];
-    if (separated(hull, polygon, count, margin))
+    if (outsideHull(hull, polygon, count, margin))
     {
       continue;
     }

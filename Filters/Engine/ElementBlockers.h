@@ -31,6 +31,7 @@ struct ElementHull
   double top[MaxAxes]; ///< ...up to here: max over the hull's corners of dot(axis, p)
   int count = 0;
   std::vector<Vec3> triangle, target; ///< the hull's corners, for blocksEverySegment
+  int triangleGroup = 3; ///< integrated-side corners per convex piece (a whole patch: see formPairHull)
   int targetGroup = 3; ///< target corners per convex piece: its outline whole, or triangles
   Vec3 triangleNormal, targetNormal;
 };
@@ -42,6 +43,14 @@ void setElementTarget(const Scene& scene, int patch, ElementHull& hull);
 /// Builds the separating planes of the hull of `triangle` (3 corners, normal
 /// `triangleNormal`) and the target set by setElementTarget.
 void formElementHull(const Vec3 (&triangle)[3], const Vec3& triangleNormal, ElementHull& hull);
+
+/// The same for a whole pair: the hull of patch `patch` (its outline, or its triangles)
+/// and the target. Every segment between the two patches lies in it.
+void formPairHull(const Scene& scene, int patch, ElementHull& hull);
+
+/// True when a plane separates the convex polygon from the hull, within `margin`: no
+/// segment of the hull can cross it.
+bool outsideHull(const ElementHull& hull, const Vec3* polygon, int count, double margin);
 
 enum class ElementView
 {

@@ -202,7 +202,12 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
   {
     return; // rays from the root or against everything: no shaft to build
   }
-  const bool touchingOnly = shaftBlockers(pair, scratch, stats, exact);
+  bool touchingOnly = shaftBlockers(pair, scratch, stats, exact);
+  if (exact && !touchingOnly && !scratch.blockers.empty())
+  {
+    touchingOnly = dropBlockersOutsidePairHull(pair, scratch);
+    stats.shaftsOnlyTouched += touchingOnly ? 1 : 0;
+  }
   // Which side to integrate follows from the shaft's blockers in every mode (the naive
   // reference's too), so that the modes integrate the same points.
   if (exact && softerShadowsOnTarget(pair, scratch.blockers))
@@ -331,6 +336,31 @@ bool Transport::shaftBlockers(
     return true;
   }
   return false;
+}
+
+bool Transport::dropBlockersOutsidePairHull(const Pair& pair, PairScratch& scratch) const
+{
+  // The shaft is a hull of the two patches' boxes; the segments between the patches fill
+  // the tighter hull of the patches themselves. A triangle that a plane keeps from that
+  // hull cannot block, in any mode: a non-planar wall's neighbours (the Cornell box's
+  // twisted red wall, whose every triangle bends by a few hundredths of a millimetre)
+  // touch it only along shared edges. Left in, they made a fifth of the Cornell box's
+  // pairs integrate adaptively instead of exactly by the contour integral, and, touching
+  // the target, made its shadows look the sharper when the integrated side was chosen.
+  setElementTarget(TheScene, pair.target, scratch.hull);
+  formPairHull(TheScene, pair.integrated, scratch.hull);
+  const double margin = TheScene.selfHitOffset();
+  std::size_t kept = 0;
+  for (const int t : scratch.blockers)
+  {
+    const Vec3 corners[3] = { TheScene.vertex(t, 0), TheScene.vertex(t, 1), TheScene.vertex(t, 2) };
+    if (!outsideHull(scratch.hull, corners, 3, margin))
+    {
+      scratch.blockers[kept++] = t;
+    }
+  }
+  scratch.blockers.resize(kept);
+  return kept == 0;
 }
 
 bool Transport::bothPatchesOnOneSide(const Pair& pair, int t) const

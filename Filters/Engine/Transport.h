@@ -178,6 +178,9 @@ private:
   /// Both patches of the pair on one side of triangle t's plane (or on it): t cannot
   /// cross a segment between them.
   bool bothPatchesOnOneSide(const Pair& pair, int t) const;
+  /// Drops the blockers that a plane keeps from the hull of the pair's two patches; true
+  /// when none is left.
+  bool dropBlockersOutsidePairHull(const Pair& pair, PairScratch& scratch) const;
   /// One of the gathered blocker polygons crosses every segment of the pair (FullyBlocked.h).
   bool closedByOneBlocker(const Pair& pair, PairScratch& scratch) const;
   bool softerShadowsOnTarget(const Pair& pair, const std::vector<int>& blockers) const;

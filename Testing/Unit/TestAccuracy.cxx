@@ -91,6 +91,44 @@ TEST(Accuracy, OccludedFactorMatchesAnIndependentIntegration)
   }
 }
 
+TEST(Accuracy, ATwistedWallAlongAnEdgeDoesNotChooseTheSharpSide)
+{
+  // The Cornell box in miniature: a panel just below the "ceiling" (the light, 1 mm
+  // under it) and a wall along one edge of the "floor" whose quad is twisted (the red
+  // wall), both turned about the vertical so that no extent box can drop the wall. The
+  // wall leans outwards and blocks nothing, but one of its triangles bends across the
+  // floor's far corner: kept as a blocker touching the floor, it made the floor's
+  // shadows look the sharper, the ceiling was integrated under the panel's edge, and
+  // the Cornell box's ceiling patches by the light missed their target (5e-3 against
+  // 1e-3). The pair's hull drops it; the floor is integrated, where the panel's shadow
+  // is soft. Reference: the independent integration, in the unturned frame.
+  const Rect panel{ 0.3, 0.8, 0.2, 0.7 };
+  const double height = 0.999;
+  const double ref = occludedParallelReference(panel, height, 1000);
+  for (const double twist : { 0.0002, 0.002 })
+  {
+    const double angle = 0.5, c = std::cos(angle), s = std::sin(angle);
+    auto turn = [&](double x, double y, double z) { return Vec3(c * x - s * y, s * x + c * y, z); };
+    sr::SceneInput in;
+    const double e[1] = { 1 }, r[1] = { 0.5 };
+    sr::appendGrid(in, turn(0, 0, 0), turn(1, 0, 0), turn(1, 1, 0), turn(0, 1, 0), 1, 1, e, r);
+    sr::appendGrid(in, turn(0, 0, 1), turn(0, 1, 1), turn(1, 1, 1), turn(1, 0, 1), 1, 1, e, r);
+    sr::appendGrid(in, turn(panel.x0, panel.y0, height), turn(panel.x0, panel.y1, height),
+      turn(panel.x1, panel.y1, height), turn(panel.x1, panel.y0, height), 1, 1, e, r);
+    // The wall's lowest strip (a tenth of the height, as a meshed wall's bottom row), facing
+    // -x (into the room), leaning out by 0.001 and twisted by `twist`.
+    sr::appendGrid(in, turn(1, 0, 0), turn(1.001, 0, 0.1), turn(1.001 + twist, 1, 0.1),
+      turn(1, 1, 0), 1, 1, e, r);
+    const sr::Scene scene = srtest::buildScene(in);
+    const sr::PairFactor f = factor(scene, sr::RadiosityOptions{}, 1, 0);
+    const double error = std::fabs(f.value - ref);
+    std::cout << "  twist " << twist << ": " << f.value << " vs " << ref << " (error "
+              << error / ref << " relative, estimated " << f.error / ref << ")\n";
+    EXPECT_LT(error, 1e-3 * ref) << "twist " << twist;
+    EXPECT_GE(f.error + 1e-6 * ref, error) << "the estimate must cover the error";
+  }
+}
+
 TEST(Accuracy, SampledEstimatorConvergesToTheTrueFactor)
 {
   // The consistent estimator: each visible cell weighted by its own exact factor. More

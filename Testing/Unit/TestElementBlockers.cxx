@@ -138,3 +138,64 @@ TEST(ElementBlockers, CulledBlockersHideWhatEveryTriangleHides)
     EXPECT_LT(t.kept * 10, t.all) << name;
   }
 }
+
+TEST(ElementBlockers, ThePairHullDropsOnlyWhatHidesNothing)
+{
+  // The pair-level cut (Transport drops a pair's blockers outside the hull of its two
+  // whole patches before anything else): what it drops must hide nothing from any point
+  // of the integrated patch. The Cornell box's twisted red wall is where it matters.
+  for (const auto& [name, scene] :
+    { std::pair<const char*, sr::Scene>{ "Cornell box", srtest::buildScene(sr::cornellBox(8)) },
+      { "cluttered room", srtest::buildScene(sr::clutteredRoom(40, 2, 7)) } })
+  {
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> pick(0, static_cast<int>(scene.patches().size()) - 1);
+    const double offset = scene.selfHitOffset();
+    sr::ClipWorkspace work;
+    sr::ElementHull hull;
+    long long dropped = 0, all = 0;
+    int points = 0;
+    for (int done = 0; done < 600;)
+    {
+      const int e = pick(rng), r = pick(rng);
+      const sr::Patch &pe = scene.patches()[e], &pr = scene.patches()[r];
+      if (e == r || !(dot(pe.normal, pr.centroid - pe.centroid) > 0) ||
+        !(dot(pr.normal, pe.centroid - pr.centroid) > 0))
+      {
+        continue;
+      }
+      const sr::BlockerPolygons every = srtest::everyTriangleBut(scene, e, r);
+      sr::setElementTarget(scene, e, hull);
+      sr::formPairHull(scene, r, hull);
+      sr::BlockerPolygons kept;
+      for (int b = 0; b < every.size(); ++b)
+      {
+        const int first = every.starts[b], count = every.starts[b + 1] - first;
+        if (sr::outsideHull(hull, &every.corners[first], count, offset))
+        {
+          ++dropped;
+          continue;
+        }
+        kept.corners.insert(kept.corners.end(), &every.corners[first], &every.corners[first] + count);
+        kept.starts.push_back(static_cast<int>(kept.corners.size()));
+      }
+      all += every.size();
+      for (int k = 0; k < 6; ++k)
+      {
+        sr::Vec3 element[3];
+        randomElement(scene, pr, rng, element);
+        const sr::Vec3 x = k < 3 ? element[k] : randomPointOf(element, rng);
+        const double unoccluded = sr::pointToPatch(scene, e, x, pr.normal);
+        const double reference = sr::visiblePointToPatch(scene, e, x, pr.normal, every, offset, work);
+        const double culled = sr::visiblePointToPatch(scene, e, x, pr.normal, kept, offset, work);
+        EXPECT_LE(std::fabs(culled - reference), 1e-9 * unoccluded + 1e-15)
+          << name << ": patch " << r << " to " << e;
+        ++points;
+      }
+      ++done;
+    }
+    std::cout << "  " << name << ": the pair hulls dropped " << dropped << " of " << all
+              << " triangles; " << points << " points checked\n";
+    EXPECT_GT(dropped * 2, all) << name; // the cut does cut
+  }
+}
