@@ -168,11 +168,13 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
     const Vec3 v = cross(a[i], a[(i + 1) % count]);
     view[i] = dot(v, inside) < 0 ? -v : v; // inside: dot >= 0
   }
+  // Declared once, outside the loop: Vec3 zero-initialises, per blocker it cost.
+  Vec3 p[Scene::MaxOutlineCorners];
+  Cone cone;
   for (int b = 0; b < blockers.size(); ++b)
   {
     const int first = blockers.starts[b];
     const int corners = blockers.starts[b + 1] - first;
-    Vec3 p[Scene::MaxOutlineCorners];
     for (int j = 0; j < corners; ++j)
     {
       p[j] = blockers.corners[first + j] - x;
@@ -189,7 +191,6 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
     Vec3* clipped = w.clipped;
     const int kept =
       away ? 0 : blockerInSlab(p, corners, emitterNormal, height, offset, w.low, clipped);
-    Cone cone;
     if (kept < 3 || !makeCone(clipped, kept, offset, cone))
     {
       continue;

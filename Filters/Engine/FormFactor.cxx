@@ -34,11 +34,26 @@ double pointToConvexPolygon(const Vec3& n, const Vec3* in, int count, const Vec3
   {
     return 0; // behind the emitter: one-sided emitters send nothing backwards
   }
-  // Clip (relative to p, the origin) to the point's hemisphere, dot(n, x) >= 0.
-  // Room for the clip's one extra corner and its rounding; small polygons (the common
-  // case) on the stack, whose zero-initialisation is then cheap.
+  // Clip (relative to p, the origin) to the point's hemisphere, dot(n, x) >= 0. Wholly
+  // in front (the common case), the clip would copy the corners unchanged: summed as
+  // they are, without the copy and the zero-initialised stack array it goes to.
   constexpr int MaxCorners = 64;
   count = std::min(count, MaxCorners);
+  bool inFront = true;
+  for (int i = 0; i < count && inFront; ++i)
+  {
+    inFront = dot(n, in[i]) >= 0;
+  }
+  if (inFront)
+  {
+    double sum = 0;
+    for (int i = 0; i < count; ++i)
+    {
+      sum += edgeTerm(in[i], in[i + 1 == count ? 0 : i + 1], n);
+    }
+    return std::fabs(sum) / (2 * Pi);
+  }
+  // Room for the clip's one extra corner and its rounding; small polygons on the stack.
   Vec3 small[16];
   thread_local std::vector<Vec3> large(MaxCorners + 2);
   Vec3* poly = count + 2 <= 16 ? small : large.data();

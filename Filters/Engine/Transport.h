@@ -188,6 +188,8 @@ private:
   static constexpr int MaxExactBlockers = 48; ///< blocker polygons
   /// Candidates past which rays-only pairs skip the touching-is-not-blocking proof.
   static constexpr std::size_t MaxTouchingProof = 32;
+  /// Longest blocker list (triangles) cut by the pair's hull (dropBlockersOutsidePairHull).
+  static constexpr std::size_t MaxPairHullCull = 2 * MaxExactBlockers;
 
   const Scene& TheScene;
   RadiosityOptions Options;
