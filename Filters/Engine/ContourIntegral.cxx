@@ -54,6 +54,12 @@ constexpr double GaussW[8] = { 0.0506142681451881, 0.1111905172266872, 0.1568533
   0.1813418916891810, 0.1813418916891810, 0.1568533229389436, 0.1111905172266872,
   0.0506142681451881 };
 
+// 4-point Gauss-Legendre on [0, 1]: the coarse partner of the 8-point rule.
+constexpr double Gauss4X[4] = { 0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
+  0.9305681557970262 };
+constexpr double Gauss4W[4] = { 0.1739274225687268, 0.3260725774312731, 0.3260725774312731,
+  0.1739274225687268 };
+
 struct EdgePair
 {
   Vec3 a, u; ///< edge 1: a + s u, s in [0, 1]
@@ -79,6 +85,31 @@ struct EdgePair
       sum += GaussW[k] * inner(s0 + (s1 - s0) * GaussX[k]);
     }
     return sum * (s1 - s0);
+  }
+  double gauss4(double s0, double s1) const
+  {
+    double sum = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      sum += Gauss4W[k] * inner(s0 + (s1 - s0) * Gauss4X[k]);
+    }
+    return sum * (s1 - s0);
+  }
+  // The whole edge by the 8-point rule, checked against the 4-point one: the coarse rule
+  // errs by more than the fine one (by orders for the smooth far pairs, by about four
+  // times near a touching edge's log singularity), so their difference bounds the fine
+  // rule's error. Accepted at 12 evaluations where a first halving took 24; refused,
+  // the bisection below takes over.
+  double integrate(double tol, double& error) const
+  {
+    const double whole = gauss(0, 1);
+    const double diff = std::fabs(whole - gauss4(0, 1));
+    if (diff <= tol || diff <= roundoff)
+    {
+      error += diff;
+      return whole;
+    }
+    return adaptive(0, 1, whole, tol, 0, error);
   }
   // Adaptive bisection: a halving that changes the estimate by more than `tol` is split
   // again. A log singularity (edges that touch) needs a few dozen levels at most.
@@ -188,7 +219,7 @@ double edgePairsSum(
       const double tol = std::max(
         1e-11 * lv * (2 + std::fabs(std::log(reach * reach))), share / (std::fabs(cosine) * lu));
       double edgeError = 0;
-      const double integral = e.adaptive(0, 1, e.gauss(0, 1), tol, 0, edgeError) * lu;
+      const double integral = e.integrate(tol, edgeError) * lu;
       sum += cosine * integral;
       error += std::fabs(cosine) * edgeError * lu;
     }
