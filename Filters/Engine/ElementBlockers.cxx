@@ -190,8 +190,7 @@ void formPairHull(const Scene& scene, int patch, ElementHull& hull)
 ElementView cullBlockers(const ElementHull& hull, const BlockerPolygons& all, double margin,
   BlockerPolygons& kept)
 {
-  kept.corners.clear();
-  kept.starts.assign(1, 0);
+  kept.clear();
   for (int b = 0; b < all.size(); ++b)
   {
     const int first = all.starts[b];
@@ -206,8 +205,7 @@ ElementView cullBlockers(const ElementHull& hull, const BlockerPolygons& all, do
     {
       return ElementView::Dark;
     }
-    kept.corners.insert(kept.corners.end(), polygon, polygon + count);
-    kept.starts.push_back(static_cast<int>(kept.corners.size()));
+    kept.add(all, b);
   }
   return kept.size() == 0 ? ElementView::Lit : ElementView::Partial;
 }

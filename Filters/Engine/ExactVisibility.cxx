@@ -24,19 +24,11 @@ struct Cone
   int count = 0;
 };
 
-bool makeCone(const Vec3* blocker, int count, double offset, Cone& cone)
+// `blocker` is the slab-clipped blocker relative to the point, which its caller has
+// checked lies off the blocker's plane.
+bool makeCone(const Vec3* blocker, int count, Cone& cone)
 {
   if (count < 3 || count > MaxConeCorners)
-  {
-    return false;
-  }
-  // A blocker whose plane passes (nearly) through the point hides only a set of measure
-  // zero; its edge planes would not bound a proper cone. The plane from the whole fan,
-  // not from the first three corners: the slab's clip can leave those nearly collinear,
-  // and their normal then pointed anywhere (a wall through a receiver's corner hid the
-  // whole emitter from it).
-  const Vec3 normal = normalize(areaVector(blocker, count));
-  if (!(std::fabs(dot(normal, blocker[0])) > offset))
   {
     return false;
   }
@@ -179,6 +171,15 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
     {
       p[j] = blockers.corners[first + j] - x;
     }
+    // A blocker whose plane passes (nearly) through the point hides only a set of measure
+    // zero; its edge planes would not bound a proper cone. The plane is the whole
+    // polygon's, computed once (BlockerPolygons::normals): from the first three corners
+    // of the slab-clipped piece, which the clip can leave nearly collinear, it pointed
+    // anywhere (a wall through a receiver's corner hid the whole emitter from it).
+    if (!(std::fabs(dot(blockers.normals[b], p[0])) > offset))
+    {
+      continue;
+    }
     bool away = false;
     for (int i = 0; i < count && !away; ++i)
     {
@@ -191,7 +192,7 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
     Vec3* clipped = w.clipped;
     const int kept =
       away ? 0 : blockerInSlab(p, corners, emitterNormal, height, offset, w.low, clipped);
-    if (kept < 3 || !makeCone(clipped, kept, offset, cone))
+    if (kept < 3 || !makeCone(clipped, kept, cone))
     {
       continue;
     }
@@ -221,19 +222,36 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
   return f;
 }
 
-void appendPolygon(const Vec3* corners, int count, BlockerPolygons& out)
+} // namespace
+
+void BlockerPolygons::clear()
 {
-  out.corners.insert(out.corners.end(), corners, corners + count);
-  out.starts.push_back(static_cast<int>(out.corners.size()));
+  corners.clear();
+  starts.assign(1, 0);
+  normals.clear();
 }
 
-} // namespace
+void BlockerPolygons::add(const Vec3* polygon, int count)
+{
+  corners.insert(corners.end(), polygon, polygon + count);
+  starts.push_back(static_cast<int>(corners.size()));
+  const Vec3 area = areaVector(polygon, count);
+  const double len = length(area);
+  normals.push_back(len > 0 ? area / len : Vec3());
+}
+
+void BlockerPolygons::add(const BlockerPolygons& from, int b)
+{
+  const int first = from.starts[b];
+  corners.insert(corners.end(), &from.corners[first], &from.corners[from.starts[b + 1]]);
+  starts.push_back(static_cast<int>(corners.size()));
+  normals.push_back(from.normals[b]);
+}
 
 void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,
   std::vector<int>& sorted, BlockerPolygons& out)
 {
-  out.corners.clear();
-  out.starts.assign(1, 0);
+  out.clear();
   sorted.assign(triangles.begin(), triangles.end());
   std::sort(sorted.begin(), sorted.end());
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
@@ -262,7 +280,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
     }
     else if (outline && static_cast<int>(j - i) == scene.patches()[patch].triangleCount)
     {
-      appendPolygon(outline, count, out);
+      out.add(outline, count);
     }
     else
     {
@@ -270,7 +288,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
       {
         const Vec3 corners[3] = { scene.vertex(sorted[k], 0), scene.vertex(sorted[k], 1),
           scene.vertex(sorted[k], 2) };
-        appendPolygon(corners, 3, out);
+        out.add(corners, 3);
       }
     }
     i = j;
@@ -282,7 +300,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
   {
     int count = 0;
     const Vec3* outline = faces.outline(*f, count);
-    appendPolygon(outline, count, out);
+    out.add(outline, count);
   }
 }
 

@@ -22,7 +22,15 @@ struct BlockerPolygons
 {
   std::vector<Vec3> corners;
   std::vector<int> starts{ 0 }; ///< start of each polygon in `corners`, plus an end
+  /// Unit normal of each polygon's plane, from its whole fan (zero for a degenerate one):
+  /// the cut reads it at every receiver point, and a slab-clipped piece has the same.
+  std::vector<Vec3> normals;
   int size() const { return static_cast<int>(starts.size()) - 1; }
+  void clear();
+  /// Appends a polygon, its normal computed.
+  void add(const Vec3* polygon, int count);
+  /// Appends polygon `b` of `from`, its normal copied.
+  void add(const BlockerPolygons& from, int b);
 };
 
 /// Groups the blocker triangles `triangles` (ids, any order) into polygons, leaving out

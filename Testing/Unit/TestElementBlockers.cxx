@@ -176,8 +176,7 @@ TEST(ElementBlockers, ThePairHullDropsOnlyWhatHidesNothing)
           ++dropped;
           continue;
         }
-        kept.corners.insert(kept.corners.end(), &every.corners[first], &every.corners[first] + count);
-        kept.starts.push_back(static_cast<int>(kept.corners.size()));
+        kept.add(every, b);
       }
       all += every.size();
       for (int k = 0; k < 6; ++k)

@@ -182,11 +182,8 @@ inline sr::BlockerPolygons everyTriangleBut(const sr::Scene& scene, int a, int b
   {
     if (scene.triangles()[t].patch != a && scene.triangles()[t].patch != b)
     {
-      for (int c = 0; c < 3; ++c)
-      {
-        out.corners.push_back(scene.vertex(t, c));
-      }
-      out.starts.push_back(static_cast<int>(out.corners.size()));
+      const sr::Vec3 corners[3] = { scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2) };
+      out.add(corners, 3);
     }
   }
   return out;
