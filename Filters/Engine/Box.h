@@ -49,15 +49,17 @@ struct Box
     }
     return m;
   }
+  // Bitwise, not short-circuit: six compares cost less than the branches that guess
+  // which fails first, on the walks' millions of boxes.
   bool contains(const Box& b) const
   {
-    return lo.x <= b.lo.x && lo.y <= b.lo.y && lo.z <= b.lo.z && hi.x >= b.hi.x &&
-      hi.y >= b.hi.y && hi.z >= b.hi.z;
+    return (lo.x <= b.lo.x) & (lo.y <= b.lo.y) & (lo.z <= b.lo.z) & (hi.x >= b.hi.x) &
+      (hi.y >= b.hi.y) & (hi.z >= b.hi.z);
   }
   bool overlaps(const Box& b) const
   {
-    return lo.x <= b.hi.x && lo.y <= b.hi.y && lo.z <= b.hi.z && hi.x >= b.lo.x &&
-      hi.y >= b.lo.y && hi.z >= b.lo.z;
+    return (lo.x <= b.hi.x) & (lo.y <= b.hi.y) & (lo.z <= b.hi.z) & (hi.x >= b.lo.x) &
+      (hi.y >= b.lo.y) & (hi.z >= b.lo.z);
   }
   Vec3 corner(int i) const
   {
