@@ -95,14 +95,20 @@ struct EdgePair
     }
     return sum * (s1 - s0);
   }
-  // The whole edge by the 8-point rule, checked against the 4-point one: the coarse rule
-  // errs by more than the fine one (by orders for the smooth far pairs, by about four
-  // times near a touching edge's log singularity), so their difference bounds the fine
-  // rule's error. Accepted at 12 evaluations where a first halving took 24; refused,
-  // the bisection below takes over.
-  double integrate(double tol, double& error) const
+  // The whole edge by the 8-point rule, checked against the 4-point one where the edges
+  // are far apart (`far`: at least a quarter of the longer one between their boxes).
+  // There the integrand is smooth and the coarse rule errs by orders more than the fine
+  // one, so their difference bounds the fine rule's error: accepted at 12 evaluations
+  // where a first halving took 24. Closer, the two rules' errors can nearly match (an
+  // endpoint 0.01 from the other edge: accepted values 5x their tolerance off, found by
+  // review), and the bisection below decides from the start.
+  double integrate(double tol, bool far, double& error) const
   {
     const double whole = gauss(0, 1);
+    if (!far)
+    {
+      return adaptive(0, 1, whole, tol, 0, error);
+    }
     const double diff = std::fabs(whole - gauss4(0, 1));
     if (diff <= tol || diff <= roundoff)
     {
@@ -219,7 +225,11 @@ double edgePairsSum(
       const double tol = std::max(
         1e-11 * lv * (2 + std::fabs(std::log(reach * reach))), share / (std::fabs(cosine) * lu));
       double edgeError = 0;
-      const double integral = e.integrate(tol, edgeError) * lu;
+      // The boxes' gap bounds the edges' distance from below.
+      const Vec3 q1 = q0 + v, p1 = p0 + u;
+      const Vec3 gap = vmax(vmax(vmin(q0, q1) - vmax(p0, p1), vmin(p0, p1) - vmax(q0, q1)), Vec3());
+      const bool far = length(gap) >= 0.25 * std::max(lu, lv);
+      const double integral = e.integrate(tol, far, edgeError) * lu;
       sum += cosine * integral;
       error += std::fabs(cosine) * edgeError * lu;
     }

@@ -5,6 +5,7 @@
 #include "Scene.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace sr
@@ -149,6 +150,7 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
   {
     return 0; // one-sided: nothing is sent backwards
   }
+  assert(blockers.normals.size() == static_cast<std::size_t>(blockers.size()));
   w.corners.assign(a, a + count);
   w.fragments.assign({ 0, count });
   // The point's own little shaft: the planes through x and the emitter's edges. A blocker
@@ -242,8 +244,8 @@ void BlockerPolygons::add(const Vec3* polygon, int count)
 
 void BlockerPolygons::add(const BlockerPolygons& from, int b)
 {
-  const int first = from.starts[b];
-  corners.insert(corners.end(), &from.corners[first], &from.corners[from.starts[b + 1]]);
+  const Vec3* polygon = from.corners.data();
+  corners.insert(corners.end(), polygon + from.starts[b], polygon + from.starts[b + 1]);
   starts.push_back(static_cast<int>(corners.size()));
   normals.push_back(from.normals[b]);
 }

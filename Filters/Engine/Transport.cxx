@@ -351,6 +351,18 @@ bool Transport::dropBlockersOutsidePairHull(const Pair& pair, PairScratch& scrat
   // Long lists are left alone: they hold real blockers anyway, and in the room of 5000
   // boxes (463 candidates a shaft) the cut cost 8% of the Exact rows and dropped nothing
   // that changed a point.
+  // A patch of many triangles and no outline lists every corner once per triangle and
+  // every diagonal as an edge: its hull costs milliseconds (review: 61 ms a pair for two
+  // 64-corner stars) for a few box axes. Such pairs keep their list.
+  int corners = 0;
+  for (const int patch : { pair.integrated, pair.target })
+  {
+    if (!TheScene.outline(patch, corners) &&
+      TheScene.patches()[patch].triangleCount > MaxPairHullTriangles)
+    {
+      return false;
+    }
+  }
   setElementTarget(TheScene, pair.target, scratch.hull);
   formPairHull(TheScene, pair.integrated, scratch.hull);
   const double margin = TheScene.selfHitOffset();

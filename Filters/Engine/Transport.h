@@ -190,6 +190,8 @@ private:
   static constexpr std::size_t MaxTouchingProof = 32;
   /// Longest blocker list (triangles) cut by the pair's hull (dropBlockersOutsidePairHull).
   static constexpr std::size_t MaxPairHullCull = 2 * MaxExactBlockers;
+  /// Patches without an outline and with more triangles skip that cut.
+  static constexpr int MaxPairHullTriangles = 8;
 
   const Scene& TheScene;
   RadiosityOptions Options;
