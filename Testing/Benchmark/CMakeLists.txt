@@ -44,3 +44,10 @@ target_link_libraries(ShaftRadiosityScalingBench PRIVATE ShaftRadiosityEngine)
 set_target_properties(ShaftRadiosityScalingBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 add_test(NAME Bench.Scaling COMMAND ShaftRadiosityScalingBench --quick)
 set_tests_properties(Bench.Scaling PROPERTIES LABELS bench)
+
+# Receiver clusters against per-pair shafts: walk nodes and list lengths (issue 7).
+add_executable(ShaftRadiosityClusterListBench ClusterListBench.cxx)
+target_link_libraries(ShaftRadiosityClusterListBench PRIVATE ShaftRadiosityEngine)
+set_target_properties(ShaftRadiosityClusterListBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+add_test(NAME Bench.ClusterList COMMAND ShaftRadiosityClusterListBench --quick)
+set_tests_properties(Bench.ClusterList PROPERTIES LABELS bench)
