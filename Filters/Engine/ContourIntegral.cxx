@@ -105,15 +105,14 @@ struct EdgePair
   double integrate(double tol, bool far, double& error) const
   {
     const double whole = gauss(0, 1);
-    if (!far)
+    if (far)
     {
-      return adaptive(0, 1, whole, tol, 0, error);
-    }
-    const double diff = std::fabs(whole - gauss4(0, 1));
-    if (diff <= tol || diff <= roundoff)
-    {
-      error += diff;
-      return whole;
+      const double diff = std::fabs(whole - gauss4(0, 1));
+      if (diff <= tol)
+      {
+        error += diff;
+        return whole;
+      }
     }
     return adaptive(0, 1, whole, tol, 0, error);
   }

@@ -203,8 +203,7 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
     return; // rays from the root or against everything: no shaft to build
   }
   bool touchingOnly = shaftBlockers(pair, scratch, stats, exact);
-  if (exact && !touchingOnly && !scratch.blockers.empty() &&
-    scratch.blockers.size() <= MaxPairHullCull)
+  if (exact && !touchingOnly && !scratch.blockers.empty())
   {
     touchingOnly = dropBlockersOutsidePairHull(pair, scratch);
     stats.shaftsOnlyTouched += touchingOnly ? 1 : 0;
@@ -354,6 +353,10 @@ bool Transport::dropBlockersOutsidePairHull(const Pair& pair, PairScratch& scrat
   // A patch of many triangles and no outline lists every corner once per triangle and
   // every diagonal as an edge: its hull costs milliseconds (review: 61 ms a pair for two
   // 64-corner stars) for a few box axes. Such pairs keep their list.
+  if (scratch.blockers.size() > MaxPairHullCull)
+  {
+    return false;
+  }
   int corners = 0;
   for (const int patch : { pair.integrated, pair.target })
   {

@@ -56,20 +56,14 @@ struct Tally
 void checkScene(const sr::Scene& scene, int elements, unsigned seed, Tally& tally)
 {
   std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> pick(0, static_cast<int>(scene.patches().size()) - 1);
   const double offset = scene.selfHitOffset();
   sr::ClipWorkspace work;
   sr::ElementHull hull;
   sr::BlockerPolygons kept;
-  for (int done = 0; done < elements;)
+  for (int done = 0; done < elements; ++done)
   {
-    const int e = pick(rng), r = pick(rng);
-    const sr::Patch &pe = scene.patches()[e], &pr = scene.patches()[r];
-    if (e == r || !(dot(pe.normal, pr.centroid - pe.centroid) > 0) ||
-      !(dot(pr.normal, pe.centroid - pr.centroid) > 0))
-    {
-      continue;
-    }
+    const auto [e, r] = srtest::randomFacingPair(scene, rng);
+    const sr::Patch& pr = scene.patches()[r];
     const sr::BlockerPolygons all = srtest::everyTriangleBut(scene, e, r);
     sr::Vec3 element[3];
     randomElement(scene, pr, rng, element);
@@ -106,7 +100,6 @@ void checkScene(const sr::Scene& scene, int elements, unsigned seed, Tally& tall
                               << ", unoccluded " << unoccluded;
       ++tally.points;
     }
-    ++done;
   }
 }
 
@@ -149,21 +142,15 @@ TEST(ElementBlockers, ThePairHullDropsOnlyWhatHidesNothing)
       { "cluttered room", srtest::buildScene(sr::clutteredRoom(40, 2, 7)) } })
   {
     std::mt19937 rng(11);
-    std::uniform_int_distribution<int> pick(0, static_cast<int>(scene.patches().size()) - 1);
     const double offset = scene.selfHitOffset();
     sr::ClipWorkspace work;
     sr::ElementHull hull;
     long long dropped = 0, all = 0;
     int points = 0;
-    for (int done = 0; done < 600;)
+    for (int done = 0; done < 600; ++done)
     {
-      const int e = pick(rng), r = pick(rng);
-      const sr::Patch &pe = scene.patches()[e], &pr = scene.patches()[r];
-      if (e == r || !(dot(pe.normal, pr.centroid - pe.centroid) > 0) ||
-        !(dot(pr.normal, pe.centroid - pr.centroid) > 0))
-      {
-        continue;
-      }
+      const auto [e, r] = srtest::randomFacingPair(scene, rng);
+      const sr::Patch& pr = scene.patches()[r];
       const sr::BlockerPolygons every = srtest::everyTriangleBut(scene, e, r);
       sr::setElementTarget(scene, e, hull);
       sr::formPairHull(scene, r, hull);
@@ -191,7 +178,6 @@ TEST(ElementBlockers, ThePairHullDropsOnlyWhatHidesNothing)
           << name << ": patch " << r << " to " << e;
         ++points;
       }
-      ++done;
     }
     std::cout << "  " << name << ": the pair hulls dropped " << dropped << " of " << all
               << " triangles; " << points << " points checked\n";

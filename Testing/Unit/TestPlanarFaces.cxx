@@ -161,7 +161,6 @@ TEST(PlanarFaces, WholeFacesHideWhatTheirTrianglesHide)
   sr::Bvh bvh;
   bvh.build(scene);
   std::mt19937 rng(7);
-  std::uniform_int_distribution<int> pick(0, static_cast<int>(scene.patches().size()) - 1);
   std::uniform_real_distribution<double> unit(0, 1);
   const double offset = scene.selfHitOffset();
   sr::ClipWorkspace work;
@@ -169,13 +168,8 @@ TEST(PlanarFaces, WholeFacesHideWhatTheirTrianglesHide)
   double worst = 0;
   while (compared < 400)
   {
-    const int e = pick(rng), r = pick(rng);
+    const auto [e, r] = srtest::randomFacingPair(scene, rng);
     const sr::Patch &pe = scene.patches()[e], &pr = scene.patches()[r];
-    if (e == r || !(dot(pe.normal, pr.centroid - pe.centroid) > 0) ||
-      !(dot(pr.normal, pe.centroid - pr.centroid) > 0))
-    {
-      continue;
-    }
     const sr::Shaft shaft = sr::formPatchShaft(pe, pr, offset);
     sr::CandidateList list;
     sr::buildCandidateList(shaft, bvh, scene, e, r, list);

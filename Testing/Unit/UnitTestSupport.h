@@ -16,6 +16,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace srtest
@@ -171,6 +172,23 @@ inline std::set<int> candidateTriangles(const sr::Bvh& bvh, const sr::CandidateL
     }
   }
   return out;
+}
+
+/// A random pair (e, r) of distinct patches, each centroid in front of the other's plane:
+/// two uniform picks per try, until one faces.
+inline std::pair<int, int> randomFacingPair(const sr::Scene& scene, std::mt19937& rng)
+{
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(scene.patches().size()) - 1);
+  for (;;)
+  {
+    const int e = pick(rng), r = pick(rng);
+    const sr::Patch &pe = scene.patches()[e], &pr = scene.patches()[r];
+    if (e != r && dot(pe.normal, pr.centroid - pe.centroid) > 0 &&
+      dot(pr.normal, pe.centroid - pr.centroid) > 0)
+    {
+      return { e, r };
+    }
+  }
 }
 
 /// Every triangle of the scene but those of patches `a` and `b`, each a blocker polygon of
