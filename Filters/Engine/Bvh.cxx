@@ -139,12 +139,25 @@ void Bvh::build(const Scene& scene, int maxLeafSize)
     boxes[t] = boxes[t].padded(pad);
   }
   build(std::move(boxes), maxLeafSize);
+  LeafTriangles.resize(n);
+  for (int k = 0; k < n; ++k)
+  {
+    LeafTriangle& leaf = LeafTriangles[k];
+    leaf.id = TriangleOrder[k];
+    leaf.box = TriangleBoxes[leaf.id];
+    leaf.patch = scene.triangles()[leaf.id].patch;
+    for (int c = 0; c < 3; ++c)
+    {
+      leaf.corner[c] = scene.vertex(leaf.id, c);
+    }
+  }
 }
 
 void Bvh::build(std::vector<Box> itemBoxes, int maxLeafSize)
 {
   const int n = static_cast<int>(itemBoxes.size());
   Nodes.clear();
+  LeafTriangles.clear();
   TriangleBoxes = std::move(itemBoxes);
   TriangleOrder.resize(n);
   Builder builder{ TriangleBoxes, std::vector<Vec3>(n), TriangleOrder, Nodes, std::max(1, maxLeafSize) };

@@ -20,6 +20,18 @@ struct BvhNode
   bool isLeaf() const { return count > 0; }
 };
 
+/// A triangle as the walks read it, stored in leaf order (Bvh::leafTriangles): the walks
+/// and the shadow rays then read one leaf's triangles from consecutive memory. Looked up
+/// by id in the scene, the patch id and the corners were a third of a candidate walk's
+/// time in the room of 5000 boxes (cache misses, measured with perf).
+struct LeafTriangle
+{
+  Box box;      ///< as triangleBoxes()[id]
+  Vec3 corner[3]; ///< as Scene::vertex(id, c)
+  int id = -1;  ///< triangle id
+  int patch = -1;
+};
+
 class Bvh
 {
 public:
@@ -34,12 +46,15 @@ public:
   const std::vector<int>& triangleOrder() const { return TriangleOrder; }
   /// Box of each triangle, by triangle id (slightly padded, see Bvh.cxx).
   const std::vector<Box>& triangleBoxes() const { return TriangleBoxes; }
+  /// leafTriangles()[k] is triangle triangleOrder()[k]; empty for a build over boxes.
+  const std::vector<LeafTriangle>& leafTriangles() const { return LeafTriangles; }
   static constexpr int root = 0;
 
 private:
   std::vector<BvhNode> Nodes;
   std::vector<int> TriangleOrder;
   std::vector<Box> TriangleBoxes;
+  std::vector<LeafTriangle> LeafTriangles;
 };
 
 } // namespace sr

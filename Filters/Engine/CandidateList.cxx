@@ -5,22 +5,18 @@
 #include "Bvh.h"
 #include "Scene.h"
 
+#include <cassert>
+
 namespace sr
 {
 namespace
 {
 
-bool isReference(const Scene& scene, int triangle, int excludeA, int excludeB)
-{
-  const int patch = scene.triangles()[triangle].patch;
-  return patch == excludeA || patch == excludeB;
-}
-
 // A triangle is outside when its box is, or when all three corners lie beyond one plane
 // of the set (tighter than its box, and as cheap).
-Overlap classifyTriangle(const Shaft& shaft, const Scene& scene, const Box& box, int triangle)
+Overlap classifyTriangle(const Shaft& shaft, const LeafTriangle& triangle)
 {
-  const Overlap byBox = classifyBox(shaft, box);
+  const Overlap byBox = classifyBox(shaft, triangle.box);
   if (byBox != Overlap::Overlapping)
   {
     return byBox;
@@ -31,7 +27,7 @@ Overlap classifyTriangle(const Shaft& shaft, const Scene& scene, const Box& box,
     bool allOutside = true;
     for (int c = 0; c < 3 && allOutside; ++c)
     {
-      allOutside = dot(plane.normal, scene.vertex(triangle, c)) + plane.d > plane.slack;
+      allOutside = dot(plane.normal, triangle.corner[c]) + plane.d > plane.slack;
     }
     if (allOutside)
     {
@@ -39,6 +35,29 @@ Overlap classifyTriangle(const Shaft& shaft, const Scene& scene, const Box& box,
     }
   }
   return Overlap::Overlapping;
+}
+
+// The same verdict on "outside" without the box's plane tests: a box beyond a plane has
+// every corner of its triangle beyond it too (the box's nearest corner is below each
+// corner on every axis the plane's normal weighs, and rounding keeps that order), so only
+// the extent box adds anything. Used where Inside and Overlapping need not be told apart.
+bool triangleOutside(const Shaft& shaft, const LeafTriangle& triangle)
+{
+  if (!triangle.box.overlaps(shaft.grownExtent))
+  {
+    return true;
+  }
+  for (int k = 0; k < shaft.planeCount; ++k)
+  {
+    const ShaftPlane& plane = shaft.planes[k];
+    if (dot(plane.normal, triangle.corner[0]) + plane.d > plane.slack &&
+      dot(plane.normal, triangle.corner[1]) + plane.d > plane.slack &&
+      dot(plane.normal, triangle.corner[2]) + plane.d > plane.slack)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool enclosesReference(const Shaft& shaft, const Box& box)
@@ -52,10 +71,28 @@ struct WalkEntry
   int depth;
 };
 
-} // namespace
+// A leaf the ray list keeps closed: not around a reference box (every ray would enter
+// it) and free of reference triangles (a leaf holding only those would make an empty
+// shaft look occupied).
+bool keepsLeafClosed(const Shaft& shaft, const Bvh& bvh, const BvhNode& leaf, int excludeA, int excludeB)
+{
+  if (enclosesReference(shaft, leaf.box))
+  {
+    return false;
+  }
+  for (int k = leaf.first; k < leaf.first + leaf.count; ++k)
+  {
+    const int patch = bvh.leafTriangles()[k].patch;
+    if (patch == excludeA || patch == excludeB)
+    {
+      return false;
+    }
+  }
+  return true;
+}
 
-int buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
-  int excludeB, CandidateList& out, std::vector<VisitedItem>* visited)
+int walkHierarchy(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, bool closeLeaves,
+  CandidateList& out, std::vector<VisitedItem>* visited)
 {
   out.clear();
   if (bvh.nodes().empty())
@@ -64,17 +101,17 @@ int buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, i
   }
   int classified = 0;
   const std::vector<BvhNode>& nodes = bvh.nodes();
-  auto keepObject = [&](int tri, int depth) {
-    const bool reference = isReference(scene, tri, excludeA, excludeB);
-    const Overlap overlap =
-      reference ? Overlap::Overlapping : classifyTriangle(shaft, scene, bvh.triangleBoxes()[tri], tri);
+  assert(bvh.leafTriangles().size() == bvh.triangleOrder().size()); // built over a scene
+  auto keepObject = [&](const LeafTriangle& tri, int depth) {
+    const bool reference = tri.patch == excludeA || tri.patch == excludeB;
     if (visited)
     {
-      visited->push_back({ { Candidate::Object, tri, bvh.triangleBoxes()[tri] }, overlap, reference, depth });
+      const Overlap overlap = reference ? Overlap::Overlapping : classifyTriangle(shaft, tri);
+      visited->push_back({ { Candidate::Object, tri.id, tri.box }, overlap, reference, depth });
     }
-    if (!reference && overlap != Overlap::Outside)
+    if (!reference && !triangleOutside(shaft, tri))
     {
-      out.push_back({ Candidate::Object, tri, bvh.triangleBoxes()[tri] });
+      out.push_back({ Candidate::Object, tri.id, tri.box });
     }
   };
   // Depth-first walk from the root ("overlap open", inside nodes kept closed).
@@ -110,12 +147,73 @@ int buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, i
       }
       continue;
     }
+    if (closeLeaves && keepsLeafClosed(shaft, bvh, node, excludeA, excludeB))
+    {
+      out.push_back({ Candidate::Leaf, entry.node, node.box });
+      continue;
+    }
     for (int k = node.first; k < node.first + node.count; ++k)
     {
-      keepObject(bvh.triangleOrder()[k], entry.depth + 1);
+      keepObject(bvh.leafTriangles()[k], entry.depth + 1);
     }
   }
   return classified;
+}
+
+} // namespace
+
+int buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& /*scene*/, int excludeA,
+  int excludeB, CandidateList& out, std::vector<VisitedItem>* visited)
+{
+  return walkHierarchy(shaft, bvh, excludeA, excludeB, false, out, visited);
+}
+
+int buildRayCandidateList(
+  const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, CandidateList& out)
+{
+  return walkHierarchy(shaft, bvh, excludeA, excludeB, true, out, nullptr);
+}
+
+void appendListTriangles(const Shaft& shaft, const Bvh& bvh, const CandidateList& list,
+  std::vector<int>& out)
+{
+  for (const Candidate& c : list)
+  {
+    if (c.kind == Candidate::Object)
+    {
+      out.push_back(c.index);
+      continue;
+    }
+    const BvhNode& node = bvh.nodes()[c.index];
+    if (c.kind == Candidate::Leaf)
+    {
+      // What the open walk would have kept of this leaf, in the same order.
+      for (int k = node.first; k < node.first + node.count; ++k)
+      {
+        if (!triangleOutside(shaft, bvh.leafTriangles()[k]))
+        {
+          out.push_back(bvh.leafTriangles()[k].id);
+        }
+      }
+      continue;
+    }
+    appendSubtreeTriangles(bvh, c.index, out);
+  }
+}
+
+void appendSubtreeTriangles(const Bvh& bvh, int node, std::vector<int>& out)
+{
+  const BvhNode& n = bvh.nodes()[node];
+  if (n.isLeaf())
+  {
+    for (int k = n.first; k < n.first + n.count; ++k)
+    {
+      out.push_back(bvh.triangleOrder()[k]);
+    }
+    return;
+  }
+  appendSubtreeTriangles(bvh, n.first, out);
+  appendSubtreeTriangles(bvh, n.first + 1, out);
 }
 
 } // namespace sr

@@ -13,17 +13,19 @@ namespace sr
 class Bvh;
 class Scene;
 
-/// One entry: a triangle (an object) or a whole hierarchy node left closed because it
-/// lies fully inside the shaft (rays may still miss it, and it is cheap to test first).
+/// One entry: a triangle (an object), a whole hierarchy node left closed because it lies
+/// fully inside the shaft (rays may still miss it, and it is cheap to test first), or, in
+/// a list for shadow rays alone, a leaf left closed although it only overlaps the shaft.
 struct Candidate
 {
   enum Kind : int
   {
     Object,
-    Node
+    Node,
+    Leaf
   };
   Kind kind;
-  int index; ///< triangle id for Object, Bvh node id for Node
+  int index; ///< triangle id for Object, Bvh node id for Node and Leaf
   /// The item's box, copied in so that a shadow ray's first test reads the list in
   /// order instead of chasing the index into the hierarchy.
   Box box;
@@ -50,6 +52,24 @@ struct VisitedItem
 /// Returns the number of hierarchy nodes the walk classified (its cost, for statistics).
 int buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene, int excludeA,
   int excludeB, CandidateList& out, std::vector<VisitedItem>* visited = nullptr);
+
+/// The list for shadow rays alone (the Sampled estimator): the same walk, but an
+/// overlapping leaf free of reference triangles stays closed (the paper's "keep closed"
+/// at the bottom of the hierarchy) instead of having each triangle classified. A ray
+/// then tests the leaf's box and its triangles, with the same tests as any mode, so the
+/// answers stay bit for bit those of the open list. Classifying the triangles one by one
+/// was half the walk's time in the room of 5000 boxes, and the list is half as long.
+int buildRayCandidateList(
+  const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, CandidateList& out);
+
+/// The triangles a list stands for, in list order: objects as they are, closed nodes
+/// opened, and a closed leaf's triangles classified as the open walk would have (so a
+/// ray list yields exactly the open list's triangles).
+void appendListTriangles(const Shaft& shaft, const Bvh& bvh, const CandidateList& list,
+  std::vector<int>& out);
+
+/// Every triangle under hierarchy node `node`, in leaf order.
+void appendSubtreeTriangles(const Bvh& bvh, int node, std::vector<int>& out);
 
 /// The patches that make up the two reference items when an item is more than one patch
 /// (a ceiling light of many quads, a whole block): none of their triangles can shadow the

@@ -47,6 +47,18 @@ bool hitsTriangle(const Scene& scene, const PreparedRay& r, int triangle)
     scene.vertex(triangle, 2), r.segment.tMin, r.segment.tMax, t);
 }
 
+// The same test on the hierarchy's own copy of the triangle (consecutive in leaf order).
+bool hitsTriangle(const PreparedRay& r, const LeafTriangle& triangle)
+{
+  if (triangle.patch == r.segment.excludeA || triangle.patch == r.segment.excludeB)
+  {
+    return false;
+  }
+  double t;
+  return intersectWatertight(r.ray, triangle.corner[0], triangle.corner[1], triangle.corner[2],
+    r.segment.tMin, r.segment.tMax, t);
+}
+
 // Ordinary any-hit traversal of the subtree under `start`, whose box the caller has
 // found the ray to meet (a closed candidate's box is its node's).
 bool hitsSubtree(const Scene& scene, const Bvh& bvh, const PreparedRay& r, int start)
@@ -63,7 +75,7 @@ bool hitsSubtree(const Scene& scene, const Bvh& bvh, const PreparedRay& r, int s
     {
       for (int k = node.first; k < node.first + node.count; ++k)
       {
-        if (hitsTriangle(scene, r, bvh.triangleOrder()[k]))
+        if (hitsTriangle(r, bvh.leafTriangles()[k]))
         {
           return true;
         }

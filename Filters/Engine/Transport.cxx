@@ -39,21 +39,6 @@ bool triangleBehind(const Scene& scene, const Patch& plane, int t)
 }
 
 // Every triangle below a hierarchy node.
-void appendTriangles(const Bvh& bvh, int node, std::vector<int>& out)
-{
-  const BvhNode& n = bvh.nodes()[node];
-  if (n.isLeaf())
-  {
-    for (int k = n.first; k < n.first + n.count; ++k)
-    {
-      out.push_back(bvh.triangleOrder()[k]);
-    }
-    return;
-  }
-  appendTriangles(bvh, n.first, out);
-  appendTriangles(bvh, n.first + 1, out);
-}
-
 } // namespace
 
 /// One unordered pair as integrated: points of `integrated` against patch `target`.
@@ -300,8 +285,10 @@ bool Transport::shaftBlockers(
   // The shaft always runs from the target (emitter side) to the integrated side, so a
   // pair gets the same list whichever direction asked for it.
   const Shaft shaft = formPatchShaft(*pair.to, *pair.from, TheScene.selfHitOffset());
-  stats.walkNodes +=
-    buildCandidateList(shaft, Hierarchy, TheScene, pair.target, pair.integrated, scratch.list);
+  // Rays alone need no list of triangles: overlapping leaves stay closed.
+  stats.walkNodes += exact
+    ? buildCandidateList(shaft, Hierarchy, TheScene, pair.target, pair.integrated, scratch.list)
+    : buildRayCandidateList(shaft, Hierarchy, pair.target, pair.integrated, scratch.list);
   ++stats.shaftsBuilt;
   stats.candidates += static_cast<std::int64_t>(scratch.list.size());
   if (scratch.list.empty())
@@ -315,16 +302,13 @@ bool Transport::shaftBlockers(
   {
     return false;
   }
-  for (const Candidate& c : scratch.list)
+  appendListTriangles(shaft, Hierarchy, scratch.list, scratch.blockers);
+  if (scratch.blockers.empty())
   {
-    if (c.kind == Candidate::Object)
-    {
-      scratch.blockers.push_back(c.index);
-    }
-    else
-    {
-      appendTriangles(Hierarchy, c.index, scratch.blockers);
-    }
+    // Closed leaves whose triangles all lie outside: the open list would be empty.
+    scratch.list.clear();
+    ++stats.shaftsEmpty;
+    return false;
   }
   dropTouchingBlockers(pair, shaft, scratch.blockers);
   if (scratch.blockers.empty())

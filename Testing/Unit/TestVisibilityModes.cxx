@@ -104,12 +104,47 @@ struct Tally
 // One segment through all three modes. `list` is the candidate list of a shaft whose
 // reference boxes hold the two ends; it is used as is (its order, the shadow cache, is
 // whatever earlier rays left).
-void expectAgree(const sr::Scene& scene, const sr::Bvh& bvh, sr::CandidateList& list,
+struct Lists
+{
+  sr::CandidateList open; ///< buildCandidateList: the exact cut's list
+  sr::CandidateList rays; ///< buildRayCandidateList: overlapping leaves kept closed
+};
+
+// Both lists of one shaft. The ray list must stand for exactly the open list's triangles,
+// in the same order, and the open list must not depend on whether the walk is recorded
+// (the recording classifies triangles fully, the plain walk only tests "outside").
+void buildLists(const sr::Shaft& shaft, const sr::Bvh& bvh, const sr::Scene& scene, int a, int b,
+  Lists& lists, int& closedLeaves, const char* what)
+{
+  sr::buildCandidateList(shaft, bvh, scene, a, b, lists.open);
+  sr::buildRayCandidateList(shaft, bvh, a, b, lists.rays);
+  std::vector<int> fromOpen, fromRays;
+  sr::appendListTriangles(shaft, bvh, lists.open, fromOpen);
+  sr::appendListTriangles(shaft, bvh, lists.rays, fromRays);
+  ASSERT_EQ(fromOpen, fromRays) << what << ": the ray list stands for other triangles";
+  for (const sr::Candidate& c : lists.rays)
+  {
+    closedLeaves += c.kind == sr::Candidate::Leaf ? 1 : 0;
+  }
+  sr::CandidateList recorded;
+  std::vector<sr::VisitedItem> visited;
+  sr::buildCandidateList(shaft, bvh, scene, a, b, recorded, &visited);
+  ASSERT_EQ(recorded.size(), lists.open.size()) << what;
+  for (std::size_t k = 0; k < recorded.size(); ++k)
+  {
+    ASSERT_EQ(recorded[k].kind, lists.open[k].kind) << what;
+    ASSERT_EQ(recorded[k].index, lists.open[k].index) << what;
+  }
+}
+
+void expectAgree(const sr::Scene& scene, const sr::Bvh& bvh, Lists& lists,
   const sr::ShadowSegment& s, Tally& tally, const char* what)
 {
+  sr::CandidateList& list = lists.open;
   const bool all = sr::occludedByAllObjects(scene, s);
   const bool hier = sr::occludedByHierarchy(scene, bvh, s);
   const bool cand = sr::occludedByCandidates(scene, bvh, list, s);
+  const bool rayList = sr::occludedByCandidates(scene, bvh, lists.rays, s);
   // The candidate hierarchy (long lists in Transport), over the list as it now stands,
   // asked twice so that the second answer goes through its shadow cache.
   sr::CandidateHierarchy tree;
@@ -122,6 +157,11 @@ void expectAgree(const sr::Scene& scene, const sr::Bvh& bvh, sr::CandidateList& 
                        << s.origin.x << ", " << s.origin.y << ", " << s.origin.z << ")";
   ASSERT_EQ(all, cand) << what << ": candidate list disagrees with every-object test, origin ("
                        << s.origin.x << ", " << s.origin.y << ", " << s.origin.z << ")";
+  ASSERT_EQ(all, rayList) << what << ": ray candidate list (closed leaves) disagrees";
+  sr::CandidateHierarchy rayTree;
+  sr::buildCandidateHierarchy(lists.rays, rayTree);
+  ASSERT_EQ(all, sr::occludedByCandidateHierarchy(scene, bvh, lists.rays, rayTree, s))
+    << what << ": hierarchy over the ray list disagrees";
   ASSERT_EQ(all, treeFirst) << what << ": candidate hierarchy disagrees with every-object test";
   ASSERT_EQ(all, treeCached) << what << ": candidate hierarchy (cached) disagrees";
 }
@@ -141,15 +181,26 @@ void checkScene(const sr::Scene& scene, unsigned seed, int rounds, const char* n
     cornerDist(0, 2);
   std::uniform_real_distribution<double> u(0, 1);
   Tally free, onPatches, grazing, axial;
-  sr::CandidateList list;
+  Lists list;
+  int closedLeaves = 0;
+  std::mt19937 excludeRng(seed + 1000);
+  std::uniform_int_distribution<int> excludeDist(-1, patches - 1); // -1: none
+
   for (int round = 0; round < rounds; ++round)
   {
     // (a) Free segments; shaft between boxes around the two ends.
     {
       const Vec3 p = randomPointIn(bounds, rng), q = randomPointIn(bounds, rng);
       const sr::Shaft shaft = sr::formShaft(boxAround(p, rng), boxAround(q, rng), offset);
-      sr::buildCandidateList(shaft, bvh, scene, -1, -1, list);
-      const sr::ShadowSegment s = sr::makeShadowSegment(p, q, offset, -1, -1);
+      // Two patches excluded, drawn apart from the rest: their triangles are "reference"
+      // triangles that lie anywhere in the shaft, not on a reference plane.
+      const int ea = excludeDist(excludeRng), eb = excludeDist(excludeRng);
+      buildLists(shaft, bvh, scene, ea, eb, list, closedLeaves, name);
+      if (::testing::Test::HasFatalFailure())
+      {
+        return;
+      }
+      const sr::ShadowSegment s = sr::makeShadowSegment(p, q, offset, ea, eb);
       expectAgree(scene, bvh, list, s, free, name);
       if (::testing::Test::HasFatalFailure())
       {
@@ -168,7 +219,11 @@ void checkScene(const sr::Scene& scene, unsigned seed, int rounds, const char* n
         const sr::Patch& pe = scene.patches()[e];
         const sr::Patch& pr = scene.patches()[r];
         const sr::Shaft shaft = sr::formPatchShaft(pe, pr, offset);
-        sr::buildCandidateList(shaft, bvh, scene, e, r, list);
+        buildLists(shaft, bvh, scene, e, r, list, closedLeaves, name);
+        if (::testing::Test::HasFatalFailure())
+        {
+          return;
+        }
         for (int k = 0; k < 8; ++k)
         {
           const Vec3 from = randomPointOnPatch(scene, r, rng);
@@ -197,7 +252,11 @@ void checkScene(const sr::Scene& scene, unsigned seed, int rounds, const char* n
       const Vec3 p = randomPointIn(bounds, rng);
       const Vec3 q = p + (target - p) * (1.0 + u(rng));
       const sr::Shaft shaft = sr::formShaft(boxAround(p, rng), boxAround(q, rng), offset);
-      sr::buildCandidateList(shaft, bvh, scene, -1, -1, list);
+      buildLists(shaft, bvh, scene, -1, -1, list, closedLeaves, name);
+      if (::testing::Test::HasFatalFailure())
+      {
+        return;
+      }
       const sr::ShadowSegment s = sr::makeShadowSegment(p, q, offset, -1, -1);
       expectAgree(scene, bvh, list, s, grazing, name);
       if (::testing::Test::HasFatalFailure())
@@ -225,7 +284,11 @@ void checkScene(const sr::Scene& scene, unsigned seed, int rounds, const char* n
       Vec3 q = p;
       q[axis] = bounds.lo[axis] + u(rng) * (bounds.hi[axis] - bounds.lo[axis]);
       const sr::Shaft shaft = sr::formShaft(boxAround(p, rng), boxAround(q, rng), offset);
-      sr::buildCandidateList(shaft, bvh, scene, -1, -1, list);
+      buildLists(shaft, bvh, scene, -1, -1, list, closedLeaves, name);
+      if (::testing::Test::HasFatalFailure())
+      {
+        return;
+      }
       const sr::ShadowSegment s = sr::makeShadowSegment(p, q, offset, -1, -1);
       expectAgree(scene, bvh, list, s, axial, name);
       if (::testing::Test::HasFatalFailure())
@@ -238,6 +301,8 @@ void checkScene(const sr::Scene& scene, unsigned seed, int rounds, const char* n
             << free.rays << " (" << free.occluded << "), patch to patch " << onPatches.rays
             << " (" << onPatches.occluded << "), grazing " << grazing.rays << " ("
             << grazing.occluded << "), axis-parallel " << axial.rays << " (" << axial.occluded << ")\n";
+  // The ray lists did keep leaves closed (else they would test nothing new).
+  EXPECT_GT(closedLeaves, rounds) << name;
   // The scenes are cluttered enough that both answers occur (at least 1% each).
   for (const Tally* t : { &free, &onPatches, &grazing, &axial })
   {
