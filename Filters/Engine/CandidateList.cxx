@@ -69,6 +69,7 @@ struct WalkEntry
 {
   int node;
   int depth;
+  Overlap overlap; ///< classified with its sibling, before the push
 };
 
 // A leaf the ray list keeps closed: not around a reference box (every ray would enter
@@ -115,14 +116,16 @@ int walkHierarchy(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB
     }
   };
   // Depth-first walk from the root ("overlap open", inside nodes kept closed).
+  // Children are classified in pairs as their parent opens (classifyBoxPair), and
+  // pushed whatever their class, so that the visit (and its record) keeps its order.
   WalkEntry stack[128];
   int top = 0;
-  stack[top++] = { Bvh::root, 0 };
+  stack[top++] = { Bvh::root, 0, classifyBox(shaft, nodes[Bvh::root].box) };
   while (top > 0)
   {
     const WalkEntry entry = stack[--top];
     const BvhNode& node = nodes[entry.node];
-    const Overlap overlap = classifyBox(shaft, node.box);
+    const Overlap overlap = entry.overlap;
     ++classified;
     if (visited)
     {
@@ -142,8 +145,10 @@ int walkHierarchy(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB
       }
       else
       {
-        stack[top++] = { node.first + 1, entry.depth + 1 };
-        stack[top++] = { node.first, entry.depth + 1 };
+        Overlap children[2];
+        classifyBoxPair(shaft, nodes[node.first].box, nodes[node.first + 1].box, children);
+        stack[top++] = { node.first + 1, entry.depth + 1, children[1] };
+        stack[top++] = { node.first, entry.depth + 1, children[0] };
       }
       continue;
     }

@@ -152,6 +152,65 @@ Overlap classifyBox(const Shaft& shaft, const Box& box)
   return inside ? Overlap::Inside : Overlap::Overlapping;
 }
 
+#if defined(__GNUC__)
+namespace
+{
+
+typedef double Lanes __attribute__((vector_size(16))); // GCC and Clang: SSE2 on x86-64
+
+// Per lane: dot(normal, corner) + d, where corner takes hi on the axes set in `corner`
+// (Box::corner's bits), with dot's association ((x + y) + z).
+Lanes planeValue(const ShaftPlane& plane, int corner, const Lanes lo[3], const Lanes hi[3])
+{
+  const Lanes x = (corner & 1) ? hi[0] : lo[0];
+  const Lanes y = (corner & 2) ? hi[1] : lo[1];
+  const Lanes z = (corner & 4) ? hi[2] : lo[2];
+  return plane.normal.x * x + plane.normal.y * y + plane.normal.z * z + plane.d;
+}
+
+} // namespace
+
+void classifyBoxPair(const Shaft& shaft, const Box& a, const Box& b, Overlap out[2])
+{
+  const bool meets[2] = { a.overlaps(shaft.grownExtent), b.overlaps(shaft.grownExtent) };
+  if (!(meets[0] && meets[1]))
+  {
+    out[0] = meets[0] ? classifyBox(shaft, a) : Overlap::Outside;
+    out[1] = meets[1] ? classifyBox(shaft, b) : Overlap::Outside;
+    return;
+  }
+  const Lanes lo[3] = { { a.lo.x, b.lo.x }, { a.lo.y, b.lo.y }, { a.lo.z, b.lo.z } };
+  const Lanes hi[3] = { { a.hi.x, b.hi.x }, { a.hi.y, b.hi.y }, { a.hi.z, b.hi.z } };
+  bool outside[2] = { false, false };
+  for (int k = 0; k < shaft.planeCount && !(outside[0] && outside[1]); ++k)
+  {
+    const ShaftPlane& plane = shaft.planes[k];
+    const Lanes v = planeValue(plane, plane.nearCorner, lo, hi);
+    outside[0] = outside[0] || v[0] > plane.slack;
+    outside[1] = outside[1] || v[1] > plane.slack;
+  }
+  // Inside: in the extent box and wholly inside every plane (the farthest corner tested).
+  bool inside[2] = { !outside[0] && shaft.extent.contains(a), !outside[1] && shaft.extent.contains(b) };
+  for (int k = 0; k < shaft.planeCount && (inside[0] || inside[1]); ++k)
+  {
+    const ShaftPlane& plane = shaft.planes[k];
+    const Lanes v = planeValue(plane, plane.farCorner, lo, hi);
+    inside[0] = inside[0] && v[0] < 0;
+    inside[1] = inside[1] && v[1] < 0;
+  }
+  for (int lane = 0; lane < 2; ++lane)
+  {
+    out[lane] = outside[lane] ? Overlap::Outside : inside[lane] ? Overlap::Inside : Overlap::Overlapping;
+  }
+}
+#else
+void classifyBoxPair(const Shaft& shaft, const Box& a, const Box& b, Overlap out[2])
+{
+  out[0] = classifyBox(shaft, a);
+  out[1] = classifyBox(shaft, b);
+}
+#endif
+
 bool shaftContains(const Shaft& shaft, const Vec3& p)
 {
   if (!shaft.grownExtent.contains(Box(p, p)))

@@ -64,6 +64,11 @@ Shaft formPatchShaft(const Patch& emitter, const Patch& receiver, double toleran
 /// extent box first, then the nearest corner per plane, the farthest for "inside").
 Overlap classifyBox(const Shaft& shaft, const Box& box);
 
+/// classifyBox on two boxes at once (a node's two children), two lanes of one vector
+/// register: the same products and sums in the same order, so the same answers, bit for
+/// bit. The walks spend most of their time here.
+void classifyBoxPair(const Shaft& shaft, const Box& a, const Box& b, Overlap out[2]);
+
 /// True when point p lies in the shaft (within its tolerance).
 bool shaftContains(const Shaft& shaft, const Vec3& p);
 

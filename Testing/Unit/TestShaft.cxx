@@ -468,6 +468,40 @@ TEST(ShaftClassify, ToleranceWidens)
   }
 }
 
+// Two boxes at once (the walks classify a node's children together): the same answers
+// as one at a time, for every class, with tolerance and reference planes, and when only
+// one of the two meets the extent box.
+TEST(ShaftClassify, PairOfBoxesAsOneAtATime)
+{
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::array<int, 3> seen{};
+  for (int trial = 0; trial < 2000; ++trial)
+  {
+    const BoxPair pair = randomPair(rng, trial);
+    const double tol = trial % 2 ? 1e-3 * scaleOf(pair.a, pair.b) : 0;
+    sr::Shaft shaft = sr::formShaft(pair.a, pair.b, tol);
+    if (trial % 3 == 0)
+    {
+      sr::addReferencePlane(shaft, sr::normalize(Vec3{ u(rng), u(rng), u(rng) }), pair.a.center());
+    }
+    for (int k = 0; k < 30; ++k)
+    {
+      const Box first = randomItem(pair.a, pair.b, rng, k);
+      const Box second = k % 5 == 0 ? first : randomItem(pair.a, pair.b, rng, k + 1);
+      Overlap both[2];
+      sr::classifyBoxPair(shaft, first, second, both);
+      ASSERT_EQ(both[0], sr::classifyBox(shaft, first)) << pair.kind;
+      ASSERT_EQ(both[1], sr::classifyBox(shaft, second)) << pair.kind;
+      ++seen[static_cast<int>(both[0])];
+    }
+  }
+  for (int c : seen)
+  {
+    EXPECT_GT(c, 1000);
+  }
+}
+
 // The plane set: unit normals with one zero component, every plane a supporting plane of
 // both boxes (all 16 corners inside, touching each box), at most 8 of them, none when one
 // box contains the other, and the count the face ownership predicts.
