@@ -1,6 +1,6 @@
 // ShaftRadiosityScalingBench: visibility modes against scene size (issue 7). Plain engine.
 //
-//   ShaftRadiosityScalingBench [--repeats N] [--rows K] [--quick] [--break-even] [--only NAME] [--csv FILE]
+//   ShaftRadiosityScalingBench [--repeats N] [--rows K] [--quick] [--per-query] [--break-even] [--only NAME] [--csv FILE]
 //
 // A full solve of 30 000 patches is 4.5e8 pairs; the benchmark measures instead what one
 // progressive shot costs, on K emitter rows per scene (the lights first, then patches
@@ -444,7 +444,7 @@ void breakEven(const char* name, const sr::Scene& scene, const std::vector<int>&
 int main(int argc, char** argv)
 {
   int repeats = 3, rows = 16;
-  bool quick = false, study = false;
+  bool quick = false, study = false, perQueryOnly = false;
   const char* only = nullptr;
   Csv csv;
   for (int i = 1; i < argc; ++i)
@@ -477,6 +477,10 @@ int main(int argc, char** argv)
     {
       only = argv[++i]; // scenes whose name contains this
     }
+    else if (!std::strcmp(argv[i], "--per-query"))
+    {
+      perQueryOnly = true; // the replay tables alone, no whole-pair tables
+    }
     else if (!std::strcmp(argv[i], "--break-even"))
     {
       study = true;
@@ -487,7 +491,7 @@ int main(int argc, char** argv)
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [--repeats N] [--rows K] [--quick] [--break-even] [--only NAME] [--csv FILE]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--repeats N] [--rows K] [--quick] [--per-query] [--break-even] [--only NAME] [--csv FILE]\n", argv[0]);
       return 2;
     }
   }
@@ -530,6 +534,10 @@ int main(int argc, char** argv)
       continue;
     }
     replayTable(c.name, scene, chosen, repeats, csv);
+    if (perQueryOnly)
+    {
+      continue;
+    }
     // What a user feels: the default estimator, whole pairs (exact cuts, kernels, rays).
     std::vector<Variant> user = defaultVariants();
     user.erase(user.begin() + 1); // flat lists: the per-query table has them

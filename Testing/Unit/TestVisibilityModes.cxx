@@ -162,6 +162,8 @@ void expectAgree(const sr::Scene& scene, const sr::Bvh& bvh, Lists& lists,
   sr::buildCandidateHierarchy(lists.rays, rayTree);
   ASSERT_EQ(all, sr::occludedByCandidateHierarchy(scene, bvh, lists.rays, rayTree, s))
     << what << ": hierarchy over the ray list disagrees";
+  ASSERT_EQ(all, sr::occludedByCandidateHierarchy(scene, bvh, lists.rays, rayTree, s))
+    << what << ": hierarchy over the ray list (cached: a closed leaf first) disagrees";
   ASSERT_EQ(all, treeFirst) << what << ": candidate hierarchy disagrees with every-object test";
   ASSERT_EQ(all, treeCached) << what << ": candidate hierarchy (cached) disagrees";
 }
