@@ -563,3 +563,25 @@ TEST(VisibilityModes, FormFactorRowsAreBitIdenticalInARotatedRoom)
   }
   EXPECT_EQ(differing, 0);
 }
+
+// A convex enclosure needs no visibility at all, under the Sampled estimator too, whose
+// lists keep overlapping leaves closed: the touching proof sees the leaves' triangles,
+// finds they only touch each shaft's hull, and no ray is cast. Hierarchy mode, which has
+// no shafts, casts every ray and must find nothing blocked (the same radiosity).
+TEST(VisibilityModes, AConvexEnclosureCastsNoRaysWhenSampled)
+{
+  const sr::Scene scene = buildScene(sr::clutteredFurnace(0.9, 0.01, 0, 4));
+  const sr::RadiosityResult shaft = solve(scene, sr::VisibilityMode::Shaft, 1);
+  const sr::RadiosityResult hier = solve(scene, sr::VisibilityMode::Hierarchy, 1);
+  std::cout << "  convex furnace, Sampled: " << shaft.visibility.shaftsBuilt << " shafts, "
+            << shaft.visibility.shaftsOnlyTouched << " only touched, " << shaft.visibility.shaftsEmpty
+            << " empty; Hierarchy cast " << hier.visibility.raysCast << " rays\n";
+  EXPECT_EQ(shaft.visibility.raysCast, 0);
+  EXPECT_GT(shaft.visibility.shaftsOnlyTouched, 0);
+  EXPECT_GT(hier.visibility.raysCast, 0);
+  ASSERT_EQ(shaft.radiosity.size(), hier.radiosity.size());
+  for (std::size_t p = 0; p < shaft.radiosity.size(); ++p)
+  {
+    EXPECT_EQ(shaft.radiosity[p], hier.radiosity[p]) << "patch " << p;
+  }
+}
