@@ -220,6 +220,7 @@ struct ReplayTotals
   std::int64_t disagree[MethodCount] = {};
   std::int64_t shafts = 0, empty = 0, candidates = 0, walkNodes = 0, segments = 0, blocked = 0;
   std::int64_t touched = 0, closed = 0; ///< Shaft's pairs answered by a proof, no ray cast
+  double lastHierarchy = 0, lastShaft = 0; ///< the latest pair's seconds
 };
 
 void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisibility* embree,
@@ -235,7 +236,8 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
   {
     truth[k] = sr::occludedByHierarchy(scene, bvh, segs[k]) ? 1 : 0;
   }
-  t.seconds[MHierarchy] += seconds(start);
+  t.lastHierarchy = seconds(start);
+  t.seconds[MHierarchy] += t.lastHierarchy;
   t.rays[MHierarchy] += static_cast<std::int64_t>(n);
   t.segments += static_cast<std::int64_t>(n);
   for (char b : truth)
@@ -299,8 +301,10 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
         off += bk; // an empty shaft answers "visible" for every ray
       }
     }
-    t.seconds[m] += seconds(start);
+    const double pairSeconds = seconds(start);
+    t.seconds[m] += pairSeconds;
     t.disagree[m] += off;
+    t.lastShaft = m == MShaft ? pairSeconds : t.lastShaft;
     if (m == MShaft)
     {
       ++t.shafts;
@@ -361,6 +365,7 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
   sr::CandidateList list;
   sr::CandidateHierarchy tree;
   std::vector<char> truth;
+  double shaftBest = 0, bestOfBoth = 0;
   const int n = static_cast<int>(scene.patches().size());
   for (int e : rows)
   {
@@ -380,10 +385,18 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
       // whichever runs second after another shaft method would find its walk warm).
       ReplayTotals warmUp;
       replayPair(scene, bvh, embree.get(), proofs, segs, list, tree, truth, warmUp);
+      double hierarchy = 1e300, shaft = 1e300;
       for (ReplayTotals& t : runs) // interleaved: every repeat of every method on this pair
       {
         replayPair(scene, bvh, embree.get(), proofs, segs, list, tree, truth, t);
+        hierarchy = std::min(hierarchy, t.lastHierarchy);
+        shaft = std::min(shaft, t.lastShaft);
       }
+      // The best any break-even rule ("skip the shaft where it cannot pay") could do:
+      // each pair by the faster of the two, each timed by its best repeat (the noise of
+      // one run would flatter the choice).
+      shaftBest += shaft;
+      bestOfBoth += std::min(shaft, hierarchy);
     }
   }
   const ReplayTotals& t0 = runs[0];
@@ -423,6 +436,9 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
       std::fflush(csv.file);
     }
   }
+  std::printf("\nEach pair by the faster of Hierarchy and Shaft, each at its best of %d repeats "
+              "(the best any break-even rule could do): %.3f s against Shaft's %.3f s, %.2f.\n",
+    repeats, bestOfBoth, shaftBest, bestOfBoth / std::max(1e-300, shaftBest));
   std::fflush(stdout);
 }
 
