@@ -13,11 +13,16 @@ namespace
 {
 
 // A triangle is outside when its box is, or when all three corners lie beyond one plane
-// of the set (tighter than its box, and as cheap).
+// of the set: tighter than its box, and as cheap. The corners are tested even when the
+// box is inside: a patch plane's slack is negative (minus half the tolerance), so a small
+// triangle lying within half the tolerance in front of a patch has its box inside the
+// shaft and every corner beyond that plane. No shadow segment reaches it (they stay a
+// full tolerance in front of both patches), and no exact cut either (it clips blockers to
+// the same band), so it is dropped.
 Overlap classifyTriangle(const Shaft& shaft, const LeafTriangle& triangle)
 {
   const Overlap byBox = classifyBox(shaft, triangle.box);
-  if (byBox != Overlap::Overlapping)
+  if (byBox == Overlap::Outside)
   {
     return byBox;
   }
@@ -34,13 +39,14 @@ Overlap classifyTriangle(const Shaft& shaft, const LeafTriangle& triangle)
       return Overlap::Outside;
     }
   }
-  return Overlap::Overlapping;
+  return byBox;
 }
 
-// The same verdict on "outside" without the box's plane tests: a box beyond a plane has
-// every corner of its triangle beyond it too (the box's nearest corner is below each
-// corner on every axis the plane's normal weighs, and rounding keeps that order), so only
-// the extent box adds anything. Used where Inside and Overlapping need not be told apart.
+// classifyTriangle's verdict on "outside" without the box's plane tests: a box beyond a
+// plane has every corner of its triangle beyond it too (the box's nearest corner is below
+// each corner on every axis the plane's normal weighs, the box's padding only widens it,
+// and rounding keeps that order), so of the box's tests only the extent box adds
+// anything. Used where Inside and Overlapping need not be told apart.
 bool triangleOutside(const Shaft& shaft, const LeafTriangle& triangle)
 {
   if (!triangle.box.overlaps(shaft.grownExtent))
@@ -177,6 +183,26 @@ int buildRayCandidateList(
   const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, CandidateList& out)
 {
   return walkHierarchy(shaft, bvh, excludeA, excludeB, true, out, nullptr);
+}
+
+bool standsForAnyTriangle(const Shaft& shaft, const Bvh& bvh, const CandidateList& list)
+{
+  for (const Candidate& c : list)
+  {
+    if (c.kind != Candidate::Leaf)
+    {
+      return true;
+    }
+    const BvhNode& leaf = bvh.nodes()[c.index];
+    for (int k = leaf.first; k < leaf.first + leaf.count; ++k)
+    {
+      if (!triangleOutside(shaft, bvh.leafTriangles()[k]))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 void appendListTriangles(const Shaft& shaft, const Bvh& bvh, const CandidateList& list,

@@ -68,6 +68,10 @@ int buildRayCandidateList(
 void appendListTriangles(const Shaft& shaft, const Bvh& bvh, const CandidateList& list,
   std::vector<int>& out);
 
+/// False when the list stands for no triangle at all: only closed leaves whose triangles
+/// all lie outside (the open list would be empty). Stops at the first triangle found.
+bool standsForAnyTriangle(const Shaft& shaft, const Bvh& bvh, const CandidateList& list);
+
 /// Every triangle under hierarchy node `node`, in leaf order.
 void appendSubtreeTriangles(const Bvh& bvh, int node, std::vector<int>& out);
 

@@ -121,7 +121,9 @@ struct VisibilityStats
   /// Of those, closed by one convex blocker (a partition wall): the factor is 0 without
   /// rays or receiver points (FullyBlocked.h).
   std::int64_t shaftsFullyBlocked = 0;
-  std::int64_t candidates = 0;        ///< summed over shafts built
+  /// List entries summed over shafts built (under Sampled, a closed leaf of triangles
+  /// counts as one entry: buildRayCandidateList)
+  std::int64_t candidates = 0;
   std::int64_t walkNodes = 0;         ///< hierarchy nodes classified, summed over shafts built
   std::int64_t contourPairs = 0;      ///< unblocked pairs done by the contour integral
   std::int64_t pointEvaluations = 0;  ///< receiver points integrated (blocked pairs)

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <set>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -130,6 +131,22 @@ void buildLists(const sr::Shaft& shaft, const sr::Bvh& bvh, const sr::Scene& sce
   std::vector<sr::VisitedItem> visited;
   sr::buildCandidateList(shaft, bvh, scene, a, b, recorded, &visited);
   ASSERT_EQ(recorded.size(), lists.open.size()) << what;
+  // The record's verdict on each triangle is the list's: kept exactly when not Outside.
+  std::set<int> kept;
+  for (const sr::Candidate& c : lists.open)
+  {
+    if (c.kind == sr::Candidate::Object)
+    {
+      kept.insert(c.index);
+    }
+  }
+  for (const sr::VisitedItem& v : visited)
+  {
+    if (v.item.kind == sr::Candidate::Object && !v.reference)
+    {
+      ASSERT_EQ(v.classification != sr::Overlap::Outside, kept.count(v.item.index) > 0) << what;
+    }
+  }
   for (std::size_t k = 0; k < recorded.size(); ++k)
   {
     ASSERT_EQ(recorded[k].kind, lists.open[k].kind) << what;
@@ -583,5 +600,80 @@ TEST(VisibilityModes, AConvexEnclosureCastsNoRaysWhenSampled)
   for (std::size_t p = 0; p < shaft.radiosity.size(); ++p)
   {
     EXPECT_EQ(shaft.radiosity[p], hier.radiosity[p]) << "patch " << p;
+  }
+}
+
+namespace
+{
+
+// A unit floor (patch 0) under a unit ceiling light (patch 1), and 100 small triangles
+// (patches 2...) lying flat at `height` above the floor in a row along its edge x = 1,
+// each reaching past it: no node of theirs lies inside the shaft (a node inside is kept
+// closed whole), so the walk meets every one of them.
+sr::SceneInput floorWithFlakes(double height)
+{
+  sr::SceneInput in;
+  const double none = 0, one = 1, r = 0.5;
+  sr::appendGrid(in, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, 1, 1, &none, &r);
+  sr::appendGrid(in, { 0, 0, 1 }, { 0, 1, 1 }, { 1, 1, 1 }, { 1, 0, 1 }, 1, 1, &one, &r);
+  for (int k = 0; k < 100; ++k)
+  {
+    const std::int64_t base = static_cast<std::int64_t>(in.points.size());
+    const Vec3 a{ 0.995, 0.001 + 0.01 * k, height };
+    in.points.push_back(a);
+    in.points.push_back(a + Vec3{ 0.01, 0, 0 });
+    in.points.push_back(a + Vec3{ 0, 0.008, 0 });
+    in.polygons.push_back({ base, base + 1, base + 2 });
+    in.emission.push_back(0);
+    in.reflectance.push_back(0.5);
+  }
+  return in;
+}
+
+} // namespace
+
+// Flakes lying within half the self-hit offset in front of the floor cannot meet a shadow
+// segment (they stay a full offset in front of both patches) nor the exact cut (it clips
+// blockers to the same band): the open list drops them, the walk's record says Outside,
+// and the ray list (closed leaves, more of them than the touching proof expands) is found
+// to stand for nothing, so no ray is cast. At twice the offset they are real blockers.
+TEST(VisibilityModes, FlakesOnAPatchWithinHalfTheOffsetAreNoCandidates)
+{
+  const double tol = buildScene(floorWithFlakes(0.5)).selfHitOffset();
+  for (const double factor : { 0.4999, 2.0 })
+  {
+    const sr::Scene scene = buildScene(floorWithFlakes(factor * tol));
+    ASSERT_EQ(scene.selfHitOffset(), tol);
+    sr::Bvh bvh;
+    bvh.build(scene);
+    const sr::Shaft shaft = sr::formPatchShaft(scene.patches()[1], scene.patches()[0], tol);
+    sr::CandidateList open, rays;
+    std::vector<sr::VisitedItem> visited;
+    sr::buildCandidateList(shaft, bvh, scene, 1, 0, open, &visited);
+    sr::buildRayCandidateList(shaft, bvh, 1, 0, rays);
+    const bool near = factor < 1;
+    int flakesRecorded = 0;
+    for (const sr::VisitedItem& v : visited)
+    {
+      if (v.item.kind == sr::Candidate::Object && !v.reference)
+      {
+        ++flakesRecorded;
+        EXPECT_EQ(v.classification == sr::Overlap::Outside, near) << "flakes at " << factor;
+      }
+    }
+    EXPECT_EQ(flakesRecorded, 100) << factor;
+    EXPECT_EQ(open.size(), near ? 0u : 100u) << factor;
+    EXPECT_GT(rays.size(), 32u) << factor; // closed leaves, more than Transport::MaxTouchingProof
+    EXPECT_EQ(sr::standsForAnyTriangle(shaft, bvh, rays), !near) << factor;
+
+    sr::RadiosityOptions options;
+    options.visibility = sr::VisibilityMode::Shaft;
+    options.estimator = sr::VisibilityEstimator::Sampled;
+    const sr::Transport transport(scene, options);
+    sr::PairScratch scratch;
+    sr::VisibilityStats stats;
+    const sr::Transport::ShaftProof proof = transport.shaftProof(1, 0, scratch, stats);
+    EXPECT_EQ(proof, near ? sr::Transport::ShaftProof::Visible : sr::Transport::ShaftProof::None) << factor;
+    EXPECT_EQ(stats.shaftsEmpty, near ? 1 : 0) << factor;
   }
 }
