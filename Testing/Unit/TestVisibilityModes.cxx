@@ -146,6 +146,12 @@ void buildLists(const sr::Shaft& shaft, const sr::Bvh& bvh, const sr::Scene& sce
     {
       ASSERT_EQ(v.classification != sr::Overlap::Outside, kept.count(v.item.index) > 0) << what;
     }
+    // The walk classifies a node's children in pairs (classifyBoxPair): each node's class
+    // must be what the one-box test gives.
+    if (v.item.kind == sr::Candidate::Node)
+    {
+      ASSERT_EQ(v.classification, sr::classifyBox(shaft, v.item.box)) << what << ", node " << v.item.index;
+    }
   }
   for (std::size_t k = 0; k < recorded.size(); ++k)
   {
