@@ -1,5 +1,6 @@
 // Building the candidate list (Haines & Wallace 1991, "Creating the Candidate List"):
-// the "overlap open" strategy with closed nodes kept when fully inside.
+// the "overlap open" strategy with closed nodes kept when fully inside, and, in lists for
+// shadow rays alone, overlapping leaves kept closed too.
 #include "CandidateList.h"
 
 #include "Bvh.h"

@@ -38,7 +38,6 @@ bool triangleBehind(const Scene& scene, const Patch& plane, int t)
   return true;
 }
 
-// Every triangle below a hierarchy node.
 } // namespace
 
 /// One unordered pair as integrated: points of `integrated` against patch `target`.
