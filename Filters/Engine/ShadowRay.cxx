@@ -174,7 +174,7 @@ bool occludedByCandidates(
                                                  : hitsSubtree(scene, bvh, r, c.index);
     if (hit)
     {
-      std::swap(list[0], list[k]); // shadow cache: the last blocker is tested first
+      std::rotate(list.begin(), list.begin() + k, list.begin() + k + 1); // shadow cache
       return true;
     }
   }

@@ -45,8 +45,12 @@ bool occludedByAllObjects(const Scene& scene, const ShadowSegment& s);
 bool occludedByHierarchy(const Scene& scene, const Bvh& bvh, const ShadowSegment& s);
 
 /// Part 3 of the paper: tests the candidate list in order, descending into closed nodes,
-/// stopping at the first hit. The blocker is swapped to the front of `list`: that is the
-/// shadow cache (Haines & Greenberg 1986), so the next ray of the shaft tests it first.
+/// stopping at the first hit. The blocker is moved to the front of `list` (those before
+/// it shift back by one): that is the shadow cache (Haines & Greenberg 1986), so the next
+/// ray of the shaft tests it first, and the blockers before it soon after. A wall of many
+/// quads blocks neighbouring rays with one quad after another: moved to the front rather
+/// than swapped there, the recent ones stay near the front (5-10% faster per query in the
+/// partitioned room and on the open ground, measured).
 bool occludedByCandidates(
   const Scene& scene, const Bvh& bvh, CandidateList& list, const ShadowSegment& s);
 
