@@ -13,41 +13,16 @@ namespace sr
 namespace
 {
 
-// A triangle is outside when its box is, or when all three corners lie beyond one plane
-// of the set: tighter than its box, and as cheap. The corners are tested even when the
-// box is inside: a patch plane's slack is negative (minus half the tolerance), so a small
-// triangle lying within half the tolerance in front of a patch has its box inside the
-// shaft and every corner beyond that plane. No shadow segment reaches it (they stay a
-// full tolerance in front of both patches), and no exact cut either (it clips blockers to
-// the same band), so it is dropped.
-Overlap classifyTriangle(const Shaft& shaft, const LeafTriangle& triangle)
-{
-  const Overlap byBox = classifyBox(shaft, triangle.box);
-  if (byBox == Overlap::Outside)
-  {
-    return byBox;
-  }
-  for (int k = 0; k < shaft.planeCount; ++k)
-  {
-    const ShaftPlane& plane = shaft.planes[k];
-    bool allOutside = true;
-    for (int c = 0; c < 3 && allOutside; ++c)
-    {
-      allOutside = dot(plane.normal, triangle.corner[c]) + plane.d > plane.slack;
-    }
-    if (allOutside)
-    {
-      return Overlap::Outside;
-    }
-  }
-  return byBox;
-}
-
-// classifyTriangle's verdict on "outside" without the box's plane tests: a box beyond a
-// plane has every corner of its triangle beyond it too (the box's nearest corner is below
-// each corner on every axis the plane's normal weighs, the box's padding only widens it,
-// and rounding keeps that order), so of the box's tests only the extent box adds
-// anything. Used where Inside and Overlapping need not be told apart.
+// "Outside?" for a triangle: outside the grown extent box, or all three corners beyond
+// one plane of the set (tighter than its box, and as cheap). The box's own plane tests
+// add nothing: a box beyond a plane has every corner of its triangle beyond it too (the
+// box's nearest corner is below each corner on every axis the plane's normal weighs, the
+// box's padding only widens it, and rounding keeps that order). The corners decide even
+// when the box is inside: a patch plane's slack is negative (minus half the tolerance),
+// so a small triangle lying within half the tolerance in front of a patch has its box
+// inside the shaft and every corner beyond that plane. No shadow segment reaches it (they
+// stay a full tolerance in front of both patches), nor any exact cut (it clips blockers
+// to the same band), so it is dropped.
 bool triangleOutside(const Shaft& shaft, const LeafTriangle& triangle)
 {
   if (!triangle.box.overlaps(shaft.grownExtent))
@@ -65,6 +40,29 @@ bool triangleOutside(const Shaft& shaft, const LeafTriangle& triangle)
     }
   }
   return false;
+}
+
+// The full class, for the walk's record (the inspection filter): Outside exactly when
+// triangleOutside says so, else its box's Inside or Overlapping.
+Overlap classifyTriangle(const Shaft& shaft, const LeafTriangle& triangle)
+{
+  return triangleOutside(shaft, triangle) ? Overlap::Outside : classifyBox(shaft, triangle.box);
+}
+
+// Every triangle under hierarchy node `node`, in leaf order.
+void appendSubtreeTriangles(const Bvh& bvh, int node, std::vector<int>& out)
+{
+  const BvhNode& n = bvh.nodes()[node];
+  if (n.isLeaf())
+  {
+    for (int k = n.first; k < n.first + n.count; ++k)
+    {
+      out.push_back(bvh.triangleOrder()[k]);
+    }
+    return;
+  }
+  appendSubtreeTriangles(bvh, n.first, out);
+  appendSubtreeTriangles(bvh, n.first + 1, out);
 }
 
 bool enclosesReference(const Shaft& shaft, const Box& box)
@@ -231,21 +229,6 @@ void appendListTriangles(const Shaft& shaft, const Bvh& bvh, const CandidateList
     }
     appendSubtreeTriangles(bvh, c.index, out);
   }
-}
-
-void appendSubtreeTriangles(const Bvh& bvh, int node, std::vector<int>& out)
-{
-  const BvhNode& n = bvh.nodes()[node];
-  if (n.isLeaf())
-  {
-    for (int k = n.first; k < n.first + n.count; ++k)
-    {
-      out.push_back(bvh.triangleOrder()[k]);
-    }
-    return;
-  }
-  appendSubtreeTriangles(bvh, n.first, out);
-  appendSubtreeTriangles(bvh, n.first + 1, out);
 }
 
 } // namespace sr

@@ -72,9 +72,6 @@ void appendListTriangles(const Shaft& shaft, const Bvh& bvh, const CandidateList
 /// all lie outside (the open list would be empty). Stops at the first triangle found.
 bool standsForAnyTriangle(const Shaft& shaft, const Bvh& bvh, const CandidateList& list);
 
-/// Every triangle under hierarchy node `node`, in leaf order.
-void appendSubtreeTriangles(const Bvh& bvh, int node, std::vector<int>& out);
-
 /// The patches that make up the two reference items when an item is more than one patch
 /// (a ceiling light of many quads, a whole block): none of their triangles can shadow the
 /// exchange between the items, so none may be a candidate.

@@ -61,7 +61,7 @@ bool hitsTriangle(const PreparedRay& r, const LeafTriangle& triangle)
 
 // Ordinary any-hit traversal of the subtree under `start`, whose box the caller has
 // found the ray to meet (a closed candidate's box is its node's).
-bool hitsSubtree(const Scene& scene, const Bvh& bvh, const PreparedRay& r, int start)
+bool hitsSubtree(const Bvh& bvh, const PreparedRay& r, int start)
 {
   const std::vector<BvhNode>& nodes = bvh.nodes();
   const ShadowSegment& s = r.segment;
@@ -149,7 +149,7 @@ bool occludedByHierarchy(const Scene& scene, const Bvh& bvh, const ShadowSegment
   }
   const PreparedRay r(s);
   return intersectBox(s.origin, r.invDir, bvh.nodes()[Bvh::root].box, s.tMin, s.tMax) &&
-    hitsSubtree(scene, bvh, r, Bvh::root);
+    hitsSubtree(bvh, r, Bvh::root);
 }
 
 bool occludedByCandidates(
@@ -171,7 +171,7 @@ bool occludedByCandidates(
       continue;
     }
     const bool hit = c.kind == Candidate::Object ? hitsTriangle(scene, r, c.index)
-                                                 : hitsSubtree(scene, bvh, r, c.index);
+                                                 : hitsSubtree(bvh, r, c.index);
     if (hit)
     {
       std::rotate(list.begin(), list.begin() + k, list.begin() + k + 1); // shadow cache
@@ -192,7 +192,7 @@ bool hitsCandidate(
     return false;
   }
   return c.kind == Candidate::Object ? hitsTriangle(scene, r, c.index)
-                                     : hitsSubtree(scene, bvh, r, c.index);
+                                     : hitsSubtree(bvh, r, c.index);
 }
 
 } // namespace
