@@ -145,6 +145,7 @@ struct PatchPolygons
   std::vector<int> counts;
   std::vector<Vec3> normals;
 
+  PatchPolygons() = default;
   PatchPolygons(const Scene& scene, int patch, const Vec3& origin)
   {
     const Patch& p = scene.patches()[patch];
@@ -236,19 +237,13 @@ double edgePairsSum(
   return sum;
 }
 
-} // namespace
-
-ContourResult unoccludedAreaFactor(
-  const Scene& scene, int a, int b, const std::atomic<bool>* cancel, double tolerance)
+// A_a F(a -> b) for the polygons of a and b (relative to the same origin), with the
+// tolerance shared out evenly over every edge pair.
+ContourResult areaFactorBetween(const PatchPolygons& polysA, const PatchPolygons& polysB,
+  const std::atomic<bool>* cancel, double tolerance)
 {
-  const Patch& pa = scene.patches()[a];
-  const Patch& pb = scene.patches()[b];
   ContourResult result;
   double sum = 0, error = 0;
-  // Coordinates relative to one corner of a: far from the origin, differences of
-  // absolute coordinates would cost the digits the logarithms need.
-  const Vec3 origin = scene.vertex(pa.firstTriangle, 0);
-  const PatchPolygons polysA(scene, a, origin), polysB(scene, b, origin);
   // The tolerance shared out evenly over every edge pair, in the units of the edge sums
   // (2 pi A_a F). Clipping adds at most one corner to each polygon.
   int edgePairs = 0;
@@ -287,6 +282,35 @@ ContourResult unoccludedAreaFactor(
   result.areaFactor = sum / (2 * Pi);
   result.error = error / (2 * Pi);
   return result;
+}
+
+} // namespace
+
+ContourResult unoccludedAreaFactor(
+  const Scene& scene, int a, int b, const std::atomic<bool>* cancel, double tolerance)
+{
+  const Patch& pa = scene.patches()[a];
+  // Coordinates relative to one corner of a: far from the origin, differences of
+  // absolute coordinates would cost the digits the logarithms need.
+  const Vec3 origin = scene.vertex(pa.firstTriangle, 0);
+  const PatchPolygons polysA(scene, a, origin), polysB(scene, b, origin);
+  return areaFactorBetween(polysA, polysB, cancel, tolerance);
+}
+
+ContourResult unoccludedTriangleFactor(const Scene& scene, const Vec3 (&triangle)[3],
+  const Vec3& normal, int b, const std::atomic<bool>* cancel, double tolerance)
+{
+  const Vec3& origin = triangle[0];
+  PatchPolygons polysA;
+  polysA.corners.resize(1);
+  for (int c = 0; c < 3; ++c)
+  {
+    polysA.corners[0][c] = triangle[c] - origin;
+  }
+  polysA.counts.push_back(3);
+  polysA.normals.push_back(normal);
+  const PatchPolygons polysB(scene, b, origin);
+  return areaFactorBetween(polysA, polysB, cancel, tolerance);
 }
 
 } // namespace sr

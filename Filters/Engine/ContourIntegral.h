@@ -31,4 +31,9 @@ struct ContourResult
 ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b,
   const std::atomic<bool>* cancel = nullptr, double tolerance = 0);
 
+/// A_t F(t -> b) from triangle `triangle` (unit normal `normal`) to patch `b` with
+/// nothing in between: one quadrature element of a pair that no blocker can reach.
+ContourResult unoccludedTriangleFactor(const Scene& scene, const Vec3 (&triangle)[3],
+  const Vec3& normal, int b, const std::atomic<bool>* cancel = nullptr, double tolerance = 0);
+
 } // namespace sr

@@ -1,6 +1,7 @@
-// FullyBlocked: a shaft that one convex blocker closes completely. Then every segment
-// between the two patches crosses the blocker, the form factor is exactly 0, and no ray
-// is cast and no receiver point integrated (a partition wall between two rooms).
+// FullyBlocked: a shaft that one convex blocker, or several convex blockers in one plane,
+// close completely. Then every segment between the two patches crosses a blocker, the
+// form factor is exactly 0, and no ray is cast and no receiver point integrated (a
+// partition wall between two rooms).
 //
 // Why the corners suffice: with the two patches strictly on opposite sides of the
 // blocker's plane, the crossing point of segment (a, b) is, for a fixed a, a projective
@@ -29,6 +30,18 @@ namespace sr
 /// corner, unit normals `aNormal` and `bNormal`, each facing the other set). False,
 /// the safe answer, for a blocker of more than 16 corners.
 bool blocksEverySegment(const Vec3* blocker, int count, const std::vector<Vec3>& a,
+  const Vec3& aNormal, const std::vector<Vec3>& b, const Vec3& bNormal, double margin);
+
+/// The same for several convex polygons in one plane (unit `normal`), which no one of them
+/// closes but together they do: a wall of three slabs around a door, meshed as separate
+/// boxes. The crossings' hull, widened by `margin`, must be covered by the polygons'
+/// union: cut out of it polygon by polygon, it may leave only slivers narrower than
+/// 1e-10 of its size, the rounding along the lines where two polygons meet. (A gap that
+/// narrow between two blockers would be called closed: a ray through it is a matter of
+/// rounding in any mode. Where the polygons share their corners, the watertight test
+/// hits one of them.)
+bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
+  const std::vector<int>& counts, const Vec3& normal, const std::vector<Vec3>& a,
   const Vec3& aNormal, const std::vector<Vec3>& b, const Vec3& bNormal, double margin);
 
 } // namespace sr

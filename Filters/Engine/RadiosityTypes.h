@@ -118,8 +118,8 @@ struct VisibilityStats
   /// Of those, candidates that only touch the shaft's hull (neighbours on adjacent walls,
   /// proven unable to block, Transport::dropTouchingBlockers): visible without rays too.
   std::int64_t shaftsOnlyTouched = 0;
-  /// Of those, closed by one convex blocker (a partition wall): the factor is 0 without
-  /// rays or receiver points (FullyBlocked.h).
+  /// Of those, closed by one convex blocker, or by several in one plane together (a
+  /// partition wall): the factor is 0 without rays or receiver points (FullyBlocked.h).
   std::int64_t shaftsFullyBlocked = 0;
   /// List entries summed over shafts built (under Sampled, a closed leaf of triangles
   /// counts as one entry: buildRayCandidateList)
@@ -129,6 +129,9 @@ struct VisibilityStats
   std::int64_t pointEvaluations = 0;  ///< receiver points integrated (blocked pairs)
   /// Exact cut: quadrature elements one blocker closes (ElementBlockers.h), 0 without points.
   std::int64_t elementsDark = 0;
+  /// Exact cut: quadrature elements no blocker can reach, integrated whole by the contour
+  /// integral (no points, no refinement).
+  std::int64_t elementsLit = 0;
   std::int64_t sampledPairs = 0;      ///< Exact estimator: pairs with too many blockers, sampled
   std::int64_t pairsSubdivided = 0;   ///< pairs refined past the first subdivision
   std::int64_t pairsAtDepthLimit = 0; ///< pairs whose error stopped only at maxSubdivision
@@ -145,7 +148,8 @@ struct VisibilityStats
     &VisibilityStats::shaftsEmpty, &VisibilityStats::shaftsOnlyTouched,
     &VisibilityStats::shaftsFullyBlocked,
     &VisibilityStats::candidates, &VisibilityStats::walkNodes, &VisibilityStats::contourPairs,
-    &VisibilityStats::pointEvaluations, &VisibilityStats::elementsDark, &VisibilityStats::sampledPairs,
+    &VisibilityStats::pointEvaluations, &VisibilityStats::elementsDark, &VisibilityStats::elementsLit,
+    &VisibilityStats::sampledPairs,
     &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit };
 };
 

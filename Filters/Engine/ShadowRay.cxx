@@ -89,6 +89,32 @@ bool hitsSubtree(const Bvh& bvh, const PreparedRay& r, int start)
   return false;
 }
 
+// A candidate whose box the ray meets: its triangle, its closed leaf's triangles read
+// straight from the leaf (the most common blocker of a ray list, so no stack), or its
+// closed node's subtree.
+bool hitsMetCandidate(const Scene& scene, const Bvh& bvh, const PreparedRay& r, const Candidate& c)
+{
+  switch (c.kind)
+  {
+    case Candidate::Object:
+      return hitsTriangle(scene, r, c.index);
+    case Candidate::Leaf:
+    {
+      const BvhNode& leaf = bvh.nodes()[c.index];
+      for (int k = leaf.first; k < leaf.first + leaf.count; ++k)
+      {
+        if (hitsTriangle(r, bvh.leafTriangles()[k]))
+        {
+          return true;
+        }
+      }
+      return false;
+    }
+    default:
+      return hitsSubtree(bvh, r, c.index);
+  }
+}
+
 } // namespace
 
 ShadowSegment makeShadowSegment(
@@ -170,9 +196,7 @@ bool occludedByCandidates(
     {
       continue;
     }
-    const bool hit = c.kind == Candidate::Object ? hitsTriangle(scene, r, c.index)
-                                                 : hitsSubtree(bvh, r, c.index);
-    if (hit)
+    if (hitsMetCandidate(scene, bvh, r, c))
     {
       std::rotate(list.begin(), list.begin() + k, list.begin() + k + 1); // shadow cache
       return true;
@@ -191,8 +215,7 @@ bool hitsCandidate(
   {
     return false;
   }
-  return c.kind == Candidate::Object ? hitsTriangle(scene, r, c.index)
-                                     : hitsSubtree(bvh, r, c.index);
+  return hitsMetCandidate(scene, bvh, r, c);
 }
 
 } // namespace

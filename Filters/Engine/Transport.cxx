@@ -252,13 +252,20 @@ bool Transport::closedByOneBlocker(const Pair& pair, PairScratch& scratch) const
 {
   // Exact, so every mode may use it: rays in any mode would all be blocked, and the
   // receiver points all dark. The patches' triangle corners bound them, concave or not.
+  // A corner seen in the last few is not added again (a quad's two triangles share two):
+  // the tests pair every corner of one patch with every corner of the other.
   auto corners = [&](const Patch& p, std::vector<Vec3>& out) {
     out.clear();
     for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
     {
       for (int c = 0; c < 3; ++c)
       {
-        out.push_back(TheScene.vertex(t, c));
+        const Vec3& v = TheScene.vertex(t, c);
+        const auto recent = out.end() - std::min<std::ptrdiff_t>(8, static_cast<std::ptrdiff_t>(out.size()));
+        if (std::none_of(recent, out.end(), [&](const Vec3& w) { return w == v; }))
+        {
+          out.push_back(v);
+        }
       }
     }
   };
@@ -271,6 +278,56 @@ bool Transport::closedByOneBlocker(const Pair& pair, PairScratch& scratch) const
     if (blocksEverySegment(&polygons.corners[first], polygons.starts[b + 1] - first,
           scratch.fromCorners, pair.from->normal, scratch.toCorners, pair.to->normal,
           TheScene.selfHitOffset()))
+    {
+      return true;
+    }
+  }
+  return closedByCoplanarBlockers(pair, scratch);
+}
+
+bool Transport::closedByCoplanarBlockers(const Pair& pair, PairScratch& scratch) const
+{
+  // Blockers in one plane, taken together: a wall built of several boxes or faces (each
+  // convex, none closing the shaft alone). Grouped by plane: the same normal, either
+  // way, and every corner on the first one's plane to rounding.
+  const BlockerPolygons& polygons = scratch.polygons;
+  const int n = polygons.size();
+  if (n < 2 || n > MaxCoplanarProof)
+  {
+    return false;
+  }
+  const double flat = 1e-12 * length(TheScene.bounds().diagonal());
+  std::vector<char>& grouped = scratch.grouped;
+  grouped.assign(static_cast<std::size_t>(n), 0);
+  std::vector<const Vec3*>& members = scratch.groupCorners;
+  std::vector<int>& counts = scratch.groupCounts;
+  for (int i = 0; i < n; ++i)
+  {
+    const Vec3& normal = polygons.normals[i];
+    if (grouped[i] || !(dot(normal, normal) > 0))
+    {
+      continue;
+    }
+    const Vec3& onPlane = polygons.corners[polygons.starts[i]];
+    members.assign(1, &polygons.corners[polygons.starts[i]]);
+    counts.assign(1, polygons.starts[i + 1] - polygons.starts[i]);
+    for (int j = i + 1; j < n; ++j)
+    {
+      bool coplanar = !grouped[j] && std::fabs(dot(normal, polygons.normals[j])) > 1 - 1e-12;
+      for (int c = polygons.starts[j]; c < polygons.starts[j + 1] && coplanar; ++c)
+      {
+        coplanar = std::fabs(dot(normal, polygons.corners[c] - onPlane)) <= flat;
+      }
+      if (coplanar)
+      {
+        grouped[j] = 1;
+        members.push_back(&polygons.corners[polygons.starts[j]]);
+        counts.push_back(polygons.starts[j + 1] - polygons.starts[j]);
+      }
+    }
+    if (members.size() >= 2 &&
+      coplanarBlockersCloseEverySegment(members, counts, normal, scratch.fromCorners,
+        pair.from->normal, scratch.toCorners, pair.to->normal, TheScene.selfHitOffset()))
     {
       return true;
     }
@@ -608,6 +665,11 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
     e.error = std::fabs(coarse);
     return e;
   }
+  if (view == ElementView::Lit)
+  {
+    ++stats.elementsLit;
+    return litElement(pair, a, b, c, share, depth);
+  }
   for (int k = 0; k < 4; ++k)
   {
     e.part[k] = ruleEstimate(pair, child[k][0], child[k][1], child[k][2], scratch, stats);
@@ -630,6 +692,43 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
       e.error = std::max(e.error, pointFactor(pair, *corner, scratch, stats));
     }
   }
+  return e;
+}
+
+Transport::Element Transport::litElement(const Pair& pair, const Vec3& a, const Vec3& b,
+  const Vec3& c, double share, int depth) const
+{
+  // Every point of the element sees the whole target: its mean factor is the element's
+  // area factor over its area, which the double contour integral gives exactly, where
+  // points would have kept an error (the factor varies across the element) and split
+  // it on. The tolerance follows contourFactor's: an eighth of the element's share of
+  // the pair's, set from a first guess at its centroid and checked against the result.
+  Element e;
+  e.corners[0] = a;
+  e.corners[1] = b;
+  e.corners[2] = c;
+  e.share = share;
+  e.depth = depth;
+  e.exact = true;
+  const Vec3 triangle[3] = { a, b, c };
+  const double area = 0.5 * length(cross(b - a, c - a));
+  if (!(area > 0))
+  {
+    return e;
+  }
+  auto tolerance = [&](double factor) {
+    return 0.125 * area * (0.5 * PairTolerance * std::fabs(factor) + pairFloor(pair));
+  };
+  const double guess = pointToPatch(TheScene, pair.target, (a + b + c) / 3.0, pair.from->normal);
+  ContourResult r =
+    unoccludedTriangleFactor(TheScene, triangle, pair.from->normal, pair.target, &Cancelled, tolerance(guess));
+  const double needed = tolerance(r.areaFactor / area);
+  if (r.error > needed)
+  {
+    r = unoccludedTriangleFactor(TheScene, triangle, pair.from->normal, pair.target, &Cancelled, needed);
+  }
+  e.fine = r.areaFactor / area;
+  e.error = r.error / area;
   return e;
 }
 
@@ -659,7 +758,7 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
   double total = 0, locked = 0;
   auto place = [&](const Element& e) {
     total += e.share * e.error;
-    if (e.depth >= limit)
+    if (e.depth >= limit || e.exact)
     {
       locked += e.share * e.error;
       closed.push_back(e);
@@ -714,7 +813,8 @@ PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,
     for (const Element& e : *set)
     {
       f.value += e.share * e.fine;
-      f.error += e.share * e.error * (unresolved && (e.depth >= limit || overBudget) ? 4.0 : 1.0);
+      const bool atLimit = !e.exact && (e.depth >= limit || overBudget);
+      f.error += e.share * e.error * (unresolved && atLimit ? 4.0 : 1.0);
     }
   }
   return f;
@@ -841,10 +941,11 @@ PairFactor Transport::pairFormFactor(
     const int id = from.firstTriangle + t;
     const Vec3 &a = TheScene.vertex(id, 0), &b = TheScene.vertex(id, 1), &c = TheScene.vertex(id, 2);
     const ElementView view = elementView(pair, a, b, c, scratch);
-    const double mean = view == ElementView::Dark ? 0.0 : ruleEstimate(pair, a, b, c, scratch, stats);
+    // A lit triangle needs no first estimate: makeElement integrates it whole.
+    const double mean = view != ElementView::Partial ? 0.0 : ruleEstimate(pair, a, b, c, scratch, stats);
     const double share = 0.5 * length(cross(b - a, c - a)) / from.area;
-    estimate += share * mean;
     first.push_back(makeElement(pair, a, b, c, share, mean, 1, view, scratch, stats));
+    estimate += share * (first.back().exact ? first.back().fine : mean);
   }
   const double tolerance = PairTolerance * std::fabs(estimate) * 0.5 + pairFloor(pair);
   const PairFactor f = integrateAdaptively(pair, tolerance, scratch, stats);

@@ -51,6 +51,9 @@ struct QuadratureElement
   double fine = 0;
   double error = 0;
   int depth = 0;
+  /// Integrated whole by the contour integral (nothing can hide the target from it):
+  /// `fine` is exact to `error`, and splitting would not lower it.
+  bool exact = false;
 };
 
 struct PairScratch
@@ -67,6 +70,10 @@ struct PairScratch
   ElementHull hull; ///< its target the pair's, set once per pair
   std::vector<int> sorted;
   std::vector<Vec3> fromCorners, toCorners; ///< the pair's triangle corners
+  /// closedByCoplanarBlockers: which polygons have a plane group, and the current group.
+  std::vector<char> grouped;
+  std::vector<const Vec3*> groupCorners;
+  std::vector<int> groupCounts;
   ClipWorkspace clip;
   /// The adaptive integration's elements: the first level, then those that may still be
   /// split (a max-heap) and those at the depth limit.
@@ -149,6 +156,10 @@ private:
   Element makeElement(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
     double share, double coarse, int depth, ElementView view, PairScratch& scratch,
     VisibilityStats& stats) const;
+  /// An element that no blocker can reach (ElementView::Lit): its mean factor by the
+  /// double contour integral, refined to an eighth of its share of the pair's tolerance.
+  Element litElement(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
+    double share, int depth) const;
   PairFactor integrateAdaptively(
     const Pair& pair, double tolerance, PairScratch& scratch, VisibilityStats& stats) const;
   double sampledFactor(const Pair& pair, const Vec3& x, PairScratch& scratch,
@@ -181,11 +192,15 @@ private:
   /// Drops the blockers that a plane keeps from the hull of the pair's two patches; true
   /// when none is left.
   bool dropBlockersOutsidePairHull(const Pair& pair, PairScratch& scratch) const;
-  /// One of the gathered blocker polygons crosses every segment of the pair (FullyBlocked.h).
+  /// One of the gathered blocker polygons crosses every segment of the pair, or several
+  /// in one plane do together (FullyBlocked.h).
   bool closedByOneBlocker(const Pair& pair, PairScratch& scratch) const;
+  bool closedByCoplanarBlockers(const Pair& pair, PairScratch& scratch) const;
   bool softerShadowsOnTarget(const Pair& pair, const std::vector<int>& blockers) const;
 
   static constexpr int MaxExactBlockers = 48; ///< blocker polygons
+  /// Blocker polygons past which no plane's group is tried (closedByCoplanarBlockers).
+  static constexpr int MaxCoplanarProof = 64;
   /// Candidates past which rays-only pairs skip the touching-is-not-blocking proof.
   static constexpr std::size_t MaxTouchingProof = 32;
   /// Longest blocker list (triangles) cut by the pair's hull (dropBlockersOutsidePairHull).

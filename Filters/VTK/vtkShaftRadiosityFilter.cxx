@@ -223,6 +223,7 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkIdTypeArray>(fd, "ContourPairs", v.contourPairs);
   addFieldValue<vtkIdTypeArray>(fd, "PointEvaluations", v.pointEvaluations);
   addFieldValue<vtkIdTypeArray>(fd, "ElementsDark", v.elementsDark);
+  addFieldValue<vtkIdTypeArray>(fd, "ElementsLit", v.elementsLit);
   addFieldValue<vtkIdTypeArray>(fd, "PairsAtDepthLimit", v.pairsAtDepthLimit);
   addFieldValue<vtkDoubleArray>(fd, "SolveSeconds", result.solveSeconds);
   addFieldValue<vtkDoubleArray>(fd, "VisibilitySeconds", v.seconds);

@@ -9,7 +9,7 @@ from srtesting import ErrorCounter, finite
 
 FIELDS = ("RaysCast", "ShaftsBuilt", "ShaftsEmpty", "MeanCandidates", "Iterations",
           "Residual", "SolveSeconds", "VisibilitySeconds", "SkippedCells",
-          "BackFacingPairs", "ElementsDark")
+          "BackFacingPairs", "ElementsDark", "ElementsLit")
 
 
 def cornell(subdivisions=3, **options):
@@ -97,6 +97,8 @@ class TestOutputs(unittest.TestCase):
         self.assertGreater(get("PointEvaluations"), 0)
         # Floor elements in the blocks' umbra: proven dark, skipped without a point.
         self.assertGreater(get("ElementsDark"), 0)
+        # ...and elements no blocker reaches: integrated whole, without a point.
+        self.assertGreater(get("ElementsLit"), 0)
         self.assertGreater(get("ShaftsBuilt"), 0)
         self.assertLessEqual(get("ShaftsEmpty"), get("ShaftsBuilt"))
         self.assertGreater(get("MeanCandidates"), 0)

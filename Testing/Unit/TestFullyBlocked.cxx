@@ -1,10 +1,13 @@
-// FullyBlocked: a shaft closed by one convex blocker gets the factor 0 without rays or
-// receiver points, and the same numbers as the modes that have no shaft.
+// FullyBlocked: a shaft closed by one convex blocker, or by several in one plane, gets the
+// factor 0 without rays or receiver points, and the same numbers as the modes that have
+// no shaft.
 #include "Executor.h"
 #include "ExactVisibility.h"
 #include "FullyBlocked.h"
 #include "Radiosity.h"
 #include "SceneLibrary.h"
+#include "ShadowRay.h"
+#include "Transport.h"
 #include "UnitTestSupport.h"
 
 #include <random>
@@ -172,4 +175,133 @@ TEST(FullyBlocked, ClosedPairsAreDarkEverywhere)
   }
   EXPECT_GT(closed, 100);
   EXPECT_GT(lit, 400);
+}
+
+namespace
+{
+
+// Rectangle [x0, x1] x [y0, y1] at height z, counter-clockwise seen from above.
+std::vector<sr::Vec3> rectangle(double x0, double y0, double x1, double y1, double z)
+{
+  return { { x0, y0, z }, { x1, y0, z }, { x1, y1, z }, { x0, y1, z } };
+}
+
+bool together(const std::vector<std::vector<sr::Vec3>>& blockers, const std::vector<sr::Vec3>& a,
+  const std::vector<sr::Vec3>& b)
+{
+  std::vector<const sr::Vec3*> corners;
+  std::vector<int> counts;
+  for (const std::vector<sr::Vec3>& p : blockers)
+  {
+    corners.push_back(p.data());
+    counts.push_back(static_cast<int>(p.size()));
+  }
+  return sr::coplanarBlockersCloseEverySegment(
+    corners, counts, sr::Vec3(0, 0, 1), a, sr::Vec3(0, 0, 1), b, sr::Vec3(0, 0, -1), 1e-9);
+}
+
+} // namespace
+
+// Several blockers in one plane, none closing the shaft alone: together they do when
+// their union covers every crossing by the margin, and not when a gap, a missing piece
+// or a flush edge lets segments by.
+TEST(FullyBlocked, CoplanarBlockersTogether)
+{
+  const std::vector<sr::Vec3> a = square(0), b = square(2);
+  const double lo = -0.01, hi = 1.01;
+  const std::vector<std::vector<sr::Vec3>> quarters = { rectangle(lo, lo, 0.5, 0.5, 1),
+    rectangle(0.5, lo, hi, 0.5, 1), rectangle(0.5, 0.5, hi, hi, 1), rectangle(lo, 0.5, 0.5, hi, 1) };
+  for (const std::vector<sr::Vec3>& q : quarters)
+  {
+    EXPECT_FALSE(sr::blocksEverySegment(q.data(), 4, a, sr::Vec3(0, 0, 1), b, sr::Vec3(0, 0, -1), 1e-9));
+  }
+  EXPECT_TRUE(together(quarters, a, b));
+  // Any order, either winding.
+  std::vector<std::vector<sr::Vec3>> shuffled = { quarters[2], quarters[0], quarters[3], quarters[1] };
+  std::reverse(shuffled[1].begin(), shuffled[1].end());
+  EXPECT_TRUE(together(shuffled, a, b));
+  // Three of the four: the segments through the missing quarter get by.
+  EXPECT_FALSE(together({ quarters[0], quarters[1], quarters[2] }, a, b));
+  // T-junctions: the left half whole, the right half in two, corners not shared.
+  EXPECT_TRUE(together({ rectangle(lo, lo, 0.5, hi, 1), quarters[1], quarters[2] }, a, b));
+  // Overlapping blockers cover as well as touching ones.
+  EXPECT_TRUE(together({ rectangle(lo, lo, 0.7, hi, 1), rectangle(0.3, lo, hi, hi, 1) }, a, b));
+  // A real gap, however thin against the squares (1e-6), is not rounding.
+  EXPECT_FALSE(together({ rectangle(lo, lo, 0.5, hi, 1), rectangle(0.5 + 1e-6, lo, hi, hi, 1) }, a, b));
+  // The union exactly the squares' size: the segments along the edges graze it.
+  EXPECT_FALSE(together({ rectangle(0, 0, 0.5, 1, 1), rectangle(0.5, 0, 1, 1, 1) }, a, b));
+  // A slit between two blockers. The corner-to-corner segments cross the plane at 0, 0.5
+  // and 1 on each axis, all on a blocker; the slit lies between them, and the segments
+  // through it get by.
+  EXPECT_FALSE(together({ rectangle(lo, lo, 0.24, hi, 1), rectangle(0.26, lo, hi, hi, 1) }, a, b));
+  EXPECT_TRUE(together({ rectangle(lo, lo, 0.26, hi, 1), rectangle(0.24, lo, hi, hi, 1) }, a, b));
+  // Both patches on one side of the plane: nothing between them.
+  EXPECT_FALSE(together(quarters, a, square(0.5)));
+}
+
+// A wall of three slabs around a door (partitionedRoom's partitions): pairs whose shaft
+// crosses the wall where two slabs meet are closed by the slabs together. Every pair the
+// solver calls closed has every sampled segment blocked, by the brute-force test against
+// every triangle; more pairs are closed than any one blocker closes.
+TEST(FullyBlocked, PairsClosedBySlabsTogetherAreBlockedEverywhere)
+{
+  const sr::Scene scene = srtest::buildScene(sr::partitionedRoom(2, 4));
+  sr::RadiosityOptions options;
+  options.visibility = sr::VisibilityMode::Shaft;
+  options.estimator = sr::VisibilityEstimator::Sampled;
+  const sr::Transport transport(scene, options);
+  sr::PairScratch scratch;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  auto pointOn = [&](const sr::Patch& p) {
+    double u = unit(rng), v = unit(rng);
+    if (u + v > 1)
+    {
+      u = 1 - u;
+      v = 1 - v;
+    }
+    const int t = p.firstTriangle + static_cast<int>(unit(rng) * p.triangleCount) % p.triangleCount;
+    return scene.vertex(t, 0) * (1 - u - v) + scene.vertex(t, 1) * u + scene.vertex(t, 2) * v;
+  };
+  const int patches = static_cast<int>(scene.patches().size());
+  int closed = 0, closedByOne = 0, segments = 0;
+  for (int e = 0; e < patches; ++e)
+  {
+    for (int r = e + 1; r < patches; ++r)
+    {
+      sr::VisibilityStats stats;
+      if (transport.shaftProof(e, r, scratch, stats) != sr::Transport::ShaftProof::Blocked)
+      {
+        continue;
+      }
+      ++closed;
+      const sr::Patch &pe = scene.patches()[e], &pr = scene.patches()[r];
+      // Whether one polygon alone would have done it.
+      const sr::BlockerPolygons& polygons = scratch.polygons;
+      for (int k = 0; k < polygons.size(); ++k)
+      {
+        if (sr::blocksEverySegment(&polygons.corners[polygons.starts[k]],
+              polygons.starts[k + 1] - polygons.starts[k], scratch.fromCorners, transport.integratedSide(e, r) == e ? pe.normal : pr.normal,
+              scratch.toCorners, transport.integratedSide(e, r) == e ? pr.normal : pe.normal, scene.selfHitOffset()))
+        {
+          ++closedByOne;
+          break;
+        }
+      }
+      for (int k = 0; k < 16; ++k)
+      {
+        const sr::ShadowSegment s = sr::makeShadowSegment(
+          pointOn(pr), pr.normal, pointOn(pe), pe.normal, scene.selfHitOffset(), r, e);
+        if (s.tMin < s.tMax)
+        {
+          ++segments;
+          EXPECT_TRUE(sr::occludedByAllObjects(scene, s)) << "pair " << e << " - " << r;
+        }
+      }
+    }
+  }
+  EXPECT_GT(closed, closedByOne + 100) << "the slabs together close pairs";
+  EXPECT_GT(segments, 10000);
+  std::cout << "  " << patches << " patches: " << closed << " pairs closed, " << closedByOne
+            << " of them by one blocker; " << segments << " segments all blocked\n";
 }
