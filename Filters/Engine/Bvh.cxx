@@ -158,6 +158,7 @@ void Bvh::build(std::vector<Box> itemBoxes, int maxLeafSize)
   const int n = static_cast<int>(itemBoxes.size());
   Nodes.clear();
   LeafTriangles.clear();
+  Wide.nodes.clear();
   TriangleBoxes = std::move(itemBoxes);
   TriangleOrder.resize(n);
   Builder builder{ TriangleBoxes, std::vector<Vec3>(n), TriangleOrder, Nodes, std::max(1, maxLeafSize) };
@@ -173,6 +174,7 @@ void Bvh::build(std::vector<Box> itemBoxes, int maxLeafSize)
   Nodes.reserve(2 * n);
   Nodes.emplace_back();
   builder.subdivide(root, 0, n, 0);
+  Wide.build(Nodes);
 }
 
 } // namespace sr

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "Box.h"
+#include "WideBvh.h"
 
 #include <vector>
 
@@ -48,6 +49,8 @@ public:
   const std::vector<Box>& triangleBoxes() const { return TriangleBoxes; }
   /// leafTriangles()[k] is triangle triangleOrder()[k]; empty for a build over boxes.
   const std::vector<LeafTriangle>& leafTriangles() const { return LeafTriangles; }
+  /// The same hierarchy four children a node, for the candidate walks (WideBvh.h).
+  const WideBvh& wide() const { return Wide; }
   static constexpr int root = 0;
 
 private:
@@ -55,6 +58,7 @@ private:
   std::vector<int> TriangleOrder;
   std::vector<Box> TriangleBoxes;
   std::vector<LeafTriangle> LeafTriangles;
+  WideBvh Wide;
 };
 
 } // namespace sr

@@ -26,6 +26,7 @@ add_library(ShaftRadiosityEngine STATIC
   Solver.cxx
   ToneMap.cxx
   Transport.cxx
+  WideBvh.cxx
   )
 target_include_directories(ShaftRadiosityEngine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(ShaftRadiosityEngine PUBLIC cxx_std_17)

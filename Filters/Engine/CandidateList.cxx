@@ -80,13 +80,14 @@ struct WalkEntry
 // A leaf the ray list keeps closed: not around a reference box (every ray would enter
 // it) and free of reference triangles (a leaf holding only those would make an empty
 // shaft look occupied).
-bool keepsLeafClosed(const Shaft& shaft, const Bvh& bvh, const BvhNode& leaf, int excludeA, int excludeB)
+bool keepsLeafClosed(const Shaft& shaft, const Bvh& bvh, const Box& box, int first, int count,
+  int excludeA, int excludeB)
 {
-  if (enclosesReference(shaft, leaf.box))
+  if (enclosesReference(shaft, box))
   {
     return false;
   }
-  for (int k = leaf.first; k < leaf.first + leaf.count; ++k)
+  for (int k = first; k < first + count; ++k)
   {
     const int patch = bvh.leafTriangles()[k].patch;
     if (patch == excludeA || patch == excludeB)
@@ -157,7 +158,7 @@ int walkHierarchy(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB
       }
       continue;
     }
-    if (closeLeaves && keepsLeafClosed(shaft, bvh, node, excludeA, excludeB))
+    if (closeLeaves && keepsLeafClosed(shaft, bvh, node.box, node.first, node.count, excludeA, excludeB))
     {
       out.push_back({ Candidate::Leaf, entry.node, node.box });
       continue;
@@ -170,18 +171,115 @@ int walkHierarchy(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB
   return classified;
 }
 
+// The same walk over the four-wide hierarchy (WideBvh.h), for the lists the solver casts
+// through and cuts: a node's four children are classified at once as it opens, and
+// pushed with their classes, so that they are handled in the binary walk's depth-first
+// order. It skips the binary hierarchy's middle level, so where the binary walk would
+// keep a node closed (inside the shaft), this one may keep its children instead: the
+// same triangles in the same order, in an entry more. Nothing it keeps is outside where
+// the binary walk's is not (a child of an outside node is outside: its box lies in its
+// parent's, and the rounded dot products grow with the corner).
+struct WideEntry
+{
+  int node; ///< a WideNode
+  int lane;
+  Overlap overlap;
+};
+
+int walkWide(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, bool closeLeaves,
+  CandidateList& out)
+{
+  const std::vector<WideNode>& wide = bvh.wide().nodes;
+  const BvhNode& root = bvh.nodes()[Bvh::root];
+  int classified = 1;
+  const Overlap rootOverlap = classifyBox(shaft, root.box);
+  if (rootOverlap == Overlap::Outside)
+  {
+    return classified;
+  }
+  if (rootOverlap == Overlap::Inside && !enclosesReference(shaft, root.box))
+  {
+    out.push_back({ Candidate::Node, Bvh::root, root.box });
+    return classified;
+  }
+  WideEntry stack[4 * 64];
+  int top = 0;
+  auto open = [&](int index) {
+    const WideNode& node = wide[index];
+    Overlap lanes[WideNode::Width];
+    classifyBoxQuad(shaft, node, lanes);
+    for (int k = WideNode::Width - 1; k >= 0; --k)
+    {
+      classified += node.node[k] >= 0 ? 1 : 0;
+      if (lanes[k] != Overlap::Outside)
+      {
+        stack[top++] = { index, k, lanes[k] };
+      }
+    }
+  };
+  open(0);
+  while (top > 0)
+  {
+    const WideEntry entry = stack[--top];
+    const WideNode& node = wide[entry.node];
+    const int k = entry.lane;
+    const Box box = node.box(k);
+    if (node.count[k] == 0)
+    {
+      if (entry.overlap == Overlap::Inside && !enclosesReference(shaft, box))
+      {
+        out.push_back({ Candidate::Node, node.node[k], box });
+      }
+      else
+      {
+        open(node.first[k]);
+      }
+      continue;
+    }
+    const int first = node.first[k], count = node.count[k];
+    if (closeLeaves && keepsLeafClosed(shaft, bvh, box, first, count, excludeA, excludeB))
+    {
+      out.push_back({ Candidate::Leaf, node.node[k], box });
+      continue;
+    }
+    for (int t = first; t < first + count; ++t)
+    {
+      const LeafTriangle& tri = bvh.leafTriangles()[t];
+      if (tri.patch != excludeA && tri.patch != excludeB && !triangleOutside(shaft, tri))
+      {
+        out.push_back({ Candidate::Object, tri.id, tri.box });
+      }
+    }
+  }
+  return classified;
+}
+
+int walk(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, bool closeLeaves,
+  CandidateList& out)
+{
+  if (bvh.wide().nodes.empty())
+  {
+    return walkHierarchy(shaft, bvh, excludeA, excludeB, closeLeaves, out, nullptr);
+  }
+  out.clear();
+  return walkWide(shaft, bvh, excludeA, excludeB, closeLeaves, out);
+}
+
 } // namespace
 
 int buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& /*scene*/, int excludeA,
   int excludeB, CandidateList& out, std::vector<VisitedItem>* visited)
 {
-  return walkHierarchy(shaft, bvh, excludeA, excludeB, false, out, visited);
+  // The recorded walk is the binary one, node by node, whose classes the inspection
+  // filters draw; the solver's lists come from the four-wide walk.
+  return visited ? walkHierarchy(shaft, bvh, excludeA, excludeB, false, out, visited)
+                 : walk(shaft, bvh, excludeA, excludeB, false, out);
 }
 
 int buildRayCandidateList(
   const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, CandidateList& out)
 {
-  return walkHierarchy(shaft, bvh, excludeA, excludeB, true, out, nullptr);
+  return walk(shaft, bvh, excludeA, excludeB, true, out);
 }
 
 bool standsForAnyTriangle(const Shaft& shaft, const Bvh& bvh, const CandidateList& list)

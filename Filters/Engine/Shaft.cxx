@@ -211,6 +211,86 @@ void classifyBoxPair(const Shaft& shaft, const Box& a, const Box& b, Overlap out
 }
 #endif
 
+namespace
+{
+
+void classifyBoxQuadByLane(const Shaft& shaft, const WideNode& node, Overlap out[WideNode::Width])
+{
+  for (int k = 0; k < WideNode::Width; ++k)
+  {
+    out[k] = node.node[k] < 0 ? Overlap::Outside : classifyBox(shaft, node.box(k));
+  }
+}
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+typedef double Quad __attribute__((vector_size(32)));
+typedef long long QuadMask __attribute__((vector_size(32)));
+
+// Masks are all ones in a lane where the condition holds there. Compiled for AVX alone,
+// and called only where the processor has it: the package runs on any x86-64.
+__attribute__((target("avx"))) void classifyBoxQuadAvx(
+  const Shaft& shaft, const WideNode& node, Overlap out[WideNode::Width])
+{
+  Quad lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    __builtin_memcpy(&lo[a], node.lo[a], sizeof(Quad));
+    __builtin_memcpy(&hi[a], node.hi[a], sizeof(Quad));
+  }
+  const Box& g = shaft.grownExtent;
+  const Box& e = shaft.extent;
+  // Box::overlaps and Box::contains, lane by lane (an empty lane meets nothing).
+  QuadMask meets = (lo[0] <= g.hi.x) & (lo[1] <= g.hi.y) & (lo[2] <= g.hi.z) & (hi[0] >= g.lo.x) &
+    (hi[1] >= g.lo.y) & (hi[2] >= g.lo.z);
+  QuadMask inside = meets & (e.lo.x <= lo[0]) & (e.lo.y <= lo[1]) & (e.lo.z <= lo[2]) &
+    (e.hi.x >= hi[0]) & (e.hi.y >= hi[1]) & (e.hi.z >= hi[2]);
+  QuadMask outside = ~meets;
+  auto all = [](const QuadMask& m) { return (m[0] & m[1] & m[2] & m[3]) != 0; };
+  auto any = [](const QuadMask& m) { return (m[0] | m[1] | m[2] | m[3]) != 0; };
+  for (int k = 0; k < shaft.planeCount && !all(outside); ++k)
+  {
+    const ShaftPlane& plane = shaft.planes[k];
+    const int c = plane.nearCorner;
+    const Quad x = (c & 1) ? hi[0] : lo[0], y = (c & 2) ? hi[1] : lo[1], z = (c & 4) ? hi[2] : lo[2];
+    const Quad v = plane.normal.x * x + plane.normal.y * y + plane.normal.z * z + plane.d;
+    outside |= v > plane.slack;
+  }
+  inside &= ~outside;
+  for (int k = 0; k < shaft.planeCount && any(inside); ++k)
+  {
+    const ShaftPlane& plane = shaft.planes[k];
+    const int c = plane.farCorner;
+    const Quad x = (c & 1) ? hi[0] : lo[0], y = (c & 2) ? hi[1] : lo[1], z = (c & 4) ? hi[2] : lo[2];
+    const Quad v = plane.normal.x * x + plane.normal.y * y + plane.normal.z * z + plane.d;
+    inside &= v < 0;
+  }
+  for (int lane = 0; lane < WideNode::Width; ++lane)
+  {
+    out[lane] = outside[lane] ? Overlap::Outside : inside[lane] ? Overlap::Inside : Overlap::Overlapping;
+  }
+}
+
+bool haveAvx()
+{
+  static const bool avx = __builtin_cpu_supports("avx");
+  return avx;
+}
+#endif
+
+} // namespace
+
+void classifyBoxQuad(const Shaft& shaft, const WideNode& node, Overlap out[WideNode::Width])
+{
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  if (haveAvx())
+  {
+    classifyBoxQuadAvx(shaft, node, out);
+    return;
+  }
+#endif
+  classifyBoxQuadByLane(shaft, node, out);
+}
+
 bool shaftContains(const Shaft& shaft, const Vec3& p)
 {
   if (!shaft.grownExtent.contains(Box(p, p)))

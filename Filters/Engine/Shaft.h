@@ -5,6 +5,7 @@
 
 #include "Box.h"
 #include "Scene.h"
+#include "WideBvh.h"
 
 #include <array>
 
@@ -68,6 +69,12 @@ Overlap classifyBox(const Shaft& shaft, const Box& box);
 /// register: the same products and sums in the same order, so the same answers, bit for
 /// bit. The walks spend most of their time here.
 void classifyBoxPair(const Shaft& shaft, const Box& a, const Box& b, Overlap out[2]);
+
+/// classifyBox on the four child boxes of a wide node at once, in the four lanes of one
+/// AVX register where the processor has AVX (else lane by lane): the same products and
+/// sums in the same order as classifyBox, so the same classes. An unused lane (an empty
+/// box) is Outside.
+void classifyBoxQuad(const Shaft& shaft, const WideNode& node, Overlap out[WideNode::Width]);
 
 /// True when point p lies in the shaft (within its tolerance).
 bool shaftContains(const Shaft& shaft, const Vec3& p);

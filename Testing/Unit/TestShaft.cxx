@@ -502,6 +502,54 @@ TEST(ShaftClassify, PairOfBoxesAsOneAtATime)
   }
 }
 
+// Four boxes as one wide node's children (AVX lanes where the processor has them), with
+// unused lanes, against the one-box test.
+TEST(ShaftClassify, FourBoxesAsOneAtATime)
+{
+  std::mt19937 rng(78);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::array<int, 3> seen{};
+  for (int trial = 0; trial < 2000; ++trial)
+  {
+    const BoxPair pair = randomPair(rng, trial);
+    const double tol = trial % 2 ? 1e-3 * scaleOf(pair.a, pair.b) : 0;
+    sr::Shaft shaft = sr::formShaft(pair.a, pair.b, tol);
+    if (trial % 3 == 0)
+    {
+      sr::addReferencePlane(shaft, sr::normalize(Vec3{ u(rng), u(rng), u(rng) }), pair.a.center());
+    }
+    for (int k = 0; k < 10; ++k)
+    {
+      sr::WideNode node;
+      const int used = 1 + (trial + k) % 4;
+      Box boxes[4];
+      for (int lane = 0; lane < 4; ++lane)
+      {
+        boxes[lane] = lane < used ? randomItem(pair.a, pair.b, rng, k + lane) : Box();
+        for (int a = 0; a < 3; ++a)
+        {
+          node.lo[a][lane] = boxes[lane].lo[a];
+          node.hi[a][lane] = boxes[lane].hi[a];
+        }
+        node.node[lane] = lane < used ? lane : -1;
+        node.first[lane] = node.count[lane] = 0;
+      }
+      Overlap four[4];
+      sr::classifyBoxQuad(shaft, node, four);
+      for (int lane = 0; lane < 4; ++lane)
+      {
+        const Overlap expected = lane < used ? sr::classifyBox(shaft, boxes[lane]) : Overlap::Outside;
+        ASSERT_EQ(four[lane], expected) << pair.kind << ", lane " << lane;
+        ++seen[static_cast<int>(four[lane])];
+      }
+    }
+  }
+  for (int c : seen)
+  {
+    EXPECT_GT(c, 1000);
+  }
+}
+
 // The plane set: unit normals with one zero component, every plane a supporting plane of
 // both boxes (all 16 corners inside, touching each box), at most 8 of them, none when one
 // box contains the other, and the count the face ownership predicts.

@@ -111,9 +111,42 @@ struct Lists
   sr::CandidateList rays; ///< buildRayCandidateList: overlapping leaves kept closed
 };
 
+// No segment of the shaft can reach triangle t: its box misses the grown extent box, or
+// all three corners lie beyond one plane (the walk's own "outside?" for a triangle).
+bool triangleOutsideShaft(const sr::Shaft& shaft, const sr::Scene& scene, int t)
+{
+  sr::Box box;
+  for (int c = 0; c < 3; ++c)
+  {
+    box.expand(scene.vertex(t, c));
+  }
+  if (!box.overlaps(shaft.grownExtent))
+  {
+    return true;
+  }
+  for (int k = 0; k < shaft.planeCount; ++k)
+  {
+    const sr::ShaftPlane& p = shaft.planes[k];
+    bool beyond = true;
+    for (int c = 0; c < 3; ++c)
+    {
+      beyond = beyond && dot(p.normal, scene.vertex(t, c)) + p.d > p.slack;
+    }
+    if (beyond)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // Both lists of one shaft. The ray list must stand for exactly the open list's triangles,
-// in the same order, and the open list must not depend on whether the walk is recorded
-// (the recording classifies triangles fully, the plain walk only tests "outside").
+// in the same order. The recorded walk (the binary hierarchy node by node, triangles
+// classified fully) stands for the same triangles in the same order, but for those that
+// a closed node of its own brings in and the open list's four-wide walk (WideBvh.h),
+// reaching their leaf, leaves out: a reference patch's own (a shaft without reference
+// planes, here, may hold one inside), or a flake within half the offset in front of a
+// patch.
 void buildLists(const sr::Shaft& shaft, const sr::Bvh& bvh, const sr::Scene& scene, int a, int b,
   Lists& lists, int& closedLeaves, const char* what)
 {
@@ -130,10 +163,24 @@ void buildLists(const sr::Shaft& shaft, const sr::Bvh& bvh, const sr::Scene& sce
   sr::CandidateList recorded;
   std::vector<sr::VisitedItem> visited;
   sr::buildCandidateList(shaft, bvh, scene, a, b, recorded, &visited);
-  ASSERT_EQ(recorded.size(), lists.open.size()) << what;
-  // The record's verdict on each triangle is the list's: kept exactly when not Outside.
+  std::vector<int> fromRecorded;
+  sr::appendListTriangles(shaft, bvh, recorded, fromRecorded);
+  std::size_t next = 0;
+  for (const int t : fromRecorded)
+  {
+    if (next < fromOpen.size() && fromOpen[next] == t)
+    {
+      ++next;
+      continue;
+    }
+    const int patch = scene.triangles()[t].patch;
+    ASSERT_TRUE(patch == a || patch == b || triangleOutsideShaft(shaft, scene, t))
+      << what << ": the open list lacks triangle " << t << " (patch " << scene.triangles()[t].patch << ", references " << a << ", " << b << ") of the recorded walk's list";
+  }
+  ASSERT_EQ(next, fromOpen.size()) << what << ": the open list has triangles the recorded walk's lacks";
+  // The record's verdict on each triangle is its list's: kept exactly when not Outside.
   std::set<int> kept;
-  for (const sr::Candidate& c : lists.open)
+  for (const sr::Candidate& c : recorded)
   {
     if (c.kind == sr::Candidate::Object)
     {
@@ -152,11 +199,6 @@ void buildLists(const sr::Shaft& shaft, const sr::Bvh& bvh, const sr::Scene& sce
     {
       ASSERT_EQ(v.classification, sr::classifyBox(shaft, v.item.box)) << what << ", node " << v.item.index;
     }
-  }
-  for (std::size_t k = 0; k < recorded.size(); ++k)
-  {
-    ASSERT_EQ(recorded[k].kind, lists.open[k].kind) << what;
-    ASSERT_EQ(recorded[k].index, lists.open[k].index) << what;
   }
 }
 
