@@ -139,6 +139,7 @@ void Bvh::build(const Scene& scene, int maxLeafSize)
     boxes[t] = boxes[t].padded(pad);
   }
   build(std::move(boxes), maxLeafSize);
+  Wide.build(Nodes); // for the candidate walks, which run over scenes only
   LeafTriangles.resize(n);
   for (int k = 0; k < n; ++k)
   {
@@ -174,7 +175,6 @@ void Bvh::build(std::vector<Box> itemBoxes, int maxLeafSize)
   Nodes.reserve(2 * n);
   Nodes.emplace_back();
   builder.subdivide(root, 0, n, 0);
-  Wide.build(Nodes);
 }
 
 } // namespace sr

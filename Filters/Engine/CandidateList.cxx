@@ -202,6 +202,8 @@ int walkWide(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, boo
     out.push_back({ Candidate::Node, Bvh::root, root.box });
     return classified;
   }
+  // At most three pending siblings a level, and 30 wide levels (the binary build stops
+  // at depth 60): 256 entries are ample.
   WideEntry stack[4 * 64];
   int top = 0;
   auto open = [&](int index) {

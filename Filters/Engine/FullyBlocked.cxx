@@ -277,7 +277,7 @@ bool blocksEverySegment(const Vec3* blocker, int count, const std::vector<Vec3>&
 }
 
 bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
-  const std::vector<int>& counts, const Vec3& normal, const std::vector<Vec3>& a,
+  const std::vector<int>& counts, const Vec3& normal, double spread, const std::vector<Vec3>& a,
   const Vec3& aNormal, const std::vector<Vec3>& b, const Vec3& bNormal, double margin)
 {
   constexpr int MaxBlockers = 16, MaxCrossings = 64, MaxPieces = 32;
@@ -288,10 +288,27 @@ bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
     return false;
   }
   const Vec3 origin = polygons[0][0];
-  if (!crossesClearOfEnds(normal, origin, a, aNormal, b, bNormal, margin))
+  if (!(spread >= 0) || !crossesClearOfEnds(normal, origin, a, aNormal, b, bNormal, margin + spread))
   {
     return false;
   }
+  // A blocker up to `spread` off the plane meets a segment up to `shift` away from where
+  // the segment crosses the plane: its length over its rise across the plane, times the
+  // spread. Every segment rises by at least the patches' lowest heights on either side.
+  double lowA = 1e300, lowB = 1e300, longest = 0;
+  for (const Vec3& p : a)
+  {
+    lowA = std::min(lowA, std::fabs(dot(normal, p - origin)));
+    for (const Vec3& q : b)
+    {
+      longest = std::max(longest, length(q - p));
+    }
+  }
+  for (const Vec3& q : b)
+  {
+    lowB = std::min(lowB, std::fabs(dot(normal, q - origin)));
+  }
+  const double shift = spread * longest / (lowA + lowB);
   // A frame in the plane, coordinates relative to one blocker corner.
   const Vec3 e1 = normalize(cross(normal, std::fabs(normal.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
   const Vec3 e2 = cross(normal, e1);
@@ -345,8 +362,8 @@ bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
     }
   }
   // Every crossing lies in the hull of the corner-to-corner ones (the projective argument
-  // above). Each hull corner widened to a square of half-side `margin`: their hull holds
-  // every point within `margin` of a crossing.
+  // above). Each hull corner widened to a square of half-side `margin` + `shift`: their
+  // hull holds every point within that of a crossing.
   Polygon2 hull;
   if (!convexHull(crossings, crossingCount, hull))
   {
@@ -356,9 +373,10 @@ bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
   int widenedCount = 0;
   for (int i = 0; i < hull.n; ++i)
   {
-    for (const double du : { -margin, margin })
+    const double w = margin + shift;
+    for (const double du : { -w, w })
     {
-      for (const double dv : { -margin, margin })
+      for (const double dv : { -w, w })
       {
         widened[widenedCount++] = { hull.p[i].u + du, hull.p[i].v + dv };
       }
@@ -402,8 +420,14 @@ bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
     pieceCount = nextCount;
     current = 1 - current;
   }
-  // What is left must be rounding: slivers along the lines where two blockers meet.
+  // What is left must be rounding: slivers along the lines where two blockers meet. Two
+  // blockers off the plane by different amounts may leave a crack of up to twice `shift`
+  // between them where they meet: it must be as far below the slivers' limit.
   const double sliver = 1e-10 * scale;
+  if (!(2 * shift <= 0.5 * sliver))
+  {
+    return false;
+  }
   for (int i = 0; i < pieceCount; ++i)
   {
     if (width(pieces[current][i]) > sliver)

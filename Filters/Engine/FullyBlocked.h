@@ -32,16 +32,22 @@ namespace sr
 bool blocksEverySegment(const Vec3* blocker, int count, const std::vector<Vec3>& a,
   const Vec3& aNormal, const std::vector<Vec3>& b, const Vec3& bNormal, double margin);
 
-/// The same for several convex polygons in one plane (unit `normal`), which no one of them
-/// closes but together they do: a wall of three slabs around a door, meshed as separate
-/// boxes. The crossings' hull, widened by `margin`, must be covered by the polygons'
-/// union: cut out of it polygon by polygon, it may leave only slivers narrower than
-/// 1e-10 of its size, the rounding along the lines where two polygons meet. (A gap that
-/// narrow between two blockers would be called closed: a ray through it is a matter of
-/// rounding in any mode. Where the polygons share their corners, the watertight test
-/// hits one of them.)
+/// The same for several convex polygons in one plane (unit `normal`), which no one of
+/// them closes but together they do: a
+/// wall of three slabs around a door, meshed as separate boxes. The crossings' hull,
+/// widened by `margin`, must be covered by the polygons' union: cut out of it polygon by
+/// polygon, it may leave only slivers narrower than 1e-10 of the largest distance of a
+/// blocker corner or a crossing from the first blocker corner, the rounding along the
+/// lines where two polygons meet. (A gap that narrow between two blockers would be
+/// called closed: a ray through it is a matter of rounding in any mode. Where the
+/// polygons share their corners, the watertight test hits one of them. A polygon that is
+/// a merged face stands for triangles that may leave its plane by up to the self-hit
+/// offset, as for the single blocker above.)
+/// `spread` bounds every corner's distance from the plane through the first corner (the
+/// rounding of a mesh built by interpolation): the proof then widens the crossings by
+/// what that moves them, and refuses where that nears its sliver limit.
 bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
-  const std::vector<int>& counts, const Vec3& normal, const std::vector<Vec3>& a,
+  const std::vector<int>& counts, const Vec3& normal, double spread, const std::vector<Vec3>& a,
   const Vec3& aNormal, const std::vector<Vec3>& b, const Vec3& bNormal, double margin);
 
 } // namespace sr

@@ -245,6 +245,8 @@ __attribute__((target("avx"))) void classifyBoxQuadAvx(
   QuadMask inside = meets & (e.lo.x <= lo[0]) & (e.lo.y <= lo[1]) & (e.lo.z <= lo[2]) &
     (e.hi.x >= hi[0]) & (e.hi.y >= hi[1]) & (e.hi.z >= hi[2]);
   QuadMask outside = ~meets;
+  // By reference: a 32-byte vector passed by value would cross a function boundary in
+  // an AVX register, which code built without AVX cannot do.
   auto all = [](const QuadMask& m) { return (m[0] & m[1] & m[2] & m[3]) != 0; };
   auto any = [](const QuadMask& m) { return (m[0] | m[1] | m[2] | m[3]) != 0; };
   for (int k = 0; k < shaft.planeCount && !all(outside); ++k)

@@ -252,8 +252,9 @@ bool Transport::closedByOneBlocker(const Pair& pair, PairScratch& scratch) const
 {
   // Exact, so every mode may use it: rays in any mode would all be blocked, and the
   // receiver points all dark. The patches' triangle corners bound them, concave or not.
-  // A corner seen in the last few is not added again (a quad's two triangles share two):
-  // the tests pair every corner of one patch with every corner of the other.
+  // A corner already listed is not added again (a quad's two triangles share two): the
+  // tests pair every corner of one patch with every corner of the other. Past 64 corners
+  // only the last 8 are searched, to bound the cost.
   auto corners = [&](const Patch& p, std::vector<Vec3>& out) {
     out.clear();
     for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
@@ -261,7 +262,8 @@ bool Transport::closedByOneBlocker(const Pair& pair, PairScratch& scratch) const
       for (int c = 0; c < 3; ++c)
       {
         const Vec3& v = TheScene.vertex(t, c);
-        const auto recent = out.end() - std::min<std::ptrdiff_t>(8, static_cast<std::ptrdiff_t>(out.size()));
+        const std::ptrdiff_t size = static_cast<std::ptrdiff_t>(out.size());
+        const auto recent = out.end() - (size <= 64 ? size : 8);
         if (std::none_of(recent, out.end(), [&](const Vec3& w) { return w == v; }))
         {
           out.push_back(v);
@@ -288,8 +290,10 @@ bool Transport::closedByOneBlocker(const Pair& pair, PairScratch& scratch) const
 bool Transport::closedByCoplanarBlockers(const Pair& pair, PairScratch& scratch) const
 {
   // Blockers in one plane, taken together: a wall built of several boxes or faces (each
-  // convex, none closing the shaft alone). Grouped by plane: the same normal, either
-  // way, and every corner on the first one's plane to rounding.
+  // convex, none closing the shaft alone). Grouped by planes across an axis (walls along
+  // the axes, as most models build them): every corner of every member within 1e-12 of
+  // the scene's size of one coordinate there; that spread, a mesh's rounding, goes to the
+  // proof, which allows for it. Tilted walls are left to the single-blocker proof.
   const BlockerPolygons& polygons = scratch.polygons;
   const int n = polygons.size();
   if (n < 2 || n > MaxCoplanarProof)
@@ -297,36 +301,55 @@ bool Transport::closedByCoplanarBlockers(const Pair& pair, PairScratch& scratch)
     return false;
   }
   const double flat = 1e-12 * length(TheScene.bounds().diagonal());
+  // The axis polygon j lies across, or -1; its corners' coordinate range there.
+  auto axisPlane = [&](int j, double& low, double& high) {
+    const Vec3& normal = polygons.normals[j];
+    const int axis = std::fabs(normal.x) >= std::fabs(normal.y) && std::fabs(normal.x) >= std::fabs(normal.z)
+      ? 0
+      : (std::fabs(normal.y) >= std::fabs(normal.z) ? 1 : 2);
+    if (!(std::fabs(normal[axis]) > 1 - 1e-12))
+    {
+      return -1;
+    }
+    low = high = polygons.corners[polygons.starts[j]][axis];
+    for (int c = polygons.starts[j] + 1; c < polygons.starts[j + 1]; ++c)
+    {
+      low = std::min(low, polygons.corners[c][axis]);
+      high = std::max(high, polygons.corners[c][axis]);
+    }
+    return high - low <= flat ? axis : -1;
+  };
   std::vector<char>& grouped = scratch.grouped;
   grouped.assign(static_cast<std::size_t>(n), 0);
   std::vector<const Vec3*>& members = scratch.groupCorners;
   std::vector<int>& counts = scratch.groupCounts;
   for (int i = 0; i < n; ++i)
   {
-    const Vec3& normal = polygons.normals[i];
-    if (grouped[i] || !(dot(normal, normal) > 0))
+    double low = 0, high = 0;
+    const int axis = grouped[i] ? -1 : axisPlane(i, low, high);
+    if (axis < 0)
     {
       continue;
     }
-    const Vec3& onPlane = polygons.corners[polygons.starts[i]];
+    const double level = polygons.corners[polygons.starts[i]][axis];
     members.assign(1, &polygons.corners[polygons.starts[i]]);
     counts.assign(1, polygons.starts[i + 1] - polygons.starts[i]);
+    double spread = std::max(high - level, level - low);
     for (int j = i + 1; j < n; ++j)
     {
-      bool coplanar = !grouped[j] && std::fabs(dot(normal, polygons.normals[j])) > 1 - 1e-12;
-      for (int c = polygons.starts[j]; c < polygons.starts[j + 1] && coplanar; ++c)
+      double lowJ = 0, highJ = 0;
+      if (!grouped[j] && axisPlane(j, lowJ, highJ) == axis && lowJ >= level - flat && highJ <= level + flat)
       {
-        coplanar = std::fabs(dot(normal, polygons.corners[c] - onPlane)) <= flat;
-      }
-      if (coplanar)
-      {
+        spread = std::max({ spread, highJ - level, level - lowJ });
         grouped[j] = 1;
         members.push_back(&polygons.corners[polygons.starts[j]]);
         counts.push_back(polygons.starts[j + 1] - polygons.starts[j]);
       }
     }
+    Vec3 normal;
+    normal[axis] = 1;
     if (members.size() >= 2 &&
-      coplanarBlockersCloseEverySegment(members, counts, normal, scratch.fromCorners,
+      coplanarBlockersCloseEverySegment(members, counts, normal, spread, scratch.fromCorners,
         pair.from->normal, scratch.toCorners, pair.to->normal, TheScene.selfHitOffset()))
     {
       return true;
@@ -665,7 +688,7 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
     e.error = std::fabs(coarse);
     return e;
   }
-  if (view == ElementView::Lit)
+  if (view == ElementView::Lit && litElementFits(pair, a, b, c))
   {
     ++stats.elementsLit;
     return litElement(pair, a, b, c, share, depth);
@@ -695,6 +718,13 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
   return e;
 }
 
+bool Transport::litElementFits(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c) const
+{
+  const Vec3 n = cross(b - a, c - a);
+  const double len = length(n);
+  return len > 0 && std::fabs(dot(n, pair.from->normal)) / len > 1 - 1e-9;
+}
+
 Transport::Element Transport::litElement(const Pair& pair, const Vec3& a, const Vec3& b,
   const Vec3& c, double share, int depth) const
 {
@@ -710,7 +740,12 @@ Transport::Element Transport::litElement(const Pair& pair, const Vec3& a, const 
   e.share = share;
   e.depth = depth;
   e.exact = true;
-  const Vec3 triangle[3] = { a, b, c };
+  // The contour integral takes the triangle's own plane and winding; the points take
+  // the patch's normal. Wound the patch's way round here (the fan of a self-intersecting
+  // outline may not be); where its plane is not the patch's (a warped quad), the caller
+  // integrates points instead (litElementFits).
+  const bool reversed = dot(cross(b - a, c - a), pair.from->normal) < 0;
+  const Vec3 triangle[3] = { a, reversed ? c : b, reversed ? b : c };
   const double area = 0.5 * length(cross(b - a, c - a));
   if (!(area > 0))
   {
@@ -941,8 +976,10 @@ PairFactor Transport::pairFormFactor(
     const int id = from.firstTriangle + t;
     const Vec3 &a = TheScene.vertex(id, 0), &b = TheScene.vertex(id, 1), &c = TheScene.vertex(id, 2);
     const ElementView view = elementView(pair, a, b, c, scratch);
-    // A lit triangle needs no first estimate: makeElement integrates it whole.
-    const double mean = view != ElementView::Partial ? 0.0 : ruleEstimate(pair, a, b, c, scratch, stats);
+    // A dark triangle needs no first estimate, nor a lit one that makeElement integrates
+    // whole.
+    const bool whole = view == ElementView::Dark || (view == ElementView::Lit && litElementFits(pair, a, b, c));
+    const double mean = whole ? 0.0 : ruleEstimate(pair, a, b, c, scratch, stats);
     const double share = 0.5 * length(cross(b - a, c - a)) / from.area;
     first.push_back(makeElement(pair, a, b, c, share, mean, 1, view, scratch, stats));
     estimate += share * (first.back().exact ? first.back().fine : mean);

@@ -160,6 +160,9 @@ private:
   /// double contour integral, refined to an eighth of its share of the pair's tolerance.
   Element litElement(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
     double share, int depth) const;
+  /// The element lies in the patch's plane (the cosine between their normals within 1e-9
+  /// of 1): the contour integral then integrates what the points would.
+  bool litElementFits(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c) const;
   PairFactor integrateAdaptively(
     const Pair& pair, double tolerance, PairScratch& scratch, VisibilityStats& stats) const;
   double sampledFactor(const Pair& pair, const Vec3& x, PairScratch& scratch,

@@ -187,7 +187,7 @@ std::vector<sr::Vec3> rectangle(double x0, double y0, double x1, double y1, doub
 }
 
 bool together(const std::vector<std::vector<sr::Vec3>>& blockers, const std::vector<sr::Vec3>& a,
-  const std::vector<sr::Vec3>& b)
+  const std::vector<sr::Vec3>& b, double spread = 0)
 {
   std::vector<const sr::Vec3*> corners;
   std::vector<int> counts;
@@ -197,7 +197,7 @@ bool together(const std::vector<std::vector<sr::Vec3>>& blockers, const std::vec
     counts.push_back(static_cast<int>(p.size()));
   }
   return sr::coplanarBlockersCloseEverySegment(
-    corners, counts, sr::Vec3(0, 0, 1), a, sr::Vec3(0, 0, 1), b, sr::Vec3(0, 0, -1), 1e-9);
+    corners, counts, sr::Vec3(0, 0, 1), spread, a, sr::Vec3(0, 0, 1), b, sr::Vec3(0, 0, -1), 1e-9);
 }
 
 } // namespace
@@ -237,6 +237,15 @@ TEST(FullyBlocked, CoplanarBlockersTogether)
   EXPECT_TRUE(together({ rectangle(lo, lo, 0.26, hi, 1), rectangle(0.24, lo, hi, hi, 1) }, a, b));
   // Both patches on one side of the plane: nothing between them.
   EXPECT_FALSE(together(quarters, a, square(0.5)));
+  // Blockers off the plane by rounding are allowed for; by 1e-3 (steps a slanted ray
+  // could pass between), the proof refuses.
+  EXPECT_TRUE(together(quarters, a, b, 1e-16));
+  std::vector<std::vector<sr::Vec3>> stepped = quarters;
+  for (sr::Vec3& p : stepped[1])
+  {
+    p.z += 1e-3;
+  }
+  EXPECT_FALSE(together(stepped, a, b, 1e-3));
 }
 
 // A wall of three slabs around a door (partitionedRoom's partitions): pairs whose shaft
