@@ -245,10 +245,12 @@ __attribute__((target("avx"))) void classifyBoxQuadAvx(
   QuadMask inside = meets & (e.lo.x <= lo[0]) & (e.lo.y <= lo[1]) & (e.lo.z <= lo[2]) &
     (e.hi.x >= hi[0]) & (e.hi.y >= hi[1]) & (e.hi.z >= hi[2]);
   QuadMask outside = ~meets;
-  // By reference: a 32-byte vector passed by value would cross a function boundary in
-  // an AVX register, which code built without AVX cannot do.
-  auto all = [](const QuadMask& m) { return (m[0] & m[1] & m[2] & m[3]) != 0; };
-  auto any = [](const QuadMask& m) { return (m[0] | m[1] | m[2] | m[3]) != 0; };
+  // One sign bit a lane (vmovmskpd): a lane's mask is all ones or all zeros. By
+  // reference: a 32-byte vector passed by value would cross a function boundary in an
+  // AVX register, which code built without AVX cannot do.
+  auto bits = [](const QuadMask& m) { return __builtin_ia32_movmskpd256((Quad)m); }; // the same bits
+  auto all = [&](const QuadMask& m) { return bits(m) == 0xF; };
+  auto any = [&](const QuadMask& m) { return bits(m) != 0; };
   for (int k = 0; k < shaft.planeCount && !all(outside); ++k)
   {
     const ShaftPlane& plane = shaft.planes[k];
@@ -266,9 +268,12 @@ __attribute__((target("avx"))) void classifyBoxQuadAvx(
     const Quad v = plane.normal.x * x + plane.normal.y * y + plane.normal.z * z + plane.d;
     inside &= v < 0;
   }
+  const int outsideBits = bits(outside), insideBits = bits(inside);
   for (int lane = 0; lane < WideNode::Width; ++lane)
   {
-    out[lane] = outside[lane] ? Overlap::Outside : inside[lane] ? Overlap::Inside : Overlap::Overlapping;
+    out[lane] = (outsideBits >> lane) & 1 ? Overlap::Outside
+      : (insideBits >> lane) & 1       ? Overlap::Inside
+                                       : Overlap::Overlapping;
   }
 }
 
