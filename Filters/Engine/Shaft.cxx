@@ -279,7 +279,9 @@ __attribute__((target("avx"))) void classifyBoxQuadAvx(
 
 bool haveAvx()
 {
-  static const bool avx = __builtin_cpu_supports("avx");
+  // __builtin_cpu_init first: safe even if a static initialiser gets here before
+  // libgcc's own has run.
+  static const bool avx = (__builtin_cpu_init(), __builtin_cpu_supports("avx"));
   return avx;
 }
 #endif
