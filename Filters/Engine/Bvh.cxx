@@ -139,7 +139,6 @@ void Bvh::build(const Scene& scene, int maxLeafSize)
     boxes[t] = boxes[t].padded(pad);
   }
   build(std::move(boxes), maxLeafSize);
-  Wide.build(Nodes); // for the candidate walks, which run over scenes only
   LeafTriangles.resize(n);
   for (int k = 0; k < n; ++k)
   {
@@ -152,6 +151,13 @@ void Bvh::build(const Scene& scene, int maxLeafSize)
       leaf.corner[c] = scene.vertex(leaf.id, c);
     }
   }
+  // For the candidate walks, which run over scenes only.
+  std::vector<int> patches(n);
+  for (int k = 0; k < n; ++k)
+  {
+    patches[k] = LeafTriangles[k].patch;
+  }
+  Wide.build(Nodes, patches);
 }
 
 void Bvh::build(std::vector<Box> itemBoxes, int maxLeafSize)

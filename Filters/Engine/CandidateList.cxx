@@ -239,7 +239,11 @@ int walkWide(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, boo
       continue;
     }
     const int first = node.first[k], count = node.count[k];
-    if (closeLeaves && keepsLeafClosed(shaft, bvh, box, first, count, excludeA, excludeB))
+    const int patch = node.patch[k];
+    const bool closable = patch >= 0
+      ? patch != excludeA && patch != excludeB && !enclosesReference(shaft, box)
+      : keepsLeafClosed(shaft, bvh, box, first, count, excludeA, excludeB);
+    if (closeLeaves && closable)
     {
       out.push_back({ Candidate::Leaf, node.node[k], box });
       continue;

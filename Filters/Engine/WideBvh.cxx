@@ -11,7 +11,8 @@ namespace
 
 // The WideNode of binary inner node `node`: its grandchildren, or a child itself where
 // that child is a leaf. Returns the new node's index.
-int collapse(const std::vector<BvhNode>& binary, int node, std::vector<WideNode>& out)
+int collapse(const std::vector<BvhNode>& binary, const std::vector<int>& patches, int node,
+  std::vector<WideNode>& out)
 {
   const int index = static_cast<int>(out.size());
   out.emplace_back();
@@ -44,12 +45,21 @@ int collapse(const std::vector<BvhNode>& binary, int node, std::vector<WideNode>
     wide.node[k] = live ? lanes[k] : -1;
     wide.count[k] = live ? c->count : 0;
     wide.first[k] = live && c->isLeaf() ? c->first : -1;
+    wide.patch[k] = -1;
+    if (live && c->isLeaf() && !patches.empty())
+    {
+      wide.patch[k] = patches[c->first];
+      for (int t = c->first + 1; t < c->first + c->count; ++t)
+      {
+        wide.patch[k] = patches[t] == wide.patch[k] ? wide.patch[k] : -1;
+      }
+    }
   }
   for (int k = 0; k < used; ++k)
   {
     if (!binary[lanes[k]].isLeaf())
     {
-      wide.first[k] = collapse(binary, lanes[k], out);
+      wide.first[k] = collapse(binary, patches, lanes[k], out);
     }
   }
   out[index] = wide;
@@ -58,7 +68,7 @@ int collapse(const std::vector<BvhNode>& binary, int node, std::vector<WideNode>
 
 } // namespace
 
-void WideBvh::build(const std::vector<BvhNode>& binary)
+void WideBvh::build(const std::vector<BvhNode>& binary, const std::vector<int>& leafPatches)
 {
   nodes.clear();
   if (binary.empty() || binary[0].isLeaf())
@@ -66,7 +76,7 @@ void WideBvh::build(const std::vector<BvhNode>& binary)
     return;
   }
   nodes.reserve(binary.size() / 2);
-  collapse(binary, 0, nodes);
+  collapse(binary, leafPatches, 0, nodes);
 }
 
 } // namespace sr

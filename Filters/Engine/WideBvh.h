@@ -25,6 +25,9 @@ struct WideNode
   int node[Width];  ///< the child's id in the binary hierarchy (-1: unused lane)
   int first[Width]; ///< leaf: its first entry of Bvh::triangleOrder; inner: its WideNode
   int count[Width]; ///< leaf: its triangle count (> 0); inner child or unused: 0
+  /// leaf: the patch all its triangles belong to, or -1 when they are of several (the
+  /// walk's reference test then reads no triangle); inner child or unused: -1
+  int patch[Width];
   Box box(int lane) const
   {
     return Box(Vec3(lo[0][lane], lo[1][lane], lo[2][lane]), Vec3(hi[0][lane], hi[1][lane], hi[2][lane]));
@@ -36,7 +39,8 @@ struct WideBvh
   /// nodes[0] holds the children of the binary root's children (or of the root itself
   /// where a child is a leaf); empty when the binary root is a leaf.
   std::vector<WideNode> nodes;
-  void build(const std::vector<BvhNode>& binary);
+  /// `leafPatches[k]`: the patch of the k-th triangle in leaf order (empty: no patches).
+  void build(const std::vector<BvhNode>& binary, const std::vector<int>& leafPatches = {});
 };
 
 } // namespace sr
