@@ -79,13 +79,18 @@ struct WalkEntry
 
 // A leaf the ray list keeps closed: not around a reference box (every ray would enter
 // it) and free of reference triangles (a leaf holding only those would make an empty
-// shaft look occupied).
+// shaft look occupied). `patch` is the one patch of all its triangles where known
+// (WideNode::patch), else -1: then the triangles are read.
 bool keepsLeafClosed(const Shaft& shaft, const Bvh& bvh, const Box& box, int first, int count,
-  int excludeA, int excludeB)
+  int patch, int excludeA, int excludeB)
 {
   if (enclosesReference(shaft, box))
   {
     return false;
+  }
+  if (patch >= 0)
+  {
+    return patch != excludeA && patch != excludeB;
   }
   for (int k = first; k < first + count; ++k)
   {
@@ -96,6 +101,12 @@ bool keepsLeafClosed(const Shaft& shaft, const Bvh& bvh, const Box& box, int fir
     }
   }
   return true;
+}
+
+// An open leaf's triangle goes on the list unless it is a reference patch's or outside.
+bool keepsTriangle(const Shaft& shaft, const LeafTriangle& tri, int excludeA, int excludeB)
+{
+  return tri.patch != excludeA && tri.patch != excludeB && !triangleOutside(shaft, tri);
 }
 
 int walkHierarchy(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, bool closeLeaves,
@@ -116,7 +127,7 @@ int walkHierarchy(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB
       const Overlap overlap = reference ? Overlap::Overlapping : classifyTriangle(shaft, tri);
       visited->push_back({ { Candidate::Object, tri.id, tri.box }, overlap, reference, depth });
     }
-    if (!reference && !triangleOutside(shaft, tri))
+    if (keepsTriangle(shaft, tri, excludeA, excludeB))
     {
       out.push_back({ Candidate::Object, tri.id, tri.box });
     }
@@ -158,7 +169,7 @@ int walkHierarchy(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB
       }
       continue;
     }
-    if (closeLeaves && keepsLeafClosed(shaft, bvh, node.box, node.first, node.count, excludeA, excludeB))
+    if (closeLeaves && keepsLeafClosed(shaft, bvh, node.box, node.first, node.count, -1, excludeA, excludeB))
     {
       out.push_back({ Candidate::Leaf, entry.node, node.box });
       continue;
@@ -239,11 +250,7 @@ int walkWide(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, boo
       continue;
     }
     const int first = node.first[k], count = node.count[k];
-    const int patch = node.patch[k];
-    const bool closable = patch >= 0
-      ? patch != excludeA && patch != excludeB && !enclosesReference(shaft, box)
-      : keepsLeafClosed(shaft, bvh, box, first, count, excludeA, excludeB);
-    if (closeLeaves && closable)
+    if (closeLeaves && keepsLeafClosed(shaft, bvh, box, first, count, node.patch[k], excludeA, excludeB))
     {
       out.push_back({ Candidate::Leaf, node.node[k], box });
       continue;
@@ -251,7 +258,7 @@ int walkWide(const Shaft& shaft, const Bvh& bvh, int excludeA, int excludeB, boo
     for (int t = first; t < first + count; ++t)
     {
       const LeafTriangle& tri = bvh.leafTriangles()[t];
-      if (tri.patch != excludeA && tri.patch != excludeB && !triangleOutside(shaft, tri))
+      if (keepsTriangle(shaft, tri, excludeA, excludeB))
       {
         out.push_back({ Candidate::Object, tri.id, tri.box });
       }

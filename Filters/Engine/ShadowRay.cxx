@@ -59,6 +59,19 @@ bool hitsTriangle(const PreparedRay& r, const LeafTriangle& triangle)
     r.segment.tMin, r.segment.tMax, t);
 }
 
+// The triangles of leaf `leaf`, in leaf order.
+bool hitsLeaf(const Bvh& bvh, const PreparedRay& r, const BvhNode& leaf)
+{
+  for (int k = leaf.first; k < leaf.first + leaf.count; ++k)
+  {
+    if (hitsTriangle(r, bvh.leafTriangles()[k]))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // Ordinary any-hit traversal of the subtree under `start`, whose box the caller has
 // found the ray to meet (a closed candidate's box is its node's).
 bool hitsSubtree(const Bvh& bvh, const PreparedRay& r, int start)
@@ -73,12 +86,9 @@ bool hitsSubtree(const Bvh& bvh, const PreparedRay& r, int start)
     const BvhNode& node = nodes[stack[--top]]; // its box is met (tested before the push)
     if (node.isLeaf())
     {
-      for (int k = node.first; k < node.first + node.count; ++k)
+      if (hitsLeaf(bvh, r, node))
       {
-        if (hitsTriangle(r, bvh.leafTriangles()[k]))
-        {
-          return true;
-        }
+        return true;
       }
     }
     else
@@ -99,17 +109,7 @@ bool hitsMetCandidate(const Scene& scene, const Bvh& bvh, const PreparedRay& r, 
     case Candidate::Object:
       return hitsTriangle(scene, r, c.index);
     case Candidate::Leaf:
-    {
-      const BvhNode& leaf = bvh.nodes()[c.index];
-      for (int k = leaf.first; k < leaf.first + leaf.count; ++k)
-      {
-        if (hitsTriangle(r, bvh.leafTriangles()[k]))
-        {
-          return true;
-        }
-      }
-      return false;
-    }
+      return hitsLeaf(bvh, r, bvh.nodes()[c.index]);
     default:
       return hitsSubtree(bvh, r, c.index);
   }

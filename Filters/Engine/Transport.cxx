@@ -677,8 +677,6 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
   e.corners[2] = c;
   e.share = share;
   e.depth = depth;
-  Vec3 child[4][3];
-  quarters(a, b, c, child);
   // The exact cut (elementView): a dark element is 0 without a point, as its points
   // would all give exactly 0; the others' points cut only the element's own blockers.
   // Measured on the Cornell box: culling again for each quarter cost more than it saved.
@@ -691,8 +689,11 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
   if (view == ElementView::Lit && litElementFits(pair, a, b, c))
   {
     ++stats.elementsLit;
-    return litElement(pair, a, b, c, share, depth);
+    integrateWhole(pair, e);
+    return e;
   }
+  Vec3 child[4][3];
+  quarters(a, b, c, child);
   for (int k = 0; k < 4; ++k)
   {
     e.part[k] = ruleEstimate(pair, child[k][0], child[k][1], child[k][2], scratch, stats);
@@ -725,31 +726,26 @@ bool Transport::litElementFits(const Pair& pair, const Vec3& a, const Vec3& b, c
   return len > 0 && std::fabs(dot(n, pair.from->normal)) / len > 1 - 1e-9;
 }
 
-Transport::Element Transport::litElement(const Pair& pair, const Vec3& a, const Vec3& b,
-  const Vec3& c, double share, int depth) const
+void Transport::integrateWhole(const Pair& pair, Element& e) const
 {
   // Every point of the element sees the whole target: its mean factor is the element's
   // area factor over its area, which the double contour integral gives exactly, where
   // points would have kept an error (the factor varies across the element) and split
   // it on. The tolerance follows contourFactor's: an eighth of the element's share of
   // the pair's, set from a first guess at its centroid and checked against the result.
-  Element e;
-  e.corners[0] = a;
-  e.corners[1] = b;
-  e.corners[2] = c;
-  e.share = share;
-  e.depth = depth;
   e.exact = true;
+  const Vec3 &a = e.corners[0], &b = e.corners[1], &c = e.corners[2];
   // The contour integral takes the triangle's own plane and winding; the points take
   // the patch's normal. Wound the patch's way round here (the fan of a self-intersecting
   // outline may not be); where its plane is not the patch's (a warped quad), the caller
   // integrates points instead (litElementFits).
-  const bool reversed = dot(cross(b - a, c - a), pair.from->normal) < 0;
+  const Vec3 n = cross(b - a, c - a);
+  const bool reversed = dot(n, pair.from->normal) < 0;
   const Vec3 triangle[3] = { a, reversed ? c : b, reversed ? b : c };
-  const double area = 0.5 * length(cross(b - a, c - a));
+  const double area = 0.5 * length(n);
   if (!(area > 0))
   {
-    return e;
+    return;
   }
   auto tolerance = [&](double factor) {
     return 0.125 * area * (0.5 * PairTolerance * std::fabs(factor) + pairFloor(pair));
@@ -764,7 +760,6 @@ Transport::Element Transport::litElement(const Pair& pair, const Vec3& a, const 
   }
   e.fine = r.areaFactor / area;
   e.error = r.error / area;
-  return e;
 }
 
 PairFactor Transport::integrateAdaptively(const Pair& pair, double tolerance,

@@ -156,10 +156,10 @@ private:
   Element makeElement(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
     double share, double coarse, int depth, ElementView view, PairScratch& scratch,
     VisibilityStats& stats) const;
-  /// An element that no blocker can reach (ElementView::Lit): its mean factor by the
-  /// double contour integral, refined to an eighth of its share of the pair's tolerance.
-  Element litElement(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
-    double share, int depth) const;
+  /// An element that no blocker can reach (ElementView::Lit), its corners, share and
+  /// depth set: its mean factor by the double contour integral, refined to an eighth of
+  /// its share of the pair's tolerance, and marked exact.
+  void integrateWhole(const Pair& pair, Element& e) const;
   /// The element lies in the patch's plane (the cosine between their normals within 1e-9
   /// of 1): the contour integral then integrates what the points would.
   bool litElementFits(const Pair& pair, const Vec3& a, const Vec3& b, const Vec3& c) const;

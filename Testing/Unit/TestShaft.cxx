@@ -468,23 +468,36 @@ TEST(ShaftClassify, ToleranceWidens)
   }
 }
 
+namespace
+{
+
+// Trial `trial`'s random shaft for the batched-classification tests: every other one
+// with a tolerance, every third with a reference plane.
+sr::Shaft batchShaft(const BoxPair& pair, int trial, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double tol = trial % 2 ? 1e-3 * scaleOf(pair.a, pair.b) : 0;
+  sr::Shaft shaft = sr::formShaft(pair.a, pair.b, tol);
+  if (trial % 3 == 0)
+  {
+    sr::addReferencePlane(shaft, sr::normalize(Vec3{ u(rng), u(rng), u(rng) }), pair.a.center());
+  }
+  return shaft;
+}
+
+} // namespace
+
 // Two boxes at once (the walks classify a node's children together): the same answers
 // as one at a time, for every class, with tolerance and reference planes, and when only
 // one of the two meets the extent box.
 TEST(ShaftClassify, PairOfBoxesAsOneAtATime)
 {
   std::mt19937 rng(77);
-  std::uniform_real_distribution<double> u(-1, 1);
   std::array<int, 3> seen{};
   for (int trial = 0; trial < 2000; ++trial)
   {
     const BoxPair pair = randomPair(rng, trial);
-    const double tol = trial % 2 ? 1e-3 * scaleOf(pair.a, pair.b) : 0;
-    sr::Shaft shaft = sr::formShaft(pair.a, pair.b, tol);
-    if (trial % 3 == 0)
-    {
-      sr::addReferencePlane(shaft, sr::normalize(Vec3{ u(rng), u(rng), u(rng) }), pair.a.center());
-    }
+    const sr::Shaft shaft = batchShaft(pair, trial, rng);
     for (int k = 0; k < 30; ++k)
     {
       const Box first = randomItem(pair.a, pair.b, rng, k);
@@ -507,17 +520,11 @@ TEST(ShaftClassify, PairOfBoxesAsOneAtATime)
 TEST(ShaftClassify, FourBoxesAsOneAtATime)
 {
   std::mt19937 rng(78);
-  std::uniform_real_distribution<double> u(-1, 1);
   std::array<int, 3> seen{};
   for (int trial = 0; trial < 2000; ++trial)
   {
     const BoxPair pair = randomPair(rng, trial);
-    const double tol = trial % 2 ? 1e-3 * scaleOf(pair.a, pair.b) : 0;
-    sr::Shaft shaft = sr::formShaft(pair.a, pair.b, tol);
-    if (trial % 3 == 0)
-    {
-      sr::addReferencePlane(shaft, sr::normalize(Vec3{ u(rng), u(rng), u(rng) }), pair.a.center());
-    }
+    const sr::Shaft shaft = batchShaft(pair, trial, rng);
     for (int k = 0; k < 10; ++k)
     {
       sr::WideNode node;
