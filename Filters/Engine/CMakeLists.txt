@@ -22,6 +22,7 @@ add_library(ShaftRadiosityEngine STATIC
   Shaft.cxx
   ShaftInspection.cxx
   ShaftPolyhedron.cxx
+  ShadowCache.cxx
   ShadowRay.cxx
   Solver.cxx
   ToneMap.cxx

@@ -68,6 +68,10 @@ struct RadiosityOptions
   /// rays are cast through them (CandidateHierarchy.h). The break-even measured by
   /// ShaftRadiosityScalingBench; engine only (benchmarks set it to compare).
   int candidateTreeMin = 16;
+  /// Shaft mode, rays only (the Sampled estimator, the Disk kernel): blockers of the
+  /// latest pairs that a pair's rays try before its own shaft is walked (ShadowCache.h);
+  /// 0 turns it off. Engine only (benchmarks set it to compare).
+  int shadowCacheSize = 128;
   /// Closed scenes only: scale the stored matrix (symmetrically, so reciprocity stays)
   /// until every row sums to 1. Off by default; ignored by progressive refinement.
   bool closureCorrection = false;
@@ -121,6 +125,9 @@ struct VisibilityStats
   /// Of those, closed by one convex blocker, or by several in one plane together (a
   /// partition wall): the factor is 0 without rays or receiver points (FullyBlocked.h).
   std::int64_t shaftsFullyBlocked = 0;
+  /// Shaft mode, rays only: pairs whose every ray a recent pair's blocker answered, so
+  /// that no shaft was built for them (ShadowCache.h).
+  std::int64_t pairsAnsweredByShadowCache = 0;
   /// List entries summed over shafts built (under Sampled, a closed leaf of triangles
   /// counts as one entry: buildRayCandidateList)
   std::int64_t candidates = 0;
@@ -146,7 +153,7 @@ struct VisibilityStats
   static constexpr std::int64_t VisibilityStats::*Counters[] = { &VisibilityStats::raysCast,
     &VisibilityStats::pairs, &VisibilityStats::backFacingPairs, &VisibilityStats::shaftsBuilt,
     &VisibilityStats::shaftsEmpty, &VisibilityStats::shaftsOnlyTouched,
-    &VisibilityStats::shaftsFullyBlocked,
+    &VisibilityStats::shaftsFullyBlocked, &VisibilityStats::pairsAnsweredByShadowCache,
     &VisibilityStats::candidates, &VisibilityStats::walkNodes, &VisibilityStats::contourPairs,
     &VisibilityStats::pointEvaluations, &VisibilityStats::elementsDark, &VisibilityStats::elementsLit,
     &VisibilityStats::sampledPairs,

@@ -156,6 +156,18 @@ bool Transport::occluded(const ShadowSegment& s, PairScratch& scratch) const
 
 bool Transport::occludedThroughShaft(const ShadowSegment& s, PairScratch& scratch) const
 {
+  if (scratch.deferred.pending)
+  {
+    if (scratch.recent.occludes(TheScene, Hierarchy, s))
+    {
+      return true;
+    }
+    walkDeferred(scratch);
+  }
+  if (scratch.answer != PairScratch::ShaftAnswer::Rays)
+  {
+    return scratch.answer == PairScratch::ShaftAnswer::AllBlocked;
+  }
   // A long list that keeps serving rays gets a hierarchy of its own (the break-even in
   // CandidateHierarchy.h); until then, and for short lists, the flat list in order.
   CandidateHierarchy& tree = scratch.listTree;
@@ -164,13 +176,108 @@ bool Transport::occludedThroughShaft(const ShadowSegment& s, PairScratch& scratc
   {
     buildCandidateHierarchy(scratch.list, tree);
   }
-  return tree.built
+  const bool blocked = tree.built
     ? occludedByCandidateHierarchy(TheScene, Hierarchy, scratch.list, tree, s)
     : occludedByCandidates(TheScene, Hierarchy, scratch.list, s);
+  if (blocked)
+  {
+    rememberBlocker(scratch);
+  }
+  return blocked;
+}
+
+bool Transport::deferWalk(const Pair& pair, PairScratch& scratch, VisibilityStats& stats) const
+{
+  // Only where the cache holds something: with nothing recent (a convex room, the first
+  // pair of a thread) the walk and its proofs come first, as without the cache, so that
+  // a pair the proofs answer casts no ray at all.
+  if (scratch.recent.capacity() != Options.shadowCacheSize)
+  {
+    scratch.recent.setCapacity(Options.shadowCacheSize);
+  }
+  // Nor after a pair the proofs answered: they come in runs (the receivers behind one
+  // wall, the empty shafts over open ground), and there the cache would only delay them.
+  if (scratch.recent.empty() || scratch.cast || scratch.recent.lastPairProven())
+  {
+    return false;
+  }
+  scratch.deferred = { true, pair.target, pair.integrated, &stats };
+  return true;
+}
+
+void Transport::walkDeferred(PairScratch& scratch) const
+{
+  scratch.deferred.pending = false;
+  Pair pair;
+  pair.target = scratch.deferred.target;
+  pair.integrated = scratch.deferred.integrated;
+  pair.to = &TheScene.patches()[pair.target];
+  pair.from = &TheScene.patches()[pair.integrated];
+  VisibilityStats& stats = *scratch.deferred.stats;
+  walkShaft(pair, scratch, stats, false);
+  // The proofs answer every ray, as they would have before the first one (where the pair
+  // then cast none): closed, or empty or only touched.
+  if (pair.fullyBlocked)
+  {
+    ++stats.shaftsFullyBlocked;
+    scratch.answer = PairScratch::ShaftAnswer::AllBlocked;
+  }
+  else if (pair.unblocked)
+  {
+    scratch.answer = PairScratch::ShaftAnswer::AllVisible;
+  }
+}
+
+void Transport::rememberBlocker(PairScratch& scratch) const
+{
+  const CandidateHierarchy& tree = scratch.listTree;
+  const Candidate& c = tree.built ? scratch.list[tree.cached[0]] : scratch.list.front();
+  if (c.index != scratch.lastBlocker.index || c.kind != scratch.lastBlocker.kind)
+  {
+    scratch.lastBlocker = c;
+    ++scratch.distinctBlockers;
+  }
+}
+
+void Transport::endPair(PairScratch& scratch, VisibilityStats& stats) const
+{
+  if (scratch.deferred.pending)
+  {
+    // Every ray met a recent pair's blocker: no shaft was built.
+    ++stats.pairsAnsweredByShadowCache;
+    scratch.deferred.pending = false;
+    scratch.recent.setLastPairProven(false);
+    return;
+  }
+  // The pair's latest blockers go to the cache, the latest at the front: the list's own
+  // shadow cache holds them (a flat list moves each to its front; a tree keeps four).
+  // Once a pair, not at every change of blocker: a search of the cache at every change
+  // cost the 200-box room 6% per query, and the next pairs gain as much either way.
+  constexpr int Remembered = CandidateHierarchy::CacheSize;
+  const int count = std::min(scratch.distinctBlockers, Remembered);
+  const CandidateHierarchy& tree = scratch.listTree;
+  for (int k = count - 1; k >= 0; --k)
+  {
+    if (tree.built)
+    {
+      if (tree.cached[k] >= 0)
+      {
+        scratch.recent.remember(scratch.list[tree.cached[k]]);
+      }
+    }
+    else if (k < static_cast<int>(scratch.list.size()))
+    {
+      scratch.recent.remember(scratch.list[k]);
+    }
+  }
 }
 
 void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const
 {
+  scratch.deferred.pending = false;
+  scratch.answer = PairScratch::ShaftAnswer::Rays;
+  scratch.lastBlocker.index = -1;
+  scratch.distinctBlockers = 0;
   scratch.list.clear();
   scratch.listTree.built = false;
   scratch.listTree.raysThroughList = 0;
@@ -186,6 +293,21 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
   {
     return; // rays from the root or against everything: no shaft to build
   }
+  if (!exact && deferWalk(pair, scratch, stats))
+  {
+    return;
+  }
+  walkShaft(pair, scratch, stats, exact);
+}
+
+void Transport::walkShaft(Pair& pair, PairScratch& scratch, VisibilityStats& stats, bool exact) const
+{
+  walkShaftAndProve(pair, scratch, stats, exact);
+  scratch.recent.setLastPairProven(pair.unblocked || pair.fullyBlocked);
+}
+
+void Transport::walkShaftAndProve(Pair& pair, PairScratch& scratch, VisibilityStats& stats, bool exact) const
+{
   bool touchingOnly = shaftBlockers(pair, scratch, stats, exact);
   if (exact && !touchingOnly && !scratch.blockers.empty())
   {
@@ -981,6 +1103,7 @@ PairFactor Transport::pairFormFactor(
   }
   const double tolerance = PairTolerance * std::fabs(estimate) * 0.5 + pairFloor(pair);
   const PairFactor f = integrateAdaptively(pair, tolerance, scratch, stats);
+  endPair(scratch, stats);
   if (Options.visibility != VisibilityMode::None)
   {
     stats.seconds += secondsSince(start);
@@ -1051,11 +1174,52 @@ Transport::ShaftProof Transport::shaftProof(
   }
   Pair pair = makePair(emitter, receiver);
   prepareBlockers(pair, scratch, stats);
+  if (scratch.deferred.pending)
+  {
+    walkDeferred(scratch);
+    return scratch.answer == PairScratch::ShaftAnswer::AllBlocked ? ShaftProof::Blocked
+      : scratch.answer == PairScratch::ShaftAnswer::AllVisible    ? ShaftProof::Visible
+                                                                  : ShaftProof::None;
+  }
   if (pair.fullyBlocked)
   {
     return ShaftProof::Blocked;
   }
   return pair.unblocked ? ShaftProof::Visible : ShaftProof::None;
+}
+
+void Transport::shaftSegmentsBlocked(const std::vector<ShadowSegment>& segments,
+  PairScratch& scratch, std::vector<char>& blocked, VisibilityStats& stats) const
+{
+  blocked.assign(segments.size(), 0);
+  if (segments.empty())
+  {
+    return;
+  }
+  // As pairFormFactor asks them: the pair's blockers prepared (the walk put off while
+  // recent blockers answer), then each segment in turn.
+  Pair pair;
+  const int target = segments.front().excludeA, integrated = segments.front().excludeB;
+  pair.target = target;
+  pair.integrated = integrated;
+  pair.to = &TheScene.patches()[target];
+  pair.from = &TheScene.patches()[integrated];
+  prepareBlockers(pair, scratch, stats);
+  if (pair.fullyBlocked)
+  {
+    ++stats.shaftsFullyBlocked;
+    blocked.assign(segments.size(), 1);
+    return;
+  }
+  for (std::size_t k = 0; k < segments.size(); ++k)
+  {
+    if (!pair.unblocked)
+    {
+      ++stats.raysCast;
+      blocked[k] = occluded(segments[k], scratch) ? 1 : 0;
+    }
+  }
+  endPair(scratch, stats);
 }
 
 std::function<void()> Transport::abortPoll(const ProgressCallback& progress, double fraction) const

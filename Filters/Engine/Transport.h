@@ -20,6 +20,7 @@
 #include "RadiosityTypes.h"
 #include "Sampling.h"
 #include "Scene.h"
+#include "ShadowCache.h"
 #include "ShadowRay.h"
 
 #include <atomic>
@@ -80,6 +81,26 @@ struct PairScratch
   std::vector<QuadratureElement> first, elements, closed;
   /// When set, every shadow segment the pair casts is appended here (see shadowSegments).
   std::vector<ShadowSegment>* cast = nullptr;
+  /// Shaft mode, rays only: blockers of the latest pairs on this thread (ShadowCache.h).
+  RowShadowCache recent;
+  /// The pair's walk, put off until a ray the recent blockers do not block: its patches
+  /// and where its counts go (`pending` false: walked, or no walk to put off).
+  struct DeferredWalk
+  {
+    bool pending = false;
+    int target = -1, integrated = -1;
+    VisibilityStats* stats = nullptr;
+  } deferred;
+  /// What the shaft says of every ray once walked: cast them through the list, or the
+  /// proofs' answer for all (a walk put off still integrates, and asks each ray).
+  enum class ShaftAnswer
+  {
+    Rays,
+    AllVisible,
+    AllBlocked
+  } answer = ShaftAnswer::Rays;
+  Candidate lastBlocker{ Candidate::Object, -1, Box() }; ///< the list's latest
+  int distinctBlockers = 0; ///< changes of the list's blocker, this pair
 };
 
 class Transport
@@ -129,6 +150,14 @@ public:
   };
   ShaftProof shaftProof(int emitter, int receiver, PairScratch& scratch, VisibilityStats& stats) const;
 
+  /// Shaft mode's answers to one pair's shadow segments (excludeA the target, excludeB
+  /// the integrated side, as the solver makes them), the way the solver gets them: the
+  /// shaft's proofs where they answer, the recent pairs' blockers (ShadowCache.h) while
+  /// they block, else the candidate list. For benchmarks that replay the solver's rays
+  /// (ScalingBench); `scratch` carries the recent blockers from pair to pair.
+  void shaftSegmentsBlocked(const std::vector<ShadowSegment>& segments, PairScratch& scratch,
+    std::vector<char>& blocked, VisibilityStats& stats) const;
+
   /// The patch of the pair whose area is integrated when nothing blocks (the smaller;
   /// the lower id on ties). A blocked pair may take the other (softerShadowsOnTarget).
   int integratedSide(int a, int b) const;
@@ -177,6 +206,19 @@ private:
   /// The pair before its blockers are known: the integrated side by area (integratedSide).
   Pair makePair(int emitter, int receiver) const;
   void prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;
+  /// The shaft's walk and proofs (prepareBlockers past its early answers).
+  void walkShaft(Pair& pair, PairScratch& scratch, VisibilityStats& stats, bool exact) const;
+  void walkShaftAndProve(Pair& pair, PairScratch& scratch, VisibilityStats& stats, bool exact) const;
+  /// Puts a rays-only pair's walk off while recent blockers may answer its rays; true
+  /// when put off (ShadowCache.h).
+  bool deferWalk(const Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;
+  /// Walks the pair put off, for a ray the recent blockers did not block.
+  void walkDeferred(PairScratch& scratch) const;
+  /// Counts the list's blocker of the latest ray when it differs from the one before.
+  void rememberBlocker(PairScratch& scratch) const;
+  /// A pair's last word to the recent blockers: its own latest ones, or that it needed
+  /// no shaft.
+  void endPair(PairScratch& scratch, VisibilityStats& stats) const;
   /// The shaft's candidate list and, unless a rays-only list is long, its triangles less
   /// those that only touch the hull; true when there were candidates and all only touched.
   bool shaftBlockers(const Pair& pair, PairScratch& scratch, VisibilityStats& stats, bool exact) const;

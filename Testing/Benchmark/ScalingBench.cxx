@@ -200,6 +200,7 @@ enum Method
 {
   MHierarchy,
   MShaftFlat,
+  MShaftNoCache,
   MShaft,
   MEmbree1,
   MEmbree16,
@@ -208,7 +209,8 @@ enum Method
 
 const char* methodName(int m)
 {
-  static const char* names[] = { "Hierarchy", "Shaft, flat lists (before)", "Shaft",
+  static const char* names[] = { "Hierarchy", "Shaft, flat lists (before)",
+    "Shaft, no shadow cache across pairs", "Shaft",
     "Embree rtcOccluded1", "Embree rtcOccluded16 (the Embree mode)" };
   return names[m];
 }
@@ -220,12 +222,18 @@ struct ReplayTotals
   std::int64_t disagree[MethodCount] = {};
   std::int64_t shafts = 0, empty = 0, candidates = 0, walkNodes = 0, segments = 0, blocked = 0;
   std::int64_t touched = 0, closed = 0; ///< Shaft's pairs answered by a proof, no ray cast
+  std::int64_t cached = 0; ///< Shaft's pairs whose rays the shadow cache answered, no shaft
+  std::vector<char> answers; ///< Shaft's, the latest pair's
   double lastHierarchy = 0, lastShaft = 0; ///< the latest pair's seconds
 };
 
+// `recent`: Shaft's shadow cache of the latest pairs as the solver would find it at this
+// pair (the pairs before it replayed once); `after` gets it as this pair leaves it.
 void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisibility* embree,
-  const sr::Transport& proofs, const std::vector<sr::ShadowSegment>& segs, sr::CandidateList& flatList,
-  sr::CandidateHierarchy& tree, std::vector<char>& truth, ReplayTotals& t)
+  const sr::Transport& proofs, const sr::Transport& proofsNoCache,
+  const std::vector<sr::ShadowSegment>& segs, sr::CandidateList& flatList,
+  sr::CandidateHierarchy& tree, std::vector<char>& truth, const sr::RowShadowCache& recent,
+  sr::RowShadowCache& after, ReplayTotals& t)
 {
   using Clock = std::chrono::steady_clock;
   static sr::PairScratch proofScratch; // the benchmark runs on one thread
@@ -246,53 +254,62 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
   }
   // As Transport forms it: from the target (excludeA) to the integrated side (excludeB).
   const int a = segs[0].excludeA, b = segs[0].excludeB;
-  for (int m : { MShaftFlat, MShaft })
   {
+    // Shaft as the product: Transport's own shaft, list, proofs and shadow cache, all
+    // timed (Transport::shaftSegmentsBlocked, the way pairFormFactor asks its rays).
+    proofScratch.recent = recent;
+    std::vector<char>& answers = t.answers;
+    sr::VisibilityStats st;
     start = Clock::now();
-    // Shaft as the product: Transport's own shaft, list and proofs (a shaft only touched
-    // or closed by one blocker answers every ray without casting it), all timed.
-    // The flat lists of before: the shaft and list alone.
-    int walked = 0;
-    sr::Transport::ShaftProof proof = sr::Transport::ShaftProof::None;
-    if (m == MShaft)
-    {
-      sr::VisibilityStats walk;
-      proof = proofs.shaftProof(a, b, proofScratch, walk);
-      walked = static_cast<int>(walk.walkNodes);
-    }
-    else
-    {
-      const sr::Shaft shaft = sr::formPatchShaft(scene.patches()[a], scene.patches()[b], scene.selfHitOffset());
-      walked = sr::buildCandidateList(shaft, bvh, scene, a, b, flatList);
-    }
-    sr::CandidateList& list = m == MShaft ? proofScratch.list : flatList;
-    // As Transport::occludedThroughShaft: the tree once a long list has served enough rays.
-    const bool mayTree = m == MShaft && list.size() >= 16;
-    tree.built = false;
+    proofs.shaftSegmentsBlocked(segs, proofScratch, answers, st);
+    const double pairSeconds = seconds(start);
+    after = proofScratch.recent;
     std::int64_t off = 0;
-    if (proof != sr::Transport::ShaftProof::None)
+    for (std::size_t k = 0; k < n; ++k)
     {
-      const char answer = proof == sr::Transport::ShaftProof::Blocked ? 1 : 0;
-      for (char bk : truth)
-      {
-        off += bk != answer ? 1 : 0;
-      }
-      t.closed += proof == sr::Transport::ShaftProof::Blocked ? 1 : 0;
-      t.touched += proof == sr::Transport::ShaftProof::Visible && !list.empty() ? 1 : 0;
+      off += answers[k] != truth[k] ? 1 : 0;
     }
-    else if (!list.empty())
+    t.seconds[MShaft] += pairSeconds;
+    t.disagree[MShaft] += off;
+    t.lastShaft = pairSeconds;
+    t.rays[MShaft] += st.raysCast;
+    t.shafts += st.shaftsBuilt;
+    t.empty += st.shaftsEmpty;
+    t.touched += st.shaftsOnlyTouched;
+    t.closed += st.shaftsFullyBlocked;
+    t.cached += st.pairsAnsweredByShadowCache;
+    t.candidates += st.candidates;
+    t.walkNodes += st.walkNodes;
+  }
+  {
+    // The same without the shadow cache across pairs (every pair walks its shaft first).
+    static sr::PairScratch scratch;
+    sr::VisibilityStats st;
+    start = Clock::now();
+    proofsNoCache.shaftSegmentsBlocked(segs, scratch, t.answers, st);
+    const double pairSeconds = seconds(start);
+    std::int64_t off = 0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      off += t.answers[k] != truth[k] ? 1 : 0;
+    }
+    t.seconds[MShaftNoCache] += pairSeconds;
+    t.disagree[MShaftNoCache] += off;
+    t.rays[MShaftNoCache] += st.raysCast;
+  }
+  {
+    // The flat lists of before: the shaft and list alone.
+    start = Clock::now();
+    const sr::Shaft shaft = sr::formPatchShaft(scene.patches()[a], scene.patches()[b], scene.selfHitOffset());
+    sr::buildCandidateList(shaft, bvh, scene, a, b, flatList);
+    std::int64_t off = 0;
+    if (!flatList.empty())
     {
       for (std::size_t k = 0; k < n; ++k)
       {
-        if (mayTree && !tree.built && sr::candidateTreePays(list.size(), static_cast<int>(k) + 1))
-        {
-          sr::buildCandidateHierarchy(list, tree);
-        }
-        const bool hit = tree.built ? sr::occludedByCandidateHierarchy(scene, bvh, list, tree, segs[k])
-                                    : sr::occludedByCandidates(scene, bvh, list, segs[k]);
-        off += hit != (truth[k] != 0) ? 1 : 0;
+        off += sr::occludedByCandidates(scene, bvh, flatList, segs[k]) != (truth[k] != 0) ? 1 : 0;
       }
-      t.rays[m] += static_cast<std::int64_t>(n);
+      t.rays[MShaftFlat] += static_cast<std::int64_t>(n);
     }
     else
     {
@@ -301,17 +318,8 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
         off += bk; // an empty shaft answers "visible" for every ray
       }
     }
-    const double pairSeconds = seconds(start);
-    t.seconds[m] += pairSeconds;
-    t.disagree[m] += off;
-    t.lastShaft = m == MShaft ? pairSeconds : t.lastShaft;
-    if (m == MShaft)
-    {
-      ++t.shafts;
-      t.empty += list.empty() ? 1 : 0;
-      t.candidates += static_cast<std::int64_t>(list.size());
-      t.walkNodes += walked;
-    }
+    t.seconds[MShaftFlat] += seconds(start);
+    t.disagree[MShaftFlat] += off;
   }
   if (!embree)
   {
@@ -353,6 +361,9 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
   sr::RadiosityOptions shaftOptions = options;
   shaftOptions.visibility = sr::VisibilityMode::Shaft;
   const sr::Transport proofs(scene, shaftOptions); // what Shaft mode proves before rays
+  sr::RadiosityOptions noCacheOptions = shaftOptions;
+  noCacheOptions.shadowCacheSize = 0;
+  const sr::Transport proofsNoCache(scene, noCacheOptions);
   sr::Bvh bvh;
   bvh.build(scene);
   std::unique_ptr<sr::EmbreeVisibility> embree;
@@ -365,6 +376,7 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
   sr::CandidateList list;
   sr::CandidateHierarchy tree;
   std::vector<char> truth;
+  sr::RowShadowCache recent, after; // Shaft's shadow cache before and after each pair
   double shaftBest = 0, bestOfBoth = 0;
   const int n = static_cast<int>(scene.patches().size());
   for (int e : rows)
@@ -384,11 +396,11 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
       // One untimed pass first, so that every method finds the pair's data in cache (else
       // whichever runs second after another shaft method would find its walk warm).
       ReplayTotals warmUp;
-      replayPair(scene, bvh, embree.get(), proofs, segs, list, tree, truth, warmUp);
+      replayPair(scene, bvh, embree.get(), proofs, proofsNoCache, segs, list, tree, truth, recent, after, warmUp);
       double hierarchy = 1e300, shaft = 1e300;
       for (ReplayTotals& t : runs) // interleaved: every repeat of every method on this pair
       {
-        replayPair(scene, bvh, embree.get(), proofs, segs, list, tree, truth, t);
+        replayPair(scene, bvh, embree.get(), proofs, proofsNoCache, segs, list, tree, truth, recent, after, t);
         hierarchy = std::min(hierarchy, t.lastHierarchy);
         shaft = std::min(shaft, t.lastShaft);
       }
@@ -397,15 +409,17 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
       // one run would flatter the choice).
       shaftBest += shaft;
       bestOfBoth += std::min(shaft, hierarchy);
+      recent = after;
     }
   }
   const ReplayTotals& t0 = runs[0];
   std::printf("\n#### %s, per query: %lld segments (%.0f%% blocked) of %zu rows, 1 thread, medians of %d\n\n",
     name, (long long)t0.segments, 100.0 * double(t0.blocked) / double(std::max<std::int64_t>(1, t0.segments)),
     rows.size(), repeats);
-  std::printf("Shaft: %lld shafts, %lld empty, %lld only touched and %lld closed by one blocker (no rays), "
+  std::printf("Shaft: %lld pairs answered by the shadow cache of recent blockers (no shaft); %lld shafts, "
+              "%lld empty, %lld only touched and %lld closed by one blocker (no rays), "
               "%.1f candidates and %.1f walk nodes a shaft, %.0f rays a shaft.\n\n",
-    (long long)t0.shafts, (long long)t0.empty, (long long)t0.touched, (long long)t0.closed,
+    (long long)t0.cached, (long long)t0.shafts, (long long)t0.empty, (long long)t0.touched, (long long)t0.closed,
     double(t0.candidates) / double(std::max<std::int64_t>(1, t0.shafts)),
     double(t0.walkNodes) / double(std::max<std::int64_t>(1, t0.shafts)),
     double(t0.segments) / double(std::max<std::int64_t>(1, t0.shafts)));

@@ -9,7 +9,7 @@ from srtesting import ErrorCounter, finite
 
 FIELDS = ("RaysCast", "ShaftsBuilt", "ShaftsEmpty", "MeanCandidates", "Iterations",
           "Residual", "SolveSeconds", "VisibilitySeconds", "SkippedCells",
-          "BackFacingPairs", "ElementsDark", "ElementsLit")
+          "BackFacingPairs", "ElementsDark", "ElementsLit", "PairsAnsweredByShadowCache")
 
 
 def cornell(subdivisions=3, **options):

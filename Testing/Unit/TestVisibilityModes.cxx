@@ -440,10 +440,11 @@ namespace
 {
 
 sr::RadiosityResult solve(const sr::Scene& scene, sr::VisibilityMode mode, int threads,
-  sr::SolverKind solver = sr::SolverKind::ProgressiveRefinement)
+  sr::SolverKind solver = sr::SolverKind::ProgressiveRefinement, int shadowCacheSize = 128)
 {
   sr::RadiosityOptions options;
   options.visibility = mode;
+  options.shadowCacheSize = shadowCacheSize;
   options.solver = solver;
   options.estimator = sr::VisibilityEstimator::Sampled; // the modes differ only in rays
   options.maxSubdivision = 2; // bit identity, not accuracy: keep the solves short
@@ -457,7 +458,9 @@ sr::RadiosityResult solve(const sr::Scene& scene, sr::VisibilityMode mode, int t
 
 // Through the solver: AllObjects, Hierarchy and Shaft give the very same radiosity (==,
 // not near), AllObjects and Hierarchy cast the same rays, Shaft no more; and one thread
-// or two give the very same numbers.
+// or two give the very same numbers. Shaft's rays are counted the same on any thread
+// count without the shadow cache across pairs; with it, which pairs the cache answers
+// before their proofs depends on where each thread's run of receivers starts.
 void expectSolverModesAgree(const sr::Scene& scene, const char* sceneName)
 {
   for (sr::SolverKind solver : { sr::SolverKind::ProgressiveRefinement, sr::SolverKind::Gathering })
@@ -468,6 +471,8 @@ void expectSolverModesAgree(const sr::Scene& scene, const char* sceneName)
     const sr::RadiosityResult all2 = solve(scene, sr::VisibilityMode::AllObjects, 2, solver);
     const sr::RadiosityResult hier2 = solve(scene, sr::VisibilityMode::Hierarchy, 2, solver);
     const sr::RadiosityResult shaft2 = solve(scene, sr::VisibilityMode::Shaft, 2, solver);
+    const sr::RadiosityResult uncached1 = solve(scene, sr::VisibilityMode::Shaft, 1, solver, 0);
+    const sr::RadiosityResult uncached2 = solve(scene, sr::VisibilityMode::Shaft, 2, solver, 0);
     const sr::RadiosityResult none = solve(scene, sr::VisibilityMode::None, 1, solver);
     ASSERT_EQ(all1.radiosity.size(), scene.patches().size());
     const std::string name = std::string(sceneName) + (solver == sr::SolverKind::Gathering ? ", gathering" : ", progressive");
@@ -480,6 +485,8 @@ void expectSolverModesAgree(const sr::Scene& scene, const char* sceneName)
     EXPECT_TRUE(hier1.radiosity == hier2.radiosity) << name << ": thread count changes Hierarchy";
     EXPECT_TRUE(shaft1.radiosity == shaft2.radiosity) << name << ": thread count changes Shaft";
     EXPECT_TRUE(shaft1.irradiance == shaft2.irradiance) << name;
+    EXPECT_TRUE(uncached1.radiosity == shaft1.radiosity) << name << ": the shadow cache changes Shaft";
+    EXPECT_TRUE(uncached2.radiosity == shaft1.radiosity) << name << ": the shadow cache changes Shaft";
     int differing = 0;
     for (std::size_t i = 0; i < all1.radiosity.size() && i < shaft1.radiosity.size(); ++i)
     {
@@ -492,8 +499,11 @@ void expectSolverModesAgree(const sr::Scene& scene, const char* sceneName)
     EXPECT_EQ(all1.iterations, shaft1.iterations) << name;
     EXPECT_EQ(all1.visibility.raysCast, hier1.visibility.raysCast) << name;
     EXPECT_EQ(all1.visibility.raysCast, all2.visibility.raysCast) << name;
-    EXPECT_EQ(shaft1.visibility.raysCast, shaft2.visibility.raysCast) << name;
+    EXPECT_EQ(uncached1.visibility.raysCast, uncached2.visibility.raysCast) << name;
+    EXPECT_EQ(uncached1.visibility.pairsAnsweredByShadowCache, 0) << name;
     EXPECT_LE(shaft1.visibility.raysCast, all1.visibility.raysCast) << name;
+    EXPECT_LE(shaft2.visibility.raysCast, all1.visibility.raysCast) << name;
+    EXPECT_LE(uncached1.visibility.raysCast, shaft1.visibility.raysCast) << name;
     EXPECT_GT(shaft1.visibility.shaftsBuilt, 0) << name;
     EXPECT_EQ(all1.visibility.pairs, shaft1.visibility.pairs) << name;
     // Visibility matters in this scene: no occlusion gives other numbers.
@@ -724,4 +734,96 @@ TEST(VisibilityModes, FlakesOnAPatchWithinHalfTheOffsetAreNoCandidates)
     EXPECT_EQ(proof, near ? sr::Transport::ShaftProof::Visible : sr::Transport::ShaftProof::None) << factor;
     EXPECT_EQ(stats.shaftsEmpty, near ? 1 : 0) << factor;
   }
+}
+
+// The shadow cache across pairs (ShadowCache.h): a crowded room's light row, under the
+// Sampled estimator, with and without it. Most of its rays are blocked, by boxes that
+// hide neighbouring receivers too, so the cache answers whole pairs before any shaft is
+// built; every form factor stays bit for bit what Hierarchy mode (no shafts at all) and
+// Shaft mode without the cache give, on one thread or two.
+TEST(VisibilityModes, TheShadowCacheAcrossPairsAnswersCrowdedPairsWithoutShafts)
+{
+  const sr::Scene scene = buildScene(sr::scalingRoom(600, 4, 5));
+  int light = -1;
+  for (int p = 0; p < static_cast<int>(scene.patches().size()) && light < 0; ++p)
+  {
+    light = scene.patches()[p].emission[0] > 0 ? p : -1;
+  }
+  ASSERT_GE(light, 0);
+  struct Row
+  {
+    std::vector<float> values, errors;
+    sr::VisibilityStats stats;
+  };
+  auto row = [&](sr::VisibilityMode mode, int cache, int threads) {
+    sr::RadiosityOptions options;
+    options.visibility = mode;
+    options.estimator = sr::VisibilityEstimator::Sampled;
+    options.maxSubdivision = 2;
+    options.shadowCacheSize = cache;
+    sr::Executor executor;
+    executor.threads = threads;
+    const sr::Transport transport(scene, options);
+    Row r;
+    transport.formFactorsTo(light, r.values, r.errors, r.stats, executor);
+    return r;
+  };
+  const Row hierarchy = row(sr::VisibilityMode::Hierarchy, 128, 1);
+  const Row uncached = row(sr::VisibilityMode::Shaft, 0, 1);
+  const Row cached = row(sr::VisibilityMode::Shaft, 128, 1);
+  const Row cached2 = row(sr::VisibilityMode::Shaft, 128, 2);
+  const Row small = row(sr::VisibilityMode::Shaft, 1, 1);
+  std::cout << "  scalingRoom(600, 4): " << scene.patches().size() << " patches; light row: "
+            << cached.stats.pairsAnsweredByShadowCache << " of " << cached.stats.pairs
+            << " pairs answered by the shadow cache, " << cached.stats.shaftsBuilt << " shafts against "
+            << uncached.stats.shaftsBuilt << " without it; rays " << cached.stats.raysCast << " against "
+            << uncached.stats.raysCast << " (Hierarchy " << hierarchy.stats.raysCast << ")\n";
+  EXPECT_TRUE(cached.values == hierarchy.values);
+  EXPECT_TRUE(cached.errors == hierarchy.errors);
+  EXPECT_TRUE(uncached.values == hierarchy.values);
+  EXPECT_TRUE(cached2.values == hierarchy.values);
+  EXPECT_TRUE(small.values == hierarchy.values);
+  EXPECT_EQ(uncached.stats.pairsAnsweredByShadowCache, 0);
+  EXPECT_GT(cached.stats.pairsAnsweredByShadowCache, uncached.stats.shaftsBuilt / 20); // 128 of 1950 measured
+  EXPECT_GT(cached2.stats.pairsAnsweredByShadowCache, 0);
+  // A pair answered by the cache builds no shaft; every other pair builds one.
+  EXPECT_EQ(cached.stats.shaftsBuilt + cached.stats.pairsAnsweredByShadowCache,
+    uncached.stats.shaftsBuilt);
+  EXPECT_LE(cached.stats.raysCast, hierarchy.stats.raysCast);
+  EXPECT_GE(cached.stats.raysCast, uncached.stats.raysCast);
+  EXPECT_GT(hierarchy.stats.raysCast, 0);
+}
+
+// The cache's own bookkeeping: the latest first, a blocker held once, the oldest dropped.
+TEST(ShadowCache, KeepsTheLatestBlockersFirstAndEachOnce)
+{
+  sr::RowShadowCache cache;
+  cache.remember({ sr::Candidate::Object, 1, sr::Box() });
+  EXPECT_TRUE(cache.empty()) << "capacity 0 holds nothing";
+  cache.setCapacity(3);
+  for (int k : { 1, 2, 3, 2, 4 })
+  {
+    cache.remember({ sr::Candidate::Leaf, k, sr::Box() });
+  }
+  cache.remember({ sr::Candidate::Object, 4, sr::Box() }); // another kind: another blocker
+  auto order = [&] {
+    std::vector<std::pair<int, int>> v;
+    for (const sr::Candidate& c : cache.blockers())
+    {
+      v.push_back({ static_cast<int>(c.kind), c.index });
+    }
+    return v;
+  };
+  const std::vector<std::pair<int, int>> expected = { { sr::Candidate::Object, 4 },
+    { sr::Candidate::Leaf, 4 }, { sr::Candidate::Leaf, 2 } };
+  EXPECT_EQ(order(), expected);
+  cache.remember({ sr::Candidate::Leaf, 2, sr::Box() }); // held: moves to the front
+  const std::vector<std::pair<int, int>> moved = { { sr::Candidate::Leaf, 2 },
+    { sr::Candidate::Object, 4 }, { sr::Candidate::Leaf, 4 } };
+  EXPECT_EQ(order(), moved);
+  cache.setCapacity(1);
+  ASSERT_EQ(cache.blockers().size(), 1u);
+  EXPECT_EQ(cache.blockers()[0].index, 2);
+  cache.setCapacity(0);
+  EXPECT_TRUE(cache.empty());
 }
