@@ -166,6 +166,8 @@ bool Transport::occludedThroughShaft(const ShadowSegment& s, PairScratch& scratc
   }
   if (scratch.answer != PairScratch::ShaftAnswer::Rays)
   {
+    // The proofs of a walk put off answer it: counted as cast by the caller, not traced.
+    --scratch.deferred.stats->raysCast;
     return scratch.answer == PairScratch::ShaftAnswer::AllBlocked;
   }
   // A long list that keeps serving rays gets a hierarchy of its own (the break-even in
@@ -232,43 +234,43 @@ void Transport::rememberBlocker(PairScratch& scratch) const
 {
   const CandidateHierarchy& tree = scratch.listTree;
   const Candidate& c = tree.built ? scratch.list[tree.cached[0]] : scratch.list.front();
-  if (c.index != scratch.lastBlocker.index || c.kind != scratch.lastBlocker.kind)
+  Candidate* held = scratch.pairBlockers;
+  const auto same = [&](const Candidate& h) { return h.kind == c.kind && h.index == c.index; };
+  int k = 0;
+  while (k < scratch.pairBlockerCount && !same(held[k]))
   {
-    scratch.lastBlocker = c;
-    ++scratch.distinctBlockers;
+    ++k;
   }
+  if (k == 0 && scratch.pairBlockerCount > 0)
+  {
+    return; // the common case: the ray before had the same blocker
+  }
+  if (k == scratch.pairBlockerCount)
+  {
+    // New: it goes in front, the oldest out.
+    scratch.pairBlockerCount = std::min(scratch.pairBlockerCount + 1, PairScratch::PairBlockers);
+    k = std::min(k, PairScratch::PairBlockers - 1);
+    held[k] = c;
+  }
+  std::rotate(held, held + k, held + k + 1);
 }
 
 void Transport::endPair(PairScratch& scratch, VisibilityStats& stats) const
 {
   if (scratch.deferred.pending)
   {
-    // Every ray met a recent pair's blocker: no shaft was built.
+    // Every ray it asked met a recent pair's blocker (or it asked none): no shaft.
     ++stats.pairsAnsweredByShadowCache;
     scratch.deferred.pending = false;
     scratch.recent.setLastPairProven(false);
     return;
   }
-  // The pair's latest blockers go to the cache, the latest at the front: the list's own
-  // shadow cache holds them (a flat list moves each to its front; a tree keeps four).
-  // Once a pair, not at every change of blocker: a search of the cache at every change
-  // cost the 200-box room 6% per query, and the next pairs gain as much either way.
-  constexpr int Remembered = CandidateHierarchy::CacheSize;
-  const int count = std::min(scratch.distinctBlockers, Remembered);
-  const CandidateHierarchy& tree = scratch.listTree;
-  for (int k = count - 1; k >= 0; --k)
+  // The pair's latest blockers go to the cache, the latest at the front. Once a pair, not
+  // at every change of blocker: the next pairs gain about as much either way (measured
+  // on a replay of the 5000-box rows), and the cache is searched four times a pair.
+  for (int k = scratch.pairBlockerCount - 1; k >= 0; --k)
   {
-    if (tree.built)
-    {
-      if (tree.cached[k] >= 0)
-      {
-        scratch.recent.remember(scratch.list[tree.cached[k]]);
-      }
-    }
-    else if (k < static_cast<int>(scratch.list.size()))
-    {
-      scratch.recent.remember(scratch.list[k]);
-    }
+    scratch.recent.remember(scratch.pairBlockers[k]);
   }
 }
 
@@ -276,8 +278,7 @@ void Transport::prepareBlockers(Pair& pair, PairScratch& scratch, VisibilityStat
 {
   scratch.deferred.pending = false;
   scratch.answer = PairScratch::ShaftAnswer::Rays;
-  scratch.lastBlocker.index = -1;
-  scratch.distinctBlockers = 0;
+  scratch.pairBlockerCount = 0;
   scratch.list.clear();
   scratch.listTree.built = false;
   scratch.listTree.raysThroughList = 0;
@@ -1183,6 +1184,7 @@ Transport::ShaftProof Transport::shaftProof(
   }
   if (pair.fullyBlocked)
   {
+    ++stats.shaftsFullyBlocked; // as pairFormFactor and walkDeferred count it
     return ShaftProof::Blocked;
   }
   return pair.unblocked ? ShaftProof::Visible : ShaftProof::None;

@@ -81,7 +81,8 @@ struct PairScratch
   std::vector<QuadratureElement> first, elements, closed;
   /// When set, every shadow segment the pair casts is appended here (see shadowSegments).
   std::vector<ShadowSegment>* cast = nullptr;
-  /// Shaft mode, rays only: blockers of the latest pairs on this thread (ShadowCache.h).
+  /// Shaft mode, rays only: blockers of the latest pairs of this scratch's run of
+  /// receivers (one chunk of a parallel loop; ShadowCache.h).
   RowShadowCache recent;
   /// The pair's walk, put off until a ray the recent blockers do not block: its patches
   /// and where its counts go (`pending` false: walked, or no walk to put off).
@@ -99,8 +100,11 @@ struct PairScratch
     AllVisible,
     AllBlocked
   } answer = ShaftAnswer::Rays;
-  Candidate lastBlocker{ Candidate::Object, -1, Box() }; ///< the list's latest
-  int distinctBlockers = 0; ///< changes of the list's blocker, this pair
+  /// The pair's latest distinct blockers from its list, the latest first: what it hands
+  /// to `recent` at its end.
+  static constexpr int PairBlockers = 4;
+  Candidate pairBlockers[PairBlockers];
+  int pairBlockerCount = 0;
 };
 
 class Transport
@@ -214,7 +218,7 @@ private:
   bool deferWalk(const Pair& pair, PairScratch& scratch, VisibilityStats& stats) const;
   /// Walks the pair put off, for a ray the recent blockers did not block.
   void walkDeferred(PairScratch& scratch) const;
-  /// Counts the list's blocker of the latest ray when it differs from the one before.
+  /// The list's blocker of the latest ray, into the pair's latest blockers.
   void rememberBlocker(PairScratch& scratch) const;
   /// A pair's last word to the recent blockers: its own latest ones, or that it needed
   /// no shaft.

@@ -381,6 +381,7 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
   const int n = static_cast<int>(scene.patches().size());
   for (int e : rows)
   {
+    recent = sr::RowShadowCache(); // each row starts empty, as formFactorsTo's scratch does
     for (int j = 0; j < n; ++j)
     {
       if (j == e || sr::Transport::backFacing(scene, e, j))
@@ -418,7 +419,7 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
     rows.size(), repeats);
   std::printf("Shaft: %lld pairs answered by the shadow cache of recent blockers (no shaft); %lld shafts, "
               "%lld empty, %lld only touched and %lld closed by one blocker (no rays), "
-              "%.1f candidates and %.1f walk nodes a shaft, %.0f rays a shaft.\n\n",
+              "%.1f candidates and %.1f walk nodes a shaft, %.0f segments a shaft built.\n\n",
     (long long)t0.cached, (long long)t0.shafts, (long long)t0.empty, (long long)t0.touched, (long long)t0.closed,
     double(t0.candidates) / double(std::max<std::int64_t>(1, t0.shafts)),
     double(t0.walkNodes) / double(std::max<std::int64_t>(1, t0.shafts)),

@@ -101,3 +101,10 @@ if (PARAVIEW_EXECUTABLE)
     ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}")
 endif ()
 shaftradiosity_sanitize_tests(INTERPRETER)
+
+# ParaView's windows one at a time on the shared X display: under ctest -j on a loaded
+# machine, two of them starting together have failed to get a window
+# (vtkXOpenGLRenderWindow::CreateAWindow aborting), a flake of the display, not of the
+# plugin. The other tests still run beside them.
+get_property(paraview_test_names DIRECTORY PROPERTY TESTS)
+set_tests_properties(${paraview_test_names} PROPERTIES RESOURCE_LOCK x-display)

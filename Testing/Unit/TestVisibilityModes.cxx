@@ -736,62 +736,113 @@ TEST(VisibilityModes, FlakesOnAPatchWithinHalfTheOffsetAreNoCandidates)
   }
 }
 
-// The shadow cache across pairs (ShadowCache.h): a crowded room's light row, under the
-// Sampled estimator, with and without it. Most of its rays are blocked, by boxes that
-// hide neighbouring receivers too, so the cache answers whole pairs before any shaft is
-// built; every form factor stays bit for bit what Hierarchy mode (no shafts at all) and
-// Shaft mode without the cache give, on one thread or two.
+namespace
+{
+
+struct CachedRow
+{
+  std::vector<float> values, errors;
+  sr::VisibilityStats stats;
+};
+
+CachedRow rowTo(const sr::Scene& scene, int emitter, sr::VisibilityMode mode, int cache,
+  int threads, sr::FormFactorKernel kernel = sr::FormFactorKernel::PointToPolygon)
+{
+  sr::RadiosityOptions options;
+  options.visibility = mode;
+  options.estimator = sr::VisibilityEstimator::Sampled;
+  options.kernel = kernel;
+  options.maxSubdivision = 2;
+  options.shadowCacheSize = cache;
+  sr::Executor executor;
+  executor.threads = threads;
+  const sr::Transport transport(scene, options);
+  CachedRow r;
+  transport.formFactorsTo(emitter, r.values, r.errors, r.stats, executor);
+  return r;
+}
+
+int firstEmitter(const sr::Scene& scene)
+{
+  for (int p = 0; p < static_cast<int>(scene.patches().size()); ++p)
+  {
+    if (scene.patches()[p].emission[0] > 0)
+    {
+      return p;
+    }
+  }
+  return -1;
+}
+
+// One emitter row in Shaft mode with the shadow cache across pairs (on one thread and
+// two, and with room for a single blocker) against Hierarchy mode and Shaft without the
+// cache: the very same factors and errors. Returns the cached 1-thread row.
+CachedRow expectCachedRowAgrees(const sr::Scene& scene, int emitter, const char* name,
+  sr::FormFactorKernel kernel = sr::FormFactorKernel::PointToPolygon)
+{
+  const CachedRow hierarchy = rowTo(scene, emitter, sr::VisibilityMode::Hierarchy, 128, 1, kernel);
+  const CachedRow uncached = rowTo(scene, emitter, sr::VisibilityMode::Shaft, 0, 1, kernel);
+  for (const CachedRow& cached : { rowTo(scene, emitter, sr::VisibilityMode::Shaft, 128, 1, kernel),
+         rowTo(scene, emitter, sr::VisibilityMode::Shaft, 128, 2, kernel),
+         rowTo(scene, emitter, sr::VisibilityMode::Shaft, 1, 1, kernel) })
+  {
+    EXPECT_TRUE(cached.values == hierarchy.values) << name;
+    EXPECT_TRUE(cached.errors == hierarchy.errors) << name;
+    // A pair answered by the cache builds no shaft; every other pair builds one.
+    EXPECT_EQ(cached.stats.shaftsBuilt + cached.stats.pairsAnsweredByShadowCache,
+      uncached.stats.shaftsBuilt) << name;
+    EXPECT_LE(cached.stats.raysCast, hierarchy.stats.raysCast) << name;
+    EXPECT_GE(cached.stats.raysCast, uncached.stats.raysCast) << name;
+  }
+  EXPECT_TRUE(uncached.values == hierarchy.values) << name;
+  EXPECT_EQ(uncached.stats.pairsAnsweredByShadowCache, 0) << name;
+  EXPECT_GT(hierarchy.stats.raysCast, 0) << name;
+  const CachedRow cached = rowTo(scene, emitter, sr::VisibilityMode::Shaft, 128, 1, kernel);
+  std::cout << "  " << name << ": " << scene.patches().size() << " patches; row " << emitter << ": "
+            << cached.stats.pairsAnsweredByShadowCache << " pairs answered by the shadow cache, "
+            << cached.stats.shaftsBuilt << " shafts against " << uncached.stats.shaftsBuilt
+            << " without it (" << cached.stats.shaftsFullyBlocked << " closed, "
+            << cached.stats.shaftsEmpty + cached.stats.shaftsOnlyTouched << " empty or touched); rays "
+            << cached.stats.raysCast << " against " << uncached.stats.raysCast << " (Hierarchy "
+            << hierarchy.stats.raysCast << ")\n";
+  return cached;
+}
+
+} // namespace
+
+// The shadow cache across pairs (ShadowCache.h) in a crowded room's light row, under the
+// Sampled estimator: most rays are blocked, by boxes that hide neighbouring receivers
+// too, so the cache answers whole pairs before any shaft is built, and every form factor
+// stays bit for bit what Hierarchy mode (no shafts at all) gives. The disk kernel's rays
+// go the same way.
 TEST(VisibilityModes, TheShadowCacheAcrossPairsAnswersCrowdedPairsWithoutShafts)
 {
   const sr::Scene scene = buildScene(sr::scalingRoom(600, 4, 5));
-  int light = -1;
-  for (int p = 0; p < static_cast<int>(scene.patches().size()) && light < 0; ++p)
-  {
-    light = scene.patches()[p].emission[0] > 0 ? p : -1;
-  }
+  const int light = firstEmitter(scene);
   ASSERT_GE(light, 0);
-  struct Row
+  const CachedRow cached = expectCachedRowAgrees(scene, light, "scalingRoom(600, 4)");
+  EXPECT_GT(cached.stats.pairsAnsweredByShadowCache, cached.stats.shaftsBuilt / 20); // 128 of 1822 measured
+  const CachedRow disk = expectCachedRowAgrees(scene, light, "scalingRoom(600, 4), disk kernel",
+    sr::FormFactorKernel::Disk);
+  EXPECT_GT(disk.stats.pairsAnsweredByShadowCache, 0);
+}
+
+// Walls that close shafts, and empty shafts, between pairs the cache answers: a pair
+// whose walk the cache put off and whose proofs then answer it (closed: every later ray
+// blocked; empty or only touched: every later ray visible) gives the same factor as
+// without the cache. The partitioned room's rows alternate all of these.
+TEST(VisibilityModes, TheShadowCacheAcrossPairsKeepsTheProofsAnswers)
+{
+  const sr::Scene scene = buildScene(sr::partitionedRoom(3, 6));
+  const int light = firstEmitter(scene);
+  ASSERT_GE(light, 0);
+  for (int emitter : { light, static_cast<int>(scene.patches().size()) / 3 })
   {
-    std::vector<float> values, errors;
-    sr::VisibilityStats stats;
-  };
-  auto row = [&](sr::VisibilityMode mode, int cache, int threads) {
-    sr::RadiosityOptions options;
-    options.visibility = mode;
-    options.estimator = sr::VisibilityEstimator::Sampled;
-    options.maxSubdivision = 2;
-    options.shadowCacheSize = cache;
-    sr::Executor executor;
-    executor.threads = threads;
-    const sr::Transport transport(scene, options);
-    Row r;
-    transport.formFactorsTo(light, r.values, r.errors, r.stats, executor);
-    return r;
-  };
-  const Row hierarchy = row(sr::VisibilityMode::Hierarchy, 128, 1);
-  const Row uncached = row(sr::VisibilityMode::Shaft, 0, 1);
-  const Row cached = row(sr::VisibilityMode::Shaft, 128, 1);
-  const Row cached2 = row(sr::VisibilityMode::Shaft, 128, 2);
-  const Row small = row(sr::VisibilityMode::Shaft, 1, 1);
-  std::cout << "  scalingRoom(600, 4): " << scene.patches().size() << " patches; light row: "
-            << cached.stats.pairsAnsweredByShadowCache << " of " << cached.stats.pairs
-            << " pairs answered by the shadow cache, " << cached.stats.shaftsBuilt << " shafts against "
-            << uncached.stats.shaftsBuilt << " without it; rays " << cached.stats.raysCast << " against "
-            << uncached.stats.raysCast << " (Hierarchy " << hierarchy.stats.raysCast << ")\n";
-  EXPECT_TRUE(cached.values == hierarchy.values);
-  EXPECT_TRUE(cached.errors == hierarchy.errors);
-  EXPECT_TRUE(uncached.values == hierarchy.values);
-  EXPECT_TRUE(cached2.values == hierarchy.values);
-  EXPECT_TRUE(small.values == hierarchy.values);
-  EXPECT_EQ(uncached.stats.pairsAnsweredByShadowCache, 0);
-  EXPECT_GT(cached.stats.pairsAnsweredByShadowCache, uncached.stats.shaftsBuilt / 20); // 128 of 1950 measured
-  EXPECT_GT(cached2.stats.pairsAnsweredByShadowCache, 0);
-  // A pair answered by the cache builds no shaft; every other pair builds one.
-  EXPECT_EQ(cached.stats.shaftsBuilt + cached.stats.pairsAnsweredByShadowCache,
-    uncached.stats.shaftsBuilt);
-  EXPECT_LE(cached.stats.raysCast, hierarchy.stats.raysCast);
-  EXPECT_GE(cached.stats.raysCast, uncached.stats.raysCast);
-  EXPECT_GT(hierarchy.stats.raysCast, 0);
+    const CachedRow cached = expectCachedRowAgrees(scene, emitter, "partitionedRoom(3, 6)");
+    EXPECT_GT(cached.stats.pairsAnsweredByShadowCache, 0);
+    EXPECT_GT(cached.stats.shaftsFullyBlocked, 0);
+    EXPECT_GT(cached.stats.shaftsEmpty + cached.stats.shaftsOnlyTouched, 0);
+  }
 }
 
 // The cache's own bookkeeping: the latest first, a blocker held once, the oldest dropped.
