@@ -48,4 +48,10 @@ QuadratureRule quadratureRule(int perTriangle);
 /// True when `perTriangle` is a supported quadrature size.
 bool isSupportedReceiverSampleCount(int perTriangle);
 
+/// The share of a triangle's area outside the convex hull of the points that `rule` and
+/// the rule on each of its four midpoint quarters integrate, together with the corners
+/// marked dark (a, b, c in order). Where all those points are dark and the umbra is
+/// convex, it holds their hull: light can reach only that share of the triangle.
+double shareOutsideDarkHull(const QuadratureRule& rule, const bool (&darkCorner)[3]);
+
 } // namespace sr

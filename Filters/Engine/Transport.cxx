@@ -769,68 +769,6 @@ void quarters(const Vec3& a, const Vec3& b, const Vec3& c, Vec3 (&child)[4][3])
   std::copy(&table[0][0], &table[0][0] + 12, &child[0][0]);
 }
 
-// The share of a triangle's area outside the convex hull of its dark corners and of the
-// points its rule and its four quarters' rules integrate, all dark, in the triangle's own
-// coordinates (u, v), where shares of area are kept. A convex umbra holding those points
-// holds their hull, so light can reach the element only in that share.
-double shareOutsideDarkHull(const QuadratureRule& rule, const bool (&darkCorner)[3])
-{
-  struct P
-  {
-    double u, v;
-  };
-  const P a{ 0, 0 }, b{ 1, 0 }, c{ 0, 1 }, ab{ 0.5, 0 }, bc{ 0.5, 0.5 }, ca{ 0, 0.5 };
-  const P triangles[5][3] = { { a, b, c }, { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
-  std::vector<P> points;
-  for (const auto& t : triangles)
-  {
-    for (int k = 0; k < rule.count; ++k)
-    {
-      const double* w = rule.points[k];
-      points.push_back({ t[0].u * w[0] + t[1].u * w[1] + t[2].u * w[2],
-        t[0].v * w[0] + t[1].v * w[1] + t[2].v * w[2] });
-    }
-  }
-  const P corners[3] = { a, b, c };
-  for (int k = 0; k < 3; ++k)
-  {
-    if (darkCorner[k])
-    {
-      points.push_back(corners[k]);
-    }
-  }
-  // Andrew's monotone chain, then the shoelace formula.
-  std::sort(points.begin(), points.end(),
-    [](const P& p, const P& q) { return p.u < q.u || (p.u == q.u && p.v < q.v); });
-  const auto turn = [](const P& o, const P& p, const P& q) {
-    return (p.u - o.u) * (q.v - o.v) - (p.v - o.v) * (q.u - o.u);
-  };
-  std::vector<P> hull(2 * points.size());
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    while (n >= 2 && turn(hull[n - 2], hull[n - 1], points[i]) <= 0)
-    {
-      --n;
-    }
-    hull[n++] = points[i];
-  }
-  for (std::size_t i = points.size() - 1, lower = n + 1; i-- > 0;)
-  {
-    while (n >= lower && turn(hull[n - 2], hull[n - 1], points[i]) <= 0)
-    {
-      --n;
-    }
-    hull[n++] = points[i];
-  }
-  double twiceArea = 0;
-  for (std::size_t i = 0; i + 1 < n; ++i)
-  {
-    twiceArea += hull[i].u * hull[i + 1].v - hull[i + 1].u * hull[i].v;
-  }
-  return std::clamp(1.0 - twiceArea, 0.0, 1.0); // the whole triangle's twice area is 1
-}
-
 } // namespace
 
 ElementView Transport::elementView(const Pair& pair, const Vec3& a, const Vec3& b,

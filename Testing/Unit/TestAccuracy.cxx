@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <random>
 #include <vector>
 
 namespace
@@ -549,4 +550,142 @@ TEST(Accuracy, TheDeepestSubdivisionStaysWithinItsBudget)
   // points per element gained, plus 3 corners for a dark one.
   EXPECT_LE(stats.pointEvaluations, 19 * static_cast<std::int64_t>(sr::Transport::MaxElements + 8));
   EXPECT_GE(f.error + 1e-6 * ref, std::fabs(f.value - ref));
+}
+
+// The share of an all-dark element that light could still reach (Sampling.h): checked
+// against a hull found another way (gift wrapping instead of the engine's monotone chain)
+// for every rule and every set of dark corners, and against sampling for the default rule.
+TEST(Accuracy, TheShareOutsideTheDarkHullMatchesAnIndependentHull)
+{
+  struct P
+  {
+    double u, v;
+  };
+  const P a{ 0, 0 }, b{ 1, 0 }, c{ 0, 1 }, ab{ 0.5, 0 }, bc{ 0.5, 0.5 }, ca{ 0, 0.5 };
+  const P triangles[5][3] = { { a, b, c }, { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
+  const P corners[3] = { a, b, c };
+  const auto cross = [](const P& o, const P& p, const P& q) {
+    return (p.u - o.u) * (q.v - o.v) - (p.v - o.v) * (q.u - o.u);
+  };
+  for (const int n : { 1, 3, 6, 7 })
+  {
+    const sr::QuadratureRule rule = sr::quadratureRule(n);
+    for (int mask = 0; mask < 8; ++mask)
+    {
+      const bool dark[3] = { (mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0 };
+      std::vector<P> points;
+      for (const auto& t : triangles)
+      {
+        for (int k = 0; k < rule.count; ++k)
+        {
+          const double* w = rule.points[k];
+          points.push_back({ t[0].u * w[0] + t[1].u * w[1] + t[2].u * w[2],
+            t[0].v * w[0] + t[1].v * w[1] + t[2].v * w[2] });
+        }
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        if (dark[k])
+        {
+          points.push_back(corners[k]);
+        }
+      }
+      // Gift wrapping from the lowest, leftmost point.
+      std::size_t start = 0;
+      for (std::size_t i = 1; i < points.size(); ++i)
+      {
+        if (points[i].v < points[start].v || (points[i].v == points[start].v && points[i].u < points[start].u))
+        {
+          start = i;
+        }
+      }
+      std::vector<P> hull;
+      std::size_t current = start;
+      do
+      {
+        hull.push_back(points[current]);
+        std::size_t next = (current + 1) % points.size();
+        for (std::size_t i = 0; i < points.size(); ++i)
+        {
+          const double turn = cross(points[current], points[next], points[i]);
+          const auto dist2 = [&](const P& p) {
+            return (p.u - points[current].u) * (p.u - points[current].u) +
+              (p.v - points[current].v) * (p.v - points[current].v);
+          };
+          if (turn < -1e-15 || (std::fabs(turn) <= 1e-15 && dist2(points[i]) > dist2(points[next])))
+          {
+            next = i;
+          }
+        }
+        current = next;
+      } while (current != start && hull.size() <= points.size());
+      double twiceArea = 0;
+      for (std::size_t i = 0; i < hull.size(); ++i)
+      {
+        const P& p = hull[i];
+        const P& q = hull[(i + 1) % hull.size()];
+        twiceArea += p.u * q.v - q.u * p.v;
+      }
+      const double expected = std::max(0.0, 1.0 - twiceArea);
+      const double share = sr::shareOutsideDarkHull(rule, dark);
+      EXPECT_NEAR(share, expected, 1e-12) << n << "-point rule, dark corners " << mask;
+      if (mask == 7)
+      {
+        EXPECT_NEAR(share, 0.0, 1e-12) << "dark corners: the whole triangle is in their hull";
+      }
+      else
+      {
+        EXPECT_GT(share, 0.0) << "a lit corner lies outside the hull of the rest";
+        EXPECT_LT(share, 1.0);
+      }
+    }
+  }
+  // Sampling, the default rule, one lit corner: the share of uniform points of the
+  // triangle that lie in no triangle of three hull points.
+  const sr::QuadratureRule rule = sr::quadratureRule(3);
+  const bool oneLit[3] = { false, true, true };
+  std::vector<P> points;
+  for (const auto& t : triangles)
+  {
+    for (int k = 0; k < rule.count; ++k)
+    {
+      const double* w = rule.points[k];
+      points.push_back({ t[0].u * w[0] + t[1].u * w[1] + t[2].u * w[2], t[0].v * w[0] + t[1].v * w[1] + t[2].v * w[2] });
+    }
+  }
+  points.push_back(b);
+  points.push_back(c);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  const int samples = 4000;
+  int outside = 0;
+  for (int s = 0; s < samples; ++s)
+  {
+    double u = uniform(rng), v = uniform(rng);
+    if (u + v > 1)
+    {
+      u = 1 - u;
+      v = 1 - v;
+    }
+    const P x{ u, v };
+    bool inside = false;
+    for (std::size_t i = 0; i < points.size() && !inside; ++i)
+    {
+      for (std::size_t j = i + 1; j < points.size() && !inside; ++j)
+      {
+        for (std::size_t k = j + 1; k < points.size() && !inside; ++k)
+        {
+          const double d1 = cross(points[i], points[j], x), d2 = cross(points[j], points[k], x),
+                       d3 = cross(points[k], points[i], x);
+          inside = (d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0);
+        }
+      }
+    }
+    outside += inside ? 0 : 1;
+  }
+  const double sampled = double(outside) / samples;
+  const double share = sr::shareOutsideDarkHull(rule, oneLit);
+  std::cout << "  one lit corner, 3-point rule: share outside the dark hull " << share << " (sampled "
+            << sampled << ")\n";
+  EXPECT_NEAR(share, sampled, 4 * std::sqrt(share * (1 - share) / samples) + 1e-3);
 }
