@@ -211,5 +211,4 @@ double shareOutsideDarkHull(const QuadratureRule& rule, const bool (&darkCorner)
   return std::clamp(1.0 - twiceArea, 0.0, 1.0); // the whole triangle's twice area is 1
 }
 
-
 } // namespace sr

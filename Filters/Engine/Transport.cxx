@@ -837,6 +837,11 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
     // a blocker 0.1 above a receiver converged to a factor 2.5e-4 short, whatever the
     // depth, with an estimate of a tenth of that. (The whole corner factor, as before,
     // overstated the Cornell box's contact shadows under its blocks 100 to 300 times.)
+    // Both rules take the lit corners' factor as the brightest of the element's light,
+    // and a convex umbra; several blockers can leave a slit of light between their
+    // umbras that misses every point, but it is then narrower than the points' spacing
+    // (a twelfth of the element), less than the share left outside for a lit corner
+    // (at least a sixth).
     const Vec3* corners[3] = { &a, &b, &c };
     bool dark[3];
     double lit = 0;
