@@ -1,10 +1,10 @@
 #include "Sampling.h"
 
+#include "Plane2.h"
 #include "Scene.h"
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace sr
 {
@@ -155,60 +155,34 @@ std::vector<SamplePoint> emitterSamples(const Scene& scene, int patch, int count
 // In the triangle's own coordinates (u, v), where shares of area are kept.
 double shareOutsideDarkHull(const QuadratureRule& rule, const bool (&darkCorner)[3])
 {
-  struct P
-  {
-    double u, v;
-  };
-  const P a{ 0, 0 }, b{ 1, 0 }, c{ 0, 1 }, ab{ 0.5, 0 }, bc{ 0.5, 0.5 }, ca{ 0, 0.5 };
-  const P triangles[5][3] = { { a, b, c }, { a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } };
-  std::vector<P> points;
+  const Point2 a{ 0, 0 }, b{ 1, 0 }, c{ 0, 1 }, ab{ 0.5, 0 }, bc{ 0.5, 0.5 }, ca{ 0, 0.5 };
+  const Point2 triangles[5][3] = { { a, b, c }, { a, ab, ca }, { ab, b, bc }, { ca, bc, c },
+    { ab, bc, ca } };
+  const Point2 corners[3] = { a, b, c };
+  Point2 points[5 * 7 + 3]; // rules have at most 7 points
+  int count = 0;
   for (const auto& t : triangles)
   {
-    for (int k = 0; k < rule.count; ++k)
+    for (int k = 0; k < rule.count && k < 7; ++k)
     {
       const double* w = rule.points[k];
-      points.push_back({ t[0].u * w[0] + t[1].u * w[1] + t[2].u * w[2],
-        t[0].v * w[0] + t[1].v * w[1] + t[2].v * w[2] });
+      points[count++] = { t[0].u * w[0] + t[1].u * w[1] + t[2].u * w[2],
+        t[0].v * w[0] + t[1].v * w[1] + t[2].v * w[2] };
     }
   }
-  const P corners[3] = { a, b, c };
   for (int k = 0; k < 3; ++k)
   {
     if (darkCorner[k])
     {
-      points.push_back(corners[k]);
+      points[count++] = corners[k];
     }
   }
-  // Andrew's monotone chain, then the shoelace formula.
-  std::sort(points.begin(), points.end(),
-    [](const P& p, const P& q) { return p.u < q.u || (p.u == q.u && p.v < q.v); });
-  const auto turn = [](const P& o, const P& p, const P& q) {
-    return (p.u - o.u) * (q.v - o.v) - (p.v - o.v) * (q.u - o.u);
-  };
-  std::vector<P> hull(2 * points.size());
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < points.size(); ++i)
+  Polygon2 hull;
+  if (!convexHull(points, count, hull))
   {
-    while (n >= 2 && turn(hull[n - 2], hull[n - 1], points[i]) <= 0)
-    {
-      --n;
-    }
-    hull[n++] = points[i];
+    return 1.0; // no hull to trust: the whole element may be lit
   }
-  for (std::size_t i = points.size() - 1, lower = n + 1; i-- > 0;)
-  {
-    while (n >= lower && turn(hull[n - 2], hull[n - 1], points[i]) <= 0)
-    {
-      --n;
-    }
-    hull[n++] = points[i];
-  }
-  double twiceArea = 0;
-  for (std::size_t i = 0; i + 1 < n; ++i)
-  {
-    twiceArea += hull[i].u * hull[i + 1].v - hull[i + 1].u * hull[i].v;
-  }
-  return std::clamp(1.0 - twiceArea, 0.0, 1.0); // the whole triangle's twice area is 1
+  return std::clamp(1.0 - 2.0 * polygonArea(hull), 0.0, 1.0); // the triangle's area is 1/2
 }
 
 } // namespace sr

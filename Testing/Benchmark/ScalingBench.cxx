@@ -254,25 +254,29 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
   }
   // As Transport forms it: from the target (excludeA) to the integrated side (excludeB).
   const int a = segs[0].excludeA, b = segs[0].excludeB;
-  {
-    // Shaft as the product: Transport's own shaft, list, proofs and shadow cache, all
-    // timed (Transport::shaftSegmentsBlocked, the way pairFormFactor asks its rays).
-    proofScratch.recent = recent;
-    std::vector<char>& answers = t.answers;
-    sr::VisibilityStats st;
+  // Shaft as the product: Transport's own shaft, list, proofs and shadow cache, all timed
+  // (Transport::shaftSegmentsBlocked, the way pairFormFactor asks its rays); and the same
+  // without the shadow cache across pairs (every pair walks its shaft first).
+  auto replayShaft = [&](int m, const sr::Transport& transport, sr::PairScratch& scratch,
+                       sr::VisibilityStats& st) {
     start = Clock::now();
-    proofs.shaftSegmentsBlocked(segs, proofScratch, answers, st);
+    transport.shaftSegmentsBlocked(segs, scratch, t.answers, st);
     const double pairSeconds = seconds(start);
-    after = proofScratch.recent;
     std::int64_t off = 0;
     for (std::size_t k = 0; k < n; ++k)
     {
-      off += answers[k] != truth[k] ? 1 : 0;
+      off += t.answers[k] != truth[k] ? 1 : 0;
     }
-    t.seconds[MShaft] += pairSeconds;
-    t.disagree[MShaft] += off;
-    t.lastShaft = pairSeconds;
-    t.rays[MShaft] += st.raysCast;
+    t.seconds[m] += pairSeconds;
+    t.disagree[m] += off;
+    t.rays[m] += st.raysCast;
+    return pairSeconds;
+  };
+  {
+    proofScratch.recent = recent;
+    sr::VisibilityStats st;
+    t.lastShaft = replayShaft(MShaft, proofs, proofScratch, st);
+    after = proofScratch.recent;
     t.shafts += st.shaftsBuilt;
     t.empty += st.shaftsEmpty;
     t.touched += st.shaftsOnlyTouched;
@@ -282,20 +286,9 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
     t.walkNodes += st.walkNodes;
   }
   {
-    // The same without the shadow cache across pairs (every pair walks its shaft first).
     static sr::PairScratch scratch;
     sr::VisibilityStats st;
-    start = Clock::now();
-    proofsNoCache.shaftSegmentsBlocked(segs, scratch, t.answers, st);
-    const double pairSeconds = seconds(start);
-    std::int64_t off = 0;
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      off += t.answers[k] != truth[k] ? 1 : 0;
-    }
-    t.seconds[MShaftNoCache] += pairSeconds;
-    t.disagree[MShaftNoCache] += off;
-    t.rays[MShaftNoCache] += st.raysCast;
+    replayShaft(MShaftNoCache, proofsNoCache, scratch, st);
   }
   {
     // The flat lists of before: the shaft and list alone.
