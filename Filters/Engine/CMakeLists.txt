@@ -4,6 +4,7 @@ add_library(ShaftRadiosityEngine STATIC
   CandidateHierarchy.cxx
   CandidateList.cxx
   CandidateListReferences.cxx
+  ContactLines.cxx
   ContourIntegral.cxx
   ElementBlockers.cxx
   EmbreeVisibility.cxx

@@ -23,6 +23,25 @@ void addSupportingAxis(ElementHull& hull, Vec3 axis, const Vec3& origin, double 
   {
     return;
   }
+  // Most candidates have corners well on both sides: found on the unnormalised axis,
+  // often by the second or third corner, they are dropped before the division. The
+  // margin (twice the tolerance) is orders above the rounding of either form, so every
+  // axis dropped here would have been dropped below, and the kept ones are unchanged.
+  const double clear = 2 * tolerance * len;
+  bool above = false, below = false;
+  for (const std::vector<Vec3>* set : { &hull.triangle, &hull.target })
+  {
+    for (const Vec3& p : *set)
+    {
+      const double s = dot(axis, p - origin);
+      above = above || s > clear;
+      below = below || s < -clear;
+      if (above && below)
+      {
+        return;
+      }
+    }
+  }
   axis = axis / len;
   double lo = 1e300, hi = -1e300;
   for (const std::vector<Vec3>* set : { &hull.triangle, &hull.target })

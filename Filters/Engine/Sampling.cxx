@@ -152,13 +152,22 @@ std::vector<SamplePoint> emitterSamples(const Scene& scene, int patch, int count
   return out;
 }
 
+Vec3 insetCorner(const Vec3& corner, const Vec3& centroid, double inset)
+{
+  return inset > 0 ? corner + (centroid - corner) * inset : corner;
+}
+
 // In the triangle's own coordinates (u, v), where shares of area are kept.
-double shareOutsideDarkHull(const QuadratureRule& rule, const bool (&darkCorner)[3])
+double shareOutsideDarkHull(const QuadratureRule& rule, const bool (&darkCorner)[3], double inset)
 {
   const Point2 a{ 0, 0 }, b{ 1, 0 }, c{ 0, 1 }, ab{ 0.5, 0 }, bc{ 0.5, 0.5 }, ca{ 0, 0.5 };
   const Point2 triangles[5][3] = { { a, b, c }, { a, ab, ca }, { ab, b, bc }, { ca, bc, c },
     { ab, bc, ca } };
-  const Point2 corners[3] = { a, b, c };
+  auto in = [inset](const Point2& q) {
+    const double third = 1.0 / 3.0;
+    return inset > 0 ? Point2{ q.u + (third - q.u) * inset, q.v + (third - q.v) * inset } : q;
+  };
+  const Point2 corners[3] = { in(a), in(b), in(c) };
   Point2 points[5 * 7 + 3]; // rules have at most 7 points
   int count = 0;
   for (const auto& t : triangles)

@@ -48,10 +48,21 @@ QuadratureRule quadratureRule(int perTriangle);
 /// True when `perTriangle` is a supported quadrature size.
 bool isSupportedReceiverSampleCount(int perTriangle);
 
+/// How far in from each corner, as a fraction of the way to the centroid, the corners of
+/// an element cut along contact lines are read: the factor there is the limit from
+/// inside the element. A corner on a contact line (the edge of a block's footprint,
+/// ContactLines.h) lies in the plane of the block's side, which hides nothing from a
+/// point in it: read on the line, it saw light that no point of the footprint gets.
+constexpr double CornerInset = 1e-4;
+
+/// `corner` moved `inset` of the way towards `centroid`.
+Vec3 insetCorner(const Vec3& corner, const Vec3& centroid, double inset);
+
 /// The share of a triangle's area outside the convex hull of the points that `rule` and
 /// the rule on each of its four midpoint quarters integrate, together with the corners
-/// marked dark (a, b, c in order). Where all those points are dark and the umbra is
-/// convex, it holds their hull: light can reach only that share of the triangle.
-double shareOutsideDarkHull(const QuadratureRule& rule, const bool (&darkCorner)[3]);
+/// marked dark (a, b, c in order, each moved `inset` of the way to the centroid). Where
+/// all those points are dark and the umbra is convex, it holds their hull: light can
+/// reach only that share of the triangle.
+double shareOutsideDarkHull(const QuadratureRule& rule, const bool (&darkCorner)[3], double inset = 0);
 
 } // namespace sr

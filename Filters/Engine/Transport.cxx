@@ -51,6 +51,7 @@ struct Transport::Pair
   bool sampled = false;        ///< too many blockers to cut out: rays to emitter cells
   bool fullyBlocked = false;   ///< one blocker crosses every segment: the factor is 0
   bool culled = false;         ///< exact cut: each element cuts only its own blockers
+  bool cut = false;            ///< its first elements cut along contact lines
 };
 
 Transport::Transport(const Scene& scene, const RadiosityOptions& options)
@@ -67,6 +68,11 @@ Transport::Transport(const Scene& scene, const RadiosityOptions& options)
   // in a closed white scene every row's error adds up in the same direction.
   PairTolerance = options.targetError * std::clamp(1.0 - scene.maxReflectance(), 1e-2, 1.0);
   Depth = options.maxSubdivision > 0 ? options.maxSubdivision : automaticDepth(scene);
+  if (options.kernel == FormFactorKernel::PointToPolygon &&
+    options.estimator == VisibilityEstimator::Exact && options.visibility != VisibilityMode::None)
+  {
+    Contacts = findContacts(scene, Hierarchy);
+  }
   const int n = static_cast<int>(scene.patches().size());
   if (options.kernel == FormFactorKernel::Disk)
   {
@@ -843,17 +849,20 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
     // (a twelfth of the element), less than the share left outside for a lit corner
     // (at least a sixth).
     const Vec3* corners[3] = { &a, &b, &c };
+    // Read from inside where the elements were cut along contact lines (Sampling.h).
+    const Vec3 centroid = (a + b + c) / 3.0;
+    const double inset = pair.cut ? CornerInset : 0.0;
     bool dark[3];
     double lit = 0;
     for (int k = 0; k < 3; ++k)
     {
-      const double f = pointFactor(pair, *corners[k], scratch, stats);
+      const double f = pointFactor(pair, insetCorner(*corners[k], centroid, inset), scratch, stats);
       dark[k] = !(f > 0);
       lit = std::max(lit, f);
     }
     if (lit > 0)
     {
-      e.error = std::max(e.error, lit * shareOutsideDarkHull(Rule, dark));
+      e.error = std::max(e.error, lit * shareOutsideDarkHull(Rule, dark, inset));
     }
   }
   return e;
@@ -996,7 +1005,7 @@ namespace
 // A lower bound on the distance from triangle t to patch p: the larger of the gap
 // between their boxes and the gap between the triangle and the patch's plane (zero when
 // the triangle reaches through it).
-double gapToPatch(const Scene& scene, int t, const Patch& p)
+double boxGapToPatch(const Scene& scene, int t, const Patch& p)
 {
   Box box;
   double lo = 1e300, hi = -1e300;
@@ -1011,6 +1020,67 @@ double gapToPatch(const Scene& scene, int t, const Patch& p)
   const double plane = lo > 0 ? lo : (hi < 0 ? -hi : 0.0);
   const Vec3 apart = vmax(vmax(p.box.lo - box.hi, box.lo - p.box.hi), Vec3(0, 0, 0));
   return std::max(plane, length(apart));
+}
+
+// The gap between two convex point sets along `axis` (any length), if larger than
+// `best`; else `best`.
+double widerGap(const Vec3& axis, const Vec3* a, int na, const Vec3* b, int nb, double best)
+{
+  double aLo = 1e300, aHi = -1e300, bLo = 1e300, bHi = -1e300;
+  for (int k = 0; k < na; ++k)
+  {
+    const double d = dot(axis, a[k]);
+    aLo = std::min(aLo, d);
+    aHi = std::max(aHi, d);
+  }
+  for (int k = 0; k < nb; ++k)
+  {
+    const double d = dot(axis, b[k]);
+    bLo = std::min(bLo, d);
+    bHi = std::max(bHi, d);
+  }
+  const double gap = std::max(aLo - bHi, bLo - aHi);
+  if (!(gap > 0))
+  {
+    return best;
+  }
+  const double len2 = dot(axis, axis);
+  return gap * gap > best * best * len2 ? gap / std::sqrt(len2) : best;
+}
+
+// The same bound, tightened by more separating directions where the patch is one convex
+// polygon: the triangle's plane, and the crosses of either's edges with the other's
+// edges and plane. Every direction's gap bounds the distance from below; these find it
+// between two polygons but for corner to corner. A block standing 6 mm beside a floor
+// patch's corner had a box gap of 0, and its shadow counted as a contact on the floor.
+double gapToPatch(const Scene& scene, int t, int patch)
+{
+  const Patch& p = scene.patches()[patch];
+  double best = boxGapToPatch(scene, t, p);
+  int count = 0;
+  const Vec3* outline = scene.outline(patch, count);
+  if (!outline || best > 0)
+  {
+    return best; // apart already, or no single polygon to take edges from
+  }
+  const Vec3 tri[3] = { scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2) };
+  const Vec3 normal = cross(tri[1] - tri[0], tri[2] - tri[0]);
+  best = widerGap(normal, tri, 3, outline, count, best);
+  for (int i = 0; i < 3; ++i)
+  {
+    const Vec3 edge = tri[(i + 1) % 3] - tri[i];
+    best = widerGap(cross(p.normal, edge), tri, 3, outline, count, best);
+    for (int j = 0; j < count; ++j)
+    {
+      const Vec3 other = outline[(j + 1) % count] - outline[j];
+      best = widerGap(cross(edge, other), tri, 3, outline, count, best);
+      if (i == 0)
+      {
+        best = widerGap(cross(normal, other), tri, 3, outline, count, best);
+      }
+    }
+  }
+  return best;
 }
 
 } // namespace
@@ -1033,10 +1103,19 @@ bool Transport::softerShadowsOnTarget(const Pair& pair, const std::vector<int>& 
   double onFrom = 1e300, onTo = 1e300;
   for (const int t : blockers)
   {
-    const double dFrom = std::max(gapToPatch(TheScene, t, *pair.from), floor);
-    const double dTo = std::max(gapToPatch(TheScene, t, *pair.to), floor);
-    onFrom = std::min(onFrom, dFrom / dTo);
-    onTo = std::min(onTo, dTo / dFrom);
+    const double dFrom = std::max(gapToPatch(TheScene, t, pair.integrated), floor);
+    const double dTo = std::max(gapToPatch(TheScene, t, pair.target), floor);
+    // A patch standing on a side meets it along contact lines, which the side's first
+    // elements are cut along (ContactLines.h): its shadow there is resolved, not sharp.
+    const int patch = TheScene.triangles()[t].patch;
+    if (Contacts.empty() || !Contacts[pair.integrated].standsOnIt(patch))
+    {
+      onFrom = std::min(onFrom, dFrom / dTo);
+    }
+    if (Contacts.empty() || !Contacts[pair.target].standsOnIt(patch))
+    {
+      onTo = std::min(onTo, dTo / dFrom);
+    }
   }
   const double sizes = std::sqrt(pair.to->area / pair.from->area);
   return onTo / sizes > 4.0 * onFrom * sizes;
@@ -1106,10 +1185,29 @@ PairFactor Transport::pairFormFactor(
   double estimate = 0;
   std::vector<Element>& first = scratch.first;
   first.clear();
-  for (int t = 0; t < count && !cancelled(); ++t)
+  // Where something stands on the integrated side, its triangles are cut along the
+  // contact lines first: no element then straddles the jump at a footprint's edge.
+  std::vector<Triangle3>& pieces = scratch.pieces;
+  pieces.clear();
+  const std::vector<ContactLine>* lines =
+    pair.culled && !Contacts.empty() ? &Contacts[pair.integrated].lines : nullptr;
+  for (int t = 0; t < count; ++t)
   {
     const int id = from.firstTriangle + t;
     const Vec3 &a = TheScene.vertex(id, 0), &b = TheScene.vertex(id, 1), &c = TheScene.vertex(id, 2);
+    if (lines && !lines->empty())
+    {
+      pair.cut = true;
+      cutAlongContacts(a, b, c, *lines, pieces);
+    }
+    else
+    {
+      pieces.push_back({ a, b, c });
+    }
+  }
+  for (std::size_t t = 0; t < pieces.size() && !cancelled(); ++t)
+  {
+    const Vec3 &a = pieces[t][0], &b = pieces[t][1], &c = pieces[t][2];
     const ElementView view = elementView(pair, a, b, c, scratch);
     // A dark triangle needs no first estimate, nor a lit one that makeElement integrates
     // whole.

@@ -12,6 +12,7 @@
 
 #include "Bvh.h"
 #include "CandidateHierarchy.h"
+#include "ContactLines.h"
 #include "CandidateList.h"
 #include "ContourIntegral.h"
 #include "ElementBlockers.h"
@@ -79,6 +80,8 @@ struct PairScratch
   /// The adaptive integration's elements: the first level, then those that may still be
   /// split (a max-heap) and those at the depth limit.
   std::vector<QuadratureElement> first, elements, closed;
+  /// The integrated side's triangles, cut along its contact lines (ContactLines.h).
+  std::vector<Triangle3> pieces;
   /// When set, every shadow segment the pair casts is appended here (see shadowSegments).
   std::vector<ShadowSegment>* cast = nullptr;
   /// Shaft mode, rays only: blockers of the latest pairs of this scratch's run of
@@ -262,6 +265,8 @@ private:
   Bvh Hierarchy;
   QuadratureRule Rule;
   double PairTolerance = 1e-3;
+  /// Per patch, where others stand on it (exact cut only; empty otherwise).
+  std::vector<PatchContacts> Contacts;
   int Depth = 3; ///< the depth limit in force (maxSubdivision, or automaticDepth)
   std::vector<std::vector<EmitterCell>> Cells;         ///< per patch (Sampled estimator)
   std::vector<std::vector<SamplePoint>> DiskSamples;   ///< per patch (Disk kernel)

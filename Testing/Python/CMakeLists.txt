@@ -12,6 +12,12 @@ foreach (test_file IN LISTS python_tests)
     ENVIRONMENT "${SHAFTRADIOSITY_TEST_ENVIRONMENT}"
     LABELS "python"
     TIMEOUT 300)
+  # The tests that render take the X display one at a time, with ParaView's
+  # (Testing/ParaView): a ParaView window opening beside one of them crashed in XSync.
+  file(READ "${test_file}" test_source)
+  if (test_source MATCHES "render_offscreen")
+    set_tests_properties("Python.${test_name}" PROPERTIES RESOURCE_LOCK x-display)
+  endif ()
 endforeach ()
 
 shaftradiosity_sanitize_tests(INTERPRETER)

@@ -1,0 +1,227 @@
+// ContactLines: a block standing on a floor cuts the floor along its footprint's edges,
+// and only there; the cut pieces tile the triangle; and a pair whose integrated side has
+// a block standing on it converges within its estimate, on the floor side, against a
+// converged run (depth 7, target error 1e-9).
+#include "ContactLines.h"
+#include "Bvh.h"
+#include "Transport.h"
+#include "UnitTestSupport.h"
+
+#include <cmath>
+
+namespace
+{
+
+using sr::Vec3;
+
+void addPolygon(sr::SceneInput& s, const std::vector<Vec3>& corners, double emission = 0)
+{
+  std::vector<std::int64_t> ids;
+  for (const Vec3& c : corners)
+  {
+    ids.push_back(static_cast<std::int64_t>(s.points.size()));
+    s.points.push_back(c);
+  }
+  s.polygons.push_back(ids);
+  s.emission.push_back(emission);
+  s.reflectance.push_back(0.5);
+}
+
+// A floor of side 2 * half at y = 0 facing up: patch 0.
+void addFloor(sr::SceneInput& s, double half)
+{
+  addPolygon(s, { { -half, 0, -half }, { -half, 0, half }, { half, 0, half }, { half, 0, -half } });
+}
+
+// A block of footprint side 0.6, turned 30 degrees about y, from y = base to base + 0.4,
+// its four sides and top facing out: patches first .. first + 4 (sides, then top).
+void addBlock(sr::SceneInput& s, double base)
+{
+  const double turn = 0.5235987755982988, h = 0.3;
+  Vec3 foot[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    const double a = turn + k * 1.5707963267948966;
+    foot[k] = Vec3(0.1 + h * std::sqrt(2.0) * std::cos(a), base, 0.05 + h * std::sqrt(2.0) * std::sin(a));
+  }
+  const Vec3 up(0, 0.4, 0);
+  for (int k = 0; k < 4; ++k)
+  {
+    const Vec3 &a = foot[k], &b = foot[(k + 1) % 4];
+    // Counter-clockwise corners seen from outside (the footprint runs counter-clockwise
+    // seen from below, so a, b, b + up, a + up faces out).
+    addPolygon(s, { a, a + up, b + up, b });
+  }
+  addPolygon(s, { foot[0] + up, foot[3] + up, foot[2] + up, foot[1] + up });
+}
+
+std::vector<sr::PatchContacts> contactsOf(const sr::Scene& scene)
+{
+  sr::Bvh bvh;
+  bvh.build(scene);
+  return sr::findContacts(scene, bvh);
+}
+
+double signedDistance(const sr::ContactLine& l, const Vec3& p)
+{
+  return sr::dot(l.normal, p - l.on);
+}
+
+} // namespace
+
+TEST(ContactLines, ABlockStandingOnAFloorCutsItAlongItsFootprint)
+{
+  sr::SceneInput in;
+  addFloor(in, 1);
+  addBlock(in, 0);
+  const sr::Scene scene = srtest::buildScene(in);
+  ASSERT_EQ(scene.patches().size(), 6u);
+  // The sides face out: each side's normal points away from the block's axis.
+  for (int p = 1; p <= 4; ++p)
+  {
+    const sr::Patch& side = scene.patches()[p];
+    ASSERT_GT(sr::dot(side.normal, side.centroid - Vec3(0.1, side.centroid.y, 0.05)), 0) << p;
+  }
+  const std::vector<sr::PatchContacts> contacts = contactsOf(scene);
+  const sr::PatchContacts& floor = contacts[0];
+  EXPECT_EQ(floor.lines.size(), 4u);
+  EXPECT_EQ(floor.standing, (std::vector<int>{ 1, 2, 3, 4 }));
+  EXPECT_FALSE(floor.standsOnIt(5)) << "the top does not touch the floor";
+  // Each line runs along one side's bottom edge: both its bottom corners on the line.
+  for (int p = 1; p <= 4; ++p)
+  {
+    const sr::Patch& side = scene.patches()[p];
+    std::vector<Vec3> bottom;
+    for (int t = side.firstTriangle; t < side.firstTriangle + side.triangleCount; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const Vec3& v = scene.vertex(t, c);
+        if (v.y == 0 && std::find(bottom.begin(), bottom.end(), v) == bottom.end())
+        {
+          bottom.push_back(v);
+        }
+      }
+    }
+    ASSERT_EQ(bottom.size(), 2u);
+    int along = 0;
+    for (const sr::ContactLine& l : floor.lines)
+    {
+      along += std::fabs(signedDistance(l, bottom[0])) < 1e-12 && std::fabs(signedDistance(l, bottom[1])) < 1e-12;
+    }
+    EXPECT_EQ(along, 1) << "side " << p;
+  }
+  // Nothing stands on the block: the floor reaches behind every side's plane, and the
+  // sides and top lie behind each other's.
+  for (int p = 1; p <= 5; ++p)
+  {
+    EXPECT_TRUE(contacts[p].lines.empty()) << p;
+    EXPECT_TRUE(contacts[p].standing.empty()) << p;
+  }
+}
+
+TEST(ContactLines, NoLineWithoutContactOrAlongTheBorder)
+{
+  // A block 0.01 above the floor touches nothing: its shadow is continuous.
+  sr::SceneInput above;
+  addFloor(above, 1);
+  addBlock(above, 0.01);
+  const std::vector<sr::PatchContacts> floating = contactsOf(srtest::buildScene(above));
+  for (const sr::PatchContacts& c : floating)
+  {
+    EXPECT_TRUE(c.lines.empty());
+    EXPECT_TRUE(c.standing.empty());
+  }
+  // A wall rising from the floor's border stands on it but cuts nothing off it; the
+  // floor, meeting the wall at the wall's bottom border, stands on the wall in turn.
+  sr::SceneInput walled;
+  addFloor(walled, 1);
+  addPolygon(walled, { { 1, 0, -1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 1, 1, -1 } });
+  const sr::Scene scene = srtest::buildScene(walled);
+  ASSERT_LT(scene.patches()[1].normal.x, 0) << "the wall faces the room";
+  const std::vector<sr::PatchContacts> contacts = contactsOf(scene);
+  EXPECT_EQ(contacts[0].standing, (std::vector<int>{ 1 }));
+  EXPECT_TRUE(contacts[0].lines.empty());
+  EXPECT_EQ(contacts[1].standing, (std::vector<int>{ 0 }));
+  EXPECT_TRUE(contacts[1].lines.empty());
+}
+
+TEST(ContactLines, ThePiecesTileTheTriangleAndCrossNoLine)
+{
+  sr::SceneInput in;
+  addFloor(in, 1);
+  addBlock(in, 0);
+  const sr::Scene scene = srtest::buildScene(in);
+  const std::vector<sr::PatchContacts> contacts = contactsOf(scene);
+  const sr::Patch& floor = scene.patches()[0];
+  double total = 0;
+  std::size_t pieces = 0;
+  for (int t = floor.firstTriangle; t < floor.firstTriangle + floor.triangleCount; ++t)
+  {
+    std::vector<sr::Triangle3> out;
+    sr::cutAlongContacts(scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2), contacts[0].lines, out);
+    pieces += out.size();
+    const Vec3 n = sr::cross(scene.vertex(t, 1) - scene.vertex(t, 0), scene.vertex(t, 2) - scene.vertex(t, 0));
+    for (const sr::Triangle3& piece : out)
+    {
+      const Vec3 m = sr::cross(piece[1] - piece[0], piece[2] - piece[0]);
+      EXPECT_GT(sr::dot(m, n), 0) << "the triangle's winding";
+      total += 0.5 * sr::length(m);
+      for (const sr::ContactLine& l : contacts[0].lines)
+      {
+        bool before = false, behind = false;
+        for (const Vec3& v : piece)
+        {
+          before = before || signedDistance(l, v) > 1e-12;
+          behind = behind || signedDistance(l, v) < -1e-12;
+        }
+        EXPECT_FALSE(before && behind) << "a piece straddles a contact line";
+      }
+    }
+  }
+  EXPECT_NEAR(total, floor.area, 1e-12 * floor.area);
+  EXPECT_GE(pieces, 9u) << "the footprint and what lies around it, in pieces";
+}
+
+TEST(ContactLines, APairOnAFloorWithABlockConvergesOnTheFloorSide)
+{
+  // Floor (1.2 x 1.2, the smaller patch) with the block standing on it; above, a ceiling
+  // patch 1.4 x 1.4 facing down, and a small panel 0.001 below the ceiling: the ceiling's
+  // own shadows are razor sharp, the floor's resolved by its cut. The floor is
+  // integrated (before the contact lines, the block's sides counted as contacts of the
+  // floor and sent the pair to the ceiling side).
+  sr::SceneInput in;
+  addFloor(in, 0.6);
+  addBlock(in, 0);
+  addPolygon(in, { { -0.4, 1, -0.7 }, { 1.0, 1, -0.7 }, { 1.0, 1, 0.7 }, { -0.4, 1, 0.7 } }, 1.0);
+  addPolygon(in, { { 0.1, 0.999, -0.15 }, { 0.4, 0.999, -0.15 }, { 0.4, 0.999, 0.15 }, { 0.1, 0.999, 0.15 } });
+  const sr::Scene scene = srtest::buildScene(in);
+  ASSERT_LT(scene.patches()[6].normal.y, 0);
+  ASSERT_LT(scene.patches()[7].normal.y, 0);
+  sr::RadiosityOptions options;
+  const sr::Transport transport(scene, options);
+  sr::PairScratch scratch;
+  sr::VisibilityStats stats;
+  const sr::PairFactor f = transport.pairFormFactor(6, 0, scratch, stats);
+  const long long points = stats.pointEvaluations;
+  ASSERT_FALSE(scratch.first.empty());
+  EXPECT_GT(scratch.first.size(), 2u) << "the floor's triangles cut along the footprint";
+  for (const sr::QuadratureElement& e : scratch.first)
+  {
+    EXPECT_EQ(e.corners[0].y, 0) << "integrated on the floor";
+  }
+  // Converged runs: depth 6 and 7 agree to 2e-6 of the factor.
+  sr::RadiosityOptions deep;
+  deep.targetError = 1e-9;
+  deep.maxSubdivision = 7;
+  const double reference = sr::Transport(scene, deep).pairFormFactor(6, 0, scratch, stats).value;
+  deep.maxSubdivision = 6;
+  const double check = sr::Transport(scene, deep).pairFormFactor(6, 0, scratch, stats).value;
+  ASSERT_NEAR(check, reference, 2e-6 * reference);
+  const double error = std::fabs(f.value - reference);
+  std::printf("  floor under a block to the ceiling: F %.9g, estimate %.3g, converged %.9g, "
+              "error %.3g, %lld points\n",
+    f.value, f.error, reference, error, points);
+  EXPECT_LE(error, f.error);
+  EXPECT_LT(error, 1e-3 * reference);
+}
