@@ -64,10 +64,8 @@ Transport::Transport(const Scene& scene, const RadiosityOptions& options)
   {
     Embree = std::make_shared<const EmbreeVisibility>(scene, 0);
   }
-  // A relative error t on every form factor moves a radiosity by up to t / (1 - rho):
-  // in a closed white scene every row's error adds up in the same direction.
-  PairTolerance = options.targetError * std::clamp(1.0 - scene.maxReflectance(), 1e-2, 1.0);
-  Depth = options.maxSubdivision > 0 ? options.maxSubdivision : automaticDepth(scene);
+  PairTolerance = pairTolerance(scene, options.targetError);
+  Depth = options.maxSubdivision > 0 ? options.maxSubdivision : automaticDepth(scene, options.targetError);
   if (options.kernel == FormFactorKernel::PointToPolygon &&
     options.estimator == VisibilityEstimator::Exact && options.visibility != VisibilityMode::None)
   {
@@ -98,12 +96,28 @@ const std::string& Transport::error() const
   return Embree ? Embree->error() : none;
 }
 
-int Transport::automaticDepth(const Scene& scene)
+double Transport::pairTolerance(const Scene& scene, double targetError)
+{
+  // A relative error t on every form factor moves a radiosity by up to t / (1 - rho):
+  // in a closed white scene every row's error adds up in the same direction.
+  return targetError * std::clamp(1.0 - scene.maxReflectance(), 1e-2, 1.0);
+}
+
+int Transport::automaticDepth(const Scene& scene, double targetError)
 {
   // A stiff scene multiplies every row's error by up to 1 / (1 - rho): the cluttered
   // white furnace at rho 0.99 came within 2.3e-3 of 1 / (1 - rho) at depth 3 and 4.8e-4
-  // at depth 4 (twice the time), while at rho 0.9 depth 3 already gave 7e-4.
-  return scene.maxReflectance() > 0.95 ? 4 : 3;
+  // at depth 4 (twice the time), while at rho 0.9 depth 3 already gave 7e-4 (3.5e-4
+  // since the contact lines).
+  if (scene.maxReflectance() > 0.95)
+  {
+    return 4;
+  }
+  // Where each pair may err by about 2e-4 of its factor or more (the default target with
+  // rho up to 0.8), one level fewer holds the target, in half the time: the same furnace
+  // at depth 2 gave 3.7e-4 at rho 0.5 and 6.9e-4 at 0.8, but 9.7e-4 at 0.85 (tolerance
+  // 1.5e-4), too near. The threshold lies between the two.
+  return pairTolerance(scene, targetError) >= 1.75e-4 ? 2 : 3;
 }
 
 int Transport::integratedSide(int a, int b) const

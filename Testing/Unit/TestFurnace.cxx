@@ -6,6 +6,7 @@
 #include "Radiosity.h"
 #include "Scene.h"
 #include "SceneLibrary.h"
+#include "Transport.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
@@ -309,19 +310,24 @@ TEST(Furnace, StiffReflectanceAndExtremeScales)
 
 // Issue 6's own furnace at default options: a unit room of 6 x 6 quads per wall and ten
 // boxes, half of them resting 0.01 above the floor, every patch E = 1 and rho, so that
-// 1 / (1 - rho) is exact everywhere. It must come within 1e-3 at rho 0.9 and 0.99 and
-// within 5e-3 at rho 0.999, and the reported error must cover what is left.
+// 1 / (1 - rho) is exact everywhere. It must come within 1e-3 at rho 0.8 (the
+// automatic depth's 2, Transport::automaticDepth), 0.9 (3) and 0.99 (4) and within 5e-3
+// at rho 0.999, and the reported error must cover what is left.
 TEST(Furnace, ClutteredFurnaceMeetsItsTargetsAtDefaults)
 {
   struct Case
   {
     double rho, target;
+    int depth;
   };
-  for (const Case c : { Case{ 0.9, 1e-3 }, Case{ 0.99, 1e-3 }, Case{ 0.999, 5e-3 } })
+  for (const Case c : { Case{ 0.8, 1e-3, 2 }, Case{ 0.9, 1e-3, 3 }, Case{ 0.99, 1e-3, 4 },
+         Case{ 0.999, 5e-3, 4 } })
   {
     sr::Scene scene;
     std::string error;
     ASSERT_TRUE(scene.build(sr::clutteredFurnace(c.rho, 0.01, 10, 6), error)) << error;
+    EXPECT_EQ(sr::Transport::automaticDepth(scene, sr::RadiosityOptions{}.targetError), c.depth)
+      << "rho " << c.rho;
     sr::Executor executor;
     const sr::RadiosityResult res = sr::solveRadiosity(scene, sr::RadiosityOptions{}, executor);
     ASSERT_TRUE(res.ok) << res.error;
@@ -336,4 +342,20 @@ TEST(Furnace, ClutteredFurnaceMeetsItsTargetsAtDefaults)
               << c.target << "), estimate " << res.errorEstimate << ", " << res.solveSeconds
               << " s\n";
   }
+}
+
+// The automatic depth follows the accuracy asked for, not the scene alone: the Cornell
+// box (reflectance up to 0.78, its light's) takes 2 levels at the default target, 3 at
+// a target ten times tighter, and the stiff furnace 4 at any target.
+TEST(Furnace, TheAutomaticDepthFollowsTheTargetError)
+{
+  sr::Scene cornell, stiff;
+  std::string error;
+  ASSERT_TRUE(cornell.build(sr::cornellBox(4), error)) << error;
+  ASSERT_TRUE(stiff.build(sr::clutteredFurnace(0.99, 0.01, 10, 2), error)) << error;
+  EXPECT_EQ(sr::Transport::automaticDepth(cornell, 1e-3), 2);
+  EXPECT_EQ(sr::Transport::automaticDepth(cornell, 1e-4), 3);
+  EXPECT_EQ(sr::Transport::automaticDepth(stiff, 1e-2), 4);
+  EXPECT_NEAR(sr::Transport::pairTolerance(cornell, 1e-3), 1e-3 * (1 - 0.78), 1e-15);
+  EXPECT_NEAR(sr::Transport::pairTolerance(stiff, 1e-3), 1e-3 * 0.01, 1e-15);
 }
