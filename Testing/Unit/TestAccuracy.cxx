@@ -81,7 +81,7 @@ TEST(Accuracy, OccludedFactorMatchesAnIndependentIntegration)
     {
       const sr::Scene scene = srtest::buildScene(parallelWithBlocker(c.blocker, c.height, facing));
       sr::RadiosityOptions options;
-      options.maxSubdivision = 6; // the accuracy setting (the default, 3, is for speed)
+      options.maxSubdivision = 6; // the accuracy setting (the automatic depth, 2 to 4, is for speed)
       const sr::PairFactor f = factor(scene, options, 1, 0);
       const double error = std::fabs(f.value - ref);
       std::cout << "  blocker at " << c.height << ": " << f.value << " vs " << ref
@@ -212,7 +212,7 @@ TEST(Accuracy, ClutteredWhiteFurnace)
     const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(c.rho, c.gap, 3, 3));
     sr::Executor executor;
     sr::RadiosityOptions options;
-    options.maxSubdivision = 6; // the accuracy setting (the default, 3, is for speed)
+    options.maxSubdivision = 6; // the accuracy setting (the automatic depth, 2 to 4, is for speed)
     const sr::RadiosityResult res = sr::solveRadiosity(scene, options, executor);
     ASSERT_TRUE(res.ok) << res.error;
     EXPECT_EQ(res.solverUsed, sr::SolverKind::Gathering);
