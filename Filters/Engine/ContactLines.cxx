@@ -54,8 +54,9 @@ void patchesNear(const Scene& scene, const Bvh& bvh, const Box& box, int patch, 
 }
 
 // True when the segment uv (in p's plane) meets patch p over more than a point: clipped
-// by the inward edge planes of one of p's triangles, something of it is left.
-bool segmentMeetsPatch(const Scene& scene, const Patch& p, const Vec3& u, const Vec3& v)
+// by the inward edge planes of one of p's triangles, widened by `tol`, something of it is
+// left. The widening keeps a wall standing on p's border from depending on rounding.
+bool segmentMeetsPatch(const Scene& scene, const Patch& p, const Vec3& u, const Vec3& v, double tol)
 {
   for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
   {
@@ -65,12 +66,12 @@ bool segmentMeetsPatch(const Scene& scene, const Patch& p, const Vec3& u, const 
       const Vec3& a = scene.vertex(t, k);
       const Vec3& b = scene.vertex(t, (k + 1) % 3);
       const Vec3& c = scene.vertex(t, (k + 2) % 3);
-      Vec3 inward = cross(p.normal, b - a);
+      Vec3 inward = normalize(cross(p.normal, b - a));
       if (dot(inward, c - a) < 0)
       {
         inward = -inward;
       }
-      const double du = dot(inward, u - a), dv = dot(inward, v - a);
+      const double du = dot(inward, u - a) + tol, dv = dot(inward, v - a) + tol;
       if (du < 0 && dv < 0)
       {
         s1 = -1;
@@ -151,7 +152,7 @@ void addContacts(const Scene& scene, int p, int q, double tol, PatchContacts& ou
       }
       const Vec3 across = cross(P.normal, v - u);
       const double len = length(across);
-      if (!(len > 0) || !segmentMeetsPatch(scene, P, u, v))
+      if (!(len > 0) || !segmentMeetsPatch(scene, P, u, v, tol))
       {
         continue;
       }
@@ -197,15 +198,24 @@ std::vector<PatchContacts> findContacts(const Scene& scene, const Bvh& bvh)
     {
       addContacts(scene, p, q, tol, contacts[p]);
     }
+    if (contacts[p].lines.size() > static_cast<std::size_t>(MaxContactLines))
+    {
+      contacts[p] = PatchContacts(); // left whole, as before: see MaxContactLines
+    }
   }
   return contacts;
 }
 
-void cutAlongContacts(const Vec3& a, const Vec3& b, const Vec3& c,
+bool cutAlongContacts(const Vec3& a, const Vec3& b, const Vec3& c,
   const std::vector<ContactLine>& lines, std::vector<Triangle3>& out)
 {
-  // Convex pieces, relative to a (for the digits), each at most 3 + lines.size() corners.
-  constexpr int Capacity = 32;
+  // Convex pieces, relative to a (for the digits). A split adds at most two corners to a
+  // piece (one crossing per side, and a corner on the line kept by both): 3 + 2 lines.
+  constexpr int Capacity = 3 + 2 * MaxContactLines + 8;
+  if (lines.size() > static_cast<std::size_t>(MaxContactLines))
+  {
+    return false;
+  }
   struct Piece
   {
     Vec3 p[Capacity];
@@ -230,6 +240,10 @@ void cutAlongContacts(const Vec3& a, const Vec3& b, const Vec3& c,
       }
       Piece front, back;
       splitConvexPolygon(shifted, piece.n, line.normal, front.p, front.n, back.p, back.n, Capacity);
+      if (front.n == Capacity || back.n == Capacity)
+      {
+        return false; // may have been cut short: keep the triangle whole
+      }
       for (Piece* side : { &front, &back })
       {
         if (side->n >= 3)
@@ -256,6 +270,7 @@ void cutAlongContacts(const Vec3& a, const Vec3& b, const Vec3& c,
       }
     }
   }
+  return true;
 }
 
 } // namespace sr

@@ -38,15 +38,23 @@ struct PatchContacts
   bool standsOnIt(int patch) const;
 };
 
+/// At most this many lines cut one patch. The pieces grow as the square of the lines
+/// (each line runs across the whole patch), and a round object standing on a patch, or
+/// many objects on one ground patch, would make hundreds: such a patch is left whole, and
+/// nothing counts as standing on it (as before the cut).
+constexpr int MaxContactLines = 8;
+
 /// Every patch's contacts, found through `bvh` (the scene's triangle hierarchy): only
 /// patches whose boxes touch are compared.
 std::vector<PatchContacts> findContacts(const Scene& scene, const Bvh& bvh);
 
 using Triangle3 = std::array<Vec3, 3>;
 
-/// Triangle abc cut along `lines` (those of its patch), appended to `out` as triangles
-/// (fans of the convex pieces), in the winding of abc. Pieces of no area are left out.
-void cutAlongContacts(const Vec3& a, const Vec3& b, const Vec3& c,
+/// Triangle abc cut along `lines` (those of its patch, at most MaxContactLines), appended
+/// to `out` as triangles (fans of the convex pieces), in the winding of abc. Pieces of no
+/// area are left out. False, with nothing appended, where a piece would not fit its
+/// storage (more lines than MaxContactLines): the caller keeps the triangle whole.
+bool cutAlongContacts(const Vec3& a, const Vec3& b, const Vec3& c,
   const std::vector<ContactLine>& lines, std::vector<Triangle3>& out);
 
 } // namespace sr

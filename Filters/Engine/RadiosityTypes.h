@@ -63,7 +63,8 @@ struct RadiosityOptions
   double targetError = 1e-3;
   /// Depth limit of that subdivision (4^depth triangles). 0 = automatic
   /// (Transport::automaticDepth): 4 where the reflectance passes 0.95, else 2 where
-  /// targetError (1 - max reflectance) is at least 1.75e-4, else 3.
+  /// targetError (1 - max reflectance) is at least 1.75e-4 (Exact estimator, point
+  /// kernel), else 3.
   int maxSubdivision = 0;
   /// Shaft mode: candidate lists at least this long get a hierarchy of their own before
   /// rays are cast through them (CandidateHierarchy.h). The break-even measured by

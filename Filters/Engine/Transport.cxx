@@ -65,7 +65,10 @@ Transport::Transport(const Scene& scene, const RadiosityOptions& options)
     Embree = std::make_shared<const EmbreeVisibility>(scene, 0);
   }
   PairTolerance = pairTolerance(scene, options.targetError);
-  Depth = options.maxSubdivision > 0 ? options.maxSubdivision : automaticDepth(scene, options.targetError);
+  const bool exactCut = options.kernel == FormFactorKernel::PointToPolygon &&
+    options.estimator == VisibilityEstimator::Exact;
+  Depth = options.maxSubdivision > 0 ? options.maxSubdivision
+                                     : automaticDepth(scene, options.targetError, exactCut);
   if (options.kernel == FormFactorKernel::PointToPolygon &&
     options.estimator == VisibilityEstimator::Exact && options.visibility != VisibilityMode::None)
   {
@@ -103,7 +106,7 @@ double Transport::pairTolerance(const Scene& scene, double targetError)
   return targetError * std::clamp(1.0 - scene.maxReflectance(), 1e-2, 1.0);
 }
 
-int Transport::automaticDepth(const Scene& scene, double targetError)
+int Transport::automaticDepth(const Scene& scene, double targetError, bool exactCut)
 {
   // A stiff scene multiplies every row's error by up to 1 / (1 - rho): the cluttered
   // white furnace at rho 0.99 came within 2.3e-3 of 1 / (1 - rho) at depth 3 and 4.8e-4
@@ -116,8 +119,9 @@ int Transport::automaticDepth(const Scene& scene, double targetError)
   // Where each pair may err by about 2e-4 of its factor or more (the default target with
   // rho up to 0.8), one level fewer holds the target, in half the time: the same furnace
   // at depth 2 gave 3.7e-4 at rho 0.5 and 6.9e-4 at 0.8, but 9.7e-4 at 0.85 (tolerance
-  // 1.5e-4), too near. The threshold lies between the two.
-  return pairTolerance(scene, targetError) >= 1.75e-4 ? 2 : 3;
+  // 1.5e-4), too near. The threshold lies between the two. Only for the exact cut, where
+  // it was measured: rays to emitter cells and the disk kernel keep 3.
+  return exactCut && pairTolerance(scene, targetError) >= 1.75e-4 ? 2 : 3;
 }
 
 int Transport::integratedSide(int a, int b) const
@@ -1073,9 +1077,12 @@ double gapToPatch(const Scene& scene, int t, int patch)
   double best = boxGapToPatch(scene, t, p);
   int count = 0;
   const Vec3* outline = scene.outline(patch, count);
-  if (!outline || best > 0)
+  if (!outline || best > scene.selfHitOffset())
   {
-    return best; // apart already, or no single polygon to take edges from
+    // Apart already (beyond the offset that gaps are floored at: rounding leaves about
+    // 1e-16 where a turned scene's block stands beside the patch), or no single polygon
+    // to take edges from.
+    return best;
   }
   const Vec3 tri[3] = { scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2) };
   const Vec3 normal = cross(tri[1] - tri[0], tri[2] - tri[0]);
@@ -1114,6 +1121,7 @@ bool Transport::softerShadowsOnTarget(const Pair& pair, const std::vector<int>& 
   // Gaps below the self-hit offset (a blocker standing on a patch) count as that offset:
   // it follows the scene's size, so the ratios do not depend on the units.
   const double floor = TheScene.selfHitOffset();
+  const bool cuts = !Contacts.empty();
   double onFrom = 1e300, onTo = 1e300;
   for (const int t : blockers)
   {
@@ -1121,12 +1129,16 @@ bool Transport::softerShadowsOnTarget(const Pair& pair, const std::vector<int>& 
     const double dTo = std::max(gapToPatch(TheScene, t, pair.target), floor);
     // A patch standing on a side meets it along contact lines, which the side's first
     // elements are cut along (ContactLines.h): its shadow there is resolved, not sharp.
+    // (A pair of more than MaxExactBlockers polygons integrates with rays, uncut; its
+    // count is known only once gathered, after this choice. Counting blocker triangles
+    // instead kept every block of the Cornell box, whose faces are 9 to 25 patches each,
+    // and sent its floor pairs back to the ceiling: 4.4e-4 worst instead of 1.3e-4.)
     const int patch = TheScene.triangles()[t].patch;
-    if (Contacts.empty() || !Contacts[pair.integrated].standsOnIt(patch))
+    if (!cuts || !Contacts[pair.integrated].standsOnIt(patch))
     {
       onFrom = std::min(onFrom, dFrom / dTo);
     }
-    if (Contacts.empty() || !Contacts[pair.target].standsOnIt(patch))
+    if (!cuts || !Contacts[pair.target].standsOnIt(patch))
     {
       onTo = std::min(onTo, dTo / dFrom);
     }
@@ -1209,10 +1221,9 @@ PairFactor Transport::pairFormFactor(
   {
     const int id = from.firstTriangle + t;
     const Vec3 &a = TheScene.vertex(id, 0), &b = TheScene.vertex(id, 1), &c = TheScene.vertex(id, 2);
-    if (lines && !lines->empty())
+    if (lines && !lines->empty() && cutAlongContacts(a, b, c, *lines, pieces))
     {
       pair.cut = true;
-      cutAlongContacts(a, b, c, *lines, pieces);
     }
     else
     {

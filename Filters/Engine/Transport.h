@@ -170,10 +170,11 @@ public:
   int integratedSide(int a, int b) const;
 
   /// The depth limit maxSubdivision = 0 stands for: 4 where the reflectance passes 0.95
-  /// (a stiff scene multiplies each row's error by up to 1 / (1 - rho)), else 2 where
-  /// the pair tolerance is at least 1.75e-4 (the default target error 1e-3 with the
-  /// reflectance up to 0.825), else 3.
-  static int automaticDepth(const Scene& scene, double targetError);
+  /// (a stiff scene multiplies each row's error by up to 1 / (1 - rho)), else, for the
+  /// exact cut (`exactCut`: the Exact estimator with the point-to-polygon kernel), 2
+  /// where the pair tolerance is at least 1.75e-4 (the default target error 1e-3 with
+  /// the reflectance up to 0.825), else 3.
+  static int automaticDepth(const Scene& scene, double targetError, bool exactCut = true);
 
   /// The relative error each pair's integral is refined to for `targetError`:
   /// targetError (1 - max reflectance), that factor kept in [0.01, 1].

@@ -4,6 +4,7 @@
 // converged run (depth 7, target error 1e-9).
 #include "ContactLines.h"
 #include "Bvh.h"
+#include "SceneLibrary.h"
 #include "Transport.h"
 #include "UnitTestSupport.h"
 
@@ -206,10 +207,29 @@ TEST(ContactLines, APairOnAFloorWithABlockConvergesOnTheFloorSide)
   const long long points = stats.pointEvaluations;
   ASSERT_FALSE(scratch.first.empty());
   EXPECT_GT(scratch.first.size(), 2u) << "the floor's triangles cut along the footprint";
+  // The pieces under the block are dark at once: their corners, on the footprint's
+  // edges, are read from inside (Sampling.h: CornerInset), where the block hides the
+  // ceiling; read on the edge, a corner sees past the block side it lies in.
+  const std::vector<sr::PatchContacts> contacts = contactsOf(scene);
+  int under = 0;
   for (const sr::QuadratureElement& e : scratch.first)
   {
     EXPECT_EQ(e.corners[0].y, 0) << "integrated on the floor";
+    const Vec3 centroid = (e.corners[0] + e.corners[1] + e.corners[2]) / 3.0;
+    bool inside = true;
+    for (const sr::ContactLine& l : contacts[0].lines)
+    {
+      inside = inside && signedDistance(l, centroid) * signedDistance(l, Vec3(0.1, 0, 0.05)) > 0;
+    }
+    if (inside)
+    {
+      ++under;
+      // (Up to rounding: the cone cuts leave fragments of 1e-18 between the block's faces.)
+      EXPECT_LT(e.fine, 1e-12) << "a piece under the block sees nothing";
+      EXPECT_LT(e.error, 1e-12) << "and is known dark: no lit corner";
+    }
   }
+  EXPECT_GT(under, 0);
   // Converged runs: depth 6 and 7 agree to 2e-6 of the factor.
   sr::RadiosityOptions deep;
   deep.targetError = 1e-9;
@@ -224,4 +244,124 @@ TEST(ContactLines, APairOnAFloorWithABlockConvergesOnTheFloorSide)
     f.value, f.error, reference, error, points);
   EXPECT_LE(error, f.error);
   EXPECT_LT(error, 1e-3 * reference);
+}
+
+TEST(ContactLines, ASideWithTheBlockStandingOnItIsIntegratedWhenItIsTheTarget)
+{
+  // The same, the floor (1.6 x 1.6) now larger than the ceiling (1.2 x 1.2): by area the
+  // ceiling is integrated, where the panel 0.001 below it is razor sharp. The block stands
+  // on the target side, whose cut resolves it, so the pair turns to the floor.
+  sr::SceneInput in;
+  addFloor(in, 0.8);
+  addBlock(in, 0);
+  addPolygon(in, { { -0.5, 1, -0.6 }, { 0.7, 1, -0.6 }, { 0.7, 1, 0.6 }, { -0.5, 1, 0.6 } }, 1.0);
+  addPolygon(in, { { 0.1, 0.999, -0.15 }, { 0.4, 0.999, -0.15 }, { 0.4, 0.999, 0.15 }, { 0.1, 0.999, 0.15 } });
+  const sr::Scene scene = srtest::buildScene(in);
+  ASSERT_LT(scene.patches()[6].area, scene.patches()[0].area);
+  const sr::Transport transport(scene, sr::RadiosityOptions{});
+  sr::PairScratch scratch;
+  sr::VisibilityStats stats;
+  transport.pairFormFactor(6, 0, scratch, stats);
+  ASSERT_FALSE(scratch.first.empty());
+  EXPECT_GT(scratch.first.size(), 2u);
+  for (const sr::QuadratureElement& e : scratch.first)
+  {
+    EXPECT_EQ(e.corners[0].y, 0) << "integrated on the floor";
+  }
+}
+
+TEST(ContactLines, ABlockBesideAFloorPatchIsNoContactInAnyTurn)
+{
+  // The Cornell box's tall block stands 6 mm beside floor patch 44's corner, and the
+  // boxes of its sides overlap the patch's box (a box gap of 0). Against ceiling patch
+  // 99, over which the light hangs 1 mm low, the floor must be integrated: its nearest
+  // blocker is 6 mm off, not touching. Turned about three axes, rounding leaves a gap of
+  // 1e-16 along the boxes' axes, which must not count as apart.
+  const sr::SceneInput cornell = sr::cornellBox(8);
+  for (int turn = 0; turn < 6; ++turn)
+  {
+    sr::SceneInput in = cornell;
+    const srtest::Rotation r = srtest::rotationFromAngles(0.3 * turn, 0.7 * turn, 1.1 * turn);
+    for (Vec3& p : in.points)
+    {
+      p = r(p);
+    }
+    const sr::Scene scene = srtest::buildScene(in);
+    const sr::Patch& floor = scene.patches()[44];
+    const sr::Transport transport(scene, sr::RadiosityOptions{});
+    sr::PairScratch scratch;
+    sr::VisibilityStats stats;
+    transport.pairFormFactor(99, 44, scratch, stats);
+    ASSERT_FALSE(scratch.first.empty()) << "turn " << turn;
+    for (const sr::QuadratureElement& e : scratch.first)
+    {
+      for (const Vec3& c : e.corners)
+      {
+        EXPECT_NEAR(sr::dot(floor.normal, c - floor.centroid), 0, 1e-9) << "turn " << turn << ": integrated on the floor";
+      }
+    }
+  }
+}
+
+TEST(ContactLines, PiecesUnderTheCornellBlocksAreDarkWithoutError)
+{
+  // The Cornell box's blocks stand on the floor: every first-level piece under one of
+  // them must come out dark with no error against the ceiling. Its corners lie on the
+  // footprint's edges, in the plane of a block side; read there they see the light past
+  // that side and would report a lit corner's share (CornerInset, Sampling.h).
+  const double blocks[2][4][2] = { { { 130, 65 }, { 82, 225 }, { 240, 272 }, { 290, 114 } },
+    { { 423, 247 }, { 265, 296 }, { 314, 456 }, { 472, 406 } } };
+  auto under = [&](const Vec3& p) {
+    for (const auto& b : blocks)
+    {
+      bool left = true, right = true;
+      for (int k = 0; k < 4; ++k)
+      {
+        const double* u = b[k];
+        const double* v = b[(k + 1) % 4];
+        const double turn = (v[0] - u[0]) * (p.z - u[1]) - (v[1] - u[1]) * (p.x - u[0]);
+        left = left && turn > 1e-6;
+        right = right && turn < -1e-6;
+      }
+      if (left || right)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  const sr::Scene scene = srtest::buildScene(sr::cornellBox(8));
+  const std::vector<sr::PatchContacts> contacts = contactsOf(scene);
+  const sr::Transport transport(scene, sr::RadiosityOptions{});
+  sr::PairScratch scratch;
+  sr::VisibilityStats stats;
+  int patches = 0, pieces = 0;
+  for (int p = 0; p < static_cast<int>(scene.patches().size()); ++p)
+  {
+    if (contacts[p].lines.empty() || scene.patches()[p].normal.y < 0.99)
+    {
+      continue; // floor patches with a block standing on them
+    }
+    ++patches;
+    for (int light = 0; light < static_cast<int>(scene.patches().size()); ++light)
+    {
+      if (scene.patches()[light].normal.y > -0.99 || scene.patches()[light].centroid.y < 548)
+      {
+        continue; // the ceiling's patches (larger than the floor's, so the floor is integrated)
+      }
+      transport.pairFormFactor(light, p, scratch, stats);
+      for (const sr::QuadratureElement& e : scratch.first)
+      {
+        if (e.corners[0].y == 0 && under((e.corners[0] + e.corners[1] + e.corners[2]) / 3.0))
+        {
+          ++pieces;
+          EXPECT_LT(e.fine, 1e-12) << "patch " << p << ", light " << light;
+          EXPECT_LT(e.error, 1e-12) << "patch " << p << ", light " << light;
+        }
+      }
+    }
+  }
+  EXPECT_GT(patches, 10);
+  EXPECT_GT(pieces, 100);
+  std::printf("  %d floor patches under the blocks, %d pieces under them against the ceiling\n", patches, pieces);
 }
