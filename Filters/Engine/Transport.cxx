@@ -69,8 +69,7 @@ Transport::Transport(const Scene& scene, const RadiosityOptions& options)
     options.estimator == VisibilityEstimator::Exact;
   Depth = options.maxSubdivision > 0 ? options.maxSubdivision
                                      : automaticDepth(scene, options.targetError, exactCut);
-  if (options.kernel == FormFactorKernel::PointToPolygon &&
-    options.estimator == VisibilityEstimator::Exact && options.visibility != VisibilityMode::None)
+  if (exactCut && options.visibility != VisibilityMode::None)
   {
     Contacts = findContacts(scene, Hierarchy);
   }
@@ -110,15 +109,15 @@ int Transport::automaticDepth(const Scene& scene, double targetError, bool exact
 {
   // A stiff scene multiplies every row's error by up to 1 / (1 - rho): the cluttered
   // white furnace at rho 0.99 came within 2.3e-3 of 1 / (1 - rho) at depth 3 and 4.8e-4
-  // at depth 4 (twice the time), while at rho 0.9 depth 3 already gave 7e-4 (3.5e-4
-  // since the contact lines).
+  // at depth 4 (twice the time), while at rho 0.9 depth 3 already gave 7e-4 (6.1e-4
+  // since the side choice).
   if (scene.maxReflectance() > 0.95)
   {
     return 4;
   }
   // Where each pair may err by about 2e-4 of its factor or more (the default target with
   // rho up to 0.8), one level fewer holds the target, in half the time: the same furnace
-  // at depth 2 gave 3.7e-4 at rho 0.5 and 6.9e-4 at 0.8, but 9.7e-4 at 0.85 (tolerance
+  // at depth 2 gave 3.7e-4 at rho 0.5 and 6.5e-4 at 0.8, but 9.7e-4 at 0.85 (tolerance
   // 1.5e-4), too near. The threshold lies between the two. Only for the exact cut, where
   // it was measured: rays to emitter cells and the disk kernel keep 3.
   return exactCut && pairTolerance(scene, targetError) >= 1.75e-4 ? 2 : 3;

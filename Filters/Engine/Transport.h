@@ -12,8 +12,8 @@
 
 #include "Bvh.h"
 #include "CandidateHierarchy.h"
-#include "ContactLines.h"
 #include "CandidateList.h"
+#include "ContactLines.h"
 #include "ContourIntegral.h"
 #include "ElementBlockers.h"
 #include "EmbreeVisibility.h"

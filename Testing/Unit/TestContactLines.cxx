@@ -56,6 +56,19 @@ void addBlock(sr::SceneInput& s, double base)
   addPolygon(s, { foot[0] + up, foot[3] + up, foot[2] + up, foot[1] + up });
 }
 
+// The block on a floor of side 2 * floorHalf (patches 0 to 5); above it, at y = 1, an
+// emitting ceiling patch from (x0, z0) to (x1, z1) facing down (6), and a panel 0.3 x 0.3
+// 0.001 below it (7), whose shadow on the ceiling is razor sharp.
+sr::SceneInput blockUnderCeiling(double floorHalf, double x0, double z0, double x1, double z1)
+{
+  sr::SceneInput in;
+  addFloor(in, floorHalf);
+  addBlock(in, 0);
+  addPolygon(in, { { x0, 1, z0 }, { x1, 1, z0 }, { x1, 1, z1 }, { x0, 1, z1 } }, 1.0);
+  addPolygon(in, { { 0.1, 0.999, -0.15 }, { 0.4, 0.999, -0.15 }, { 0.4, 0.999, 0.15 }, { 0.1, 0.999, 0.15 } });
+  return in;
+}
+
 std::vector<sr::PatchContacts> contactsOf(const sr::Scene& scene)
 {
   sr::Bvh bvh;
@@ -191,12 +204,7 @@ TEST(ContactLines, APairOnAFloorWithABlockConvergesOnTheFloorSide)
   // own shadows are razor sharp, the floor's resolved by its cut. The floor is
   // integrated (before the contact lines, the block's sides counted as contacts of the
   // floor and sent the pair to the ceiling side).
-  sr::SceneInput in;
-  addFloor(in, 0.6);
-  addBlock(in, 0);
-  addPolygon(in, { { -0.4, 1, -0.7 }, { 1.0, 1, -0.7 }, { 1.0, 1, 0.7 }, { -0.4, 1, 0.7 } }, 1.0);
-  addPolygon(in, { { 0.1, 0.999, -0.15 }, { 0.4, 0.999, -0.15 }, { 0.4, 0.999, 0.15 }, { 0.1, 0.999, 0.15 } });
-  const sr::Scene scene = srtest::buildScene(in);
+  const sr::Scene scene = srtest::buildScene(blockUnderCeiling(0.6, -0.4, -0.7, 1.0, 0.7));
   ASSERT_LT(scene.patches()[6].normal.y, 0);
   ASSERT_LT(scene.patches()[7].normal.y, 0);
   sr::RadiosityOptions options;
@@ -251,12 +259,7 @@ TEST(ContactLines, ASideWithTheBlockStandingOnItIsIntegratedWhenItIsTheTarget)
   // The same, the floor (1.6 x 1.6) now larger than the ceiling (1.2 x 1.2): by area the
   // ceiling is integrated, where the panel 0.001 below it is razor sharp. The block stands
   // on the target side, whose cut resolves it, so the pair turns to the floor.
-  sr::SceneInput in;
-  addFloor(in, 0.8);
-  addBlock(in, 0);
-  addPolygon(in, { { -0.5, 1, -0.6 }, { 0.7, 1, -0.6 }, { 0.7, 1, 0.6 }, { -0.5, 1, 0.6 } }, 1.0);
-  addPolygon(in, { { 0.1, 0.999, -0.15 }, { 0.4, 0.999, -0.15 }, { 0.4, 0.999, 0.15 }, { 0.1, 0.999, 0.15 } });
-  const sr::Scene scene = srtest::buildScene(in);
+  const sr::Scene scene = srtest::buildScene(blockUnderCeiling(0.8, -0.5, -0.6, 0.7, 0.6));
   ASSERT_LT(scene.patches()[6].area, scene.patches()[0].area);
   const sr::Transport transport(scene, sr::RadiosityOptions{});
   sr::PairScratch scratch;
