@@ -212,6 +212,7 @@ bool cutAlongContacts(const Vec3& a, const Vec3& b, const Vec3& c,
   // Convex pieces, relative to a (for the digits). A split adds at most two corners to a
   // piece (one crossing per side, and a corner on the line kept by both): 3 + 2 lines.
   constexpr int Capacity = 3 + 2 * MaxContactLines + 8;
+  static_assert(Capacity <= MaxSplitCorners, "splitConvexPolygon reads every corner");
   if (lines.size() > static_cast<std::size_t>(MaxContactLines))
   {
     return false;

@@ -54,9 +54,16 @@ constexpr double GaussW[8] = { 0.0506142681451881, 0.1111905172266872, 0.1568533
   0.1813418916891810, 0.1813418916891810, 0.1568533229389436, 0.1111905172266872,
   0.0506142681451881 };
 
-// 4-point Gauss-Legendre on [0, 1]: the coarse partner of the 8-point rule.
-constexpr double Gauss4X[4] = { 0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
-  0.9305681557970262 };
+// 9-point Gauss-Kronrod on [0, 1]: the 4-point Gauss-Legendre nodes (the odd indices)
+// and five more, exact to degree 13. Solved for with mpmath at 40 digits (the seven even
+// moments of [-1, 1], the Gauss nodes fixed); every weight is positive.
+constexpr double KronrodX[9] = { 0.011719874631213444, 0.069431844202973712,
+  0.17985689125184501, 0.33000947820757187, 0.5, 0.66999052179242813, 0.82014310874815499,
+  0.93056815579702629, 0.98828012536878656 };
+constexpr double KronrodW[9] = { 0.031488686832736507, 0.085026802667861363,
+  0.13339917022614222, 0.16347459480072581, 0.17322149094506818, 0.16347459480072581,
+  0.13339917022614222, 0.085026802667861363, 0.031488686832736507 };
+// The 4-point Gauss weights, for the same nodes KronrodX[1], [3], [5], [7].
 constexpr double Gauss4W[4] = { 0.1739274225687268, 0.3260725774312731, 0.3260725774312731,
   0.1739274225687268 };
 
@@ -86,35 +93,47 @@ struct EdgePair
     }
     return sum * (s1 - s0);
   }
-  double gauss4(double s0, double s1) const
+  // The whole edge by the 9-point Kronrod rule, and by the 4-point Gauss rule inside it
+  // (`coarse`): nine evaluations for the pair that took twelve as 8-point and 4-point
+  // Gauss rules.
+  double kronrod(double& coarse) const
   {
     double sum = 0;
-    for (int k = 0; k < 4; ++k)
+    coarse = 0;
+    for (int k = 0; k < 9; ++k)
     {
-      sum += Gauss4W[k] * inner(s0 + (s1 - s0) * Gauss4X[k]);
+      const double value = inner(KronrodX[k]);
+      sum += KronrodW[k] * value;
+      if (k % 2 == 1)
+      {
+        coarse += Gauss4W[k / 2] * value;
+      }
     }
-    return sum * (s1 - s0);
+    return sum;
   }
-  // The whole edge by the 8-point rule, checked against the 4-point one where the edges
-  // are far apart (`far`: at least a quarter of the longer one between their boxes).
-  // There the integrand is smooth and the coarse rule errs by orders more than the fine
-  // one, so their difference bounds the fine rule's error: accepted at 12 evaluations
-  // where a first halving took 24. Closer, the two rules' errors can nearly match (an
-  // endpoint 0.01 from the other edge: accepted values 5x their tolerance off, found by
-  // review), and the bisection below decides from the start.
+  // The whole edge by the Kronrod rule, checked against its 4-point Gauss rule where the
+  // edges are far apart (`far`: at least a quarter of the longer one between their
+  // boxes). There the integrand is smooth and the coarse rule errs by orders more than
+  // the fine one, so their difference bounds the fine rule's error: accepted at 9
+  // evaluations where a first halving took 24 (99% of the Cornell box's edge pairs).
+  // Closer, the two rules' errors can nearly match (an endpoint 0.01 from the other
+  // edge: accepted values 5x their tolerance off, found by review), and the bisection
+  // below decides from the start, from the 8-point rule.
   double integrate(double tol, bool far, double& error) const
   {
-    const double whole = gauss(0, 1);
     if (far)
     {
-      const double diff = std::fabs(whole - gauss4(0, 1));
+      double coarse = 0;
+      const double whole = kronrod(coarse);
+      const double diff = std::fabs(whole - coarse);
       if (diff <= tol)
       {
         error += diff;
         return whole;
       }
+      return adaptive(0, 1, whole, tol, 0, error);
     }
-    return adaptive(0, 1, whole, tol, 0, error);
+    return adaptive(0, 1, gauss(0, 1), tol, 0, error);
   }
   // Adaptive bisection: a halving that changes the estimate by more than `tol` is split
   // again. A log singularity (edges that touch) needs a few dozen levels at most.

@@ -41,25 +41,19 @@ inline int clipConvexPolygon(
   return kept >= 3 ? kept : 0;
 }
 
-/// Both sides of the plane dot(normal, y) = 0 in one pass: `front` gets what
-/// clipConvexPolygon(in, count, normal, 0, ...) keeps and `back` what it keeps for
-/// -normal, bit for bit, from one dot product per corner instead of two.
-inline void splitConvexPolygon(const Vec3* in, int count, const Vec3& normal, Vec3* front,
+/// Both sides of the plane through the origin whose dot products with the corners are
+/// `d` (computed by the caller, who may have needed them already): `front` gets the part
+/// where they are >= 0 and `back` the part where they are <= 0, each as the clip of that
+/// side would give it, bit for bit.
+inline void splitConvexPolygonByDots(const Vec3* in, const double* d, int count, Vec3* front,
   int& frontCount, Vec3* back, int& backCount, int capacity)
 {
   frontCount = backCount = 0;
-  if (count <= 0)
-  {
-    return;
-  }
-  const double first = dot(normal, in[0]);
-  double ds = first;
   for (int i = 0; i < count; ++i)
   {
-    const Vec3& s = in[i];
     const int next = i + 1 == count ? 0 : i + 1;
-    const Vec3& e = in[next];
-    const double de = next == 0 ? first : dot(normal, e);
+    const Vec3 &s = in[i], &e = in[next];
+    const double ds = d[i], de = d[next];
     const double bs = -ds, be = -de; // what dot(-normal, y) gives, exactly
     if (ds >= 0 && frontCount < capacity)
     {
@@ -77,10 +71,26 @@ inline void splitConvexPolygon(const Vec3* in, int count, const Vec3& normal, Ve
     {
       back[backCount++] = s + (e - s) * (bs / (bs - be));
     }
-    ds = de;
   }
   frontCount = frontCount >= 3 ? frontCount : 0;
   backCount = backCount >= 3 ? backCount : 0;
+}
+
+/// Both sides of the plane dot(normal, y) = 0 in one pass: `front` gets what
+/// clipConvexPolygon(in, count, normal, 0, ...) keeps and `back` what it keeps for
+/// -normal, bit for bit, from one dot product per corner instead of two. At most
+/// MaxSplitCorners corners are read.
+constexpr int MaxSplitCorners = 72;
+inline void splitConvexPolygon(const Vec3* in, int count, const Vec3& normal, Vec3* front,
+  int& frontCount, Vec3* back, int& backCount, int capacity)
+{
+  double d[MaxSplitCorners];
+  count = count < MaxSplitCorners ? count : MaxSplitCorners;
+  for (int i = 0; i < count; ++i)
+  {
+    d[i] = dot(normal, in[i]);
+  }
+  splitConvexPolygonByDots(in, d, count, front, frontCount, back, backCount, capacity);
 }
 
 } // namespace sr

@@ -43,7 +43,7 @@ bool makeCone(const Vec3* blocker, int count, Cone& cone)
   for (int k = 0; k < count; ++k)
   {
     // Not normalised: the cuts only read signs and ratios of these dot products.
-    const Vec3 c = cross(blocker[k], blocker[(k + 1) % count]);
+    const Vec3 c = cross(blocker[k], blocker[k + 1 == count ? 0 : k + 1]);
     if (!(dot(c, c) > 0))
     {
       continue; // an edge seen end-on bounds nothing
@@ -53,18 +53,22 @@ bool makeCone(const Vec3* blocker, int count, Cone& cone)
   return cone.count >= 3;
 }
 
-// Where the convex fragment lies against one cone plane: +1 wholly outside the cone's
-// half-space, -1 wholly inside it, 0 across.
-int side(const Vec3* corners, int count, const Vec3& plane)
+// Whether the convex fragment lies wholly outside one cone plane's half-space: no
+// corner inside, one at least strictly outside. Most fragments have a corner inside
+// every plane, and the first such corner decides.
+bool whollyOutside(const Vec3* corners, int count, const Vec3& plane)
 {
-  bool out = false, in = false;
+  bool out = false;
   for (int i = 0; i < count; ++i)
   {
     const double d = dot(plane, corners[i]);
+    if (d < 0)
+    {
+      return false;
+    }
     out = out || d > 0;
-    in = in || d < 0;
   }
-  return in ? (out ? 0 : -1) : 1;
+  return out;
 }
 
 // Cuts the cone out of one fragment: the pieces outside the cone are appended to `out`
@@ -74,7 +78,7 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspac
 {
   for (int k = 0; k < cone.count; ++k)
   {
-    if (side(corners, count, cone.planes[k]) > 0)
+    if (whollyOutside(corners, count, cone.planes[k]))
     {
       // Wholly outside one plane: the cone misses this fragment.
       outStarts.push_back(static_cast<int>(out.size()));
@@ -87,12 +91,24 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspac
   int restCount = std::min(count, MaxCorners);
   std::copy(corners, corners + restCount, rest[0]);
   int current = 0;
+  double d[MaxCorners];
   for (int k = 0; k < cone.count && restCount > 0; ++k)
   {
-    // The part outside this plane is visible; the rest goes on to the next plane.
+    // The part outside this plane is visible; the rest goes on to the next plane. With
+    // every corner strictly inside, the split would keep nothing and copy the rest whole:
+    // it stays where it is.
+    bool anyOn = false;
+    for (int i = 0; i < restCount; ++i)
+    {
+      d[i] = dot(cone.planes[k], rest[current][i]);
+      anyOn = anyOn || d[i] >= 0;
+    }
+    if (!anyOn)
+    {
+      continue;
+    }
     int kept = 0;
-    splitConvexPolygon(
-      rest[current], restCount, cone.planes[k], piece, kept, rest[1 - current], restCount, MaxCorners);
+    splitConvexPolygonByDots(rest[current], d, restCount, piece, kept, rest[1 - current], restCount, MaxCorners);
     if (kept > 0 && kept <= MaxFragmentCorners)
     {
       outStarts.push_back(static_cast<int>(out.size()));
@@ -111,24 +127,36 @@ int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double h
 {
   // h(y) = height + dot(emitterNormal, y) is the distance of y in front of the emitter.
   const double lo = offset, hi = height - offset;
-  bool allLow = true, allHigh = true, inside = true;
+  bool allLow = true, allHigh = true, aboveLow = true, belowHigh = true;
   for (int k = 0; k < count; ++k)
   {
     const double along = dot(emitterNormal, in[k]);
     const double h = height + along;
     allLow = allLow && h <= lo;
     allHigh = allHigh && h >= hi;
-    // what the two clips below test, so that skipping them changes nothing
-    inside = inside && along + (height - lo) >= 0 && -along + (hi - height) >= 0;
+    // what the two clips below test, so that skipping one changes nothing
+    aboveLow = aboveLow && along + (height - lo) >= 0;
+    belowHigh = belowHigh && -along + (hi - height) >= 0;
   }
   if (allLow || allHigh)
   {
     return 0;
   }
-  if (inside)
+  if (aboveLow && belowHigh)
   {
     std::copy(in, in + count, out); // wholly between the planes: most blockers
     return count;
+  }
+  // Across one plane only, the usual case: a box standing on the receiver or on the
+  // emitter. (The corners that the other plane's clip adds lie between corners on the
+  // right side of this one.)
+  if (aboveLow)
+  {
+    return clipConvexPolygon(in, count, -emitterNormal, hi - height, out, MaxCorners);
+  }
+  if (belowHigh)
+  {
+    return clipConvexPolygon(in, count, emitterNormal, height - lo, out, MaxCorners);
   }
   const int kept = clipConvexPolygon(in, count, emitterNormal, height - lo, low, MaxCorners);
   return clipConvexPolygon(low, kept, -emitterNormal, hi - height, out, MaxCorners);
@@ -159,7 +187,7 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
   Vec3 view[Scene::MaxOutlineCorners];
   for (int i = 0; i < count; ++i)
   {
-    const Vec3 v = cross(a[i], a[(i + 1) % count]);
+    const Vec3 v = cross(a[i], a[i + 1 == count ? 0 : i + 1]);
     view[i] = dot(v, inside) < 0 ? -v : v; // inside: dot >= 0
   }
   // Declared once, outside the loop: Vec3 zero-initialises, per blocker it cost.
