@@ -1,5 +1,6 @@
 #include "ContourIntegral.h"
 
+#include "ArcTangent.h"
 #include "ConvexClip.h"
 #include "Scene.h"
 
@@ -15,20 +16,20 @@ namespace
 
 constexpr double Pi = 3.14159265358979323846;
 
-// int_0^L ln sqrt((t - t0)^2 + h2) dt, in closed form.
+// int_0^L ln sqrt((t - t0)^2 + h2) dt, in closed form: G(L - t0) - G(-t0) for
+// G(x) = x ln sqrt(x^2 + h2) - x + h atan(x / h). The two arctangents' difference is
+// the angle the edge subtends, one atan2: atan(x1 / h) - atan(x0 / h) lies in (0, pi)
+// for x1 > x0, and its tangent is h (x1 - x0) / (h2 + x0 x1).
 double lnAlongEdge(double t0, double h2, double L)
 {
-  const double h = std::sqrt(h2);
   auto G = [&](double x) {
     const double r2 = x * x + h2;
-    double g = (r2 > 0 ? 0.5 * x * std::log(r2) : 0.0) - x;
-    if (h > 0)
-    {
-      g += h * std::atan(x / h);
-    }
-    return g;
+    return (r2 > 0 ? 0.5 * x * std::log(r2) : 0.0) - x;
   };
-  return G(L - t0) - G(-t0);
+  const double x1 = L - t0, x0 = -t0;
+  const double h = std::sqrt(h2);
+  const double angle = h > 0 ? h * fastAtan2(h * L, h2 + x0 * x1) : 0.0;
+  return G(x1) - G(x0) + angle;
 }
 
 // An antiderivative of lnAlongEdge's G: int G(x) dx, for the parallel edges whose inner

@@ -44,7 +44,7 @@ inline int clipConvexPolygon(
 /// Both sides of the plane through the origin whose dot products with the corners are
 /// `d` (computed by the caller, who may have needed them already): `front` gets the part
 /// where they are >= 0 and `back` the part where they are <= 0, each as the clip of that
-/// side would give it, bit for bit.
+/// side would give it, bit for bit. A null `back` asks for the front only.
 inline void splitConvexPolygonByDots(const Vec3* in, const double* d, int count, Vec3* front,
   int& frontCount, Vec3* back, int& backCount, int capacity)
 {
@@ -62,6 +62,10 @@ inline void splitConvexPolygonByDots(const Vec3* in, const double* d, int count,
     if ((ds >= 0) != (de >= 0) && frontCount < capacity)
     {
       front[frontCount++] = s + (e - s) * (ds / (ds - de));
+    }
+    if (!back)
+    {
+      continue;
     }
     if (bs >= 0 && backCount < capacity)
     {

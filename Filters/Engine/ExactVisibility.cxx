@@ -86,11 +86,12 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspac
       return;
     }
   }
-  Vec3(&rest)[2][MaxCorners] = w.rest;
+  Vec3(&buffers)[2][MaxCorners] = w.rest;
   Vec3* piece = w.piece;
+  // The part not yet cut off: the fragment itself until the first split.
+  const Vec3* rest = corners;
   int restCount = std::min(count, MaxCorners);
-  std::copy(corners, corners + restCount, rest[0]);
-  int current = 0;
+  int next = 0; // the buffer the next split writes
   double d[MaxCorners];
   for (int k = 0; k < cone.count && restCount > 0; ++k)
   {
@@ -100,21 +101,25 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspac
     bool anyOn = false;
     for (int i = 0; i < restCount; ++i)
     {
-      d[i] = dot(cone.planes[k], rest[current][i]);
+      d[i] = dot(cone.planes[k], rest[i]);
       anyOn = anyOn || d[i] >= 0;
     }
     if (!anyOn)
     {
       continue;
     }
+    // What lies inside the last plane is hidden: no need to keep it.
+    const bool last = k + 1 == cone.count;
     int kept = 0;
-    splitConvexPolygonByDots(rest[current], d, restCount, piece, kept, rest[1 - current], restCount, MaxCorners);
+    splitConvexPolygonByDots(
+      rest, d, restCount, piece, kept, last ? nullptr : buffers[next], restCount, MaxCorners);
     if (kept > 0 && kept <= MaxFragmentCorners)
     {
       outStarts.push_back(static_cast<int>(out.size()));
       out.insert(out.end(), piece, piece + kept);
     }
-    current = 1 - current;
+    rest = buffers[next];
+    next = 1 - next;
   }
   // What is left lies inside every plane: hidden.
 }

@@ -1,5 +1,6 @@
 #include "FormFactor.h"
 
+#include "ArcTangent.h"
 #include "ConvexClip.h"
 
 #include <algorithm>
@@ -23,7 +24,7 @@ double edgeTerm(const Vec3& u, const Vec3& v, const Vec3& n)
   {
     return 0;
   }
-  return std::atan2(s, dot(u, v)) * dot(n, c) / s;
+  return fastAtan2(s, dot(u, v)) * dot(n, c) / s;
 }
 
 } // namespace
