@@ -339,6 +339,32 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
   }
 }
 
+void orderLargestFirst(BlockerPolygons& polygons, const Vec3& viewpoint,
+  std::vector<std::pair<double, int>>& order, BlockerPolygons& spare)
+{
+  order.clear();
+  for (int b = 0; b < polygons.size(); ++b)
+  {
+    const Vec3* polygon = &polygons.corners[polygons.starts[b]];
+    const int count = polygons.starts[b + 1] - polygons.starts[b];
+    Vec3 centre;
+    for (int k = 0; k < count; ++k)
+    {
+      centre += polygon[k];
+    }
+    const Vec3 away = centre / count - viewpoint;
+    // Negated: sorted ascending, the largest come first; the index breaks ties.
+    order.emplace_back(-length(areaVector(polygon, count)) / std::max(dot(away, away), 1e-300), b);
+  }
+  std::sort(order.begin(), order.end());
+  spare.clear();
+  for (const auto& o : order)
+  {
+    spare.add(polygons, o.second);
+  }
+  std::swap(polygons, spare);
+}
+
 double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n)
 {
   const Patch& e = scene.patches()[emitter];

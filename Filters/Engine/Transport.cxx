@@ -391,6 +391,10 @@ void Transport::walkShaftAndProve(Pair& pair, PairScratch& scratch, VisibilitySt
       gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
     }
     pair.sampled = scratch.polygons.size() > MaxExactBlockers;
+    if (!pair.sampled)
+    {
+      orderLargestFirst(scratch.polygons, pair.from->centroid, scratch.polygonOrder, scratch.spare);
+    }
   }
 }
 
