@@ -17,11 +17,16 @@ constexpr int MaxCorners = ClipWorkspace::MaxCorners;
 constexpr int MaxFragmentCorners = 60; // pointToConvexPolygon takes up to 64
 constexpr int MaxConeCorners = 8;      // an outline of 6, clipped by the slab's 2 planes
 
-// The cone of directions a blocker hides from the origin: unit normals of the planes
-// through the origin and each edge, oriented so that the cone is where all are negative.
+static_assert(MaxConeCorners <= ClipWorkspace::MaxPolygonCorners &&
+    Scene::MaxOutlineCorners <= ClipWorkspace::MaxPolygonCorners,
+  "the workspace holds a cone's planes, an outline and its edge planes");
+
+// The cone of directions a blocker hides from the origin: normals of the planes through
+// the origin and each edge, oriented so that the cone is where all are negative. The
+// planes live in the workspace (ClipWorkspace::cone).
 struct Cone
 {
-  Vec3 planes[MaxConeCorners];
+  Vec3* planes;
   int count = 0;
 };
 
@@ -171,7 +176,7 @@ int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double h
 double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
   const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
 {
-  Vec3 a[Scene::MaxOutlineCorners];
+  Vec3* a = w.emitter;
   Vec3 inside;
   for (int i = 0; i < count; ++i)
   {
@@ -189,15 +194,14 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
   // The point's own little shaft: the planes through x and the emitter's edges. A blocker
   // wholly outside one of them cannot hide any of it; most are dropped here, for a few
   // dot products, before any clipping.
-  Vec3 view[Scene::MaxOutlineCorners];
+  Vec3* view = w.view;
   for (int i = 0; i < count; ++i)
   {
     const Vec3 v = cross(a[i], a[i + 1 == count ? 0 : i + 1]);
     view[i] = dot(v, inside) < 0 ? -v : v; // inside: dot >= 0
   }
-  // Declared once, outside the loop: Vec3 zero-initialises, per blocker it cost.
-  Vec3 p[Scene::MaxOutlineCorners];
-  Cone cone;
+  Vec3* p = w.blocker;
+  Cone cone{ w.cone };
   for (int b = 0; b < blockers.size(); ++b)
   {
     const int first = blockers.starts[b];

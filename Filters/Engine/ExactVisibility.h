@@ -57,6 +57,12 @@ struct ClipWorkspace
   /// Vec3's zero-initialisation of stack arrays cost a fifth of the whole solve.
   static constexpr int MaxCorners = 66;
   Vec3 rest[2][MaxCorners], piece[MaxCorners], low[MaxCorners], clipped[MaxCorners];
+  /// One point's emitter corners and edge planes, one blocker's corners (all relative to
+  /// the point) and its cone's planes; zero-initialised at every point, on the stack,
+  /// they took an eighth of the cut's own time.
+  static constexpr int MaxPolygonCorners = 8;
+  Vec3 emitter[MaxPolygonCorners], view[MaxPolygonCorners], blocker[MaxPolygonCorners],
+    cone[MaxPolygonCorners];
 };
 
 /// F(x -> visible part of patch `emitter`) for a receiver point `x` with unit normal `n`.
