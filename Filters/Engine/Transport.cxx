@@ -788,6 +788,15 @@ double Transport::ruleEstimate(const Pair& pair, const Vec3& a, const Vec3& b, c
 namespace
 {
 
+// A point factor at or below this counts as dark for the all-dark rule of makeElement.
+// The cone cuts leave rounding slivers where two blockers' cones meet, and they are tiny:
+// of the Cornell box's 307 580 dark points (ninth session), 298 893 read exactly 0 and
+// 8 687 below 1e-16, while 4 lay between 1e-16 and 1e-13 and 80 between 1e-13 and 1e-10.
+// Read as lit, a sliver kept its element out of the rule, so whether the rule applied
+// turned on the order of the cuts: cut in another order, the rho 0.9 furnace's worst
+// error went from 6.1e-4 to 7.1e-4. Counting more points dark only adds error estimate.
+constexpr double DarkFactor = 1e-13;
+
 // Midpoint subdivision of triangle abc: three corner triangles and the middle one.
 void quarters(const Vec3& a, const Vec3& b, const Vec3& c, Vec3 (&child)[4][3])
 {
@@ -853,7 +862,7 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
   // modes would integrate different points: only "no visibility at all" counts as smooth.
   const bool smooth = Options.visibility == VisibilityMode::None;
   e.error = std::fabs(e.fine - coarse) / (smooth ? 3.0 : 1.0);
-  if (coarse == 0 && e.fine == 0)
+  if (std::fabs(coarse) <= DarkFactor && std::fabs(e.fine) <= DarkFactor)
   {
     // All fifteen points in the dark: the element may still reach past the umbra's edge
     // between them (its points are all inside it), and the light there would never be
@@ -878,7 +887,7 @@ Transport::Element Transport::makeElement(const Pair& pair, const Vec3& a, const
     for (int k = 0; k < 3; ++k)
     {
       const double f = pointFactor(pair, insetCorner(*corners[k], centroid, inset), scratch, stats);
-      dark[k] = !(f > 0);
+      dark[k] = !(f > DarkFactor);
       lit = std::max(lit, f);
     }
     if (lit > 0)
