@@ -74,13 +74,14 @@ inline void atanInUnit(double num, double den, double& hi, double& lo)
 
 } // namespace detail
 
-/// std::atan2(y, x), to within two units in the last place. Zeros, infinities, NaN and
-/// magnitudes from 1e300 on go to the C library.
+/// std::atan2(y, x), to within two units in the last place. Zeros, infinities, NaN,
+/// magnitudes from 1e300 on and below 1e-290 (where c * den and t lose bits to
+/// underflow) go to the C library.
 inline double fastAtan2(double y, double x)
 {
   const double ay = std::fabs(y), ax = std::fabs(x);
   const double big = std::max(ay, ax);
-  if (!(ay < 1e300 && ax < 1e300) || big == 0) // NaN fails both comparisons
+  if (!(ay < 1e300 && ax < 1e300) || !(big >= 1e-290)) // NaN fails the comparisons
   {
     return std::atan2(y, x);
   }

@@ -58,22 +58,20 @@ bool makeCone(const Vec3* blocker, int count, Cone& cone)
   return cone.count >= 3;
 }
 
-// Whether the convex fragment lies wholly outside one cone plane's half-space: no
-// corner inside, one at least strictly outside. Most fragments have a corner inside
-// every plane, and the first such corner decides.
+// Whether the convex fragment lies wholly outside one cone plane's half-space: no corner
+// strictly inside (a fragment collapsed onto the plane counts as outside, and is kept
+// once: split, it would go on whole to the next planes as well). Most fragments have a
+// corner inside every plane, and the first such corner decides.
 bool whollyOutside(const Vec3* corners, int count, const Vec3& plane)
 {
-  bool out = false;
   for (int i = 0; i < count; ++i)
   {
-    const double d = dot(plane, corners[i]);
-    if (d < 0)
+    if (dot(plane, corners[i]) < 0)
     {
       return false;
     }
-    out = out || d > 0;
   }
-  return out;
+  return true;
 }
 
 // Cuts the cone out of one fragment: the pieces outside the cone are appended to `out`
@@ -357,8 +355,10 @@ void orderLargestFirst(BlockerPolygons& polygons, const Vec3& viewpoint,
       centre += polygon[k];
     }
     const Vec3 away = centre / count - viewpoint;
-    // Negated: sorted ascending, the largest come first; the index breaks ties.
-    order.emplace_back(-length(areaVector(polygon, count)) / std::max(dot(away, away), 1e-300), b);
+    // Negated: sorted ascending, the largest come first; the index breaks ties. A key
+    // that overflows to NaN (corners past 1e154) goes last: NaN would break the sort.
+    const double key = -length(areaVector(polygon, count)) / std::max(dot(away, away), 1e-300);
+    order.emplace_back(std::isnan(key) ? 0.0 : key, b);
   }
   std::sort(order.begin(), order.end());
   spare.clear();

@@ -55,8 +55,8 @@ TEST(ArcTangent, IsWithinTwoUlpsEverywhere)
 TEST(ArcTangent, SpecialValuesAreTheLibrarys)
 {
   const double inf = std::numeric_limits<double>::infinity();
-  const double values[] = { 0.0, -0.0, 1.0, -1.0, 5e-324, 1e-310, 1e299, 1e300, -1e301, inf,
-    -inf };
+  const double values[] = { 0.0, -0.0, 1.0, -1.0, 5e-324, 3e-320, 5e-320, 1e-310, 3e-306,
+    7e-306, 1e-290, 3e-290, 1e299, 1e300, -1e301, inf, -inf };
   for (const double y : values)
   {
     for (const double x : values)
@@ -65,6 +65,18 @@ TEST(ArcTangent, SpecialValuesAreTheLibrarys)
       const double got = sr::fastAtan2(y, x);
       EXPECT_LE(ulpsOff(got, atan2l(y, x)), 2.0) << "y " << y << " x " << x;
       EXPECT_EQ(std::signbit(got), std::signbit(want)) << "y " << y << " x " << x;
+    }
+  }
+  // Tiny magnitudes whose ratios fall between the nodes (a review found 45 ulp at 1e-306
+  // and 8e5 ulp among subnormals before they went to the library).
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(0.01, 1);
+  for (const double scale : { 1e-322, 1e-315, 1e-306, 1e-295, 1e-289 })
+  {
+    for (int i = 0; i < 20000; ++i)
+    {
+      const double y = unit(random) * scale, x = -unit(random) * scale;
+      ASSERT_LE(ulpsOff(sr::fastAtan2(y, x), atan2l(y, x)), 2.0) << "y " << y << " x " << x;
     }
   }
   EXPECT_TRUE(std::isnan(sr::fastAtan2(std::nan(""), 1.0)));

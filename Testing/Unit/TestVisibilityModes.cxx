@@ -547,6 +547,45 @@ TEST(VisibilityModes, SolverGivesBitIdenticalRadiosityInATriangleSoup)
   expectSolverModesAgree(buildScene(triangleSoup(120, 9)), "triangle soup (120)");
 }
 
+// The same under the default Exact estimator, where the modes' candidate lists become
+// blocker polygons cut out of the emitter at every receiver point, in an order of their
+// own (largest first, ExactVisibility.h): Hierarchy and Shaft, with the shadow cache and
+// without, on 1 and 2 threads, give == radiosity. A rotated room, so that nothing lines
+// up by luck.
+TEST(VisibilityModes, SolverGivesBitIdenticalRadiosityUnderTheExactEstimator)
+{
+  sr::SceneInput in = sr::clutteredRoom(6, 2, 5);
+  for (Vec3& p : in.points)
+  {
+    p = Vec3{ 0.8 * p.x - 0.6 * p.y, 0.6 * p.x + 0.8 * p.y, p.z } + Vec3{ 1.5, -2.25, 0.5 };
+  }
+  const sr::Scene scene = buildScene(in);
+  auto solveExact = [&](sr::VisibilityMode mode, int threads, int cache) {
+    sr::RadiosityOptions options;
+    options.visibility = mode;
+    options.shadowCacheSize = cache;
+    options.maxSubdivision = 2;
+    sr::Executor executor;
+    executor.threads = threads;
+    sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
+    EXPECT_TRUE(r.ok) << r.error;
+    return r;
+  };
+  const sr::RadiosityResult hier1 = solveExact(sr::VisibilityMode::Hierarchy, 1, 128);
+  ASSERT_EQ(hier1.radiosity.size(), scene.patches().size());
+  // Blocked pairs were cut, not sampled: the order of the cuts is exercised.
+  ASSERT_GT(hier1.visibility.pointEvaluations, 0);
+  EXPECT_EQ(hier1.visibility.sampledPairs, 0);
+  const sr::RadiosityResult runs[] = { solveExact(sr::VisibilityMode::Hierarchy, 2, 128),
+    solveExact(sr::VisibilityMode::Shaft, 1, 128), solveExact(sr::VisibilityMode::Shaft, 2, 128),
+    solveExact(sr::VisibilityMode::Shaft, 1, 0), solveExact(sr::VisibilityMode::Shaft, 2, 0) };
+  for (const sr::RadiosityResult& r : runs)
+  {
+    EXPECT_TRUE(r.radiosity == hier1.radiosity);
+    EXPECT_TRUE(r.radiosityError == hier1.radiosityError);
+  }
+}
+
 namespace
 {
 
