@@ -440,13 +440,14 @@ namespace
 {
 
 sr::RadiosityResult solve(const sr::Scene& scene, sr::VisibilityMode mode, int threads,
-  sr::SolverKind solver = sr::SolverKind::ProgressiveRefinement, int shadowCacheSize = 128)
+  sr::SolverKind solver = sr::SolverKind::ProgressiveRefinement, int shadowCacheSize = 128,
+  sr::VisibilityEstimator estimator = sr::VisibilityEstimator::Sampled)
 {
   sr::RadiosityOptions options;
   options.visibility = mode;
   options.shadowCacheSize = shadowCacheSize;
   options.solver = solver;
-  options.estimator = sr::VisibilityEstimator::Sampled; // the modes differ only in rays
+  options.estimator = estimator; // Sampled by default: the modes differ only in rays
   options.maxSubdivision = 2; // bit identity, not accuracy: keep the solves short
   options.targetError = 0.5;
   sr::Executor executor;
@@ -561,15 +562,8 @@ TEST(VisibilityModes, SolverGivesBitIdenticalRadiosityUnderTheExactEstimator)
   }
   const sr::Scene scene = buildScene(in);
   auto solveExact = [&](sr::VisibilityMode mode, int threads, int cache) {
-    sr::RadiosityOptions options;
-    options.visibility = mode;
-    options.shadowCacheSize = cache;
-    options.maxSubdivision = 2;
-    sr::Executor executor;
-    executor.threads = threads;
-    sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
-    EXPECT_TRUE(r.ok) << r.error;
-    return r;
+    return solve(scene, mode, threads, sr::SolverKind::ProgressiveRefinement, cache,
+      sr::VisibilityEstimator::Exact);
   };
   const sr::RadiosityResult hier1 = solveExact(sr::VisibilityMode::Hierarchy, 1, 128);
   ASSERT_EQ(hier1.radiosity.size(), scene.patches().size());
