@@ -156,8 +156,10 @@ int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double h
     return count;
   }
   // Across one plane only, the usual case: a box standing on the receiver or on the
-  // emitter. (The corners that the other plane's clip adds lie between corners on the
-  // right side of this one.)
+  // emitter. The other plane's clip would keep every corner: for the low plane, clipped
+  // first, that is a copy, bit for bit; for the high one it would read the corners the
+  // low clip made, which lie between corners below it and stay below it but for
+  // rounding in a slab thinner than a few offsets.
   if (aboveLow)
   {
     return clipConvexPolygon(in, count, -emitterNormal, hi - height, out, MaxCorners);

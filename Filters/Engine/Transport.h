@@ -64,7 +64,8 @@ struct PairScratch
   CandidateHierarchy listTree;    ///< over `list` when it is long and rays will be cast
   std::vector<int> blockers;      ///< triangle ids
   BlockerPolygons polygons;        ///< the same, whole convex patches merged
-  BlockerPolygons spare;           ///< for reordering `polygons`
+  /// orderLargestFirst's scratch, for reordering `polygons`.
+  BlockerPolygons spare;
   std::vector<std::pair<double, int>> polygonOrder;
   /// Exact cut: the blockers of the element being integrated (ElementBlockers.h), and
   /// the polygon list its receiver points cut (`active`, set by elementView before the
