@@ -15,6 +15,9 @@ target_link_libraries(ShaftRadiosityUnitTests
     GTest::gtest
     GTest::gtest_main)
 target_include_directories(ShaftRadiosityUnitTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+# TestGolden.cxx: the solves recorded bit for bit.
+target_compile_definitions(ShaftRadiosityUnitTests PRIVATE
+  SR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Golden")
 
 # One ctest test per gtest case; discovered after the build. Under the sanitizers
 # (./run test-sanitize) the engine runs five to ten times slower: issue 6's furnace at
