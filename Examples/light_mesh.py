@@ -8,7 +8,7 @@ writes the lit mesh (.vtp) and a picture (.png).
 MESH: .obj (vtkOBJReader, groups give the cell array GroupIds), .stl (vtkSTLReader),
 .ply (vtkPLYReader), .vtk (vtkGenericDataObjectReader, polygonal data) or .vtp
 (vtkXMLPolyDataReader). TABLE: CSV rows "key, name, emission, reflectance"
-(Filters/Engine/RadiometryTable.h); --key names the cell array whose values are the
+(Filters/Engine/scene/RadiometryTable.h); --key names the cell array whose values are the
 keys, and without it (or with --key "") the keys are cell ids, as STL and PLY files keep
 no group ids. Example, the office of Examples/make_office.py:
 

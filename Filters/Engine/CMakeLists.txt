@@ -1,34 +1,45 @@
 # The engine: plain C++17, no VTK. Unit-tested with GoogleTest (Testing/Unit).
+# One folder per layer (ARCHITECTURE.md); a folder includes only from the folders below
+# it (Layout.EngineIncludesGoDownward checks), with paths written from this folder.
 add_library(ShaftRadiosityEngine STATIC
-  Bvh.cxx
-  CandidateHierarchy.cxx
-  CandidateList.cxx
-  CandidateListReferences.cxx
-  ContactLines.cxx
-  ContourIntegral.cxx
-  ElementBlockers.cxx
-  EmbreeVisibility.cxx
-  ExactVisibility.cxx
-  Executor.cxx
-  FormFactor.cxx
-  FormFactorExport.cxx
-  FullyBlocked.cxx
-  PlanarFaces.cxx
-  RadiometryTable.cxx
+  # base/: vectors, boxes, 2D polygons, clipping, ray tests, the executor, options
+  base/Executor.cxx
+  base/RayTriangle.cxx
+  # scene/: the scene, its built-in scenes, faces, contact lines, radiometry, the BVHs
+  scene/Bvh.cxx
+  scene/ContactLines.cxx
+  scene/PlanarFaces.cxx
+  scene/RadiometryTable.cxx
+  scene/Scene.cxx
+  scene/SceneLibrary.cxx
+  scene/WideBvh.cxx
+  # kernels/: point-to-polygon factor, contour integral, sampling
+  kernels/ContourIntegral.cxx
+  kernels/FormFactor.cxx
+  kernels/Sampling.cxx
+  # shaft/: the paper's parts 1 and 2 (the shaft, its candidate list) and the proofs
+  shaft/CandidateHierarchy.cxx
+  shaft/CandidateList.cxx
+  shaft/CandidateListReferences.cxx
+  shaft/FullyBlocked.cxx
+  shaft/Shaft.cxx
+  shaft/ShaftPolyhedron.cxx
+  # visibility/: the paper's part 3 (shadow rays through the list) and the exact cut
+  visibility/ElementBlockers.cxx
+  visibility/EmbreeVisibility.cxx
+  visibility/ExactVisibility.cxx
+  visibility/ShadowCache.cxx
+  visibility/ShadowRay.cxx
+  # transport/: form factors of patch pairs with their errors
+  transport/Transport.cxx
+  # solve/: progressive refinement and gathering
+  solve/Solver.cxx
+  # output/: the form-factor files and the tone map
+  output/FormFactorExport.cxx
+  output/ToneMap.cxx
+  # the entries
   Radiosity.cxx
-  RayTriangle.cxx
-  Sampling.cxx
-  Scene.cxx
-  SceneLibrary.cxx
-  Shaft.cxx
   ShaftInspection.cxx
-  ShaftPolyhedron.cxx
-  ShadowCache.cxx
-  ShadowRay.cxx
-  Solver.cxx
-  ToneMap.cxx
-  Transport.cxx
-  WideBvh.cxx
   )
 target_include_directories(ShaftRadiosityEngine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(ShaftRadiosityEngine PUBLIC cxx_std_17)
@@ -37,7 +48,7 @@ target_compile_features(ShaftRadiosityEngine PUBLIC cxx_std_17)
 target_compile_options(ShaftRadiosityEngine PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 set_target_properties(ShaftRadiosityEngine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The exported form-factor files name the version that wrote them.
-set_source_files_properties(FormFactorExport.cxx PROPERTIES
+set_source_files_properties(output/FormFactorExport.cxx PROPERTIES
   COMPILE_DEFINITIONS "SHAFTRADIOSITY_VERSION=\"${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}\"")
 find_package(Threads REQUIRED)
 target_link_libraries(ShaftRadiosityEngine PUBLIC Threads::Threads)
@@ -53,11 +64,5 @@ else ()
   message(STATUS "ShaftRadiosity: Embree 3 not found, VisibilityMode Embree not built")
 endif ()
 
-# The occupancy grid (OpenVDB) for vtkOccupancyGridFilter: a library of its own, so that
-# the engine and its unit tests never link OpenVDB, and OpenVDB is compiled in this one
-# translation unit only.
-add_library(ShaftRadiosityOccupancy STATIC OccupancyVoxelizer.cxx VoxelSurface.cxx)
-target_include_directories(ShaftRadiosityOccupancy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(ShaftRadiosityOccupancy PUBLIC cxx_std_17)
-set_target_properties(ShaftRadiosityOccupancy PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(ShaftRadiosityOccupancy PRIVATE OpenVDB::openvdb)
+# The occupancy grid (OpenVDB): a library of its own.
+add_subdirectory(occupancy)

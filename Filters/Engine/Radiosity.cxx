@@ -1,11 +1,11 @@
 #include "Radiosity.h"
 
-#include "EmbreeVisibility.h"
-#include "Executor.h"
+#include "base/Executor.h"
+#include "kernels/Sampling.h"
 #include "OptionLimits.h"
-#include "Sampling.h"
-#include "Solver.h"
-#include "Transport.h"
+#include "solve/Solver.h"
+#include "transport/Transport.h"
+#include "visibility/EmbreeVisibility.h"
 
 #include <algorithm>
 #include <chrono>

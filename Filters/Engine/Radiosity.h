@@ -2,13 +2,12 @@
 // patch with shaft-culled visibility, and says what it cost and how wrong it may be.
 #pragma once
 
-#include "RadiosityTypes.h"
-#include "Scene.h"
+#include "base/Executor.h" // the parallel loops a caller may hand in
+#include "base/RadiosityTypes.h"
+#include "scene/Scene.h"
 
 namespace sr
 {
-
-class Executor;
 
 /// A quarter of physical memory (sysconf), or of the address-space / data-segment
 /// limit (getrlimit) when that is lower; 256 MiB when neither can be read.

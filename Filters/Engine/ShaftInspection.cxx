@@ -1,6 +1,6 @@
 #include "ShaftInspection.h"
 
-#include "Transport.h" // Transport::backFacing, the engine's one facing test
+#include "transport/Transport.h" // Transport::backFacing, the engine's one facing test
 
 namespace sr
 {

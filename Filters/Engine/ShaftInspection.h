@@ -4,10 +4,11 @@
 // and the list the shadow rays would test.
 #pragma once
 
-#include "Bvh.h"
-#include "CandidateList.h"
-#include "Scene.h"
-#include "Shaft.h"
+#include "scene/Bvh.h"
+#include "scene/Scene.h"
+#include "shaft/CandidateList.h"
+#include "shaft/Shaft.h"
+#include "shaft/ShaftPolyhedron.h" // the shaft drawn as a closed polyhedron
 
 #include <vector>
 

@@ -9,7 +9,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
-#include "RadiometryTable.h"
+#include "Inputs.h"
 
 #include <cmath>
 #include <fstream>

@@ -10,7 +10,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
-#include "SceneLibrary.h"
+#include "Inputs.h"
 
 #include <algorithm>
 #include <vector>

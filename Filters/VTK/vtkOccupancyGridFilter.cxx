@@ -4,10 +4,8 @@
 #include "vtkShaftRadiosityDistributed.h"
 #include "vtkShaftRadiositySceneInput.h"
 
-#include "OccupancyVoxelizer.h" // the OpenVDB side (OpenVDB headers stay there)
-#include "Shaft.h"              // sr::formShaft, sr::shaftContains
-#include "VoxelSurface.h"       // sr::voxelSurface
-#include "Radiosity.h"          // sr::defaultMemoryBudgetBytes
+#include "Occupancy.h" // the OpenVDB side and sr::formShaft (OpenVDB headers stay out)
+#include "Radiosity.h" // sr::defaultMemoryBudgetBytes
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"

@@ -20,9 +20,8 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
-#include "Scene.h"
+#include "Inputs.h"
 #include "ShaftInspection.h"
-#include "ShaftPolyhedron.h"
 
 #include <vector>
 

@@ -11,8 +11,8 @@
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
-#include "Scene.h"
-#include "ToneMap.h"
+#include "Inputs.h"
+#include "Output.h"
 
 namespace
 {

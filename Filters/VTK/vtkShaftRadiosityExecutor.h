@@ -10,7 +10,7 @@
 #ifndef vtkShaftRadiosityExecutor_h
 #define vtkShaftRadiosityExecutor_h
 
-#include "Executor.h" // sr::Executor
+#include "Radiosity.h" // sr::Executor
 
 class vtkShaftRadiosityExecutor : public sr::Executor
 {

@@ -24,9 +24,9 @@
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
-#include "FormFactorExport.h"
+#include "Inputs.h"
+#include "Output.h"
 #include "Radiosity.h"
-#include "Scene.h"
 
 #include <algorithm>
 #include <string>

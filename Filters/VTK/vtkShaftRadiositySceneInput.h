@@ -18,8 +18,8 @@
 
 #include "vtkType.h" // vtkIdType
 
-#include "OccupancyVoxelizer.h" // sr::TriangleSoup
-#include "Scene.h"              // sr::SceneInput
+#include "Inputs.h"    // sr::SceneInput
+#include "Occupancy.h" // sr::TriangleSoup
 
 class vtkAbstractArray;
 class vtkObject;

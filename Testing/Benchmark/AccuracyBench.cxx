@@ -8,14 +8,14 @@
 // (Testing/Support/IndependentReferences.h) for the occluded pair, and for the Cornell box
 // and the cluttered room, which have neither, an independent Monte Carlo solve of our own
 // (Testing/Support/MonteCarloReference.h) whose standard error is written beside it.
-#include "EmbreeVisibility.h"
-#include "Executor.h"
+#include "base/Executor.h"
 #include "IndependentReferences.h"
 #include "MonteCarloReference.h"
 #include "Radiosity.h"
-#include "Scene.h"
-#include "SceneLibrary.h"
-#include "Transport.h"
+#include "scene/Scene.h"
+#include "scene/SceneLibrary.h"
+#include "transport/Transport.h"
+#include "visibility/EmbreeVisibility.h"
 
 #include <chrono>
 #include <utility>

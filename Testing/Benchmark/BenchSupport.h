@@ -2,7 +2,7 @@
 // must build (a benchmark has no use for a scene that does not).
 #pragma once
 
-#include "Scene.h"
+#include "scene/Scene.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -7,10 +7,10 @@
 //
 //   build/bin/ShaftRadiosityClusterListBench [--boxes N] [--cluster K] [--quick]
 #include "BenchSupport.h"
-#include "Bvh.h"
-#include "CandidateList.h"
-#include "SceneLibrary.h"
-#include "Shaft.h"
+#include "scene/Bvh.h"
+#include "scene/SceneLibrary.h"
+#include "shaft/CandidateList.h"
+#include "shaft/Shaft.h"
 
 #include <algorithm>
 #include <chrono>

@@ -3,11 +3,14 @@
 // white furnace (a unit room, 6 x 6 quads per wall, 10 boxes, half of them 0.01 above
 // the floor), whose exact answer is 1 / (1 - rho) everywhere. Medians of --repeats runs.
 //
-//   build/bin/ShaftRadiosityDefaultSolveBench [--repeats N] [--threads T] [--quick]
+//   build/bin/ShaftRadiosityDefaultSolveBench [--repeats N] [--threads T] [--quick] [--markdown]
+//
+// --markdown: one Markdown table instead of a line per scene (./run bench writes it to
+// docs/benchmarks/default-solve.md).
 #include "BenchSupport.h"
-#include "Executor.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "SceneLibrary.h"
+#include "scene/SceneLibrary.h"
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +23,8 @@
 
 namespace
 {
+
+bool markdown = false;
 
 struct Run
 {
@@ -53,18 +58,30 @@ void report(const char* name, const sr::Scene& scene, int repeats, int threads, 
     seconds.push_back(run.seconds);
   }
   const sr::VisibilityStats& v = run.result.visibility;
+  double worst = -1; // the white furnaces' true error: B (1 - rho) = 1 everywhere
+  if (rho > 0)
+  {
+    worst = 0;
+    for (std::size_t p = 0; p < scene.patches().size(); ++p)
+    {
+      worst = std::max(worst, std::fabs(run.result.radiosity[p] * (1 - rho) - 1));
+    }
+  }
+  if (markdown)
+  {
+    std::printf("| %s | %zu | %.2f | %lld | %lld | %lld | %lld | %.3g | ", name, scene.patches().size(),
+      srbench::median(seconds), (long long)v.pointEvaluations, (long long)v.contourPairs,
+      (long long)v.raysCast, (long long)v.pairsAtDepthLimit, run.result.errorEstimate);
+    worst >= 0 ? std::printf("%.3g |\n", worst) : std::printf("(no closed form) |\n");
+    return;
+  }
   std::printf("%-28s %5zu patches  %7.2f s  points %9lld  contour pairs %6lld  rays %8lld  "
               "depth-limited pairs %6lld  estimate %.3g",
     name, scene.patches().size(), srbench::median(seconds), (long long)v.pointEvaluations,
     (long long)v.contourPairs, (long long)v.raysCast, (long long)v.pairsAtDepthLimit,
     run.result.errorEstimate);
-  if (rho > 0)
+  if (worst >= 0)
   {
-    double worst = 0;
-    for (std::size_t p = 0; p < scene.patches().size(); ++p)
-    {
-      worst = std::max(worst, std::fabs(run.result.radiosity[p] * (1 - rho) - 1));
-    }
     std::printf("  true worst error %.3g", worst);
   }
   std::printf("\n");
@@ -90,6 +107,19 @@ int main(int argc, char** argv)
     {
       quick = true;
     }
+    else if (!std::strcmp(argv[i], "--markdown"))
+    {
+      markdown = true;
+    }
+  }
+  if (markdown)
+  {
+    std::printf("Default options (Exact estimator, TargetError 1e-3, Automatic solver), %d thread(s) "
+                "(0 = all cores), median of %d run(s); the furnaces' exact answer is 1 / (1 - rho).\n\n",
+      threads, quick ? 1 : repeats);
+    std::printf("| scene | patches | seconds | receiver points | contour pairs | rays | pairs at the depth "
+                "limit | estimated worst error | true worst error |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
   }
   if (quick)
   {

@@ -23,16 +23,16 @@
 //               triangles (the engine never tests them); run once, for agreement only
 // Agreement is counted against Hierarchy (which AllObjects matches bit for bit: checked
 // on every 97th segment, the naive reference being slow). Embree works in float32.
-#include "Bvh.h"
-#include "CandidateList.h"
-#include "EmbreeTriangles.h"
+#include "base/Executor.h"
 #include "BenchSupport.h"
-#include "Executor.h"
 #include "Radiosity.h"
-#include "SceneLibrary.h"
-#include "ShadowRay.h"
-#include "Shaft.h"
-#include "Transport.h"
+#include "scene/Bvh.h"
+#include "scene/SceneLibrary.h"
+#include "shaft/CandidateList.h"
+#include "shaft/Shaft.h"
+#include "transport/Transport.h"
+#include "visibility/EmbreeTriangles.h"
+#include "visibility/ShadowRay.h"
 
 #include <embree3/rtcore.h>
 

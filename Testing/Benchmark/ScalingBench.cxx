@@ -14,16 +14,16 @@
 // per query on the same rays) and the default `Exact` (blockers cut out exactly; only
 // pairs with more than 48 blocker polygons cast rays, so the modes differ only there).
 #include "BenchSupport.h"
-#include "Bvh.h"
-#include "CandidateHierarchy.h"
-#include "CandidateList.h"
-#include "EmbreeVisibility.h"
-#include "Executor.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "SceneLibrary.h"
-#include "Shaft.h"
-#include "ShadowRay.h"
-#include "Transport.h"
+#include "scene/Bvh.h"
+#include "scene/SceneLibrary.h"
+#include "shaft/CandidateHierarchy.h"
+#include "shaft/CandidateList.h"
+#include "shaft/Shaft.h"
+#include "transport/Transport.h"
+#include "visibility/EmbreeVisibility.h"
+#include "visibility/ShadowRay.h"
 
 #include <sys/resource.h>
 

@@ -6,9 +6,9 @@
 // Every mode runs the same scene with the same options in one process, interleaved, N
 // times; the table shows medians. Shared machines are noisy: compare the ratios.
 #include "BenchSupport.h"
-#include "Executor.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "SceneLibrary.h"
+#include "scene/SceneLibrary.h"
 
 #include <algorithm>
 #include <cmath>

@@ -15,13 +15,13 @@
 // uncertainty, reported beside it).
 #pragma once
 
-#include "Bvh.h"
-#include "RayBox.h"
-#include "RayTriangle.h"
-#include "Scene.h"
+#include "base/RayBox.h"
+#include "base/RayTriangle.h"
+#include "scene/Bvh.h"
+#include "scene/Scene.h"
 
 #ifdef SR_REFERENCE_EMBREE
-#include "EmbreeTriangles.h"
+#include "visibility/EmbreeTriangles.h"
 #endif
 
 #include <algorithm>

@@ -1,12 +1,12 @@
 // Accuracy where it is hard: occluded and near-field form factors against independent
 // integrations and closed forms, reciprocity, closure, the closed cluttered white
 // furnace at stiff reflectances, and whether the reported error covers the real one.
-#include "Executor.h"
-#include "Radiosity.h"
-#include "Scene.h"
-#include "SceneLibrary.h"
-#include "Transport.h"
+#include "base/Executor.h"
 #include "IndependentReferences.h"
+#include "Radiosity.h"
+#include "scene/Scene.h"
+#include "scene/SceneLibrary.h"
+#include "transport/Transport.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

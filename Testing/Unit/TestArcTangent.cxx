@@ -1,7 +1,7 @@
 // fastAtan2 (ArcTangent.h) against long double atan2l: within two units in the last place
 // over every octant, at extreme ratios and magnitudes, and the C library's answers for
 // zeros, infinities and NaN.
-#include "ArcTangent.h"
+#include "base/ArcTangent.h"
 
 #include <gtest/gtest.h>
 

@@ -2,10 +2,10 @@
 // and only there; the cut pieces tile the triangle; and a pair whose integrated side has
 // a block standing on it converges within its estimate, on the floor side, against a
 // converged run (depth 7, target error 1e-9).
-#include "ContactLines.h"
-#include "Bvh.h"
-#include "SceneLibrary.h"
-#include "Transport.h"
+#include "scene/Bvh.h"
+#include "scene/ContactLines.h"
+#include "scene/SceneLibrary.h"
+#include "transport/Transport.h"
 #include "UnitTestSupport.h"
 
 #include <cmath>

@@ -1,9 +1,9 @@
 // ContourIntegral: refined only as far as a tolerance asks, the double contour integral
 // stays within that tolerance of its value refined to rounding level and of the closed
 // form, and its error estimate covers what it gave up.
-#include "ContourIntegral.h"
 #include "IndependentReferences.h"
-#include "SceneLibrary.h"
+#include "kernels/ContourIntegral.h"
+#include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"
 
 #include <random>

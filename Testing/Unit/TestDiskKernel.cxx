@@ -1,9 +1,9 @@
 // The optional disk kernel (Wallace, Elmquist & Haines 1989) against the closed forms:
 // good where emitter samples are small against their distance, worse than the exact
 // point-to-polygon kernel (the default) where surfaces touch.
-#include "Executor.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "SceneLibrary.h"
+#include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

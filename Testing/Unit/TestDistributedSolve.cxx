@@ -1,9 +1,9 @@
 // RadiosityOptions::distribution: several processes (here threads standing in for MPI
 // ranks) share the stored matrix's rows and add it up; each must end with the very
 // answer one process gives alone, and an abort on one must reach them all.
-#include "Executor.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "SceneLibrary.h"
+#include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

@@ -2,10 +2,10 @@
 // the element, exactly what all the scene's triangles hide; a dark element is dark at
 // every point; a lit one sees the whole target. Checked against every triangle of the
 // scene cut one by one, not against the shaft's candidate list.
-#include "ElementBlockers.h"
-#include "ExactVisibility.h"
-#include "SceneLibrary.h"
+#include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"
+#include "visibility/ElementBlockers.h"
+#include "visibility/ExactVisibility.h"
 
 #include <random>
 

@@ -2,13 +2,13 @@
 // It cannot agree bit for bit with the engine's double-precision modes; these tests
 // bound how often it disagrees, per ray and through the whole solver, and check that a
 // build without Embree refuses the mode with a message.
-#include "EmbreeVisibility.h"
-#include "Executor.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "SceneLibrary.h"
-#include "ShadowRay.h"
-#include "Transport.h"
+#include "scene/SceneLibrary.h"
+#include "transport/Transport.h"
 #include "UnitTestSupport.h"
+#include "visibility/EmbreeVisibility.h"
+#include "visibility/ShadowRay.h"
 
 #include <gtest/gtest.h>
 

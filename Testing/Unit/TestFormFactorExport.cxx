@@ -3,10 +3,10 @@
 // (file size limit) leaving the earlier file and no temporary, and the matrix the solve
 // keeps: the gathering solver's and progressive refinement's agree, are symmetric, sum
 // to the solve's own row sums, and give the closed-form factor of two facing squares.
-#include "Executor.h"
-#include "FormFactorExport.h"
+#include "base/Executor.h"
+#include "output/FormFactorExport.h"
 #include "Radiosity.h"
-#include "SceneLibrary.h"
+#include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

@@ -2,11 +2,11 @@
 // analytic.md), through the whole solver with default options and at the kernel level.
 // The emitter emits 1 and reflects nothing; the receiver (reflectance 0.5) then has an
 // area-average irradiance of F(receiver -> emitter), which for equal areas is F12.
-#include "Executor.h"
-#include "FormFactor.h"
+#include "base/Executor.h"
+#include "kernels/FormFactor.h"
 #include "Radiosity.h"
-#include "Scene.h"
-#include "SceneLibrary.h"
+#include "scene/Scene.h"
+#include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

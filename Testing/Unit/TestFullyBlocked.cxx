@@ -1,14 +1,14 @@
 // FullyBlocked: a shaft closed by one convex blocker, or by several in one plane, gets the
 // factor 0 without rays or receiver points, and the same numbers as the modes that have
 // no shaft.
-#include "Executor.h"
-#include "ExactVisibility.h"
-#include "FullyBlocked.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "SceneLibrary.h"
-#include "ShadowRay.h"
-#include "Transport.h"
+#include "scene/SceneLibrary.h"
+#include "shaft/FullyBlocked.h"
+#include "transport/Transport.h"
 #include "UnitTestSupport.h"
+#include "visibility/ExactVisibility.h"
+#include "visibility/ShadowRay.h"
 
 #include <random>
 

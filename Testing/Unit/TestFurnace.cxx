@@ -2,11 +2,11 @@
 // emission E and reflectance rho every patch has radiosity E / (1 - rho); with uniform rho
 // and any emission, sum A B = sum A E / (1 - rho); and the unit cube lit by its top face
 // alone has the radiosities of the 3 x 3 system built on the closed-form view factors.
-#include "Executor.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "Scene.h"
-#include "SceneLibrary.h"
-#include "Transport.h"
+#include "scene/Scene.h"
+#include "scene/SceneLibrary.h"
+#include "transport/Transport.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

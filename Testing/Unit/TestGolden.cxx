@@ -12,11 +12,11 @@
 // the shadow cache's counters are reproducible too. The references are this machine
 // kind's (x86-64, GCC, -ffp-contract=off); Embree's float32 rays may round otherwise
 // on another instruction set.
-#include "EmbreeVisibility.h"
-#include "Executor.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "SceneLibrary.h"
+#include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"
+#include "visibility/EmbreeVisibility.h"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
 // PlanarFaces: which coplanar patches merge into one blocker polygon, and the claim that
 // lets the exact visibility cut a whole face for any of its patches: the parts of a face
 // outside the pair's shaft hide nothing.
-#include "Bvh.h"
-#include "CandidateList.h"
-#include "ExactVisibility.h"
-#include "PlanarFaces.h"
-#include "SceneLibrary.h"
-#include "Shaft.h"
+#include "scene/Bvh.h"
+#include "scene/PlanarFaces.h"
+#include "scene/SceneLibrary.h"
+#include "shaft/CandidateList.h"
+#include "shaft/Shaft.h"
 #include "UnitTestSupport.h"
+#include "visibility/ExactVisibility.h"
 
 #include <random>
 

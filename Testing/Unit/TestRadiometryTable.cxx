@@ -1,6 +1,6 @@
 // The radiometry table (RadiometryTable.h): rows by key, ranges and "*", every malformed
 // row refused with its line, and a row that matches no cell refused too.
-#include "RadiometryTable.h"
+#include "scene/RadiometryTable.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // Scene input: bad input is refused with a message and leaves the scene empty;
 // degenerate cells are skipped with their reason; concave polygons are triangulated into
 // exactly their own area with one winding. (The solver's refusals: TestSolver.cxx.)
-#include "Executor.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "Scene.h"
-#include "SceneLibrary.h"
+#include "scene/Scene.h"
+#include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

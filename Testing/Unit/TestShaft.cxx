@@ -7,11 +7,11 @@
 //    and "box C meets the hull" are each an intersection of intervals of s;
 //  - the convex hull of the 16 corners by brute force (every triple whose plane has all
 //    points on one side), plus sampled segments between random points of A and B.
-#include "Bvh.h"
-#include "CandidateList.h"
-#include "Scene.h"
-#include "SceneLibrary.h"
-#include "Shaft.h"
+#include "scene/Bvh.h"
+#include "scene/Scene.h"
+#include "scene/SceneLibrary.h"
+#include "shaft/CandidateList.h"
+#include "shaft/Shaft.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

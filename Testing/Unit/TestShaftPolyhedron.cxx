@@ -1,7 +1,7 @@
 // The shaft as a polyhedron: closed, convex, planar faces, and for two boxes exactly
 // their convex hull, which is computed here independently by brute force.
-#include "Shaft.h"
-#include "ShaftPolyhedron.h"
+#include "shaft/Shaft.h"
+#include "shaft/ShaftPolyhedron.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

@@ -1,12 +1,12 @@
 // The solver's front door (sr::solveRadiosity): it refuses options outside their limits
 // (OptionLimits.h) and scenes it cannot solve with a message, and its progress callback
 // can abort a solve.
-#include "Executor.h"
+#include "base/Executor.h"
+#include "kernels/Sampling.h"
 #include "OptionLimits.h"
 #include "Radiosity.h"
-#include "Scene.h"
-#include "Sampling.h"
-#include "SceneLibrary.h"
+#include "scene/Scene.h"
+#include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

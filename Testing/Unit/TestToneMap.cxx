@@ -1,7 +1,7 @@
 // Tone mapping (ToneMap.h): the exposure puts the brightest non-emitting patch at white,
 // falls back when nothing reflects light, and the byte is clamp(x)^(1/2.2) rounded.
-#include "Scene.h"
-#include "ToneMap.h"
+#include "output/ToneMap.h"
+#include "scene/Scene.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>

@@ -2,17 +2,17 @@
 // (the naive reference), traversal from the hierarchy's root, and the shaft's candidate
 // list (Haines & Wallace 1991, part 3). Checked ray by ray on cluttered scenes and random
 // triangle soups, then through the whole solver.
-#include "Bvh.h"
-#include "CandidateHierarchy.h"
-#include "CandidateList.h"
-#include "Executor.h"
+#include "base/Executor.h"
 #include "Radiosity.h"
-#include "Scene.h"
-#include "SceneLibrary.h"
-#include "ShadowRay.h"
-#include "Shaft.h"
-#include "Transport.h"
+#include "scene/Bvh.h"
+#include "scene/Scene.h"
+#include "scene/SceneLibrary.h"
+#include "shaft/CandidateHierarchy.h"
+#include "shaft/CandidateList.h"
+#include "shaft/Shaft.h"
+#include "transport/Transport.h"
 #include "UnitTestSupport.h"
+#include "visibility/ShadowRay.h"
 
 #include <gtest/gtest.h>
 

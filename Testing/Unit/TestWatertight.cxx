@@ -4,11 +4,11 @@
 // axis-aligned and one rotated) to points on every edge and vertex, continued outside,
 // must all be blocked; and the triangle test itself never misses both triangles of an
 // edge, nor every triangle of a closed fan.
-#include "Bvh.h"
-#include "RayTriangle.h"
-#include "Scene.h"
-#include "ShadowRay.h"
+#include "base/RayTriangle.h"
+#include "scene/Bvh.h"
+#include "scene/Scene.h"
 #include "UnitTestSupport.h"
+#include "visibility/ShadowRay.h"
 
 #include <gtest/gtest.h>
 

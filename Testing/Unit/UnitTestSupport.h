@@ -2,12 +2,12 @@
 // unit of the same executable, so everything here is inline).
 #pragma once
 
-#include "Box.h"
-#include "Bvh.h"
-#include "CandidateList.h"
-#include "ExactVisibility.h"
-#include "Scene.h"
-#include "Vec3.h"
+#include "base/Box.h"
+#include "base/Vec3.h"
+#include "scene/Bvh.h"
+#include "scene/Scene.h"
+#include "shaft/CandidateList.h"
+#include "visibility/ExactVisibility.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,9 @@
+// Inputs: what a caller hands the engine besides options: the scene (polygons with
+// emission and reflectance, SceneInput), the built-in scenes, and the user's radiometry
+// table that assigns them by key. An entry header: the VTK layer includes the engine
+// only through the headers at this folder's root.
+#pragma once
+
+#include "scene/RadiometryTable.h"
+#include "scene/Scene.h"
+#include "scene/SceneLibrary.h"

@@ -1,0 +1,26 @@
+// FormFactor: point-to-polygon form factor kernels (Wallace, Elmquist & Haines 1989).
+#pragma once
+
+#include "base/Vec3.h"
+
+namespace sr
+{
+
+/// The exact form factor from a differential area at `p` with unit normal `n` to the
+/// triangle (a, b, c), seen only from the front of the triangle (unit normal `front`):
+/// Lambert's contour integral F = 1/(2 pi) sum_edges angle_e * dot(n, g_e), after clipping
+/// the triangle to the hemisphere above p. Zero when p is behind the triangle.
+double pointToTriangle(
+  const Vec3& p, const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& front);
+
+/// The same for a planar convex polygon of `count` corners given relative to `p` (so
+/// that p is the origin), seen only from the front (`front`). The visible fragments of
+/// an occluded emitter (ExactVisibility) are such polygons.
+double pointToConvexPolygon(const Vec3& n, const Vec3* corners, int count, const Vec3& front);
+
+/// Wallace et al.'s disk approximation for one emitter sample at `q` (unit normal
+/// `nq`) standing for area `sampleArea`: cos_r cos_e A / (pi r^2 + A); zero when either
+/// side faces away.
+double diskFormFactor(const Vec3& p, const Vec3& n, const Vec3& q, const Vec3& nq, double sampleArea);
+
+} // namespace sr

@@ -1,0 +1,225 @@
+#include "output/FormFactorExport.h"
+
+#include "base/ReplaceFile.h"
+#include "scene/Scene.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <locale>
+#include <stdexcept>
+
+
+#ifndef SHAFTRADIOSITY_VERSION
+#define SHAFTRADIOSITY_VERSION "0"
+#endif
+
+namespace sr
+{
+namespace
+{
+
+// 9 significant digits: a float (the stored matrix's type) survives the round trip.
+constexpr int Digits = 9;
+
+double viewFactor(const FormFactorPatches& p, const std::vector<float>& G, std::size_t i,
+  std::size_t j)
+{
+  const std::size_t n = p.area.size();
+  return double(G[i * n + j]) / p.area[i];
+}
+
+// View3D's header line: the fields sscanf("%s %s %d %d %d %d") reads, blank-padded to 30
+// characters as SaveVF pads it. Its readers fgets at most 34 characters of it.
+std::string view3DHeader(std::size_t n, bool enclosure)
+{
+  std::string header = std::string("ShaftRadiosity ") + SHAFTRADIOSITY_VERSION + " 0 " +
+    (enclosure ? "1" : "0") + " 0 " + std::to_string(n);
+  if (header.size() < 30)
+  {
+    header.append(30 - header.size(), ' ');
+  }
+  if (header.size() > 33)
+  {
+    throw std::runtime_error("too many patches for View3D's 34-character header line");
+  }
+  return header + "\n";
+}
+
+void writeView3D(std::ostream& out, const FormFactorPatches& p, const std::vector<float>& G,
+  bool enclosure)
+{
+  const std::size_t n = p.area.size();
+  out << view3DHeader(n, enclosure);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    out << (i ? " " : "") << p.area[i];
+  }
+  out << "\n";
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      out << (j ? " " : "") << viewFactor(p, G, i, j);
+    }
+    out << "\n";
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    out << (i ? " " : "") << p.emissivity[i];
+  }
+  out << "\n";
+}
+
+void writeMatrixMarket(std::ostream& out, const FormFactorPatches& p,
+  const std::vector<float>& G, bool enclosure)
+{
+  const std::size_t n = p.area.size();
+  std::size_t nonZero = 0;
+  for (const float g : G)
+  {
+    nonZero += g != 0.0f ? 1 : 0;
+  }
+  out << "%%MatrixMarket matrix coordinate real general\n"
+      << "% ShaftRadiosity " << SHAFTRADIOSITY_VERSION << " view factors: entry (i, j) = "
+      << "F(i -> j), the fraction of the energy leaving patch i that arrives at patch j\n"
+      << "% reciprocity A_i F(i -> j) = A_j F(j -> i); rows sum to 1 in a closed scene\n"
+      << "% patches 1.." << n << ": one per input polygon of non-zero area, in cell order\n"
+      << "% emissivity = 1 - reflectance (mean over the colour channels)\n"
+      << "% enclosure " << (enclosure ? 1 : 0) << "\n"
+      << "% columns of the patch lines: patch cell area emissivity\n";
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    out << "% patch " << i + 1 << " " << p.cell[i] << " " << p.area[i] << " "
+        << p.emissivity[i] << "\n";
+  }
+  out << n << " " << n << " " << nonZero << "\n";
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      if (G[i * n + j] != 0.0f)
+      {
+        out << i + 1 << " " << j + 1 << " " << viewFactor(p, G, i, j) << "\n";
+      }
+    }
+  }
+}
+
+std::string checkInput(const FormFactorPatches& p, const std::vector<float>& G)
+{
+  const std::size_t n = p.area.size();
+  if (n == 0)
+  {
+    return "no patches";
+  }
+  if (p.emissivity.size() != n || p.cell.size() != n || G.size() != n * n)
+  {
+    return "the matrix and the patch lists differ in size";
+  }
+  for (const double a : p.area)
+  {
+    if (!(a > 0) || !std::isfinite(a))
+    {
+      return "a patch area is not positive and finite";
+    }
+  }
+  return {};
+}
+
+} // namespace
+
+FormFactorPatches formFactorPatches(const Scene& scene, std::int64_t firstCell)
+{
+  FormFactorPatches p;
+  const int channels = scene.channels();
+  for (const Patch& patch : scene.patches())
+  {
+    double reflectance = 0;
+    for (int c = 0; c < channels; ++c)
+    {
+      reflectance += patch.reflectance[c];
+    }
+    p.area.push_back(patch.area);
+    p.emissivity.push_back(1.0 - reflectance / channels);
+    p.cell.push_back(firstCell + patch.inputCell);
+  }
+  return p;
+}
+
+FormFactorFormat resolveFormFactorFormat(FormFactorFormat format, const std::string& fileName)
+{
+  if (format != FormFactorFormat::Automatic)
+  {
+    return format;
+  }
+  std::string extension = std::filesystem::path(fileName).extension().string();
+  for (char& c : extension)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return extension == ".mtx" ? FormFactorFormat::MatrixMarket : FormFactorFormat::View3DText;
+}
+
+std::string checkFormFactorFileName(const std::string& fileName)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path folder = fs::path(fileName).parent_path();
+  if (folder.empty())
+  {
+    folder = ".";
+  }
+  if (!fs::is_directory(folder, ec))
+  {
+    return "the folder of " + fileName + " does not exist";
+  }
+  if (fs::is_directory(fs::path(fileName), ec))
+  {
+    return fileName + " is a folder";
+  }
+  return {};
+}
+
+bool writeFormFactors(const std::string& fileName, FormFactorFormat format,
+  const FormFactorPatches& patches, const std::vector<float>& areaFormFactors, bool enclosure,
+  std::string& error)
+{
+  error = checkInput(patches, areaFormFactors);
+  if (error.empty())
+  {
+    error = checkFormFactorFileName(fileName);
+  }
+  if (!error.empty())
+  {
+    error = "cannot write form factors to " + fileName + ": " + error;
+    return false;
+  }
+  format = resolveFormFactorFormat(format, fileName);
+  return replaceFile(fileName, "cannot write form factors to ",
+    [&](const std::string& temporary)
+    {
+      std::ofstream out;
+      out.exceptions(std::ios::failbit | std::ios::badbit);
+      out.open(temporary, std::ios::out | std::ios::trunc);
+      // "C" numbers whatever the process's locale (a decimal comma would break readers).
+      out.imbue(std::locale::classic());
+      out << std::setprecision(Digits);
+      if (format == FormFactorFormat::MatrixMarket)
+      {
+        writeMatrixMarket(out, patches, areaFormFactors, enclosure);
+      }
+      else
+      {
+        writeView3D(out, patches, areaFormFactors, enclosure);
+      }
+      out.flush();
+      out.close();
+    },
+    error);
+}
+
+} // namespace sr

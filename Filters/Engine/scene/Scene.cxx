@@ -1,0 +1,319 @@
+// Scene building: validation, triangulation of each input polygon into the patch's
+// triangles, and the per-patch geometry (area, normal, reference box).
+#include "scene/Scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace sr
+{
+namespace
+{
+
+// Newell's normal: robust for any planar polygon, convex or not; its length is twice
+// the polygon's area.
+Vec3 newellNormal(const std::vector<Vec3>& poly)
+{
+  Vec3 n;
+  const std::size_t count = poly.size();
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const Vec3& a = poly[i];
+    const Vec3& b = poly[(i + 1) % count];
+    n.x += (a.y - b.y) * (a.z + b.z);
+    n.y += (a.z - b.z) * (a.x + b.x);
+    n.z += (a.x - b.x) * (a.y + b.y);
+  }
+  return n;
+}
+
+double cross2(double ax, double ay, double bx, double by)
+{
+  return ax * by - ay * bx;
+}
+
+bool pointInTriangle2(const double* p, const double* a, const double* b, const double* c)
+{
+  const double d1 = cross2(b[0] - a[0], b[1] - a[1], p[0] - a[0], p[1] - a[1]);
+  const double d2 = cross2(c[0] - b[0], c[1] - b[1], p[0] - b[0], p[1] - b[1]);
+  const double d3 = cross2(a[0] - c[0], a[1] - c[1], p[0] - c[0], p[1] - c[1]);
+  return d1 >= 0 && d2 >= 0 && d3 >= 0;
+}
+
+std::string cellMessage(const char* what, std::size_t cell)
+{
+  std::ostringstream os;
+  os << what << " (cell " << cell << ")";
+  return os.str();
+}
+
+} // namespace
+
+std::vector<std::array<int, 3>> triangulatePolygon(const std::vector<Vec3>& poly)
+{
+  std::vector<std::array<int, 3>> out;
+  const int n = static_cast<int>(poly.size());
+  if (n < 3)
+  {
+    return out;
+  }
+  if (n == 3)
+  {
+    out.push_back({ 0, 1, 2 });
+    return out;
+  }
+  // Ear clipping in the polygon's own plane: drop the normal's dominant axis.
+  const Vec3 normal = newellNormal(poly);
+  const int drop = std::fabs(normal.x) >= std::fabs(normal.y) && std::fabs(normal.x) >= std::fabs(normal.z)
+    ? 0
+    : (std::fabs(normal.y) >= std::fabs(normal.z) ? 1 : 2);
+  const int u = (drop + 1) % 3, v = (drop + 2) % 3;
+  const bool flip = normal[drop] < 0; // keep counter-clockwise in the projection
+  std::vector<std::array<double, 2>> p(n);
+  for (int i = 0; i < n; ++i)
+  {
+    p[i] = { poly[i][u], flip ? -poly[i][v] : poly[i][v] };
+  }
+  std::vector<int> ring(n);
+  for (int i = 0; i < n; ++i)
+  {
+    ring[i] = i;
+  }
+  int guard = 0;
+  while (ring.size() > 3 && guard < 4 * n * n)
+  {
+    ++guard;
+    const int m = static_cast<int>(ring.size());
+    bool clipped = false;
+    for (int i = 0; i < m && !clipped; ++i)
+    {
+      const int ia = ring[(i + m - 1) % m], ib = ring[i], ic = ring[(i + 1) % m];
+      const double turn = cross2(p[ib][0] - p[ia][0], p[ib][1] - p[ia][1], p[ic][0] - p[ib][0],
+        p[ic][1] - p[ib][1]);
+      if (turn <= 0)
+      {
+        continue; // reflex (or flat) corner: not an ear
+      }
+      bool empty = true;
+      for (int k = 0; k < m && empty; ++k)
+      {
+        const int ik = ring[k];
+        if (ik != ia && ik != ib && ik != ic)
+        {
+          empty = !pointInTriangle2(p[ik].data(), p[ia].data(), p[ib].data(), p[ic].data());
+        }
+      }
+      if (empty)
+      {
+        out.push_back({ ia, ib, ic });
+        ring.erase(ring.begin() + i);
+        clipped = true;
+      }
+    }
+    if (!clipped)
+    {
+      // Self-intersecting or degenerate outline: fall back to a fan of what is left.
+      for (std::size_t k = 1; k + 1 < ring.size(); ++k)
+      {
+        out.push_back({ ring[0], ring[k], ring[k + 1] });
+      }
+      return out;
+    }
+  }
+  if (ring.size() == 3)
+  {
+    out.push_back({ ring[0], ring[1], ring[2] });
+  }
+  return out;
+}
+
+namespace
+{
+
+// Appends the polygon as the patch's outline when it is planar and strictly convex (its
+// triangles then tile exactly it), with repeated corners dropped; appends nothing else.
+// Planar means within `offset` (what counts as touching) of the patch's plane.
+void appendOutline(
+  const std::vector<Vec3>& polygon, const Patch& patch, double offset, std::vector<Vec3>& out)
+{
+  std::vector<Vec3> ring;
+  for (const Vec3& q : polygon)
+  {
+    if (ring.empty() || !(q == ring.back()))
+    {
+      ring.push_back(q);
+    }
+  }
+  while (ring.size() > 1 && ring.front() == ring.back())
+  {
+    ring.pop_back();
+  }
+  const int count = static_cast<int>(ring.size());
+  if (count < 3 || count > Scene::MaxOutlineCorners)
+  {
+    return;
+  }
+  const double size = length(patch.box.diagonal());
+  for (const Vec3& q : ring)
+  {
+    if (!(std::fabs(dot(patch.normal, q - patch.centroid)) <= offset))
+    {
+      return; // warped: its triangles are not one plane
+    }
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    const Vec3& a = ring[i];
+    const Vec3& b = ring[(i + 1) % count];
+    const Vec3& c = ring[(i + 2) % count];
+    if (!(dot(cross(b - a, c - b), patch.normal) > offset * size))
+    {
+      return; // concave, or a corner on a straight edge
+    }
+  }
+  out.insert(out.end(), ring.begin(), ring.end());
+}
+
+} // namespace
+
+bool Scene::build(const SceneInput& in, std::string& error)
+{
+  *this = Scene();
+  const std::size_t cells = in.polygons.size();
+  if (in.channels != 1 && in.channels != 3)
+  {
+    error = "channels must be 1 or 3";
+    return false;
+  }
+  if (in.emission.size() != cells * in.channels || in.reflectance.size() != cells * in.channels)
+  {
+    error = "emission and reflectance need one value per polygon and channel";
+    return false;
+  }
+  for (std::size_t i = 0; i < in.points.size(); ++i)
+  {
+    if (!isFinite(in.points[i]))
+    {
+      error = "point " + std::to_string(i) + " is not finite (NaN or infinity)";
+      return false;
+    }
+  }
+  for (std::size_t i = 0; i < cells * in.channels; ++i)
+  {
+    const std::size_t cell = i / in.channels;
+    if (!(in.emission[i] >= 0) || !std::isfinite(in.emission[i]))
+    {
+      error = cellMessage("emission must be finite and not negative", cell);
+      return false;
+    }
+    if (!(in.reflectance[i] >= 0 && in.reflectance[i] < 1))
+    {
+      error = cellMessage("reflectance must lie in [0, 1)", cell);
+      return false;
+    }
+  }
+  Channels = in.channels;
+  Points = in.points;
+  PatchOfCell.assign(cells, -1);
+  for (std::size_t cell = 0; cell < cells; ++cell)
+  {
+    const std::vector<std::int64_t>& ids = in.polygons[cell];
+    std::vector<Vec3> poly;
+    poly.reserve(ids.size());
+    for (std::int64_t id : ids)
+    {
+      if (id < 0 || id >= static_cast<std::int64_t>(Points.size()))
+      {
+        error = cellMessage("point id out of range", cell);
+        *this = Scene();
+        return false;
+      }
+      poly.push_back(Points[id]);
+    }
+    if (poly.size() < 3)
+    {
+      Skipped.push_back({ static_cast<int>(cell), SkipReason::TooFewPoints });
+      continue;
+    }
+    Patch patch;
+    patch.inputCell = static_cast<int>(cell);
+    patch.firstTriangle = static_cast<int>(Triangles.size());
+    const int patchId = static_cast<int>(Patches.size());
+    Vec3 weighted;
+    for (const std::array<int, 3>& t : triangulatePolygon(poly))
+    {
+      const double area = 0.5 * length(cross(poly[t[1]] - poly[t[0]], poly[t[2]] - poly[t[0]]));
+      if (!(area > 0))
+      {
+        continue; // a sliver ear adds nothing and could only confuse the ray tests
+      }
+      Triangles.push_back({ { int(ids[t[0]]), int(ids[t[1]]), int(ids[t[2]]) }, patchId });
+      patch.area += area;
+      weighted += (poly[t[0]] + poly[t[1]] + poly[t[2]]) * (area / 3.0);
+    }
+    patch.triangleCount = static_cast<int>(Triangles.size()) - patch.firstTriangle;
+    // Relative test: a cell is degenerate when its area is negligible against its size.
+    Box box;
+    for (const Vec3& q : poly)
+    {
+      box.expand(q);
+    }
+    const double size = length(box.diagonal());
+    if (patch.triangleCount == 0 || !(patch.area > 1e-24 * size * size) || size == 0)
+    {
+      Triangles.resize(patch.firstTriangle);
+      Skipped.push_back({ static_cast<int>(cell), SkipReason::ZeroArea });
+      continue;
+    }
+    patch.normal = normalize(newellNormal(poly));
+    patch.centroid = weighted / patch.area;
+    patch.box = box;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int src = in.channels == 3 ? c : 0;
+      patch.emission[c] = in.emission[cell * in.channels + src];
+      patch.reflectance[c] = in.reflectance[cell * in.channels + src];
+    }
+    Bounds.expand(box);
+    for (int c = 0; c < 3; ++c)
+    {
+      MaxReflectance = std::max(MaxReflectance, patch.reflectance[c]);
+    }
+    PatchOfCell[cell] = patchId;
+    Patches.push_back(patch);
+  }
+  Corners.resize(Triangles.size());
+  for (std::size_t t = 0; t < Triangles.size(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      Corners[t][c] = Points[Triangles[t].v[c]];
+    }
+  }
+  // Two parts: a billionth of the scene's own size (what the shadow segments and shafts
+  // need to step off a surface), and 256 units of rounding of its largest coordinate
+  // (what a difference of two coordinates can be off by). Not a billionth of the largest
+  // coordinate: a building 5e6 m from the origin kept no gap below 5 mm that way.
+  SelfHitOffset = std::max(1e-9 * length(Bounds.diagonal()),
+    256 * std::numeric_limits<double>::epsilon() * Bounds.magnitude());
+  if (Patches.empty())
+  {
+    SelfHitOffset = 0;
+  }
+  for (const Patch& patch : Patches)
+  {
+    std::vector<Vec3> poly;
+    for (const std::int64_t id : in.polygons[patch.inputCell])
+    {
+      poly.push_back(Points[id]);
+    }
+    appendOutline(poly, patch, SelfHitOffset, OutlineCorners);
+    OutlineStart.push_back(static_cast<int>(OutlineCorners.size()));
+  }
+  Faces = mergePlanarFaces(*this, SelfHitOffset, MaxOutlineCorners);
+  return true;
+}
+
+} // namespace sr

@@ -1,0 +1,763 @@
+#include "solve/Solver.h"
+
+#include "base/Executor.h"
+#include "transport/Transport.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <mutex>
+
+namespace sr
+{
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+struct SolveState
+{
+  const Scene& scene;
+  const ProgressCallback& progress;
+  RadiosityResult& result;
+  Clock::time_point start = Clock::now();
+  // In the past, so that the first shot always reports: a caller's abort must work even
+  // on a solve shorter than the reporting interval.
+  Clock::time_point lastReport = Clock::now() - std::chrono::seconds(1);
+  double lastRecorded = 2;
+  int channels;
+  std::size_t patches;
+
+  SolveState(const Scene& s, const ProgressCallback& p, RadiosityResult& r)
+    : scene(s), progress(p), result(r), channels(s.channels()), patches(s.patches().size())
+  {
+  }
+
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+  // Keeps the history short on long solves: the first steps, then every 20% drop.
+  void record(int step, double residual, bool force)
+  {
+    if (force || step <= 10 || residual < 0.8 * lastRecorded)
+    {
+      result.history.push_back({ step, seconds(), residual, result.visibility.raysCast });
+      lastRecorded = residual;
+    }
+  }
+
+  // Progress on a log scale of the residual; false when the caller wants to abort.
+  bool report(double residual, double tolerance)
+  {
+    if (!progress)
+    {
+      return true;
+    }
+    const Clock::time_point now = Clock::now();
+    if (now - lastReport < std::chrono::milliseconds(50))
+    {
+      return true;
+    }
+    lastReport = now;
+    return progress(logProgress(residual, tolerance));
+  }
+
+  // How far a residual has come from 1 towards the tolerance, on a log scale, in [0, 1].
+  static double logProgress(double residual, double tolerance)
+  {
+    const double done = residual > 0 ? std::log(residual) / std::log(tolerance) : 1.0;
+    return std::clamp(done, 0.0, 1.0);
+  }
+
+  // Radiosity before any light has moved: the emission, `channels` values per patch.
+  std::vector<double> emission() const
+  {
+    std::vector<double> e(patches * channels);
+    for (std::size_t i = 0; i < patches; ++i)
+    {
+      for (int c = 0; c < channels; ++c)
+      {
+        e[i * channels + c] = scene.patches()[i].emission[c];
+      }
+    }
+    return e;
+  }
+
+  double emittedPower() const
+  {
+    double p = 0;
+    for (const Patch& patch : scene.patches())
+    {
+      for (int c = 0; c < channels; ++c)
+      {
+        p += patch.area * patch.emission[c];
+      }
+    }
+    return p;
+  }
+};
+
+// Enough shots for the slowest case: unshot power shrinks at least by the largest
+// reflectance per sweep of all patches, so about ln(tolerance) / ln(rho max) sweeps of n
+// shots reach the tolerance. Twice that, so the limit only stops a solve that is not
+// converging.
+int automaticShotLimit(const Scene& scene, const RadiosityOptions& options)
+{
+  if (options.maxIterations > 0)
+  {
+    return options.maxIterations;
+  }
+  const double rhoMax = scene.maxReflectance();
+  const double sweeps = rhoMax > 0 ? std::ceil(std::log(options.tolerance) / std::log(rhoMax)) : 1.0;
+  const double limit = 1000.0 + 2.0 * sweeps * double(scene.patches().size());
+  return static_cast<int>(std::min(limit, 2.0e9));
+}
+
+// The progressive solve's error: what the form-factor errors of the rows that shot
+// (s_j = rho_j sum_i dF(j -> i) B_i) and one more shot of everything unshot could still
+// move, carried through the transport by the uniform bound max / (1 - rho max): rows that
+// did not fit the cache (and those that never shot) are not known here, so the exact
+// propagation of the gathering solver is not available.
+void progressiveErrorEstimate(const Scene& scene,
+  const std::vector<std::unique_ptr<std::vector<float>>>& rows,
+  const std::vector<std::unique_ptr<std::vector<float>>>& errors,
+  const std::vector<double>& unshot, RadiosityResult& result)
+{
+  const std::vector<Patch>& patches = scene.patches();
+  const std::size_t n = patches.size();
+  const int ch = scene.channels();
+  const std::vector<double>& B = result.radiosity;
+  result.rowSum.assign(n, -1.0);
+  result.rowSumError.assign(n, -1.0);
+  std::vector<double> q(n * ch, 0.0);
+  const double rhoMax = scene.maxReflectance();
+  std::vector<double> maxUnshot(ch, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < ch; ++c)
+    {
+      maxUnshot[c] = std::max(maxUnshot[c], std::fabs(unshot[i * ch + c]));
+    }
+    if (!rows[i])
+    {
+      continue;
+    }
+    double sum = 0, sumError = 0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const double a = patches[j].area / patches[i].area;
+      sum += a * (*rows[i])[j];
+      sumError += a * (*errors[i])[j];
+      for (int c = 0; c < ch; ++c)
+      {
+        q[j * ch + c] += patches[j].reflectance[c] * (*errors[i])[j] * B[i * ch + c];
+      }
+    }
+    result.rowSum[i] = sum;
+    result.rowSumError[i] = sumError;
+  }
+  std::vector<double> worst(ch, 0.0);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    for (int c = 0; c < ch; ++c)
+    {
+      q[j * ch + c] += patches[j].reflectance[c] * maxUnshot[c];
+      worst[c] = std::max(worst[c], q[j * ch + c]);
+    }
+  }
+  result.radiosityError.assign(n * ch, 0.0);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    for (int c = 0; c < ch; ++c)
+    {
+      result.radiosityError[j * ch + c] =
+        q[j * ch + c] + patches[j].reflectance[c] * worst[c] / (1 - std::min(rhoMax, 1 - 1e-12));
+    }
+  }
+  result.errorEstimateIsUniformBound = true;
+}
+
+// The whole matrix A_i F(i -> j) for an export (keepFormFactors): the rows that shot
+// come from the cache, the others from the same Transport::formFactorsTo the shots use
+// (row[j] = F(j -> i), so row i fills column i). solveRadiosity has taken the matrix's
+// bytes out of the row cache's share of the budget, so cache and matrix together stay
+// inside it. The extra rows are the export's work, not the solve's: they stay out of the
+// solve's statistics.
+void keepProgressiveMatrix(const Scene& scene, const Transport& transport,
+  const Executor& executor, const ProgressCallback& progress,
+  std::vector<std::unique_ptr<std::vector<float>>>& cache,
+  std::vector<std::unique_ptr<std::vector<float>>>& errorCache, RadiosityResult& result)
+{
+  const std::vector<Patch>& patches = scene.patches();
+  const std::size_t n = patches.size();
+  std::vector<float> G(n * n, 0.0f);
+  std::vector<float> row, rowError;
+  VisibilityStats exportStats;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::vector<float>* r = cache[i].get();
+    if (!r)
+    {
+      transport.formFactorsTo(static_cast<int>(i), row, rowError, exportStats, executor, progress, 1.0);
+      r = &row;
+      if (transport.cancelled() || (progress && !progress(1.0)))
+      {
+        result.aborted = true;
+        return;
+      }
+    }
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      G[j * n + i] = static_cast<float>(patches[j].area * double((*r)[j]));
+    }
+    cache[i].reset();
+    errorCache[i].reset();
+  }
+  result.areaFormFactors = std::move(G);
+}
+
+} // namespace
+
+void solveProgressive(const Scene& scene, const Transport& transport,
+  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
+  RadiosityResult& result)
+{
+  SolveState st(scene, progress, result);
+  const std::size_t n = st.patches;
+  const int ch = st.channels;
+  const std::vector<Patch>& patches = scene.patches();
+  std::vector<double>& B = result.radiosity;
+  std::vector<double>& H = result.irradiance;
+  B = st.emission();
+  std::vector<double> unshot = B;
+  H.assign(n * ch, 0);
+  const double emitted = st.emittedPower();
+  auto unshotPower = [&](std::size_t i) {
+    double p = 0;
+    for (int c = 0; c < ch; ++c)
+    {
+      p += unshot[i * ch + c];
+    }
+    return p * patches[i].area;
+  };
+  std::vector<std::unique_ptr<std::vector<float>>> cache(n), errorCache(n);
+  std::size_t cachedBytes = 0;
+  std::vector<float> scratch, scratchError;
+  const int limit = automaticShotLimit(scene, options);
+  double residual = 1;
+  int step = 0;
+  st.record(0, residual, true);
+  while (residual > options.tolerance && step < limit)
+  {
+    std::size_t shooter = 0;
+    double best = -1, total = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double p = unshotPower(i);
+      total += p;
+      if (p > best)
+      {
+        best = p;
+        shooter = i;
+      }
+    }
+    residual = total / emitted;
+    if (residual <= options.tolerance || best <= 0)
+    {
+      break;
+    }
+    const std::vector<float>* row = cache[shooter].get();
+    if (!row)
+    {
+      transport.formFactorsTo(static_cast<int>(shooter), scratch, scratchError,
+        result.visibility, executor, progress, SolveState::logProgress(residual, options.tolerance));
+      if (transport.cancelled())
+      {
+        result.aborted = true;
+        return;
+      }
+      const std::size_t bytes = 2 * scratch.size() * sizeof(float);
+      if (cachedBytes + bytes <= options.formFactorCacheBytes)
+      {
+        cache[shooter] = std::make_unique<std::vector<float>>(scratch);
+        errorCache[shooter] = std::make_unique<std::vector<float>>(scratchError);
+        cachedBytes += bytes;
+        row = cache[shooter].get();
+      }
+      else
+      {
+        row = &scratch;
+      }
+    }
+    // Shoot: every receiver j gains F(j -> i) * unshot_i of irradiance.
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const double f = (*row)[j];
+      if (f == 0)
+      {
+        continue;
+      }
+      for (int c = 0; c < ch; ++c)
+      {
+        const double dh = f * unshot[shooter * ch + c];
+        const double db = patches[j].reflectance[c] * dh;
+        H[j * ch + c] += dh;
+        B[j * ch + c] += db;
+        unshot[j * ch + c] += db;
+      }
+    }
+    for (int c = 0; c < ch; ++c)
+    {
+      unshot[shooter * ch + c] = 0;
+    }
+    ++step;
+    residual = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      residual += unshotPower(i);
+    }
+    residual /= emitted;
+    st.record(step, residual, false);
+    if (!st.report(residual, options.tolerance))
+    {
+      result.aborted = true;
+      return;
+    }
+  }
+  result.iterations = step;
+  result.residual = residual;
+  st.record(step, residual, true);
+  progressiveErrorEstimate(scene, cache, errorCache, unshot, result);
+  if (options.keepFormFactors)
+  {
+    keepProgressiveMatrix(scene, transport, executor, progress, cache, errorCache, result);
+  }
+}
+
+namespace
+{
+
+// The stored transport of the gathering solver: G[i * n + j] = A_i F(i -> j), symmetric by
+// reciprocity (one integral per unordered pair), and its error estimate likewise.
+struct StoredMatrix
+{
+  std::size_t n = 0;
+  std::vector<float> G, error;
+};
+
+// Row order that balances contiguous chunks: 0, n-1, 1, n-2, ... (row i has n-1-i pairs).
+std::size_t balancedRow(std::size_t k, std::size_t n)
+{
+  return k % 2 == 0 ? k / 2 : n - 1 - k / 2;
+}
+
+// The counters of a solve's visibility, as doubles (exact below 2^53) for a sum across
+// processes, and back.
+std::vector<double> packStats(const VisibilityStats& v)
+{
+  std::vector<double> p;
+  for (std::int64_t VisibilityStats::*c : VisibilityStats::Counters)
+  {
+    p.push_back(double(v.*c));
+  }
+  p.push_back(v.seconds);
+  return p;
+}
+
+VisibilityStats unpackStats(const std::vector<double>& p)
+{
+  VisibilityStats v;
+  std::size_t k = 0;
+  for (std::int64_t VisibilityStats::*c : VisibilityStats::Counters)
+  {
+    v.*c = static_cast<std::int64_t>(p[k++]);
+  }
+  v.seconds = p[k];
+  return v;
+}
+
+// Adds the float matrix up over the processes, in chunks (doubles: a float plus zeros is
+// that float again, so the sum is exactly what one process would have stored).
+void sumMatrix(std::vector<float>& values, const RadiosityOptions::Distribution& d)
+{
+  std::vector<double> chunk;
+  const std::size_t step = std::size_t(1) << 20;
+  for (std::size_t first = 0; first < values.size(); first += step)
+  {
+    const std::size_t count = std::min(step, values.size() - first);
+    chunk.assign(values.begin() + first, values.begin() + first + count);
+    d.sum(chunk.data(), count);
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      values[first + k] = static_cast<float>(chunk[k]);
+    }
+  }
+}
+
+bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Executor& executor,
+  const ProgressCallback& progress, const RadiosityOptions::Distribution& d,
+  RadiosityResult& result, StoredMatrix& m)
+{
+  const std::size_t n = scene.patches().size();
+  m.n = n;
+  m.G.assign(n * n, 0.0f);
+  m.error.assign(n * n, 0.0f);
+  // Rows go out in blocks, the progress callback (and so an abort) between blocks: about
+  // 8192 pairs a block, so that an abort is seen after a fraction of a second even in a
+  // large scene, and at least 4 rows, so that every thread has work.
+  const std::size_t block = std::min<std::size_t>(std::max<std::size_t>(1, n),
+    std::max<std::size_t>(4, 8192 / std::max<std::size_t>(1, n)));
+  std::mutex merge;
+  const bool distributed = d.ranks > 1 && d.sum;
+  VisibilityStats mine; // this process's pairs (summed over the processes below)
+  bool aborted = false;
+  for (std::size_t first = 0; first < n; first += block)
+  {
+    if (distributed && (first / block) % static_cast<std::size_t>(d.ranks) != static_cast<std::size_t>(d.rank))
+    {
+      continue; // another process's block
+    }
+    const std::size_t count = std::min(block, n - first);
+    parallelForPolling(executor, count, [&](std::size_t begin, std::size_t end) {
+      VisibilityStats local;
+      PairScratch scratch;
+      for (std::size_t k = first + begin; k < first + end && !transport.cancelled(); ++k)
+      {
+        const std::size_t i = balancedRow(k, n);
+        const double area = scene.patches()[i].area;
+        for (std::size_t j = i + 1; j < n; ++j)
+        {
+          const PairFactor f =
+            transport.pairFormFactor(static_cast<int>(j), static_cast<int>(i), scratch, local);
+          const float g = static_cast<float>(area * f.value);
+          // The float the value is stored in rounds it by up to 2^-24: part of the error.
+          const float e = static_cast<float>(area * f.error + 6.0e-8 * std::fabs(area * f.value));
+          m.G[i * n + j] = m.G[j * n + i] = g;
+          m.error[i * n + j] = m.error[j * n + i] = e;
+        }
+      }
+      std::lock_guard<std::mutex> lock(merge);
+      mine.add(local);
+    }, transport.abortPoll(progress, 0.5 * double(first) / double(n)));
+    if (transport.cancelled() || (progress && !progress(0.5 * double(first + count) / double(n))))
+    {
+      aborted = true;
+      break;
+    }
+  }
+  if (distributed)
+  {
+    // Every process gets here exactly once, aborted or not: the sums below are what
+    // the others wait on.
+    double flag = aborted ? 1.0 : 0.0;
+    d.sum(&flag, 1);
+    aborted = flag > 0;
+    std::vector<double> stats = packStats(mine);
+    d.sum(stats.data(), stats.size());
+    mine = unpackStats(stats);
+    if (!aborted)
+    {
+      sumMatrix(m.G, d);
+      sumMatrix(m.error, d);
+    }
+  }
+  result.visibility.add(mine);
+  result.aborted = aborted;
+  return !aborted;
+}
+
+// Solves (D - G_UU) x = b by conjugate gradients with the Jacobi preconditioner, where
+// D = A / rho and U the patches of non-zero reflectance (the others are fixed at their
+// emission and enter b). The matrix is symmetric, and positive definite while rows sum
+// to at most 1 < 1 / rho, so CG converges in about sqrt(1 / (1 - rho)) steps where
+// Jacobi or Gauss-Seidel need 1 / (1 - rho).
+struct SymmetricSystem
+{
+  const StoredMatrix& m;
+  std::vector<double> diagonal; ///< A_i / rho_i, 0 outside U
+  std::vector<char> unknown;
+
+  void apply(const std::vector<double>& x, std::vector<double>& y) const
+  {
+    const std::size_t n = m.n;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (!unknown[i])
+      {
+        y[i] = 0;
+        continue;
+      }
+      const float* row = &m.G[i * n];
+      double s = 0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        s += double(row[j]) * x[j];
+      }
+      y[i] = diagonal[i] * x[i] - s;
+    }
+  }
+};
+
+// Returns the iterations taken; x holds the start on entry (0 outside U).
+int conjugateGradients(const SymmetricSystem& sys, const std::vector<double>& b,
+  std::vector<double>& x, int limit, const std::function<bool(int, const std::vector<double>&)>& done)
+{
+  const std::size_t n = sys.m.n;
+  std::vector<double> r(n), z(n), p(n), q(n);
+  sys.apply(x, q);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    r[i] = sys.unknown[i] ? b[i] - q[i] : 0;
+    z[i] = sys.unknown[i] ? r[i] / sys.diagonal[i] : 0;
+  }
+  p = z;
+  double rz = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    rz += r[i] * z[i];
+  }
+  int it = 0;
+  while (it < limit && !done(it, r))
+  {
+    sys.apply(p, q);
+    double pq = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      pq += p[i] * q[i];
+    }
+    if (!(pq > 0))
+    {
+      break; // not positive definite (rows summing above 1 / rho): stop where we are
+    }
+    const double alpha = rz / pq;
+    double rzNext = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      x[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+      z[i] = sys.unknown[i] ? r[i] / sys.diagonal[i] : 0;
+      rzNext += r[i] * z[i];
+    }
+    const double beta = rzNext / rz;
+    rz = rzNext;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      p[i] = z[i] + beta * p[i];
+    }
+    ++it;
+  }
+  return it;
+}
+
+// y = G x for the full stored matrix (the gathered power A_i H_i when x is B).
+std::vector<double> gather(const StoredMatrix& m, const std::vector<double>& x)
+{
+  const std::size_t n = m.n;
+  std::vector<double> y(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const float* row = &m.G[i * n];
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      y[i] += double(row[j]) * x[j];
+    }
+  }
+  return y;
+}
+
+// Closure correction for closed scenes: symmetric Sinkhorn scaling G_ij <- x_i G_ij x_j
+// with x chosen so that every row sums to its patch's area (row sums of F equal to 1).
+// Symmetric, so reciprocity holds after it too. What it changes is added to the errors:
+// a correction is a claim about the scene (closed), not a measurement.
+void correctClosure(const Scene& scene, StoredMatrix& m)
+{
+  const std::size_t n = m.n;
+  std::vector<double> x(n, 1.0);
+  for (int sweep = 0; sweep < 200; ++sweep)
+  {
+    double worst = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      double s = 0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        s += double(m.G[i * n + j]) * x[j];
+      }
+      if (s > 0)
+      {
+        const double target = scene.patches()[i].area;
+        worst = std::max(worst, std::fabs(x[i] * s / target - 1));
+        x[i] = std::sqrt(x[i] * target / s);
+      }
+    }
+    if (worst < 1e-12)
+    {
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      const double before = m.G[i * n + j];
+      const double after = x[i] * before * x[j];
+      m.G[i * n + j] = static_cast<float>(after);
+      m.error[i * n + j] = static_cast<float>(m.error[i * n + j] + std::fabs(after - before));
+    }
+  }
+}
+
+int cgLimit(const Scene& scene, const RadiosityOptions& options)
+{
+  if (options.maxIterations > 0)
+  {
+    return options.maxIterations;
+  }
+  const double rhoMax = scene.maxReflectance();
+  const double kappa = (1 + rhoMax) / std::max(1 - rhoMax, 1e-12);
+  return static_cast<int>(std::min(1e6, 100 + 4 * std::sqrt(kappa) * std::log(2 / options.tolerance)));
+}
+
+} // namespace
+
+std::size_t storedMatrixBytes(std::size_t patches)
+{
+  return 2 * patches * patches * sizeof(float);
+}
+
+void solveGathering(const Scene& scene, const Transport& transport,
+  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
+  RadiosityResult& result)
+{
+  SolveState st(scene, progress, result);
+  const std::size_t n = st.patches;
+  const int ch = st.channels;
+  const std::vector<Patch>& patches = scene.patches();
+  StoredMatrix m;
+  if (!buildStoredMatrix(scene, transport, executor, progress, options.distribution, result, m))
+  {
+    return;
+  }
+  if (options.closureCorrection)
+  {
+    correctClosure(scene, m);
+  }
+  const double emitted = st.emittedPower();
+  result.radiosity.assign(n * ch, 0.0);
+  result.irradiance.assign(n * ch, 0.0);
+  result.radiosityError.assign(n * ch, 0.0);
+  const int limit = cgLimit(scene, options);
+  int total = 0;
+  double residual = 0;
+  st.record(0, 1.0, true);
+  for (int c = 0; c < ch; ++c)
+  {
+    SymmetricSystem sys{ m, std::vector<double>(n, 0.0), std::vector<char>(n, 0) };
+    std::vector<double> x(n, 0.0), b(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double rho = patches[i].reflectance[c];
+      sys.unknown[i] = rho > 0;
+      sys.diagonal[i] = rho > 0 ? patches[i].area / rho : 0;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (!sys.unknown[i])
+      {
+        continue;
+      }
+      double fixed = 0; // light from the patches that do not reflect: known
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        fixed += sys.unknown[k] ? 0.0 : double(m.G[i * n + k]) * patches[k].emission[c];
+      }
+      b[i] = sys.diagonal[i] * patches[i].emission[c] + fixed;
+      x[i] = patches[i].emission[c];
+    }
+    // Stop on the power of the radiosity residual, rho_i |r_i| = A_i |R_i|.
+    const auto converged = [&](int it, const std::vector<double>& r) {
+      double p = 0;
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        p += sys.unknown[i] ? std::fabs(r[i]) * patches[i].reflectance[c] : 0.0;
+      }
+      const double rel = emitted > 0 ? p / emitted : 0;
+      st.record(total + it, rel, true);
+      if (progress && !progress(0.5 + 0.5 * (c + SolveState::logProgress(rel, options.tolerance)) / ch))
+      {
+        result.aborted = true;
+        return true;
+      }
+      return rel <= options.tolerance / ch;
+    };
+    total += conjugateGradients(sys, b, x, limit, converged);
+    if (result.aborted)
+    {
+      return;
+    }
+    std::vector<double> B(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      B[i] = sys.unknown[i] ? x[i] : patches[i].emission[c];
+    }
+    // One last gather, B = E + rho H with H from the CG answer, so that the output's
+    // radiosity and irradiance obey the radiosity equation exactly; it moves B by the
+    // residual R_i = E_i + rho_i H_i - B_i.
+    // Error: (I - rho F) e = |R| + rho |dF| B, in the same symmetric form, solved the same
+    // way (a nonnegative right side: every term of the Neumann series adds).
+    const std::vector<double> gathered = gather(m, B);
+    std::vector<double> s(n, 0.0), e(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double H = gathered[i] / patches[i].area;
+      const double updated = patches[i].emission[c] + patches[i].reflectance[c] * H;
+      const double R = updated - B[i];
+      result.irradiance[i * ch + c] = H;
+      result.radiosity[i * ch + c] = updated;
+      residual += patches[i].area * std::fabs(R);
+      double spread = 0;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        spread += double(m.error[i * n + j]) * std::fabs(B[j]);
+      }
+      s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R) + spread : 0;
+    }
+    conjugateGradients(sys, s, e, limit, [&](int, const std::vector<double>& r) {
+      double rr = 0, ss = 0;
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        rr += std::fabs(r[i]);
+        ss += std::fabs(s[i]);
+      }
+      return rr <= 1e-3 * ss;
+    });
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      // The error solve itself stops 0.1% short: add that much back.
+      result.radiosityError[i * ch + c] = sys.unknown[i] ? 1.001 * std::max(e[i], 0.0) : 0;
+    }
+  }
+  result.rowSum.assign(n, 0.0);
+  result.rowSumError.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    double sum = 0, err = 0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      sum += m.G[i * n + j];
+      err += m.error[i * n + j];
+    }
+    result.rowSum[i] = sum / patches[i].area;
+    result.rowSumError[i] = err / patches[i].area;
+  }
+  result.iterations = total;
+  result.residual = emitted > 0 ? residual / emitted : 0;
+  st.record(total, result.residual, true);
+  if (options.keepFormFactors)
+  {
+    result.areaFormFactors = std::move(m.G); // the matrix solved, already in memory
+  }
+}
+
+} // namespace sr

@@ -1,0 +1,33 @@
+// Solver: the two radiosity solutions over Transport's form factors.
+#pragma once
+
+#include "base/RadiosityTypes.h"
+#include "scene/Scene.h"
+
+#include <cstddef>
+
+namespace sr
+{
+
+class Executor;
+class Transport;
+
+/// Progressive refinement (Cohen et al. 1988): shoot the patch with the most unshot power
+/// until unshot / emitted power falls below the tolerance. Rows of form factors are kept
+/// (within the cache budget) for patches that shoot again.
+void solveProgressive(const Scene& scene, const Transport& transport,
+  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
+  RadiosityResult& result);
+
+/// Gathering: every unordered pair once into the stored symmetric matrix A_i F_ij, then
+/// per channel preconditioned conjugate gradients on (A / rho - A F) B = A E / rho until
+/// the residual power, relative to the emitted power, is below the tolerance. The same
+/// system, with the form-factor errors on the right, gives each patch's error estimate.
+void solveGathering(const Scene& scene, const Transport& transport,
+  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
+  RadiosityResult& result);
+
+/// Bytes the gathering solver's stored matrix (values and errors) takes for `patches`.
+std::size_t storedMatrixBytes(std::size_t patches);
+
+} // namespace sr

@@ -1,0 +1,403 @@
+#include "visibility/ExactVisibility.h"
+
+#include "base/ConvexClip.h"
+#include "kernels/FormFactor.h"
+#include "scene/Scene.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace sr
+{
+namespace
+{
+
+constexpr int MaxCorners = ClipWorkspace::MaxCorners;
+constexpr int MaxFragmentCorners = 60; // pointToConvexPolygon takes up to 64
+constexpr int MaxConeCorners = 8;      // an outline of 6, clipped by the slab's 2 planes
+
+static_assert(MaxConeCorners <= ClipWorkspace::MaxPolygonCorners &&
+    Scene::MaxOutlineCorners <= ClipWorkspace::MaxPolygonCorners,
+  "the workspace holds a cone's planes, an outline and its edge planes");
+
+// The cone of directions a blocker hides from the origin: normals of the planes through
+// the origin and each edge, oriented so that the cone is where all are negative. The
+// planes live in the workspace (ClipWorkspace::cone).
+struct Cone
+{
+  Vec3* planes;
+  int count = 0;
+};
+
+// `blocker` is the slab-clipped blocker relative to the point, which its caller has
+// checked lies off the blocker's plane.
+bool makeCone(const Vec3* blocker, int count, Cone& cone)
+{
+  if (count < 3 || count > MaxConeCorners)
+  {
+    return false;
+  }
+  Vec3 centre;
+  for (int k = 0; k < count; ++k)
+  {
+    centre += blocker[k];
+  }
+  centre = centre / count;
+  cone.count = 0;
+  for (int k = 0; k < count; ++k)
+  {
+    // Not normalised: the cuts only read signs and ratios of these dot products.
+    const Vec3 c = cross(blocker[k], blocker[k + 1 == count ? 0 : k + 1]);
+    if (!(dot(c, c) > 0))
+    {
+      continue; // an edge seen end-on bounds nothing
+    }
+    cone.planes[cone.count++] = dot(c, centre) > 0 ? -c : c;
+  }
+  return cone.count >= 3;
+}
+
+// Whether the convex fragment lies wholly outside one cone plane's half-space: no corner
+// strictly inside (a fragment collapsed onto the plane counts as outside, and is kept
+// once: split, it would go on whole to the next planes as well). Most fragments have a
+// corner inside every plane, and the first such corner decides.
+bool whollyOutside(const Vec3* corners, int count, const Vec3& plane)
+{
+  for (int i = 0; i < count; ++i)
+  {
+    if (dot(plane, corners[i]) < 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Cuts the cone out of one fragment: the pieces outside the cone are appended to `out`
+// (corners) and `outStarts` (fragment starts); the piece inside is dropped.
+void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspace& w,
+  std::vector<Vec3>& out, std::vector<int>& outStarts)
+{
+  for (int k = 0; k < cone.count; ++k)
+  {
+    if (whollyOutside(corners, count, cone.planes[k]))
+    {
+      // Wholly outside one plane: the cone misses this fragment.
+      outStarts.push_back(static_cast<int>(out.size()));
+      out.insert(out.end(), corners, corners + count);
+      return;
+    }
+  }
+  Vec3(&buffers)[2][MaxCorners] = w.rest;
+  Vec3* piece = w.piece;
+  // The part not yet cut off: the fragment itself until the first split.
+  const Vec3* rest = corners;
+  int restCount = std::min(count, MaxCorners);
+  int next = 0; // the buffer the next split writes
+  double d[MaxCorners];
+  for (int k = 0; k < cone.count && restCount > 0; ++k)
+  {
+    // The part outside this plane is visible; the rest goes on to the next plane. With
+    // every corner strictly inside, the split would keep nothing and copy the rest whole:
+    // it stays where it is.
+    bool anyOn = false;
+    for (int i = 0; i < restCount; ++i)
+    {
+      d[i] = dot(cone.planes[k], rest[i]);
+      anyOn = anyOn || d[i] >= 0;
+    }
+    if (!anyOn)
+    {
+      continue;
+    }
+    // What lies inside the last plane is hidden: no need to keep it.
+    const bool last = k + 1 == cone.count;
+    int kept = 0;
+    splitConvexPolygonByDots(
+      rest, d, restCount, piece, kept, last ? nullptr : buffers[next], restCount, MaxCorners);
+    if (kept > 0 && kept <= MaxFragmentCorners)
+    {
+      outStarts.push_back(static_cast<int>(out.size()));
+      out.insert(out.end(), piece, piece + kept);
+    }
+    rest = buffers[next];
+    next = 1 - next;
+  }
+  // What is left lies inside every plane: hidden.
+}
+
+// Clips a blocker polygon (relative to the point) to the slab between the emitter's
+// plane and the point's parallel plane, shrunk by `offset` on both sides: only there can
+// it lie on a segment from the point to the emitter. Returns the corners kept in `out`.
+int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double height,
+  double offset, Vec3* low, Vec3* out)
+{
+  // h(y) = height + dot(emitterNormal, y) is the distance of y in front of the emitter.
+  const double lo = offset, hi = height - offset;
+  bool allLow = true, allHigh = true, aboveLow = true, belowHigh = true;
+  for (int k = 0; k < count; ++k)
+  {
+    const double along = dot(emitterNormal, in[k]);
+    const double h = height + along;
+    allLow = allLow && h <= lo;
+    allHigh = allHigh && h >= hi;
+    // what the two clips below test, so that skipping one changes nothing
+    aboveLow = aboveLow && along + (height - lo) >= 0;
+    belowHigh = belowHigh && -along + (hi - height) >= 0;
+  }
+  if (allLow || allHigh)
+  {
+    return 0;
+  }
+  if (aboveLow && belowHigh)
+  {
+    std::copy(in, in + count, out); // wholly between the planes: most blockers
+    return count;
+  }
+  // Across one plane only, the usual case: a box standing on the receiver or on the
+  // emitter. The other plane's clip would keep every corner: for the low plane, clipped
+  // first, that is a copy, bit for bit; for the high one it would read the corners the
+  // low clip made, which lie between corners below it and stay below it but for
+  // rounding in a slab thinner than a few offsets.
+  if (aboveLow)
+  {
+    return clipConvexPolygon(in, count, -emitterNormal, hi - height, out, MaxCorners);
+  }
+  if (belowHigh)
+  {
+    return clipConvexPolygon(in, count, emitterNormal, height - lo, out, MaxCorners);
+  }
+  const int kept = clipConvexPolygon(in, count, emitterNormal, height - lo, low, MaxCorners);
+  return clipConvexPolygon(low, kept, -emitterNormal, hi - height, out, MaxCorners);
+}
+
+// The visible factor of one convex emitter polygon (scene coordinates) from x.
+double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
+  const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
+{
+  Vec3* a = w.emitter;
+  Vec3 inside;
+  for (int i = 0; i < count; ++i)
+  {
+    a[i] = polygon[i] - x;
+    inside += a[i];
+  }
+  const double height = -dot(emitterNormal, a[0]); // of x in front of the emitter's plane
+  if (!(height > 0))
+  {
+    return 0; // one-sided: nothing is sent backwards
+  }
+  assert(blockers.normals.size() == static_cast<std::size_t>(blockers.size()));
+  w.corners.assign(a, a + count);
+  w.fragments.assign({ 0, count });
+  // The point's own little shaft: the planes through x and the emitter's edges. A blocker
+  // wholly outside one of them cannot hide any of it; most are dropped here, for a few
+  // dot products, before any clipping.
+  Vec3* view = w.view;
+  for (int i = 0; i < count; ++i)
+  {
+    const Vec3 v = cross(a[i], a[i + 1 == count ? 0 : i + 1]);
+    view[i] = dot(v, inside) < 0 ? -v : v; // inside: dot >= 0
+  }
+  Vec3* p = w.blocker;
+  Cone cone{ w.cone };
+  for (int b = 0; b < blockers.size(); ++b)
+  {
+    const int first = blockers.starts[b];
+    const int corners = blockers.starts[b + 1] - first;
+    for (int j = 0; j < corners; ++j)
+    {
+      p[j] = blockers.corners[first + j] - x;
+    }
+    // A blocker whose plane passes (nearly) through the point hides only a set of measure
+    // zero; its edge planes would not bound a proper cone. The plane is the whole
+    // polygon's, computed once (BlockerPolygons::normals): from the first three corners
+    // of the slab-clipped piece, which the clip can leave nearly collinear, it pointed
+    // anywhere (a wall through a receiver's corner hid the whole emitter from it).
+    if (!(std::fabs(dot(blockers.normals[b], p[0])) > offset))
+    {
+      continue;
+    }
+    bool away = false;
+    for (int i = 0; i < count && !away; ++i)
+    {
+      away = true;
+      for (int j = 0; j < corners && away; ++j)
+      {
+        away = dot(view[i], p[j]) < 0;
+      }
+    }
+    Vec3* clipped = w.clipped;
+    const int kept =
+      away ? 0 : blockerInSlab(p, corners, emitterNormal, height, offset, w.low, clipped);
+    if (kept < 3 || !makeCone(clipped, kept, cone))
+    {
+      continue;
+    }
+    w.nextCorners.clear();
+    w.nextFragments.clear();
+    const int fragments = static_cast<int>(w.fragments.size()) - 1;
+    for (int k = 0; k < fragments; ++k)
+    {
+      subtractCone(&w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], cone, w,
+        w.nextCorners, w.nextFragments);
+    }
+    w.nextFragments.push_back(static_cast<int>(w.nextCorners.size()));
+    w.corners.swap(w.nextCorners);
+    w.fragments.swap(w.nextFragments);
+    if (w.fragments.size() == 1)
+    {
+      return 0; // the whole polygon is hidden
+    }
+  }
+  double f = 0;
+  const int fragments = static_cast<int>(w.fragments.size()) - 1;
+  for (int k = 0; k < fragments; ++k)
+  {
+    f += pointToConvexPolygon(
+      n, &w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], emitterNormal);
+  }
+  return f;
+}
+
+} // namespace
+
+void BlockerPolygons::clear()
+{
+  corners.clear();
+  starts.assign(1, 0);
+  normals.clear();
+}
+
+void BlockerPolygons::add(const Vec3* polygon, int count)
+{
+  corners.insert(corners.end(), polygon, polygon + count);
+  starts.push_back(static_cast<int>(corners.size()));
+  const Vec3 area = areaVector(polygon, count);
+  const double len = length(area);
+  normals.push_back(len > 0 ? area / len : Vec3());
+}
+
+void BlockerPolygons::add(const BlockerPolygons& from, int b)
+{
+  const Vec3* polygon = from.corners.data();
+  corners.insert(corners.end(), polygon + from.starts[b], polygon + from.starts[b + 1]);
+  starts.push_back(static_cast<int>(corners.size()));
+  normals.push_back(from.normals[b]);
+}
+
+void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,
+  std::vector<int>& sorted, BlockerPolygons& out)
+{
+  out.clear();
+  sorted.assign(triangles.begin(), triangles.end());
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  // A patch's triangles are consecutive ids: a run of the patch's full count is all of it.
+  const PlanarFaces& faces = scene.planarFaces();
+  const int emitterFace = faces.faceOfPatch[emitter];
+  const std::size_t size = sorted.size();
+  for (std::size_t i = 0; i < size;)
+  {
+    const int patch = scene.triangles()[sorted[i]].patch;
+    std::size_t j = i;
+    while (j < size && scene.triangles()[sorted[j]].patch == patch)
+    {
+      ++j;
+    }
+    int count = 0;
+    const Vec3* outline = scene.outline(patch, count);
+    const int face = faces.faceOfPatch[patch];
+    if (patch == emitter || (face >= 0 && face == emitterFace))
+    {
+      // the emitter does not hide itself, nor does its own plane
+    }
+    else if (face >= 0)
+    {
+      sorted.push_back(face); // the whole face, once, below
+    }
+    else if (outline && static_cast<int>(j - i) == scene.patches()[patch].triangleCount)
+    {
+      out.add(outline, count);
+    }
+    else
+    {
+      for (std::size_t k = i; k < j; ++k)
+      {
+        const Vec3 corners[3] = { scene.vertex(sorted[k], 0), scene.vertex(sorted[k], 1),
+          scene.vertex(sorted[k], 2) };
+        out.add(corners, 3);
+      }
+    }
+    i = j;
+  }
+  // Faces after the lone patches, each once however many of its patches the list holds.
+  std::sort(sorted.begin() + size, sorted.end());
+  const auto last = std::unique(sorted.begin() + size, sorted.end());
+  for (auto f = sorted.begin() + size; f != last; ++f)
+  {
+    int count = 0;
+    const Vec3* outline = faces.outline(*f, count);
+    out.add(outline, count);
+  }
+}
+
+void orderLargestFirst(BlockerPolygons& polygons, const Vec3& viewpoint,
+  std::vector<std::pair<double, int>>& order, BlockerPolygons& spare)
+{
+  order.clear();
+  for (int b = 0; b < polygons.size(); ++b)
+  {
+    const Vec3* polygon = &polygons.corners[polygons.starts[b]];
+    const int count = polygons.starts[b + 1] - polygons.starts[b];
+    Vec3 centre;
+    for (int k = 0; k < count; ++k)
+    {
+      centre += polygon[k];
+    }
+    const Vec3 away = centre / count - viewpoint;
+    // Negated: sorted ascending, the largest come first; the index breaks ties. A key
+    // that overflows to NaN (corners past 1e154) goes last: NaN would break the sort.
+    const double key = -length(areaVector(polygon, count)) / std::max(dot(away, away), 1e-300);
+    order.emplace_back(std::isnan(key) ? 0.0 : key, b);
+  }
+  std::sort(order.begin(), order.end());
+  spare.clear();
+  for (const auto& o : order)
+  {
+    spare.add(polygons, o.second);
+  }
+  std::swap(polygons, spare);
+}
+
+double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n)
+{
+  const Patch& e = scene.patches()[emitter];
+  double f = 0;
+  for (int t = e.firstTriangle; t < e.firstTriangle + e.triangleCount; ++t)
+  {
+    f += pointToTriangle(x, n, scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2), e.normal);
+  }
+  return f;
+}
+
+double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n,
+  const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
+{
+  const Patch& e = scene.patches()[emitter];
+  int count = 0;
+  if (const Vec3* outline = scene.outline(emitter, count))
+  {
+    return visiblePolygonFactor(outline, count, e.normal, x, n, blockers, offset, w);
+  }
+  double f = 0;
+  for (int t = e.firstTriangle; t < e.firstTriangle + e.triangleCount; ++t)
+  {
+    const Vec3 corners[3] = { scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2) };
+    f += visiblePolygonFactor(corners, 3, e.normal, x, n, blockers, offset, w);
+  }
+  return f;
+}
+
+} // namespace sr

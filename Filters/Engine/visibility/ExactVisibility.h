@@ -1,0 +1,78 @@
+// ExactVisibility: the form factor from a receiver point to the part of an emitter patch
+// it really sees. Each blocker of the shaft's candidate list is turned into the cone of
+// directions it hides from the point (planes through the point and its edges), and that
+// cone is cut out of the emitter, leaving convex visible fragments. Lambert's contour
+// integral over the fragments is then exact: no emitter sampling, no bias, however near
+// or grazing the blocker (formfactors.md, "Occluded, exact").
+#pragma once
+
+#include "base/Vec3.h"
+
+#include <utility>
+#include <vector>
+
+namespace sr
+{
+
+class Scene;
+
+/// The blockers of one pair as convex polygons, in scene coordinates: a whole planar
+/// convex patch as its outline (one cone, no seam along its diagonal), other triangles
+/// one by one. Gathered once per pair, read for every receiver point.
+struct BlockerPolygons
+{
+  std::vector<Vec3> corners;
+  std::vector<int> starts{ 0 }; ///< start of each polygon in `corners`, plus an end
+  /// Unit normal of each polygon's plane, from its whole fan (zero for a degenerate one):
+  /// the cut reads it at every receiver point, and a slab-clipped piece has the same.
+  std::vector<Vec3> normals;
+  int size() const { return static_cast<int>(starts.size()) - 1; }
+  void clear();
+  /// Appends a polygon, its normal computed.
+  void add(const Vec3* polygon, int count);
+  /// Appends polygon `b` of `from`, its normal copied.
+  void add(const BlockerPolygons& from, int b);
+};
+
+/// Groups the blocker triangles `triangles` (ids, any order) into polygons, leaving out
+/// those of patch `emitter`. `sorted` is scratch space.
+void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,
+  std::vector<int>& sorted, BlockerPolygons& out);
+
+/// Reorders `polygons` largest first, by area over squared distance from `viewpoint`:
+/// cut first, a big blocker hides the whole emitter from many points at once (no other
+/// blocker is then read) and leaves fewer fragments for the rest to cut. Measured on the
+/// Cornell box: 3.7% fewer instructions in all. `order` and `spare` are scratch space.
+void orderLargestFirst(BlockerPolygons& polygons, const Vec3& viewpoint,
+  std::vector<std::pair<double, int>>& order, BlockerPolygons& spare);
+
+/// Scratch space for one thread: fragment storage that is reused from point to point.
+struct ClipWorkspace
+{
+  std::vector<Vec3> corners;     ///< all fragments' corners, relative to the receiver point
+  std::vector<int> fragments;    ///< start of each fragment in `corners`, plus an end
+  std::vector<Vec3> nextCorners; ///< double buffers for one blocker's pass
+  std::vector<int> nextFragments;
+  /// Room for one polygon and what rounding can add to it. Kept here, not on the stack:
+  /// Vec3's zero-initialisation of stack arrays cost a fifth of the whole solve.
+  static constexpr int MaxCorners = 66;
+  Vec3 rest[2][MaxCorners], piece[MaxCorners], low[MaxCorners], clipped[MaxCorners];
+  /// One point's emitter corners and edge planes, one blocker's corners (all relative to
+  /// the point) and its cone's planes; zero-initialised at every point, on the stack,
+  /// they took an eighth of the cut's own time.
+  static constexpr int MaxPolygonCorners = 8;
+  Vec3 emitter[MaxPolygonCorners], view[MaxPolygonCorners], blocker[MaxPolygonCorners],
+    cone[MaxPolygonCorners];
+};
+
+/// F(x -> visible part of patch `emitter`) for a receiver point `x` with unit normal `n`.
+/// `blockers` may hide part of the emitter (the pair's candidate list, gathered). Parts
+/// of a blocker nearer than `offset` to the emitter's plane, or to the plane through x
+/// parallel to it, are left out: what touches a surface does not hide it.
+double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n,
+  const BlockerPolygons& blockers, double offset, ClipWorkspace& work);
+
+/// The unoccluded F(x -> patch `emitter`): the sum of its triangles' exact factors.
+double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n);
+
+} // namespace sr
