@@ -35,7 +35,7 @@ find_package(OpenVDB REQUIRED)
 set(SHAFTRADIOSITY_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
   "Python interpreter that imports ParaView's vtkmodules")
 
-# --- Sanitizers and fuzzing (issue 9): instrument everything built here ----------------
+# --- Sanitizers and fuzzing: instrument everything built here ----------------
 # `./run test-sanitize` (build-sanitize, GCC) and `./run fuzz` (build-fuzz, clang).
 # ParaView, VTK and Python are not instrumented: Testing/Sanitizers/ says how tests
 # that load our libraries into them are run.

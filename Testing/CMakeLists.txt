@@ -20,7 +20,7 @@ file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 # test processes (it must come first; the C++ executables have it linked). There leak
 # detection is off: at exit CPython, numpy, boost.python (pyopenvdb), OpenMPI's hwloc
 # and modules already unloaded (no name to suppress) leave thousands of allocations,
-# none of them ours (checked: no frame of ours or of VTK in any of them, 2026-12-15).
+# none of them ours (no frame of ours or of VTK in any of them).
 # Leaks are checked in the C++ executables: the unit tests and Fuzz.Replay, which runs
 # all three filters over the fuzz corpus. Addressability and UB are checked everywhere.
 # Runtime options otherwise come from ./run's environment (Testing/Sanitizers/).

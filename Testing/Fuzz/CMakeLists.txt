@@ -1,4 +1,4 @@
-# Fuzzing (issue 9). FuzzScene.cxx turns bytes into a scene and runs the three filters.
+# Fuzzing. FuzzScene.cxx turns bytes into a scene and runs the three filters.
 #  - ShaftRadiosityFuzzReplay (any compiler, every build): runs the seed corpus and the
 #    regressions (crashes found, kept as files) through it; ctest test Fuzz.Replay.
 #  - ShaftRadiosityFuzzScene (clang only, SHAFTRADIOSITY_FUZZ=ON): the libFuzzer

@@ -1,6 +1,6 @@
 /**
  * @file  FuzzScene.cxx
- * @brief Arbitrary bytes -> a vtkPolyData scene -> all three filters (issue 9).
+ * @brief Arbitrary bytes -> a vtkPolyData scene -> all three filters.
  *
  * Every byte string is a valid input: the reader returns zeros once the bytes run out.
  * The layout (each field one byte unless said):

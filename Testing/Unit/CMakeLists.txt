@@ -20,8 +20,8 @@ target_compile_definitions(ShaftRadiosityUnitTests PRIVATE
   SR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Golden")
 
 # One ctest test per gtest case; discovered after the build. Under the sanitizers
-# (./run test-sanitize) the engine runs five to ten times slower: issue 6's furnace at
-# defaults (50 s here) passed 300 s there.
+# (./run test-sanitize) the engine runs five to ten times slower: the cluttered furnace at
+# defaults (Furnace.*, 50 s in a plain build) passes 300 s there.
 if (SHAFTRADIOSITY_SANITIZE)
   set(unit_timeout 1800)
 else ()

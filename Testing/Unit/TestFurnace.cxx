@@ -308,7 +308,7 @@ TEST(Furnace, StiffReflectanceAndExtremeScales)
   }
 }
 
-// Issue 6's own furnace at default options: a unit room of 6 x 6 quads per wall and ten
+// The cluttered furnace at default options: a unit room of 6 x 6 quads per wall and ten
 // boxes, half of them resting 0.01 above the floor, every patch E = 1 and rho, so that
 // 1 / (1 - rho) is exact everywhere. It must come within 1e-3 at rho 0.8 (the
 // automatic depth's 2, Transport::automaticDepth), 0.9 (3) and 0.99 (4) and within 5e-3

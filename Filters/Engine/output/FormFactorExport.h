@@ -1,5 +1,5 @@
 // FormFactorExport: the view-factor matrix among patches, with areas and emissivities,
-// written for thermal tools (issue 10, part 6). Two formats:
+// written for thermal tools. Two formats:
 //
 // - View3D text ("format 0" of G. Walton's View3D 3.x, NIST; SaveF0 in its savevf.c,
 //   read back by ReadF0s/ReadF0t in readvf.c): a header line

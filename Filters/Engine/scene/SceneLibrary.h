@@ -25,7 +25,7 @@ SceneInput clutteredRoom(int boxes = 200, int subdivisions = 8, unsigned seed = 
 SceneInput clutteredFurnace(double reflectance, double floorGap = 0.01, int boxes = 10,
   int subdivisions = 6, unsigned seed = 7);
 
-/// Issue 7's scaling room: a unit cube room, `subdivisions` x `subdivisions` quads per wall
+/// The scaling benchmark's room: a unit cube room, `subdivisions` x `subdivisions` quads per wall
 /// facing in, a 2 x 2-quad ceiling light, and `boxes` boxes of 0.02 to 0.08 at random
 /// (from `seed`; they may overlap). 200 / 1000 / 5000 boxes give 2 068 / 6 868 / 30 868
 /// patches.

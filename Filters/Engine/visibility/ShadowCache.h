@@ -5,7 +5,7 @@
 // list already does that (its blocker moves to the front). Across pairs it pays too: the
 // receivers of one emitter row come in mesh order, so the box that hides one patch from
 // the light mostly hides its neighbours as well. In a crowded room (5000 boxes) nine
-// rays in ten are blocked, and for 40-44% of the pairs of its rows (up to 14 064 of 32 190)
+// rays in ten are blocked, and for about two pairs in five of its rows
 // every ray is blocked by one of the latest blockers: such a pair needs no shaft, no walk
 // and no list at all (ScalingBench). In the 1000-box room 43%, with 200 boxes 6%.
 //
