@@ -169,6 +169,93 @@ void summarizeErrors(const Scene& scene, RadiosityResult& result)
   }
 }
 
+// Why the solve cannot start, before any work: options out of their limits, no patch,
+// no light. Empty when it can.
+std::string refusal(const Scene& scene, const RadiosityOptions& options)
+{
+  std::string error = checkOptions(options);
+  if (error.empty() && scene.patches().empty())
+  {
+    error = "the scene has no polygon of non-zero area";
+  }
+  if (error.empty() && !emitsAnything(scene))
+  {
+    error = "nothing emits: every Emission value is zero";
+  }
+  return error;
+}
+
+// The memory budget: refuse a scene whose per-patch state alone does not fit; the
+// stored matrix and the row cache get what is left (Automatic falls back to
+// progressive refinement when the matrix does not fit; the row cache just shrinks).
+bool fitMemoryBudget(const Scene& scene, const Executor& executor, RadiosityOptions& options,
+  RadiosityResult& result)
+{
+  const std::size_t budget =
+    options.memoryBudgetBytes > 0 ? options.memoryBudgetBytes : defaultMemoryBudgetBytes();
+  const std::size_t base = solveBaseBytes(scene, executor.threads);
+  if (base > budget)
+  {
+    result.error = "the scene's " + std::to_string(scene.patches().size()) +
+      " patches need about " + std::to_string(mebibytes(base)) +
+      " MiB even without a stored matrix or row cache, more than the memory budget of " +
+      std::to_string(mebibytes(budget)) +
+      " MiB (MemoryBudget): raise it or use fewer patches";
+    return false;
+  }
+  options.formFactorCacheBytes = std::min(options.formFactorCacheBytes, budget - base);
+  return true;
+}
+
+// The solver that runs, with a warning when it is not the one asked for.
+void pickSolver(const Scene& scene, const RadiosityOptions& options, RadiosityResult& result)
+{
+  result.solverUsed = chooseSolver(scene, options);
+  if (options.solver == SolverKind::Gathering && result.solverUsed != SolverKind::Gathering)
+  {
+    result.warnings.push_back("the gathering solver's matrix would need " +
+      std::to_string(mebibytes(storedMatrixBytes(scene.patches().size()))) +
+      " MiB, more than the " + std::to_string(mebibytes(options.formFactorCacheBytes)) +
+      " MiB the memory budget leaves for it; solved by progressive refinement instead");
+  }
+}
+
+// The export's matrix: the gathering solver's own (no extra memory), or n^2 floats
+// taken out of progressive refinement's row-cache share (the cache gets the rest);
+// refused before the solve, not after it.
+bool reserveExportMatrix(const Scene& scene, RadiosityOptions& options, RadiosityResult& result)
+{
+  const std::size_t exportBytes = scene.patches().size() * scene.patches().size() * sizeof(float);
+  if (!options.keepFormFactors || result.solverUsed == SolverKind::Gathering)
+  {
+    return true;
+  }
+  if (exportBytes > options.formFactorCacheBytes)
+  {
+    result.error = "the form-factor export needs the whole matrix, " +
+      std::to_string(mebibytes(exportBytes)) + " MiB, more than the " +
+      std::to_string(mebibytes(options.formFactorCacheBytes)) +
+      " MiB the memory budget leaves for it (MemoryBudget): raise it or use fewer patches";
+    return false;
+  }
+  options.formFactorCacheBytes -= exportBytes;
+  return true;
+}
+
+// The disk approximation converges to the disk kernel's value, not to the form factor:
+// its quadrature error is estimated, its model error is not (the white furnaces of
+// bench-accuracy came out 64% to 99% low against a reported 0.3% to 20%). No bound is
+// better than a false one.
+void unboundDiskErrors(RadiosityResult& result)
+{
+  const double unbounded = std::numeric_limits<double>::infinity();
+  std::fill(result.radiosityError.begin(), result.radiosityError.end(), unbounded);
+  result.errorEstimate = result.powerErrorEstimate = unbounded;
+  result.warnings.push_back("the Disk kernel is an approximation whose own error is not "
+                            "estimated: ErrorEstimate is infinite (use PointToPolygon, the "
+                            "default, for a bounded answer)");
+}
+
 } // namespace
 
 std::size_t defaultMemoryBudgetBytes()
@@ -216,65 +303,22 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
   const auto start = std::chrono::steady_clock::now();
   RadiosityResult result;
   result.channels = scene.channels();
-  result.error = checkOptions(requested);
-  if (result.error.empty() && scene.patches().empty())
-  {
-    result.error = "the scene has no polygon of non-zero area";
-  }
-  if (result.error.empty() && !emitsAnything(scene))
-  {
-    result.error = "nothing emits: every Emission value is zero";
-  }
-  if (!result.error.empty())
-  {
-    return result;
-  }
-  // The memory budget: refuse a scene whose per-patch state alone does not fit; the
-  // stored matrix and the row cache get what is left (Automatic falls back to
-  // progressive refinement when the matrix does not fit; the row cache just shrinks).
+  result.error = refusal(scene, requested);
   RadiosityOptions options = requested;
-  const std::size_t budget =
-    requested.memoryBudgetBytes > 0 ? requested.memoryBudgetBytes : defaultMemoryBudgetBytes();
-  const std::size_t base = solveBaseBytes(scene, executor.threads);
-  if (base > budget)
+  if (!result.error.empty() || !fitMemoryBudget(scene, executor, options, result))
   {
-    result.error = "the scene's " + std::to_string(scene.patches().size()) +
-      " patches need about " + std::to_string(mebibytes(base)) +
-      " MiB even without a stored matrix or row cache, more than the memory budget of " +
-      std::to_string(mebibytes(budget)) +
-      " MiB (MemoryBudget): raise it or use fewer patches";
     return result;
   }
-  options.formFactorCacheBytes = std::min(options.formFactorCacheBytes, budget - base);
   const Transport transport(scene, options);
   if (!transport.error().empty())
   {
     result.error = transport.error();
     return result;
   }
-  result.solverUsed = chooseSolver(scene, options);
-  if (options.solver == SolverKind::Gathering && result.solverUsed != SolverKind::Gathering)
+  pickSolver(scene, options, result);
+  if (!reserveExportMatrix(scene, options, result))
   {
-    result.warnings.push_back("the gathering solver's matrix would need " +
-      std::to_string(mebibytes(storedMatrixBytes(scene.patches().size()))) +
-      " MiB, more than the " + std::to_string(mebibytes(options.formFactorCacheBytes)) +
-      " MiB the memory budget leaves for it; solved by progressive refinement instead");
-  }
-  // The export's matrix: the gathering solver's own (no extra memory), or n^2 floats
-  // taken out of progressive refinement's row-cache share (the cache gets the rest);
-  // refused before the solve, not after it.
-  const std::size_t exportBytes = scene.patches().size() * scene.patches().size() * sizeof(float);
-  if (options.keepFormFactors && result.solverUsed != SolverKind::Gathering)
-  {
-    if (exportBytes > options.formFactorCacheBytes)
-    {
-      result.error = "the form-factor export needs the whole matrix, " +
-        std::to_string(mebibytes(exportBytes)) + " MiB, more than the " +
-        std::to_string(mebibytes(options.formFactorCacheBytes)) +
-        " MiB the memory budget leaves for it (MemoryBudget): raise it or use fewer patches";
-      return result;
-    }
-    options.formFactorCacheBytes -= exportBytes;
+    return result;
   }
   if (result.solverUsed == SolverKind::Gathering)
   {
@@ -297,16 +341,7 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
   summarizeErrors(scene, result);
   if (options.kernel == FormFactorKernel::Disk)
   {
-    // The disk approximation converges to the disk kernel's value, not to the form
-    // factor: its quadrature error is estimated, its model error is not (the white
-    // furnaces of bench-accuracy came out 64% to 99% low against a reported 0.3% to 20%).
-    // No bound is better than a false one.
-    const double unbounded = std::numeric_limits<double>::infinity();
-    std::fill(result.radiosityError.begin(), result.radiosityError.end(), unbounded);
-    result.errorEstimate = result.powerErrorEstimate = unbounded;
-    result.warnings.push_back("the Disk kernel is an approximation whose own error is not "
-                              "estimated: ErrorEstimate is infinite (use PointToPolygon, the "
-                              "default, for a bounded answer)");
+    unboundDiskErrors(result);
   }
   return result;
 }

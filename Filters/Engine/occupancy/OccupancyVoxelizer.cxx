@@ -119,6 +119,80 @@ BoolGrid::Ptr newMask(const openvdb::math::Transform::Ptr& transform, const char
   mask->setCreator("ShaftRadiosity vtkOccupancyGridFilter");
   return mask;
 }
+
+/// The triangles in index space, as meshToVolume takes them: world / h for a linear
+/// transform. The adapter refers to these vectors, so they live as long as it does.
+struct IndexSpaceMesh
+{
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> tris;
+
+  IndexSpaceMesh(const std::vector<double>& xyz, const std::vector<std::uint32_t>& triangles,
+    double voxelSize)
+    : points(xyz.size() / 3)
+    , tris(triangles.size() / 3)
+  {
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      points[i] = openvdb::Vec3s(static_cast<float>(xyz[3 * i] / voxelSize),
+        static_cast<float>(xyz[3 * i + 1] / voxelSize),
+        static_cast<float>(xyz[3 * i + 2] / voxelSize));
+    }
+    for (std::size_t t = 0; t < tris.size(); ++t)
+    {
+      tris[t] = openvdb::Vec3I(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
+    }
+  }
+};
+
+using MeshAdapter = openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec3I>;
+
+/// The interior: OpenVDB's inside/outside classification of a level set (its sign comes
+/// from a flood fill of the exterior). Null when the monitor stopped it.
+BoolGrid::Ptr interiorMask(const MeshAdapter& mesh, const openvdb::math::Transform::Ptr& transform,
+  OccupancyVoxelizer::Monitor& monitor, double lo, double hi)
+{
+  ForwardingInterrupter signInterrupter(monitor, lo, hi);
+  FloatGrid::Ptr levelSet = openvdb::tools::meshToVolume<FloatGrid>(
+    signInterrupter, mesh, *transform, SignBandVoxels, SignBandVoxels, 0);
+  if (signInterrupter.stopped())
+  {
+    return nullptr;
+  }
+  BoolGrid::Ptr occupancy = openvdb::tools::sdfInteriorMask(*levelSet, 0.0f);
+  occupancy->setTransform(transform);
+  occupancy->setName("occupancy");
+  occupancy->setGridClass(openvdb::GRID_UNKNOWN);
+  occupancy->setCreator("ShaftRadiosity vtkOccupancyGridFilter");
+  return occupancy;
+}
+
+/// Shell voxels: centre within half a voxel diagonal of the surface, set on in
+/// `occupancy`, which is then pruned.
+void addShell(const FloatGrid& distance, double voxelSize, BoolGrid& occupancy)
+{
+  const float radius = static_cast<float>(voxelSize * std::sqrt(3.0) / 2.0);
+  auto occupied = occupancy.getAccessor();
+  for (auto it = distance.cbeginValueOn(); it; ++it)
+  {
+    if (it.isVoxelValue() && *it <= radius)
+    {
+      occupied.setValueOn(it.getCoord(), true);
+    }
+  }
+}
+
+/// What the file says about the grid: its voxel size and what "occupied" means in it.
+void describeOccupancy(BoolGrid& occupancy, double voxelSize, bool fillInterior)
+{
+  occupancy.insertMeta("voxel_size", openvdb::DoubleMetadata(voxelSize));
+  occupancy.insertMeta("fill_interior", openvdb::BoolMetadata(fillInterior));
+  occupancy.insertMeta("occupied_when",
+    openvdb::StringMetadata(fillInterior
+        ? "voxel centre within voxel_size*sqrt(3)/2 of the surface, or inside it"
+        : "voxel centre within voxel_size*sqrt(3)/2 of the surface"));
+}
+
 /// openvdb::io::File::write leaves its std::ofstream's failures unchecked: a write that
 /// fails part way (a full disk, RLIMIT_FSIZE) leaves a truncated file whose header still
 /// reads back. This writes the same seekable format (io::File::write is this very
@@ -171,22 +245,8 @@ bool OccupancyVoxelizer::voxelize(const std::vector<double>& xyz,
   {
     openvdb::initialize(); // idempotent
     auto transform = openvdb::math::Transform::createLinearTransform(voxelSize);
-
-    // meshToVolume takes index-space points: world / h for a linear transform.
-    std::vector<openvdb::Vec3s> points(xyz.size() / 3);
-    for (std::size_t i = 0; i < points.size(); ++i)
-    {
-      points[i] = openvdb::Vec3s(static_cast<float>(xyz[3 * i] / voxelSize),
-        static_cast<float>(xyz[3 * i + 1] / voxelSize),
-        static_cast<float>(xyz[3 * i + 2] / voxelSize));
-    }
-    std::vector<openvdb::Vec3I> tris(triangles.size() / 3);
-    for (std::size_t t = 0; t < tris.size(); ++t)
-    {
-      tris[t] = openvdb::Vec3I(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
-    }
-    const openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec3I> mesh(
-      points, tris);
+    const IndexSpaceMesh indexMesh(xyz, triangles, voxelSize);
+    const MeshAdapter mesh(indexMesh.points, indexMesh.tris);
 
     // 1. The shell: exact unsigned distances in a narrow band.
     const double shellEnd = fillInterior ? 0.5 : 0.95;
@@ -199,47 +259,19 @@ bool OccupancyVoxelizer::voxelize(const std::vector<double>& xyz,
       return false;
     }
 
-    // 2. The interior (optional): OpenVDB's inside/outside classification.
-    BoolGrid::Ptr occupancy;
-    if (fillInterior)
+    // 2. The interior (optional), 3. the shell voxels added to it.
+    BoolGrid::Ptr occupancy = fillInterior
+      ? interiorMask(mesh, transform, monitor, shellEnd, 0.95)
+      : newMask(transform, "occupancy");
+    if (!occupancy)
     {
-      ForwardingInterrupter signInterrupter(monitor, shellEnd, 0.95);
-      FloatGrid::Ptr levelSet = openvdb::tools::meshToVolume<FloatGrid>(
-        signInterrupter, mesh, *transform, SignBandVoxels, SignBandVoxels, 0);
-      if (signInterrupter.stopped())
-      {
-        return false;
-      }
-      occupancy = openvdb::tools::sdfInteriorMask(*levelSet, 0.0f);
-      occupancy->setTransform(transform);
-      occupancy->setName("occupancy");
-      occupancy->setGridClass(openvdb::GRID_UNKNOWN);
-      occupancy->setCreator("ShaftRadiosity vtkOccupancyGridFilter");
+      return false;
     }
-    else
-    {
-      occupancy = newMask(transform, "occupancy");
-    }
-
-    // 3. Shell voxels: centre within half a voxel diagonal of the surface.
-    const float radius = static_cast<float>(voxelSize * std::sqrt(3.0) / 2.0);
-    auto occupied = occupancy->getAccessor();
-    for (auto it = distance->cbeginValueOn(); it; ++it)
-    {
-      if (it.isVoxelValue() && *it <= radius)
-      {
-        occupied.setValueOn(it.getCoord(), true);
-      }
-    }
+    addShell(*distance, voxelSize, *occupancy);
     distance.reset();
     openvdb::tools::prune(occupancy->tree());
 
-    occupancy->insertMeta("voxel_size", openvdb::DoubleMetadata(voxelSize));
-    occupancy->insertMeta("fill_interior", openvdb::BoolMetadata(fillInterior));
-    occupancy->insertMeta("occupied_when",
-      openvdb::StringMetadata(fillInterior
-          ? "voxel centre within voxel_size*sqrt(3)/2 of the surface, or inside it"
-          : "voxel centre within voxel_size*sqrt(3)/2 of the surface"));
+    describeOccupancy(*occupancy, voxelSize, fillInterior);
     this->Impl->Transform = transform;
     this->Impl->Occupancy = occupancy;
     if (monitor.progress(1.0))

@@ -176,11 +176,11 @@ void appendOutline(
   out.insert(out.end(), ring.begin(), ring.end());
 }
 
-} // namespace
 
-bool Scene::build(const SceneInput& in, std::string& error)
+// The checks on the input as a whole, before anything is built: the shapes of the
+// arrays, then every point and every radiometry value.
+bool checkInput(const SceneInput& in, std::string& error)
 {
-  *this = Scene();
   const std::size_t cells = in.polygons.size();
   if (in.channels != 1 && in.channels != 3)
   {
@@ -214,23 +214,122 @@ bool Scene::build(const SceneInput& in, std::string& error)
       return false;
     }
   }
+  return true;
+}
+
+// The corners of input cell `cell`; false, with the cell's message, on a point id out of
+// range (an error, not a skipped cell: the input itself is broken).
+bool cellCorners(const SceneInput& in, std::size_t cell, std::vector<Vec3>& poly, std::string& error)
+{
+  const std::vector<std::int64_t>& ids = in.polygons[cell];
+  poly.reserve(ids.size());
+  for (std::int64_t id : ids)
+  {
+    if (id < 0 || id >= static_cast<std::int64_t>(in.points.size()))
+    {
+      error = cellMessage("point id out of range", cell);
+      return false;
+    }
+    poly.push_back(in.points[id]);
+  }
+  return true;
+}
+
+// The patch of input cell `cell` (corners `poly`): its triangles appended to `triangles`,
+// its area, normal, centroid, box and radiometry. False, its triangles taken back, when
+// the cell is degenerate: its area negligible against its size (a relative test).
+bool makePatch(const SceneInput& in, std::size_t cell, const std::vector<Vec3>& poly, int patchId,
+  std::vector<Triangle>& triangles, Patch& patch)
+{
+  const std::vector<std::int64_t>& ids = in.polygons[cell];
+  patch.inputCell = static_cast<int>(cell);
+  patch.firstTriangle = static_cast<int>(triangles.size());
+  Vec3 weighted;
+  for (const std::array<int, 3>& t : triangulatePolygon(poly))
+  {
+    const double area = 0.5 * length(cross(poly[t[1]] - poly[t[0]], poly[t[2]] - poly[t[0]]));
+    if (!(area > 0))
+    {
+      continue; // a sliver ear adds nothing and could only confuse the ray tests
+    }
+    triangles.push_back({ { int(ids[t[0]]), int(ids[t[1]]), int(ids[t[2]]) }, patchId });
+    patch.area += area;
+    weighted += (poly[t[0]] + poly[t[1]] + poly[t[2]]) * (area / 3.0);
+  }
+  patch.triangleCount = static_cast<int>(triangles.size()) - patch.firstTriangle;
+  Box box;
+  for (const Vec3& q : poly)
+  {
+    box.expand(q);
+  }
+  const double size = length(box.diagonal());
+  if (patch.triangleCount == 0 || !(patch.area > 1e-24 * size * size) || size == 0)
+  {
+    triangles.resize(patch.firstTriangle);
+    return false;
+  }
+  patch.normal = normalize(newellNormal(poly));
+  patch.centroid = weighted / patch.area;
+  patch.box = box;
+  for (int c = 0; c < 3; ++c)
+  {
+    const int src = in.channels == 3 ? c : 0;
+    patch.emission[c] = in.emission[cell * in.channels + src];
+    patch.reflectance[c] = in.reflectance[cell * in.channels + src];
+  }
+  return true;
+}
+
+// Each triangle's corners by value: one cache line per triangle for the ray tests, no
+// indirection through the point ids.
+std::vector<std::array<Vec3, 3>> triangleCorners(
+  const std::vector<Vec3>& points, const std::vector<Triangle>& triangles)
+{
+  std::vector<std::array<Vec3, 3>> corners(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      corners[t][c] = points[triangles[t].v[c]];
+    }
+  }
+  return corners;
+}
+
+// Two parts: a billionth of the scene's own size (what the shadow segments and shafts
+// need to step off a surface), and 256 units of rounding of its largest coordinate
+// (what a difference of two coordinates can be off by). Not a billionth of the largest
+// coordinate: a building 5e6 m from the origin kept no gap below 5 mm that way.
+double selfHitOffsetOf(const Box& bounds, bool noPatches)
+{
+  if (noPatches)
+  {
+    return 0;
+  }
+  return std::max(1e-9 * length(bounds.diagonal()),
+    256 * std::numeric_limits<double>::epsilon() * bounds.magnitude());
+}
+
+} // namespace
+
+bool Scene::build(const SceneInput& in, std::string& error)
+{
+  *this = Scene();
+  if (!checkInput(in, error))
+  {
+    return false;
+  }
+  const std::size_t cells = in.polygons.size();
   Channels = in.channels;
   Points = in.points;
   PatchOfCell.assign(cells, -1);
   for (std::size_t cell = 0; cell < cells; ++cell)
   {
-    const std::vector<std::int64_t>& ids = in.polygons[cell];
     std::vector<Vec3> poly;
-    poly.reserve(ids.size());
-    for (std::int64_t id : ids)
+    if (!cellCorners(in, cell, poly, error))
     {
-      if (id < 0 || id >= static_cast<std::int64_t>(Points.size()))
-      {
-        error = cellMessage("point id out of range", cell);
-        *this = Scene();
-        return false;
-      }
-      poly.push_back(Points[id]);
+      *this = Scene();
+      return false;
     }
     if (poly.size() < 3)
     {
@@ -238,45 +337,13 @@ bool Scene::build(const SceneInput& in, std::string& error)
       continue;
     }
     Patch patch;
-    patch.inputCell = static_cast<int>(cell);
-    patch.firstTriangle = static_cast<int>(Triangles.size());
     const int patchId = static_cast<int>(Patches.size());
-    Vec3 weighted;
-    for (const std::array<int, 3>& t : triangulatePolygon(poly))
+    if (!makePatch(in, cell, poly, patchId, Triangles, patch))
     {
-      const double area = 0.5 * length(cross(poly[t[1]] - poly[t[0]], poly[t[2]] - poly[t[0]]));
-      if (!(area > 0))
-      {
-        continue; // a sliver ear adds nothing and could only confuse the ray tests
-      }
-      Triangles.push_back({ { int(ids[t[0]]), int(ids[t[1]]), int(ids[t[2]]) }, patchId });
-      patch.area += area;
-      weighted += (poly[t[0]] + poly[t[1]] + poly[t[2]]) * (area / 3.0);
-    }
-    patch.triangleCount = static_cast<int>(Triangles.size()) - patch.firstTriangle;
-    // Relative test: a cell is degenerate when its area is negligible against its size.
-    Box box;
-    for (const Vec3& q : poly)
-    {
-      box.expand(q);
-    }
-    const double size = length(box.diagonal());
-    if (patch.triangleCount == 0 || !(patch.area > 1e-24 * size * size) || size == 0)
-    {
-      Triangles.resize(patch.firstTriangle);
       Skipped.push_back({ static_cast<int>(cell), SkipReason::ZeroArea });
       continue;
     }
-    patch.normal = normalize(newellNormal(poly));
-    patch.centroid = weighted / patch.area;
-    patch.box = box;
-    for (int c = 0; c < 3; ++c)
-    {
-      const int src = in.channels == 3 ? c : 0;
-      patch.emission[c] = in.emission[cell * in.channels + src];
-      patch.reflectance[c] = in.reflectance[cell * in.channels + src];
-    }
-    Bounds.expand(box);
+    Bounds.expand(patch.box);
     for (int c = 0; c < 3; ++c)
     {
       MaxReflectance = std::max(MaxReflectance, patch.reflectance[c]);
@@ -284,31 +351,13 @@ bool Scene::build(const SceneInput& in, std::string& error)
     PatchOfCell[cell] = patchId;
     Patches.push_back(patch);
   }
-  Corners.resize(Triangles.size());
-  for (std::size_t t = 0; t < Triangles.size(); ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      Corners[t][c] = Points[Triangles[t].v[c]];
-    }
-  }
-  // Two parts: a billionth of the scene's own size (what the shadow segments and shafts
-  // need to step off a surface), and 256 units of rounding of its largest coordinate
-  // (what a difference of two coordinates can be off by). Not a billionth of the largest
-  // coordinate: a building 5e6 m from the origin kept no gap below 5 mm that way.
-  SelfHitOffset = std::max(1e-9 * length(Bounds.diagonal()),
-    256 * std::numeric_limits<double>::epsilon() * Bounds.magnitude());
-  if (Patches.empty())
-  {
-    SelfHitOffset = 0;
-  }
+  Corners = triangleCorners(Points, Triangles);
+  SelfHitOffset = selfHitOffsetOf(Bounds, Patches.empty());
+  // The outlines need the offset (what counts as planar), so they come last.
   for (const Patch& patch : Patches)
   {
     std::vector<Vec3> poly;
-    for (const std::int64_t id : in.polygons[patch.inputCell])
-    {
-      poly.push_back(Points[id]);
-    }
+    cellCorners(in, static_cast<std::size_t>(patch.inputCell), poly, error); // checked above
     appendOutline(poly, patch, SelfHitOffset, OutlineCorners);
     OutlineStart.push_back(static_cast<int>(OutlineCorners.size()));
   }

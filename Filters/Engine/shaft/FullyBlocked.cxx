@@ -194,25 +194,19 @@ bool blocksEverySegment(const Vec3* blocker, int count, const std::vector<Vec3>&
   return true;
 }
 
-bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
-  const std::vector<int>& counts, const Vec3& normal, double spread, const std::vector<Vec3>& a,
-  const Vec3& aNormal, const std::vector<Vec3>& b, const Vec3& bNormal, double margin)
+namespace
 {
-  constexpr int MaxBlockers = 16, MaxCrossings = 64, MaxPieces = 32;
-  const int blockers = static_cast<int>(polygons.size());
-  if (blockers == 0 || blockers > MaxBlockers || counts.size() != polygons.size() ||
-    a.size() * b.size() > static_cast<std::size_t>(MaxCrossings))
-  {
-    return false;
-  }
-  const Vec3 origin = polygons[0][0];
-  if (!(spread >= 0) || !crossesClearOfEnds(normal, origin, a, aNormal, b, bNormal, margin + spread))
-  {
-    return false;
-  }
-  // A blocker up to `spread` off the plane meets a segment up to `shift` away from where
-  // the segment crosses the plane: its length over its rise across the plane, times the
-  // spread. Every segment rises by at least the patches' lowest heights on either side.
+
+// The union test's fixed storage: a group of blockers, their corner-to-corner crossings
+// and the open pieces the cut leaves.
+constexpr int MaxBlockers = 16, MaxCrossings = 64, MaxPieces = 32;
+
+// How far a segment can meet a blocker up to `spread` off the plane from where it crosses
+// the plane: its length over its rise across the plane, times the spread. Every segment
+// rises by at least the patches' lowest heights on either side.
+double crossingShift(const Vec3& normal, const Vec3& origin, double spread,
+  const std::vector<Vec3>& a, const std::vector<Vec3>& b)
+{
   double lowA = 1e300, lowB = 1e300, longest = 0;
   for (const Vec3& p : a)
   {
@@ -226,24 +220,45 @@ bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
   {
     lowB = std::min(lowB, std::fabs(dot(normal, q - origin)));
   }
-  const double shift = spread * longest / (lowA + lowB);
-  // A frame in the plane, coordinates relative to one blocker corner.
-  const Vec3 e1 = normalize(cross(normal, std::fabs(normal.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
-  const Vec3 e2 = cross(normal, e1);
+  return spread * longest / (lowA + lowB);
+}
+
+// A frame in the blockers' plane, coordinates relative to one blocker corner. It keeps
+// the largest coordinate it has given out: the scale the rounding tolerances are taken
+// from.
+struct PlaneFrame
+{
+  Vec3 origin, e1, e2;
   double scale = 0;
-  auto inPlane = [&](const Vec3& p) {
+
+  PlaneFrame(const Vec3& normal, const Vec3& corner)
+    : origin(corner)
+    , e1(normalize(cross(normal, std::fabs(normal.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0))))
+    , e2(cross(normal, e1))
+  {
+  }
+
+  Point2 operator()(const Vec3& p)
+  {
     const Vec3 r = p - origin;
     const Point2 q{ dot(e1, r), dot(e2, r) };
     scale = std::max({ scale, std::fabs(q.u), std::fabs(q.v) });
     return q;
-  };
-  Polygon2 blocker[MaxBlockers];
+  }
+};
+
+// Each blocker in the plane's frame, counter-clockwise; a degenerate one (or one too big
+// to hold) left empty, so that it covers nothing.
+void blockersInPlane(const std::vector<const Vec3*>& polygons, const std::vector<int>& counts,
+  PlaneFrame& frame, Polygon2* blocker)
+{
+  const int blockers = static_cast<int>(polygons.size());
   for (int k = 0; k < blockers; ++k)
   {
     double area = 0;
     for (int c = 0; c < counts[k] && c < Polygon2::MaxCorners; ++c)
     {
-      blocker[k].push(inPlane(polygons[k][c]));
+      blocker[k].push(frame(polygons[k][c]));
     }
     for (int c = 1; c + 1 < blocker[k].n; ++c)
     {
@@ -258,19 +273,23 @@ bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
       std::reverse(blocker[k].p, blocker[k].p + blocker[k].n);
     }
   }
-  // Every corner-to-corner crossing must lie in some blocker: a cheap refusal of most
-  // shafts that the group does not close.
-  Point2 crossings[MaxCrossings];
-  int crossingCount = 0;
+}
+
+// Every corner-to-corner crossing must lie in some blocker: a cheap refusal of most
+// shafts that the group does not close. The crossings go to `crossings`.
+bool crossingsCovered(const Vec3& normal, const std::vector<Vec3>& a, const std::vector<Vec3>& b,
+  PlaneFrame& frame, const Polygon2* blocker, int blockers, Point2* crossings, int& crossingCount)
+{
+  crossingCount = 0;
   for (const Vec3& p : a)
   {
     for (const Vec3& q : b)
     {
-      const Point2 x = inPlane(crossing(normal, origin, p, q));
+      const Point2 x = frame(crossing(normal, frame.origin, p, q));
       bool covered = false;
       for (int k = 0; k < blockers && !covered; ++k)
       {
-        covered = blocker[k].n > 0 && insideBy(blocker[k], x, -1e-10 * scale);
+        covered = blocker[k].n > 0 && insideBy(blocker[k], x, -1e-10 * frame.scale);
       }
       if (!covered)
       {
@@ -279,9 +298,14 @@ bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
       crossings[crossingCount++] = x;
     }
   }
-  // Every crossing lies in the hull of the corner-to-corner ones (the projective argument
-  // above). Each hull corner widened to a square of half-side `margin` + `shift`: their
-  // hull holds every point within that of a crossing.
+  return true;
+}
+
+// Every crossing lies in the hull of the corner-to-corner ones (the projective argument
+// above). Each hull corner widened to a square of half-side `w`: their hull holds every
+// point within that of a crossing. False when a hull does not fit.
+bool widenedHull(Point2* crossings, int crossingCount, double w, Polygon2& out)
+{
   Polygon2 hull;
   if (!convexHull(crossings, crossingCount, hull))
   {
@@ -291,7 +315,6 @@ bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
   int widenedCount = 0;
   for (int i = 0; i < hull.n; ++i)
   {
-    const double w = margin + shift;
     for (const double du : { -w, w })
     {
       for (const double dv : { -w, w })
@@ -300,60 +323,107 @@ bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
       }
     }
   }
+  return convexHull(widened, widenedCount, out);
+}
+
+// What of the widened hull no blocker has covered yet: convex pieces, double-buffered
+// (each cut reads one side and writes the other).
+struct OpenPieces
+{
   Polygon2 pieces[2][MaxPieces];
-  int pieceCount = 1, current = 0;
-  if (!convexHull(widened, widenedCount, pieces[0][0]))
-  {
-    return false;
-  }
-  // Cut the blockers out one by one: what lies right of an edge is still open, the part
-  // left of all of a blocker's edges is covered.
+  int count = 1, current = 0;
+  const Polygon2* begin() const { return pieces[current]; }
+  const Polygon2* end() const { return pieces[current] + count; }
+};
+
+// Cuts one blocker out of every open piece: what lies right of one of its edges is still
+// open, the part left of all of its edges is covered. False when the pieces do not fit.
+bool cutOut(OpenPieces& open, const Polygon2& cut)
+{
   Polygon2 rest, left;
-  for (int k = 0; k < blockers && pieceCount > 0; ++k)
+  Polygon2* next = open.pieces[1 - open.current];
+  int nextCount = 0;
+  for (int i = 0; i < open.count; ++i)
   {
-    const Polygon2& cut = blocker[k];
-    if (cut.n == 0)
+    rest = open.pieces[open.current][i];
+    for (int c = 0; c < cut.n && rest.n > 0; ++c)
     {
-      continue;
-    }
-    Polygon2* next = pieces[1 - current];
-    int nextCount = 0;
-    for (int i = 0; i < pieceCount; ++i)
-    {
-      rest = pieces[current][i];
-      for (int c = 0; c < cut.n && rest.n > 0; ++c)
+      if (nextCount == MaxPieces)
       {
-        if (nextCount == MaxPieces)
-        {
-          return false;
-        }
-        if (!splitByLine(rest, cut.p[c], cut.p[c + 1 == cut.n ? 0 : c + 1], left, next[nextCount]))
-        {
-          return false;
-        }
-        nextCount += next[nextCount].n > 0 ? 1 : 0;
-        rest = left;
+        return false;
       }
+      if (!splitByLine(rest, cut.p[c], cut.p[c + 1 == cut.n ? 0 : c + 1], left, next[nextCount]))
+      {
+        return false;
+      }
+      nextCount += next[nextCount].n > 0 ? 1 : 0;
+      rest = left;
     }
-    pieceCount = nextCount;
-    current = 1 - current;
   }
-  // What is left must be rounding: slivers along the lines where two blockers meet. Two
-  // blockers off the plane by different amounts may leave a crack of up to twice `shift`
-  // between them where they meet: it must be as far below the slivers' limit.
-  const double sliver = 1e-10 * scale;
+  open.count = nextCount;
+  open.current = 1 - open.current;
+  return true;
+}
+
+// What is left must be rounding: slivers along the lines where two blockers meet. Two
+// blockers off the plane by different amounts may leave a crack of up to twice `shift`
+// between them where they meet: it must be as far below the slivers' limit.
+bool onlySlivers(const OpenPieces& open, double shift, double sliver)
+{
   if (!(2 * shift <= 0.5 * sliver))
   {
     return false;
   }
-  for (int i = 0; i < pieceCount; ++i)
+  for (const Polygon2& piece : open)
   {
-    if (width(pieces[current][i]) > sliver)
+    if (width(piece) > sliver)
     {
       return false;
     }
   }
   return true;
+}
+
+} // namespace
+
+bool coplanarBlockersCloseEverySegment(const std::vector<const Vec3*>& polygons,
+  const std::vector<int>& counts, const Vec3& normal, double spread, const std::vector<Vec3>& a,
+  const Vec3& aNormal, const std::vector<Vec3>& b, const Vec3& bNormal, double margin)
+{
+  const int blockers = static_cast<int>(polygons.size());
+  if (blockers == 0 || blockers > MaxBlockers || counts.size() != polygons.size() ||
+    a.size() * b.size() > static_cast<std::size_t>(MaxCrossings))
+  {
+    return false;
+  }
+  const Vec3 origin = polygons[0][0];
+  if (!(spread >= 0) || !crossesClearOfEnds(normal, origin, a, aNormal, b, bNormal, margin + spread))
+  {
+    return false;
+  }
+  const double shift = crossingShift(normal, origin, spread, a, b);
+  PlaneFrame frame(normal, origin);
+  Polygon2 blocker[MaxBlockers];
+  blockersInPlane(polygons, counts, frame, blocker);
+  Point2 crossings[MaxCrossings];
+  int crossingCount = 0;
+  if (!crossingsCovered(normal, a, b, frame, blocker, blockers, crossings, crossingCount))
+  {
+    return false;
+  }
+  OpenPieces open;
+  if (!widenedHull(crossings, crossingCount, margin + shift, open.pieces[0][0]))
+  {
+    return false;
+  }
+  for (int k = 0; k < blockers && open.count > 0; ++k)
+  {
+    if (blocker[k].n != 0 && !cutOut(open, blocker[k]))
+    {
+      return false;
+    }
+  }
+  return onlySlivers(open, shift, 1e-10 * frame.scale);
 }
 
 } // namespace sr

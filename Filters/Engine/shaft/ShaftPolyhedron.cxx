@@ -43,52 +43,66 @@ ShaftPolyhedron boxPolyhedron(const Box& box)
   return p;
 }
 
-/// Keeps the part of `p` where dot(n, x) + d <= 0 (n unit). Vertices within `eps` of the
-/// plane count as on it, so a plane through existing vertices or edges adds no slivers.
-/// Crossing points are made once per edge, so the two faces of an edge share them and
-/// the polyhedron stays closed. Returns false when nothing is left.
-bool clip(ShaftPolyhedron& p, const Vec3& n, double d, double eps, int planeIndex)
+/// Which side of the plane dot(n, x) + d = 0 each vertex lies on: 1 beyond it, -1 inside,
+/// 0 within `eps` of it (on it).
+std::vector<int> planeSides(const ShaftPolyhedron& p, const Vec3& n, double d, double eps)
 {
   std::vector<int> side(p.vertices.size());
-  bool anyOut = false, anyIn = false;
   for (std::size_t v = 0; v < p.vertices.size(); ++v)
   {
     const double s = dot(n, p.vertices[v]) + d;
     side[v] = s > eps ? 1 : (s < -eps ? -1 : 0);
-    anyOut = anyOut || side[v] > 0;
-    anyIn = anyIn || side[v] < 0;
   }
-  if (!anyOut)
+  return side;
+}
+
+/// Where the plane crosses the polyhedron's edges, made once per edge, so the two faces
+/// of an edge share the point and the polyhedron stays closed. New points go on the
+/// polyhedron's vertices, on the plane (side 0).
+class EdgeCrossings
+{
+public:
+  EdgeCrossings(ShaftPolyhedron& p, std::vector<int>& side, const Vec3& n, double d)
+    : P(p)
+    , Side(side)
+    , N(n)
+    , D(d)
   {
-    return true; // the plane cuts nothing away
-  }
-  if (!anyIn)
-  {
-    p.faces.clear();
-    p.vertices.clear();
-    return false; // all of it on or beyond the plane: no volume left
   }
 
-  std::map<std::pair<int, int>, int> crossing; // undirected edge -> new vertex
-  auto crossingVertex = [&](int a, int b) {
+  int vertex(int a, int b)
+  {
     const std::pair<int, int> key(std::min(a, b), std::max(a, b));
-    const auto it = crossing.find(key);
-    if (it != crossing.end())
+    const auto it = this->Crossing.find(key);
+    if (it != this->Crossing.end())
     {
       return it->second;
     }
     // Interpolate from the edge's lower id so both faces compute the same point.
-    const Vec3& pa = p.vertices[key.first];
-    const Vec3& pb = p.vertices[key.second];
-    const double sa = dot(n, pa) + d, sb = dot(n, pb) + d;
+    const Vec3& pa = this->P.vertices[key.first];
+    const Vec3& pb = this->P.vertices[key.second];
+    const double sa = dot(this->N, pa) + this->D, sb = dot(this->N, pb) + this->D;
     const double t = sa / (sa - sb);
-    p.vertices.push_back(pa + (pb - pa) * t);
-    side.push_back(0);
-    const int id = static_cast<int>(p.vertices.size()) - 1;
-    crossing.emplace(key, id);
+    this->P.vertices.push_back(pa + (pb - pa) * t);
+    this->Side.push_back(0);
+    const int id = static_cast<int>(this->P.vertices.size()) - 1;
+    this->Crossing.emplace(key, id);
     return id;
-  };
+  }
 
+private:
+  ShaftPolyhedron& P;
+  std::vector<int>& Side;
+  const Vec3 N;
+  const double D;
+  std::map<std::pair<int, int>, int> Crossing; // undirected edge -> new vertex
+};
+
+/// Each face's part inside the plane (its vertices on the inside or on the plane, and
+/// where its edges cross the plane); faces left with fewer than 3 corners are dropped.
+std::vector<ShaftPolyhedronFace> clipFaces(
+  const ShaftPolyhedron& p, const std::vector<int>& side, EdgeCrossings& crossings)
+{
   std::vector<ShaftPolyhedronFace> kept;
   for (const ShaftPolyhedronFace& face : p.faces)
   {
@@ -104,7 +118,7 @@ bool clip(ShaftPolyhedron& p, const Vec3& n, double d, double eps, int planeInde
       }
       if ((side[a] < 0 && side[b] > 0) || (side[a] > 0 && side[b] < 0))
       {
-        out.loop.push_back(crossingVertex(a, b));
+        out.loop.push_back(crossings.vertex(a, b));
       }
     }
     if (out.loop.size() >= 3)
@@ -112,9 +126,15 @@ bool clip(ShaftPolyhedron& p, const Vec3& n, double d, double eps, int planeInde
       kept.push_back(std::move(out));
     }
   }
+  return kept;
+}
 
-  // The cap: every vertex still in use that lies on the plane, ordered around their
-  // centroid. They all lie on the boundary of the (convex) cut, so angles order them.
+/// Appends the cap to `kept`: every vertex still in use that lies on the plane, ordered
+/// around their centroid. They all lie on the boundary of the (convex) cut, so angles
+/// order them. No cap when fewer than 3 (the plane only touches).
+void addCap(const ShaftPolyhedron& p, const std::vector<int>& side, const Vec3& n, double d,
+  int planeIndex, std::vector<ShaftPolyhedronFace>& kept)
+{
   std::vector<char> used(p.vertices.size(), 0);
   for (const ShaftPolyhedronFace& face : kept)
   {
@@ -133,32 +153,56 @@ bool clip(ShaftPolyhedron& p, const Vec3& n, double d, double eps, int planeInde
       centre += p.vertices[v];
     }
   }
-  if (cap.size() >= 3)
+  if (cap.size() < 3)
   {
-    centre = centre / static_cast<double>(cap.size());
-    // In-plane basis (u, w) with u x w = n, so increasing angle is counter-clockwise seen
-    // from outside.
-    const Vec3 helper = std::fabs(n.x) < 0.9 ? Vec3{ 1, 0, 0 } : Vec3{ 0, 1, 0 };
-    const Vec3 u = normalize(cross(helper, n));
-    const Vec3 w = cross(n, u);
-    std::vector<std::pair<double, int>> byAngle;
-    for (int v : cap)
-    {
-      const Vec3 r = p.vertices[v] - centre;
-      byAngle.emplace_back(std::atan2(dot(r, w), dot(r, u)), v);
-    }
-    std::sort(byAngle.begin(), byAngle.end());
-    ShaftPolyhedronFace face;
-    for (const auto& av : byAngle)
-    {
-      face.loop.push_back(av.second);
-    }
-    face.source = ShaftPolyhedronFace::Plane;
-    face.index = planeIndex;
-    face.normal = n;
-    face.d = d;
-    kept.push_back(std::move(face));
+    return;
   }
+  centre = centre / static_cast<double>(cap.size());
+  // In-plane basis (u, w) with u x w = n, so increasing angle is counter-clockwise seen
+  // from outside.
+  const Vec3 helper = std::fabs(n.x) < 0.9 ? Vec3{ 1, 0, 0 } : Vec3{ 0, 1, 0 };
+  const Vec3 u = normalize(cross(helper, n));
+  const Vec3 w = cross(n, u);
+  std::vector<std::pair<double, int>> byAngle;
+  for (int v : cap)
+  {
+    const Vec3 r = p.vertices[v] - centre;
+    byAngle.emplace_back(std::atan2(dot(r, w), dot(r, u)), v);
+  }
+  std::sort(byAngle.begin(), byAngle.end());
+  ShaftPolyhedronFace face;
+  for (const auto& av : byAngle)
+  {
+    face.loop.push_back(av.second);
+  }
+  face.source = ShaftPolyhedronFace::Plane;
+  face.index = planeIndex;
+  face.normal = n;
+  face.d = d;
+  kept.push_back(std::move(face));
+}
+
+/// Keeps the part of `p` where dot(n, x) + d <= 0 (n unit). Vertices within `eps` of the
+/// plane count as on it, so a plane through existing vertices or edges adds no slivers.
+/// Returns false when nothing is left.
+bool clip(ShaftPolyhedron& p, const Vec3& n, double d, double eps, int planeIndex)
+{
+  std::vector<int> side = planeSides(p, n, d, eps);
+  const bool anyOut = std::any_of(side.begin(), side.end(), [](int s) { return s > 0; });
+  const bool anyIn = std::any_of(side.begin(), side.end(), [](int s) { return s < 0; });
+  if (!anyOut)
+  {
+    return true; // the plane cuts nothing away
+  }
+  if (!anyIn)
+  {
+    p.faces.clear();
+    p.vertices.clear();
+    return false; // all of it on or beyond the plane: no volume left
+  }
+  EdgeCrossings crossings(p, side, n, d);
+  std::vector<ShaftPolyhedronFace> kept = clipFaces(p, side, crossings);
+  addCap(p, side, n, d, planeIndex, kept);
   p.faces = std::move(kept);
   return true;
 }

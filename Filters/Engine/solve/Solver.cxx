@@ -217,6 +217,112 @@ void keepProgressiveMatrix(const Scene& scene, const Transport& transport,
   result.areaFormFactors = std::move(G);
 }
 
+// The rows of form factors kept for patches that shoot again (within the cache budget),
+// and the scratch row of a shooter whose row does not fit.
+struct RowCache
+{
+  std::vector<std::unique_ptr<std::vector<float>>> rows, errors;
+  std::size_t bytes = 0;
+  std::vector<float> scratch, scratchError;
+
+  explicit RowCache(std::size_t n)
+    : rows(n)
+    , errors(n)
+  {
+  }
+};
+
+// Patch i's unshot power: its unshot radiosity over the channels times its area.
+double unshotPower(const Scene& scene, const std::vector<double>& unshot, std::size_t i)
+{
+  const int ch = scene.channels();
+  double p = 0;
+  for (int c = 0; c < ch; ++c)
+  {
+    p += unshot[i * ch + c];
+  }
+  return p * scene.patches()[i].area;
+}
+
+// The patch with the most unshot power (the first of equals), that power in `best` and
+// the sum over all patches in `total`.
+std::size_t brightestShooter(
+  const Scene& scene, const std::vector<double>& unshot, double& best, double& total)
+{
+  std::size_t shooter = 0;
+  for (std::size_t i = 0; i < scene.patches().size(); ++i)
+  {
+    const double p = unshotPower(scene, unshot, i);
+    total += p;
+    if (p > best)
+    {
+      best = p;
+      shooter = i;
+    }
+  }
+  return shooter;
+}
+
+// The shooter's row F(j -> shooter): cached, or computed now (and cached while the budget
+// allows). Null when the transport was cancelled.
+const std::vector<float>* shooterRow(const Transport& transport, const RadiosityOptions& options,
+  const Executor& executor, const ProgressCallback& progress, std::size_t shooter,
+  double residual, RowCache& cache, RadiosityResult& result)
+{
+  if (const std::vector<float>* row = cache.rows[shooter].get())
+  {
+    return row;
+  }
+  std::vector<float>& scratch = cache.scratch;
+  std::vector<float>& scratchError = cache.scratchError;
+  transport.formFactorsTo(static_cast<int>(shooter), scratch, scratchError,
+    result.visibility, executor, progress, SolveState::logProgress(residual, options.tolerance));
+  if (transport.cancelled())
+  {
+    return nullptr;
+  }
+  const std::size_t bytes = 2 * scratch.size() * sizeof(float);
+  if (cache.bytes + bytes > options.formFactorCacheBytes)
+  {
+    return &scratch;
+  }
+  cache.rows[shooter] = std::make_unique<std::vector<float>>(scratch);
+  cache.errors[shooter] = std::make_unique<std::vector<float>>(scratchError);
+  cache.bytes += bytes;
+  return cache.rows[shooter].get();
+}
+
+// Shoot: every receiver j gains F(j -> i) * unshot_i of irradiance, and reflects rho_j of
+// it as radiosity, unshot until j shoots; the shooter has nothing left unshot.
+void shoot(const Scene& scene, const std::vector<float>& row, std::size_t shooter,
+  std::vector<double>& unshot, RadiosityResult& result)
+{
+  const int ch = scene.channels();
+  const std::vector<Patch>& patches = scene.patches();
+  std::vector<double>& B = result.radiosity;
+  std::vector<double>& H = result.irradiance;
+  for (std::size_t j = 0; j < patches.size(); ++j)
+  {
+    const double f = row[j];
+    if (f == 0)
+    {
+      continue;
+    }
+    for (int c = 0; c < ch; ++c)
+    {
+      const double dh = f * unshot[shooter * ch + c];
+      const double db = patches[j].reflectance[c] * dh;
+      H[j * ch + c] += dh;
+      B[j * ch + c] += db;
+      unshot[j * ch + c] += db;
+    }
+  }
+  for (int c = 0; c < ch; ++c)
+  {
+    unshot[shooter * ch + c] = 0;
+  }
+}
+
 } // namespace
 
 void solveProgressive(const Scene& scene, const Transport& transport,
@@ -225,97 +331,37 @@ void solveProgressive(const Scene& scene, const Transport& transport,
 {
   SolveState st(scene, progress, result);
   const std::size_t n = st.patches;
-  const int ch = st.channels;
-  const std::vector<Patch>& patches = scene.patches();
-  std::vector<double>& B = result.radiosity;
-  std::vector<double>& H = result.irradiance;
-  B = st.emission();
-  std::vector<double> unshot = B;
-  H.assign(n * ch, 0);
+  result.radiosity = st.emission();
+  std::vector<double> unshot = result.radiosity;
+  result.irradiance.assign(n * st.channels, 0);
   const double emitted = st.emittedPower();
-  auto unshotPower = [&](std::size_t i) {
-    double p = 0;
-    for (int c = 0; c < ch; ++c)
-    {
-      p += unshot[i * ch + c];
-    }
-    return p * patches[i].area;
-  };
-  std::vector<std::unique_ptr<std::vector<float>>> cache(n), errorCache(n);
-  std::size_t cachedBytes = 0;
-  std::vector<float> scratch, scratchError;
+  RowCache cache(n);
   const int limit = automaticShotLimit(scene, options);
   double residual = 1;
   int step = 0;
   st.record(0, residual, true);
   while (residual > options.tolerance && step < limit)
   {
-    std::size_t shooter = 0;
     double best = -1, total = 0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const double p = unshotPower(i);
-      total += p;
-      if (p > best)
-      {
-        best = p;
-        shooter = i;
-      }
-    }
+    const std::size_t shooter = brightestShooter(scene, unshot, best, total);
     residual = total / emitted;
     if (residual <= options.tolerance || best <= 0)
     {
       break;
     }
-    const std::vector<float>* row = cache[shooter].get();
+    const std::vector<float>* row =
+      shooterRow(transport, options, executor, progress, shooter, residual, cache, result);
     if (!row)
     {
-      transport.formFactorsTo(static_cast<int>(shooter), scratch, scratchError,
-        result.visibility, executor, progress, SolveState::logProgress(residual, options.tolerance));
-      if (transport.cancelled())
-      {
-        result.aborted = true;
-        return;
-      }
-      const std::size_t bytes = 2 * scratch.size() * sizeof(float);
-      if (cachedBytes + bytes <= options.formFactorCacheBytes)
-      {
-        cache[shooter] = std::make_unique<std::vector<float>>(scratch);
-        errorCache[shooter] = std::make_unique<std::vector<float>>(scratchError);
-        cachedBytes += bytes;
-        row = cache[shooter].get();
-      }
-      else
-      {
-        row = &scratch;
-      }
+      result.aborted = true;
+      return;
     }
-    // Shoot: every receiver j gains F(j -> i) * unshot_i of irradiance.
-    for (std::size_t j = 0; j < n; ++j)
-    {
-      const double f = (*row)[j];
-      if (f == 0)
-      {
-        continue;
-      }
-      for (int c = 0; c < ch; ++c)
-      {
-        const double dh = f * unshot[shooter * ch + c];
-        const double db = patches[j].reflectance[c] * dh;
-        H[j * ch + c] += dh;
-        B[j * ch + c] += db;
-        unshot[j * ch + c] += db;
-      }
-    }
-    for (int c = 0; c < ch; ++c)
-    {
-      unshot[shooter * ch + c] = 0;
-    }
+    shoot(scene, *row, shooter, unshot, result);
     ++step;
     residual = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
-      residual += unshotPower(i);
+      residual += unshotPower(scene, unshot, i);
     }
     residual /= emitted;
     st.record(step, residual, false);
@@ -328,10 +374,10 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   result.iterations = step;
   result.residual = residual;
   st.record(step, residual, true);
-  progressiveErrorEstimate(scene, cache, errorCache, unshot, result);
+  progressiveErrorEstimate(scene, cache.rows, cache.errors, unshot, result);
   if (options.keepFormFactors)
   {
-    keepProgressiveMatrix(scene, transport, executor, progress, cache, errorCache, result);
+    keepProgressiveMatrix(scene, transport, executor, progress, cache.rows, cache.errors, result);
   }
 }
 
@@ -619,6 +665,147 @@ int cgLimit(const Scene& scene, const RadiosityOptions& options)
   return static_cast<int>(std::min(1e6, 100 + 4 * std::sqrt(kappa) * std::log(2 / options.tolerance)));
 }
 
+// Channel c's system: the patches of non-zero reflectance are the unknowns, started at
+// their emission; the right side A E / rho also holds the light of the patches that do
+// not reflect, which is known.
+SymmetricSystem channelSystem(const Scene& scene, const StoredMatrix& m, int c,
+  std::vector<double>& b, std::vector<double>& x)
+{
+  const std::size_t n = m.n;
+  const std::vector<Patch>& patches = scene.patches();
+  SymmetricSystem sys{ m, std::vector<double>(n, 0.0), std::vector<char>(n, 0) };
+  x.assign(n, 0.0);
+  b.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double rho = patches[i].reflectance[c];
+    sys.unknown[i] = rho > 0;
+    sys.diagonal[i] = rho > 0 ? patches[i].area / rho : 0;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (!sys.unknown[i])
+    {
+      continue;
+    }
+    double fixed = 0; // light from the patches that do not reflect: known
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      fixed += sys.unknown[k] ? 0.0 : double(m.G[i * n + k]) * patches[k].emission[c];
+    }
+    b[i] = sys.diagonal[i] * patches[i].emission[c] + fixed;
+    x[i] = patches[i].emission[c];
+  }
+  return sys;
+}
+
+// Conjugate gradients on channel c, stopping on the power of the radiosity residual,
+// rho_i |r_i| = A_i |R_i|, relative to the emitted power; the steps are recorded after
+// the `total` of the channels before. Returns the iterations taken (result.aborted when
+// the caller asked to stop).
+int solveChannel(const SymmetricSystem& sys, const std::vector<double>& b, std::vector<double>& x,
+  int c, int total, int limit, double emitted, double tolerance, SolveState& st)
+{
+  const std::vector<Patch>& patches = st.scene.patches();
+  const std::size_t n = sys.m.n;
+  const int ch = st.channels;
+  const auto converged = [&](int it, const std::vector<double>& r) {
+    double p = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      p += sys.unknown[i] ? std::fabs(r[i]) * patches[i].reflectance[c] : 0.0;
+    }
+    const double rel = emitted > 0 ? p / emitted : 0;
+    st.record(total + it, rel, true);
+    if (st.progress && !st.progress(0.5 + 0.5 * (c + SolveState::logProgress(rel, tolerance)) / ch))
+    {
+      st.result.aborted = true;
+      return true;
+    }
+    return rel <= tolerance / ch;
+  };
+  return conjugateGradients(sys, b, x, limit, converged);
+}
+
+// One last gather, B = E + rho H with H from the CG answer, so that the output's
+// radiosity and irradiance obey the radiosity equation exactly; it moves B by the
+// residual R_i = E_i + rho_i H_i - B_i, whose power is added to `residualPower`.
+// Returns the right side of the error system (I - rho F) e = |R| + rho |dF| B, in the
+// same symmetric form.
+std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
+  const SymmetricSystem& sys, const std::vector<double>& x, int c, RadiosityResult& result,
+  double& residualPower)
+{
+  const std::size_t n = m.n;
+  const int ch = scene.channels();
+  const std::vector<Patch>& patches = scene.patches();
+  std::vector<double> B(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    B[i] = sys.unknown[i] ? x[i] : patches[i].emission[c];
+  }
+  const std::vector<double> gathered = gather(m, B);
+  std::vector<double> s(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double H = gathered[i] / patches[i].area;
+    const double updated = patches[i].emission[c] + patches[i].reflectance[c] * H;
+    const double R = updated - B[i];
+    result.irradiance[i * ch + c] = H;
+    result.radiosity[i * ch + c] = updated;
+    residualPower += patches[i].area * std::fabs(R);
+    double spread = 0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      spread += double(m.error[i * n + j]) * std::fabs(B[j]);
+    }
+    s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R) + spread : 0;
+  }
+  return s;
+}
+
+// Channel c's error estimate: the error system solved the same way (a nonnegative right
+// side: every term of the Neumann series adds), to 0.1%.
+void channelError(const SymmetricSystem& sys, const std::vector<double>& s, int c, int limit,
+  int ch, RadiosityResult& result)
+{
+  const std::size_t n = sys.m.n;
+  std::vector<double> e(n, 0.0);
+  conjugateGradients(sys, s, e, limit, [&](int, const std::vector<double>& r) {
+    double rr = 0, ss = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      rr += std::fabs(r[i]);
+      ss += std::fabs(s[i]);
+    }
+    return rr <= 1e-3 * ss;
+  });
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    // The error solve itself stops 0.1% short: add that much back.
+    result.radiosityError[i * ch + c] = sys.unknown[i] ? 1.001 * std::max(e[i], 0.0) : 0;
+  }
+}
+
+// Each patch's row sum of F and its error, from the stored matrix A_i F(i -> j).
+void storedRowSums(const Scene& scene, const StoredMatrix& m, RadiosityResult& result)
+{
+  const std::size_t n = m.n;
+  result.rowSum.assign(n, 0.0);
+  result.rowSumError.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    double sum = 0, err = 0;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      sum += m.G[i * n + j];
+      err += m.error[i * n + j];
+    }
+    result.rowSum[i] = sum / scene.patches()[i].area;
+    result.rowSumError[i] = err / scene.patches()[i].area;
+  }
+}
+
 } // namespace
 
 std::size_t storedMatrixBytes(std::size_t patches)
@@ -633,7 +820,6 @@ void solveGathering(const Scene& scene, const Transport& transport,
   SolveState st(scene, progress, result);
   const std::size_t n = st.patches;
   const int ch = st.channels;
-  const std::vector<Patch>& patches = scene.patches();
   StoredMatrix m;
   if (!buildStoredMatrix(scene, transport, executor, progress, options.distribution, result, m))
   {
@@ -653,104 +839,17 @@ void solveGathering(const Scene& scene, const Transport& transport,
   st.record(0, 1.0, true);
   for (int c = 0; c < ch; ++c)
   {
-    SymmetricSystem sys{ m, std::vector<double>(n, 0.0), std::vector<char>(n, 0) };
-    std::vector<double> x(n, 0.0), b(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const double rho = patches[i].reflectance[c];
-      sys.unknown[i] = rho > 0;
-      sys.diagonal[i] = rho > 0 ? patches[i].area / rho : 0;
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      if (!sys.unknown[i])
-      {
-        continue;
-      }
-      double fixed = 0; // light from the patches that do not reflect: known
-      for (std::size_t k = 0; k < n; ++k)
-      {
-        fixed += sys.unknown[k] ? 0.0 : double(m.G[i * n + k]) * patches[k].emission[c];
-      }
-      b[i] = sys.diagonal[i] * patches[i].emission[c] + fixed;
-      x[i] = patches[i].emission[c];
-    }
-    // Stop on the power of the radiosity residual, rho_i |r_i| = A_i |R_i|.
-    const auto converged = [&](int it, const std::vector<double>& r) {
-      double p = 0;
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        p += sys.unknown[i] ? std::fabs(r[i]) * patches[i].reflectance[c] : 0.0;
-      }
-      const double rel = emitted > 0 ? p / emitted : 0;
-      st.record(total + it, rel, true);
-      if (progress && !progress(0.5 + 0.5 * (c + SolveState::logProgress(rel, options.tolerance)) / ch))
-      {
-        result.aborted = true;
-        return true;
-      }
-      return rel <= options.tolerance / ch;
-    };
-    total += conjugateGradients(sys, b, x, limit, converged);
+    std::vector<double> x, b;
+    const SymmetricSystem sys = channelSystem(scene, m, c, b, x);
+    total += solveChannel(sys, b, x, c, total, limit, emitted, options.tolerance, st);
     if (result.aborted)
     {
       return;
     }
-    std::vector<double> B(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      B[i] = sys.unknown[i] ? x[i] : patches[i].emission[c];
-    }
-    // One last gather, B = E + rho H with H from the CG answer, so that the output's
-    // radiosity and irradiance obey the radiosity equation exactly; it moves B by the
-    // residual R_i = E_i + rho_i H_i - B_i.
-    // Error: (I - rho F) e = |R| + rho |dF| B, in the same symmetric form, solved the same
-    // way (a nonnegative right side: every term of the Neumann series adds).
-    const std::vector<double> gathered = gather(m, B);
-    std::vector<double> s(n, 0.0), e(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const double H = gathered[i] / patches[i].area;
-      const double updated = patches[i].emission[c] + patches[i].reflectance[c] * H;
-      const double R = updated - B[i];
-      result.irradiance[i * ch + c] = H;
-      result.radiosity[i * ch + c] = updated;
-      residual += patches[i].area * std::fabs(R);
-      double spread = 0;
-      for (std::size_t j = 0; j < n; ++j)
-      {
-        spread += double(m.error[i * n + j]) * std::fabs(B[j]);
-      }
-      s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R) + spread : 0;
-    }
-    conjugateGradients(sys, s, e, limit, [&](int, const std::vector<double>& r) {
-      double rr = 0, ss = 0;
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        rr += std::fabs(r[i]);
-        ss += std::fabs(s[i]);
-      }
-      return rr <= 1e-3 * ss;
-    });
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      // The error solve itself stops 0.1% short: add that much back.
-      result.radiosityError[i * ch + c] = sys.unknown[i] ? 1.001 * std::max(e[i], 0.0) : 0;
-    }
+    const std::vector<double> s = finalGather(scene, m, sys, x, c, result, residual);
+    channelError(sys, s, c, limit, ch, result);
   }
-  result.rowSum.assign(n, 0.0);
-  result.rowSumError.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    double sum = 0, err = 0;
-    for (std::size_t j = 0; j < n; ++j)
-    {
-      sum += m.G[i * n + j];
-      err += m.error[i * n + j];
-    }
-    result.rowSum[i] = sum / patches[i].area;
-    result.rowSumError[i] = err / patches[i].area;
-  }
+  storedRowSums(scene, m, result);
   result.iterations = total;
   result.residual = emitted > 0 ? residual / emitted : 0;
   st.record(total, result.residual, true);
