@@ -30,8 +30,14 @@ add_library(ShaftRadiosityEngine STATIC
   visibility/ExactVisibility.cxx
   visibility/ShadowCache.cxx
   visibility/ShadowRay.cxx
-  # transport/: form factors of patch pairs with their errors
+  # transport/: form factors of patch pairs with their errors: the pair's visibility,
+  # its integrated side, the receiver quadrature, ray-sampled point factors, the probe
+  transport/IntegratedSide.cxx
+  transport/PairVisibility.cxx
+  transport/ReceiverQuadrature.cxx
+  transport/SampledFactor.cxx
   transport/Transport.cxx
+  transport/TransportProbe.cxx
   # solve/: progressive refinement and gathering
   solve/Solver.cxx
   # output/: the form-factor files and the tone map

@@ -309,7 +309,7 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
   {
     return result;
   }
-  const Transport transport(scene, options);
+  const Transport transport(scene, transportOptions(options));
   if (!transport.error().empty())
   {
     result.error = transport.error();

@@ -209,10 +209,10 @@ int main(int argc, char** argv)
     for (const Setting& s : settings(quick, only))
     {
       const auto start = std::chrono::steady_clock::now();
-      const sr::Transport t(scene, s.options);
+      const sr::Transport t(scene, sr::transportOptions(s.options));
       sr::PairScratch scratch;
       sr::VisibilityStats stats;
-      const sr::PairFactor p = t.pairFormFactor(1, 0, scratch, stats);
+      const sr::PairFactor p = t.pairFormFactor(1, 0, t.pairTolerance(), scratch, stats);
       std::fprintf(f, "occluded pair,independent integration,%s,%s,%.6g,%lld,%lld,%.6g,%.6g,0\n",
         s.family.c_str(), s.label.c_str(), seconds(start), (long long)stats.raysCast,
         (long long)stats.pointEvaluations, std::fabs(p.value - ref) / ref, p.error / ref);

@@ -5,7 +5,7 @@
 //
 // The workload: for every K-th emitter patch i (i = 0, K, 2K, ...; K = 1 is every patch),
 // the shadow rays the solver casts for row i with default RadiosityOptions, recorded by
-// the engine itself (sr::Transport::shadowSegments, the segments pairFormFactor casts).
+// the engine itself (sr::TransportProbe::shadowSegments, the segments pairFormFactor casts).
 // Checked against Transport::formFactorsTo in Hierarchy and in Shaft mode, which must
 // report as many rays for the same emitters.
 //
@@ -30,7 +30,7 @@
 #include "scene/SceneLibrary.h"
 #include "shaft/CandidateList.h"
 #include "shaft/Shaft.h"
-#include "transport/Transport.h"
+#include "transport/TransportProbe.h"
 #include "visibility/EmbreeTriangles.h"
 #include "visibility/ShadowRay.h"
 
@@ -84,12 +84,13 @@ struct Workload
 
 // The solver's own shadow segments: for every emitter row i, every receiver j != i that
 // is not back-facing (Transport::backFacing), the segments Transport::pairFormFactor(i, j)
-// casts (Transport::shadowSegments). With the Exact estimator only pairs with too many
+// casts (TransportProbe::shadowSegments). With the Exact estimator only pairs with too many
 // blockers to cut out cast rays: from the adaptive receiver points to emitter cells.
 Workload generate(const sr::Scene& scene, const sr::RadiosityOptions& options, int stride)
 {
   const int n = static_cast<int>(scene.patches().size());
-  const sr::Transport transport(scene, options);
+  const sr::Transport transport(scene, sr::transportOptions(options));
+  const sr::TransportProbe probe(transport);
   Workload w;
   for (int i = 0; i < n; i += stride)
   {
@@ -107,7 +108,7 @@ Workload generate(const sr::Scene& scene, const sr::RadiosityOptions& options, i
         continue;
       }
       PairRays pair{ i, j, w.segments.size(), 0 };
-      transport.shadowSegments(i, j, w.segments);
+      probe.shadowSegments(i, j, w.segments);
       pair.count = w.segments.size() - pair.first;
       if (pair.count > 0)
       {
@@ -414,7 +415,7 @@ void compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
     one.threads = 1;
     sr::RadiosityOptions hierarchy = options;
     hierarchy.visibility = sr::VisibilityMode::Hierarchy;
-    sr::Transport th(scene, hierarchy), ts(scene, options);
+    sr::Transport th(scene, sr::transportOptions(hierarchy)), ts(scene, sr::transportOptions(options));
     sr::VisibilityStats sh, ss;
     std::vector<float> row, error;
     for (int i : w.emitters)

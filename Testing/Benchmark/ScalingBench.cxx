@@ -21,7 +21,7 @@
 #include "shaft/CandidateHierarchy.h"
 #include "shaft/CandidateList.h"
 #include "shaft/Shaft.h"
-#include "transport/Transport.h"
+#include "transport/TransportProbe.h"
 #include "visibility/EmbreeVisibility.h"
 #include "visibility/ShadowRay.h"
 
@@ -96,7 +96,7 @@ void runRows(const sr::Scene& scene, const std::vector<int>& rows, sr::Visibilit
   sr::Executor ex;
   ex.threads = threads;
   const auto start = std::chrono::steady_clock::now();
-  const sr::Transport transport(scene, options);
+  const sr::Transport transport(scene, sr::transportOptions(options));
   if (!transport.error().empty())
   {
     std::fprintf(stderr, "%s\n", transport.error().c_str());
@@ -255,12 +255,12 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
   // As Transport forms it: from the target (excludeA) to the integrated side (excludeB).
   const int a = segs[0].excludeA, b = segs[0].excludeB;
   // Shaft as the product: Transport's own shaft, list, proofs and shadow cache, all timed
-  // (Transport::shaftSegmentsBlocked, the way pairFormFactor asks its rays); and the same
+  // (TransportProbe::shaftSegmentsBlocked, the way pairFormFactor asks its rays); and the same
   // without the shadow cache across pairs (every pair walks its shaft first).
   auto replayShaft = [&](int m, const sr::Transport& transport, sr::PairScratch& scratch,
                        sr::VisibilityStats& st) {
     start = Clock::now();
-    transport.shaftSegmentsBlocked(segs, scratch, t.answers, st);
+    sr::TransportProbe(transport).shaftSegmentsBlocked(segs, scratch, t.answers, st);
     const double pairSeconds = seconds(start);
     std::int64_t off = 0;
     for (std::size_t k = 0; k < n; ++k)
@@ -273,10 +273,10 @@ void replayPair(const sr::Scene& scene, const sr::Bvh& bvh, const sr::EmbreeVisi
     return pairSeconds;
   };
   {
-    proofScratch.recent = recent;
+    proofScratch.visibility.cache.recent = recent;
     sr::VisibilityStats st;
     t.lastShaft = replayShaft(MShaft, proofs, proofScratch, st);
-    after = proofScratch.recent;
+    after = proofScratch.visibility.cache.recent;
     t.shafts += st.shaftsBuilt;
     t.empty += st.shaftsEmpty;
     t.touched += st.shaftsOnlyTouched;
@@ -350,13 +350,14 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
   sr::RadiosityOptions options;
   options.visibility = sr::VisibilityMode::Hierarchy;
   options.estimator = sr::VisibilityEstimator::Sampled;
-  const sr::Transport transport(scene, options);
+  const sr::Transport transport(scene, sr::transportOptions(options));
+  const sr::TransportProbe probe(transport);
   sr::RadiosityOptions shaftOptions = options;
   shaftOptions.visibility = sr::VisibilityMode::Shaft;
-  const sr::Transport proofs(scene, shaftOptions); // what Shaft mode proves before rays
+  const sr::Transport proofs(scene, sr::transportOptions(shaftOptions)); // what Shaft mode proves before rays
   sr::RadiosityOptions noCacheOptions = shaftOptions;
   noCacheOptions.shadowCacheSize = 0;
-  const sr::Transport proofsNoCache(scene, noCacheOptions);
+  const sr::Transport proofsNoCache(scene, sr::transportOptions(noCacheOptions));
   sr::Bvh bvh;
   bvh.build(scene);
   std::unique_ptr<sr::EmbreeVisibility> embree;
@@ -382,7 +383,7 @@ void replayTable(const char* name, const sr::Scene& scene, const std::vector<int
         continue;
       }
       segs.clear();
-      transport.shadowSegments(e, j, segs);
+      probe.shadowSegments(e, j, segs);
       if (segs.empty())
       {
         continue;

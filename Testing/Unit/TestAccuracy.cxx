@@ -44,10 +44,10 @@ sr::SceneInput parallelWithBlocker(const Rect& b, double h, int blockerFacing)
 sr::PairFactor factor(const sr::Scene& scene, const sr::RadiosityOptions& options, int emitter,
   int receiver)
 {
-  const sr::Transport transport(scene, options);
+  const sr::Transport transport(scene, sr::transportOptions(options));
   sr::PairScratch scratch;
   sr::VisibilityStats stats;
-  return transport.pairFormFactor(emitter, receiver, scratch, stats);
+  return transport.pairFormFactor(emitter, receiver, transport.pairTolerance(), scratch, stats);
 }
 
 } // namespace
@@ -175,7 +175,7 @@ TEST(Accuracy, ReciprocityHoldsExactly)
 {
   const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.5, 0.01, 3, 3));
   const sr::RadiosityOptions options;
-  const sr::Transport transport(scene, options);
+  const sr::Transport transport(scene, sr::transportOptions(options));
   sr::PairScratch scratch;
   sr::VisibilityStats stats;
   const int n = static_cast<int>(scene.patches().size());
@@ -184,8 +184,8 @@ TEST(Accuracy, ReciprocityHoldsExactly)
   {
     for (int j = i + 1; j < n; ++j)
     {
-      const double fij = transport.pairFormFactor(j, i, scratch, stats).value;
-      const double fji = transport.pairFormFactor(i, j, scratch, stats).value;
+      const double fij = transport.pairFormFactor(j, i, transport.pairTolerance(), scratch, stats).value;
+      const double fji = transport.pairFormFactor(i, j, transport.pairTolerance(), scratch, stats).value;
       const double ai = scene.patches()[i].area, aj = scene.patches()[j].area;
       EXPECT_NEAR(ai * fij, aj * fji, 1e-14 * std::max(ai * fij, 1e-300)) << i << ", " << j;
       checked += fij > 0 ? 1 : 0;
@@ -538,10 +538,10 @@ TEST(Accuracy, TheDeepestSubdivisionStaysWithinItsBudget)
   sr::RadiosityOptions options;
   options.maxSubdivision = 12;
   options.targetError = 1e-9;
-  const sr::Transport transport(scene, options);
+  const sr::Transport transport(scene, sr::transportOptions(options));
   sr::PairScratch scratch;
   sr::VisibilityStats stats;
-  const sr::PairFactor f = transport.pairFormFactor(1, 0, scratch, stats);
+  const sr::PairFactor f = transport.pairFormFactor(1, 0, transport.pairTolerance(), scratch, stats);
   const double ref = occludedParallelReference(blocker, 0.1, 1000);
   std::cout << "  " << stats.pointEvaluations << " points, error " << std::fabs(f.value - ref)
             << ", estimated " << f.error << "\n";

@@ -208,19 +208,19 @@ TEST(ContactLines, APairOnAFloorWithABlockConvergesOnTheFloorSide)
   ASSERT_LT(scene.patches()[6].normal.y, 0);
   ASSERT_LT(scene.patches()[7].normal.y, 0);
   sr::RadiosityOptions options;
-  const sr::Transport transport(scene, options);
+  const sr::Transport transport(scene, sr::transportOptions(options));
   sr::PairScratch scratch;
   sr::VisibilityStats stats;
-  const sr::PairFactor f = transport.pairFormFactor(6, 0, scratch, stats);
+  const sr::PairFactor f = transport.pairFormFactor(6, 0, transport.pairTolerance(), scratch, stats);
   const long long points = stats.pointEvaluations;
-  ASSERT_FALSE(scratch.first.empty());
-  EXPECT_GT(scratch.first.size(), 2u) << "the floor's triangles cut along the footprint";
+  ASSERT_FALSE(scratch.quadrature.first.empty());
+  EXPECT_GT(scratch.quadrature.first.size(), 2u) << "the floor's triangles cut along the footprint";
   // The pieces under the block are dark at once: their corners, on the footprint's
   // edges, are read from inside (Sampling.h: CornerInset), where the block hides the
   // ceiling; read on the edge, a corner sees past the block side it lies in.
   const std::vector<sr::PatchContacts> contacts = contactsOf(scene);
   int under = 0;
-  for (const sr::QuadratureElement& e : scratch.first)
+  for (const sr::QuadratureElement& e : scratch.quadrature.first)
   {
     EXPECT_EQ(e.corners[0].y, 0) << "integrated on the floor";
     const Vec3 centroid = (e.corners[0] + e.corners[1] + e.corners[2]) / 3.0;
@@ -242,9 +242,11 @@ TEST(ContactLines, APairOnAFloorWithABlockConvergesOnTheFloorSide)
   sr::RadiosityOptions deep;
   deep.targetError = 1e-9;
   deep.maxSubdivision = 7;
-  const double reference = sr::Transport(scene, deep).pairFormFactor(6, 0, scratch, stats).value;
+  const double reference = sr::Transport(scene, sr::transportOptions(deep))
+    .pairFormFactor(6, 0, sr::Transport::pairTolerance(scene, deep.targetError), scratch, stats).value;
   deep.maxSubdivision = 6;
-  const double check = sr::Transport(scene, deep).pairFormFactor(6, 0, scratch, stats).value;
+  const double check = sr::Transport(scene, sr::transportOptions(deep))
+    .pairFormFactor(6, 0, sr::Transport::pairTolerance(scene, deep.targetError), scratch, stats).value;
   ASSERT_NEAR(check, reference, 2e-6 * reference);
   const double error = std::fabs(f.value - reference);
   std::printf("  floor under a block to the ceiling: F %.9g, estimate %.3g, converged %.9g, "
@@ -261,13 +263,13 @@ TEST(ContactLines, ASideWithTheBlockStandingOnItIsIntegratedWhenItIsTheTarget)
   // on the target side, whose cut resolves it, so the pair turns to the floor.
   const sr::Scene scene = srtest::buildScene(blockUnderCeiling(0.8, -0.5, -0.6, 0.7, 0.6));
   ASSERT_LT(scene.patches()[6].area, scene.patches()[0].area);
-  const sr::Transport transport(scene, sr::RadiosityOptions{});
+  const sr::Transport transport(scene, sr::transportOptions(sr::RadiosityOptions{}));
   sr::PairScratch scratch;
   sr::VisibilityStats stats;
-  transport.pairFormFactor(6, 0, scratch, stats);
-  ASSERT_FALSE(scratch.first.empty());
-  EXPECT_GT(scratch.first.size(), 2u);
-  for (const sr::QuadratureElement& e : scratch.first)
+  transport.pairFormFactor(6, 0, transport.pairTolerance(), scratch, stats);
+  ASSERT_FALSE(scratch.quadrature.first.empty());
+  EXPECT_GT(scratch.quadrature.first.size(), 2u);
+  for (const sr::QuadratureElement& e : scratch.quadrature.first)
   {
     EXPECT_EQ(e.corners[0].y, 0) << "integrated on the floor";
   }
@@ -291,12 +293,12 @@ TEST(ContactLines, ABlockBesideAFloorPatchIsNoContactInAnyTurn)
     }
     const sr::Scene scene = srtest::buildScene(in);
     const sr::Patch& floor = scene.patches()[44];
-    const sr::Transport transport(scene, sr::RadiosityOptions{});
+    const sr::Transport transport(scene, sr::transportOptions(sr::RadiosityOptions{}));
     sr::PairScratch scratch;
     sr::VisibilityStats stats;
-    transport.pairFormFactor(99, 44, scratch, stats);
-    ASSERT_FALSE(scratch.first.empty()) << "turn " << turn;
-    for (const sr::QuadratureElement& e : scratch.first)
+    transport.pairFormFactor(99, 44, transport.pairTolerance(), scratch, stats);
+    ASSERT_FALSE(scratch.quadrature.first.empty()) << "turn " << turn;
+    for (const sr::QuadratureElement& e : scratch.quadrature.first)
     {
       for (const Vec3& c : e.corners)
       {
@@ -335,7 +337,7 @@ TEST(ContactLines, PiecesUnderTheCornellBlocksAreDarkWithoutError)
   };
   const sr::Scene scene = srtest::buildScene(sr::cornellBox(8));
   const std::vector<sr::PatchContacts> contacts = contactsOf(scene);
-  const sr::Transport transport(scene, sr::RadiosityOptions{});
+  const sr::Transport transport(scene, sr::transportOptions(sr::RadiosityOptions{}));
   sr::PairScratch scratch;
   sr::VisibilityStats stats;
   int patches = 0, pieces = 0;
@@ -352,8 +354,8 @@ TEST(ContactLines, PiecesUnderTheCornellBlocksAreDarkWithoutError)
       {
         continue; // the ceiling's patches (larger than the floor's, so the floor is integrated)
       }
-      transport.pairFormFactor(light, p, scratch, stats);
-      for (const sr::QuadratureElement& e : scratch.first)
+      transport.pairFormFactor(light, p, transport.pairTolerance(), scratch, stats);
+      for (const sr::QuadratureElement& e : scratch.quadrature.first)
       {
         if (e.corners[0].y == 0 && under((e.corners[0] + e.corners[1] + e.corners[2]) / 3.0))
         {

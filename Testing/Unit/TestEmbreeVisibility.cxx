@@ -5,7 +5,7 @@
 #include "base/Executor.h"
 #include "Radiosity.h"
 #include "scene/SceneLibrary.h"
-#include "transport/Transport.h"
+#include "transport/TransportProbe.h"
 #include "UnitTestSupport.h"
 #include "visibility/EmbreeVisibility.h"
 #include "visibility/ShadowRay.h"
@@ -36,7 +36,8 @@ sr::RadiosityOptions sampledOptions(sr::VisibilityMode mode)
 // The segments the solver casts for a sample of pairs (every `stride`-th pair).
 std::vector<sr::ShadowSegment> solverSegments(const sr::Scene& scene, int stride)
 {
-  const sr::Transport transport(scene, sampledOptions(sr::VisibilityMode::Hierarchy));
+  const sr::Transport transport(scene, sr::transportOptions(sampledOptions(sr::VisibilityMode::Hierarchy)));
+  const sr::TransportProbe probe(transport);
   std::vector<sr::ShadowSegment> out;
   const int n = static_cast<int>(scene.patches().size());
   int k = 0;
@@ -46,7 +47,7 @@ std::vector<sr::ShadowSegment> solverSegments(const sr::Scene& scene, int stride
     {
       if (k++ % stride == 0 && !sr::Transport::backFacing(scene, i, j))
       {
-        transport.shadowSegments(i, j, out);
+        probe.shadowSegments(i, j, out);
       }
     }
   }

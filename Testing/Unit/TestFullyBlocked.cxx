@@ -5,7 +5,7 @@
 #include "Radiosity.h"
 #include "scene/SceneLibrary.h"
 #include "shaft/FullyBlocked.h"
-#include "transport/Transport.h"
+#include "transport/TransportProbe.h"
 #include "UnitTestSupport.h"
 #include "visibility/ExactVisibility.h"
 #include "visibility/ShadowRay.h"
@@ -258,7 +258,8 @@ TEST(FullyBlocked, PairsClosedBySlabsTogetherAreBlockedEverywhere)
   sr::RadiosityOptions options;
   options.visibility = sr::VisibilityMode::Shaft;
   options.estimator = sr::VisibilityEstimator::Sampled;
-  const sr::Transport transport(scene, options);
+  const sr::Transport transport(scene, sr::transportOptions(options));
+  const sr::TransportProbe probe(transport);
   sr::PairScratch scratch;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -279,19 +280,20 @@ TEST(FullyBlocked, PairsClosedBySlabsTogetherAreBlockedEverywhere)
     for (int r = e + 1; r < patches; ++r)
     {
       sr::VisibilityStats stats;
-      if (transport.shaftProof(e, r, scratch, stats) != sr::Transport::ShaftProof::Blocked)
+      if (probe.shaftProof(e, r, scratch, stats) != sr::TransportProbe::ShaftProof::Blocked)
       {
         continue;
       }
       ++closed;
       const sr::Patch &pe = scene.patches()[e], &pr = scene.patches()[r];
       // Whether one polygon alone would have done it.
-      const sr::BlockerPolygons& polygons = scratch.polygons;
+      const sr::BlockerPolygons& polygons = scratch.visibility.polygons;
+      const sr::ProofScratch& proof = scratch.visibility.proof;
       for (int k = 0; k < polygons.size(); ++k)
       {
         if (sr::blocksEverySegment(&polygons.corners[polygons.starts[k]],
-              polygons.starts[k + 1] - polygons.starts[k], scratch.fromCorners, transport.integratedSide(e, r) == e ? pe.normal : pr.normal,
-              scratch.toCorners, transport.integratedSide(e, r) == e ? pr.normal : pe.normal, scene.selfHitOffset()))
+              polygons.starts[k + 1] - polygons.starts[k], proof.fromCorners, transport.integratedSide(e, r) == e ? pe.normal : pr.normal,
+              proof.toCorners, transport.integratedSide(e, r) == e ? pr.normal : pe.normal, scene.selfHitOffset()))
         {
           ++closedByOne;
           break;

@@ -10,7 +10,7 @@
 #include "shaft/CandidateHierarchy.h"
 #include "shaft/CandidateList.h"
 #include "shaft/Shaft.h"
-#include "transport/Transport.h"
+#include "transport/TransportProbe.h"
 #include "UnitTestSupport.h"
 #include "visibility/ShadowRay.h"
 
@@ -646,7 +646,8 @@ TEST(VisibilityModes, FormFactorRowsAreBitIdenticalInARotatedRoom)
   shaft.visibility = sr::VisibilityMode::Shaft;
   all.estimator = hier.estimator = shaft.estimator = sr::VisibilityEstimator::Sampled;
   all.maxSubdivision = hier.maxSubdivision = shaft.maxSubdivision = 2;
-  const sr::Transport tAll(scene, all), tHier(scene, hier), tShaft(scene, shaft);
+  const sr::Transport tAll(scene, sr::transportOptions(all)), tHier(scene, sr::transportOptions(hier)),
+    tShaft(scene, sr::transportOptions(shaft));
   sr::Executor executor;
   executor.threads = 1;
   const int n = static_cast<int>(scene.patches().size());
@@ -754,17 +755,17 @@ TEST(VisibilityModes, FlakesOnAPatchWithinHalfTheOffsetAreNoCandidates)
     }
     EXPECT_EQ(flakesRecorded, 100) << factor;
     EXPECT_EQ(open.size(), near ? 0u : 100u) << factor;
-    EXPECT_GT(rays.size(), 32u) << factor; // closed leaves, more than Transport::MaxTouchingProof
+    EXPECT_GT(rays.size(), 32u) << factor; // closed leaves, more than PairVisibility::MaxTouchingProof
     EXPECT_EQ(sr::standsForAnyTriangle(shaft, bvh, rays), !near) << factor;
 
     sr::RadiosityOptions options;
     options.visibility = sr::VisibilityMode::Shaft;
     options.estimator = sr::VisibilityEstimator::Sampled;
-    const sr::Transport transport(scene, options);
+    const sr::Transport transport(scene, sr::transportOptions(options));
     sr::PairScratch scratch;
     sr::VisibilityStats stats;
-    const sr::Transport::ShaftProof proof = transport.shaftProof(1, 0, scratch, stats);
-    EXPECT_EQ(proof, near ? sr::Transport::ShaftProof::Visible : sr::Transport::ShaftProof::None) << factor;
+    const sr::TransportProbe::ShaftProof proof = sr::TransportProbe(transport).shaftProof(1, 0, scratch, stats);
+    EXPECT_EQ(proof, near ? sr::TransportProbe::ShaftProof::Visible : sr::TransportProbe::ShaftProof::None) << factor;
     EXPECT_EQ(stats.shaftsEmpty, near ? 1 : 0) << factor;
   }
 }
@@ -789,7 +790,7 @@ CachedRow rowTo(const sr::Scene& scene, int emitter, sr::VisibilityMode mode, in
   options.shadowCacheSize = cache;
   sr::Executor executor;
   executor.threads = threads;
-  const sr::Transport transport(scene, options);
+  const sr::Transport transport(scene, sr::transportOptions(options));
   CachedRow r;
   transport.formFactorsTo(emitter, r.values, r.errors, r.stats, executor);
   return r;

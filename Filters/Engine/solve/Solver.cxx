@@ -474,8 +474,8 @@ bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Exe
         const double area = scene.patches()[i].area;
         for (std::size_t j = i + 1; j < n; ++j)
         {
-          const PairFactor f =
-            transport.pairFormFactor(static_cast<int>(j), static_cast<int>(i), scratch, local);
+          const PairFactor f = transport.pairFormFactor(static_cast<int>(j), static_cast<int>(i),
+            transport.pairTolerance(), scratch, local);
           const float g = static_cast<float>(area * f.value);
           // The float the value is stored in rounds it by up to 2^-24: part of the error.
           const float e = static_cast<float>(area * f.error + 6.0e-8 * std::fabs(area * f.value));
