@@ -73,17 +73,21 @@ void appendListTriangles(const Shaft& shaft, const Bvh& bvh, const CandidateList
 bool standsForAnyTriangle(const Shaft& shaft, const Bvh& bvh, const CandidateList& list);
 
 /// The patches that make up the two reference items when an item is more than one patch
-/// (a ceiling light of many quads, a whole block): none of their triangles can shadow the
-/// exchange between the items, so none may be a candidate.
+/// (a ceiling light of many quads, a whole block, a cluster of a hierarchical solve):
+/// none of their triangles can shadow the exchange between the items, so none may be a
+/// candidate.
 using ReferencePatches = std::set<int>;
 
-/// buildCandidateList for reference items of any number of patches. With two patches it
-/// is the walk above. With more, the walk excludes two of them and the others' triangles
-/// are taken off the list afterwards: a node left closed that holds one (its whole subtree
-/// is inside the shaft) is opened down to the subtrees free of reference triangles, and
-/// `visited` records the opened items (as Inside) and marks every reference triangle.
-/// (CandidateListReferences.cxx)
-void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene,
+/// buildCandidateList for reference items of any number of patches, such as two clusters
+/// with the shaft between their boxes (formShaft): no triangle of `references` is on the
+/// list, nor under a node it keeps closed. With two patches it is the walk above. With
+/// more, the walk excludes two of them and the others' triangles are taken off the list
+/// afterwards: a node left closed that holds one (its whole subtree is inside the shaft)
+/// is opened down to the subtrees free of reference triangles. Without `visited` the walk
+/// is the solver's four-wide one; with it, the binary walk, recorded, the opened items
+/// added (as Inside) and every reference triangle marked. Returns the number of hierarchy
+/// nodes the walk classified. (CandidateListReferences.cxx)
+int buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene,
   const ReferencePatches& references, CandidateList& out,
   std::vector<VisitedItem>* visited = nullptr);
 

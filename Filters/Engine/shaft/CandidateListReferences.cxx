@@ -44,20 +44,13 @@ public:
     return holdsReference(n.first) || holdsReference(n.first + 1);
   }
 
-  /// Filters `list` in place and appends what it did to `visited`.
-  void apply(CandidateList& list, std::vector<VisitedItem>& visited) const
+  /// Filters `list` in place; with `visited` (the walk's record), appends what it did.
+  void apply(CandidateList& list, std::vector<VisitedItem>* visited) const
   {
-    std::vector<int> nodeDepth(Hierarchy.nodes().size(), 0);
-    for (VisitedItem& v : visited)
+    std::vector<int> nodeDepth;
+    if (visited)
     {
-      if (v.item.kind == Candidate::Node)
-      {
-        nodeDepth[v.item.index] = v.depth;
-      }
-      else if (isReferenceTriangle(v.item.index))
-      {
-        v.reference = true;
-      }
+      markRecord(*visited, nodeDepth);
     }
     CandidateList out;
     for (const Candidate& c : list)
@@ -71,7 +64,7 @@ public:
       }
       else if (holdsReference(c.index))
       {
-        open(c.index, nodeDepth[c.index], out, visited);
+        open(c.index, visited ? nodeDepth[c.index] : 0, out, visited);
       }
       else
       {
@@ -82,8 +75,25 @@ public:
   }
 
 private:
+  // Marks the record's reference triangles, and notes each node's depth in it.
+  void markRecord(std::vector<VisitedItem>& visited, std::vector<int>& nodeDepth) const
+  {
+    nodeDepth.assign(Hierarchy.nodes().size(), 0);
+    for (VisitedItem& v : visited)
+    {
+      if (v.item.kind == Candidate::Node)
+      {
+        nodeDepth[v.item.index] = v.depth;
+      }
+      else if (isReferenceTriangle(v.item.index))
+      {
+        v.reference = true;
+      }
+    }
+  }
+
   // `node` is inside the shaft (its parent was) and holds a reference triangle.
-  void open(int node, int depth, CandidateList& out, std::vector<VisitedItem>& visited) const
+  void open(int node, int depth, CandidateList& out, std::vector<VisitedItem>* visited) const
   {
     const BvhNode& n = Hierarchy.nodes()[node];
     if (n.isLeaf())
@@ -93,7 +103,10 @@ private:
         const int tri = Hierarchy.triangleOrder()[k];
         const Candidate item{ Candidate::Object, tri, Hierarchy.triangleBoxes()[tri] };
         const bool ref = isReferenceTriangle(tri);
-        visited.push_back({ item, Overlap::Inside, ref, depth + 1 });
+        if (visited)
+        {
+          visited->push_back({ item, Overlap::Inside, ref, depth + 1 });
+        }
         if (!ref)
         {
           out.push_back(item);
@@ -104,7 +117,10 @@ private:
     for (int child : { n.first, n.first + 1 })
     {
       const Candidate item{ Candidate::Node, child, Hierarchy.nodes()[child].box };
-      visited.push_back({ item, Overlap::Inside, false, depth + 1 });
+      if (visited)
+      {
+        visited->push_back({ item, Overlap::Inside, false, depth + 1 });
+      }
       if (holdsReference(child))
       {
         open(child, depth + 1, out, visited);
@@ -123,22 +139,18 @@ private:
 
 } // namespace
 
-void buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene,
+int buildCandidateList(const Shaft& shaft, const Bvh& bvh, const Scene& scene,
   const ReferencePatches& references, CandidateList& out, std::vector<VisitedItem>* visited)
 {
   auto it = references.begin();
   const int first = it != references.end() ? *it++ : -1;
   const int second = it != references.end() ? *it : -1;
-  if (references.size() <= 2)
+  const int classified = buildCandidateList(shaft, bvh, scene, first, second, out, visited);
+  if (references.size() > 2)
   {
-    buildCandidateList(shaft, bvh, scene, first, second, out, visited);
-    return;
+    ReferenceExclusion(bvh, scene, references).apply(out, visited);
   }
-  // The walk's record is needed for the depths of the nodes it left closed.
-  std::vector<VisitedItem> local;
-  std::vector<VisitedItem>& record = visited ? *visited : local;
-  buildCandidateList(shaft, bvh, scene, first, second, out, &record);
-  ReferenceExclusion(bvh, scene, references).apply(out, record);
+  return classified;
 }
 
 } // namespace sr

@@ -47,15 +47,16 @@ enum class Overlap
   Inside,      ///< lies wholly inside the shaft
 };
 
-/// Part 1 of the paper: forms the shaft between boxes `a` and `b`. `tolerance` (a length)
-/// widens it by that much on every side.
+/// Part 1 of the paper: forms the shaft between boxes `a` and `b`: any two reference
+/// items, such as two clusters of patches (their candidate list then leaves out every
+/// member: buildCandidateList with ReferencePatches). `tolerance` (a length) widens it by
+/// that much on every side.
 Shaft formShaft(const Box& a, const Box& b, double tolerance = 0);
 
 /// Adds a reference item's own plane (the paper's "extra planes"): a one-sided planar
 /// patch sees nothing on or behind its plane, so nothing there can block its rays. The
 /// plane passes through `onPlane` with the patch's unit front normal `front`.
 void addReferencePlane(Shaft& shaft, const Vec3& front, const Vec3& onPlane);
-
 
 /// The shaft the radiosity solve uses between two patches: formShaft on their reference
 /// boxes, widened by the scene's self-hit offset, plus both patches' own planes.
