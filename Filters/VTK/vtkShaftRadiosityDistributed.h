@@ -21,12 +21,18 @@
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include "Radiosity.h" // sr::RadiosityOptions::Distribution
+
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 class vtkAbstractArray;
+class vtkDataArray;
 class vtkMultiProcessController;
 class vtkObject;
 class vtkPolyData;
+class vtkTable;
 
 namespace shaftradiosity
 {
@@ -35,7 +41,8 @@ namespace shaftradiosity
 /// plain python3, pvpython, a single-rank pvbatch).
 vtkMultiProcessController* distributedController();
 
-/// One solve over all ranks' pieces. gather() then scatter(), on every rank.
+/// One solve over all ranks' pieces: gather(), solveOnEveryRank(), then scatter(), on
+/// every rank.
 class DistributedScene
 {
 public:
@@ -68,6 +75,12 @@ public:
   void scatter(vtkPolyData* wholeResult, vtkPolyData* input, vtkPolyData* output);
 
 private:
+  /// Rank 0: what rank `r` gets back, packed for the trip (see scatter()).
+  vtkSmartPointer<vtkPolyData> resultOfRank(vtkPolyData* wholeResult, int r) const;
+  /// Rank `r`'s own cells' (points') tuples of the whole scene's array `all`.
+  vtkSmartPointer<vtkDataArray> cellPart(vtkDataArray* all, int r) const;
+  vtkSmartPointer<vtkDataArray> pointPart(vtkDataArray* all, int r) const;
+
   vtkMultiProcessController* Controller;
   vtkSmartPointer<vtkPolyData> Whole;
   vtkAbstractArray* WholeEmission = nullptr;
@@ -78,6 +91,32 @@ private:
   std::vector<vtkIdType> RankCells, RankPoints;     // per rank: its input's counts
   std::vector<std::vector<vtkIdType>> PointOfRank;  // per rank, per local point: whole point or -1
 };
+
+/// Which part of a distributed solve this process plays (serial: the default).
+struct SolveRole
+{
+  bool lead = true; ///< rank 0: writes the form-factor file (the others only compute)
+  sr::RadiosityOptions::Distribution distribution;
+  std::size_t memoryBudgetBytes = 0; ///< when set, instead of the filter's (rank 0's, for all)
+};
+
+/// The filter's serial solve of `scene` into `output` and `history`, playing `role`;
+/// true when it wrote a result.
+using SceneSolve = std::function<bool(vtkPolyData* scene, vtkAbstractArray* emission,
+  vtkAbstractArray* reflectance, vtkPolyData* output, vtkTable* history, const SolveRole& role)>;
+
+/**
+ * Collective, after DistributedScene::gather. Rank 0 hands the gathered scene to every
+ * rank, and all solve it together with `solve`, each computing its share of the stored
+ * matrix's rows (RadiosityOptions::distribution, summed with AllReduce) under rank 0's
+ * memory budget (`memoryBudgetMiB`, 0: automatic). Only rank 0 speaks, writes the
+ * history and the form-factor file (`formFactorFileName`, checked before the solve),
+ * and returns true with `wholeResult`; the others return false (scatter() takes the
+ * result from rank 0).
+ */
+bool solveOnEveryRank(vtkObject* filter, vtkMultiProcessController* controller,
+  vtkPolyData* whole, DistributedScene& distributed, const char* formFactorFileName,
+  double memoryBudgetMiB, const SceneSolve& solve, vtkPolyData* wholeResult, vtkTable* history);
 
 /**
  * Collective, for the geometry filters. Rank 0 gets every rank's piece in one vtkPolyData

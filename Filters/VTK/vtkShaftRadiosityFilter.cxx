@@ -14,7 +14,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkCommunicator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -33,6 +32,29 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkShaftRadiosityFilter);
+
+// The filter's option constants are the engine's enum values (toOptions casts one to the
+// other): a value changed on one side only stops the build here. The Plugin XML's
+// enumerations are held to the engine's by Limits.PluginXmlMatchesEngine.
+#define SR_SAME_VALUE(vtkConstant, engineValue)                                                \
+  static_assert(vtkShaftRadiosityFilter::vtkConstant == static_cast<int>(engineValue),          \
+    #vtkConstant " must equal " #engineValue)
+SR_SAME_VALUE(VISIBILITY_NONE, sr::VisibilityMode::None);
+SR_SAME_VALUE(VISIBILITY_ALL_OBJECTS, sr::VisibilityMode::AllObjects);
+SR_SAME_VALUE(VISIBILITY_HIERARCHY, sr::VisibilityMode::Hierarchy);
+SR_SAME_VALUE(VISIBILITY_SHAFT, sr::VisibilityMode::Shaft);
+SR_SAME_VALUE(VISIBILITY_EMBREE, sr::VisibilityMode::Embree);
+SR_SAME_VALUE(SOLVER_PROGRESSIVE_REFINEMENT, sr::SolverKind::ProgressiveRefinement);
+SR_SAME_VALUE(SOLVER_GATHERING, sr::SolverKind::Gathering);
+SR_SAME_VALUE(SOLVER_AUTOMATIC, sr::SolverKind::Automatic);
+SR_SAME_VALUE(ESTIMATOR_EXACT, sr::VisibilityEstimator::Exact);
+SR_SAME_VALUE(ESTIMATOR_SAMPLED, sr::VisibilityEstimator::Sampled);
+SR_SAME_VALUE(KERNEL_POINT_TO_POLYGON, sr::FormFactorKernel::PointToPolygon);
+SR_SAME_VALUE(KERNEL_DISK, sr::FormFactorKernel::Disk);
+SR_SAME_VALUE(FORM_FACTOR_FORMAT_AUTOMATIC, sr::FormFactorFormat::Automatic);
+SR_SAME_VALUE(FORM_FACTOR_FORMAT_VIEW3D, sr::FormFactorFormat::View3DText);
+SR_SAME_VALUE(FORM_FACTOR_FORMAT_MATRIX_MARKET, sr::FormFactorFormat::MatrixMarket);
+#undef SR_SAME_VALUE
 
 namespace
 {
@@ -272,19 +294,13 @@ void writeHistory(const sr::RadiosityResult& result, vtkTable* history)
   history->AddColumn(rays);
 }
 
+using shaftradiosity::SolveRole;
+
 /// The serial solve of `input` (the filter's input, or under MPI the whole scene on
 /// rank 0) into `output` and `history`, with its display colours; false (said, outputs
 /// empty) on bad input, a failed or aborted solve. When `kept` is given, the solve is
 /// kept there for a later change of Exposure alone (serial runs only: under MPI each
 /// rank's output is its own piece, not the scene solved here).
-/// Which part of a distributed solve this process plays (serial: the default).
-struct SolveRole
-{
-  bool lead = true; ///< rank 0: writes the form-factor file (the others only compute)
-  sr::RadiosityOptions::Distribution distribution;
-  std::size_t memoryBudgetBytes = 0; ///< when set, instead of the filter's (rank 0's, for all)
-};
-
 bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractArray* emission,
   vtkAbstractArray* reflectance, vtkPolyData* output, vtkTable* history,
   std::shared_ptr<shaftradiosity::ColoredSolve>* kept, const SolveRole& role = SolveRole())
@@ -348,73 +364,31 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
   return true;
 }
 
-/// Under MPI: rank 0 hands the gathered scene to every rank, and all solve it together,
-/// each computing its share of the stored matrix's rows (RadiosityOptions::
-/// distribution, summed with AllReduce). Only rank 0 speaks, writes the history and the
-/// form-factor file, and returns true with `wholeResult` (the others return false:
-/// scatter() takes the result from rank 0). Collective: every rank must call it.
-bool solveOnEveryRank(vtkShaftRadiosityFilter* self, vtkMultiProcessController* controller,
-  vtkPolyData* whole, shaftradiosity::DistributedScene& distributed, vtkPolyData* wholeResult,
-  vtkTable* history)
+/// Under MPI each rank holds a piece, but visibility needs the whole scene: rank 0
+/// gathers it and broadcasts it, all ranks share the matrix rows of the solve
+/// (solveOnEveryRank), and rank 0 sends every rank the results of its own cells and
+/// points. Collective: every rank passes here, empty piece or not, so "Empty input" and
+/// "No emitter" are judged on the whole scene. The history (port 1) is rank 0's alone,
+/// so ParaView shows it once.
+void solveDistributed(vtkShaftRadiosityFilter* self, vtkMultiProcessController* controller,
+  vtkPolyData* input, vtkAbstractArray* emission, vtkAbstractArray* reflectance,
+  vtkPolyData* output, vtkTable* history)
 {
-  const int rank = controller->GetLocalProcessId();
-  // Rank 0 says whether there is a scene, and the memory budget every rank must use (the
-  // solver's choices depend on it, and differing choices would leave ranks waiting).
-  double header[2] = { whole ? 1.0 : 0.0, 0.0 };
-  if (rank == 0)
+  shaftradiosity::DistributedScene distributed(controller);
+  vtkPolyData* whole = distributed.gather(self, input, emission, reflectance);
+  vtkNew<vtkPolyData> wholeResult;
+  const shaftradiosity::SceneSolve solve = [self](vtkPolyData* scene, vtkAbstractArray* e,
+                                             vtkAbstractArray* r, vtkPolyData* out, vtkTable* h,
+                                             const SolveRole& role)
+  { return solveScene(self, scene, e, r, out, h, nullptr, role); };
+  const bool solved = shaftradiosity::solveOnEveryRank(self, controller, whole, distributed,
+    self->GetFormFactorFileName(), self->GetMemoryBudget(), solve, wholeResult, history);
+  distributed.scatter(solved ? wholeResult.GetPointer() : nullptr, input, output);
+  // Colour by the scattered display colours, as a serial run does.
+  if (output->GetPointData()->GetArray("RadiosityColor"))
   {
-    // A form-factor file rank 0 cannot write stops every rank here, before the solve
-    // (only rank 0 writes it; the others must not wait for a rank that gave up).
-    const char* fileName = self->GetFormFactorFileName();
-    const std::string bad = fileName && *fileName ? sr::checkFormFactorFileName(fileName) : "";
-    if (whole && !bad.empty())
-    {
-      vtkErrorWithObjectMacro(self, "Cannot write FormFactorFileName: " << bad << ".");
-      header[0] = 0;
-    }
-    const double mib = self->GetMemoryBudget();
-    header[1] = mib > 0 ? mib * 1048576.0 : static_cast<double>(sr::defaultMemoryBudgetBytes());
+    output->GetPointData()->SetActiveScalars("RadiosityColor");
   }
-  controller->Broadcast(header, 2, 0);
-  if (header[0] == 0)
-  {
-    return false; // the gather failed (said on rank 0)
-  }
-  vtkSmartPointer<vtkPolyData> scene = whole;
-  if (rank != 0)
-  {
-    scene = vtkSmartPointer<vtkPolyData>::New();
-  }
-  controller->Broadcast(scene, 0);
-  vtkAbstractArray* emission =
-    rank == 0 ? distributed.wholeEmission() : scene->GetCellData()->GetAbstractArray("Emission");
-  vtkAbstractArray* reflectance = rank == 0
-    ? distributed.wholeReflectance()
-    : scene->GetCellData()->GetAbstractArray("Reflectance");
-
-  SolveRole role;
-  role.lead = rank == 0;
-  role.memoryBudgetBytes = static_cast<std::size_t>(header[1]);
-  role.distribution.rank = rank;
-  role.distribution.ranks = controller->GetNumberOfProcesses();
-  role.distribution.sum = [controller](double* values, std::size_t count)
-  {
-    std::vector<double> mine(values, values + count);
-    controller->AllReduce(mine.data(), values, static_cast<vtkIdType>(count),
-      vtkCommunicator::SUM_OP);
-  };
-  if (rank == 0)
-  {
-    return solveScene(self, scene, emission, reflectance, wholeResult, history, nullptr, role);
-  }
-  // The other ranks repeat rank 0's checks and messages: keep them quiet.
-  vtkNew<vtkPolyData> unused;
-  vtkNew<vtkTable> unusedHistory;
-  const int display = vtkObject::GetGlobalWarningDisplay();
-  vtkObject::GlobalWarningDisplayOff();
-  solveScene(self, scene, emission, reflectance, unused, unusedHistory, nullptr, role);
-  vtkObject::SetGlobalWarningDisplay(display);
-  return false;
 }
 
 } // namespace
@@ -529,22 +503,7 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
   vtkAbstractArray* reflectance = this->GetInputAbstractArrayToProcess(1, inputVector);
   if (vtkMultiProcessController* controller = shaftradiosity::distributedController())
   {
-    // Under MPI each rank holds a piece, but visibility needs the whole scene: rank 0
-    // gathers it and broadcasts it, all ranks share the matrix rows of the solve
-    // (solveOnEveryRank), and rank 0 sends every rank the results of its own cells and
-    // points. Collective: every rank passes here, empty piece or not,
-    // so "Empty input" and "No emitter" are judged on the whole scene. The history
-    // (port 1) is rank 0's alone, so ParaView shows it once.
-    shaftradiosity::DistributedScene distributed(controller);
-    vtkPolyData* whole = distributed.gather(this, input, emission, reflectance);
-    vtkNew<vtkPolyData> wholeResult;
-    const bool solved = solveOnEveryRank(this, controller, whole, distributed, wholeResult, history);
-    distributed.scatter(solved ? wholeResult.GetPointer() : nullptr, input, output);
-    // Colour by the scattered display colours, as a serial run does.
-    if (output->GetPointData()->GetArray("RadiosityColor"))
-    {
-      output->GetPointData()->SetActiveScalars("RadiosityColor");
-    }
+    solveDistributed(this, controller, input, emission, reflectance, output, history);
     return 1;
   }
   solveScene(this, input, emission, reflectance, output, history, &this->LastSolve);
