@@ -31,7 +31,7 @@ void vtkShaftRadiosityExecutor::parallelFor(
     body(0, n);
     return;
   }
-  // A grain of 1 made STDThread far slower than sequential on light loops; give each
+  // A grain of 1 makes STDThread far slower than sequential on light loops; give each
   // thread a few chunks so uneven rows still balance.
   const vtkIdType grain =
     std::max<vtkIdType>(1, static_cast<vtkIdType>(n) / (4 * this->threads));

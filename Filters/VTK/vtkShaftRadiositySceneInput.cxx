@@ -297,7 +297,7 @@ sr::TriangleSoup triangulate(vtkPolyData* input)
   surface->SetPoints(input->GetPoints());
   surface->SetPolys(input->GetPolys());
   // Strips of fewer than 3 points hold no triangle, and vtkTriangleStrip::DecomposeStrip
-  // reads past such a strip (a crash found by Testing/Fuzz): pass only the others.
+  // reads past such a strip (a crash): pass only the others.
   vtkNew<vtkCellArray> strips;
   if (vtkCellArray* in = input->GetStrips())
   {

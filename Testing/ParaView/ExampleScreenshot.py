@@ -16,7 +16,7 @@ command = [pvpython, "--force-offscreen-rendering",
            os.path.join(root, "Examples", "paraview_cornell_box.py"),
            "--output", out, "--size", "300"]
 # pvpython has aborted at its first render with "bad X server connection" while other
-# sessions' Xvfb servers started and stopped on this shared machine (never when alone):
+# Xvfb servers started and stopped on the same machine (never when alone):
 # one more try when, and only when, it died by a signal before writing anything.
 run = subprocess.run(command)
 if run.returncode < 0 and not os.path.exists(png):

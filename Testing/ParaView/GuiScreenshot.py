@@ -94,8 +94,8 @@ def photograph():
 
 
 died = photograph()
-# The X connection of a new window has failed (SIGABRT) while other sessions' Xvfb
-# servers started and stopped on this shared machine: one more try for a death by a
+# The X connection of a new window has failed (SIGABRT) while other Xvfb servers
+# started and stopped on the same machine: one more try for a death by a
 # signal before the script's marker, never for a failed check.
 if died is not None and died < 0:
     print("paraview died by signal %d before the marker; retrying once" % -died, flush=True)

@@ -11,7 +11,7 @@ MODE:
   redistribute  ids on rank 0 (cell and point index, as the global ids of a
                 partitioned reader), then RedistributeDataSet and ExtractSurface spread
                 the cells over every rank, then Shaft Radiosity
-  redistribute-plain  the same without the ids (the issue's pipeline): the cells
+  redistribute-plain  the same without the ids (the plain pipeline): the cells
                 carry only RedistributeDataSet's vtkOriginalCellIds
   no-emitter    redistribute-plain with the emission zeroed: an error, judged globally
   empty         an empty scene on every rank: an error, judged globally

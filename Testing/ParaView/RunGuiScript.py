@@ -17,7 +17,7 @@ print(" ".join(command))
 try:
     rc = subprocess.call(command, env=env, timeout=240)
     # paraview has aborted creating its window ("bad X server connection") while other
-    # sessions' Xvfb servers started and stopped on this shared machine: one more try
+    # Xvfb servers started and stopped on the same machine: one more try
     # when, and only when, it died by a signal before the script got through.
     if rc < 0 and not os.path.exists(marker):
         print("paraview died by signal %d; retrying once" % -rc, flush=True)

@@ -60,7 +60,7 @@ SCRIPT = textwrap.dedent(r"""
 def run_pvpython(folder, *args):
     """SCRIPT in pvpython with the built plugin. pvpython has aborted in its first
     render window's X connection (vtkXOpenGLRenderWindow::CreateAWindow, SIGABRT) while
-    other sessions' Xvfb servers started and stopped on this shared machine, as
+    other Xvfb servers started and stopped on the same machine, as
     ExampleScreenshot.py records: one more try when, and only when, it died by a signal
     before any check spoke (a check that fails prints FAIL and exits 1); up to two more."""
     path = os.path.join(folder, "script.py")
@@ -70,8 +70,8 @@ def run_pvpython(folder, *args):
     command = [shutil.which("pvpython"), "--force-offscreen-rendering", path, plugin, *args]
     env = dict(os.environ, PV_PLUGIN_PATH="")
     run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=240)
-    # Two tries in a row have died so, 4 s apart, while other jobs loaded the machine:
-    # up to two more, a few seconds apart.
+    # On a loaded machine a try a few seconds later can die the same way: up to two
+    # more, a few seconds apart.
     for retry in range(2):
         if not (run.returncode < 0 and "FAIL" not in run.stdout and "OK" not in run.stdout):
             break

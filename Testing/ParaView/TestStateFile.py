@@ -61,8 +61,8 @@ def run_plugin_script(test, folder, script, *args):
     """srtesting.run_plugin_script (pvpython on `script plugin args...`, exit 0 and OK
     printed), with up to two more tries when, and only when, pvpython died by a signal before
     printing OK: it has aborted creating its render window ("bad X server connection")
-    while other sessions' Xvfb servers started and stopped on this shared machine (seen
-    here once in four runs), as ExampleScreenshot.py says."""
+    while other Xvfb servers started and stopped on the same machine, as
+    ExampleScreenshot.py says."""
     pvpython = shutil.which("pvpython")
     test.assertIsNotNone(pvpython, "pvpython not found")
     plugin = os.path.join(os.environ["SHAFTRADIOSITY_PLUGIN_DIR"], "ShaftRadiosity.so")
@@ -72,8 +72,8 @@ def run_plugin_script(test, folder, script, *args):
     command = [pvpython, "--force-offscreen-rendering", path, plugin, *args]
     env = dict(os.environ, PV_PLUGIN_PATH="")
     run = subprocess.run(command, capture_output=True, text=True, env=env, timeout=240)
-    # Two tries in a row have died so, 4 s apart, while other jobs loaded the machine:
-    # up to two more, a few seconds apart.
+    # On a loaded machine a try a few seconds later can die the same way: up to two
+    # more, a few seconds apart.
     for retry in range(2):
         if not (run.returncode < 0 and "OK" not in run.stdout):
             break

@@ -120,7 +120,7 @@ class TestBadInput(unittest.TestCase):
         self.assertEqual(b.GetValue(cells - 2), 0.0)
         self.assertGreater(b.GetValue(0), 0.0)
 
-    # --- Arrays that do not fit the mesh (issue 9) -----------------------------------
+    # --- Arrays that do not fit the mesh ----------------------------------------------
     def cube_with(self, emission=None, reflectance=None):
         """The 24-cell cube with the given cell arrays (vtkAbstractArray or None)."""
         points, polys, _ = cube(2)
@@ -140,7 +140,7 @@ class TestBadInput(unittest.TestCase):
         return a
 
     def test_short_emission_array(self):
-        # The issue's case: 4 tuples on a mesh of more cells must not be read past.
+        # 4 tuples on a mesh of more cells must not be read past.
         messages = self.assert_rejected(self.cube_with(self.doubles(4, value=1.0)),
                                         "4-tuple emission")
         self.assertTrue(any("4 tuples" in m for m in messages), messages)
@@ -250,7 +250,7 @@ class TestBadInput(unittest.TestCase):
         self.assertEqual(errors.count, 0, errors.messages)
         self.assert_voxelizes(data)
 
-    # --- Memory budget (issue 9) ------------------------------------------------------
+    # --- Memory budget ----------------------------------------------------------------
     def test_memory_budget_refuses(self):
         # A budget far below what the scene needs: a clear error, empty outputs, no
         # attempt to allocate.
@@ -324,8 +324,8 @@ class TestBadInput(unittest.TestCase):
         self.assert_voxelizes(data)
 
     def test_occupancy_long_sliver(self):
-        # A zero-area triangle 1e6 voxels long: the area estimate said 0 voxels and
-        # OpenVDB worked for minutes; now refused at once.
+        # A zero-area triangle 1e6 voxels long: an estimate from the area alone says 0
+        # voxels, and OpenVDB works for minutes; refused at once.
         data = polydata([(0, 0, 0), (1, 0, 0), (0.5, 0, 0)], polys=[[0, 1, 2]])
         o = shaftradiosity.vtkOccupancyGridFilter()
         o.SetInputData(data)

@@ -24,8 +24,8 @@ class TestCornellImage(Testing.vtkTest):
 
     def testOneShadowRayFails(self):
         # The same box lit with one shadow ray per emitter cell (Sampled, EmitterSamples
-        # 1): hard-edged, biased shadows (2 s). By hand, VisibilityMode None (no shadows at
-        # all; 16 s, too slow to run every time) failed too, by 4.7e3.
+        # 1): hard-edged, biased shadows. VisibilityMode None (no shadows at all) differs
+        # too, but is too slow to run every time.
         radiosity = cornell_box.light_cornell_box(8, VisibilityEstimator=1, EmitterSamples=1)
         out = radiosity.GetOutput()
         self.assertGreater(out.GetNumberOfCells(), 0)

@@ -1,4 +1,4 @@
-"""A .vdb write that fails part way (issue 9) leaves the earlier file intact and no
+"""A .vdb write that fails part way leaves the earlier file intact and no
 temporary behind: the file size limit (RLIMIT_FSIZE, set in a child process, SIGXFSZ
 ignored so that write() fails with EFBIG as on a full disk), and a read-only folder
 (skipped as root, whom permissions do not stop)."""
