@@ -1,9 +1,12 @@
 """The option limits agree everywhere: the engine's OptionLimits.h (printed by
 ShaftRadiosityOptionLimits), the ParaView XML domains of the Shaft Radiosity proxy and the
-clamps of the wrapped vtkShaftRadiosityFilter setters.
+clamps of the wrapped vtkShaftRadiosityFilter setters. So do the option enums: each XML
+EnumerationDomain lists the engine enum's values, each under the enumerator's name in
+words ("AllObjects" is "All Objects"), and the VTK setter clamps to the same values.
 
 usage: CheckPluginLimits.py <ShaftRadiosityOptionLimits> <ShaftRadiosityFilter.xml>"""
 import json
+import re
 import subprocess
 import sys
 import unittest
@@ -24,10 +27,16 @@ def xml_properties():
     return {p.get("name"): p for p in proxy if p.get("name")}
 
 
+def in_words(name):
+    """The XML's text for an enumerator: a space before each capital that ends a word."""
+    return re.sub(r"(?<=[a-z])(?=[A-Z])", " ", name)
+
+
 class PluginLimits(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.limits = engine_limits()
+        cls.enumerations = cls.limits.pop("Enumerations")
         cls.props = xml_properties()
 
     def range_of(self, name):
@@ -56,6 +65,29 @@ class PluginLimits(unittest.TestCase):
         prop = self.props["ReceiverSamples"]
         values = sorted(int(e.get("value")) for e in prop.iter("Entry"))
         self.assertEqual(values, self.limits["ReceiverSamples"]["allowed"])
+
+    def test_enumerations_match_engine(self):
+        self.assertEqual(sorted(self.enumerations),
+                         sorted(["VisibilityMode", "Solver", "VisibilityEstimator", "FormFactorKernel"]))
+        for name, entries in self.enumerations.items():
+            with self.subTest(name=name):
+                domain = self.props[name].find("EnumerationDomain")
+                self.assertIsNotNone(domain, name + " has no EnumerationDomain")
+                xml = [(int(e.get("value")), e.get("text")) for e in domain.iter("Entry")]
+                engine = [(value, in_words(enumerator)) for value, enumerator in entries]
+                self.assertEqual(sorted(xml), engine,
+                                 name + ": XML entries (value, text) against the engine's enum")
+                default = int(self.props[name].get("default_values"))
+                self.assertIn(default, [value for value, _ in entries], name + " default")
+
+    def test_vtk_setters_clamp_to_engine_enumerations(self):
+        import shaftradiosity
+        f = shaftradiosity.vtkShaftRadiosityFilter()
+        for name, entries in self.enumerations.items():
+            with self.subTest(name=name):
+                values = [value for value, _ in entries]
+                self.assertEqual(getattr(f, "Get%sMinValue" % name)(), min(values))
+                self.assertEqual(getattr(f, "Get%sMaxValue" % name)(), max(values))
 
     def test_default_values_lie_inside(self):
         for name, lim in self.limits.items():
