@@ -30,14 +30,14 @@ if (embree_FOUND)
 endif ()
 set_target_properties(ShaftRadiosityAccuracyBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
-# The whole default solve of the demo's Cornell box and of issue 6's cluttered furnace.
+# The whole default solve of the demo's Cornell box and of the cluttered white furnace.
 add_executable(ShaftRadiosityDefaultSolveBench DefaultSolveBench.cxx)
 target_link_libraries(ShaftRadiosityDefaultSolveBench PRIVATE ShaftRadiosityEngine)
 set_target_properties(ShaftRadiosityDefaultSolveBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 add_test(NAME Bench.DefaultSolve COMMAND ShaftRadiosityDefaultSolveBench --quick)
 set_tests_properties(Bench.DefaultSolve PROPERTIES LABELS bench)
 
-# Visibility modes against scene size (issue 7): rooms of 200 to 5000 boxes, an open
+# Visibility modes against scene size: rooms of 200 to 5000 boxes, an open
 # scene and large occluders, emitter rows in every mode; `./run bench-scaling` (CSV + plot).
 add_executable(ShaftRadiosityScalingBench ScalingBench.cxx)
 target_link_libraries(ShaftRadiosityScalingBench PRIVATE ShaftRadiosityEngine)
@@ -45,7 +45,7 @@ set_target_properties(ShaftRadiosityScalingBench PROPERTIES RUNTIME_OUTPUT_DIREC
 add_test(NAME Bench.Scaling COMMAND ShaftRadiosityScalingBench --quick)
 set_tests_properties(Bench.Scaling PROPERTIES LABELS bench)
 
-# Receiver clusters against per-pair shafts: walk nodes and list lengths (issue 7).
+# Receiver clusters against per-pair shafts: walk nodes and list lengths.
 add_executable(ShaftRadiosityClusterListBench ClusterListBench.cxx)
 target_link_libraries(ShaftRadiosityClusterListBench PRIVATE ShaftRadiosityEngine)
 set_target_properties(ShaftRadiosityClusterListBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -1,9 +1,9 @@
-// Receiver clusters against per-pair shafts (issue 7 asks to measure them again at 7k and
-// 30k patches): for a few emitter rows of the scaling room, the candidate walk of every
-// pair's own shaft (formPatchShaft, as the solver forms it) against one walk per cluster
-// of K consecutive receivers (a shaft from the emitter's box to the cluster's box, whose
-// list every pair of the cluster would then use). Prints walk nodes, list lengths and
-// walk time, per pair and per cluster. One thread; engine only.
+// Receiver clusters against per-pair shafts, at 7k and 30k patches: for a few emitter
+// rows of the scaling room, the candidate walk of every pair's own shaft (formPatchShaft,
+// as the solver forms it) against one walk per cluster of K consecutive receivers (a
+// shaft from the emitter's box to the cluster's box, whose list every pair of the
+// cluster would then use). Prints walk nodes, list lengths and walk time, per pair and
+// per cluster. One thread; engine only.
 //
 //   build/bin/ShaftRadiosityClusterListBench [--boxes N] [--cluster K] [--quick]
 #include "BenchSupport.h"

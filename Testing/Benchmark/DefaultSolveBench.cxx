@@ -1,5 +1,5 @@
 // What a user feels: the whole solve at default options (Exact estimator, TargetError
-// 1e-3, Automatic solver), on the demo's Cornell box and on issue 6's closed cluttered
+// 1e-3, Automatic solver), on the demo's Cornell box and on the closed cluttered
 // white furnace (a unit room, 6 x 6 quads per wall, 10 boxes, half of them 0.01 above
 // the floor), whose exact answer is 1 / (1 - rho) everywhere. Medians of --repeats runs.
 //
@@ -114,9 +114,10 @@ int main(int argc, char** argv)
   }
   if (markdown)
   {
-    std::printf("Default options (Exact estimator, TargetError 1e-3, Automatic solver), %d thread(s) "
-                "(0 = all cores), median of %d run(s); the furnaces' exact answer is 1 / (1 - rho).\n\n",
-      threads, quick ? 1 : repeats);
+    const std::string threadText = threads > 0 ? std::to_string(threads) + " thread(s)" : "all cores";
+    std::printf("Default options (Exact estimator, TargetError 1e-3, Automatic solver), %s, median of "
+                "%d run(s); the furnaces' exact answer is 1 / (1 - rho).\n\n",
+      threadText.c_str(), quick ? 1 : repeats);
     std::printf("| scene | patches | seconds | receiver points | contour pairs | rays | pairs at the depth "
                 "limit | estimated worst error | true worst error |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");

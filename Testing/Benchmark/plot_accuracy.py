@@ -47,7 +47,8 @@ fig.tight_layout()
 fig.savefig(sys.argv[2], dpi=90)
 print("wrote", sys.argv[2])
 
-# The cheapest run reaching each accuracy, per scene (a markdown table for the README).
+# The cheapest run reaching each accuracy, per scene (a Markdown table: ./run bench-accuracy
+# writes it to docs/benchmarks/).
 print("\n| scene | target | cheapest settings reaching it | seconds | true error | reported |")
 print("|---|---|---|---|---|---|")
 for scene in scenes:

@@ -200,7 +200,7 @@ TEST(Accuracy, ClutteredWhiteFurnace)
   // floor. Exact: 1 / (1 - rho) everywhere, whatever the occlusion. Measured: worst
   // errors 1.6e-3 (0.9), 2.6e-3 (0.99), 2.2e-2 (0.999), against 6.5% to 16% before the
   // exact estimator. The limits below guard those figures; they are looser than the
-  // default target 1e-3 (docs, "Accuracy"), and so is the estimate, which covered
+  // default target 1e-3 (docs/accuracy.md), and so is the estimate, which covered
   // the true error within a factor 1.22 at 0.9 and fully at 0.99 and 0.999.
   struct Case
   {

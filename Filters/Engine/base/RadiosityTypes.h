@@ -122,7 +122,7 @@ struct VisibilityStats
   std::int64_t shaftsBuilt = 0;       ///< emitter-to-receiver-patch shafts formed
   std::int64_t shaftsEmpty = 0;       ///< of those, no candidates: visible without rays
   /// Of those, candidates that only touch the shaft's hull (neighbours on adjacent walls,
-  /// proven unable to block, Transport::dropTouchingBlockers): visible without rays too.
+  /// proven unable to block, PairVisibility::dropTouchingBlockers): visible without rays too.
   std::int64_t shaftsOnlyTouched = 0;
   /// Of those, closed by one convex blocker, or by several in one plane together (a
   /// partition wall): the factor is 0 without rays or receiver points (FullyBlocked.h).
