@@ -109,7 +109,7 @@ std::vector<Setting> all(bool quick)
     s.options.tolerance = t;
     out.push_back(s);
   }
-  // Time to the same error per visibility mode (issue 7): "what a user feels". The modes
+  // Time to the same error per visibility mode: "what a user feels". The modes
   // answer every shadow query alike (Embree to float32 rounding), so the curves differ
   // in time only; under Exact the rays are few, under Sampled they are the cost.
   // Selected together by --family "mode:".

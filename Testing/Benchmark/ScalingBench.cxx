@@ -1,4 +1,4 @@
-// ShaftRadiosityScalingBench: visibility modes against scene size (issue 7). Plain engine.
+// ShaftRadiosityScalingBench: visibility modes against scene size. Plain engine.
 //
 //   ShaftRadiosityScalingBench [--repeats N] [--rows K] [--quick] [--per-query] [--break-even] [--only NAME] [--csv FILE]
 //
