@@ -1,8 +1,10 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
+    <!-- One name: class vtkShaftGeometryFilter, proxy ShaftGeometry, label "Shaft Geometry"
+         (paraview.simple.ShaftGeometry). -->
     <SourceProxy name="ShaftGeometry"
                  class="vtkShaftGeometryFilter"
-                 label="Radiosity Shaft">
+                 label="Shaft Geometry">
       <Documentation
         long_help="Shows the shaft between two patches and the candidate-list walk that used it."
         short_help="Shaft and candidate list between two patches.">
@@ -115,6 +117,24 @@
       <Hints>
         <ShowInMenu category="Radiosity"/>
       </Hints>
+    </SourceProxy>
+
+    <!-- The filter's former label, "Radiosity Shaft", kept for the scripts that call
+         paraview.simple.RadiosityShaft (Python states and traces name a filter by its
+         label): the same class with every property of ShaftGeometry, and a deprecation
+         warning when it is made. Saved .pvsm states name the proxy, ShaftGeometry, and
+         need no alias. ParaView lists every plugin filter under Filters > Alphabetical,
+         this one too: 5.11 has no hint that hides one. -->
+    <SourceProxy name="RadiosityShaft"
+                 class="vtkShaftGeometryFilter"
+                 label="Radiosity Shaft"
+                 base_proxygroup="filters"
+                 base_proxyname="ShaftGeometry">
+      <Deprecated deprecated_in="5.11 (ShaftRadiosity 0.1)"
+                  to_remove_in="6.0 (ShaftRadiosity 1.0)">
+        Radiosity Shaft is the former name of Shaft Geometry: use
+        paraview.simple.ShaftGeometry, the same filter.
+      </Deprecated>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

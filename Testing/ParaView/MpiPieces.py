@@ -19,7 +19,7 @@ MODE:
                 only: refused there
 
 Writes OUTDIR/radiosity_<rank>.vtp (this rank's piece of the Shaft Radiosity output),
-OUTDIR/shaft_<rank>.vtp (Radiosity Shaft, port 0), OUTDIR/occupancy_<rank>.vtp (the
+OUTDIR/shaft_<rank>.vtp (Shaft Geometry, port 0), OUTDIR/occupancy_<rank>.vtp (the
 Occupancy Grid's surface) and OUTDIR/done_<rank> last.
 """
 import os
@@ -94,7 +94,7 @@ elif mode not in ("serial", "whole-on-0"):
 
 lit = make("ShaftRadiosity")(Input=scene)
 # The light (cells 80..83 of this box) against a floor patch: the shaft of one pair.
-shaft = make("RadiosityShaft")(Input=scene, EmitterId=81, ReceiverId=5)
+shaft = make("ShaftGeometry")(Input=scene, EmitterId=81, ReceiverId=5)
 grid = make("OccupancyGridOpenVDB")(Input=scene)
 
 

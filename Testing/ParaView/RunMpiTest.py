@@ -14,7 +14,7 @@ without, as RedistributeDataSet leaves them. Then checks, per run:
   several ranks' pieces share) equal serial to 1e-9 relative; the field data too;
   without global point ids the points that pieces share by position are left out and
   the filter must have warned about them,
-- Radiosity Shaft and Occupancy Grid: rank 0 outputs what serial does (the shaft only
+- Shaft Geometry and Occupancy Grid: rank 0 outputs what serial does (the shaft only
   where cell ids are serial ones: whole scene on rank 0), every other rank nothing,
 - bad input judged on the whole scene: no emitter anywhere (the light zeroed, pieces
   spread), an empty scene on every rank: the error said once (by rank 0), every output
