@@ -39,6 +39,7 @@ add_library(ShaftRadiosityEngine STATIC
   transport/Transport.cxx
   transport/TransportProbe.cxx
   # solve/: progressive refinement and gathering
+  solve/ConjugateGradients.cxx
   solve/Solver.cxx
   # output/: the form-factor files and the tone map
   output/FormFactorExport.cxx

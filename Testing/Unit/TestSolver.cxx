@@ -171,3 +171,44 @@ TEST(Solver, AnAbortStopsOneLongPairWithinASecond)
     }
   }
 }
+
+// Progressive refinement whose rows do not fit the row cache still counts their
+// form-factor errors: noted as each row shoots, with what it shot. With no cache at all
+// the rows and the answer are the very same as with the whole cache; the error estimate
+// may only be a little lower (what was shot against the final radiosity) and the row
+// sums of the shooters are known in both.
+TEST(Solver, ProgressiveErrorCountsRowsTheCacheDidNotKeep)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredRoom(12, 3));
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::ProgressiveRefinement;
+  options.estimator = sr::VisibilityEstimator::Sampled;
+  options.maxSubdivision = 2;
+  sr::Executor executor;
+  executor.threads = 2;
+  const sr::RadiosityResult cached = sr::solveRadiosity(scene, options, executor);
+  options.formFactorCacheBytes = 0;
+  const sr::RadiosityResult uncached = sr::solveRadiosity(scene, options, executor);
+  ASSERT_TRUE(cached.ok && uncached.ok) << cached.error << uncached.error;
+  ASSERT_EQ(cached.radiosity, uncached.radiosity);
+  double sumCached = 0, sumUncached = 0;
+  for (std::size_t k = 0; k < cached.radiosityError.size(); ++k)
+  {
+    sumCached += cached.radiosityError[k];
+    sumUncached += uncached.radiosityError[k];
+    EXPECT_LE(uncached.radiosityError[k], cached.radiosityError[k] * (1 + 1e-9) + 1e-300) << k;
+  }
+  EXPECT_GT(sumUncached, 0.9 * sumCached);
+  EXPECT_GE(uncached.errorEstimate, 0.9 * cached.errorEstimate);
+  int shooters = 0;
+  for (std::size_t i = 0; i < cached.rowSum.size(); ++i)
+  {
+    EXPECT_EQ(cached.rowSum[i] < 0, uncached.rowSum[i] < 0) << i;
+    if (cached.rowSum[i] >= 0)
+    {
+      ++shooters;
+      EXPECT_NEAR(cached.rowSum[i], uncached.rowSum[i], 1e-12) << i;
+    }
+  }
+  EXPECT_GT(shooters, 10);
+}

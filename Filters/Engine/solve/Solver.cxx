@@ -1,6 +1,7 @@
 #include "solve/Solver.h"
 
 #include "base/Executor.h"
+#include "solve/ConjugateGradients.h"
 #include "transport/Transport.h"
 
 #include <algorithm>
@@ -114,23 +115,66 @@ int automaticShotLimit(const Scene& scene, const RadiosityOptions& options)
   return static_cast<int>(std::min(limit, 2.0e9));
 }
 
+// What the shots of rows that did not fit the cache leave for the error estimate, noted
+// as they shoot (the row is gone afterwards): per receiver and channel, rho_j dF(j -> i)
+// times what shooter i shot; per shooter, its row sum and that sum's error.
+struct UncachedShots
+{
+  std::vector<double> q;
+  std::vector<double> rowSum, rowSumError;
+  std::int64_t shots = 0;
+
+  UncachedShots(std::size_t n, int channels)
+    : q(n * channels, 0.0)
+    , rowSum(n, -1.0)
+    , rowSumError(n, -1.0)
+  {
+  }
+};
+
+// Notes the shot of `shooter` through a row the cache could not keep, before it shoots
+// (`unshot` is then what it shoots).
+void noteUncachedShot(const Scene& scene, const std::vector<float>& row,
+  const std::vector<float>& rowError, std::size_t shooter, const std::vector<double>& unshot,
+  UncachedShots& out)
+{
+  const std::vector<Patch>& patches = scene.patches();
+  const int ch = scene.channels();
+  double sum = 0, sumError = 0;
+  for (std::size_t j = 0; j < patches.size(); ++j)
+  {
+    const double a = patches[j].area / patches[shooter].area;
+    sum += a * row[j];
+    sumError += a * rowError[j];
+    for (int c = 0; c < ch; ++c)
+    {
+      out.q[j * ch + c] += patches[j].reflectance[c] * rowError[j] * unshot[shooter * ch + c];
+    }
+  }
+  out.rowSum[shooter] = sum;
+  out.rowSumError[shooter] = sumError;
+  ++out.shots;
+}
+
 // The progressive solve's error: what the form-factor errors of the rows that shot
 // (s_j = rho_j sum_i dF(j -> i) B_i) and one more shot of everything unshot could still
-// move, carried through the transport by the uniform bound max / (1 - rho max): rows that
-// did not fit the cache (and those that never shot) are not known here, so the exact
-// propagation of the gathering solver is not available.
+// move, carried through the transport by the uniform bound max / (1 - rho max). A cached
+// row counts with the shooter's final radiosity; a row that did not fit the cache with
+// what it shot (`uncached`), the rest of its radiosity being unshot and so inside the
+// one more shot. Rows that never shot are not known here, so the exact propagation of
+// the gathering solver is not available.
 void progressiveErrorEstimate(const Scene& scene,
   const std::vector<std::unique_ptr<std::vector<float>>>& rows,
-  const std::vector<std::unique_ptr<std::vector<float>>>& errors,
+  const std::vector<std::unique_ptr<std::vector<float>>>& errors, const UncachedShots& uncached,
   const std::vector<double>& unshot, RadiosityResult& result)
 {
   const std::vector<Patch>& patches = scene.patches();
   const std::size_t n = patches.size();
   const int ch = scene.channels();
   const std::vector<double>& B = result.radiosity;
-  result.rowSum.assign(n, -1.0);
-  result.rowSumError.assign(n, -1.0);
-  std::vector<double> q(n * ch, 0.0);
+  result.rowSum = uncached.rowSum;
+  result.rowSumError = uncached.rowSumError;
+  std::vector<double> q = uncached.q;
   const double rhoMax = scene.maxReflectance();
   std::vector<double> maxUnshot(ch, 0.0);
   for (std::size_t i = 0; i < n; ++i)
@@ -224,10 +268,12 @@ struct RowCache
   std::vector<std::unique_ptr<std::vector<float>>> rows, errors;
   std::size_t bytes = 0;
   std::vector<float> scratch, scratchError;
+  UncachedShots uncached;
 
-  explicit RowCache(std::size_t n)
+  RowCache(std::size_t n, int channels)
     : rows(n)
     , errors(n)
+    , uncached(n, channels)
   {
   }
 };
@@ -335,7 +381,7 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   std::vector<double> unshot = result.radiosity;
   result.irradiance.assign(n * st.channels, 0);
   const double emitted = st.emittedPower();
-  RowCache cache(n);
+  RowCache cache(n, st.channels);
   const int limit = automaticShotLimit(scene, options);
   double residual = 1;
   int step = 0;
@@ -356,6 +402,10 @@ void solveProgressive(const Scene& scene, const Transport& transport,
       result.aborted = true;
       return;
     }
+    if (row == &cache.scratch)
+    {
+      noteUncachedShot(scene, cache.scratch, cache.scratchError, shooter, unshot, cache.uncached);
+    }
     shoot(scene, *row, shooter, unshot, result);
     ++step;
     residual = 0;
@@ -374,7 +424,7 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   result.iterations = step;
   result.residual = residual;
   st.record(step, residual, true);
-  progressiveErrorEstimate(scene, cache.rows, cache.errors, unshot, result);
+  progressiveErrorEstimate(scene, cache.rows, cache.errors, cache.uncached, unshot, result);
   if (options.keepFormFactors)
   {
     keepProgressiveMatrix(scene, transport, executor, progress, cache.rows, cache.errors, result);
@@ -383,14 +433,6 @@ void solveProgressive(const Scene& scene, const Transport& transport,
 
 namespace
 {
-
-// The stored transport of the gathering solver: G[i * n + j] = A_i F(i -> j), symmetric by
-// reciprocity (one integral per unordered pair), and its error estimate likewise.
-struct StoredMatrix
-{
-  std::size_t n = 0;
-  std::vector<float> G, error;
-};
 
 // Row order that balances contiguous chunks: 0, n-1, 1, n-2, ... (row i has n-1-i pairs).
 std::size_t balancedRow(std::size_t k, std::size_t n)
@@ -511,89 +553,6 @@ bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Exe
   result.visibility.add(mine);
   result.aborted = aborted;
   return !aborted;
-}
-
-// Solves (D - G_UU) x = b by conjugate gradients with the Jacobi preconditioner, where
-// D = A / rho and U the patches of non-zero reflectance (the others are fixed at their
-// emission and enter b). The matrix is symmetric, and positive definite while rows sum
-// to at most 1 < 1 / rho, so CG converges in about sqrt(1 / (1 - rho)) steps where
-// Jacobi or Gauss-Seidel need 1 / (1 - rho).
-struct SymmetricSystem
-{
-  const StoredMatrix& m;
-  std::vector<double> diagonal; ///< A_i / rho_i, 0 outside U
-  std::vector<char> unknown;
-
-  void apply(const std::vector<double>& x, std::vector<double>& y) const
-  {
-    const std::size_t n = m.n;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      if (!unknown[i])
-      {
-        y[i] = 0;
-        continue;
-      }
-      const float* row = &m.G[i * n];
-      double s = 0;
-      for (std::size_t j = 0; j < n; ++j)
-      {
-        s += double(row[j]) * x[j];
-      }
-      y[i] = diagonal[i] * x[i] - s;
-    }
-  }
-};
-
-// Returns the iterations taken; x holds the start on entry (0 outside U).
-int conjugateGradients(const SymmetricSystem& sys, const std::vector<double>& b,
-  std::vector<double>& x, int limit, const std::function<bool(int, const std::vector<double>&)>& done)
-{
-  const std::size_t n = sys.m.n;
-  std::vector<double> r(n), z(n), p(n), q(n);
-  sys.apply(x, q);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    r[i] = sys.unknown[i] ? b[i] - q[i] : 0;
-    z[i] = sys.unknown[i] ? r[i] / sys.diagonal[i] : 0;
-  }
-  p = z;
-  double rz = 0;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    rz += r[i] * z[i];
-  }
-  int it = 0;
-  while (it < limit && !done(it, r))
-  {
-    sys.apply(p, q);
-    double pq = 0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      pq += p[i] * q[i];
-    }
-    if (!(pq > 0))
-    {
-      break; // not positive definite (rows summing above 1 / rho): stop where we are
-    }
-    const double alpha = rz / pq;
-    double rzNext = 0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      x[i] += alpha * p[i];
-      r[i] -= alpha * q[i];
-      z[i] = sys.unknown[i] ? r[i] / sys.diagonal[i] : 0;
-      rzNext += r[i] * z[i];
-    }
-    const double beta = rzNext / rz;
-    rz = rzNext;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      p[i] = z[i] + beta * p[i];
-    }
-    ++it;
-  }
-  return it;
 }
 
 // y = G x for the full stored matrix (the gathered power A_i H_i when x is B).
@@ -724,7 +683,17 @@ int solveChannel(const SymmetricSystem& sys, const std::vector<double>& b, std::
     }
     return rel <= tolerance / ch;
   };
-  return conjugateGradients(sys, b, x, limit, converged);
+  bool brokeDown = false;
+  const int it = conjugateGradients(sys, b, x, limit, converged, &brokeDown);
+  if (brokeDown)
+  {
+    st.result.warnings.push_back("conjugate gradients broke down on channel " +
+      std::to_string(c) + " after " + std::to_string(it) +
+      " steps: the stored matrix is not positive definite (form-factor rows summing above "
+      "1 / reflectance); the solve stopped there, short of its tolerance (Residual says by "
+      "how much; ClosureCorrection or a smaller TargetError keeps the rows below 1)");
+  }
+  return it;
 }
 
 // One last gather, B = E + rho H with H from the CG answer, so that the output's
