@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <thread>
@@ -256,6 +257,32 @@ void unboundDiskErrors(RadiosityResult& result)
                             "default, for a bounded answer)");
 }
 
+// The exact cut takes at most PairVisibility::MaxExactBlockers blocker polygons; a pair
+// with more (a curved, finely tessellated blocker, a crowd of small boxes) is integrated
+// by shadow rays to emitterSamples emitter cells at the first receiver level, and its
+// error estimate compares two receiver rules over the same rays: it cannot see the
+// cells' own error. Such a pair is short of the target whatever the estimate says, and
+// the user is told how many there are (field data SampledPairs).
+void warnCrowdedPairs(const RadiosityOptions& options, RadiosityResult& result)
+{
+  const VisibilityStats& v = result.visibility;
+  if (options.estimator != VisibilityEstimator::Exact || v.sampledPairs == 0)
+  {
+    return;
+  }
+  const std::int64_t facing = v.pairs - v.backFacingPairs;
+  char share[32];
+  std::snprintf(share, sizeof share, "%.2g%%", facing > 0 ? 100.0 * double(v.sampledPairs) / double(facing) : 0.0);
+  result.warnings.push_back(std::to_string(v.sampledPairs) + " of " + std::to_string(facing) +
+    " facing pairs (" + share + ") have more than " +
+    std::to_string(PairVisibility::MaxExactBlockers) +
+    " blocker polygons and were integrated by shadow rays to " +
+    std::to_string(options.emitterSamples) +
+    " emitter cells instead of the exact cut; their error estimate does not see the "
+    "cells' own error, so ErrorEstimate may fall short of the true error there (field "
+    "data SampledPairs; more EmitterSamples make them closer)");
+}
+
 } // namespace
 
 std::size_t defaultMemoryBudgetBytes()
@@ -339,6 +366,7 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
     return result;
   }
   summarizeErrors(scene, result);
+  warnCrowdedPairs(options, result);
   if (options.kernel == FormFactorKernel::Disk)
   {
     unboundDiskErrors(result);

@@ -43,6 +43,12 @@ struct GoldenCase
   std::function<void(sr::RadiosityOptions&)> configure;
 };
 
+/// gtest names a failing case by this, not by its bytes.
+void PrintTo(const GoldenCase& c, std::ostream* os)
+{
+  *os << c.name;
+}
+
 std::string hex(double v)
 {
   char buffer[64];

@@ -212,3 +212,37 @@ TEST(Solver, ProgressiveErrorCountsRowsTheCacheDidNotKeep)
   }
   EXPECT_GT(shooters, 10);
 }
+
+// A pair past the exact cut's blocker limit is integrated by rays to a few emitter cells,
+// whose own error no estimate sees: the solve says how many such pairs it had. The
+// Cornell box has none and says nothing; the cluttered room has some and says so.
+TEST(Solver, CrowdedPairsAreAnnounced)
+{
+  sr::Executor executor;
+  executor.threads = 2;
+  auto crowdedWarnings = [](const sr::RadiosityResult& r) {
+    int n = 0;
+    for (const std::string& w : r.warnings)
+    {
+      n += w.find("SampledPairs") != std::string::npos;
+    }
+    return n;
+  };
+  const sr::RadiosityResult cornell =
+    sr::solveRadiosity(srtest::buildScene(sr::cornellBox(3)), sr::RadiosityOptions{}, executor);
+  ASSERT_TRUE(cornell.ok) << cornell.error;
+  EXPECT_EQ(cornell.visibility.sampledPairs, 0);
+  EXPECT_EQ(crowdedWarnings(cornell), 0);
+  const sr::RadiosityResult room =
+    sr::solveRadiosity(srtest::buildScene(sr::clutteredRoom(40, 4)), sr::RadiosityOptions{}, executor);
+  ASSERT_TRUE(room.ok) << room.error;
+  EXPECT_GT(room.visibility.sampledPairs, 0);
+  ASSERT_EQ(crowdedWarnings(room), 1);
+  for (const std::string& w : room.warnings)
+  {
+    if (w.find("SampledPairs") != std::string::npos)
+    {
+      EXPECT_EQ(w.rfind(std::to_string(room.visibility.sampledPairs) + " of ", 0), 0u) << w;
+    }
+  }
+}
