@@ -312,9 +312,9 @@ class TestBadInput(unittest.TestCase):
         self.assertEqual(errors.count, 1, errors.messages)
         self.assertGreater(o.GetOutput().GetNumberOfPoints(), 0)
 
-    # --- Fuzzing findings (Testing/Fuzz/regressions), as plain cases -----------------
+    # --- The cases of Testing/Fuzz/regressions, as plain tests ------------------------
     def test_occupancy_short_strips(self):
-        # Strips of 0, 1 and 2 points crashed vtkTriangleStrip::DecomposeStrip.
+        # Strips of 0, 1 and 2 points: vtkTriangleStrip::DecomposeStrip reads past them.
         points, polys, _ = cube(2)
         data = polydata(points, polys=polys)
         strips = vtkCellArray()
