@@ -169,6 +169,21 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="MaxSubdivision"
+                         label="Max Subdivision"
+                         command="SetMaxSubdivision"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="12" />
+        <Documentation>
+          Depth limit of each pair's adaptive subdivision (4^depth triangles per receiver
+          triangle); 0 lets the engine choose from Target Error and the reflectance.
+          Pairs that stop at the limit above their error target are counted in the field
+          data PairsAtDepthLimit and PairsShortOfTarget.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="ClosureCorrection"
                          label="Closure Correction"
                          command="SetClosureCorrection"

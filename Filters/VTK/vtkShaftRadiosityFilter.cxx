@@ -81,6 +81,7 @@ sr::RadiosityOptions toOptions(vtkShaftRadiosityFilter* self)
   options.kernel = static_cast<sr::FormFactorKernel>(self->GetFormFactorKernel());
   options.estimator = static_cast<sr::VisibilityEstimator>(self->GetVisibilityEstimator());
   options.targetError = self->GetTargetError();
+  options.maxSubdivision = self->GetMaxSubdivision();
   options.closureCorrection = self->GetClosureCorrection();
   options.emitterSamples = self->GetEmitterSamples();
   options.receiverSamples = self->GetReceiverSamples();
@@ -248,6 +249,8 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkIdTypeArray>(fd, "ElementsDark", v.elementsDark);
   addFieldValue<vtkIdTypeArray>(fd, "ElementsLit", v.elementsLit);
   addFieldValue<vtkIdTypeArray>(fd, "PairsAtDepthLimit", v.pairsAtDepthLimit);
+  addFieldValue<vtkIdTypeArray>(fd, "SampledPairs", v.sampledPairs);
+  addFieldValue<vtkIdTypeArray>(fd, "PairsShortOfTarget", v.pairsShortOfTarget());
   addFieldValue<vtkDoubleArray>(fd, "SolveSeconds", result.solveSeconds);
   addFieldValue<vtkDoubleArray>(fd, "VisibilitySeconds", v.seconds);
   vtkIdType tooFewPoints = 0;
@@ -518,6 +521,7 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
      << this->GetVisibilityModeAsString() << ")\n";
   os << indent << "VisibilityEstimator: " << this->VisibilityEstimator << "\n";
   os << indent << "TargetError: " << this->TargetError << "\n";
+  os << indent << "MaxSubdivision: " << this->MaxSubdivision << "\n";
   os << indent << "ClosureCorrection: " << (this->ClosureCorrection ? "On" : "Off") << "\n";
   os << indent << "EmitterSamples: " << this->EmitterSamples << "\n";
   os << indent << "ReceiverSamples: " << this->ReceiverSamples << "\n";

@@ -39,7 +39,10 @@
  *   touch them: no ray cast), ShaftsFullyBlocked (shafts closed by one convex blocker:
  *   factor 0, no ray cast, no point integrated), MeanCandidates, BackFacingPairs, ContourPairs,
  *   PointEvaluations, ElementsDark (quadrature elements one blocker closes: 0 without
- *   a point), PairsAtDepthLimit, Iterations, Residual (unshot power / emitted
+ *   a point), PairsAtDepthLimit (pairs stopped by the depth limit above their error
+ *   target), SampledPairs (pairs past the exact cut's blocker limit, integrated by
+ *   rays to emitter cells whose own error no estimate sees; a warning says how many),
+ *   PairsShortOfTarget (the two together), Iterations, Residual (unshot power / emitted
  *   power where the solve stopped), ErrorBound (bound on the power still missing from
  *   the answer relative to the emitted power, Residual / (1 - max reflectance): the
  *   solver's part alone, form-factor errors are in ErrorEstimate), SolveSeconds,
@@ -201,6 +204,17 @@ public:
 
   ///@{
   /**
+   * Depth limit of each pair's adaptive subdivision (4^depth triangles per receiver
+   * triangle), in [0, 12] (sr::limits); 0, the default, lets the engine choose from
+   * TargetError and the reflectance. A pair that stops at the limit above its error
+   * target is counted in the field data PairsAtDepthLimit and PairsShortOfTarget.
+   */
+  vtkSetClampMacro(MaxSubdivision, int, sr::limits::MaxSubdivisionMin, sr::limits::MaxSubdivisionMax);
+  vtkGetMacro(MaxSubdivision, int);
+  ///@}
+
+  ///@{
+  /**
    * For closed scenes only (off by default): scale the stored form-factor matrix,
    * symmetrically so that reciprocity stays, until every row sums to 1. What it moves
    * is added to RadiosityError. Ignored by progressive refinement.
@@ -329,6 +343,7 @@ protected:
   int Solver = SOLVER_AUTOMATIC;
   int VisibilityEstimator = ESTIMATOR_EXACT;
   double TargetError = 1e-3;
+  int MaxSubdivision = 0;
   bool ClosureCorrection = false;
   double ConvergenceTolerance = 1e-4;
   int MaxIterations = 0;

@@ -130,6 +130,8 @@ int main()
   // Later entries start with their comma: each is added without touching the one before.
   std::printf("  ,\"Exposure\": {\"min\": %.17g, \"max\": %.17g}\n", L::ExposureMin,
     L::ExposureMax);
+  std::printf("  ,\"MaxSubdivision\": {\"min\": %d, \"max\": %d}\n", L::MaxSubdivisionMin,
+    L::MaxSubdivisionMax);
   // The option enums, keyed by the XML property each one is.
   std::printf("  ,\"Enumerations\": {\n");
   bool agree = printEnumeration<sr::VisibilityMode>("VisibilityMode", true);

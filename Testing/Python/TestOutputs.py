@@ -9,7 +9,8 @@ from srtesting import ErrorCounter, finite
 
 FIELDS = ("RaysCast", "ShaftsBuilt", "ShaftsEmpty", "MeanCandidates", "Iterations",
           "Residual", "SolveSeconds", "VisibilitySeconds", "SkippedCells",
-          "BackFacingPairs", "ElementsDark", "ElementsLit", "PairsAnsweredByShadowCache")
+          "BackFacingPairs", "ElementsDark", "ElementsLit", "PairsAnsweredByShadowCache",
+          "PairsAtDepthLimit", "SampledPairs", "PairsShortOfTarget")
 
 
 def cornell(subdivisions=3, **options):
@@ -107,6 +108,39 @@ class TestOutputs(unittest.TestCase):
         self.assertEqual(get("Converged"), 1)
         self.assertEqual(get("SkippedCells"), 0)
         self.assertGreater(get("BackFacingPairs"), 0)  # the blocks' faces see each other's backs
+
+    def test_max_subdivision_bounds_the_depth(self):
+        # MaxSubdivision 1 stops every pair at its first level: fewer receiver points
+        # than the automatic depth, more pairs short of their target, and both counted.
+        get = lambda f, name: f.GetOutput().GetFieldData().GetArray(name).GetTuple1(0)
+        _, shallow = cornell(3, ConvergenceTolerance=1e-3, MaxSubdivision=1)
+        shallow.Update()
+        self.assertEqual(shallow.GetMaxSubdivision(), 1)
+        self.assertLess(get(shallow, "PointEvaluations"), get(self.filter, "PointEvaluations"))
+        self.assertGreater(get(shallow, "PairsAtDepthLimit"), get(self.filter, "PairsAtDepthLimit"))
+        for f in (shallow, self.filter):
+            self.assertEqual(get(f, "PairsShortOfTarget"),
+                             get(f, "PairsAtDepthLimit") + get(f, "SampledPairs"))
+        shallow.SetMaxSubdivision(99)  # clamped to the engine's limit
+        self.assertEqual(shallow.GetMaxSubdivision(), 12)
+
+    def test_crowded_pairs_are_counted_and_announced(self):
+        # A room of boxes: some pairs have more blockers than the exact cut takes. They
+        # are counted in SampledPairs and a warning names their number.
+        from srtesting import WarningCounter
+        source = shaftradiosity.vtkCornellBoxSource()
+        source.SetSceneToClutteredRoom()
+        source.SetBoxes(40)
+        source.SetSubdivisions(4)
+        f = shaftradiosity.vtkShaftRadiosityFilter()
+        f.SetInputConnection(source.GetOutputPort())
+        warnings = WarningCounter(f)
+        f.Update()
+        sampled = int(f.GetOutput().GetFieldData().GetArray("SampledPairs").GetTuple1(0))
+        self.assertGreater(sampled, 0)
+        said = [m for m in warnings.messages if "SampledPairs" in m]
+        self.assertEqual(len(said), 1, warnings.messages)
+        self.assertIn("%d of " % sampled, said[0])
 
     def test_stopped_by_max_iterations_is_marked_partial(self):
         # Three shots of progressive refinement: a warning, Converged 0, an estimate that
