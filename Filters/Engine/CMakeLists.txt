@@ -7,6 +7,7 @@ add_library(ShaftRadiosityEngine STATIC
   base/RayTriangle.cxx
   # scene/: the scene, its built-in scenes, faces, contact lines, radiometry, the BVHs
   scene/Bvh.cxx
+  scene/ClusterTree.cxx
   scene/ContactLines.cxx
   scene/PlanarFaces.cxx
   scene/RadiometryTable.cxx
@@ -40,6 +41,8 @@ add_library(ShaftRadiosityEngine STATIC
   transport/TransportProbe.cxx
   # solve/: progressive refinement and gathering
   solve/ConjugateGradients.cxx
+  solve/HierarchicalSolver.cxx
+  solve/Links.cxx
   solve/Solver.cxx
   # output/: the form-factor files and the tone map
   output/FormFactorExport.cxx

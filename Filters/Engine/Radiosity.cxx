@@ -3,6 +3,7 @@
 #include "base/Executor.h"
 #include "kernels/Sampling.h"
 #include "OptionLimits.h"
+#include "solve/HierarchicalSolver.h"
 #include "solve/Solver.h"
 #include "transport/Transport.h"
 #include "visibility/EmbreeVisibility.h"
@@ -49,6 +50,7 @@ const char* toString(SolverKind solver)
     case SolverKind::ProgressiveRefinement: return "ProgressiveRefinement";
     case SolverKind::Gathering: return "Gathering";
     case SolverKind::Automatic: return "Automatic";
+    case SolverKind::Hierarchical: return "Hierarchical";
   }
   return "?";
 }
@@ -211,7 +213,9 @@ bool fitMemoryBudget(const Scene& scene, const Executor& executor, RadiosityOpti
 // The solver that runs, with a warning when it is not the one asked for.
 void pickSolver(const Scene& scene, const RadiosityOptions& options, RadiosityResult& result)
 {
-  result.solverUsed = chooseSolver(scene, options);
+  // Hierarchical only when asked for: Automatic's choice stays the pairwise solvers'.
+  result.solverUsed = options.solver == SolverKind::Hierarchical ? SolverKind::Hierarchical
+                                                                 : chooseSolver(scene, options);
   if (options.solver == SolverKind::Gathering && result.solverUsed != SolverKind::Gathering)
   {
     result.warnings.push_back("the gathering solver's matrix would need " +
@@ -227,7 +231,9 @@ void pickSolver(const Scene& scene, const RadiosityOptions& options, RadiosityRe
 bool reserveExportMatrix(const Scene& scene, RadiosityOptions& options, RadiosityResult& result)
 {
   const std::size_t exportBytes = scene.patches().size() * scene.patches().size() * sizeof(float);
-  if (!options.keepFormFactors || result.solverUsed == SolverKind::Gathering)
+  // The hierarchical solver keeps no matrix and refuses the export itself.
+  if (!options.keepFormFactors || result.solverUsed == SolverKind::Gathering ||
+    result.solverUsed == SolverKind::Hierarchical)
   {
     return true;
   }
@@ -347,7 +353,11 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
   {
     return result;
   }
-  if (result.solverUsed == SolverKind::Gathering)
+  if (result.solverUsed == SolverKind::Hierarchical)
+  {
+    solveHierarchical(scene, transport, options, executor, progress, result);
+  }
+  else if (result.solverUsed == SolverKind::Gathering)
   {
     solveGathering(scene, transport, options, executor, progress, result);
   }

@@ -30,6 +30,7 @@ enum class SolverKind
   ProgressiveRefinement = 0, ///< shoot the patch with the most unshot power first
   Gathering = 1,             ///< conjugate gradients on the stored symmetric matrix A_i F_ij
   Automatic = 2,             ///< Gathering where the matrix fits the budget, else progressive
+  Hierarchical = 3,          ///< links between clusters of patches (HierarchicalSolver.h)
 };
 
 /// How the visible part of the emitter is found from one receiver point.
@@ -64,7 +65,8 @@ struct RadiosityOptions
   /// Depth limit of that subdivision (4^depth triangles). 0 = automatic
   /// (Transport::automaticDepth): 4 where the reflectance passes 0.95, else 2 where
   /// targetError (1 - max reflectance) is at least 1.75e-4 (Exact estimator, point
-  /// kernel), else 3.
+  /// kernel), else 3; one level more for every fourfold tighter target below the one
+  /// each of those was measured at.
   int maxSubdivision = 0;
   /// Shaft mode: candidate lists at least this long get a hierarchy of their own before
   /// rays are cast through them (CandidateHierarchy.h). The break-even measured by
@@ -165,6 +167,29 @@ struct VisibilityStats
     &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit };
 };
 
+/// What the hierarchical solver built (empty under the other solvers).
+struct HierarchyStats
+{
+  /// Final links by level: splits from the root's self-link (receiver + sender depth).
+  std::vector<std::int64_t> linksByLevel;
+  std::int64_t links = 0;        ///< final links
+  std::int64_t leafLinks = 0;    ///< of those, between two input patches (pair integrals)
+  std::int64_t clusterLinks = 0; ///< of those, with a cluster at one end at least
+  std::int64_t refinements = 0;  ///< links split, over all passes
+  std::int64_t leafPairIntegrations = 0; ///< unordered pairs integrated (pairFormFactor)
+  std::int64_t facingAway = 0;   ///< links dropped: orientation bounds prove no light moves
+  /// Cluster links' shafts: no candidate (unoccluded), every sample ray blocked (not a
+  /// proof: the link keeps its error), some rays through (partial).
+  std::int64_t shaftsEmpty = 0;
+  std::int64_t shaftsBlocked = 0;
+  std::int64_t shaftsPartial = 0;
+  std::int64_t shadowRays = 0;   ///< cast for cluster links' estimates
+  int passes = 0;                ///< refine-and-solve rounds
+  bool stoppedByBudget = false;  ///< the link budget stopped the refinement
+  bool targetMet = false;        ///< PowerErrorEstimate within TargetError at the end
+  std::size_t linkBytes = 0;     ///< memory of the links and the pair cache
+};
+
 struct RadiosityResult
 {
   bool ok = false;
@@ -204,6 +229,7 @@ struct RadiosityResult
   std::vector<float> areaFormFactors;
   double solveSeconds = 0;
   VisibilityStats visibility;
+  HierarchyStats hierarchy;
   std::vector<ConvergenceStep> history;
   /// Things the caller should tell the user (a fallback taken, say).
   std::vector<std::string> warnings;

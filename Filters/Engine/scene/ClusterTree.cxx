@@ -1,0 +1,113 @@
+#include "scene/ClusterTree.h"
+
+#include "scene/Scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sr
+{
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+// The angle between two unit vectors, robust near 0 and pi.
+double angleBetween(const Vec3& a, const Vec3& b)
+{
+  return std::atan2(length(cross(a, b)), dot(a, b));
+}
+
+} // namespace
+
+void ClusterTree::build(const Scene& scene)
+{
+  const int n = static_cast<int>(scene.patches().size());
+  Nodes.clear();
+  Members.resize(n);
+  LeafOf.assign(n, -1);
+  for (int i = 0; i < n; ++i)
+  {
+    Members[i] = i;
+  }
+  Nodes.reserve(n > 0 ? 2 * n - 1 : 0);
+  if (n > 0)
+  {
+    buildNode(scene, 0, n, -1, 0);
+  }
+}
+
+int ClusterTree::buildNode(const Scene& scene, int first, int count, int parent, int depth)
+{
+  const std::vector<Patch>& patches = scene.patches();
+  const int id = static_cast<int>(Nodes.size());
+  Nodes.emplace_back();
+  {
+    ClusterNode& node = Nodes[id];
+    node.first = first;
+    node.count = count;
+    node.parent = parent;
+    node.depth = depth;
+    Vec3 normalSum{ 0, 0, 0 };
+    for (int k = first; k < first + count; ++k)
+    {
+      const Patch& p = patches[Members[k]];
+      node.box.expand(p.box);
+      node.area += p.area;
+      normalSum = normalSum + p.normal * p.area;
+    }
+    // The cone: the area-weighted mean normal as axis, the widest member as half-angle
+    // (not the smallest cone, but it holds every member, which is all the bounds need).
+    const double sumLength = length(normalSum);
+    if (count == 1)
+    {
+      node.axis = patches[Members[first]].normal;
+      node.halfAngle = 0;
+    }
+    else if (sumLength > 1e-9 * node.area)
+    {
+      node.axis = normalSum * (1.0 / sumLength);
+      double widest = 0;
+      for (int k = first; k < first + count; ++k)
+      {
+        widest = std::max(widest, angleBetween(node.axis, patches[Members[k]].normal));
+      }
+      // Rounding of the normals and of atan2: a hair wider, so no member falls outside.
+      node.halfAngle = widest + 1e-9;
+      if (node.halfAngle > 0.5 * Pi)
+      {
+        node.halfAngle = Pi;
+      }
+    }
+    else
+    {
+      node.axis = Vec3{ 0, 0, 0 };
+      node.halfAngle = Pi;
+    }
+  }
+  if (count == 1)
+  {
+    LeafOf[Members[first]] = id;
+    return id;
+  }
+  Box centroids;
+  for (int k = first; k < first + count; ++k)
+  {
+    centroids.expand(patches[Members[k]].centroid);
+  }
+  const int axis = centroids.longestAxis();
+  const int half = count / 2;
+  // Ties broken by patch id: the same tree on every run and platform.
+  std::nth_element(Members.begin() + first, Members.begin() + first + half,
+    Members.begin() + first + count, [&](int a, int b) {
+      const double ca = patches[a].centroid[axis], cb = patches[b].centroid[axis];
+      return ca < cb || (ca == cb && a < b);
+    });
+  const int left = buildNode(scene, first, half, id, depth + 1);
+  const int right = buildNode(scene, first + half, count - half, id, depth + 1);
+  Nodes[id].left = left;
+  Nodes[id].right = right;
+  return id;
+}
+
+} // namespace sr

@@ -1,0 +1,738 @@
+#include "solve/HierarchicalSolver.h"
+
+#include "base/Executor.h"
+#include "kernels/FormFactor.h"
+#include "scene/Bvh.h"
+#include "scene/ClusterTree.h"
+#include "shaft/CandidateList.h"
+#include "shaft/Shaft.h"
+#include "solve/Links.h"
+#include "transport/Transport.h"
+#include "visibility/ShadowRay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <unordered_map>
+
+namespace sr
+{
+namespace
+{
+
+// Member pairs sampled per side of a cluster link's estimate.
+constexpr int SamplesPerSide = 4;
+// Refine-and-solve rounds at most: each either splits links or tightens eps.
+constexpr int MaxPasses = 24;
+// Times eps is tightened (by 4) while the solved error stays above the target.
+constexpr int MaxTightenings = 6;
+
+struct PairEntry
+{
+  PairFactor f; ///< F(a -> b) for the key's a < b
+};
+
+std::uint64_t pairKey(int a, int b)
+{
+  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
+
+class HierarchicalSolve
+{
+public:
+  HierarchicalSolve(const Scene& scene, const Transport& transport, const RadiosityOptions& options,
+    const Executor& executor, const ProgressCallback& progress, RadiosityResult& result)
+    : TheScene(scene)
+    , TheTransport(transport)
+    , Options(options)
+    , Exec(executor)
+    , Progress(progress)
+    , Result(result)
+    , Ch(scene.channels())
+    , N(scene.patches().size())
+  {
+    Tree.build(scene);
+    Hierarchy.build(scene);
+    const std::size_t nodes = Tree.nodes().size();
+    B.assign(nodes * Ch, 0.0);
+    Bmax.assign(nodes * Ch, 0.0);
+    MaxLinks = std::max<std::size_t>(16, options.formFactorCacheBytes / hierarchicalLinkBytes());
+  }
+
+  void run();
+
+private:
+  const ClusterNode& node(int id) const { return Tree.nodes()[id]; }
+  int patchOf(int leaf) const { return Tree.members()[node(leaf).first]; }
+  double senderLight(int s) const
+  {
+    double sum = 0;
+    for (int c = 0; c < Ch; ++c)
+    {
+      sum += Bmax[s * Ch + c];
+    }
+    return sum;
+  }
+
+  void pullUp();
+  double epsilon(double scale) const;
+  bool refine(std::vector<Link> work, double eps, std::vector<Link>& accepted);
+  bool evaluate(std::vector<Link>& fresh);
+  void estimateClusterLink(Link& link, CandidateList& list, ReferencePatches& refs,
+    HierarchyStats& stats) const;
+  bool sweep(int& iterations);
+  void gatherIrradiance(const std::vector<double>& x, std::vector<double>& leafH) const;
+  void errors();
+  bool aborted();
+
+  const Scene& TheScene;
+  const Transport& TheTransport;
+  const RadiosityOptions& Options;
+  const Executor& Exec;
+  const ProgressCallback& Progress;
+  RadiosityResult& Result;
+  const int Ch;
+  const std::size_t N;
+  ClusterTree Tree;
+  Bvh Hierarchy;
+  std::vector<Link> Links;
+  std::unordered_map<std::uint64_t, PairEntry> Pairs;
+  std::vector<double> B, Bmax; ///< per node and channel: area average and largest member
+  std::vector<double> LastChange; ///< per patch and channel: the last sweep's |residual|
+  std::size_t MaxLinks = 0;
+  double Fraction = 0;
+};
+
+// Node radiosity from the leaves' (already in B for the leaves): area averages and maxima,
+// children before parents (a child's id is above its parent's).
+void HierarchicalSolve::pullUp()
+{
+  const std::vector<ClusterNode>& nodes = Tree.nodes();
+  for (std::size_t k = nodes.size(); k-- > 0;)
+  {
+    const ClusterNode& n = nodes[k];
+    if (n.leaf())
+    {
+      for (int c = 0; c < Ch; ++c)
+      {
+        Bmax[k * Ch + c] = B[k * Ch + c];
+      }
+      continue;
+    }
+    for (int c = 0; c < Ch; ++c)
+    {
+      const double l = B[n.left * Ch + c], r = B[n.right * Ch + c];
+      B[k * Ch + c] = (nodes[n.left].area * l + nodes[n.right].area * r) / n.area;
+      Bmax[k * Ch + c] = std::max(Bmax[n.left * Ch + c], Bmax[n.right * Ch + c]);
+    }
+  }
+}
+
+// eps = scale * TargetError * (1 - rhoMax) * (sum A B) / patches: each link may make an
+// energy error of a patch's share of the target, shrunk by the scattering that carries
+// it further ((1 - rhoMax) kept at least 0.01, as the pair tolerance keeps it).
+double HierarchicalSolve::epsilon(double scale) const
+{
+  double power = 0;
+  for (int c = 0; c < Ch; ++c)
+  {
+    power += Tree.nodes()[ClusterTree::root].area * B[ClusterTree::root * Ch + c];
+  }
+  const double damping = std::max(0.01, 1 - TheScene.maxReflectance());
+  return scale * Options.targetError * damping * power / double(N);
+}
+
+// Splits the links of `work` (and their children) while their energy bound exceeds eps
+// and the budget allows; what stays goes to `accepted`, to be evaluated. Returns whether
+// any link was split.
+bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<Link>& accepted)
+{
+  HierarchyStats& stats = Result.hierarchy;
+  bool split = false;
+  std::vector<Link> next;
+  while (!work.empty())
+  {
+    next.clear();
+    for (const Link& l : work)
+    {
+      const ClusterNode& r = node(l.receiver);
+      const ClusterNode& s = node(l.sender);
+      const bool budgetLeft = Links.size() + accepted.size() + next.size() + 4 <= MaxLinks;
+      if (l.receiver == l.sender)
+      {
+        if (r.leaf())
+        {
+          continue; // a planar patch does not light itself
+        }
+        // Light moves between a cluster's own members: a self-link always splits.
+        for (const int a : { r.left, r.right })
+        {
+          for (const int b : { r.left, r.right })
+          {
+            Link child;
+            child.receiver = a;
+            child.sender = b;
+            child.level = l.level + 2;
+            next.push_back(child);
+          }
+        }
+        ++stats.refinements;
+        split = true;
+        continue;
+      }
+      Link link = l;
+      if (r.leaf() && s.leaf())
+      {
+        link.leafPair = true;
+        accepted.push_back(link);
+        continue;
+      }
+      link.upper = factorUpperBound(r, s);
+      if (link.upper == 0)
+      {
+        ++stats.facingAway;
+        continue;
+      }
+      const double light = senderLight(l.sender);
+      const double energy = light > 0 ? r.area * link.upper * light : 0;
+      if (energy > eps && !budgetLeft)
+      {
+        stats.stoppedByBudget = true;
+      }
+      if (energy > eps && budgetLeft)
+      {
+        const bool splitReceiver = !r.leaf() && (s.leaf() || r.size() >= s.size());
+        const ClusterNode& parent = splitReceiver ? r : s;
+        for (const int c : { parent.left, parent.right })
+        {
+          Link child;
+          child.receiver = splitReceiver ? c : l.receiver;
+          child.sender = splitReceiver ? l.sender : c;
+          child.level = l.level + 1;
+          next.push_back(child);
+        }
+        ++stats.refinements;
+        split = true;
+        continue;
+      }
+      accepted.push_back(link);
+    }
+    std::swap(work, next);
+  }
+  return split;
+}
+
+// A cluster link's estimate: up to 4 x 4 member pairs, the exact unoccluded factor from
+// the receiver member's centroid to the sender member, weighted by area and member
+// counts, each through a shadow ray where the shaft between the boxes holds candidates.
+void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
+  ReferencePatches& refs, HierarchyStats& stats) const
+{
+  const ClusterNode& r = node(link.receiver);
+  const ClusterNode& s = node(link.sender);
+  const std::vector<Patch>& patches = TheScene.patches();
+  const std::vector<int>& members = Tree.members();
+  const int kr = std::min(r.count, SamplesPerSide), ks = std::min(s.count, SamplesPerSide);
+  int pr[SamplesPerSide], ps[SamplesPerSide];
+  for (int t = 0; t < kr; ++t)
+  {
+    pr[t] = members[r.first + int((2 * std::int64_t(t) + 1) * r.count / (2 * kr))];
+  }
+  for (int t = 0; t < ks; ++t)
+  {
+    ps[t] = members[s.first + int((2 * std::int64_t(t) + 1) * s.count / (2 * ks))];
+  }
+  const Shaft shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
+  refs.clear();
+  for (int k = r.first; k < r.first + r.count; ++k)
+  {
+    refs.insert(members[k]);
+  }
+  for (int k = s.first; k < s.first + s.count; ++k)
+  {
+    refs.insert(members[k]);
+  }
+  list.clear();
+  buildCandidateList(shaft, Hierarchy, TheScene, refs, list);
+  const bool open = list.empty();
+  int cast = 0, visible = 0;
+  double sum = 0, sampledArea = 0;
+  for (int a = 0; a < kr; ++a)
+  {
+    const Patch& pa = patches[pr[a]];
+    sampledArea += pa.area;
+    double toSender = 0, sampledSender = 0;
+    for (int b = 0; b < ks; ++b)
+    {
+      const Patch& pb = patches[ps[b]];
+      sampledSender += pb.area;
+      double f = 0;
+      for (int t = pb.firstTriangle; t < pb.firstTriangle + pb.triangleCount; ++t)
+      {
+        f += pointToTriangle(pa.centroid, pa.normal, TheScene.vertex(t, 0), TheScene.vertex(t, 1),
+          TheScene.vertex(t, 2), pb.normal);
+      }
+      if (f > 0 && !open)
+      {
+        ++cast;
+        const ShadowSegment seg = makeShadowSegment(pa.centroid, pa.normal, pb.centroid,
+          pb.normal, TheScene.selfHitOffset(), pr[a], ps[b]);
+        if (occludedByCandidates(TheScene, Hierarchy, list, seg))
+        {
+          f = 0;
+        }
+        else
+        {
+          ++visible;
+        }
+      }
+      toSender += f;
+    }
+    // The sampled sender members stand for all of them, by area.
+    sum += pa.area * toSender * (s.area / sampledSender);
+  }
+  const double upper = std::min(link.upper, 1.0);
+  link.factor = std::clamp(sum / sampledArea, 0.0, upper);
+  link.error = std::max(upper - link.factor, link.factor);
+  stats.shadowRays += cast;
+  if (open)
+  {
+    ++stats.shaftsEmpty;
+  }
+  else if (visible == 0)
+  {
+    ++stats.shaftsBlocked;
+  }
+  else
+  {
+    ++stats.shaftsPartial;
+  }
+}
+
+// Evaluates fresh links: the pair integrals not yet known (each unordered pair once, in
+// parallel, each into its own slot), then the cluster links' estimates (the same).
+// Returns false on an abort.
+bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
+{
+  std::vector<std::uint64_t> missing;
+  for (Link& l : fresh)
+  {
+    if (!l.leafPair)
+    {
+      continue;
+    }
+    const int a = patchOf(l.receiver), b = patchOf(l.sender);
+    const std::uint64_t key = pairKey(std::min(a, b), std::max(a, b));
+    if (Pairs.emplace(key, PairEntry{}).second)
+    {
+      missing.push_back(key);
+    }
+  }
+  std::vector<PairFactor> computed(missing.size());
+  std::mutex merge;
+  parallelForPolling(Exec, missing.size(), [&](std::size_t begin, std::size_t end) {
+    VisibilityStats local;
+    PairScratch scratch;
+    for (std::size_t k = begin; k < end && !TheTransport.cancelled(); ++k)
+    {
+      const int a = int(missing[k] >> 32), b = int(missing[k] & 0xffffffffu);
+      // F(a -> b): b is the emitter, a the receiver.
+      computed[k] = TheTransport.pairFormFactor(b, a, TheTransport.pairTolerance(), scratch, local);
+    }
+    std::lock_guard<std::mutex> lock(merge);
+    Result.visibility.add(local);
+  }, TheTransport.abortPoll(Progress, Fraction));
+  if (TheTransport.cancelled())
+  {
+    return false;
+  }
+  for (std::size_t k = 0; k < missing.size(); ++k)
+  {
+    Pairs[missing[k]].f = computed[k];
+  }
+  Result.hierarchy.leafPairIntegrations += std::int64_t(missing.size());
+  const std::vector<Patch>& patches = TheScene.patches();
+  std::vector<std::size_t> clusterLinks;
+  for (std::size_t k = 0; k < fresh.size(); ++k)
+  {
+    Link& l = fresh[k];
+    if (!l.leafPair)
+    {
+      clusterLinks.push_back(k);
+      continue;
+    }
+    const int a = patchOf(l.receiver), b = patchOf(l.sender);
+    const PairFactor& f = Pairs[pairKey(std::min(a, b), std::max(a, b))].f;
+    // Stored as F(min -> max); the other way by reciprocity, A_a F(a -> b) = A_b F(b -> a).
+    const double scale = a < b ? 1.0 : patches[b].area / patches[a].area;
+    l.factor = f.value * scale;
+    l.error = f.error * scale;
+    l.upper = l.factor + l.error;
+  }
+  parallelForPolling(Exec, clusterLinks.size(), [&](std::size_t begin, std::size_t end) {
+    HierarchyStats local;
+    CandidateList list;
+    ReferencePatches refs;
+    for (std::size_t k = begin; k < end && !TheTransport.cancelled(); ++k)
+    {
+      estimateClusterLink(fresh[clusterLinks[k]], list, refs, local);
+    }
+    std::lock_guard<std::mutex> lock(merge);
+    HierarchyStats& h = Result.hierarchy;
+    h.shaftsEmpty += local.shaftsEmpty;
+    h.shaftsBlocked += local.shaftsBlocked;
+    h.shaftsPartial += local.shaftsPartial;
+    h.shadowRays += local.shadowRays;
+  }, TheTransport.abortPoll(Progress, Fraction));
+  if (TheTransport.cancelled())
+  {
+    return false;
+  }
+  for (const Link& l : fresh)
+  {
+    if (l.factor > 0 || l.error > 0)
+    {
+      Links.push_back(l);
+    }
+  }
+  return true;
+}
+
+// Irradiance per leaf patch from the links, senders at radiosity x (per node and channel,
+// pulled up): gathered at each link's receiver, pushed down to the leaves.
+void HierarchicalSolve::gatherIrradiance(const std::vector<double>& x, std::vector<double>& leafH) const
+{
+  const std::vector<ClusterNode>& nodes = Tree.nodes();
+  std::vector<double> H(nodes.size() * Ch, 0.0);
+  for (const Link& l : Links)
+  {
+    for (int c = 0; c < Ch; ++c)
+    {
+      H[l.receiver * Ch + c] += l.factor * x[l.sender * Ch + c];
+    }
+  }
+  // Push: parents before children (ids grow downwards).
+  for (std::size_t k = 1; k < nodes.size(); ++k)
+  {
+    for (int c = 0; c < Ch; ++c)
+    {
+      H[k * Ch + c] += H[nodes[k].parent * Ch + c];
+    }
+  }
+  leafH.assign(N * Ch, 0.0);
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    const int leaf = Tree.leafOf()[i];
+    for (int c = 0; c < Ch; ++c)
+    {
+      leafH[i * Ch + c] = H[leaf * Ch + c];
+    }
+  }
+}
+
+// Jacobi sweeps of gather and push-pull until the residual power, relative to the
+// emitted power, is below the tolerance. Leaves the output's radiosity and irradiance in
+// the result. Returns false on an abort.
+bool HierarchicalSolve::sweep(int& iterations)
+{
+  const std::vector<Patch>& patches = TheScene.patches();
+  double emitted = 0;
+  for (const Patch& p : patches)
+  {
+    for (int c = 0; c < Ch; ++c)
+    {
+      emitted += p.area * p.emission[c];
+    }
+  }
+  const double rhoMax = TheScene.maxReflectance();
+  int limit = Options.maxIterations;
+  if (limit <= 0)
+  {
+    const double sweeps = rhoMax > 0 ? std::ceil(std::log(Options.tolerance) / std::log(rhoMax)) : 1.0;
+    limit = static_cast<int>(std::min(1e6, 100 + 2 * sweeps));
+  }
+  std::vector<double> H;
+  LastChange.assign(N * Ch, 0.0);
+  double residual = 1;
+  for (int it = 0; it < limit; ++it)
+  {
+    gatherIrradiance(B, H);
+    double change = 0;
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      const int leaf = Tree.leafOf()[i];
+      for (int c = 0; c < Ch; ++c)
+      {
+        const double updated = patches[i].emission[c] + patches[i].reflectance[c] * H[i * Ch + c];
+        const double d = updated - B[leaf * Ch + c];
+        LastChange[i * Ch + c] = std::fabs(d);
+        change += patches[i].area * std::fabs(d);
+        B[leaf * Ch + c] = updated;
+      }
+    }
+    pullUp();
+    ++iterations;
+    residual = emitted > 0 ? change / emitted : 0;
+    Result.history.push_back({ iterations, 0.0, residual, Result.visibility.raysCast });
+    if (Progress && !Progress(Fraction))
+    {
+      Result.aborted = true;
+      return false;
+    }
+    if (residual <= Options.tolerance)
+    {
+      break;
+    }
+  }
+  Result.residual = residual;
+  Result.radiosity.assign(N * Ch, 0.0);
+  Result.irradiance = H;
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    for (int c = 0; c < Ch; ++c)
+    {
+      Result.radiosity[i * Ch + c] = B[Tree.leafOf()[i] * Ch + c];
+    }
+  }
+  return true;
+}
+
+// Per patch and channel: s = rho (sum over the links reaching the patch or a cluster
+// holding it of error(F) * Bmax(sender)) + the last sweep's residual, then
+// e = s + rho F e through the same links to 0.1%, with the rest of the geometric tail
+// added. Row sums (of the factors the patch gathers through) with their errors.
+void HierarchicalSolve::errors()
+{
+  const std::vector<Patch>& patches = TheScene.patches();
+  const std::vector<ClusterNode>& nodes = Tree.nodes();
+  std::vector<double> sNode(nodes.size() * Ch, 0.0), fSum(nodes.size(), 0.0), fErr(nodes.size(), 0.0);
+  for (const Link& l : Links)
+  {
+    fSum[l.receiver] += l.factor;
+    fErr[l.receiver] += l.error;
+    for (int c = 0; c < Ch; ++c)
+    {
+      sNode[l.receiver * Ch + c] += l.error * Bmax[l.sender * Ch + c];
+    }
+  }
+  for (std::size_t k = 1; k < nodes.size(); ++k)
+  {
+    fSum[k] += fSum[nodes[k].parent];
+    fErr[k] += fErr[nodes[k].parent];
+    for (int c = 0; c < Ch; ++c)
+    {
+      sNode[k * Ch + c] += sNode[nodes[k].parent * Ch + c];
+    }
+  }
+  std::vector<double> s(N * Ch);
+  Result.rowSum.assign(N, 0.0);
+  Result.rowSumError.assign(N, 0.0);
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    const int leaf = Tree.leafOf()[i];
+    Result.rowSum[i] = fSum[leaf];
+    Result.rowSumError[i] = fErr[leaf];
+    for (int c = 0; c < Ch; ++c)
+    {
+      s[i * Ch + c] = patches[i].reflectance[c] * sNode[leaf * Ch + c] + LastChange[i * Ch + c];
+    }
+  }
+  // e_{k+1} = s + rho G e_k from e_0 = s: every term adds, so it rises to the sum.
+  std::vector<double> e = s, x(nodes.size() * Ch, 0.0), H;
+  const double rhoMax = TheScene.maxReflectance();
+  double tail = 0;
+  for (int it = 0; it < 100000; ++it)
+  {
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      for (int c = 0; c < Ch; ++c)
+      {
+        x[Tree.leafOf()[i] * Ch + c] = e[i * Ch + c];
+      }
+    }
+    for (std::size_t k = nodes.size(); k-- > 0;)
+    {
+      if (!nodes[k].leaf())
+      {
+        for (int c = 0; c < Ch; ++c)
+        {
+          x[k * Ch + c] = (nodes[nodes[k].left].area * x[nodes[k].left * Ch + c] +
+                            nodes[nodes[k].right].area * x[nodes[k].right * Ch + c]) / nodes[k].area;
+        }
+      }
+    }
+    gatherIrradiance(x, H);
+    double grew = 0, total = 0;
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      for (int c = 0; c < Ch; ++c)
+      {
+        const double updated = s[i * Ch + c] + patches[i].reflectance[c] * H[i * Ch + c];
+        grew += patches[i].area * std::fabs(updated - e[i * Ch + c]);
+        total += patches[i].area * updated;
+        e[i * Ch + c] = updated;
+      }
+    }
+    if (grew <= 1e-3 * total || rhoMax >= 1)
+    {
+      // What further terms could add: the last growth, scattered geometrically.
+      tail = total > 0 ? grew / total * rhoMax / std::max(1e-12, 1 - rhoMax) : 0;
+      break;
+    }
+  }
+  Result.radiosityError.assign(N * Ch, 0.0);
+  for (std::size_t k = 0; k < N * Ch; ++k)
+  {
+    Result.radiosityError[k] = e[k] * (1 + tail);
+  }
+}
+
+bool HierarchicalSolve::aborted()
+{
+  if (TheTransport.cancelled() || (Progress && !Progress(Fraction)))
+  {
+    Result.aborted = true;
+  }
+  return Result.aborted;
+}
+
+// The power error the solved links leave, relative to the radiosity power (as the front
+// door reports it).
+double powerError(const Scene& scene, const RadiosityResult& r)
+{
+  double error = 0, power = 0;
+  const int ch = scene.channels();
+  for (std::size_t k = 0; k < r.radiosity.size(); ++k)
+  {
+    const double area = scene.patches()[k / ch].area;
+    error += area * r.radiosityError[k];
+    power += area * r.radiosity[k];
+  }
+  return power > 0 ? error / power : 0;
+}
+
+void HierarchicalSolve::run()
+{
+  const std::vector<Patch>& patches = TheScene.patches();
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    for (int c = 0; c < Ch; ++c)
+    {
+      B[Tree.leafOf()[i] * Ch + c] = patches[i].emission[c];
+    }
+  }
+  pullUp();
+  HierarchyStats& stats = Result.hierarchy;
+  double scale = 1;
+  int tightenings = 0, iterations = 0;
+  std::vector<Link> work{ Link{ ClusterTree::root, ClusterTree::root } };
+  for (int pass = 0; pass < MaxPasses; ++pass)
+  {
+    Fraction = double(pass) / MaxPasses;
+    if (pass > 0)
+    {
+      // Re-refinement against the solved radiosity: links whose bound now exceeds eps
+      // give way to their children.
+      const double eps = epsilon(scale);
+      std::vector<Link> kept;
+      for (const Link& l : Links)
+      {
+        const double light = senderLight(l.sender);
+        const bool over = !l.leafPair && light > 0 &&
+          node(l.receiver).area * l.upper * light > eps;
+        (over ? work : kept).push_back(l);
+      }
+      Links.swap(kept);
+    }
+    std::vector<Link> accepted;
+    const bool split = refine(work, epsilon(scale), accepted);
+    work.clear();
+    // A link sent back for refinement that could not split (budget) is evaluated again.
+    if (!evaluate(accepted) || aborted())
+    {
+      Result.aborted = true;
+      return;
+    }
+    ++stats.passes;
+    if (!sweep(iterations))
+    {
+      return;
+    }
+    if (split && pass > 0)
+    {
+      continue;
+    }
+    if (pass == 0)
+    {
+      continue; // the first solve was against emission only: refine against its answer
+    }
+    errors();
+    if (powerError(TheScene, Result) <= Options.targetError)
+    {
+      stats.targetMet = true;
+      break;
+    }
+    if (stats.stoppedByBudget || tightenings >= MaxTightenings)
+    {
+      break;
+    }
+    scale *= 0.25;
+    ++tightenings;
+  }
+  errors();
+  stats.targetMet = powerError(TheScene, Result) <= Options.targetError;
+  Result.iterations = iterations;
+  stats.links = std::int64_t(Links.size());
+  for (const Link& l : Links)
+  {
+    (l.leafPair ? stats.leafLinks : stats.clusterLinks) += 1;
+    if (std::size_t(l.level) >= stats.linksByLevel.size())
+    {
+      stats.linksByLevel.resize(l.level + 1, 0);
+    }
+    ++stats.linksByLevel[l.level];
+  }
+  stats.linkBytes = Links.size() * sizeof(Link) + Pairs.size() * (sizeof(PairEntry) + 32);
+  if (stats.stoppedByBudget)
+  {
+    Result.warnings.push_back("the hierarchical solve's link budget (" +
+      std::to_string(MaxLinks) + " links, from MemoryBudget) stopped its refinement short of "
+      "TargetError: PowerErrorEstimate says how far");
+  }
+  else if (!stats.targetMet)
+  {
+    Result.warnings.push_back("the hierarchical solve stopped after " +
+      std::to_string(stats.passes) + " refinement passes with its PowerErrorEstimate above "
+      "TargetError");
+  }
+  else
+  {
+    Result.warnings.push_back("the hierarchical solve's refinement reached TargetError in " +
+      std::to_string(stats.passes) + " passes (" + std::to_string(Links.size()) + " links)");
+  }
+}
+
+} // namespace
+
+std::size_t hierarchicalLinkBytes()
+{
+  return sizeof(Link) + sizeof(PairEntry) + 32;
+}
+
+void solveHierarchical(const Scene& scene, const Transport& transport,
+  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
+  RadiosityResult& result)
+{
+  if (options.keepFormFactors)
+  {
+    result.error = "the hierarchical solver keeps no form-factor matrix, so it cannot "
+                   "export one: use Gathering or ProgressiveRefinement for the form-factor "
+                   "export";
+    return;
+  }
+  HierarchicalSolve solve(scene, transport, options, executor, progress, result);
+  solve.run();
+}
+
+} // namespace sr

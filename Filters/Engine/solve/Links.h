@@ -1,0 +1,39 @@
+// Links: the light one cluster gathers from another in the hierarchical solve
+// (Hanrahan, Salzman and Aupperle 1991; clusters after Smits, Arvo and Greenberg 1994).
+// A link (receiver R, sender S) carries an estimate of F(R -> S), the factor every point
+// of R is taken to see S with, and a bound of how far any point of R may be from it.
+//
+// The bound holds for every point of R, occluded or not (occlusion only lowers a factor):
+//   F(x -> S) <= A_S cosMax_R cosMax_S / (pi d_min^2), at most 1,
+// with d_min the distance between the two boxes and cosMax the largest cosine any member
+// normal (inside its node's normal cone) can make with any direction between the boxes.
+// The lower bound is 0: a cluster's members may face away from S or shadow one another,
+// so no cluster link can promise any light. A link's error is therefore
+// max(upper - estimate, estimate), and the refinement, which needs only the bound, splits
+// while A_R * upper * Bmax_S exceeds its threshold.
+#pragma once
+
+#include "scene/ClusterTree.h"
+
+#include <cstdint>
+
+namespace sr
+{
+
+struct Link
+{
+  int receiver = -1; ///< cluster node
+  int sender = -1;   ///< cluster node
+  double factor = 0; ///< estimate of F(receiver -> sender)
+  double upper = 0;  ///< bound of F(x -> sender) for any point x of the receiver
+  double error = 0;  ///< bound of |F(x -> sender) - factor| for any point x of the receiver
+  int level = 0;     ///< splits from the root's self-link (depth of receiver + sender)
+  bool leafPair = false; ///< both ends input patches: the transport's pair integral
+};
+
+/// The unoccluded bound of F(x -> s) over points x of r (see above); infinite when the
+/// boxes touch or overlap (the bound says nothing: split), 0 when orientation alone
+/// proves that no member of one faces any member of the other.
+double factorUpperBound(const ClusterNode& r, const ClusterNode& s);
+
+} // namespace sr
