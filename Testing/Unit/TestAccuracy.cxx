@@ -528,6 +528,43 @@ TEST(Accuracy, ErrorEstimatesBracketTheTrueErrorOnASuite)
   EXPECT_GE(covered, 0.9 * cases);
 }
 
+// A tighter TargetError reaches a closer answer at the automatic depth: an occluded pair
+// against the independent integration, at 1e-3, 1e-4 and 1e-5. The error must shrink
+// with the target and stay covered by the estimate.
+TEST(Accuracy, TheAutomaticDepthFollowsTheTarget)
+{
+  const Rect blocker{ 0.1, 0.45, 0.3, 0.95 };
+  const sr::Scene scene = srtest::buildScene(parallelWithBlocker(blocker, 0.05, 1));
+  const double ref = occludedParallelReference(blocker, 0.05, 1000);
+  double previous = 1;
+  for (const double target : { 1e-3, 1e-4, 1e-5 })
+  {
+    sr::RadiosityOptions options;
+    options.targetError = target;
+    const sr::PairFactor f = factor(scene, options, 1, 0);
+    const double error = std::fabs(f.value - ref);
+    std::cout << "  target " << target << ": depth "
+              << sr::Transport::automaticDepth(scene, target) << ", error " << error / ref
+              << " relative, estimated " << f.error / ref << "\n";
+    EXPECT_GE(f.error, error) << target;
+    if (target < 1e-3)
+    {
+      // Refined to the asked tolerance, not stopped by a depth measured for a looser
+      // one (at the default target this pair stops at depth 2, its estimate four times
+      // its last difference, and is counted in PairsAtDepthLimit).
+      EXPECT_LE(f.error, target * ref) << target;
+    }
+    EXPECT_LT(error, previous) << target;
+    previous = error;
+  }
+  // The depth the old rule stopped at for every target below 1.75e-4 (3) does not reach
+  // 1e-5: what the automatic depth adds is needed.
+  sr::RadiosityOptions fixed;
+  fixed.targetError = 1e-5;
+  fixed.maxSubdivision = 3;
+  EXPECT_GT(factor(scene, fixed, 1, 0).error, 1e-5 * ref);
+}
+
 TEST(Accuracy, TheDeepestSubdivisionStaysWithinItsBudget)
 {
   // maxSubdivision 12 with an unreachable TargetError: 4^12 triangles per receiver

@@ -345,8 +345,10 @@ TEST(Furnace, ClutteredFurnaceMeetsItsTargetsAtDefaults)
 }
 
 // The automatic depth follows the accuracy asked for, not the scene alone: the Cornell
-// box (reflectance up to 0.78, its light's) takes 2 levels at the default target, 3 at
-// a target ten times tighter, and the stiff furnace 4 at any target.
+// box (reflectance up to 0.78, its light's) takes 2 levels at the default target and
+// more as the target tightens (pair tolerance 2.2e-5 at 1e-4: 3, measured at 1e-4, and
+// one more for the 4.5 times tighter tolerance); the stiff furnace 4 down to a pair
+// tolerance of 1e-5, deeper below it, never past the element budget's 4 extra levels.
 TEST(Furnace, TheAutomaticDepthFollowsTheTargetError)
 {
   sr::Scene cornell, stiff;
@@ -354,8 +356,18 @@ TEST(Furnace, TheAutomaticDepthFollowsTheTargetError)
   ASSERT_TRUE(cornell.build(sr::cornellBox(4), error)) << error;
   ASSERT_TRUE(stiff.build(sr::clutteredFurnace(0.99, 0.01, 10, 2), error)) << error;
   EXPECT_EQ(sr::Transport::automaticDepth(cornell, 1e-3), 2);
-  EXPECT_EQ(sr::Transport::automaticDepth(cornell, 1e-4), 3);
+  EXPECT_EQ(sr::Transport::automaticDepth(cornell, 4e-4), 3); // tolerance 8.8e-5
+  EXPECT_EQ(sr::Transport::automaticDepth(cornell, 1e-4), 4);
+  EXPECT_EQ(sr::Transport::automaticDepth(cornell, 1e-5), 6); // 2.2e-6: 45 times tighter
+  EXPECT_EQ(sr::Transport::automaticDepth(cornell, 1e-9), 7); // capped: 3 + 4
   EXPECT_EQ(sr::Transport::automaticDepth(stiff, 1e-2), 4);
+  EXPECT_EQ(sr::Transport::automaticDepth(stiff, 1e-3), 4);   // tolerance 1e-5, as measured
+  EXPECT_EQ(sr::Transport::automaticDepth(stiff, 1e-4), 6);   // 1e-6
+  for (double target = 1e-2; target > 1e-9; target /= 2)
+  {
+    EXPECT_GE(sr::Transport::automaticDepth(cornell, target / 2),
+      sr::Transport::automaticDepth(cornell, target)) << target; // never shallower
+  }
   EXPECT_NEAR(sr::Transport::pairTolerance(cornell, 1e-3), 1e-3 * (1 - 0.78), 1e-15);
   EXPECT_NEAR(sr::Transport::pairTolerance(stiff, 1e-3), 1e-3 * 0.01, 1e-15);
 }

@@ -60,19 +60,38 @@ double Transport::pairTolerance(const Scene& scene, double targetError)
 
 int Transport::automaticDepth(const Scene& scene, double targetError, bool exactCut)
 {
+  const double tolerance = pairTolerance(scene, targetError);
   // A stiff scene multiplies every row's error by up to 1 / (1 - rho): the cluttered
   // white furnace at rho 0.99 comes within 2.3e-3 of 1 / (1 - rho) at depth 3 and 4.8e-4
   // at depth 4 (twice the time), while at rho 0.9 depth 3 already gives 6.1e-4.
   if (scene.maxReflectance() > 0.95)
   {
-    return 4;
+    return 4 + levelsBeyond(tolerance, 1e-5);
   }
   // Where each pair may err by about 2e-4 of its factor or more (the default target with
   // rho up to 0.8), one level fewer holds the target, in half the time: the same furnace
   // at depth 2 gives 3.7e-4 at rho 0.5 and 6.5e-4 at 0.8, but 9.7e-4 at 0.85 (tolerance
   // 1.5e-4), too near. The threshold lies between the two. Only for the exact cut, where
   // it was measured: rays to emitter cells and the disk kernel keep 3.
-  return exactCut && pairTolerance(scene, targetError) >= 1.75e-4 ? 2 : 3;
+  if (exactCut && tolerance >= 1.75e-4)
+  {
+    return 2;
+  }
+  return 3 + levelsBeyond(tolerance, 1e-4);
+}
+
+int Transport::levelsBeyond(double tolerance, double measured)
+{
+  // Each level halves an element's edges; the rules' error falls about fourfold where a
+  // shadow edge crosses it (the elements that stop at the limit), so a tolerance four
+  // times tighter than the one a depth was measured at takes one level more. Rounded to
+  // the nearer level, and no deeper than the per-pair element budget allows.
+  if (!(tolerance < measured))
+  {
+    return 0;
+  }
+  const double levels = std::floor(std::log(measured / tolerance) / std::log(4.0) + 0.5);
+  return static_cast<int>(std::min(levels, double(MaxAutomaticExtraLevels)));
 }
 
 bool Transport::backFacing(const Scene& scene, int a, int b)

@@ -79,7 +79,16 @@ public:
   /// (a stiff scene multiplies each row's error by up to 1 / (1 - rho)), else, for the
   /// exact cut (TransportOptions::exactCut), 2 where the pair tolerance is at least
   /// 1.75e-4 (the default target error 1e-3 with the reflectance up to 0.825), else 3.
+  /// Below the tolerance each depth was measured at, one level more for every fourfold
+  /// tighter tolerance (levelsBeyond), so that a smaller TargetError is not stopped by the
+  /// depth limit it was not measured for.
   static int automaticDepth(const Scene& scene, double targetError, bool exactCut = true);
+
+  /// Levels beyond a depth measured at pair tolerance `measured` that `tolerance` asks for.
+  static int levelsBeyond(double tolerance, double measured);
+  /// At most this many: the per-pair element budget (MaxElements = 4^8 elements) stops
+  /// a deeper pair anyway.
+  static constexpr int MaxAutomaticExtraLevels = 4;
 
   /// The relative error each pair's integral is refined to for `targetError`:
   /// targetError (1 - max reflectance), that factor kept in [0.01, 1].
