@@ -129,6 +129,7 @@
           <Entry value="0" text="Progressive Refinement" />
           <Entry value="1" text="Gathering" />
           <Entry value="2" text="Automatic" />
+          <Entry value="3" text="Hierarchical" />
         </EnumerationDomain>
         <Documentation>
           Automatic (default): Gathering where its stored matrix fits the memory budget,

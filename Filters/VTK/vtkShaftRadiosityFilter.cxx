@@ -47,6 +47,7 @@ SR_SAME_VALUE(VISIBILITY_EMBREE, sr::VisibilityMode::Embree);
 SR_SAME_VALUE(SOLVER_PROGRESSIVE_REFINEMENT, sr::SolverKind::ProgressiveRefinement);
 SR_SAME_VALUE(SOLVER_GATHERING, sr::SolverKind::Gathering);
 SR_SAME_VALUE(SOLVER_AUTOMATIC, sr::SolverKind::Automatic);
+SR_SAME_VALUE(SOLVER_HIERARCHICAL, sr::SolverKind::Hierarchical);
 SR_SAME_VALUE(ESTIMATOR_EXACT, sr::VisibilityEstimator::Exact);
 SR_SAME_VALUE(ESTIMATOR_SAMPLED, sr::VisibilityEstimator::Sampled);
 SR_SAME_VALUE(KERNEL_POINT_TO_POLYGON, sr::FormFactorKernel::PointToPolygon);

@@ -107,7 +107,8 @@ public:
   {
     SOLVER_PROGRESSIVE_REFINEMENT = 0, ///< shoot the patch with most unshot power first
     SOLVER_GATHERING = 1,              ///< conjugate gradients on the stored matrix
-    SOLVER_AUTOMATIC = 2               ///< gathering where the matrix fits, else progressive
+    SOLVER_AUTOMATIC = 2,              ///< gathering where the matrix fits, else progressive
+    SOLVER_HIERARCHICAL = 3            ///< links between clusters of patches (never automatic)
   };
 
   /// Values match sr::FormFactorKernel.
@@ -167,11 +168,12 @@ public:
    * The linear solver. Default SOLVER_AUTOMATIC: gathering where its stored matrix fits
    * the memory budget, else progressive refinement.
    */
-  vtkSetClampMacro(Solver, int, SOLVER_PROGRESSIVE_REFINEMENT, SOLVER_AUTOMATIC);
+  vtkSetClampMacro(Solver, int, SOLVER_PROGRESSIVE_REFINEMENT, SOLVER_HIERARCHICAL);
   vtkGetMacro(Solver, int);
   void SetSolverToProgressiveRefinement() { this->SetSolver(SOLVER_PROGRESSIVE_REFINEMENT); }
   void SetSolverToGathering() { this->SetSolver(SOLVER_GATHERING); }
   void SetSolverToAutomatic() { this->SetSolver(SOLVER_AUTOMATIC); }
+  void SetSolverToHierarchical() { this->SetSolver(SOLVER_HIERARCHICAL); }
   const char* GetSolverAsString();
   ///@}
 

@@ -37,6 +37,7 @@ const char* nameOf(sr::SolverKind v)
     SR_NAME(SolverKind, ProgressiveRefinement);
     SR_NAME(SolverKind, Gathering);
     SR_NAME(SolverKind, Automatic);
+    SR_NAME(SolverKind, Hierarchical);
   }
   return nullptr;
 }

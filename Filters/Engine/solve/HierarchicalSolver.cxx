@@ -58,6 +58,24 @@ public:
     B.assign(nodes * Ch, 0.0);
     Bmax.assign(nodes * Ch, 0.0);
     MaxLinks = std::max<std::size_t>(16, options.formFactorCacheBytes / hierarchicalLinkBytes());
+    // A node's largest member reflectance: what turns its irradiance error into radiosity
+    // error (a black receiver's light error costs nothing).
+    NodeRho.assign(nodes, 0.0);
+    for (std::size_t k = nodes; k-- > 0;)
+    {
+      const ClusterNode& n = Tree.nodes()[k];
+      if (n.leaf())
+      {
+        for (int c = 0; c < Ch; ++c)
+        {
+          NodeRho[k] = std::max(NodeRho[k], scene.patches()[Tree.members()[n.first]].reflectance[c]);
+        }
+      }
+      else
+      {
+        NodeRho[k] = std::max(NodeRho[n.left], NodeRho[n.right]);
+      }
+    }
   }
 
   void run();
@@ -79,6 +97,13 @@ private:
   double epsilon(double scale) const;
   bool refine(std::vector<Link> work, double eps, std::vector<Link>& accepted);
   bool evaluate(std::vector<Link>& fresh);
+  bool estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which);
+  /// The radiosity-error energy a link's factor error `error` may cause.
+  double energy(const Link& l, double error) const
+  {
+    const double light = senderLight(l.sender);
+    return light > 0 && error > 0 ? NodeRho[l.receiver] * node(l.receiver).area * error * light : 0;
+  }
   void estimateClusterLink(Link& link, CandidateList& list, ReferencePatches& refs,
     HierarchyStats& stats) const;
   bool sweep(int& iterations);
@@ -99,6 +124,7 @@ private:
   std::vector<Link> Links;
   std::unordered_map<std::uint64_t, PairEntry> Pairs;
   std::vector<double> B, Bmax; ///< per node and channel: area average and largest member
+  std::vector<double> NodeRho;  ///< per node: largest member reflectance
   std::vector<double> LastChange; ///< per patch and channel: the last sweep's |residual|
   std::size_t MaxLinks = 0;
   double Fraction = 0;
@@ -143,22 +169,41 @@ double HierarchicalSolve::epsilon(double scale) const
   return scale * Options.targetError * damping * power / double(N);
 }
 
-// Splits the links of `work` (and their children) while their energy bound exceeds eps
-// and the budget allows; what stays goes to `accepted`, to be evaluated. Returns whether
-// any link was split.
+// Splits the links of `work` (and their children) while their energy error exceeds eps
+// and the budget allows: first on the bound alone (a link whose bound moves less than eps
+// is kept unestimated), then on the estimate's own error. What stays goes to `accepted`.
+// Returns whether any link was split; false with Result.aborted on an abort.
 bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<Link>& accepted)
 {
   HierarchyStats& stats = Result.hierarchy;
   bool split = false;
-  std::vector<Link> next;
+  std::vector<Link> next, undecided;
+  auto splitLink = [&](const Link& l) {
+    const ClusterNode& r = node(l.receiver);
+    const ClusterNode& s = node(l.sender);
+    const bool splitReceiver = !r.leaf() && (s.leaf() || r.size() >= s.size());
+    const ClusterNode& parent = splitReceiver ? r : s;
+    for (const int c : { parent.left, parent.right })
+    {
+      Link child;
+      child.receiver = splitReceiver ? c : l.receiver;
+      child.sender = splitReceiver ? l.sender : c;
+      child.level = l.level + 1;
+      next.push_back(child);
+    }
+    ++stats.refinements;
+    split = true;
+  };
+  auto budgetLeft = [&]() {
+    return Links.size() + accepted.size() + next.size() + undecided.size() + 4 <= MaxLinks;
+  };
   while (!work.empty())
   {
     next.clear();
+    undecided.clear();
     for (const Link& l : work)
     {
       const ClusterNode& r = node(l.receiver);
-      const ClusterNode& s = node(l.sender);
-      const bool budgetLeft = Links.size() + accepted.size() + next.size() + 4 <= MaxLinks;
       if (l.receiver == l.sender)
       {
         if (r.leaf())
@@ -182,41 +227,57 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
         continue;
       }
       Link link = l;
-      if (r.leaf() && s.leaf())
+      if (r.leaf() && node(l.sender).leaf())
       {
         link.leafPair = true;
         accepted.push_back(link);
         continue;
       }
-      link.upper = factorUpperBound(r, s);
+      link.upper = factorUpperBound(r, node(l.sender));
       if (link.upper == 0)
       {
         ++stats.facingAway;
         continue;
       }
-      const double light = senderLight(l.sender);
-      const double energy = light > 0 ? r.area * link.upper * light : 0;
-      if (energy > eps && !budgetLeft)
+      if (energy(link, link.upper) <= eps)
+      {
+        accepted.push_back(link); // the bound alone keeps it
+      }
+      else if (!budgetLeft())
       {
         stats.stoppedByBudget = true;
+        accepted.push_back(link);
       }
-      if (energy > eps && budgetLeft)
+      else if (!std::isfinite(link.upper))
       {
-        const bool splitReceiver = !r.leaf() && (s.leaf() || r.size() >= s.size());
-        const ClusterNode& parent = splitReceiver ? r : s;
-        for (const int c : { parent.left, parent.right })
-        {
-          Link child;
-          child.receiver = splitReceiver ? c : l.receiver;
-          child.sender = splitReceiver ? l.sender : c;
-          child.level = l.level + 1;
-          next.push_back(child);
-        }
-        ++stats.refinements;
-        split = true;
-        continue;
+        splitLink(link); // boxes touching: nothing bounds the directions
       }
-      accepted.push_back(link);
+      else
+      {
+        undecided.push_back(link);
+      }
+    }
+    // The estimates of this level's undecided links, in parallel, each into its own slot.
+    std::vector<std::size_t> all(undecided.size());
+    for (std::size_t k = 0; k < all.size(); ++k)
+    {
+      all[k] = k;
+    }
+    if (!estimateAll(undecided, all))
+    {
+      return false;
+    }
+    for (const Link& l : undecided)
+    {
+      if (energy(l, l.error) > eps && budgetLeft())
+      {
+        splitLink(l);
+      }
+      else
+      {
+        stats.stoppedByBudget = stats.stoppedByBudget || energy(l, l.error) > eps;
+        accepted.push_back(l);
+      }
     }
     std::swap(work, next);
   }
@@ -257,12 +318,18 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
   buildCandidateList(shaft, Hierarchy, TheScene, refs, list);
   const bool open = list.empty();
   int cast = 0, visible = 0;
-  double sum = 0, sampledArea = 0;
+  double sum = 0, sampledArea = 0, unoccluded = 0, half[2] = { 0, 0 };
+  double halfArea[2] = { 0, 0 };
+  for (int b = 0; b < ks; ++b)
+  {
+    halfArea[b & 1] += patches[ps[b]].area;
+  }
+  double perPoint[SamplesPerSide];
   for (int a = 0; a < kr; ++a)
   {
     const Patch& pa = patches[pr[a]];
     sampledArea += pa.area;
-    double toSender = 0, sampledSender = 0;
+    double toSender = 0, sampledSender = 0, toHalf[2] = { 0, 0 }, open0 = 0;
     for (int b = 0; b < ks; ++b)
     {
       const Patch& pb = patches[ps[b]];
@@ -273,6 +340,7 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
         f += pointToTriangle(pa.centroid, pa.normal, TheScene.vertex(t, 0), TheScene.vertex(t, 1),
           TheScene.vertex(t, 2), pb.normal);
       }
+      open0 += f;
       if (f > 0 && !open)
       {
         ++cast;
@@ -288,13 +356,46 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
         }
       }
       toSender += f;
+      toHalf[b & 1] += f;
     }
+    unoccluded += pa.area * open0 * (s.area / sampledSender);
     // The sampled sender members stand for all of them, by area.
-    sum += pa.area * toSender * (s.area / sampledSender);
+    perPoint[a] = toSender * (s.area / sampledSender);
+    sum += pa.area * perPoint[a];
+    for (int h = 0; h < 2; ++h)
+    {
+      half[h] += halfArea[h] > 0 ? pa.area * toHalf[h] * (s.area / halfArea[h]) : 0;
+    }
   }
   const double upper = std::min(link.upper, 1.0);
-  link.factor = std::clamp(sum / sampledArea, 0.0, upper);
-  link.error = std::max(upper - link.factor, link.factor);
+  const double mean = sum / sampledArea;
+  link.factor = std::clamp(mean, 0.0, upper);
+  // The estimate's error: how much the factor changes over the receiver's sample points
+  // (each of them stands for every point of the receiver: the push-down gives them all
+  // the same light), how much the two halves of the sender's samples disagree, what the
+  // members' orientations alone may change, and the rays' statistics where the shaft
+  // holds candidates. An estimate, not a bound: never above the bound's worst error.
+  // Where the members' orientations alone could change the factor from 0 to the bound
+  // (an isotropic cluster, boxes too close to bound the directions), it is that worst.
+  double spreadR = 0;
+  for (int a = 0; a < kr; ++a)
+  {
+    spreadR = std::max(spreadR, std::fabs(perPoint[a] - mean));
+  }
+  const double spreadS = ks > 1 ? 0.5 * std::fabs(half[0] - half[1]) / sampledArea : mean;
+  double rays = 0;
+  if (cast > 0)
+  {
+    const double p = double(visible) / cast, f0 = unoccluded / sampledArea;
+    // Two standard deviations of the visible fraction; with no ray through, three in
+    // `cast` of them might still have been (the rule of three).
+    rays = visible == 0 ? std::min(1.0, 3.0 / cast) * f0 : 2 * f0 * std::sqrt(p * (1 - p) / cast);
+  }
+  const double worst = std::max(upper - link.factor, link.factor);
+  // The orientation term scales the bound, not the estimate: samples that all face away
+  // (or all lie behind the sender's members) say nothing of the members not sampled.
+  link.error = std::min(worst, spreadR + spreadS + upper * orientationSpread(r, s) + rays);
+  link.evaluated = true;
   stats.shadowRays += cast;
   if (open)
   {
@@ -359,7 +460,10 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
     Link& l = fresh[k];
     if (!l.leafPair)
     {
-      clusterLinks.push_back(k);
+      if (!l.evaluated)
+      {
+        clusterLinks.push_back(k);
+      }
       continue;
     }
     const int a = patchOf(l.receiver), b = patchOf(l.sender);
@@ -369,14 +473,33 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
     l.factor = f.value * scale;
     l.error = f.error * scale;
     l.upper = l.factor + l.error;
+    l.evaluated = true;
   }
-  parallelForPolling(Exec, clusterLinks.size(), [&](std::size_t begin, std::size_t end) {
+  if (!estimateAll(fresh, clusterLinks))
+  {
+    return false;
+  }
+  for (const Link& l : fresh)
+  {
+    if (l.factor > 0 || l.error > 0)
+    {
+      Links.push_back(l);
+    }
+  }
+  return true;
+}
+
+// The estimates of links[which[k]], in parallel, each into its own slot. False on an abort.
+bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which)
+{
+  std::mutex merge;
+  parallelForPolling(Exec, which.size(), [&](std::size_t begin, std::size_t end) {
     HierarchyStats local;
     CandidateList list;
     ReferencePatches refs;
     for (std::size_t k = begin; k < end && !TheTransport.cancelled(); ++k)
     {
-      estimateClusterLink(fresh[clusterLinks[k]], list, refs, local);
+      estimateClusterLink(links[which[k]], list, refs, local);
     }
     std::lock_guard<std::mutex> lock(merge);
     HierarchyStats& h = Result.hierarchy;
@@ -387,14 +510,8 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
   }, TheTransport.abortPoll(Progress, Fraction));
   if (TheTransport.cancelled())
   {
+    Result.aborted = true;
     return false;
-  }
-  for (const Link& l : fresh)
-  {
-    if (l.factor > 0 || l.error > 0)
-    {
-      Links.push_back(l);
-    }
   }
   return true;
 }
@@ -626,6 +743,7 @@ void HierarchicalSolve::run()
   HierarchyStats& stats = Result.hierarchy;
   double scale = 1;
   int tightenings = 0, iterations = 0;
+  bool tightened = false;
   std::vector<Link> work{ Link{ ClusterTree::root, ClusterTree::root } };
   for (int pass = 0; pass < MaxPasses; ++pass)
   {
@@ -638,16 +756,20 @@ void HierarchicalSolve::run()
       std::vector<Link> kept;
       for (const Link& l : Links)
       {
-        const double light = senderLight(l.sender);
-        const bool over = !l.leafPair && light > 0 &&
-          node(l.receiver).area * l.upper * light > eps;
-        (over ? work : kept).push_back(l);
+        const bool over = !l.leafPair && energy(l, l.error) > eps;
+        Link again = l;
+        again.evaluated = false;
+        (over ? work : kept).push_back(over ? again : l);
       }
       Links.swap(kept);
     }
     std::vector<Link> accepted;
     const bool split = refine(work, epsilon(scale), accepted);
     work.clear();
+    if (Result.aborted)
+    {
+      return;
+    }
     // A link sent back for refinement that could not split (budget) is evaluated again.
     if (!evaluate(accepted) || aborted())
     {
@@ -659,13 +781,14 @@ void HierarchicalSolve::run()
     {
       return;
     }
-    if (split && pass > 0)
-    {
-      continue;
-    }
     if (pass == 0)
     {
       continue; // the first solve was against emission only: refine against its answer
+    }
+    if (split)
+    {
+      tightened = false;
+      continue;
     }
     errors();
     if (powerError(TheScene, Result) <= Options.targetError)
@@ -673,12 +796,15 @@ void HierarchicalSolve::run()
       stats.targetMet = true;
       break;
     }
-    if (stats.stoppedByBudget || tightenings >= MaxTightenings)
+    // A tightening that split nothing will not help again: what is left is the pair
+    // integrals' own error (or the budget's limit).
+    if (stats.stoppedByBudget || tightenings >= MaxTightenings || tightened)
     {
       break;
     }
     scale *= 0.25;
     ++tightenings;
+    tightened = true;
   }
   errors();
   stats.targetMet = powerError(TheScene, Result) <= Options.targetError;

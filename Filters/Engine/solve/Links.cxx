@@ -41,7 +41,48 @@ double cosMax(const ClusterNode& node, const Vec3& dir, double spread)
   return a >= 0.5 * Pi + 1e-9 ? 0 : std::cos(std::min(a, 0.5 * Pi));
 }
 
+// cosMax and cosMin of `node`'s cone against directions within `spread` of `dir`.
+void cosRange(const ClusterNode& node, const Vec3& dir, double spread, double& hi, double& lo)
+{
+  if (node.isotropic() || spread >= 0.5 * Pi)
+  {
+    hi = 1;
+    lo = 0;
+    return;
+  }
+  const double theta = std::atan2(length(cross(node.axis, dir)), dot(node.axis, dir));
+  hi = std::cos(std::clamp(theta - node.halfAngle - spread, 0.0, 0.5 * Pi));
+  lo = std::cos(std::clamp(theta + node.halfAngle + spread, 0.0, 0.5 * Pi));
+}
+
+// The direction between the boxes' centres and the angle every box-to-box direction
+// stays within (pi / 2 when the spheres about the boxes meet: nothing bounded).
+double directionSpread(const ClusterNode& r, const ClusterNode& s, Vec3& dir)
+{
+  const Vec3 between = s.box.center() - r.box.center();
+  const double distance = length(between);
+  const double radii = 0.5 * (r.size() + s.size());
+  dir = Vec3{ 0, 0, 1 };
+  if (distance > radii && distance > 0)
+  {
+    dir = between * (1.0 / distance);
+    return std::asin(std::min(1.0, radii / distance)) + 1e-9;
+  }
+  return 0.5 * Pi;
+}
+
 } // namespace
+
+double orientationSpread(const ClusterNode& r, const ClusterNode& s)
+{
+  Vec3 dir;
+  const double spread = directionSpread(r, s, dir);
+  double hr, lr, hs, ls;
+  cosRange(r, dir, spread, hr, lr);
+  cosRange(s, dir * -1.0, spread, hs, ls);
+  const double a = hr > 0 ? 1 - lr / hr : 1, b = hs > 0 ? 1 - ls / hs : 1;
+  return std::clamp(std::max(a, b), 0.0, 1.0);
+}
 
 double factorUpperBound(const ClusterNode& r, const ClusterNode& s)
 {
@@ -52,16 +93,8 @@ double factorUpperBound(const ClusterNode& r, const ClusterNode& s)
   }
   // Every direction from a point of r's box to a point of s's box lies within `spread`
   // of the direction between the centres: both boxes lie in spheres about their centres.
-  const Vec3 between = s.box.center() - r.box.center();
-  const double distance = length(between);
-  const double radii = 0.5 * (r.size() + s.size());
-  double spread = 0.5 * Pi;
-  Vec3 dir{ 0, 0, 1 };
-  if (distance > radii && distance > 0)
-  {
-    spread = std::asin(std::min(1.0, radii / distance)) + 1e-9;
-    dir = between * (1.0 / distance);
-  }
+  Vec3 dir;
+  const double spread = directionSpread(r, s, dir);
   const double cr = cosMax(r, dir, spread);
   const double cs = cosMax(s, dir * -1.0, spread);
   if (cr == 0 || cs == 0)

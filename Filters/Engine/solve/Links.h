@@ -8,9 +8,11 @@
 // with d_min the distance between the two boxes and cosMax the largest cosine any member
 // normal (inside its node's normal cone) can make with any direction between the boxes.
 // The lower bound is 0: a cluster's members may face away from S or shadow one another,
-// so no cluster link can promise any light. A link's error is therefore
-// max(upper - estimate, estimate), and the refinement, which needs only the bound, splits
-// while A_R * upper * Bmax_S exceeds its threshold.
+// so no cluster link can promise any light: the worst error is max(upper - estimate,
+// estimate). A link whose bound already moves too little energy is kept on the bound
+// alone; the others are estimated from samples (HierarchicalSolver.cxx), whose error
+// estimate (spread over receiver points and sender halves, orientation spread, ray
+// statistics; never above the worst error) decides whether they split.
 #pragma once
 
 #include "scene/ClusterTree.h"
@@ -29,11 +31,18 @@ struct Link
   double error = 0;  ///< bound of |F(x -> sender) - factor| for any point x of the receiver
   int level = 0;     ///< splits from the root's self-link (depth of receiver + sender)
   bool leafPair = false; ///< both ends input patches: the transport's pair integral
+  bool evaluated = false; ///< factor and error known
 };
 
 /// The unoccluded bound of F(x -> s) over points x of r (see above); infinite when the
 /// boxes touch or overlap (the bound says nothing: split), 0 when orientation alone
 /// proves that no member of one faces any member of the other.
 double factorUpperBound(const ClusterNode& r, const ClusterNode& s);
+
+/// How much the factor may change with the members' orientations alone, relative: the
+/// larger over the two ends of 1 - cosMin / cosMax over the normal cone and the directions
+/// between the boxes (0 for two small far patches, 1 for an isotropic cluster or boxes
+/// too close to bound the directions).
+double orientationSpread(const ClusterNode& r, const ClusterNode& s);
 
 } // namespace sr
