@@ -15,6 +15,8 @@ namespace
 
 constexpr int MaxCorners = ClipWorkspace::MaxCorners;
 constexpr int MaxFragmentCorners = 60; // pointToConvexPolygon takes up to 64
+static_assert(ClipWorkspace::MaxCorners / 2 + 2 <= MaxFragmentCorners,
+  "both halves of a split fragment fit the point kernel");
 constexpr int MaxConeCorners = 8;      // an outline of 6, clipped by the slab's 2 planes
 
 static_assert(MaxConeCorners <= ClipWorkspace::MaxPolygonCorners &&
@@ -74,6 +76,26 @@ bool whollyOutside(const Vec3* corners, int count, const Vec3& plane)
   return true;
 }
 
+// Appends a visible convex fragment. The point-to-polygon kernel takes at most
+// MaxFragmentCorners corners; a longer fragment (many cuts through one) is appended as
+// the two convex halves a chord from its first corner makes, whose factors sum to its
+// own, rather than dropped (which darkened the point).
+void appendFragment(const Vec3* corners, int count, std::vector<Vec3>& out, std::vector<int>& outStarts)
+{
+  if (count <= MaxFragmentCorners)
+  {
+    outStarts.push_back(static_cast<int>(out.size()));
+    out.insert(out.end(), corners, corners + count);
+    return;
+  }
+  const int middle = count / 2;
+  outStarts.push_back(static_cast<int>(out.size()));
+  out.insert(out.end(), corners, corners + middle + 1);
+  outStarts.push_back(static_cast<int>(out.size()));
+  out.insert(out.end(), corners + middle, corners + count);
+  out.push_back(corners[0]);
+}
+
 // Cuts the cone out of one fragment: the pieces outside the cone are appended to `out`
 // (corners) and `outStarts` (fragment starts); the piece inside is dropped.
 void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspace& w,
@@ -116,10 +138,9 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspac
     int kept = 0;
     splitConvexPolygonByDots(
       rest, d, restCount, piece, kept, last ? nullptr : buffers[next], restCount, MaxCorners);
-    if (kept > 0 && kept <= MaxFragmentCorners)
+    if (kept > 0)
     {
-      outStarts.push_back(static_cast<int>(out.size()));
-      out.insert(out.end(), piece, piece + kept);
+      appendFragment(piece, kept, out, outStarts);
     }
     rest = buffers[next];
     next = 1 - next;
