@@ -377,6 +377,12 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
   }
   summarizeErrors(scene, result);
   warnCrowdedPairs(options, result);
+  if (options.closureCorrection && !result.closureCorrected)
+  {
+    result.warnings.push_back(std::string("ClosureCorrection was not applied: it scales the "
+      "gathering solver's stored matrix, and this solve used ") + toString(result.solverUsed) +
+      " (a form-factor export says encl 0)");
+  }
   if (options.kernel == FormFactorKernel::Disk)
   {
     unboundDiskErrors(result);

@@ -116,7 +116,7 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, const sr::Scene& built,
   std::string error;
   if (!sr::writeFormFactors(fileName, static_cast<sr::FormFactorFormat>(self->GetFormFactorFormat()),
         sr::formFactorPatches(built, firstPoly), result.areaFormFactors,
-        /*enclosure=*/self->GetClosureCorrection(), error))
+        /*enclosure=*/result.closureCorrected, error))
   {
     vtkErrorWithObjectMacro(self, << error);
     return false;

@@ -251,6 +251,27 @@ class TestFormFactorExport(unittest.TestCase):
             Fp, _ = read_matrix_market(b)
         self.assertLess(abs(Fg - Fp).max(), 1e-6 * Fg.max())
 
+    def test_enclosure_flag_says_whether_closure_was_corrected(self):
+        # ClosureCorrection scales the gathering solver's stored matrix: its export says
+        # encl 1. Progressive refinement cannot apply it: encl 0, and a warning says so.
+        from srtesting import WarningCounter
+        pd, _ = room(2)
+        with temporary_folder("enclosure") as folder:
+            flags = {}
+            for solver in (1, 0):
+                path = os.path.join(folder, "s%d.txt" % solver)
+                f = shaftradiosity.vtkShaftRadiosityFilter()
+                f.SetInputData(pd)
+                f.SetFormFactorFileName(path)
+                f.SetSolver(solver)
+                f.SetClosureCorrection(True)
+                warnings = WarningCounter(f)
+                f.Update()
+                said = [m for m in warnings.messages if "ClosureCorrection" in m]
+                flags[solver] = (read_view3d(path)["encl"], len(said))
+        self.assertEqual(flags[1], (1, 0))
+        self.assertEqual(flags[0], (0, 1))
+
     def test_failed_write_leaves_earlier_file_and_empty_outputs(self):
         with temporary_folder("formfactors") as folder:
             path = os.path.join(folder, "room.txt")

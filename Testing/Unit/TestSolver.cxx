@@ -246,3 +246,29 @@ TEST(Solver, CrowdedPairsAreAnnounced)
     }
   }
 }
+
+// ClosureCorrection scales the gathering solver's stored matrix; progressive refinement
+// has none to scale: the result says whether it was applied, and warns when it was not.
+TEST(Solver, ClosureCorrectionSaysWhetherItWasApplied)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.5, 0.01, 2, 2));
+  sr::Executor executor;
+  for (const sr::SolverKind solver : { sr::SolverKind::Gathering, sr::SolverKind::ProgressiveRefinement })
+  {
+    sr::RadiosityOptions options;
+    options.solver = solver;
+    options.closureCorrection = true;
+    options.estimator = sr::VisibilityEstimator::Sampled;
+    options.maxSubdivision = 1;
+    const sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
+    ASSERT_TRUE(r.ok) << r.error;
+    int said = 0;
+    for (const std::string& w : r.warnings)
+    {
+      said += w.find("ClosureCorrection was not applied") != std::string::npos;
+    }
+    const bool gathering = solver == sr::SolverKind::Gathering;
+    EXPECT_EQ(r.closureCorrected, gathering) << sr::toString(solver);
+    EXPECT_EQ(said, gathering ? 0 : 1) << sr::toString(solver);
+  }
+}

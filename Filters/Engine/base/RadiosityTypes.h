@@ -223,6 +223,9 @@ struct RadiosityResult
   /// exactly (every progressive solve: its rows are not all known): the estimate is then
   /// the uniform bound max / (1 - max reflectance).
   bool errorEstimateIsUniformBound = false;
+  /// RadiosityOptions::closureCorrection was applied: only the gathering solver's stored
+  /// matrix can be scaled, so a progressive solve leaves it false (and warns when asked).
+  bool closureCorrected = false;
   /// With RadiosityOptions::keepFormFactors: n * n floats, row-major, entry (i, j) =
   /// A_i F(i -> j), symmetric; the matrix the solve used (after ClosureCorrection).
   /// Empty otherwise.

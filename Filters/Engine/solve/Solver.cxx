@@ -797,6 +797,7 @@ void solveGathering(const Scene& scene, const Transport& transport,
   if (options.closureCorrection)
   {
     correctClosure(scene, m);
+    result.closureCorrected = true;
   }
   const double emitted = st.emittedPower();
   result.radiosity.assign(n * ch, 0.0);
