@@ -51,3 +51,11 @@ target_link_libraries(ShaftRadiosityClusterListBench PRIVATE ShaftRadiosityEngin
 set_target_properties(ShaftRadiosityClusterListBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 add_test(NAME Bench.ClusterList COMMAND ShaftRadiosityClusterListBench --quick)
 set_tests_properties(Bench.ClusterList PROPERTIES LABELS bench)
+
+# Gathering against the hierarchical solver on rooms of growing size (not in ctest's
+# default runs: label bench).
+add_executable(ShaftRadiosityHierarchicalBench HierarchicalBench.cxx)
+target_link_libraries(ShaftRadiosityHierarchicalBench PRIVATE ShaftRadiosityEngine)
+set_target_properties(ShaftRadiosityHierarchicalBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+add_test(NAME Bench.Hierarchical COMMAND ShaftRadiosityHierarchicalBench --quick)
+set_tests_properties(Bench.Hierarchical PROPERTIES LABELS bench)
