@@ -113,6 +113,36 @@ TEST(DistributedSolve, EveryRankGetsTheSerialAnswerBitForBit)
   }
 }
 
+// The rows are really shared: in a scene of several blocks of rows, every rank
+// integrates some pairs itself, no pair twice, and together all of the serial solve's.
+TEST(DistributedSolve, EveryRankIntegratesItsShareOfTheRows)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.5, 0.01, 8, 5));
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  options.estimator = sr::VisibilityEstimator::Sampled; // the rows' split, not accuracy
+  options.maxSubdivision = 1;
+  sr::Executor one;
+  one.threads = 1;
+  const sr::RadiosityResult serial = sr::solveRadiosity(scene, options, one);
+  ASSERT_TRUE(serial.ok) << serial.error;
+  EXPECT_EQ(serial.pairsHere, serial.visibility.pairs);
+  for (int ranks : { 2, 3 })
+  {
+    const std::vector<sr::RadiosityResult> got = solveOnRanks(scene, options, ranks);
+    std::int64_t sum = 0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      ASSERT_TRUE(got[r].ok) << got[r].error;
+      EXPECT_GT(got[r].pairsHere, 0) << ranks << " ranks, rank " << r;
+      EXPECT_LT(got[r].pairsHere, serial.visibility.pairs) << ranks << " ranks, rank " << r;
+      EXPECT_TRUE(got[r].radiosity == serial.radiosity) << ranks << " ranks, rank " << r;
+      sum += got[r].pairsHere;
+    }
+    EXPECT_EQ(sum, serial.visibility.pairs) << ranks << " ranks";
+  }
+}
+
 TEST(DistributedSolve, AnAbortOnOneRankStopsThemAll)
 {
   const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.9, 0.01, 6, 3));

@@ -232,6 +232,9 @@ struct RadiosityResult
   std::vector<float> areaFormFactors;
   double solveSeconds = 0;
   VisibilityStats visibility;
+  /// Gathering: the pairs this process integrated itself (RadiosityOptions::distribution;
+  /// all of visibility.pairs on a single process). `visibility` sums every process's.
+  std::int64_t pairsHere = 0;
   HierarchyStats hierarchy;
   std::vector<ConvergenceStep> history;
   /// Things the caller should tell the user (a fallback taken, say).

@@ -534,6 +534,7 @@ bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Exe
       break;
     }
   }
+  result.pairsHere = mine.pairs;
   if (distributed)
   {
     // Every process gets here exactly once, aborted or not: the sums below are what
