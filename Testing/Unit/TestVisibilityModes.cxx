@@ -580,6 +580,52 @@ TEST(VisibilityModes, SolverGivesBitIdenticalRadiosityUnderTheExactEstimator)
   }
 }
 
+// Under the Exact estimator Hierarchy and Shaft run the same code; the naive reference
+// does not: AllObjects cuts every other triangle out of the emitter, without a shaft, a
+// candidate list, a proof or the touching test. A small rotated room (few enough
+// polygons that no pair leaves the exact cut), so that both cut exactly: they agree to
+// rounding. A blocker the shaft's list missed would show here as light where the naive
+// reference has none.
+TEST(VisibilityModes, TheExactCutThroughTheShaftMatchesTheNaiveReference)
+{
+  sr::SceneInput in = sr::clutteredRoom(3, 1, 5);
+  for (Vec3& p : in.points)
+  {
+    p = Vec3{ 0.8 * p.x - 0.6 * p.y, 0.6 * p.x + 0.8 * p.y, p.z } + Vec3{ 1.5, -2.25, 0.5 };
+  }
+  const sr::Scene scene = buildScene(in);
+  auto solveExact = [&](sr::VisibilityMode mode) {
+    return solve(scene, mode, 2, sr::SolverKind::Gathering, 128, sr::VisibilityEstimator::Exact);
+  };
+  const sr::RadiosityResult naive = solveExact(sr::VisibilityMode::AllObjects);
+  const sr::RadiosityResult shaft = solveExact(sr::VisibilityMode::Shaft);
+  ASSERT_TRUE(naive.ok && shaft.ok) << naive.error << shaft.error;
+  EXPECT_EQ(naive.visibility.sampledPairs, 0);
+  EXPECT_EQ(shaft.visibility.sampledPairs, 0);
+  EXPECT_GT(shaft.visibility.shaftsFullyBlocked + shaft.visibility.pointEvaluations, 0);
+  double worst = 0, brightest = 0;
+  for (std::size_t k = 0; k < shaft.radiosity.size(); ++k)
+  {
+    brightest = std::max(brightest, naive.radiosity[k]);
+  }
+  for (std::size_t k = 0; k < shaft.radiosity.size(); ++k)
+  {
+    worst = std::max(worst, std::fabs(shaft.radiosity[k] - naive.radiosity[k]));
+  }
+  std::cout << "  worst difference " << worst / brightest << " of the brightest patch\n";
+  // Rounding, and the element rules (all dark, unreachable) reading other blocker lists
+  // near their thresholds: 2e-9 seen. A missed blocker moves a patch by far more, as
+  // leaving visibility out altogether shows.
+  EXPECT_LT(worst, 1e-7 * brightest);
+  const sr::RadiosityResult none = solveExact(sr::VisibilityMode::None);
+  double shadows = 0;
+  for (std::size_t k = 0; k < none.radiosity.size(); ++k)
+  {
+    shadows = std::max(shadows, std::fabs(none.radiosity[k] - naive.radiosity[k]));
+  }
+  EXPECT_GT(shadows, 1e-4 * brightest); // 9e-4 of the light, the brightest patch
+}
+
 namespace
 {
 
