@@ -258,6 +258,49 @@ void addFieldData(const sr::OccupancyVoxelizer& grid, double h, bool shaft, vtkF
   }
 }
 
+/// The engine's part: voxelize the triangles, restrict the grid to `shaft` (when given)
+/// and write the .vdb file (when named), with progress and abort. False when it failed
+/// (said with an error) or was aborted.
+bool runEngine(vtkOccupancyGridFilter* self, const sr::TriangleSoup& soup, double h,
+  const sr::Shaft* shaft, sr::OccupancyVoxelizer& grid)
+{
+  std::string error;
+  {
+    FilterMonitor monitor(self, ProgressVoxelize0, ProgressVoxelize1);
+    if (!grid.voxelize(soup.xyz, soup.triangles, h, self->GetFillInterior(), monitor, error))
+    {
+      if (!error.empty())
+      {
+        vtkErrorWithObjectMacro(self, << error);
+      }
+      return false;
+    }
+  }
+  if (shaft)
+  {
+    FilterMonitor monitor(self, ProgressVoxelize1, ProgressRestrict1);
+    if (!grid.restrictTo(
+          [shaft](const double c[3]) {
+            return sr::shaftContains(*shaft, sr::Vec3{ c[0], c[1], c[2] });
+          },
+          monitor))
+    {
+      return false; // aborted
+    }
+  }
+  const char* fileName = self->GetFileName();
+  if (fileName && *fileName)
+  {
+    if (!grid.write(fileName, error))
+    {
+      vtkErrorWithObjectMacro(self, << error);
+      return false;
+    }
+    self->UpdateProgress(ProgressWrite1);
+  }
+  return true;
+}
+
 } // namespace
 
 int vtkOccupancyGridFilter::RequestData(
@@ -297,38 +340,9 @@ int vtkOccupancyGridFilter::RequestData(
 
   // Run the engine: voxelize, restrict to the shaft, write the file.
   sr::OccupancyVoxelizer grid;
-  std::string error;
+  if (!runEngine(this, soup, h, shaftRequested ? &shaft : nullptr, grid))
   {
-    FilterMonitor monitor(this, ProgressVoxelize0, ProgressVoxelize1);
-    if (!grid.voxelize(soup.xyz, soup.triangles, h, this->FillInterior, monitor, error))
-    {
-      if (!error.empty())
-      {
-        vtkErrorMacro(<< error);
-      }
-      return 1;
-    }
-  }
-  if (shaftRequested)
-  {
-    FilterMonitor monitor(this, ProgressVoxelize1, ProgressRestrict1);
-    if (!grid.restrictTo(
-          [&shaft](const double c[3]) {
-            return sr::shaftContains(shaft, sr::Vec3{ c[0], c[1], c[2] });
-          },
-          monitor))
-    {
-      return 1; // aborted
-    }
-  }
-  if (this->FileName && *this->FileName)
-  {
-    if (!grid.write(this->FileName, error))
-    {
-      vtkErrorMacro(<< error);
-      return 1;
-    }
-    this->UpdateProgress(ProgressWrite1);
+    return 1;
   }
 
   // Write the output: voxel cubes' boundary or voxel centres, and the counts.
