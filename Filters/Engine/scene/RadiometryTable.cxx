@@ -95,13 +95,98 @@ std::string where(int line)
 
 } // namespace
 
+namespace
+{
+
+/// A line's comma-separated fields, trimmed; a trailing comma gives an empty last one.
+std::vector<std::string> splitFields(const std::string& content)
+{
+  std::vector<std::string> fields;
+  std::stringstream fs(content);
+  std::string f;
+  while (std::getline(fs, f, ','))
+  {
+    fields.push_back(trim(f));
+  }
+  if (content.back() == ',')
+  {
+    fields.emplace_back();
+  }
+  return fields;
+}
+
+/// One row from its four fields: key, name, emission, reflectance, each in range.
+bool parseRow(const std::vector<std::string>& fields, const std::string& content, int line,
+  RadiometryRow& row, std::string& error)
+{
+  if (fields.size() != 4)
+  {
+    error = where(line) + "expected 4 fields (key, name, emission, reflectance), found " +
+      std::to_string(fields.size()) + " in '" + content + "'";
+    return false;
+  }
+  row.line = line;
+  row.name = fields[1];
+  if (!parseKey(fields[0], row))
+  {
+    error = where(line) + "key '" + fields[0] + "' is no integer, range a-b (a <= b) or *";
+    return false;
+  }
+  if (!parseValues(fields[2], row.emission))
+  {
+    error = where(line) + "emission '" + fields[2] + "' is not 1 or 3 finite numbers";
+    return false;
+  }
+  if (!parseValues(fields[3], row.reflectance))
+  {
+    error = where(line) + "reflectance '" + fields[3] + "' is not 1 or 3 finite numbers";
+    return false;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    if (row.emission[c] < 0)
+    {
+      error = where(line) + "emission must not be negative";
+      return false;
+    }
+    if (row.reflectance[c] < 0 || row.reflectance[c] >= 1)
+    {
+      error = where(line) + "reflectance must lie in [0, 1)";
+      return false;
+    }
+  }
+  return true;
+}
+
+/// A row may be added: at most one '*' row, and no two key ranges overlap.
+bool fitsTheTable(const RadiometryTable& table, const RadiometryRow& row,
+  const std::string& key, std::string& error)
+{
+  for (const RadiometryRow& other : table.rows)
+  {
+    if (row.everythingElse && other.everythingElse)
+    {
+      error = where(row.line) + "a second '*' row";
+      return false;
+    }
+    if (!row.everythingElse && !other.everythingElse && row.first <= other.last &&
+      other.first <= row.last)
+    {
+      error = where(row.line) + "key " + key + " overlaps line " + std::to_string(other.line);
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
 bool parseRadiometryTable(const std::string& text, RadiometryTable& table, std::string& error)
 {
   table.rows.clear();
   std::istringstream in(text);
   std::string raw;
   int line = 0;
-  bool sawEverythingElse = false;
   while (std::getline(in, raw))
   {
     ++line;
@@ -110,77 +195,15 @@ bool parseRadiometryTable(const std::string& text, RadiometryTable& table, std::
     {
       continue;
     }
-    std::vector<std::string> fields;
-    std::stringstream fs(content);
-    std::string f;
-    while (std::getline(fs, f, ','))
-    {
-      fields.push_back(trim(f));
-    }
-    if (content.back() == ',')
-    {
-      fields.emplace_back();
-    }
+    const std::vector<std::string> fields = splitFields(content);
     if (!fields.empty() && fields[0] == "key")
     {
       continue; // the header row
     }
-    if (fields.size() != 4)
-    {
-      error = where(line) + "expected 4 fields (key, name, emission, reflectance), found " +
-        std::to_string(fields.size()) + " in '" + content + "'";
-      return false;
-    }
     RadiometryRow row;
-    row.line = line;
-    row.name = fields[1];
-    if (!parseKey(fields[0], row))
+    if (!parseRow(fields, content, line, row, error) || !fitsTheTable(table, row, fields[0], error))
     {
-      error = where(line) + "key '" + fields[0] + "' is no integer, range a-b (a <= b) or *";
       return false;
-    }
-    if (!parseValues(fields[2], row.emission))
-    {
-      error = where(line) + "emission '" + fields[2] + "' is not 1 or 3 finite numbers";
-      return false;
-    }
-    if (!parseValues(fields[3], row.reflectance))
-    {
-      error = where(line) + "reflectance '" + fields[3] + "' is not 1 or 3 finite numbers";
-      return false;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      if (row.emission[c] < 0)
-      {
-        error = where(line) + "emission must not be negative";
-        return false;
-      }
-      if (row.reflectance[c] < 0 || row.reflectance[c] >= 1)
-      {
-        error = where(line) + "reflectance must lie in [0, 1)";
-        return false;
-      }
-    }
-    if (row.everythingElse)
-    {
-      if (sawEverythingElse)
-      {
-        error = where(line) + "a second '*' row";
-        return false;
-      }
-      sawEverythingElse = true;
-    }
-    else
-    {
-      for (const RadiometryRow& other : table.rows)
-      {
-        if (!other.everythingElse && row.first <= other.last && other.first <= row.last)
-        {
-          error = where(line) + "key " + fields[0] + " overlaps line " + std::to_string(other.line);
-          return false;
-        }
-      }
     }
     table.rows.push_back(row);
   }
