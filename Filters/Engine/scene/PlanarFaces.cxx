@@ -118,18 +118,16 @@ double turn(const PlanePoint& a, const PlanePoint& b, const PlanePoint& c)
   return (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
 }
 
-// The convex outline the group's patches tile, in `out`; false where they do not tile
-// one (a gap, an overlap, an L-shaped floor), where it is not planar, or too large.
-bool tiledOutline(const Scene& scene, const std::vector<int>& group, double offset, int maxCorners,
-  std::vector<Vec3>& out)
+// The group's outline corners in the root patch's plane coordinates (u, v), their box
+// and the tiles' area; false where a corner leaves the plane by more than `offset`.
+bool planePoints(const Scene& scene, const std::vector<int>& group, double offset,
+  std::vector<PlanePoint>& points, Box& box, double& area)
 {
   const Patch& root = scene.patches()[group.front()];
   const Vec3 n = root.normal;
   const Vec3 u = normalize(std::fabs(n.x) < 0.6 ? cross(n, Vec3(1, 0, 0)) : cross(n, Vec3(0, 1, 0)));
   const Vec3 v = cross(n, u);
-  std::vector<PlanePoint> points;
-  Box box;
-  double area = 0;
+  area = 0;
   for (const int p : group)
   {
     int count = 0;
@@ -146,10 +144,13 @@ bool tiledOutline(const Scene& scene, const std::vector<int>& group, double offs
     }
     area += scene.patches()[p].area;
   }
-  // Andrew's monotone chain, exact turns; then the corners on a straight edge (within
-  // what appendOutline calls straight) are dropped, so a 5 x 5 grid's outline is its 4
-  // corners. (Dropping them inside the chain lost true corners to near-ties in u.)
-  const double straight = offset * length(box.diagonal());
+  return true;
+}
+
+// Andrew's monotone chain with exact turns, counter-clockwise, the first corner not
+// repeated. Sorts `points`.
+std::vector<PlanePoint> convexHull(std::vector<PlanePoint>& points)
+{
   std::sort(points.begin(), points.end(),
     [](const PlanePoint& a, const PlanePoint& b) { return a.u < b.u || (a.u == b.u && a.v < b.v); });
   std::vector<PlanePoint> hull(2 * points.size());
@@ -171,6 +172,14 @@ bool tiledOutline(const Scene& scene, const std::vector<int>& group, double offs
     hull[k++] = points[i];
   }
   hull.resize(k > 0 ? k - 1 : 0); // the last repeated the first
+  return hull;
+}
+
+// Drops the corners on a straight edge (within what appendOutline calls straight), so
+// that a 5 x 5 grid's outline is its 4 corners. (Dropping them inside the chain lost
+// true corners to near-ties in u.)
+void dropStraightCorners(std::vector<PlanePoint>& hull, double straight)
+{
   for (bool dropped = true; dropped && hull.size() >= 3;)
   {
     dropped = false;
@@ -184,12 +193,14 @@ bool tiledOutline(const Scene& scene, const std::vector<int>& group, double offs
       }
     }
   }
+}
+
+// The tiles fill the outline: every tile corner inside it (dropping corners may not cut
+// one off), and their areas add up to its own (no gap, no overlap).
+bool tilesFill(const std::vector<PlanePoint>& hull, const std::vector<PlanePoint>& points,
+  double straight, double area)
+{
   const int corners = static_cast<int>(hull.size());
-  if (corners < 3 || corners > maxCorners)
-  {
-    return false;
-  }
-  // Every tile corner inside the outline (dropping corners may not cut one off).
   for (const PlanePoint& q : points)
   {
     for (int i = 0; i < corners; ++i)
@@ -206,8 +217,26 @@ bool tiledOutline(const Scene& scene, const std::vector<int>& group, double offs
     hullArea += turn(hull[0], hull[i], hull[i + 1]);
   }
   hullArea *= 0.5;
-  // No gap and no overlap: the tiles' areas add up to the outline's.
-  if (!(std::fabs(hullArea - area) <= 1e-9 * area))
+  return std::fabs(hullArea - area) <= 1e-9 * area;
+}
+
+// The convex outline the group's patches tile, in `out`; false where they do not tile
+// one (a gap, an overlap, an L-shaped floor), where it is not planar, or too large.
+bool tiledOutline(const Scene& scene, const std::vector<int>& group, double offset, int maxCorners,
+  std::vector<Vec3>& out)
+{
+  std::vector<PlanePoint> points;
+  Box box;
+  double area = 0;
+  if (!planePoints(scene, group, offset, points, box, area))
+  {
+    return false;
+  }
+  const double straight = offset * length(box.diagonal());
+  std::vector<PlanePoint> hull = convexHull(points);
+  dropStraightCorners(hull, straight);
+  const int corners = static_cast<int>(hull.size());
+  if (corners < 3 || corners > maxCorners || !tilesFill(hull, points, straight, area))
   {
     return false;
   }
