@@ -76,18 +76,12 @@ bool whollyOutside(const Vec3* corners, int count, const Vec3& plane)
   return true;
 }
 
-// Appends a visible convex fragment. The point-to-polygon kernel takes at most
-// MaxFragmentCorners corners; a longer fragment (many cuts through one) is appended as
-// the two convex halves a chord from its first corner makes, whose factors sum to its
-// own, rather than dropped (which darkened the point).
-void appendFragment(const Vec3* corners, int count, std::vector<Vec3>& out, std::vector<int>& outStarts)
+// Appends a visible convex fragment of more corners than the point-to-polygon kernel
+// takes (MaxFragmentCorners; many cuts through one fragment) as the two convex halves a
+// chord from its first corner makes, whose factors sum to its own, rather than dropping
+// it (which darkened the point). Rare: the common case stays inline in subtractCone.
+void appendSplitFragment(const Vec3* corners, int count, std::vector<Vec3>& out, std::vector<int>& outStarts)
 {
-  if (count <= MaxFragmentCorners)
-  {
-    outStarts.push_back(static_cast<int>(out.size()));
-    out.insert(out.end(), corners, corners + count);
-    return;
-  }
   const int middle = count / 2;
   outStarts.push_back(static_cast<int>(out.size()));
   out.insert(out.end(), corners, corners + middle + 1);
@@ -138,9 +132,14 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspac
     int kept = 0;
     splitConvexPolygonByDots(
       rest, d, restCount, piece, kept, last ? nullptr : buffers[next], restCount, MaxCorners);
-    if (kept > 0)
+    if (kept > 0 && kept <= MaxFragmentCorners)
     {
-      appendFragment(piece, kept, out, outStarts);
+      outStarts.push_back(static_cast<int>(out.size()));
+      out.insert(out.end(), piece, piece + kept);
+    }
+    else if (kept > MaxFragmentCorners)
+    {
+      appendSplitFragment(piece, kept, out, outStarts);
     }
     rest = buffers[next];
     next = 1 - next;
@@ -193,7 +192,8 @@ int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double h
   return clipConvexPolygon(low, kept, -emitterNormal, hi - height, out, MaxCorners);
 }
 
-// The visible factor of one convex emitter polygon (scene coordinates) from x.
+} // namespace
+
 double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
   const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
 {
@@ -281,8 +281,6 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
   }
   return f;
 }
-
-} // namespace
 
 void BlockerPolygons::clear()
 {
