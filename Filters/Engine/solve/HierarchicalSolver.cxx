@@ -23,10 +23,15 @@ namespace
 
 // Member pairs sampled per side of a cluster link's estimate.
 constexpr int SamplesPerSide = 4;
+// Sender clusters of up to this many members are summed whole (a box's six faces).
+constexpr int MaxEnumerated = 8;
 // Refine-and-solve rounds at most: each either splits links or tightens eps.
 constexpr int MaxPasses = 24;
 // Times eps is tightened (by 4) while the solved error stays above the target.
 constexpr int MaxTightenings = 6;
+// The cluster links' share of the power error, relative to TargetError, below which
+// tightening eps stops.
+constexpr double ClusterShareOfTarget = 0.25;
 
 struct PairEntry
 {
@@ -57,6 +62,7 @@ public:
     const std::size_t nodes = Tree.nodes().size();
     B.assign(nodes * Ch, 0.0);
     Bmax.assign(nodes * Ch, 0.0);
+    Bmin.assign(nodes * Ch, 0.0);
     MaxLinks = std::max<std::size_t>(16, options.formFactorCacheBytes / hierarchicalLinkBytes());
     // A node's largest member reflectance: what turns its irradiance error into radiosity
     // error (a black receiver's light error costs nothing).
@@ -102,13 +108,28 @@ private:
   double energy(const Link& l, double error) const
   {
     const double light = senderLight(l.sender);
-    return light > 0 && error > 0 ? NodeRho[l.receiver] * node(l.receiver).area * error * light : 0;
+    const double spread = senderSpread(l.sender);
+    return light > 0 && (error > 0 || spread > 0)
+      ? NodeRho[l.receiver] * node(l.receiver).area * (error * light + l.factor * spread)
+      : 0;
+  }
+  /// How far the members' radiosity spreads (summed over channels): a cluster sender's
+  /// light is its area average, while each member sends its own.
+  double senderSpread(int s) const
+  {
+    double sum = 0;
+    for (int c = 0; c < Ch; ++c)
+    {
+      sum += Bmax[s * Ch + c] - Bmin[s * Ch + c];
+    }
+    return sum;
   }
   void estimateClusterLink(Link& link, CandidateList& list, ReferencePatches& refs,
     HierarchyStats& stats) const;
   bool sweep(int& iterations);
   void gatherIrradiance(const std::vector<double>& x, std::vector<double>& leafH) const;
-  void errors();
+  /// With `clusterOnly`, the share of the cluster links alone (no pair integral, no residual).
+  void errors(bool clusterOnly = false);
   bool aborted();
 
   const Scene& TheScene;
@@ -123,7 +144,7 @@ private:
   Bvh Hierarchy;
   std::vector<Link> Links;
   std::unordered_map<std::uint64_t, PairEntry> Pairs;
-  std::vector<double> B, Bmax; ///< per node and channel: area average and largest member
+  std::vector<double> B, Bmax, Bmin; ///< per node and channel: area average, largest and smallest member
   std::vector<double> NodeRho;  ///< per node: largest member reflectance
   std::vector<double> LastChange; ///< per patch and channel: the last sweep's |residual|
   std::size_t MaxLinks = 0;
@@ -143,6 +164,7 @@ void HierarchicalSolve::pullUp()
       for (int c = 0; c < Ch; ++c)
       {
         Bmax[k * Ch + c] = B[k * Ch + c];
+        Bmin[k * Ch + c] = B[k * Ch + c];
       }
       continue;
     }
@@ -151,6 +173,7 @@ void HierarchicalSolve::pullUp()
       const double l = B[n.left * Ch + c], r = B[n.right * Ch + c];
       B[k * Ch + c] = (nodes[n.left].area * l + nodes[n.right].area * r) / n.area;
       Bmax[k * Ch + c] = std::max(Bmax[n.left * Ch + c], Bmax[n.right * Ch + c]);
+      Bmin[k * Ch + c] = std::min(Bmin[n.left * Ch + c], Bmin[n.right * Ch + c]);
     }
   }
 }
@@ -227,16 +250,19 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
         continue;
       }
       Link link = l;
-      if (r.leaf() && node(l.sender).leaf())
-      {
-        link.leafPair = true;
-        accepted.push_back(link);
-        continue;
-      }
+      const bool leaves = r.leaf() && node(l.sender).leaf();
       link.upper = factorUpperBound(r, node(l.sender));
       if (link.upper == 0)
       {
         ++stats.facingAway;
+        continue;
+      }
+      if (leaves && (!std::isfinite(link.upper) || l.leafPair))
+      {
+        // Touching (nothing bounds the directions), or its estimate was not good enough:
+        // the transport's pair integral.
+        link.leafPair = true;
+        accepted.push_back(link);
         continue;
       }
       if (energy(link, link.upper) <= eps)
@@ -267,9 +293,17 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
     {
       return false;
     }
-    for (const Link& l : undecided)
+    for (Link& l : undecided)
     {
-      if (energy(l, l.error) > eps && budgetLeft())
+      const bool leaves = node(l.receiver).leaf() && node(l.sender).leaf();
+      if (leaves && energy(l, l.error) > eps)
+      {
+        // Two input patches whose estimate errs too much: the pair integral.
+        l.leafPair = true;
+        l.evaluated = false;
+        accepted.push_back(l);
+      }
+      else if (energy(l, l.error) > eps && budgetLeft())
       {
         splitLink(l);
       }
@@ -284,9 +318,21 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
   return split;
 }
 
-// A cluster link's estimate: up to 4 x 4 member pairs, the exact unoccluded factor from
-// the receiver member's centroid to the sender member, weighted by area and member
-// counts, each through a shadow ray where the shaft between the boxes holds candidates.
+// A link's estimate from receiver points and sender members: the exact unoccluded
+// point-to-triangle factor from each point to each member, each through a shadow ray
+// where the shaft between the boxes holds candidates.
+// - Receiver points: an input patch's four (or three) points at 1/sqrt(3) of the way
+//   from its centroid to its corners (the 2 x 2 Gauss rule on a parallelogram), its
+//   centroid's factor against them the quadrature's error; a cluster's member centroids
+//   (all of a small cluster, up to MaxEnumerated, else 4), each standing for the whole
+//   receiver (the push-down gives every member the same light), their spread the error.
+// - Sender members: every member of a small cluster (up to MaxEnumerated), exact; else
+//   4 of them standing for all by area, the disagreement of their two halves the error.
+//   A lone sender patch is aimed at through its four points, a member through its centroid.
+// - Members not sampled may see anything their orientations allow: the orientation spread
+//   times the bound. Visibility: none where the shaft is empty; else the rays' statistics
+//   (the rule of three where all rays agree).
+// A leaf pair whose estimate errs too little is kept on it: no pair integral.
 void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
   ReferencePatches& refs, HierarchyStats& stats) const
 {
@@ -294,17 +340,85 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
   const ClusterNode& s = node(link.sender);
   const std::vector<Patch>& patches = TheScene.patches();
   const std::vector<int>& members = Tree.members();
-  const int kr = std::min(r.count, SamplesPerSide), ks = std::min(s.count, SamplesPerSide);
-  int pr[SamplesPerSide], ps[SamplesPerSide];
-  for (int t = 0; t < kr; ++t)
+  // Receiver points.
+  Vec3 px[MaxEnumerated], pn[MaxEnumerated];
+  int pid[MaxEnumerated];
+  double pw[MaxEnumerated];
+  int kr = 0;
+  Vec3 centre;
+  if (r.leaf())
   {
-    pr[t] = members[r.first + int((2 * std::int64_t(t) + 1) * r.count / (2 * kr))];
+    const int id = members[r.first];
+    const Patch& p = patches[id];
+    centre = p.centroid;
+    Vec3 corners[SamplesPerSide];
+    int found = 0;
+    for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount && found < SamplesPerSide; ++t)
+    {
+      for (int c = 0; c < 3 && found < SamplesPerSide; ++c)
+      {
+        const Vec3& v = TheScene.vertex(t, c);
+        bool seen = false;
+        for (int q = 0; q < found; ++q)
+        {
+          const Vec3 d = corners[q] - v;
+          seen = seen || dot(d, d) == 0;
+        }
+        if (!seen)
+        {
+          corners[found++] = v;
+        }
+      }
+    }
+    for (int q = 0; q < found; ++q)
+    {
+      px[kr] = p.centroid + (corners[q] - p.centroid) * 0.57735026918962576;
+      pn[kr] = p.normal;
+      pid[kr] = id;
+      pw[kr] = 1;
+      ++kr;
+    }
   }
+  else
+  {
+    kr = r.count <= MaxEnumerated ? r.count : SamplesPerSide;
+    for (int t = 0; t < kr; ++t)
+    {
+      const int id = members[r.first + int((2 * std::int64_t(t) + 1) * r.count / (2 * kr))];
+      px[t] = patches[id].centroid;
+      pn[t] = patches[id].normal;
+      pid[t] = id;
+      pw[t] = patches[id].area;
+    }
+  }
+  // Sender members.
+  const bool enumerated = s.count <= MaxEnumerated;
+  const int ks = enumerated ? s.count : std::min(s.count, SamplesPerSide);
+  int ps[MaxEnumerated];
   for (int t = 0; t < ks; ++t)
   {
-    ps[t] = members[s.first + int((2 * std::int64_t(t) + 1) * s.count / (2 * ks))];
+    ps[t] = enumerated ? members[s.first + t]
+                       : members[s.first + int((2 * std::int64_t(t) + 1) * s.count / (2 * ks))];
   }
-  const Shaft shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
+  auto toMember = [&](const Vec3& x, const Vec3& n, const Patch& pb) {
+    double f = 0;
+    for (int t = pb.firstTriangle; t < pb.firstTriangle + pb.triangleCount; ++t)
+    {
+      f += pointToTriangle(x, n, TheScene.vertex(t, 0), TheScene.vertex(t, 1),
+        TheScene.vertex(t, 2), pb.normal);
+    }
+    return f;
+  };
+  Shaft shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
+  // An input patch sees nothing on or behind its own plane: nothing there can block.
+  for (const ClusterNode* end : { &r, &s })
+  {
+    if (end->leaf())
+    {
+      const Patch& p = patches[members[end->first]];
+      addReferencePlane(shaft, p.normal, p.centroid);
+    }
+  }
   refs.clear();
   for (int k = r.first; k < r.first + r.count; ++k)
   {
@@ -318,83 +432,130 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
   buildCandidateList(shaft, Hierarchy, TheScene, refs, list);
   const bool open = list.empty();
   int cast = 0, visible = 0;
-  double sum = 0, sampledArea = 0, unoccluded = 0, half[2] = { 0, 0 };
-  double halfArea[2] = { 0, 0 };
+  double sampledSender = 0, halfArea[2] = { 0, 0 };
   for (int b = 0; b < ks; ++b)
   {
+    sampledSender += patches[ps[b]].area;
     halfArea[b & 1] += patches[ps[b]].area;
   }
-  double perPoint[SamplesPerSide];
+  const double toAll = s.area / sampledSender;
+  // A lone sender's ray targets: its points as the receiver's (or its centroid).
+  Vec3 tx[SamplesPerSide];
+  int nt = 0;
+  if (s.leaf())
+  {
+    const Patch& p = patches[members[s.first]];
+    for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount && nt < SamplesPerSide; ++t)
+    {
+      for (int c = 0; c < 3 && nt < SamplesPerSide; ++c)
+      {
+        const Vec3& v = TheScene.vertex(t, c);
+        bool seen = false;
+        for (int q = 0; q < nt; ++q)
+        {
+          const Vec3 d = tx[q] - v;
+          seen = seen || dot(d, d) == 0;
+        }
+        if (!seen)
+        {
+          tx[nt++] = v;
+        }
+      }
+    }
+    for (int q = 0; q < nt; ++q)
+    {
+      tx[q] = p.centroid + (tx[q] - p.centroid) * 0.57735026918962576;
+    }
+    if (nt == 0)
+    {
+      tx[nt++] = p.centroid;
+    }
+  }
+  double sum = 0, weight = 0, unoccluded = 0, half[2] = { 0, 0 };
+  double perPoint[MaxEnumerated];
   for (int a = 0; a < kr; ++a)
   {
-    const Patch& pa = patches[pr[a]];
-    sampledArea += pa.area;
-    double toSender = 0, sampledSender = 0, toHalf[2] = { 0, 0 }, open0 = 0;
+    double toSender = 0, toHalf[2] = { 0, 0 }, open0 = 0;
     for (int b = 0; b < ks; ++b)
     {
       const Patch& pb = patches[ps[b]];
-      sampledSender += pb.area;
-      double f = 0;
-      for (int t = pb.firstTriangle; t < pb.firstTriangle + pb.triangleCount; ++t)
-      {
-        f += pointToTriangle(pa.centroid, pa.normal, TheScene.vertex(t, 0), TheScene.vertex(t, 1),
-          TheScene.vertex(t, 2), pb.normal);
-      }
+      double f = toMember(px[a], pn[a], pb);
       open0 += f;
       if (f > 0 && !open)
       {
-        ++cast;
-        const ShadowSegment seg = makeShadowSegment(pa.centroid, pa.normal, pb.centroid,
-          pb.normal, TheScene.selfHitOffset(), pr[a], ps[b]);
-        if (occludedByCandidates(TheScene, Hierarchy, list, seg))
+        // A lone sender patch is aimed at through its own four points (more rays, a
+        // tighter visible fraction); a member of a cluster through its centroid.
+        const int targets = s.leaf() ? nt : 1;
+        int through = 0;
+        for (int q = 0; q < targets; ++q)
         {
-          f = 0;
+          ++cast;
+          const ShadowSegment seg = makeShadowSegment(px[a], pn[a], s.leaf() ? tx[q] : pb.centroid,
+            pb.normal, TheScene.selfHitOffset(), pid[a], ps[b]);
+          if (!occludedByCandidates(TheScene, Hierarchy, list, seg))
+          {
+            ++through;
+          }
         }
-        else
-        {
-          ++visible;
-        }
+        visible += through;
+        f *= double(through) / targets;
       }
       toSender += f;
       toHalf[b & 1] += f;
     }
-    unoccluded += pa.area * open0 * (s.area / sampledSender);
-    // The sampled sender members stand for all of them, by area.
-    perPoint[a] = toSender * (s.area / sampledSender);
-    sum += pa.area * perPoint[a];
+    unoccluded += pw[a] * open0 * toAll;
+    perPoint[a] = toSender * toAll;
+    sum += pw[a] * perPoint[a];
+    weight += pw[a];
     for (int h = 0; h < 2; ++h)
     {
-      half[h] += halfArea[h] > 0 ? pa.area * toHalf[h] * (s.area / halfArea[h]) : 0;
+      half[h] += halfArea[h] > 0 ? pw[a] * toHalf[h] * (s.area / halfArea[h]) : 0;
     }
   }
   const double upper = std::min(link.upper, 1.0);
-  const double mean = sum / sampledArea;
+  const double mean = sum / weight;
   link.factor = std::clamp(mean, 0.0, upper);
-  // The estimate's error: how much the factor changes over the receiver's sample points
-  // (each of them stands for every point of the receiver: the push-down gives them all
-  // the same light), how much the two halves of the sender's samples disagree, what the
-  // members' orientations alone may change, and the rays' statistics where the shaft
-  // holds candidates. An estimate, not a bound: never above the bound's worst error.
-  // Where the members' orientations alone could change the factor from 0 to the bound
-  // (an isotropic cluster, boxes too close to bound the directions), it is that worst.
   double spreadR = 0;
-  for (int a = 0; a < kr; ++a)
+  if (r.leaf())
   {
-    spreadR = std::max(spreadR, std::fabs(perPoint[a] - mean));
+    // The one-point rule against the four-point one, unoccluded: the quadrature's error.
+    const Patch& p = patches[members[r.first]];
+    double atCentre = 0;
+    for (int b = 0; b < ks; ++b)
+    {
+      atCentre += toMember(centre, p.normal, patches[ps[b]]);
+    }
+    spreadR = std::fabs(atCentre * toAll - unoccluded / weight);
   }
-  const double spreadS = ks > 1 ? 0.5 * std::fabs(half[0] - half[1]) / sampledArea : mean;
+  else
+  {
+    for (int a = 0; a < kr; ++a)
+    {
+      spreadR = std::max(spreadR, std::fabs(perPoint[a] - mean));
+    }
+  }
+  const double spreadS = enumerated ? 0.0 : ks > 1 ? 0.5 * std::fabs(half[0] - half[1]) / weight : mean;
   double rays = 0;
   if (cast > 0)
   {
-    const double p = double(visible) / cast, f0 = unoccluded / sampledArea;
-    // Two standard deviations of the visible fraction; with no ray through, three in
-    // `cast` of them might still have been (the rule of three).
-    rays = visible == 0 ? std::min(1.0, 3.0 / cast) * f0 : 2 * f0 * std::sqrt(p * (1 - p) / cast);
+    const double p = double(visible) / cast, f0 = unoccluded / weight;
+    // Two standard deviations of the visible fraction; where every ray agrees, three in
+    // `cast` of them might still have gone the other way (the rule of three).
+    rays = visible == 0 || visible == cast ? std::min(1.0, 3.0 / cast) * f0
+                                           : 2 * f0 * std::sqrt(p * (1 - p) / cast);
   }
   const double worst = std::max(upper - link.factor, link.factor);
-  // The orientation term scales the bound, not the estimate: samples that all face away
-  // (or all lie behind the sender's members) say nothing of the members not sampled.
-  link.error = std::min(worst, spreadR + spreadS + upper * orientationSpread(r, s) + rays);
+  const bool complete = enumerated && (r.leaf() || kr == r.count);
+  // Samples that see nothing say nothing of the members not sampled: then the worst.
+  // Where every member is sampled, their own orientations are in the samples already.
+  // Members not sampled may see anything from 0 to the bound, as their orientations let
+  // them: the orientation spread scales the bound (small for far, flat clusters).
+  const double orientation = complete ? 0.0 : upper * orientationSpread(r, s);
+  // Points that see nothing unoccluded say nothing of the rest of the patch (a sender
+  // over the horizon of some points only), nor samples that see nothing of the members
+  // not sampled: then the worst. Rays that all stop keep the rule of three.
+  const bool informed = complete ? unoccluded > 0 : mean > 0;
+  link.error = informed ? std::min(worst, spreadR + spreadS + rays + orientation) : worst;
   link.evaluated = true;
   stats.shadowRays += cast;
   if (open)
@@ -619,7 +780,7 @@ bool HierarchicalSolve::sweep(int& iterations)
 // holding it of error(F) * Bmax(sender)) + the last sweep's residual, then
 // e = s + rho F e through the same links to 0.1%, with the rest of the geometric tail
 // added. Row sums (of the factors the patch gathers through) with their errors.
-void HierarchicalSolve::errors()
+void HierarchicalSolve::errors(bool clusterOnly)
 {
   const std::vector<Patch>& patches = TheScene.patches();
   const std::vector<ClusterNode>& nodes = Tree.nodes();
@@ -628,9 +789,16 @@ void HierarchicalSolve::errors()
   {
     fSum[l.receiver] += l.factor;
     fErr[l.receiver] += l.error;
+    if (clusterOnly && l.leafPair)
+    {
+      continue;
+    }
     for (int c = 0; c < Ch; ++c)
     {
-      sNode[l.receiver * Ch + c] += l.error * Bmax[l.sender * Ch + c];
+      // The factor's error at the brightest member, and the members' own radiosity
+      // against their average: |sum F_j B_j - F B| <= F (Bmax - Bmin).
+      sNode[l.receiver * Ch + c] += l.error * Bmax[l.sender * Ch + c] +
+        l.factor * (Bmax[l.sender * Ch + c] - Bmin[l.sender * Ch + c]);
     }
   }
   for (std::size_t k = 1; k < nodes.size(); ++k)
@@ -652,7 +820,8 @@ void HierarchicalSolve::errors()
     Result.rowSumError[i] = fErr[leaf];
     for (int c = 0; c < Ch; ++c)
     {
-      s[i * Ch + c] = patches[i].reflectance[c] * sNode[leaf * Ch + c] + LastChange[i * Ch + c];
+      s[i * Ch + c] = patches[i].reflectance[c] * sNode[leaf * Ch + c] +
+        (clusterOnly ? 0.0 : LastChange[i * Ch + c]);
     }
   }
   // e_{k+1} = s + rho G e_k from e_0 = s: every term adds, so it rises to the sum.
@@ -759,6 +928,8 @@ void HierarchicalSolve::run()
         const bool over = !l.leafPair && energy(l, l.error) > eps;
         Link again = l;
         again.evaluated = false;
+        // Two input patches cannot split: their estimate gives way to the pair integral.
+        again.leafPair = node(l.receiver).leaf() && node(l.sender).leaf();
         (over ? work : kept).push_back(over ? again : l);
       }
       Links.swap(kept);
@@ -796,13 +967,26 @@ void HierarchicalSolve::run()
       stats.targetMet = true;
       break;
     }
+    // Tightening eps only replaces cluster links by finer ones: once their share of the
+    // error is small against the target, what is left is the pair integrals' own error
+    // (the gathering solver's too), which no refinement of links lowers.
+    errors(true);
+    const double clusterShare = powerError(TheScene, Result);
+    errors();
+    if (clusterShare <= ClusterShareOfTarget * Options.targetError)
+    {
+      break;
+    }
     // A tightening that split nothing will not help again: what is left is the pair
     // integrals' own error (or the budget's limit).
     if (stats.stoppedByBudget || tightenings >= MaxTightenings || tightened)
     {
       break;
     }
-    scale *= 0.25;
+    // The cluster links' error falls about as fast as eps: one step to the share wanted
+    // (at least fourfold, at most 1024-fold), not many small ones, each a solve.
+    const double goal = 0.5 * ClusterShareOfTarget * Options.targetError;
+    scale *= std::clamp(goal / clusterShare, 1.0 / 1024, 0.25);
     ++tightenings;
     tightened = true;
   }
