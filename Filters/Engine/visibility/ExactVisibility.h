@@ -72,6 +72,12 @@ struct ClipWorkspace
 double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n,
   const BlockerPolygons& blockers, double offset, ClipWorkspace& work);
 
+/// F(x -> visible part of one convex polygon of an emitter's plane, front `emitterNormal`),
+/// `count` corners in scene coordinates: visiblePointToPatch for a part of a patch (the
+/// crowded pairs' emitter cells, SampledFactor.h).
+double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
+  const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w);
+
 /// The unoccluded F(x -> patch `emitter`): the sum of its triangles' exact factors.
 double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n);
 
