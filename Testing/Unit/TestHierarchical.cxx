@@ -234,6 +234,35 @@ TEST(Hierarchical, LargerRoomCountersAndClusterLinks)
   EXPECT_GT(h.hierarchy.shaftsPartial + h.hierarchy.shaftsBlocked + h.hierarchy.shaftsEmpty, 0);
 }
 
+// The speed lever, counted rather than timed: at the default TargetError the links
+// integrate fewer than half of the pairs (estimates stand for the rest), and the answer
+// still agrees with the gathering solver's within both error estimates, patch by patch,
+// and within TargetError in area-weighted power.
+TEST(Hierarchical, DefaultRoomIntegratesUnderHalfThePairs)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredRoom(40, 6));
+  const sr::RadiosityResult h = solve(scene, sr::SolverKind::Hierarchical);
+  const sr::RadiosityResult g = solve(scene, sr::SolverKind::Gathering);
+  ASSERT_TRUE(h.ok) << h.error;
+  ASSERT_TRUE(g.ok) << g.error;
+  printStats("default room", h);
+  const double n = double(scene.patches().size());
+  std::cout << "  default room: " << h.hierarchy.leafPairIntegrations << " pair integrals of "
+            << n * (n - 1) / 2 << " pairs\n";
+  EXPECT_LT(double(h.hierarchy.leafPairIntegrations), 0.5 * n * (n - 1) / 2);
+  EXPECT_GT(h.hierarchy.clusterLinks, h.hierarchy.leafLinks / 10);
+  sr::RadiosityOptions defaults;
+  const double ph = areaPower(scene, h.radiosity), pg = areaPower(scene, g.radiosity);
+  std::cout << "  default room: power difference " << std::fabs(ph - pg) / pg << "\n";
+  EXPECT_LT(std::fabs(ph - pg) / pg, defaults.targetError);
+  for (std::size_t k = 0; k < h.radiosity.size(); ++k)
+  {
+    EXPECT_LE(std::fabs(h.radiosity[k] - g.radiosity[k]),
+      (h.radiosityError[k] + g.radiosityError[k]) * (1 + 1e-9) + 1e-12)
+      << "patch " << k;
+  }
+}
+
 TEST(Hierarchical, SameAnswerOnOneAndTwoThreads)
 {
   const sr::Scene scene = srtest::buildScene(sr::cornellBox(3));

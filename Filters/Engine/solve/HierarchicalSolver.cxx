@@ -983,10 +983,11 @@ void HierarchicalSolve::run()
     {
       break;
     }
-    // The cluster links' error falls about as fast as eps: one step to the share wanted
-    // (at least fourfold, at most 1024-fold), not many small ones, each a solve.
-    const double goal = 0.5 * ClusterShareOfTarget * Options.targetError;
-    scale *= std::clamp(goal / clusterShare, 1.0 / 1024, 0.25);
+    // The cluster links' error falls a little faster than eps (as eps^1.24 on a
+    // cluttered room): one step to the share wanted, with a margin (at least fourfold, at
+    // most 1024-fold), not many small ones, each a solve.
+    const double goal = 0.6 * ClusterShareOfTarget * Options.targetError;
+    scale *= std::clamp(std::pow(goal / clusterShare, 0.8), 1.0 / 1024, 0.25);
     ++tightenings;
     tightened = true;
   }

@@ -6,12 +6,16 @@
 // - Links refined from the root's self-link (self-links always split): a link (R, S)
 //   whose energy bound A_R * upper(F) * Bmax_S exceeds eps splits its larger node (by box
 //   diagonal), where eps = TargetError * (1 - rhoMax) * (sum A B) / (patches), tightened
-//   by 4 while the solved PowerErrorEstimate stays above TargetError. A link between two
-//   input patches is the transport's pair integral (pairFormFactor at pairTolerance, the
-//   gathering solver's), computed once per unordered pair and used both ways by
-//   reciprocity. A cluster link's estimate samples up to 4 x 4 member pairs (the exact
-//   point-to-patch factor from a receiver member's centroid) with shadow rays through the
-//   candidate list of the shaft between the two boxes (none when the list is empty).
+//   while the solved PowerErrorEstimate stays above TargetError and the estimated links'
+//   share of it is not yet small (what is left then is the pair integrals' own error,
+//   the gathering solver's). A link is estimated from receiver points (an input patch's
+//   2 x 2 Gauss points, a cluster's member centroids) and sender members (all of a small
+//   cluster), exact point-to-patch factors, shadow rays through the candidate list of the
+//   shaft between the two boxes (none when it is empty); its error from the quadrature,
+//   the sampling, the members' orientations and radiosity spread, and the rays. A link
+//   between two input patches whose estimate errs too much is the transport's pair
+//   integral (pairFormFactor at pairTolerance, the gathering solver's), computed once per
+//   unordered pair and used both ways by reciprocity.
 // - The solve: Jacobi sweeps of gather over links and push-pull (irradiance pushed to the
 //   leaves, radiosity pulled up as area averages, and as maxima for the bound), to the
 //   solver tolerance; then the links are refined again against the solved radiosity,
