@@ -136,7 +136,7 @@ double SampledFactor::crowdedCell(const PatchPair& pair, const Vec3& x, const Ve
   const Vec3 triangle[3] = { a, b, c };
   if (mine.size() <= CellBlockers || level >= MaxCellLevels)
   {
-    return visiblePolygonFactor(triangle, 3, e.normal, x, n, mine, TheScene.selfHitOffset(), clip);
+    return visibleConvexFactor(triangle, 3, e.normal, x, n, mine, TheScene.selfHitOffset(), clip);
   }
   const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
   return crowdedCell(pair, x, a, ab, ca, level + 1, mine, cells, clip) +

@@ -192,8 +192,7 @@ int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double h
   return clipConvexPolygon(low, kept, -emitterNormal, hi - height, out, MaxCorners);
 }
 
-} // namespace
-
+// The visible factor of one convex emitter polygon (scene coordinates) from x.
 double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
   const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
 {
@@ -280,6 +279,14 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
       n, &w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], emitterNormal);
   }
   return f;
+}
+
+} // namespace
+
+double visibleConvexFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
+  const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
+{
+  return visiblePolygonFactor(polygon, count, emitterNormal, x, n, blockers, offset, w);
 }
 
 void BlockerPolygons::clear()
