@@ -119,8 +119,7 @@ class TestOutputs(unittest.TestCase):
         self.assertLess(get(shallow, "PointEvaluations"), get(self.filter, "PointEvaluations"))
         self.assertGreater(get(shallow, "PairsAtDepthLimit"), get(self.filter, "PairsAtDepthLimit"))
         for f in (shallow, self.filter):
-            self.assertEqual(get(f, "PairsShortOfTarget"),
-                             get(f, "PairsAtDepthLimit") + get(f, "SampledPairs"))
+            self.assertEqual(get(f, "PairsShortOfTarget"), get(f, "PairsAtDepthLimit"))
         shallow.SetMaxSubdivision(99)  # clamped to the engine's limit
         self.assertEqual(shallow.GetMaxSubdivision(), 12)
 
