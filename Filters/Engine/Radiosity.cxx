@@ -263,11 +263,12 @@ void unboundDiskErrors(RadiosityResult& result)
                             "default, for a bounded answer)");
 }
 
-// The exact cut takes at most PairVisibility::MaxExactBlockers blocker polygons at once;
-// a pair with more (a curved, finely tessellated blocker, a crowd of small boxes) has its
-// emitter cut cell by cell (SampledFactor::crowdedFactor), still exact, and one receiver
-// level deeper. Its error is estimated like any pair's, but it costs more: the user is
-// told how many there are (field data SampledPairs).
+// The exact cut takes at most PairVisibility::MaxExactBlockers blocker polygons; a pair
+// with more (a curved, finely tessellated blocker, a crowd of small boxes) is integrated
+// by shadow rays to emitterSamples emitter cells at the first receiver level, and its
+// error estimate compares two receiver rules over the same rays: it cannot see the
+// cells' own error. Such a pair is short of the target whatever the estimate says, and
+// the user is told how many there are (field data SampledPairs).
 void warnCrowdedPairs(const RadiosityOptions& options, RadiosityResult& result)
 {
   const VisibilityStats& v = result.visibility;
@@ -281,10 +282,11 @@ void warnCrowdedPairs(const RadiosityOptions& options, RadiosityResult& result)
   result.warnings.push_back(std::to_string(v.sampledPairs) + " of " + std::to_string(facing) +
     " facing pairs (" + share + ") have more than " +
     std::to_string(PairVisibility::MaxExactBlockers) +
-    " blocker polygons, more than the exact cut takes at once: their emitters were split "
-    "into cells, each cut exactly against the blockers that reach it, and they were refined "
-    "one receiver level deeper, their error counted like any pair's, at a higher cost "
-    "(field data SampledPairs)");
+    " blocker polygons and were integrated by shadow rays to " +
+    std::to_string(options.emitterSamples) +
+    " emitter cells instead of the exact cut; their error estimate does not see the "
+    "cells' own error, so ErrorEstimate may fall short of the true error there (field "
+    "data SampledPairs; more EmitterSamples make them closer)");
 }
 
 } // namespace

@@ -40,10 +40,9 @@
  *   factor 0, no ray cast, no point integrated), MeanCandidates, BackFacingPairs, ContourPairs,
  *   PointEvaluations, ElementsDark (quadrature elements one blocker closes: 0 without
  *   a point), PairsAtDepthLimit (pairs stopped by the depth limit above their error
- *   target), SampledPairs (crowded pairs, past the blockers the exact cut takes at
- *   once: their emitters cut cell by cell, still exact, at a higher cost; a warning says
- *   how many), PairsShortOfTarget (every pair that stopped above its error target),
- *   Iterations, Residual (unshot power / emitted
+ *   target), SampledPairs (pairs past the exact cut's blocker limit, integrated by
+ *   rays to emitter cells whose own error no estimate sees; a warning says how many),
+ *   PairsShortOfTarget (the two together), Iterations, Residual (unshot power / emitted
  *   power where the solve stopped), ErrorBound (bound on the power still missing from
  *   the answer relative to the emitted power, Residual / (1 - max reflectance): the
  *   solver's part alone, form-factor errors are in ErrorEstimate), SolveSeconds,

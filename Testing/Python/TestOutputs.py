@@ -119,7 +119,8 @@ class TestOutputs(unittest.TestCase):
         self.assertLess(get(shallow, "PointEvaluations"), get(self.filter, "PointEvaluations"))
         self.assertGreater(get(shallow, "PairsAtDepthLimit"), get(self.filter, "PairsAtDepthLimit"))
         for f in (shallow, self.filter):
-            self.assertEqual(get(f, "PairsShortOfTarget"), get(f, "PairsAtDepthLimit"))
+            self.assertEqual(get(f, "PairsShortOfTarget"),
+                             get(f, "PairsAtDepthLimit") + get(f, "SampledPairs"))
         shallow.SetMaxSubdivision(99)  # clamped to the engine's limit
         self.assertEqual(shallow.GetMaxSubdivision(), 12)
 

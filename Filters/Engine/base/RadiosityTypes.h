@@ -148,9 +148,8 @@ struct VisibilityStats
   std::int64_t pairsAtDepthLimit = 0; ///< pairs whose error stopped only at maxSubdivision
   double seconds = 0;                 ///< thread time in visibility (shafts + rays)
   /// Pairs that stopped short of their error target: at the depth limit (or the element
-  /// budget) with their error above it. Crowded pairs (sampledPairs) are cut exactly,
-  /// cell by cell, and refined like any other, so they count here only when they stop so.
-  std::int64_t pairsShortOfTarget() const { return pairsAtDepthLimit; }
+  /// budget) with their error above it, or past the exact cut's blocker limit.
+  std::int64_t pairsShortOfTarget() const { return pairsAtDepthLimit + sampledPairs; }
   double meanCandidates() const
   {
     return shaftsBuilt > 0 ? double(candidates) / double(shaftsBuilt) : 0;

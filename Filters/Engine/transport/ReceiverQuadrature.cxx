@@ -178,12 +178,12 @@ PairFactor ReceiverQuadrature::integrateAdaptively(const PatchPair& pair, double
   // straddled element keeps an error of the order of the jump whatever its size, so a
   // per-element criterion would drive every such element to the depth limit; summed,
   // those errors shrink with the elements' shares, and the budget goes where it pays.
-  // A crowded pair (too many blockers for one cut: their cells are cut instead,
-  // SampledFactor::crowdedFactor) goes one level deeper: its many small shadows are finer
-  // than those the automatic depth was measured on: a receiver under 6 x 6 boxes is off
-  // by 6.4e-3 at the default target's depth (2) and 2.3e-4 at TargetError 1e-4's (4),
-  // by 5.7e-4 and 2.3e-5 one level deeper (CrowdedPairs tests).
-  Refinement r{ scratch.quadrature.elements, scratch.quadrature.closed, pair.sampled ? Depth + 1 : Depth };
+  // Rays to emitter cells make the integrand a step function at the cells' scale, which
+  // refinement chases in vain: the Exact estimator's sampled pairs (too many blockers)
+  // stop at the first level, for speed; their error estimate still counts the steps.
+  // A Sampled solve asked for by the user refines like any other.
+  const bool smooth = !Visibility.occludes();
+  Refinement r{ scratch.quadrature.elements, scratch.quadrature.closed, pair.sampled && !smooth ? 1 : Depth };
   r.open.clear();
   r.closed.clear();
   for (const Element& e : scratch.quadrature.first)
@@ -213,8 +213,9 @@ PairFactor ReceiverQuadrature::integrateAdaptively(const PatchPair& pair, double
   }
   // Unresolved at the depth limit: the two estimates may both miss part of a feature (a
   // shadow edge, a slit of light under a box), so their difference is no longer a fair
-  // measure. Four times it, the safe side (checked on the cluttered furnace).
-  const bool unresolved = r.total > tolerance;
+  // measure. Four times it, the safe side (checked on the cluttered furnace). Sampled
+  // pairs, stopped early by design, keep their plain difference.
+  const bool unresolved = r.total > tolerance && !pair.sampled;
   if (unresolved)
   {
     ++stats.pairsAtDepthLimit;
@@ -238,11 +239,11 @@ double ReceiverQuadrature::pointFactor(
   {
     return pointToPatch(TheScene, pair.target, x, pair.from->normal);
   }
-  QuadratureScratch& q = scratch.quadrature;
   if (pair.sampled)
   {
-    return Sampled.crowdedFactor(pair, x, q.active ? *q.active : scratch.visibility.polygons, q.cells, q.clip);
+    return Sampled.cellFactor(pair, x, scratch.visibility, stats);
   }
+  const QuadratureScratch& q = scratch.quadrature;
   return visiblePointToPatch(TheScene, pair.target, x, pair.from->normal,
     q.active ? *q.active : scratch.visibility.polygons, TheScene.selfHitOffset(), scratch.quadrature.clip);
 }

@@ -59,7 +59,6 @@ struct QuadratureScratch
   const BlockerPolygons* active = nullptr;
   ElementHull hull; ///< the element's hull; its target the pair's, set once per pair
   ClipWorkspace clip; ///< the point-to-polygon cut's fragments
-  CellScratch cells;  ///< a crowded pair's emitter cells (SampledFactor::crowdedFactor)
 };
 
 class ReceiverQuadrature

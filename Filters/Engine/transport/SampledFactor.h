@@ -1,10 +1,8 @@
 // SampledFactor: a receiver point's factor from shadow rays to sample points of the
 // target. To its emitter cells, each visible cell counted with its own exact factor
-// (cellFactor): the Sampled estimator's. To its disk samples (diskFactor): the Disk
-// kernel's. And the exact cut's for a crowded pair (past PairVisibility::MaxExactBlockers
-// blocker polygons, where cutting them all out at once would cost too much): the
-// emitter's cells refined where blockers are, each cell cut exactly against only the
-// blockers that reach it (crowdedFactor).
+// (cellFactor): the Sampled estimator's, and the exact cut's for a crowded pair (past
+// PairVisibility::MaxExactBlockers blocker polygons, where cutting them all out would
+// cost more than the rays). To its disk samples (diskFactor): the Disk kernel's.
 #pragma once
 
 #include "kernels/Sampling.h"
@@ -17,12 +15,6 @@
 
 namespace sr
 {
-
-/// crowdedFactor's per-thread scratch: the blockers of the cell at each level.
-struct CellScratch
-{
-  std::vector<BlockerPolygons> levels;
-};
 
 class SampledFactor
 {
@@ -38,23 +30,7 @@ public:
   double diskFactor(const PatchPair& pair, const Vec3& x, VisibilityScratch& scratch,
     VisibilityStats& stats) const;
 
-  /// The exact visible factor at x of a crowded pair's target (pair.sampled), `blockers`
-  /// the pair's: each emitter cell keeps the blockers that reach it as seen from x; one
-  /// none reaches counts whole, one that a few reach is cut exactly against them, one with more
-  /// reaching it is split into four (midpoint subdivision). No rays: the sum is the cut's
-  /// exact factor, to rounding.
-  double crowdedFactor(const PatchPair& pair, const Vec3& x, const BlockerPolygons& blockers,
-    CellScratch& cells, ClipWorkspace& clip) const;
-
-  /// Blocker polygons a crowded pair's cell is cut against whole; a cell with more is split.
-  static constexpr int CellBlockers = 16;
-  /// Levels of splitting below the emitter cells; a cell there is cut whatever its blockers.
-  static constexpr int MaxCellLevels = 6;
-
 private:
-  double crowdedCell(const PatchPair& pair, const Vec3& x, const Vec3& a, const Vec3& b,
-    const Vec3& c, int level, const BlockerPolygons& parent, CellScratch& cells,
-    ClipWorkspace& clip) const;
   /// cellFactor with the rays handed over in packets.
   double cellFactorInPackets(const PatchPair& pair, const Vec3& x, VisibilityStats& stats) const;
 

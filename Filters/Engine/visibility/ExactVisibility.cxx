@@ -283,12 +283,6 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
 
 } // namespace
 
-double visibleConvexFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
-  const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
-{
-  return visiblePolygonFactor(polygon, count, emitterNormal, x, n, blockers, offset, w);
-}
-
 void BlockerPolygons::clear()
 {
   corners.clear();

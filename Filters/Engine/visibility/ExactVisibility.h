@@ -72,13 +72,6 @@ struct ClipWorkspace
 double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n,
   const BlockerPolygons& blockers, double offset, ClipWorkspace& work);
 
-/// F(x -> visible part of one convex polygon of an emitter's plane, front `emitterNormal`),
-/// `count` corners in scene coordinates: visiblePointToPatch for a part of a patch (the
-/// crowded pairs' emitter cells, SampledFactor.h). A wrapper: the cut itself stays
-/// internal, where the compiler inlines it into visiblePointToPatch as measured.
-double visibleConvexFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
-  const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w);
-
 /// The unoccluded F(x -> patch `emitter`): the sum of its triangles' exact factors.
 double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n);
 
