@@ -33,6 +33,36 @@ constexpr int MaxTightenings = 6;
 // tightening eps stops.
 constexpr double ClusterShareOfTarget = 0.25;
 
+// A patch's sample points for a link estimate: its first SamplesPerSide distinct
+// corners pulled toward the centroid by 1 / sqrt(3) (the 2 x 2 Gauss points of a
+// parallelogram). Returns how many; 0 for a patch without triangles.
+int patchSamplePoints(const Scene& scene, const Patch& p, Vec3 (&out)[SamplesPerSide])
+{
+  int found = 0;
+  for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount && found < SamplesPerSide; ++t)
+  {
+    for (int c = 0; c < 3 && found < SamplesPerSide; ++c)
+    {
+      const Vec3& v = scene.vertex(t, c);
+      bool seen = false;
+      for (int q = 0; q < found; ++q)
+      {
+        const Vec3 d = out[q] - v;
+        seen = seen || dot(d, d) == 0;
+      }
+      if (!seen)
+      {
+        out[found++] = v;
+      }
+    }
+  }
+  for (int q = 0; q < found; ++q)
+  {
+    out[q] = p.centroid + (out[q] - p.centroid) * 0.57735026918962576;
+  }
+  return found;
+}
+
 struct PairEntry
 {
   PairFactor f; ///< F(a -> b) for the key's a < b
@@ -351,28 +381,11 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
     const int id = members[r.first];
     const Patch& p = patches[id];
     centre = p.centroid;
-    Vec3 corners[SamplesPerSide];
-    int found = 0;
-    for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount && found < SamplesPerSide; ++t)
-    {
-      for (int c = 0; c < 3 && found < SamplesPerSide; ++c)
-      {
-        const Vec3& v = TheScene.vertex(t, c);
-        bool seen = false;
-        for (int q = 0; q < found; ++q)
-        {
-          const Vec3 d = corners[q] - v;
-          seen = seen || dot(d, d) == 0;
-        }
-        if (!seen)
-        {
-          corners[found++] = v;
-        }
-      }
-    }
+    Vec3 points[SamplesPerSide];
+    const int found = patchSamplePoints(TheScene, p, points);
     for (int q = 0; q < found; ++q)
     {
-      px[kr] = p.centroid + (corners[q] - p.centroid) * 0.57735026918962576;
+      px[kr] = points[q];
       pn[kr] = p.normal;
       pid[kr] = id;
       pw[kr] = 1;
@@ -445,27 +458,7 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
   if (s.leaf())
   {
     const Patch& p = patches[members[s.first]];
-    for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount && nt < SamplesPerSide; ++t)
-    {
-      for (int c = 0; c < 3 && nt < SamplesPerSide; ++c)
-      {
-        const Vec3& v = TheScene.vertex(t, c);
-        bool seen = false;
-        for (int q = 0; q < nt; ++q)
-        {
-          const Vec3 d = tx[q] - v;
-          seen = seen || dot(d, d) == 0;
-        }
-        if (!seen)
-        {
-          tx[nt++] = v;
-        }
-      }
-    }
-    for (int q = 0; q < nt; ++q)
-    {
-      tx[q] = p.centroid + (tx[q] - p.centroid) * 0.57735026918962576;
-    }
+    nt = patchSamplePoints(TheScene, p, tx);
     if (nt == 0)
     {
       tx[nt++] = p.centroid;
