@@ -122,7 +122,6 @@ struct UncachedShots
 {
   std::vector<double> q;
   std::vector<double> rowSum, rowSumError;
-  std::int64_t shots = 0;
 
   UncachedShots(std::size_t n, int channels)
     : q(n * channels, 0.0)
@@ -132,11 +131,12 @@ struct UncachedShots
   }
 };
 
-// Notes the shot of `shooter` through a row the cache could not keep, before it shoots
-// (`unshot` is then what it shoots).
-void noteUncachedShot(const Scene& scene, const std::vector<float>& row,
-  const std::vector<float>& rowError, std::size_t shooter, const std::vector<double>& unshot,
-  UncachedShots& out)
+// One shooter's row F(j -> shooter) in the error estimate: its row sum and that sum's
+// error, and rho_j dF(j -> shooter) times `radiosity` (per channel: what the shooter's
+// radiosity carried through the row) added to q.
+void addRowErrors(const Scene& scene, const std::vector<float>& row,
+  const std::vector<float>& rowError, std::size_t shooter, const double* radiosity,
+  std::vector<double>& q, double& rowSum, double& rowSumError)
 {
   const std::vector<Patch>& patches = scene.patches();
   const int ch = scene.channels();
@@ -148,12 +148,21 @@ void noteUncachedShot(const Scene& scene, const std::vector<float>& row,
     sumError += a * rowError[j];
     for (int c = 0; c < ch; ++c)
     {
-      out.q[j * ch + c] += patches[j].reflectance[c] * rowError[j] * unshot[shooter * ch + c];
+      q[j * ch + c] += patches[j].reflectance[c] * rowError[j] * radiosity[c];
     }
   }
-  out.rowSum[shooter] = sum;
-  out.rowSumError[shooter] = sumError;
-  ++out.shots;
+  rowSum = sum;
+  rowSumError = sumError;
+}
+
+// Notes the shot of `shooter` through a row the cache could not keep, before it shoots
+// (`unshot` is then what it shoots).
+void noteUncachedShot(const Scene& scene, const std::vector<float>& row,
+  const std::vector<float>& rowError, std::size_t shooter, const std::vector<double>& unshot,
+  UncachedShots& out)
+{
+  addRowErrors(scene, row, rowError, shooter, &unshot[shooter * scene.channels()], out.q,
+    out.rowSum[shooter], out.rowSumError[shooter]);
 }
 
 // The progressive solve's error: what the form-factor errors of the rows that shot
@@ -183,23 +192,11 @@ void progressiveErrorEstimate(const Scene& scene,
     {
       maxUnshot[c] = std::max(maxUnshot[c], std::fabs(unshot[i * ch + c]));
     }
-    if (!rows[i])
+    if (rows[i])
     {
-      continue;
+      addRowErrors(scene, *rows[i], *errors[i], i, &B[i * ch], q, result.rowSum[i],
+        result.rowSumError[i]);
     }
-    double sum = 0, sumError = 0;
-    for (std::size_t j = 0; j < n; ++j)
-    {
-      const double a = patches[j].area / patches[i].area;
-      sum += a * (*rows[i])[j];
-      sumError += a * (*errors[i])[j];
-      for (int c = 0; c < ch; ++c)
-      {
-        q[j * ch + c] += patches[j].reflectance[c] * (*errors[i])[j] * B[i * ch + c];
-      }
-    }
-    result.rowSum[i] = sum;
-    result.rowSumError[i] = sumError;
   }
   std::vector<double> worst(ch, 0.0);
   for (std::size_t j = 0; j < n; ++j)
