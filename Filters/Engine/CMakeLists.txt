@@ -31,6 +31,7 @@ add_library(ShaftRadiosityEngine STATIC
   visibility/ExactVisibility.cxx
   visibility/ShadowCache.cxx
   visibility/ShadowRay.cxx
+  visibility/ShadowUnion.cxx
   # transport/: form factors of patch pairs with their errors: the pair's visibility,
   # its integrated side, the receiver quadrature, ray-sampled point factors, the probe
   transport/IntegratedSide.cxx
@@ -62,6 +63,13 @@ set_source_files_properties(output/FormFactorExport.cxx PROPERTIES
   COMPILE_DEFINITIONS "SHAFTRADIOSITY_VERSION=\"${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}\"")
 find_package(Threads REQUIRED)
 target_link_libraries(ShaftRadiosityEngine PUBLIC Threads::Threads)
+
+# The crowded pairs' exact cut: Clipper (Debian: libpolyclipping-dev, which ./run
+# installs; Boost licence). Found by path, so that the exported engine names a file.
+find_path(POLYCLIPPING_INCLUDE_DIR polyclipping/clipper.hpp REQUIRED)
+find_library(POLYCLIPPING_LIBRARY polyclipping REQUIRED)
+target_include_directories(ShaftRadiosityEngine PRIVATE ${POLYCLIPPING_INCLUDE_DIR})
+target_link_libraries(ShaftRadiosityEngine PRIVATE ${POLYCLIPPING_LIBRARY})
 
 # VisibilityMode::Embree: Intel Embree 3 (Debian: libembree-dev, which ./run installs).
 # Optional: without it the mode is refused with a message and everything else works.

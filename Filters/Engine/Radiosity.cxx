@@ -263,30 +263,25 @@ void unboundDiskErrors(RadiosityResult& result)
                             "default, for a bounded answer)");
 }
 
-// The exact cut takes at most PairVisibility::MaxExactBlockers blocker polygons; a pair
-// with more (a curved, finely tessellated blocker, a crowd of small boxes) is integrated
-// by shadow rays to emitterSamples emitter cells at the first receiver level, and its
-// error estimate compares two receiver rules over the same rays: it cannot see the
-// cells' own error. Such a pair is short of the target whatever the estimate says, and
-// the user is told how many there are (field data SampledPairs).
-void warnCrowdedPairs(const RadiosityOptions& options, RadiosityResult& result)
+// A solve whose own estimate misses its target says so, naming the pairs that stopped
+// at the depth limit (or the element budget) with their error above their tolerance:
+// that is where a deeper MaxSubdivision pays. (The Disk kernel has its own warning.)
+void warnShortOfTarget(const Scene& scene, const RadiosityOptions& options, RadiosityResult& result)
 {
-  const VisibilityStats& v = result.visibility;
-  if (options.estimator != VisibilityEstimator::Exact || v.sampledPairs == 0)
+  if (options.kernel == FormFactorKernel::Disk || !(result.powerErrorEstimate > options.targetError))
   {
     return;
   }
+  const VisibilityStats& v = result.visibility;
   const std::int64_t facing = v.pairs - v.backFacingPairs;
-  char share[32];
-  std::snprintf(share, sizeof share, "%.2g%%", facing > 0 ? 100.0 * double(v.sampledPairs) / double(facing) : 0.0);
-  result.warnings.push_back(std::to_string(v.sampledPairs) + " of " + std::to_string(facing) +
-    " facing pairs (" + share + ") have more than " +
-    std::to_string(PairVisibility::MaxExactBlockers) +
-    " blocker polygons and were integrated by shadow rays to " +
-    std::to_string(options.emitterSamples) +
-    " emitter cells instead of the exact cut; their error estimate does not see the "
-    "cells' own error, so ErrorEstimate may fall short of the true error there (field "
-    "data SampledPairs; more EmitterSamples make them closer)");
+  char text[160];
+  std::snprintf(text, sizeof text, "PowerErrorEstimate %.2g is above TargetError %.2g: ",
+    result.powerErrorEstimate, options.targetError);
+  result.warnings.push_back(text + std::to_string(v.pairsShortOfTarget()) + " of " +
+    std::to_string(facing) + " facing pairs stopped at the depth limit (MaxSubdivision " +
+    std::to_string(Transport::depthLimit(scene, transportOptions(options))) +
+    ") above their error target (field data PairsShortOfTarget); a larger MaxSubdivision "
+    "refines them further");
 }
 
 } // namespace
@@ -376,7 +371,7 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
     return result;
   }
   summarizeErrors(scene, result);
-  warnCrowdedPairs(options, result);
+  warnShortOfTarget(scene, options, result);
   if (options.closureCorrection && !result.closureCorrected)
   {
     result.warnings.push_back(std::string("ClosureCorrection was not applied: it scales the "

@@ -40,9 +40,9 @@
  *   factor 0, no ray cast, no point integrated), MeanCandidates, BackFacingPairs, ContourPairs,
  *   PointEvaluations, ElementsDark (quadrature elements one blocker closes: 0 without
  *   a point), PairsAtDepthLimit (pairs stopped by the depth limit above their error
- *   target), SampledPairs (pairs past the exact cut's blocker limit, integrated by
- *   rays to emitter cells whose own error no estimate sees; a warning says how many),
- *   PairsShortOfTarget (the two together), Iterations, Residual (unshot power / emitted
+ *   target), CrowdedPairs (pairs of more than 48 blocker polygons, cut exactly by the
+ *   union of their shadows), PairsShortOfTarget (pairs that stopped short of their
+ *   error target; a warning names them when PowerErrorEstimate misses TargetError), Iterations, Residual (unshot power / emitted
  *   power where the solve stopped), ErrorBound (bound on the power still missing from
  *   the answer relative to the emitted power, Residual / (1 - max reflectance): the
  *   solver's part alone, form-factor errors are in ErrorEstimate), SolveSeconds,

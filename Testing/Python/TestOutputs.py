@@ -10,7 +10,7 @@ from srtesting import ErrorCounter, finite
 FIELDS = ("RaysCast", "ShaftsBuilt", "ShaftsEmpty", "MeanCandidates", "Iterations",
           "Residual", "SolveSeconds", "VisibilitySeconds", "SkippedCells",
           "BackFacingPairs", "ElementsDark", "ElementsLit", "PairsAnsweredByShadowCache",
-          "PairsAtDepthLimit", "SampledPairs", "PairsShortOfTarget")
+          "PairsAtDepthLimit", "CrowdedPairs", "PairsShortOfTarget")
 
 
 def cornell(subdivisions=3, **options):
@@ -119,14 +119,14 @@ class TestOutputs(unittest.TestCase):
         self.assertLess(get(shallow, "PointEvaluations"), get(self.filter, "PointEvaluations"))
         self.assertGreater(get(shallow, "PairsAtDepthLimit"), get(self.filter, "PairsAtDepthLimit"))
         for f in (shallow, self.filter):
-            self.assertEqual(get(f, "PairsShortOfTarget"),
-                             get(f, "PairsAtDepthLimit") + get(f, "SampledPairs"))
+            self.assertEqual(get(f, "PairsShortOfTarget"), get(f, "PairsAtDepthLimit"))
         shallow.SetMaxSubdivision(99)  # clamped to the engine's limit
         self.assertEqual(shallow.GetMaxSubdivision(), 12)
 
-    def test_crowded_pairs_are_counted_and_announced(self):
-        # A room of boxes: some pairs have more blockers than the exact cut takes. They
-        # are counted in SampledPairs and a warning names their number.
+    def test_crowded_pairs_are_counted_and_short_of_target_announced(self):
+        # A room of boxes: some pairs have more blockers than the one-by-one cut takes.
+        # They are cut exactly (no ray cast) and counted in CrowdedPairs. Asked for more
+        # than the depth limit gives, the solve says how many pairs stopped short of it.
         from srtesting import WarningCounter
         source = shaftradiosity.vtkCornellBoxSource()
         source.SetSceneToClutteredRoom()
@@ -134,13 +134,17 @@ class TestOutputs(unittest.TestCase):
         source.SetSubdivisions(4)
         f = shaftradiosity.vtkShaftRadiosityFilter()
         f.SetInputConnection(source.GetOutputPort())
+        f.SetMaxSubdivision(1)
         warnings = WarningCounter(f)
         f.Update()
-        sampled = int(f.GetOutput().GetFieldData().GetArray("SampledPairs").GetTuple1(0))
-        self.assertGreater(sampled, 0)
-        said = [m for m in warnings.messages if "SampledPairs" in m]
+        get = lambda name: f.GetOutput().GetFieldData().GetArray(name).GetTuple1(0)
+        self.assertGreater(get("CrowdedPairs"), 0)
+        self.assertEqual(get("RaysCast"), 0)
+        self.assertGreater(get("PowerErrorEstimate"), f.GetTargetError())
+        said = [m for m in warnings.messages if "PairsShortOfTarget" in m]
         self.assertEqual(len(said), 1, warnings.messages)
-        self.assertIn("%d of " % sampled, said[0])
+        self.assertIn("%d of " % int(get("PairsShortOfTarget")), said[0])
+        self.assertIn("MaxSubdivision 1", said[0])
 
     def test_stopped_by_max_iterations_is_marked_partial(self):
         # Three shots of progressive refinement: a warning, Converged 0, an estimate that

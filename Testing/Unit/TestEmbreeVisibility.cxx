@@ -115,7 +115,7 @@ TEST(EmbreeVisibility, DisagreesWithTheExactModesOnAtMostOneRayInTenThousand)
 // Through the solver: the same rays as Hierarchy (the same count unless a flipped float32
 // answer steers the adaptive integration elsewhere), and radiosity that differs
 // only where a float32 answer flipped, by far less than the solve's own tolerance. With
-// the Exact estimator, too (its blockers come from the shaft; only crowded pairs cast rays).
+// the Exact estimator, too (its blockers come from the shaft; it casts no ray).
 TEST(EmbreeVisibility, SolverMatchesHierarchyToFloatRounding)
 {
   if (!sr::EmbreeVisibility::available())

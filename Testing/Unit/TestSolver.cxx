@@ -213,38 +213,58 @@ TEST(Solver, ProgressiveErrorCountsRowsTheCacheDidNotKeep)
   EXPECT_GT(shooters, 10);
 }
 
-// A pair past the exact cut's blocker limit is integrated by rays to a few emitter cells,
-// whose own error no estimate sees: the solve says how many such pairs it had. The
-// Cornell box has none and says nothing; the cluttered room has some and says so.
-TEST(Solver, CrowdedPairsAreAnnounced)
+// A pair with more blocker polygons than the one-by-one cut takes is cut by the union
+// of its shadows: exact too, so the Exact estimator casts no ray anywhere. The cluttered
+// room has such pairs (counted), the Cornell box none.
+TEST(Solver, CrowdedPairsAreCutExactly)
 {
   sr::Executor executor;
   executor.threads = 2;
-  auto crowdedWarnings = [](const sr::RadiosityResult& r) {
-    int n = 0;
-    for (const std::string& w : r.warnings)
-    {
-      n += w.find("SampledPairs") != std::string::npos;
-    }
-    return n;
-  };
   const sr::RadiosityResult cornell =
     sr::solveRadiosity(srtest::buildScene(sr::cornellBox(3)), sr::RadiosityOptions{}, executor);
   ASSERT_TRUE(cornell.ok) << cornell.error;
-  EXPECT_EQ(cornell.visibility.sampledPairs, 0);
-  EXPECT_EQ(crowdedWarnings(cornell), 0);
+  EXPECT_EQ(cornell.visibility.crowdedPairs, 0);
   const sr::RadiosityResult room =
     sr::solveRadiosity(srtest::buildScene(sr::clutteredRoom(40, 4)), sr::RadiosityOptions{}, executor);
   ASSERT_TRUE(room.ok) << room.error;
-  EXPECT_GT(room.visibility.sampledPairs, 0);
-  ASSERT_EQ(crowdedWarnings(room), 1);
-  for (const std::string& w : room.warnings)
-  {
-    if (w.find("SampledPairs") != std::string::npos)
+  EXPECT_GT(room.visibility.crowdedPairs, 0);
+  EXPECT_EQ(room.visibility.raysCast, 0);
+}
+
+// A solve whose own PowerErrorEstimate misses TargetError says so, with the number of
+// pairs stopped at the depth limit; one within its target says nothing.
+TEST(Solver, ShortOfTargetIsAnnounced)
+{
+  sr::Executor executor;
+  executor.threads = 2;
+  const sr::Scene scene = srtest::buildScene(sr::cornellBox(3));
+  auto shortWarnings = [](const sr::RadiosityResult& r) {
+    std::vector<std::string> said;
+    for (const std::string& w : r.warnings)
     {
-      EXPECT_EQ(w.rfind(std::to_string(room.visibility.sampledPairs) + " of ", 0), 0u) << w;
+      if (w.find("PairsShortOfTarget") != std::string::npos)
+      {
+        said.push_back(w);
+      }
     }
-  }
+    return said;
+  };
+  sr::RadiosityOptions loose;
+  loose.targetError = 1e-2;
+  const sr::RadiosityResult met = sr::solveRadiosity(scene, loose, executor);
+  ASSERT_TRUE(met.ok) << met.error;
+  EXPECT_LT(met.powerErrorEstimate, loose.targetError);
+  EXPECT_TRUE(shortWarnings(met).empty());
+  sr::RadiosityOptions shallow;
+  shallow.maxSubdivision = 1;
+  const sr::RadiosityResult missed = sr::solveRadiosity(scene, shallow, executor);
+  ASSERT_TRUE(missed.ok) << missed.error;
+  EXPECT_GT(missed.powerErrorEstimate, shallow.targetError);
+  EXPECT_GT(missed.visibility.pairsShortOfTarget(), 0);
+  const std::vector<std::string> said = shortWarnings(missed);
+  ASSERT_EQ(said.size(), 1u);
+  EXPECT_NE(said[0].find(std::to_string(missed.visibility.pairsShortOfTarget()) + " of "), std::string::npos) << said[0];
+  EXPECT_NE(said[0].find("MaxSubdivision 1"), std::string::npos) << said[0];
 }
 
 // ClosureCorrection scales the gathering solver's stored matrix; progressive refinement

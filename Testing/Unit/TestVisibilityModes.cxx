@@ -569,7 +569,7 @@ TEST(VisibilityModes, SolverGivesBitIdenticalRadiosityUnderTheExactEstimator)
   ASSERT_EQ(hier1.radiosity.size(), scene.patches().size());
   // Blocked pairs were cut, not sampled: the order of the cuts is exercised.
   ASSERT_GT(hier1.visibility.pointEvaluations, 0);
-  EXPECT_EQ(hier1.visibility.sampledPairs, 0);
+  EXPECT_EQ(hier1.visibility.crowdedPairs, 0);
   const sr::RadiosityResult runs[] = { solveExact(sr::VisibilityMode::Hierarchy, 2, 128),
     solveExact(sr::VisibilityMode::Shaft, 1, 128), solveExact(sr::VisibilityMode::Shaft, 2, 128),
     solveExact(sr::VisibilityMode::Shaft, 1, 0), solveExact(sr::VisibilityMode::Shaft, 2, 0) };
@@ -600,8 +600,8 @@ TEST(VisibilityModes, TheExactCutThroughTheShaftMatchesTheNaiveReference)
   const sr::RadiosityResult naive = solveExact(sr::VisibilityMode::AllObjects);
   const sr::RadiosityResult shaft = solveExact(sr::VisibilityMode::Shaft);
   ASSERT_TRUE(naive.ok && shaft.ok) << naive.error << shaft.error;
-  EXPECT_EQ(naive.visibility.sampledPairs, 0);
-  EXPECT_EQ(shaft.visibility.sampledPairs, 0);
+  EXPECT_EQ(naive.visibility.crowdedPairs, 0);
+  EXPECT_EQ(shaft.visibility.crowdedPairs, 0);
   EXPECT_GT(shaft.visibility.shaftsFullyBlocked + shaft.visibility.pointEvaluations, 0);
   double worst = 0, brightest = 0;
   for (std::size_t k = 0; k < shaft.radiosity.size(); ++k)

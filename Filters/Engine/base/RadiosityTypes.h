@@ -143,13 +143,13 @@ struct VisibilityStats
   /// Exact cut: quadrature elements no blocker can reach, integrated whole by the contour
   /// integral (no points, no refinement).
   std::int64_t elementsLit = 0;
-  std::int64_t sampledPairs = 0;      ///< Exact estimator: pairs with too many blockers, sampled
+  std::int64_t crowdedPairs = 0;      ///< Exact estimator: pairs cut by their shadows' union
   std::int64_t pairsSubdivided = 0;   ///< pairs refined past the first subdivision
   std::int64_t pairsAtDepthLimit = 0; ///< pairs whose error stopped only at maxSubdivision
   double seconds = 0;                 ///< thread time in visibility (shafts + rays)
   /// Pairs that stopped short of their error target: at the depth limit (or the element
-  /// budget) with their error above it, or past the exact cut's blocker limit.
-  std::int64_t pairsShortOfTarget() const { return pairsAtDepthLimit + sampledPairs; }
+  /// budget) with their error above it.
+  std::int64_t pairsShortOfTarget() const { return pairsAtDepthLimit; }
   double meanCandidates() const
   {
     return shaftsBuilt > 0 ? double(candidates) / double(shaftsBuilt) : 0;
@@ -163,7 +163,7 @@ struct VisibilityStats
     &VisibilityStats::shaftsFullyBlocked, &VisibilityStats::pairsAnsweredByShadowCache,
     &VisibilityStats::candidates, &VisibilityStats::walkNodes, &VisibilityStats::contourPairs,
     &VisibilityStats::pointEvaluations, &VisibilityStats::elementsDark, &VisibilityStats::elementsLit,
-    &VisibilityStats::sampledPairs,
+    &VisibilityStats::crowdedPairs,
     &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit };
 };
 

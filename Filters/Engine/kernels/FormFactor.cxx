@@ -78,6 +78,16 @@ double pointToTriangle(
   return pointToConvexPolygon(n, in, 3, front);
 }
 
+double contourSum(const Vec3& n, const Vec3* corners, int count)
+{
+  double sum = 0;
+  for (int i = 0; i < count; ++i)
+  {
+    sum += edgeTerm(corners[i], corners[i + 1 == count ? 0 : i + 1], n);
+  }
+  return sum / (2 * Pi);
+}
+
 double diskFormFactor(const Vec3& p, const Vec3& n, const Vec3& q, const Vec3& nq, double sampleArea)
 {
   const Vec3 d = q - p;

@@ -18,6 +18,12 @@ double pointToTriangle(
 /// an occluded emitter (ExactVisibility) are such polygons.
 double pointToConvexPolygon(const Vec3& n, const Vec3* corners, int count, const Vec3& front);
 
+/// Lambert's sum over one closed planar contour of `count` corners relative to the
+/// point, signed by its winding, over 2 pi, with no hemisphere clip: the caller's
+/// contours lie above the point's tangent plane. A polygon with holes is the sum over its
+/// outer contour and its holes, wound the other way (ShadowUnion), taken in magnitude.
+double contourSum(const Vec3& n, const Vec3* corners, int count);
+
 /// Wallace et al.'s disk approximation for one emitter sample at `q` (unit normal
 /// `nq`) standing for area `sampleArea`: cos_r cos_e A / (pi r^2 + A); zero when either
 /// side faces away.

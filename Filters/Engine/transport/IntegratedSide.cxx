@@ -134,10 +134,6 @@ bool IntegratedSide::softerShadowsOnTarget(const PatchPair& pair, const std::vec
     const double dTo = std::max(gapToPatch(TheScene, t, pair.target), floor);
     // A patch standing on a side meets it along contact lines, which the side's first
     // elements are cut along (ContactLines.h): its shadow there is resolved, not sharp.
-    // (A pair of more than MaxExactBlockers polygons integrates with rays, uncut; its
-    // count is known only once gathered, after this choice. Counting blocker triangles
-    // instead would keep every block of the Cornell box, whose faces are 9 to 25 patches
-    // each, and send its floor pairs back to the ceiling: 4.4e-4 worst, not 1.3e-4.)
     const int patch = TheScene.triangles()[t].patch;
     if (!cuts || !Contacts[pair.integrated].standsOnIt(patch))
     {

@@ -316,16 +316,17 @@ void PairVisibility::gatherAndProve(PatchPair& pair, VisibilityScratch& scratch)
   }
   if (ExactCut)
   {
-    // Cutting many small blockers out of the emitter splits it into many fragments (a
-    // finely meshed box): past a few dozen polygons, rays to emitter cells are cheaper.
-    // Counted in polygons, whole patches merged: counted in triangles, a furnace's long
-    // diagonal shafts would fall to 4 rays a point and lose their light (2e-3 of a row).
+    // Cutting many small blockers out of the emitter one by one splits it into many
+    // fragments (a finely meshed box): past a few dozen polygons, whole patches and
+    // planar faces merged, each point takes the union of their shadows instead
+    // (ShadowUnion), and the pair refines one level deeper. Only the one-by-one cut
+    // reads the blockers' order.
     if (!gathered)
     {
       gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
     }
-    pair.sampled = scratch.polygons.size() > MaxExactBlockers;
-    if (!pair.sampled)
+    pair.crowded = scratch.polygons.size() > static_cast<std::size_t>(MaxFragmentCutBlockers);
+    if (!pair.crowded)
     {
       orderLargestFirst(scratch.polygons, pair.from->centroid, scratch.polygonOrder, scratch.spare);
     }

@@ -142,8 +142,6 @@ public:
   /// no shaft. Called once its rays are all cast.
   void endPair(VisibilityScratch& scratch, VisibilityStats& stats) const;
 
-  static constexpr int MaxExactBlockers = 48; ///< blocker polygons the exact cut takes
-
 private:
   friend class TransportProbe;
 
@@ -158,8 +156,8 @@ private:
   void walkShaftAndProve(PatchPair& pair, VisibilityScratch& scratch, VisibilityStats& stats) const;
   /// The naive reference's blockers: every triangle of neither patch.
   void everyOtherTriangle(const PatchPair& pair, VisibilityScratch& scratch) const;
-  /// A pair with blockers: gathered into polygons, proven closed, or (exact cut) made
-  /// sampled when crowded, else ordered for the cut.
+  /// A pair with blockers: gathered into polygons, proven closed, or (exact cut) marked
+  /// crowded, else ordered for the cut.
   void gatherAndProve(PatchPair& pair, VisibilityScratch& scratch) const;
   bool occludedThroughShaft(const ShadowSegment& s, VisibilityScratch& scratch) const;
   /// The list's blocker of the latest ray, into the pair's latest blockers.
@@ -184,7 +182,7 @@ private:
   /// Candidates past which rays-only pairs skip the touching-is-not-blocking proof.
   static constexpr std::size_t MaxTouchingProof = 32;
   /// Longest blocker list (triangles) cut by the pair's hull (dropBlockersOutsidePairHull).
-  static constexpr std::size_t MaxPairHullCull = 2 * MaxExactBlockers;
+  static constexpr std::size_t MaxPairHullCull = 2 * MaxFragmentCutBlockers;
   /// Patches without an outline and with more triangles skip that cut.
   static constexpr int MaxPairHullTriangles = 8;
 

@@ -32,7 +32,7 @@ struct PatchPair
   const Patch* from = nullptr; ///< the integrated side
   const Patch* to = nullptr;   ///< the target side
   bool unblocked = false;      ///< empty shaft (or no visibility): exact without blockers
-  bool sampled = false;        ///< too many blockers to cut out: rays to emitter cells
+  bool crowded = false;        ///< exact cut of many blockers: their shadows' union
   bool fullyBlocked = false;   ///< one blocker crosses every segment: the factor is 0
   bool culled = false;         ///< exact cut: each element cuts only its own blockers
   bool cut = false;            ///< its first elements cut along contact lines

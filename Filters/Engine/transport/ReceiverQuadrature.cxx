@@ -117,7 +117,7 @@ PairFactor ReceiverQuadrature::integrate(PatchPair& pair, PairScratch& scratch, 
 void ReceiverQuadrature::prepareElementCulling(PatchPair& pair, QuadratureScratch& scratch) const
 {
   // Only the exact cut has blockers to cull; a pair without any is exact already.
-  pair.culled = ExactCut && !pair.unblocked && !pair.sampled && Visibility.occludes();
+  pair.culled = ExactCut && !pair.unblocked && Visibility.occludes();
   if (pair.culled)
   {
     setElementTarget(TheScene, pair.target, scratch.hull);
@@ -178,12 +178,10 @@ PairFactor ReceiverQuadrature::integrateAdaptively(const PatchPair& pair, double
   // straddled element keeps an error of the order of the jump whatever its size, so a
   // per-element criterion would drive every such element to the depth limit; summed,
   // those errors shrink with the elements' shares, and the budget goes where it pays.
-  // Rays to emitter cells make the integrand a step function at the cells' scale, which
-  // refinement chases in vain: the Exact estimator's sampled pairs (too many blockers)
-  // stop at the first level, for speed; their error estimate still counts the steps.
-  // A Sampled solve asked for by the user refines like any other.
-  const bool smooth = !Visibility.occludes();
-  Refinement r{ scratch.quadrature.elements, scratch.quadrature.closed, pair.sampled && !smooth ? 1 : Depth };
+  // A crowded pair goes one level deeper: its many small shadows are finer than those
+  // the automatic depth was measured on (a receiver under 6 x 6 boxes is off by 6.4e-3
+  // at the default target's depth, 5.7e-4 one level deeper: CrowdedPairs tests).
+  Refinement r{ scratch.quadrature.elements, scratch.quadrature.closed, pair.crowded ? Depth + 1 : Depth };
   r.open.clear();
   r.closed.clear();
   for (const Element& e : scratch.quadrature.first)
@@ -213,9 +211,8 @@ PairFactor ReceiverQuadrature::integrateAdaptively(const PatchPair& pair, double
   }
   // Unresolved at the depth limit: the two estimates may both miss part of a feature (a
   // shadow edge, a slit of light under a box), so their difference is no longer a fair
-  // measure. Four times it, the safe side (checked on the cluttered furnace). Sampled
-  // pairs, stopped early by design, keep their plain difference.
-  const bool unresolved = r.total > tolerance && !pair.sampled;
+  // measure. Four times it, the safe side (checked on the cluttered furnace).
+  const bool unresolved = r.total > tolerance;
   if (unresolved)
   {
     ++stats.pairsAtDepthLimit;
@@ -238,10 +235,6 @@ double ReceiverQuadrature::pointFactor(
   if (pair.unblocked)
   {
     return pointToPatch(TheScene, pair.target, x, pair.from->normal);
-  }
-  if (pair.sampled)
-  {
-    return Sampled.cellFactor(pair, x, scratch.visibility, stats);
   }
   const QuadratureScratch& q = scratch.quadrature;
   return visiblePointToPatch(TheScene, pair.target, x, pair.from->normal,

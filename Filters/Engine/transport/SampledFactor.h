@@ -1,8 +1,7 @@
 // SampledFactor: a receiver point's factor from shadow rays to sample points of the
 // target. To its emitter cells, each visible cell counted with its own exact factor
-// (cellFactor): the Sampled estimator's, and the exact cut's for a crowded pair (past
-// PairVisibility::MaxExactBlockers blocker polygons, where cutting them all out would
-// cost more than the rays). To its disk samples (diskFactor): the Disk kernel's.
+// (cellFactor): the Sampled estimator's. To its disk samples (diskFactor): the Disk
+// kernel's.
 #pragma once
 
 #include "kernels/Sampling.h"

@@ -21,13 +21,6 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-int depthLimit(const Scene& scene, const TransportOptions& options)
-{
-  return options.maxSubdivision > 0
-    ? options.maxSubdivision
-    : Transport::automaticDepth(scene, options.targetError, options.exactCut());
-}
-
 } // namespace
 
 Transport::Transport(const Scene& scene, const TransportOptions& options)
@@ -56,6 +49,13 @@ double Transport::pairTolerance(const Scene& scene, double targetError)
   // A relative error t on every form factor moves a radiosity by up to t / (1 - rho):
   // in a closed white scene every row's error adds up in the same direction.
   return targetError * std::clamp(1.0 - scene.maxReflectance(), 1e-2, 1.0);
+}
+
+int Transport::depthLimit(const Scene& scene, const TransportOptions& options)
+{
+  return options.maxSubdivision > 0
+    ? options.maxSubdivision
+    : Transport::automaticDepth(scene, options.targetError, options.exactCut());
 }
 
 int Transport::automaticDepth(const Scene& scene, double targetError, bool exactCut)
@@ -206,9 +206,9 @@ PairFactor Transport::quadraturePair(PatchPair& pair, int emitter, int receiver,
 {
   const PairFactor f = Quadrature.integrate(pair, scratch, stats);
   Visibility.endPair(scratch.visibility, stats);
-  if (pair.sampled)
+  if (pair.crowded)
   {
-    ++stats.sampledPairs;
+    ++stats.crowdedPairs;
   }
   if (pair.integrated == receiver)
   {

@@ -84,6 +84,9 @@ public:
   /// depth limit it was not measured for.
   static int automaticDepth(const Scene& scene, double targetError, bool exactCut = true);
 
+  /// The depth limit in force: maxSubdivision, or automaticDepth when it is 0.
+  static int depthLimit(const Scene& scene, const TransportOptions& options);
+
   /// Levels beyond a depth measured at pair tolerance `measured` that `tolerance` asks for.
   static int levelsBeyond(double tolerance, double measured);
   /// At most this many: the per-pair element budget (MaxElements = 4^8 elements) stops

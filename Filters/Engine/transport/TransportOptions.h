@@ -23,8 +23,8 @@ struct TransportOptions
   int shadowCacheSize = 128; ///< Shaft mode, rays only: recent blockers kept (0: none)
 
   /// The exact cut: the Exact estimator with the point-to-polygon kernel, where a pair's
-  /// blockers are cut out of the target exactly and no ray is cast (unless the pair is
-  /// crowded). Every other setting casts rays only.
+  /// blockers are cut out of the target exactly and no ray is cast. Every other setting
+  /// casts rays only.
   bool exactCut() const
   {
     return kernel == FormFactorKernel::PointToPolygon && estimator == VisibilityEstimator::Exact;

@@ -192,9 +192,93 @@ int blockerInSlab(const Vec3* in, int count, const Vec3& emitterNormal, double h
   return clipConvexPolygon(low, kept, -emitterNormal, hi - height, out, MaxCorners);
 }
 
+// The point's planes through the origin and each edge of the convex polygon `a`,
+// oriented so that the polygon's cone is where all are >= 0.
+void edgePlanes(const Vec3* a, int count, Vec3* planes)
+{
+  Vec3 inside;
+  for (int i = 0; i < count; ++i)
+  {
+    inside += a[i];
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    const Vec3 v = cross(a[i], a[i + 1 == count ? 0 : i + 1]);
+    planes[i] = dot(v, inside) < 0 ? -v : v;
+  }
+}
+
+// The crowded point's cut: each blocker's part in the slab and in the emitter's cone
+// from the point, projected from the point onto the emitter's plane, is a shadow; the
+// emitter less their union is what the point sees (ShadowUnion). `a` holds the emitter's
+// corners relative to x; `height` is x's above its plane. Kept out of line: the common
+// cut's inlining is the hot path's.
+[[gnu::noinline]] double unionCutFactor(const Vec3* a, int count, const Vec3& emitterNormal,
+  double height, const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset,
+  ClipWorkspace& w)
+{
+  const int m = clipConvexPolygon(a, count, n, 0, w.hemisphere, MaxCorners);
+  if (m == 0)
+  {
+    return 0; // wholly behind the point's tangent plane
+  }
+  edgePlanes(w.hemisphere, m, w.edges);
+  // The shadows fall on the polygon's own plane, which a patch that is not quite planar
+  // tilts from the patch's normal: projected onto the patch's plane they would move.
+  Vec3 plane = areaVector(w.hemisphere, m);
+  plane = plane / (dot(plane, emitterNormal) < 0 ? -length(plane) : length(plane));
+  const double depth = -dot(plane, w.hemisphere[0]);
+  w.shadows.begin(w.hemisphere, m, plane);
+  Vec3* p = w.blocker;
+  int shadows = 0;
+  for (int b = 0; b < blockers.size(); ++b)
+  {
+    const int first = blockers.starts[b];
+    const int corners = blockers.starts[b + 1] - first;
+    for (int j = 0; j < corners; ++j)
+    {
+      p[j] = blockers.corners[first + j] - x;
+    }
+    // A blocker whose plane passes (nearly) through the point hides nothing (as below).
+    if (!(std::fabs(dot(blockers.normals[b], p[0])) > offset))
+    {
+      continue;
+    }
+    int kept = blockerInSlab(p, corners, emitterNormal, height, offset, w.low, w.rest[0]);
+    int buffer = 0;
+    for (int i = 0; i < m && kept >= 3; ++i)
+    {
+      kept = clipConvexPolygon(w.rest[buffer], kept, w.edges[i], 0, w.rest[1 - buffer], MaxCorners);
+      buffer = 1 - buffer;
+    }
+    if (kept < 3)
+    {
+      continue;
+    }
+    Vec3* shadow = w.rest[buffer];
+    bool behind = false;
+    for (int j = 0; j < kept && !behind; ++j)
+    {
+      // In the slab and the emitter's cone a corner lies between the point and the
+      // polygon's plane: the scale is finite and at least about 1.
+      const double along = -dot(plane, shadow[j]);
+      behind = !(along > 0);
+      shadow[j] = shadow[j] * (depth / along);
+    }
+    if (behind)
+    {
+      continue;
+    }
+    w.shadows.addShadow(shadow, kept);
+    ++shadows;
+  }
+  return shadows == 0 ? pointToConvexPolygon(n, a, count, emitterNormal) : w.shadows.visibleFactor(n);
+}
+
 // The visible factor of one convex emitter polygon (scene coordinates) from x.
 double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
-  const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
+  const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w,
+  CutMethod method)
 {
   Vec3* a = w.emitter;
   Vec3 inside;
@@ -209,6 +293,11 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
     return 0; // one-sided: nothing is sent backwards
   }
   assert(blockers.normals.size() == static_cast<std::size_t>(blockers.size()));
+  if (method == CutMethod::ShadowUnion ||
+    (method == CutMethod::ByCount && blockers.size() > MaxFragmentCutBlockers))
+  {
+    return unionCutFactor(a, count, emitterNormal, height, x, n, blockers, offset, w);
+  }
   w.corners.assign(a, a + count);
   w.fragments.assign({ 0, count });
   // The point's own little shaft: the planes through x and the emitter's edges. A blocker
@@ -403,19 +492,19 @@ double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& 
 }
 
 double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n,
-  const BlockerPolygons& blockers, double offset, ClipWorkspace& w)
+  const BlockerPolygons& blockers, double offset, ClipWorkspace& w, CutMethod method)
 {
   const Patch& e = scene.patches()[emitter];
   int count = 0;
   if (const Vec3* outline = scene.outline(emitter, count))
   {
-    return visiblePolygonFactor(outline, count, e.normal, x, n, blockers, offset, w);
+    return visiblePolygonFactor(outline, count, e.normal, x, n, blockers, offset, w, method);
   }
   double f = 0;
   for (int t = e.firstTriangle; t < e.firstTriangle + e.triangleCount; ++t)
   {
     const Vec3 corners[3] = { scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2) };
-    f += visiblePolygonFactor(corners, 3, e.normal, x, n, blockers, offset, w);
+    f += visiblePolygonFactor(corners, 3, e.normal, x, n, blockers, offset, w, method);
   }
   return f;
 }

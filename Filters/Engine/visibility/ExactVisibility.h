@@ -7,6 +7,7 @@
 #pragma once
 
 #include "base/Vec3.h"
+#include "visibility/ShadowUnion.h"
 
 #include <utility>
 #include <vector>
@@ -63,6 +64,24 @@ struct ClipWorkspace
   static constexpr int MaxPolygonCorners = 8;
   Vec3 emitter[MaxPolygonCorners], view[MaxPolygonCorners], blocker[MaxPolygonCorners],
     cone[MaxPolygonCorners];
+  /// The crowded cut's: the emitter within the point's hemisphere, its edge planes, and
+  /// the union of the shadows.
+  Vec3 hemisphere[MaxCorners], edges[MaxCorners];
+  ShadowUnion shadows;
+};
+
+/// Blocker polygons past which a point's cut takes the union of their shadows
+/// (ShadowUnion) instead of cutting them out one by one: both are exact, and past a few
+/// dozen the fragments the one-by-one cut leaves cost more than the union.
+constexpr int MaxFragmentCutBlockers = 48;
+
+/// How a point's cut is made: by the blockers' count (MaxFragmentCutBlockers), or, for
+/// tests that hold one to the other, always one way.
+enum class CutMethod
+{
+  ByCount,
+  Fragments,
+  ShadowUnion
 };
 
 /// F(x -> visible part of patch `emitter`) for a receiver point `x` with unit normal `n`.
@@ -70,7 +89,8 @@ struct ClipWorkspace
 /// of a blocker nearer than `offset` to the emitter's plane, or to the plane through x
 /// parallel to it, are left out: what touches a surface does not hide it.
 double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n,
-  const BlockerPolygons& blockers, double offset, ClipWorkspace& work);
+  const BlockerPolygons& blockers, double offset, ClipWorkspace& work,
+  CutMethod method = CutMethod::ByCount);
 
 /// The unoccluded F(x -> patch `emitter`): the sum of its triangles' exact factors.
 double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n);
