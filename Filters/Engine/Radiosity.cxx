@@ -181,7 +181,11 @@ std::string refusal(const Scene& scene, const RadiosityOptions& options)
   {
     error = "the scene has no polygon of non-zero area";
   }
-  if (error.empty() && !emitsAnything(scene))
+  if (error.empty() && !(options.skyRadiosity >= 0 && options.skyRadiosity < 1e300))
+  {
+    error = "the sky's radiosity must be finite and >= 0";
+  }
+  if (error.empty() && !emitsAnything(scene) && !(options.skyRadiosity > 0))
   {
     error = "nothing emits: every Emission value is zero";
   }
@@ -344,6 +348,13 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
     return result;
   }
   pickSolver(scene, options, result);
+  if (options.skyRadiosity > 0 && result.solverUsed != SolverKind::Gathering)
+  {
+    result.error = std::string("a bright sky needs every row sum before the solve, which only "
+      "the Gathering solver has; this solve would use ") + toString(result.solverUsed) +
+      " (set Solver to Gathering, or raise MemoryBudget for its matrix)";
+    return result;
+  }
   if (!reserveExportMatrix(scene, options, result))
   {
     return result;

@@ -7,6 +7,7 @@
 #include "Radiosity.h"
 #include "scene/Scene.h"
 #include "scene/SceneLibrary.h"
+#include "IndependentReferences.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
@@ -265,6 +266,39 @@ TEST(Solver, ShortOfTargetIsAnnounced)
   ASSERT_EQ(said.size(), 1u);
   EXPECT_NE(said[0].find(std::to_string(missed.visibility.pairsShortOfTarget()) + " of "), std::string::npos) << said[0];
   EXPECT_NE(said[0].find("MaxSubdivision 1"), std::string::npos) << said[0];
+}
+
+// An open scene under a bright sky: two parallel unit squares a unit apart, neither
+// emitting, each seeing the other with the closed-form factor F and the sky with 1 - F.
+// By symmetry B = rho (F B + (1 - F) S), so B = rho (1 - F) S / (1 - rho F), and the
+// irradiance is F B + (1 - F) S. Only the gathering solver takes a sky.
+TEST(Solver, ABrightSkyLightsAnOpenScene)
+{
+  sr::SceneInput in = srtest::goodInput();
+  in.emission = { 0, 0 };
+  const sr::Scene scene = srtest::buildScene(in);
+  sr::Executor executor;
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  options.skyRadiosity = 2.5;
+  options.targetError = 1e-5;
+  const sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double F = srref::parallelRectangles(1, 1, 1), rho = 0.5, S = options.skyRadiosity;
+  const double B = rho * (1 - F) * S / (1 - rho * F);
+  for (int i = 0; i < 2; ++i)
+  {
+    EXPECT_NEAR(r.radiosity[i], B, 1e-6 * S) << i;
+    EXPECT_NEAR(r.irradiance[i], F * B + (1 - F) * S, 1e-6 * S) << i;
+    EXPECT_LE(std::fabs(r.radiosity[i] - B), r.radiosityError[i] + 1e-9 * S) << i;
+  }
+  options.solver = sr::SolverKind::ProgressiveRefinement;
+  const sr::RadiosityResult refused = sr::solveRadiosity(scene, options, executor);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_NE(refused.error.find("Gathering"), std::string::npos) << refused.error;
+  options.skyRadiosity = -1;
+  options.solver = sr::SolverKind::Gathering;
+  EXPECT_FALSE(sr::solveRadiosity(scene, options, executor).ok);
 }
 
 // ClosureCorrection scales the gathering solver's stored matrix; progressive refinement

@@ -79,6 +79,10 @@ struct RadiosityOptions
   /// Closed scenes only: scale the stored matrix (symmetrically, so reciprocity stays)
   /// until every row sums to 1. Off by default; ignored by progressive refinement.
   bool closureCorrection = false;
+  /// Radiosity of what a patch sees past every other patch (an open scene's sky), the
+  /// same in every channel: patch i receives (1 - its row sum) of it. 0 = a dark sky.
+  /// The gathering solver only, which knows every row sum before it solves.
+  double skyRadiosity = 0;
   double tolerance = 1e-4; ///< stop when unshot (or residual) power / emitted power < this
   int maxIterations = 0;   ///< shots (progressive) or sweeps (gathering); 0 = automatic
   /// Form-factor rows kept for reuse when a patch shoots again, in bytes.

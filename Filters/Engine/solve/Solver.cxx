@@ -626,7 +626,7 @@ int cgLimit(const Scene& scene, const RadiosityOptions& options)
 // their emission; the right side A E / rho also holds the light of the patches that do
 // not reflect, which is known.
 SymmetricSystem channelSystem(const Scene& scene, const StoredMatrix& m, int c,
-  std::vector<double>& b, std::vector<double>& x)
+  const std::vector<double>& skyIrradiance, std::vector<double>& b, std::vector<double>& x)
 {
   const std::size_t n = m.n;
   const std::vector<Patch>& patches = scene.patches();
@@ -645,7 +645,8 @@ SymmetricSystem channelSystem(const Scene& scene, const StoredMatrix& m, int c,
     {
       continue;
     }
-    double fixed = 0; // light from the patches that do not reflect: known
+    // Light from the patches that do not reflect and from the sky: known.
+    double fixed = patches[i].area * skyIrradiance[i];
     for (std::size_t k = 0; k < n; ++k)
     {
       fixed += sys.unknown[k] ? 0.0 : double(m.G[i * n + k]) * patches[k].emission[c];
@@ -700,7 +701,8 @@ int solveChannel(const SymmetricSystem& sys, const std::vector<double>& b, std::
 // Returns the right side of the error system (I - rho F) e = |R| + rho |dF| B, in the
 // same symmetric form.
 std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
-  const SymmetricSystem& sys, const std::vector<double>& x, int c, RadiosityResult& result,
+  const SymmetricSystem& sys, const std::vector<double>& x, int c,
+  const std::vector<double>& skyIrradiance, double skyRadiosity, RadiosityResult& result,
   double& residualPower)
 {
   const std::size_t n = m.n;
@@ -715,17 +717,20 @@ std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
   std::vector<double> s(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
   {
-    const double H = gathered[i] / patches[i].area;
+    const double H = gathered[i] / patches[i].area + skyIrradiance[i];
     const double updated = patches[i].emission[c] + patches[i].reflectance[c] * H;
     const double R = updated - B[i];
     result.irradiance[i * ch + c] = H;
     result.radiosity[i * ch + c] = updated;
     residualPower += patches[i].area * std::fabs(R);
-    double spread = 0;
+    // The sky's share is 1 less the row sum: the row's error is its error too.
+    double spread = 0, rowError = 0;
     for (std::size_t j = 0; j < n; ++j)
     {
       spread += double(m.error[i * n + j]) * std::fabs(B[j]);
+      rowError += double(m.error[i * n + j]);
     }
+    spread += rowError * skyRadiosity;
     s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R) + spread : 0;
   }
   return s;
@@ -773,6 +778,21 @@ void storedRowSums(const Scene& scene, const StoredMatrix& m, RadiosityResult& r
   }
 }
 
+// What each patch receives from the sky: the part of its hemisphere no patch fills,
+// 1 less its row sum (none where rounding or a closure error puts the sum past 1).
+std::vector<double> skyIrradiance(const std::vector<double>& rowSum, double skyRadiosity)
+{
+  std::vector<double> sky(rowSum.size(), 0.0);
+  if (skyRadiosity > 0)
+  {
+    for (std::size_t i = 0; i < rowSum.size(); ++i)
+    {
+      sky[i] = std::max(0.0, 1 - rowSum[i]) * skyRadiosity;
+    }
+  }
+  return sky;
+}
+
 } // namespace
 
 std::size_t storedMatrixBytes(std::size_t patches)
@@ -797,7 +817,15 @@ void solveGathering(const Scene& scene, const Transport& transport,
     correctClosure(scene, m);
     result.closureCorrected = true;
   }
-  const double emitted = st.emittedPower();
+  storedRowSums(scene, m, result);
+  const std::vector<double> sky = skyIrradiance(result.rowSum, options.skyRadiosity);
+  // The power that enters the scene, which the residual is measured against: what the
+  // patches emit and what they receive from the sky.
+  double emitted = st.emittedPower();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    emitted += ch * scene.patches()[i].area * sky[i];
+  }
   result.radiosity.assign(n * ch, 0.0);
   result.irradiance.assign(n * ch, 0.0);
   result.radiosityError.assign(n * ch, 0.0);
@@ -808,16 +836,16 @@ void solveGathering(const Scene& scene, const Transport& transport,
   for (int c = 0; c < ch; ++c)
   {
     std::vector<double> x, b;
-    const SymmetricSystem sys = channelSystem(scene, m, c, b, x);
+    const SymmetricSystem sys = channelSystem(scene, m, c, sky, b, x);
     total += solveChannel(sys, b, x, c, total, limit, emitted, options.tolerance, st);
     if (result.aborted)
     {
       return;
     }
-    const std::vector<double> s = finalGather(scene, m, sys, x, c, result, residual);
+    const std::vector<double> s =
+      finalGather(scene, m, sys, x, c, sky, options.skyRadiosity, result, residual);
     channelError(sys, s, c, limit, ch, result);
   }
-  storedRowSums(scene, m, result);
   result.iterations = total;
   result.residual = emitted > 0 ? residual / emitted : 0;
   st.record(total, result.residual, true);
