@@ -70,6 +70,91 @@
         </Documentation>
       </StringVectorProperty>
 
+      <IntVectorProperty name="Mode"
+                         label="Mode"
+                         command="SetMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Radiometric" />
+          <Entry value="2" text="Thermal" />
+          <Entry value="3" text="View Factors" />
+        </EnumerationDomain>
+        <Documentation>
+          What the input's cell arrays mean. Radiometric: Emission and Reflectance, in any
+          units. Thermal: Temperature (K) and Emissivity; each patch emits eps sigma T^4
+          and reflects 1 - eps, Radiosity and Irradiance are in W/m^2, and the output
+          gains NetHeatFlux (W/m^2 leaving each patch), SkyViewFactor and the power
+          balance (TotalEmittedPower, NetHeatFlow, ClosurePower, ResidualPower, W).
+          View Factors: no radiometry needed; every patch emits 1 and reflects nothing,
+          so Irradiance is its row sum, for a Form Factor File of a geometry-only model.
+          Automatic (default): Thermal where the input has Temperature and Emissivity
+          and no Emission, View Factors where it has none of them and a Form Factor File
+          is set, else Radiometric.
+        </Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="Temperature"
+                            label="Temperature"
+                            command="SetTemperatureArrayName"
+                            number_of_elements="1"
+                            default_values="Temperature"
+                            panel_visibility="default">
+        <ArrayListDomain name="array_list" input_domain_name="cell_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Thermal mode: cell array with each polygon's temperature in K (input array 2;
+          1 component, finite, at least 0).
+        </Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="Emissivity"
+                            label="Emissivity"
+                            command="SetEmissivityArrayName"
+                            number_of_elements="1"
+                            default_values="Emissivity"
+                            panel_visibility="default">
+        <ArrayListDomain name="array_list" input_domain_name="cell_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Thermal mode: cell array with each polygon's gray, diffuse emissivity (input
+          array 3; 1 component in (0, 1]).
+        </Documentation>
+      </StringVectorProperty>
+
+      <DoubleVectorProperty name="LengthScale"
+                            label="Length Scale"
+                            command="SetLengthScale"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-300" />
+        <Documentation>
+          Thermal mode: metres per mesh unit, for the powers in field data (W).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="SkyTemperature"
+                            label="Sky Temperature"
+                            command="SetSkyTemperature"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1e6" />
+        <Documentation>
+          Thermal mode: the temperature (K) of what a patch sees past every other patch
+          (an open scene's sky), received over its SkyViewFactor. 0 (default): a cold,
+          black sky. Above 0 it needs the Gathering solver.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="VisibilityMode"
                          label="Visibility Mode"
                          command="SetVisibilityMode"

@@ -13,6 +13,7 @@ add_library(ShaftRadiosityEngine STATIC
   scene/RadiometryTable.cxx
   scene/Scene.cxx
   scene/SceneLibrary.cxx
+  scene/Thermal.cxx
   scene/WideBvh.cxx
   # kernels/: point-to-polygon factor, contour integral, sampling
   kernels/ContourIntegral.cxx
@@ -47,6 +48,7 @@ add_library(ShaftRadiosityEngine STATIC
   solve/Solver.cxx
   # output/: the form-factor files and the tone map
   output/FormFactorExport.cxx
+  output/HeatBalance.cxx
   output/ToneMap.cxx
   # the entries
   Radiosity.cxx

@@ -7,3 +7,4 @@
 #include "scene/RadiometryTable.h"
 #include "scene/Scene.h"
 #include "scene/SceneLibrary.h"
+#include "scene/Thermal.h"

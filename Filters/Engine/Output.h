@@ -5,4 +5,5 @@
 #pragma once
 
 #include "output/FormFactorExport.h"
+#include "output/HeatBalance.h"
 #include "output/ToneMap.h"

@@ -15,12 +15,14 @@ set(private_headers
   vtkShaftRadiosityExecutor.h
   vtkShaftRadiosityFieldData.h
   vtkShaftRadiositySceneInput.h
+  vtkShaftRadiosityThermal.h
   )
 set(sources
   vtkShaftRadiosityColor.cxx
   vtkShaftRadiosityDistributed.cxx
   vtkShaftRadiosityExecutor.cxx
   vtkShaftRadiositySceneInput.cxx
+  vtkShaftRadiosityThermal.cxx
   )
 
 vtk_module_add_module(ShaftRadiosity::Filters

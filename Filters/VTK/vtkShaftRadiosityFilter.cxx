@@ -5,6 +5,7 @@
 #include "vtkShaftRadiosityExecutor.h"
 #include "vtkShaftRadiosityFieldData.h"
 #include "vtkShaftRadiositySceneInput.h"
+#include "vtkShaftRadiosityThermal.h"
 
 #include "vtkCellData.h"
 #include "vtkDataObject.h"
@@ -52,6 +53,10 @@ SR_SAME_VALUE(ESTIMATOR_EXACT, sr::VisibilityEstimator::Exact);
 SR_SAME_VALUE(ESTIMATOR_SAMPLED, sr::VisibilityEstimator::Sampled);
 SR_SAME_VALUE(KERNEL_POINT_TO_POLYGON, sr::FormFactorKernel::PointToPolygon);
 SR_SAME_VALUE(KERNEL_DISK, sr::FormFactorKernel::Disk);
+SR_SAME_VALUE(MODE_AUTOMATIC, sr::RadiosityMode::Automatic);
+SR_SAME_VALUE(MODE_RADIOMETRIC, sr::RadiosityMode::Radiometric);
+SR_SAME_VALUE(MODE_THERMAL, sr::RadiosityMode::Thermal);
+SR_SAME_VALUE(MODE_VIEW_FACTORS, sr::RadiosityMode::ViewFactors);
 SR_SAME_VALUE(FORM_FACTOR_FORMAT_AUTOMATIC, sr::FormFactorFormat::Automatic);
 SR_SAME_VALUE(FORM_FACTOR_FORMAT_VIEW3D, sr::FormFactorFormat::View3DText);
 SR_SAME_VALUE(FORM_FACTOR_FORMAT_MATRIX_MARKET, sr::FormFactorFormat::MatrixMarket);
@@ -337,6 +342,11 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
   // Run the engine.
   const vtkShaftRadiosityExecutor executor(self->GetNumberOfThreads());
   sr::RadiosityOptions options = toOptions(self);
+  const auto mode = static_cast<sr::RadiosityMode>(self->GetModeUsed());
+  if (mode == sr::RadiosityMode::Thermal)
+  {
+    options.skyRadiosity = sr::blackbodyExitance(self->GetSkyTemperature());
+  }
   options.distribution = role.distribution;
   if (role.memoryBudgetBytes > 0)
   {
@@ -357,6 +367,11 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
   writeArrays(scene, built, firstPoly, result, input, output);
   writeFieldData(built, result, self->GetConvergenceTolerance(), input, output);
   writeHistory(result, history);
+  if (mode == sr::RadiosityMode::Thermal || mode == sr::RadiosityMode::ViewFactors)
+  {
+    shaftradiosity::writeHeatBalance(
+      built, firstPoly, result, mode, self->GetLengthScale(), options.skyRadiosity, output);
+  }
   // The display colours (and the exposure they were made with) for a first look.
   const std::shared_ptr<shaftradiosity::ColoredSolve> solve = shaftradiosity::keepSolve(
     built, result.radiosity, input, self->GetMTime(), output, history);
@@ -405,6 +420,10 @@ vtkShaftRadiosityFilter::vtkShaftRadiosityFilter()
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Emission");
   this->SetInputArrayToProcess(
     1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
+  this->SetInputArrayToProcess(
+    2, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Temperature");
+  this->SetInputArrayToProcess(
+    3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Emissivity");
 }
 
 vtkShaftRadiosityFilter::~vtkShaftRadiosityFilter()
@@ -421,6 +440,16 @@ void vtkShaftRadiosityFilter::SetEmissionArrayName(const char* name)
 void vtkShaftRadiosityFilter::SetReflectanceArrayName(const char* name)
 {
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, name);
+}
+
+void vtkShaftRadiosityFilter::SetTemperatureArrayName(const char* name)
+{
+  this->SetInputArrayToProcess(2, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, name);
+}
+
+void vtkShaftRadiosityFilter::SetEmissivityArrayName(const char* name)
+{
+  this->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, name);
 }
 
 //------------------------------------------------------------------------------
@@ -505,6 +534,26 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
 
   vtkAbstractArray* emission = this->GetInputAbstractArrayToProcess(0, inputVector);
   vtkAbstractArray* reflectance = this->GetInputAbstractArrayToProcess(1, inputVector);
+  // Thermal and view-factor inputs become radiometry on a shallow copy of the input.
+  const sr::RadiosityMode mode = shaftradiosity::modeToUse(static_cast<sr::RadiosityMode>(this->Mode),
+    emission, this->GetInputAbstractArrayToProcess(2, inputVector),
+    this->GetInputAbstractArrayToProcess(3, inputVector),
+    this->FormFactorFileName && *this->FormFactorFileName);
+  this->ModeUsed = static_cast<int>(mode);
+  vtkSmartPointer<vtkPolyData> derived;
+  if (mode == sr::RadiosityMode::Thermal || mode == sr::RadiosityMode::ViewFactors)
+  {
+    derived = shaftradiosity::withDerivedRadiometry(this, input, mode,
+      this->GetInputAbstractArrayToProcess(2, inputVector),
+      this->GetInputAbstractArrayToProcess(3, inputVector));
+    if (!derived)
+    {
+      return 1; // said; outputs empty
+    }
+    input = derived;
+    emission = input->GetCellData()->GetAbstractArray(shaftradiosity::derivedEmissionName(mode));
+    reflectance = input->GetCellData()->GetAbstractArray(shaftradiosity::derivedReflectanceName(mode));
+  }
   if (vtkMultiProcessController* controller = shaftradiosity::distributedController())
   {
     solveDistributed(this, controller, input, emission, reflectance, output, history);
@@ -538,4 +587,7 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FormFactorFileName: "
      << (this->FormFactorFileName ? this->FormFactorFileName : "(none)") << "\n";
   os << indent << "FormFactorFormat: " << this->FormFactorFormat << "\n";
+  os << indent << "Mode: " << this->Mode << " (used: " << this->ModeUsed << ")\n";
+  os << indent << "LengthScale: " << this->LengthScale << " m\n";
+  os << indent << "SkyTemperature: " << this->SkyTemperature << " K\n";
 }

@@ -111,6 +111,16 @@ public:
     SOLVER_HIERARCHICAL = 3            ///< links between clusters of patches (never automatic)
   };
 
+  /// What the input's arrays mean. Values match sr::RadiosityMode.
+  enum Modes
+  {
+    MODE_AUTOMATIC = 0,   ///< Thermal with Temperature and Emissivity and no Emission;
+                          ///< ViewFactors with none of them and a FormFactorFileName
+    MODE_RADIOMETRIC = 1, ///< Emission and Reflectance, in any units
+    MODE_THERMAL = 2,     ///< Temperature (K) and Emissivity: W/m^2 and NetHeatFlux out
+    MODE_VIEW_FACTORS = 3 ///< no radiometry: the view factors alone
+  };
+
   /// Values match sr::FormFactorKernel.
   enum FormFactorKernels
   {
@@ -126,6 +136,51 @@ public:
    */
   void SetEmissionArrayName(const char* name);
   void SetReflectanceArrayName(const char* name);
+  ///@}
+
+  ///@{
+  /**
+   * What the input's cell arrays mean. Default MODE_AUTOMATIC. Radiometric reads
+   * Emission and Reflectance. Thermal reads Temperature (K, input array 2, default
+   * "Temperature") and Emissivity (gray and diffuse, in (0, 1], input array 3, default
+   * "Emissivity"): each patch emits eps sigma T^4 and reflects 1 - eps, so Radiosity and
+   * Irradiance are in W/m^2, and the output gains cell data NetHeatFlux (W/m^2 leaving
+   * the patch, radiosity less irradiation) and SkyViewFactor (1 less the row sum), and
+   * field data TotalEmittedPower, NetHeatFlow (W: zero in a closed enclosure up to
+   * ClosurePower and ResidualPower, reported beside it) with areas in LengthScale metres.
+   * ViewFactors needs no radiometry: every patch emits 1 and reflects nothing, so
+   * Irradiance is each patch's row sum; with FormFactorFileName it writes the view
+   * factors of a geometry-only model (a View3D input, say). GetModeUsed() says which
+   * mode the last solve ran in.
+   */
+  vtkSetClampMacro(Mode, int, MODE_AUTOMATIC, MODE_VIEW_FACTORS);
+  vtkGetMacro(Mode, int);
+  void SetModeToAutomatic() { this->SetMode(MODE_AUTOMATIC); }
+  void SetModeToRadiometric() { this->SetMode(MODE_RADIOMETRIC); }
+  void SetModeToThermal() { this->SetMode(MODE_THERMAL); }
+  void SetModeToViewFactors() { this->SetMode(MODE_VIEW_FACTORS); }
+  vtkGetMacro(ModeUsed, int);
+  void SetTemperatureArrayName(const char* name);
+  void SetEmissivityArrayName(const char* name);
+  ///@}
+
+  ///@{
+  /**
+   * Thermal mode: metres per mesh unit, for the powers in field data (W). Default 1.
+   */
+  vtkSetClampMacro(LengthScale, double, 1e-300, 1e300);
+  vtkGetMacro(LengthScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Thermal mode: the temperature (K) of what a patch sees past every other patch, the
+   * sky of an open scene, received over SkyViewFactor of its hemisphere. Default 0 (a
+   * black, cold sky). Above 0 it needs the Gathering solver (Automatic picks it where
+   * the matrix fits MemoryBudget; otherwise the solve is refused with a message).
+   */
+  vtkSetClampMacro(SkyTemperature, double, 0.0, 1e6);
+  vtkGetMacro(SkyTemperature, double);
   ///@}
 
   ///@{
@@ -359,6 +414,10 @@ protected:
   double MemoryBudget = 0.0;
   char* FormFactorFileName = nullptr;
   int FormFactorFormat = FORM_FACTOR_FORMAT_AUTOMATIC;
+  int Mode = MODE_AUTOMATIC;
+  int ModeUsed = MODE_RADIOMETRIC;
+  double LengthScale = 1.0;
+  double SkyTemperature = 0.0;
 
 private:
   vtkShaftRadiosityFilter(const vtkShaftRadiosityFilter&) = delete;

@@ -68,7 +68,7 @@ class PluginLimits(unittest.TestCase):
 
     def test_enumerations_match_engine(self):
         self.assertEqual(sorted(self.enumerations),
-                         sorted(["VisibilityMode", "Solver", "VisibilityEstimator", "FormFactorKernel"]))
+                         sorted(["VisibilityMode", "Solver", "VisibilityEstimator", "FormFactorKernel", "Mode"]))
         for name, entries in self.enumerations.items():
             with self.subTest(name=name):
                 domain = self.props[name].find("EnumerationDomain")

@@ -42,6 +42,18 @@ const char* nameOf(sr::SolverKind v)
   return nullptr;
 }
 
+const char* nameOf(sr::RadiosityMode v)
+{
+  switch (v)
+  {
+    SR_NAME(RadiosityMode, Automatic);
+    SR_NAME(RadiosityMode, Radiometric);
+    SR_NAME(RadiosityMode, Thermal);
+    SR_NAME(RadiosityMode, ViewFactors);
+  }
+  return nullptr;
+}
+
 const char* nameOf(sr::VisibilityEstimator v)
 {
   switch (v)
@@ -72,6 +84,10 @@ bool sameAsEngine(sr::VisibilityMode v, const char* name)
 bool sameAsEngine(sr::SolverKind v, const char* name)
 {
   return std::strcmp(sr::toString(v), name) == 0;
+}
+bool sameAsEngine(sr::RadiosityMode, const char*)
+{
+  return true;
 }
 bool sameAsEngine(sr::VisibilityEstimator, const char*)
 {
@@ -138,6 +154,7 @@ int main()
   bool agree = printEnumeration<sr::VisibilityMode>("VisibilityMode", true);
   agree = printEnumeration<sr::SolverKind>("Solver", false) && agree;
   agree = printEnumeration<sr::VisibilityEstimator>("VisibilityEstimator", false) && agree;
+  agree = printEnumeration<sr::RadiosityMode>("Mode", false) && agree;
   agree = printEnumeration<sr::FormFactorKernel>("FormFactorKernel", false) && agree;
   std::printf("\n  }\n");
   std::printf("}\n");

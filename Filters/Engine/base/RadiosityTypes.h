@@ -33,6 +33,15 @@ enum class SolverKind
   Hierarchical = 3,          ///< links between clusters of patches (HierarchicalSolver.h)
 };
 
+/// What the filter's input arrays mean (the engine solves radiometry either way).
+enum class RadiosityMode
+{
+  Automatic = 0,   ///< Thermal where the input has Temperature and Emissivity, no Emission
+  Radiometric = 1, ///< Emission and Reflectance, in any units
+  Thermal = 2,     ///< Temperature (K) and Emissivity: W/m^2 and net heat flux out
+  ViewFactors = 3, ///< no radiometry: unit emission, no reflection, for the view factors
+};
+
 /// How the visible part of the emitter is found from one receiver point.
 enum class VisibilityEstimator
 {

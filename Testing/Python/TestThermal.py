@@ -1,0 +1,178 @@
+"""The thermal and view-factor modes through the filter: a closed cube of gray walls
+against the enclosure method on closed-form view factors, plates under a sky, a
+geometry-only model's view factors written and read back, and bad thermal input."""
+import math
+import os
+import unittest
+
+import numpy
+import scipy.io
+
+import shaftradiosity
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+
+from srtesting import ErrorCounter, cube, polydata, temporary_folder
+
+SIGMA = 5.670374419e-8
+
+
+def perpendicular(l, w, h):
+    """Perpendicular rectangles sharing an edge of length l: from l x w to l x h."""
+    H, W = h / l, w / l
+    S = H * H + W * W
+    log = math.log((1 + W * W) * (1 + H * H) / (1 + S)
+                   * (W * W * (1 + S) / ((1 + W * W) * S)) ** (W * W)
+                   * (H * H * (1 + S) / ((1 + H * H) * S)) ** (H * H))
+    return (W * math.atan(1 / W) + H * math.atan(1 / H)
+            - math.sqrt(S) * math.atan(1 / math.sqrt(S)) + 0.25 * log) / (math.pi * W)
+
+
+def parallel(a, b, c):
+    """Directly opposed a x b rectangles, c apart."""
+    X, Y = a / c, b / c
+    return 2 / (math.pi * X * Y) * (
+        math.log(math.sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y)))
+        + X * math.sqrt(1 + Y * Y) * math.atan(X / math.sqrt(1 + Y * Y))
+        + Y * math.sqrt(1 + X * X) * math.atan(Y / math.sqrt(1 + X * X))
+        - X * math.atan(X) - Y * math.atan(Y))
+
+
+def cell_values(name, values):
+    a = vtkDoubleArray()
+    a.SetName(name)
+    for v in values:
+        a.InsertNextValue(v)
+    return a
+
+
+def get(f, name):
+    return f.GetOutput().GetFieldData().GetArray(name).GetTuple1(0)
+
+
+def cells(f, name):
+    a = f.GetOutput().GetCellData().GetArray(name)
+    return numpy.array([a.GetTuple1(i) for i in range(a.GetNumberOfTuples())])
+
+
+def thermal_filter(mesh, **properties):
+    f = shaftradiosity.vtkShaftRadiosityFilter()
+    f.SetInputData(mesh)
+    f.SetSolverToGathering()
+    f.SetTargetError(1e-5)
+    for name, value in properties.items():
+        getattr(f, "Set" + name)(value)
+    return f
+
+
+class Thermal(unittest.TestCase):
+    def cube_mesh(self, kelvin=None, eps=None):
+        points, polys, faces = cube(n=1)
+        mesh = polydata(points, polys)
+        if kelvin is not None:
+            mesh.GetCellData().AddArray(cell_values("Temperature", kelvin))
+            mesh.GetCellData().AddArray(cell_values("Emissivity", eps))
+        return mesh, faces
+
+    def cube_factors(self):
+        # Faces in pairs across each axis: (0, 1), (2, 3), (4, 5).
+        F = numpy.full((6, 6), perpendicular(1, 1, 1))
+        for i in range(6):
+            F[i, i] = 0
+            F[i, i ^ 1] = parallel(1, 1, 1)
+        return F
+
+    def test_closed_cube_against_the_enclosure_method(self):
+        kelvin = [300, 420, 350, 800, 290, 500]
+        eps = [0.9, 0.3, 0.75, 0.5, 0.95, 0.2]
+        mesh, _ = self.cube_mesh(kelvin, eps)
+        f = thermal_filter(mesh)
+        errors = ErrorCounter(f)
+        f.Update()
+        self.assertEqual(errors.count, 0, errors.messages)
+        self.assertEqual(f.GetModeUsed(), f.MODE_THERMAL)
+        F = self.cube_factors()
+        E = numpy.array([e * SIGMA * t ** 4 for t, e in zip(kelvin, eps)])
+        rho = 1 - numpy.array(eps)
+        B = numpy.linalg.solve(numpy.eye(6) - rho[:, None] * F, E)
+        q = B - F @ B
+        scale = SIGMA * 800 ** 4
+        numpy.testing.assert_allclose(cells(f, "NetHeatFlux"), q, rtol=0, atol=1e-4 * scale)
+        numpy.testing.assert_allclose(cells(f, "Radiosity"), B, rtol=0, atol=1e-4 * scale)
+        self.assertAlmostEqual(get(f, "TotalEmittedPower"), E.sum(), delta=1e-9 * E.sum())
+        # Closed: the fluxes sum to zero within the rows' closure and the residual.
+        self.assertLessEqual(abs(get(f, "NetHeatFlow")),
+                             get(f, "ClosurePower") + get(f, "ResidualPower") + 1e-12 * E.sum())
+        numpy.testing.assert_allclose(cells(f, "SkyViewFactor"), 0, atol=1e-5)
+
+    def test_length_scale_scales_the_powers(self):
+        mesh, _ = self.cube_mesh([300, 420, 350, 800, 290, 500], [0.9, 0.3, 0.75, 0.5, 0.95, 0.2])
+        metres = thermal_filter(mesh)
+        centimetres = thermal_filter(mesh, LengthScale=0.01)
+        metres.Update()
+        centimetres.Update()
+        self.assertAlmostEqual(get(centimetres, "TotalEmittedPower"),
+                               1e-4 * get(metres, "TotalEmittedPower"), delta=1e-12 * get(metres, "TotalEmittedPower"))
+        numpy.testing.assert_array_equal(cells(centimetres, "NetHeatFlux"), cells(metres, "NetHeatFlux"))
+
+    def test_plates_under_a_sky(self):
+        # Two 2 x 1 plates 0.7 apart, the rest of each hemisphere a sky at 250 K.
+        points = [(0, 0, 0), (2, 0, 0), (2, 1, 0), (0, 1, 0), (0, 0, 0.7), (0, 1, 0.7), (2, 1, 0.7), (2, 0, 0.7)]
+        mesh = polydata(points, [[0, 1, 2, 3], [4, 5, 6, 7]])
+        mesh.GetCellData().AddArray(cell_values("Temperature", [600, 310]))
+        mesh.GetCellData().AddArray(cell_values("Emissivity", [0.8, 0.4]))
+        f = thermal_filter(mesh, SkyTemperature=250.0)
+        errors = ErrorCounter(f)
+        f.Update()
+        self.assertEqual(errors.count, 0, errors.messages)
+        p = parallel(2, 1, 0.7)
+        S = SIGMA * 250 ** 4
+        F = numpy.array([[0, p], [p, 0]])
+        E = numpy.array([0.8 * SIGMA * 600 ** 4, 0.4 * SIGMA * 310 ** 4])
+        rho = numpy.array([0.2, 0.6])
+        B = numpy.linalg.solve(numpy.eye(2) - rho[:, None] * F, E + rho * (1 - p) * S)
+        q = B - (F @ B + (1 - p) * S)
+        numpy.testing.assert_allclose(cells(f, "NetHeatFlux"), q, rtol=0, atol=1e-4 * SIGMA * 600 ** 4)
+        numpy.testing.assert_allclose(cells(f, "SkyViewFactor"), 1 - p, atol=1e-6)
+        # A sky needs every row sum first: progressive refinement refuses it.
+        f.SetSolverToProgressiveRefinement()
+        errors = ErrorCounter(f)
+        f.Update()
+        self.assertEqual(f.GetOutput().GetNumberOfCells(), 0)
+        self.assertTrue(any("Gathering" in m for m in errors.messages), errors.messages)
+
+    def test_view_factors_of_a_geometry_only_model(self):
+        mesh, _ = self.cube_mesh()
+        with temporary_folder("view-factors-") as folder:
+            path = os.path.join(folder, "cube.mtx")
+            f = thermal_filter(mesh, FormFactorFileName=path)
+            errors = ErrorCounter(f)
+            f.Update()
+            self.assertEqual(errors.count, 0, errors.messages)
+            self.assertEqual(f.GetModeUsed(), f.MODE_VIEW_FACTORS)
+            numpy.testing.assert_allclose(scipy.io.mmread(path).toarray(), self.cube_factors(), atol=1e-6)
+        # Every patch emits 1 and reflects nothing: its irradiance is its row sum.
+        numpy.testing.assert_allclose(cells(f, "Irradiance"), cells(f, "FormFactorRowSum"), atol=1e-12)
+        # Without a file to write, a model with no radiometry is still refused.
+        bare = thermal_filter(mesh)
+        errors = ErrorCounter(bare)
+        bare.Update()
+        self.assertGreater(errors.count, 0)
+        self.assertEqual(bare.GetOutput().GetNumberOfCells(), 0)
+
+    def test_bad_thermal_input_is_named(self):
+        mesh, _ = self.cube_mesh([300] * 6, [0.5, 0.5, 0.0, 0.5, 0.5, 0.5])
+        f = thermal_filter(mesh)
+        errors = ErrorCounter(f)
+        f.Update()
+        self.assertEqual(f.GetOutput().GetNumberOfCells(), 0)
+        self.assertTrue(any("emissivity of cell 2" in m for m in errors.messages), errors.messages)
+        mesh, _ = self.cube_mesh()
+        f = thermal_filter(mesh, Mode=2)
+        errors = ErrorCounter(f)
+        f.Update()
+        self.assertEqual(f.GetOutput().GetNumberOfCells(), 0)
+        self.assertTrue(any("Temperature" in m for m in errors.messages), errors.messages)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,242 @@
+// Thermal solves against the enclosure method on closed-form view factors: a closed box
+// of six gray walls at different temperatures and emissivities (the net heat flux of
+// each wall within 1e-4 of sigma T_max^4, the fluxes summing to zero within the rows'
+// closure), and two parallel plates open to a sky at its own temperature.
+#include "IndependentReferences.h"
+#include "Output.h"
+#include "Radiosity.h"
+#include "scene/SceneLibrary.h"
+#include "scene/Thermal.h"
+#include "UnitTestSupport.h"
+
+#include <cmath>
+
+namespace
+{
+
+const double Pi = std::acos(-1.0);
+
+// Perpendicular rectangles sharing an edge of length l: from the l x w one to the l x h
+// one (the handbook's formula, written here).
+double perpendicularRectangles(double l, double w, double h)
+{
+  const double H = h / l, W = w / l, S = H * H + W * W;
+  const double log = std::log((1 + W * W) * (1 + H * H) / (1 + S) *
+    std::pow(W * W * (1 + S) / ((1 + W * W) * S), W * W) *
+    std::pow(H * H * (1 + S) / ((1 + H * H) * S), H * H));
+  return (W * std::atan(1 / W) + H * std::atan(1 / H) - std::sqrt(S) * std::atan(1 / std::sqrt(S)) +
+           0.25 * log) / (Pi * W);
+}
+
+// The box [0, X] x [0, Y] x [0, Z]; wall k lies across axis k / 2, at its low side when k
+// is even, facing in.
+struct Box6
+{
+  double size[3];
+  int axis(int k) const { return k / 2; }
+  double area(int k) const { return size[(axis(k) + 1) % 3] * size[(axis(k) + 2) % 3]; }
+  double factor(int i, int j) const
+  {
+    const int a = axis(i), b = axis(j);
+    if (i == j)
+    {
+      return 0;
+    }
+    if (a == b)
+    {
+      return srref::parallelRectangles(size[(a + 1) % 3], size[(a + 2) % 3], size[a]);
+    }
+    const int c = 3 - a - b; // the shared edge's axis
+    return perpendicularRectangles(size[c], size[b], size[a]);
+  }
+  // Wall k's corners, wound so that its normal points into the box.
+  std::vector<sr::Vec3> corners(int k) const
+  {
+    const int a = axis(k), u = (a + 1) % 3, v = (a + 2) % 3;
+    const double at = k % 2 ? size[a] : 0;
+    std::vector<sr::Vec3> q;
+    const double uv[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+    for (const auto& c : uv)
+    {
+      double p[3];
+      p[a] = at;
+      p[u] = c[0] * size[u];
+      p[v] = c[1] * size[v];
+      q.push_back({ p[0], p[1], p[2] });
+    }
+    if (k % 2)
+    {
+      std::swap(q[1], q[3]); // the high wall faces down its axis
+    }
+    return q;
+  }
+};
+
+// B = E + rho F B for a few surfaces, by Gaussian elimination; `sky` is each surface's
+// irradiation from outside, already known.
+std::vector<double> enclosureRadiosity(const std::vector<std::vector<double>>& F,
+  const std::vector<double>& E, const std::vector<double>& rho, const std::vector<double>& sky)
+{
+  const std::size_t n = E.size();
+  std::vector<std::vector<double>> a(n, std::vector<double>(n + 1));
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      a[i][j] = (i == j ? 1.0 : 0.0) - rho[i] * F[i][j];
+    }
+    a[i][n] = E[i] + rho[i] * sky[i];
+  }
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    for (std::size_t r = c + 1; r < n; ++r)
+    {
+      const double f = a[r][c] / a[c][c];
+      for (std::size_t k = c; k <= n; ++k)
+      {
+        a[r][k] -= f * a[c][k];
+      }
+    }
+  }
+  std::vector<double> B(n);
+  for (std::size_t r = n; r-- > 0;)
+  {
+    double s = a[r][n];
+    for (std::size_t k = r + 1; k < n; ++k)
+    {
+      s -= a[r][k] * B[k];
+    }
+    B[r] = s / a[r][r];
+  }
+  return B;
+}
+
+struct Thermal
+{
+  sr::SceneInput in;
+  std::vector<double> kelvin, emissivity;
+};
+
+sr::RadiosityResult solveThermal(Thermal& t, const sr::RadiosityOptions& options, sr::Scene& scene)
+{
+  const std::string bad = sr::setThermalRadiometry(t.kelvin, t.emissivity, t.in);
+  EXPECT_TRUE(bad.empty()) << bad;
+  scene = srtest::buildScene(t.in);
+  sr::Executor executor;
+  return sr::solveRadiosity(scene, options, executor);
+}
+
+} // namespace
+
+TEST(Thermal, AClosedBoxAgainstTheEnclosureMethod)
+{
+  const Box6 box{ { 1.0, 1.6, 2.3 } };
+  Thermal t;
+  t.kelvin = { 300, 420, 350, 800, 290, 500 };
+  t.emissivity = { 0.9, 0.3, 0.75, 0.5, 0.95, 0.2 };
+  for (int k = 0; k < 6; ++k)
+  {
+    for (const sr::Vec3& p : box.corners(k))
+    {
+      t.in.points.push_back(p);
+    }
+    const std::int64_t f = 4 * k;
+    t.in.polygons.push_back({ f, f + 1, f + 2, f + 3 });
+  }
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  options.targetError = 1e-5;
+  sr::Scene scene;
+  const sr::RadiosityResult r = solveThermal(t, options, scene);
+  ASSERT_TRUE(r.ok) << r.error;
+  // The reference: closed-form view factors, the enclosure method.
+  std::vector<std::vector<double>> F(6, std::vector<double>(6));
+  std::vector<double> E(6), rho(6), none(6, 0.0);
+  for (int i = 0; i < 6; ++i)
+  {
+    const sr::Vec3 inward = scene.patches()[i].normal;
+    ASSERT_GT(dot(inward, sr::Vec3{ 0.5, 0.8, 1.15 } - scene.patches()[i].centroid), 0) << "wall " << i;
+    for (int j = 0; j < 6; ++j)
+    {
+      F[i][j] = box.factor(i, j);
+    }
+    E[i] = t.emissivity[i] * sr::blackbodyExitance(t.kelvin[i]);
+    rho[i] = 1 - t.emissivity[i];
+  }
+  const std::vector<double> B = enclosureRadiosity(F, E, rho, none);
+  const sr::HeatBalance h = sr::heatBalance(scene, r, 1.0);
+  const double scale = sr::blackbodyExitance(800);
+  double emitted = 0;
+  for (int i = 0; i < 6; ++i)
+  {
+    double H = 0;
+    for (int j = 0; j < 6; ++j)
+    {
+      H += F[i][j] * B[j];
+    }
+    EXPECT_NEAR(h.netFlux[i], B[i] - H, 1e-4 * scale) << "wall " << i;
+    EXPECT_NEAR(r.radiosity[i], B[i], 1e-4 * scale) << "wall " << i;
+    emitted += box.area(i) * E[i];
+  }
+  EXPECT_NEAR(h.emittedPower, emitted, 1e-9 * emitted);
+  // Closed: what leaves one wall arrives at the others, up to the rows' closure and the
+  // solver's residual.
+  EXPECT_LE(std::fabs(h.netPower), h.closurePower + h.residualPower + 1e-12 * emitted);
+  EXPECT_LT(h.closurePower, 1e-4 * emitted);
+  // With the rows scaled to 1 and a tight residual the fluxes sum to zero within 1e-6 of
+  // the emitted power.
+  options.closureCorrection = true;
+  options.tolerance = 1e-9;
+  const sr::RadiosityResult closed = solveThermal(t, options, scene);
+  ASSERT_TRUE(closed.ok) << closed.error;
+  const sr::HeatBalance tight = sr::heatBalance(scene, closed, 1.0);
+  EXPECT_LT(std::fabs(tight.netPower), 1e-6 * emitted);
+  EXPECT_LE(std::fabs(tight.netPower), tight.closurePower + tight.residualPower + 1e-12 * emitted);
+}
+
+TEST(Thermal, ParallelPlatesUnderASky)
+{
+  // Two 2 x 1 plates, 0.7 apart, facing each other; the rest of each hemisphere sees a
+  // sky at 250 K. The plates' areas in mesh units of 10 cm: powers scale by 0.01.
+  Thermal t;
+  t.in.points = { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 0, 1, 0 }, { 0, 0, 0.7 }, { 0, 1, 0.7 },
+    { 2, 1, 0.7 }, { 2, 0, 0.7 } };
+  t.in.polygons = { { 0, 1, 2, 3 }, { 4, 5, 6, 7 } };
+  t.kelvin = { 600, 310 };
+  t.emissivity = { 0.8, 0.4 };
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  options.targetError = 1e-5;
+  options.skyRadiosity = sr::blackbodyExitance(250);
+  sr::Scene scene;
+  const sr::RadiosityResult r = solveThermal(t, options, scene);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double f = srref::parallelRectangles(2, 1, 0.7), S = options.skyRadiosity;
+  const std::vector<std::vector<double>> F{ { 0, f }, { f, 0 } };
+  const std::vector<double> E{ 0.8 * sr::blackbodyExitance(600), 0.4 * sr::blackbodyExitance(310) };
+  const std::vector<double> B = enclosureRadiosity(F, E, { 0.2, 0.6 }, { (1 - f) * S, (1 - f) * S });
+  const sr::HeatBalance h = sr::heatBalance(scene, r, 0.1, S);
+  const double scale = sr::blackbodyExitance(600);
+  double net = 0;
+  for (int i = 0; i < 2; ++i)
+  {
+    const double H = f * B[1 - i] + (1 - f) * S;
+    EXPECT_NEAR(h.netFlux[i], B[i] - H, 1e-4 * scale) << i;
+    EXPECT_NEAR(h.skyView[i], 1 - f, 1e-6) << i;
+    net += 2 * 0.01 * (B[i] - H);
+  }
+  EXPECT_NEAR(h.netPower, net, 1e-4 * std::fabs(net));
+}
+
+TEST(Thermal, BadTemperaturesAndEmissivitiesAreNamed)
+{
+  sr::SceneInput in = srtest::goodInput();
+  EXPECT_NE(sr::setThermalRadiometry({ 300, -1 }, { 0.5, 0.5 }, in).find("polygon 1"), std::string::npos);
+  EXPECT_NE(sr::setThermalRadiometry({ 300, NAN }, { 0.5, 0.5 }, in).find("temperature"), std::string::npos);
+  EXPECT_NE(sr::setThermalRadiometry({ 300, 300 }, { 0.0, 0.5 }, in).find("emissivity of polygon 0"), std::string::npos);
+  EXPECT_NE(sr::setThermalRadiometry({ 300, 300 }, { 0.5, 1.5 }, in).find("polygon 1"), std::string::npos);
+  EXPECT_FALSE(sr::setThermalRadiometry({ 300 }, { 0.5 }, in).empty());
+  EXPECT_TRUE(sr::setThermalRadiometry({ 300, 0 }, { 1.0, 0.5 }, in).empty());
+  EXPECT_EQ(in.reflectance[0], 0.0);
+  EXPECT_EQ(in.emission[1], 0.0);
+}
