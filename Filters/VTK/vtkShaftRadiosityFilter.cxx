@@ -312,7 +312,8 @@ using shaftradiosity::SolveRole;
 /// rank's output is its own piece, not the scene solved here).
 bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractArray* emission,
   vtkAbstractArray* reflectance, vtkPolyData* output, vtkTable* history,
-  std::shared_ptr<shaftradiosity::ColoredSolve>* kept, const SolveRole& role = SolveRole())
+  std::shared_ptr<shaftradiosity::ColoredSolve>* kept, const SolveRole& role = SolveRole(),
+  std::shared_ptr<const sr::KeptMatrix>* factors = nullptr)
 {
   // Convert: points, polygons and radiometry, checked.
   sr::SceneInput scene;
@@ -346,6 +347,8 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
   if (mode == sr::RadiosityMode::Thermal)
   {
     options.skyRadiosity = sr::blackbodyExitance(self->GetSkyTemperature());
+    options.keepMatrix = factors != nullptr;
+    options.reuseMatrix = factors ? *factors : nullptr;
   }
   options.distribution = role.distribution;
   if (role.memoryBudgetBytes > 0)
@@ -358,6 +361,10 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
       self->UpdateProgress(progress);
       return !self->CheckAbort();
     });
+  if (factors)
+  {
+    *factors = result.keptMatrix; // null when another solver ran
+  }
   if (!reportSolve(self, result) || (role.lead && !exportFormFactors(self, built, firstPoly, result)))
   {
     return false; // outputs stay empty
@@ -366,6 +373,7 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
   // Write arrays, field data and the convergence history.
   writeArrays(scene, built, firstPoly, result, input, output);
   writeFieldData(built, result, self->GetConvergenceTolerance(), input, output);
+  shaftradiosity::addFieldValue<vtkIntArray>(output->GetFieldData(), "FormFactorsReused", result.matrixReused ? 1 : 0);
   writeHistory(result, history);
   if (mode == sr::RadiosityMode::Thermal || mode == sr::RadiosityMode::ViewFactors)
   {
@@ -559,7 +567,12 @@ int vtkShaftRadiosityFilter::RequestData(vtkInformation* vtkNotUsed(request),
     solveDistributed(this, controller, input, emission, reflectance, output, history);
     return 1;
   }
-  solveScene(this, input, emission, reflectance, output, history, &this->LastSolve);
+  if (mode != sr::RadiosityMode::Thermal)
+  {
+    this->KeptFactors.reset();
+  }
+  solveScene(this, input, emission, reflectance, output, history, &this->LastSolve, SolveRole(),
+    mode == sr::RadiosityMode::Thermal ? &this->KeptFactors : nullptr);
   return 1;
 }
 

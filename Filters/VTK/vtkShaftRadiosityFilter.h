@@ -84,6 +84,10 @@ namespace shaftradiosity
 {
 struct ColoredSolve;
 }
+namespace sr
+{
+struct KeptMatrix;
+}
 
 class SHAFTRADIOSITYFILTERS_EXPORT vtkShaftRadiosityFilter : public vtkPolyDataAlgorithm
 {
@@ -151,7 +155,10 @@ public:
    * ViewFactors needs no radiometry: every patch emits 1 and reflects nothing, so
    * Irradiance is each patch's row sum; with FormFactorFileName it writes the view
    * factors of a geometry-only model (a View3D input, say). GetModeUsed() says which
-   * mode the last solve ran in.
+   * mode the last solve ran in. In Thermal mode (serial runs, Gathering) the view
+   * factors are kept: a new solve of the same geometry and transport options with other
+   * temperatures or emissivities starts from them (field data FormFactorsReused 1)
+   * instead of integrating every pair again.
    */
   vtkSetClampMacro(Mode, int, MODE_AUTOMATIC, MODE_VIEW_FACTORS);
   vtkGetMacro(Mode, int);
@@ -415,6 +422,9 @@ protected:
   char* FormFactorFileName = nullptr;
   int FormFactorFormat = FORM_FACTOR_FORMAT_AUTOMATIC;
   int Mode = MODE_AUTOMATIC;
+  /// Thermal mode, serial runs: the last gathering solve's view factors, which a solve of
+  /// the same geometry with new temperatures or emissivities starts from.
+  std::shared_ptr<const sr::KeptMatrix> KeptFactors;
   int ModeUsed = MODE_RADIOMETRIC;
   double LengthScale = 1.0;
   double SkyTemperature = 0.0;

@@ -159,6 +159,28 @@ class Thermal(unittest.TestCase):
         self.assertGreater(errors.count, 0)
         self.assertEqual(bare.GetOutput().GetNumberOfCells(), 0)
 
+    def test_new_temperatures_reuse_the_view_factors(self):
+        # A temperature change alone re-solves from the kept view factors: the same answer
+        # as a fresh filter, no pair integrated again.
+        mesh, _ = self.cube_mesh([300, 420, 350, 800, 290, 500], [0.9, 0.3, 0.75, 0.5, 0.95, 0.2])
+        f = thermal_filter(mesh)
+        f.Update()
+        self.assertEqual(get(f, "FormFactorsReused"), 0)
+        mesh.GetCellData().GetArray("Temperature").SetValue(3, 1100.0)
+        mesh.Modified()
+        f.Update()
+        self.assertEqual(get(f, "FormFactorsReused"), 1)
+        self.assertEqual(get(f, "ContourPairs"), 0)
+        fresh = thermal_filter(mesh)
+        fresh.Update()
+        self.assertEqual(get(fresh, "FormFactorsReused"), 0)
+        numpy.testing.assert_array_equal(cells(f, "NetHeatFlux"), cells(fresh, "NetHeatFlux"))
+        # Moved geometry computes them again.
+        mesh.GetPoints().SetPoint(0, (0.0, 0.0, -0.1))
+        mesh.Modified()
+        f.Update()
+        self.assertEqual(get(f, "FormFactorsReused"), 0)
+
     def test_bad_thermal_input_is_named(self):
         mesh, _ = self.cube_mesh([300] * 6, [0.5, 0.5, 0.0, 0.5, 0.5, 0.5])
         f = thermal_filter(mesh)

@@ -240,3 +240,48 @@ TEST(Thermal, BadTemperaturesAndEmissivitiesAreNamed)
   EXPECT_EQ(in.reflectance[0], 0.0);
   EXPECT_EQ(in.emission[1], 0.0);
 }
+
+// New temperatures on the same geometry: the kept matrix is reused (no pair integrated)
+// and the solve is the one a fresh solve gives, bit for bit; new geometry or a tighter
+// target is not fooled by it.
+TEST(Thermal, NewTemperaturesReuseTheKeptMatrix)
+{
+  sr::SceneInput in = sr::clutteredRoom(6, 2);
+  const std::size_t n = in.polygons.size();
+  std::vector<double> kelvin(n), eps(n, 0.7);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    kelvin[k] = 290 + 7.0 * (k % 11);
+  }
+  auto scene = [&](const std::vector<double>& t) {
+    EXPECT_TRUE(sr::setThermalRadiometry(t, eps, in).empty());
+    return srtest::buildScene(in);
+  };
+  sr::Executor executor;
+  executor.threads = 2;
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  options.keepMatrix = true;
+  const sr::RadiosityResult first = sr::solveRadiosity(scene(kelvin), options, executor);
+  ASSERT_TRUE(first.ok) << first.error;
+  ASSERT_TRUE(first.keptMatrix);
+  EXPECT_FALSE(first.matrixReused);
+  kelvin[3] = 900;
+  const sr::Scene warmer = scene(kelvin);
+  const sr::RadiosityResult fresh = sr::solveRadiosity(warmer, options, executor);
+  sr::RadiosityOptions reusing = options;
+  reusing.reuseMatrix = first.keptMatrix;
+  const sr::RadiosityResult reused = sr::solveRadiosity(warmer, reusing, executor);
+  ASSERT_TRUE(reused.ok) << reused.error;
+  EXPECT_TRUE(reused.matrixReused);
+  EXPECT_EQ(reused.visibility.pairs, 0);
+  EXPECT_GT(fresh.visibility.pairs, 0);
+  EXPECT_EQ(reused.radiosity, fresh.radiosity);
+  EXPECT_EQ(reused.radiosityError, fresh.radiosityError);
+  // Moved geometry, or a tighter target: computed again.
+  reusing.targetError = 1e-4;
+  EXPECT_FALSE(sr::solveRadiosity(warmer, reusing, executor).matrixReused);
+  reusing.targetError = options.targetError;
+  in.points[0].x += 1e-9;
+  EXPECT_FALSE(sr::solveRadiosity(scene(kelvin), reusing, executor).matrixReused);
+}

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,8 @@ enum class FormFactorKernel
   PointToPolygon = 0, ///< exact differential-area-to-polygon factor of the visible part
   Disk = 1,           ///< Wallace et al. 1989 disk approximation per emitter sample
 };
+
+struct KeptMatrix;
 
 struct RadiosityOptions
 {
@@ -119,6 +122,23 @@ struct RadiosityOptions
     int ranks = 1;
     std::function<void(double* values, std::size_t count)> sum;
   } distribution;
+  /// Keep the gathering solver's matrix in RadiosityResult::keptMatrix, for a later
+  /// solve of the same geometry with other emission or reflectance (a thermal model's
+  /// new temperatures) to start from instead of integrating every pair again.
+  bool keepMatrix = false;
+  /// A kept matrix the gathering solver starts from when its fingerprint is this
+  /// solve's (the same geometry and transport options, matrixFingerprint); otherwise
+  /// ignored. Its errors come with it, so the estimates stay those of its pairs.
+  std::shared_ptr<const KeptMatrix> reuseMatrix;
+};
+
+/// A gathering solve's matrix and its errors, and what it was computed for.
+struct KeptMatrix
+{
+  std::size_t n = 0;
+  std::vector<float> areaFactors; ///< n * n: A_i F(i -> j), after ClosureCorrection
+  std::vector<float> errors;      ///< n * n: the error of each
+  std::uint64_t fingerprint = 0;  ///< matrixFingerprint of the solve that made it
 };
 
 struct ConvergenceStep
@@ -239,6 +259,12 @@ struct RadiosityResult
   /// RadiosityOptions::closureCorrection was applied: only the gathering solver's stored
   /// matrix can be scaled, so a progressive solve leaves it false (and warns when asked).
   bool closureCorrected = false;
+  /// RadiosityOptions::keepMatrix: the gathering solver's matrix, to start a later solve
+  /// from (null for the other solvers).
+  std::shared_ptr<const KeptMatrix> keptMatrix;
+  /// The gathering solver started from RadiosityOptions::reuseMatrix: no pair was
+  /// integrated.
+  bool matrixReused = false;
   /// With RadiosityOptions::keepFormFactors: n * n floats, row-major, entry (i, j) =
   /// A_i F(i -> j), symmetric; the matrix the solve used (after ClosureCorrection).
   /// Empty otherwise.

@@ -795,6 +795,39 @@ std::vector<double> skyIrradiance(const std::vector<double>& rowSum, double skyR
 
 } // namespace
 
+std::uint64_t matrixFingerprint(const Scene& scene, const RadiosityOptions& options)
+{
+  // FNV-1a over the bytes of every value the matrix depends on.
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, std::size_t bytes) {
+    const unsigned char* p = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k)
+    {
+      h = (h ^ p[k]) * 1099511628211ull;
+    }
+  };
+  const std::size_t n = scene.patches().size();
+  mix(&n, sizeof n);
+  for (const Patch& p : scene.patches())
+  {
+    mix(&p.triangleCount, sizeof p.triangleCount);
+    for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const Vec3& v = scene.vertex(t, c);
+        mix(&v, sizeof v);
+      }
+    }
+  }
+  const int choices[] = { static_cast<int>(options.visibility), static_cast<int>(options.estimator),
+    static_cast<int>(options.kernel), options.maxSubdivision, options.emitterSamples,
+    options.receiverSamples, options.closureCorrection ? 1 : 0 };
+  mix(choices, sizeof choices);
+  mix(&options.targetError, sizeof options.targetError);
+  return h;
+}
+
 std::size_t storedMatrixBytes(std::size_t patches)
 {
   return 2 * patches * patches * sizeof(float);
@@ -808,7 +841,17 @@ void solveGathering(const Scene& scene, const Transport& transport,
   const std::size_t n = st.patches;
   const int ch = st.channels;
   StoredMatrix m;
-  if (!buildStoredMatrix(scene, transport, executor, progress, options.distribution, result, m))
+  const std::uint64_t print =
+    options.keepMatrix || options.reuseMatrix ? matrixFingerprint(scene, options) : 0;
+  const KeptMatrix* reuse = options.reuseMatrix.get();
+  if (reuse && reuse->fingerprint == print && reuse->n == n && options.distribution.ranks <= 1)
+  {
+    m.n = n;
+    m.G = reuse->areaFactors;
+    m.error = reuse->errors;
+    result.matrixReused = true;
+  }
+  else if (!buildStoredMatrix(scene, transport, executor, progress, options.distribution, result, m))
   {
     return;
   }
@@ -849,6 +892,15 @@ void solveGathering(const Scene& scene, const Transport& transport,
   result.iterations = total;
   result.residual = emitted > 0 ? residual / emitted : 0;
   st.record(total, result.residual, true);
+  if (options.keepMatrix)
+  {
+    auto kept = std::make_shared<KeptMatrix>();
+    kept->n = n;
+    kept->areaFactors = options.keepFormFactors ? m.G : std::move(m.G);
+    kept->errors = std::move(m.error);
+    kept->fingerprint = print;
+    result.keptMatrix = kept;
+  }
   if (options.keepFormFactors)
   {
     result.areaFormFactors = std::move(m.G); // the matrix solved, already in memory

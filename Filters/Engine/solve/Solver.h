@@ -23,6 +23,12 @@ void solveProgressive(const Scene& scene, const Transport& transport,
 /// per channel preconditioned conjugate gradients on (A / rho - A F) B = A E / rho until
 /// the residual power, relative to the emitted power, is below the tolerance. The same
 /// system, with the form-factor errors on the right, gives each patch's error estimate.
+/// A hash of the scene's geometry and of the options its form factors depend on: two
+/// solves with the same one integrate the same matrix. Emission and reflectance are left
+/// out, though the reflectance sets the automatic depth and the pair tolerance: a kept
+/// matrix reused under another reflectance carries the errors it was computed with.
+std::uint64_t matrixFingerprint(const Scene& scene, const RadiosityOptions& options);
+
 void solveGathering(const Scene& scene, const Transport& transport,
   const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
   RadiosityResult& result);
