@@ -1,5 +1,5 @@
 # The ParaView plugin: only the server-manager description of the module's classes.
-# One XML file per filter; every *.xml here is part of the plugin.
+# One XML file per filter or reader; every *.xml here is part of the plugin.
 file(GLOB shaftradiosity_xmls CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.xml")
 list(SORT shaftradiosity_xmls)
 

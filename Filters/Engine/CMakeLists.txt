@@ -5,7 +5,8 @@ add_library(ShaftRadiosityEngine STATIC
   # base/: vectors, boxes, 2D polygons, clipping, ray tests, the executor, options
   base/Executor.cxx
   base/RayTriangle.cxx
-  # scene/: the scene, its built-in scenes, faces, contact lines, radiometry, the BVHs
+  # scene/: the scene, its built-in scenes, faces, contact lines, radiometry, View3D
+  # input files, the BVHs
   scene/Bvh.cxx
   scene/ClusterTree.cxx
   scene/ContactLines.cxx
@@ -13,6 +14,7 @@ add_library(ShaftRadiosityEngine STATIC
   scene/RadiometryTable.cxx
   scene/Scene.cxx
   scene/SceneLibrary.cxx
+  scene/View3DInput.cxx
   scene/WideBvh.cxx
   # kernels/: point-to-polygon factor, contour integral, sampling
   kernels/ContourIntegral.cxx

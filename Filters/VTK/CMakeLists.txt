@@ -1,11 +1,12 @@
 # The VTK module ShaftRadiosity::Filters: thin VTK wrappers over the engine
-# (Filters/Engine). One class per filter; add new filters to `classes`.
+# (Filters/Engine). One class per filter or reader; add new ones to `classes`.
 set(classes
   vtkAssignRadiometryFilter
   vtkCornellBoxSource
   vtkOccupancyGridFilter
   vtkShaftGeometryFilter
   vtkShaftRadiosityFilter
+  vtkView3DReader
   )
 
 # Not wrapped (they include engine headers): shared helpers for the wrappers.
