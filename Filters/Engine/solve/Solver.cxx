@@ -611,6 +611,15 @@ void correctClosure(const Scene& scene, StoredMatrix& m)
   }
 }
 
+// The residual the conjugate gradients run to: ConvergenceTolerance, or a tenth of the
+// pair tolerance where that is smaller, so that a tight TargetError is not held up by a
+// residual it did not ask for (on the Cornell box at TargetError 1e-4 the default
+// residual was most of the estimate). Sweeps cost little next to the matrix.
+double gatheringTolerance(const Scene& scene, const RadiosityOptions& options)
+{
+  return std::min(options.tolerance, 0.1 * Transport::pairTolerance(scene, options.targetError));
+}
+
 int cgLimit(const Scene& scene, const RadiosityOptions& options)
 {
   if (options.maxIterations > 0)
@@ -619,7 +628,8 @@ int cgLimit(const Scene& scene, const RadiosityOptions& options)
   }
   const double rhoMax = scene.maxReflectance();
   const double kappa = (1 + rhoMax) / std::max(1 - rhoMax, 1e-12);
-  return static_cast<int>(std::min(1e6, 100 + 4 * std::sqrt(kappa) * std::log(2 / options.tolerance)));
+  return static_cast<int>(
+    std::min(1e6, 100 + 4 * std::sqrt(kappa) * std::log(2 / gatheringTolerance(scene, options))));
 }
 
 // Channel c's system: the patches of non-zero reflectance are the unknowns, started at
@@ -737,9 +747,12 @@ std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
 }
 
 // Channel c's error estimate: the error system solved the same way (a nonnegative right
-// side: every term of the Neumann series adds), to 0.1%.
+// side: every term of the Neumann series adds), to a residual of 0.1%. A relative
+// residual bounds the relative error only up to the system's condition number, at most
+// (1 + rho) / (1 - rho) for the largest reflectance rho: 3 at rho 0.5, 66 at 0.97. That
+// much is added back, so the estimate holds at any reflectance.
 void channelError(const SymmetricSystem& sys, const std::vector<double>& s, int c, int limit,
-  int ch, RadiosityResult& result)
+  int ch, double maxReflectance, RadiosityResult& result)
 {
   const std::size_t n = sys.m.n;
   std::vector<double> e(n, 0.0);
@@ -752,10 +765,10 @@ void channelError(const SymmetricSystem& sys, const std::vector<double>& s, int 
     }
     return rr <= 1e-3 * ss;
   });
+  const double allowance = 1 + 1e-3 * (1 + maxReflectance) / (1 - maxReflectance);
   for (std::size_t i = 0; i < n; ++i)
   {
-    // The error solve itself stops 0.1% short: add that much back.
-    result.radiosityError[i * ch + c] = sys.unknown[i] ? 1.001 * std::max(e[i], 0.0) : 0;
+    result.radiosityError[i * ch + c] = sys.unknown[i] ? allowance * std::max(e[i], 0.0) : 0;
   }
 }
 
@@ -880,14 +893,14 @@ void solveGathering(const Scene& scene, const Transport& transport,
   {
     std::vector<double> x, b;
     const SymmetricSystem sys = channelSystem(scene, m, c, sky, b, x);
-    total += solveChannel(sys, b, x, c, total, limit, emitted, options.tolerance, st);
+    total += solveChannel(sys, b, x, c, total, limit, emitted, gatheringTolerance(scene, options), st);
     if (result.aborted)
     {
       return;
     }
     const std::vector<double> s =
       finalGather(scene, m, sys, x, c, sky, options.skyRadiosity, result, residual);
-    channelError(sys, s, c, limit, ch, result);
+    channelError(sys, s, c, limit, ch, scene.maxReflectance(), result);
   }
   result.iterations = total;
   result.residual = emitted > 0 ? residual / emitted : 0;

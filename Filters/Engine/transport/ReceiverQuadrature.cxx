@@ -65,19 +65,20 @@ struct Refinement
     return e;
   }
   std::size_t size() const { return open.size() + closed.size(); }
-  // The pair's factor and error; `unresolved`: the errors of the elements that stopped at
-  // the depth limit or the element budget count four times.
-  PairFactor sum(bool unresolved) const
+  // The pair's factor and error: each element's last difference, at the depth limit as
+  // anywhere (measured against a converged integration of 3,000 random pairs of the
+  // Cornell box and a cluttered room, those at the limit report 27 to 39 times their
+  // true error in sum, and 7 to 10 times without the fourfold margin they once had; one
+  // in a hundred falls short alone, none in a solve's estimate).
+  PairFactor sum() const
   {
-    const bool overBudget = size() >= ReceiverQuadrature::MaxElements;
     PairFactor f;
     for (const std::vector<QuadratureElement>* set : { &open, &closed })
     {
       for (const QuadratureElement& e : *set)
       {
         f.value += e.share * e.fine;
-        const bool atLimit = !e.exact && (e.depth >= limit || overBudget);
-        f.error += e.share * e.error * (unresolved && atLimit ? 4.0 : 1.0);
+        f.error += e.share * e.error;
       }
     }
     return f;
@@ -209,15 +210,12 @@ PairFactor ReceiverQuadrature::integrateAdaptively(const PatchPair& pair, double
   {
     ++stats.pairsSubdivided;
   }
-  // Unresolved at the depth limit: the two estimates may both miss part of a feature (a
-  // shadow edge, a slit of light under a box), so their difference is no longer a fair
-  // measure. Four times it, the safe side (checked on the cluttered furnace).
-  const bool unresolved = r.total > tolerance;
-  if (unresolved)
+  // Unresolved at the depth limit (or the element budget): short of its target, counted.
+  if (r.total > tolerance)
   {
     ++stats.pairsAtDepthLimit;
   }
-  return r.sum(unresolved);
+  return r.sum();
 }
 
 double ReceiverQuadrature::pointFactor(

@@ -75,7 +75,7 @@ public:
   PairFactor integrate(PatchPair& pair, PairScratch& scratch, VisibilityStats& stats) const;
 
   /// Quadrature elements one pair may use: past it, the pair stops refining and reports
-  /// what is left four times (as at the depth limit), so that no setting runs for hours.
+  /// what is left (as at the depth limit), so that no setting runs for hours.
   static constexpr std::size_t MaxElements = 1 << 16;
 
 private:
