@@ -119,8 +119,12 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, const sr::Scene& built,
     return false;
   }
   std::string error;
+  const sr::FormFactorPatches patches = sr::formFactorPatches(built, firstPoly);
+  const std::size_t n = built.patches().size();
   if (!sr::writeFormFactors(fileName, static_cast<sr::FormFactorFormat>(self->GetFormFactorFormat()),
-        sr::formFactorPatches(built, firstPoly), result.areaFormFactors,
+        patches,
+        patches.patch.size() == n ? result.areaFormFactors
+                                  : sr::exportedSubmatrix(patches, result.areaFormFactors, n),
         /*enclosure=*/result.closureCorrected, error))
   {
     vtkErrorWithObjectMacro(self, << error);
@@ -322,6 +326,8 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
   if (!shaftradiosity::toSceneInput(self, input, scene, firstPoly) ||
     !shaftradiosity::setRadiometry(
       self, emission, reflectance, self->GetDefaultReflectance(), firstPoly, scene) ||
+    !shaftradiosity::readObstructions(self, input, firstPoly,
+      static_cast<vtkIdType>(scene.polygons.size()), scene.obstruction) ||
     !shaftradiosity::buildScene(self, scene, built))
   {
     return false;

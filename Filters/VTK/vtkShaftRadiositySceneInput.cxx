@@ -3,6 +3,7 @@
 #include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -234,6 +235,32 @@ bool setRadiometry(vtkObject* filter, vtkAbstractArray* emissionArray,
   {
     vtkErrorWithObjectMacro(filter, "No emitter: the emission is zero on every polygon.");
     return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool readObstructions(vtkObject* filter, vtkPolyData* input, vtkIdType firstPolyCellId,
+  vtkIdType count, std::vector<char>& out)
+{
+  out.clear();
+  vtkAbstractArray* abstract = input->GetCellData()->GetAbstractArray("Obstruction");
+  if (!abstract)
+  {
+    return true;
+  }
+  vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+  if (!array || array->GetNumberOfComponents() != 1 ||
+    array->GetNumberOfTuples() < firstPolyCellId + count)
+  {
+    vtkErrorWithObjectMacro(filter, "The cell array \"Obstruction\" must be numeric, with 1 "
+                                    "component and a value for every cell up to the last polygon.");
+    return false;
+  }
+  out.resize(static_cast<std::size_t>(count));
+  for (vtkIdType k = 0; k < count; ++k)
+  {
+    out[k] = array->GetComponent(firstPolyCellId + k, 0) != 0 ? 1 : 0;
   }
   return true;
 }

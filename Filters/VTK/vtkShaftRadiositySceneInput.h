@@ -18,6 +18,8 @@
 
 #include "vtkType.h" // vtkIdType
 
+#include <vector>
+
 #include "Inputs.h"    // sr::SceneInput
 #include "Occupancy.h" // sr::TriangleSoup
 
@@ -56,6 +58,12 @@ bool setRadiometry(vtkObject* filter, vtkAbstractArray* emission,
 /// its own piece before the pieces are gathered (vtkShaftRadiosityDistributed).
 bool checkRadiometryArray(vtkObject* filter, const char* role, vtkAbstractArray* array,
   vtkIdType cellsRead);
+
+/// The cell array "Obstruction" (numeric, 1 component; a View3D input's) for the
+/// polygon cells [firstPolyCellId, firstPolyCellId + count): 1 where it is non-zero.
+/// Empty when the input has no such array; fails (said) when it has the wrong form.
+bool readObstructions(vtkObject* filter, vtkPolyData* input, vtkIdType firstPolyCellId,
+  vtkIdType count, std::vector<char>& out);
 
 /// sr::Scene::build, failing also when every polygon is degenerate (no patch).
 bool buildScene(vtkObject* filter, const sr::SceneInput& in, sr::Scene& out);

@@ -1,6 +1,7 @@
 #include "vtkShaftRadiosityThermal.h"
 
 #include "vtkShaftRadiosityFieldData.h"
+#include "vtkShaftRadiositySceneInput.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkCellData.h"
@@ -93,10 +94,20 @@ vtkSmartPointer<vtkPolyData> withDerivedRadiometry(vtkObject* filter, vtkPolyDat
   if (mode == sr::RadiosityMode::Thermal)
   {
     std::vector<double> kelvin, eps, e, r;
+    std::vector<char> obstruction;
     if (!readPolygonValues(filter, "Temperature", temperature, first, polys, kelvin) ||
-      !readPolygonValues(filter, "Emissivity", emissivity, first, polys, eps))
+      !readPolygonValues(filter, "Emissivity", emissivity, first, polys, eps) ||
+      !readObstructions(filter, input, first, polys, obstruction))
     {
       return nullptr;
+    }
+    for (std::size_t k = 0; k < obstruction.size(); ++k)
+    {
+      if (obstruction[k])
+      {
+        kelvin[k] = 0; // not read: an obstruction takes no part in the exchange
+        eps[k] = 1;
+      }
     }
     const std::string bad = sr::thermalRadiometry(kelvin, eps, e, r, "cell", first);
     if (!bad.empty())

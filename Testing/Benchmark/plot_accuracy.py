@@ -68,13 +68,30 @@ for scene in scenes:
             scene, target, best["setting"], best["family"], float(best["seconds"]),
             float(best["true_error"]), float(best["reported_error"])))
 
-# How often the reported error covers the true error (within the reference's noise).
-covered = [r for r in rows
-           if float(r["reported_error"]) + 2 * float(r.get("reference_error") or 0)
-           >= float(r["true_error"])]
-print("\nreported error covers the true error (plus twice the reference's standard error): "
-      "%d of %d runs" % (len(covered), len(rows)))
-for r in rows:
+# How the reported error compares with the true one, judged only where the reference is
+# good enough to tell: its own uncertainty under a third of the true error (a closed form
+# has none). A judged run is covered when its reported error is at least the true error
+# and above the reference's noise; the targets are at most 1 in 20 short, and every
+# estimate within 10 times the true error.
+def noise(r):
+    return float(r.get("reference_error") or 0)
+
+
+judged = [r for r in rows if float(r["true_error"]) > 0 and noise(r) < float(r["true_error"]) / 3]
+covered = [r for r in judged
+           if float(r["reported_error"]) >= float(r["true_error"]) and float(r["reported_error"]) > noise(r)]
+# An infinite estimate (the Disk kernel claims none) covers, but says nothing of its ratio.
+ratios = sorted(float(r["reported_error"]) / float(r["true_error"]) for r in judged
+                if float(r["reported_error"]) < float("inf"))
+print("\nruns judged (the reference's uncertainty under a third of the true error): %d of %d"
+      % (len(judged), len(rows)))
+print("reported error covers the true error (and lies above the reference's noise): "
+      "%d of %d judged runs" % (len(covered), len(judged)))
+if ratios:
+    within = sum(1 for x in ratios if 1 <= x <= 10)
+    print("reported / true error: median %.3g, from %.3g to %.3g; within 1 to 10 times: %d of %d"
+          % (ratios[len(ratios) // 2], ratios[0], ratios[-1], within, len(ratios)))
+for r in judged:
     if r not in covered:
         print("  not covered: %s, %s, %s: true %.3g, reported %.3g"
               % (r["scene"], r["family"], r["setting"], float(r["true_error"]),

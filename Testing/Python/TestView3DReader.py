@@ -170,6 +170,39 @@ class TestView3DReader(unittest.TestCase):
             self.assertAlmostEqual(sums.GetValue(cell), 0.199825, delta=1e-5)
             self.assertAlmostEqual(sky.GetValue(cell), 1 - 0.199825, delta=1e-5)
 
+    def test_obstructions_block_but_take_no_part(self):
+        """The box's plate is an obstruction: the export has the six walls only, the
+        floor's factor to the ceiling is the one the plate leaves as a patch would, and
+        the floor's row sum misses what the plate hides (its factor as a patch)."""
+        import scipy.io
+        reader, out, _, _ = read(os.path.join(DATA, "box_with_plate.vs3"))
+
+        def factors(mesh, folder, name):
+            path = os.path.join(folder, name)
+            lit = shaftradiosity.vtkShaftRadiosityFilter()
+            lit.SetInputData(mesh)
+            lit.SetSolverToGathering()
+            lit.SetFormFactorFileName(path)
+            errors = ErrorCounter(lit)
+            lit.Update()
+            self.assertEqual(errors.count, 0, errors.messages)
+            return scipy.io.mmread(path).toarray()
+
+        with temporary_folder("view3d-obstruction-") as folder:
+            blocked = factors(out, folder, "blocked.mtx")
+            as_patch = shaftradiosity.vtkView3DReader()
+            as_patch.SetFileName(os.path.join(DATA, "box_with_plate.vs3"))
+            as_patch.Update()
+            mesh = as_patch.GetOutput()
+            mesh.GetCellData().RemoveArray("Obstruction")
+            patch = factors(mesh, folder, "patch.mtx")
+        self.assertEqual(blocked.shape, (6, 6))
+        self.assertEqual(patch.shape, (7, 7))
+        floor, ceiling, plate = 0, 1, 6
+        self.assertAlmostEqual(blocked[floor, ceiling], patch[floor, ceiling], delta=1e-7)
+        self.assertGreater(patch[floor, plate], 0.1)
+        self.assertAlmostEqual(blocked[floor].sum() + patch[floor, plate], 1.0, delta=1e-4)
+
     def test_bad_file_names_its_line(self):
         path = os.path.join(DATA, "undefined_vertex.vs3")
         _, out, errors, status = read(path)

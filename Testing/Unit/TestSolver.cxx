@@ -8,6 +8,7 @@
 #include "scene/Scene.h"
 #include "scene/SceneLibrary.h"
 #include "IndependentReferences.h"
+#include "output/FormFactorExport.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
@@ -299,6 +300,48 @@ TEST(Solver, ABrightSkyLightsAnOpenScene)
   options.skyRadiosity = -1;
   options.solver = sr::SolverKind::Gathering;
   EXPECT_FALSE(sr::solveRadiosity(scene, options, executor).ok);
+}
+
+// An obstruction (View3D's obstruction-only surface) blocks as the same polygon would as
+// a patch, but has no radiosity and no form factor to or from it, and no row or column
+// in an export.
+TEST(Solver, ObstructionsBlockButTakeNoPart)
+{
+  sr::SceneInput in = srtest::goodInput();
+  const std::int64_t first = static_cast<std::int64_t>(in.points.size());
+  for (const sr::Vec3& p : { sr::Vec3{ 0.3, 0.3, 0.5 }, sr::Vec3{ 0.3, 0.8, 0.5 }, sr::Vec3{ 0.8, 0.8, 0.5 },
+         sr::Vec3{ 0.8, 0.3, 0.5 } })
+  {
+    in.points.push_back(p);
+  }
+  in.polygons.push_back({ first, first + 1, first + 2, first + 3 }); // facing down
+  in.emission.push_back(0);
+  in.reflectance.push_back(0.5);
+  sr::Executor executor;
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  options.keepFormFactors = true;
+  const sr::RadiosityResult patch = sr::solveRadiosity(srtest::buildScene(in), options, executor);
+  in.obstruction = { 0, 0, 1 };
+  in.emission.back() = 5; // not read
+  const sr::Scene scene = srtest::buildScene(in);
+  const sr::RadiosityResult blocked = sr::solveRadiosity(scene, options, executor);
+  ASSERT_TRUE(patch.ok && blocked.ok) << patch.error << blocked.error;
+  EXPECT_GT(patch.radiosity[2], 0);
+  EXPECT_EQ(blocked.radiosity[2], 0);
+  const auto G = [](const sr::RadiosityResult& r, int i, int j) { return r.areaFormFactors[i * 3 + j]; };
+  EXPECT_EQ(G(blocked, 0, 1), G(patch, 0, 1)); // blocked as the patch blocked
+  EXPECT_LT(G(blocked, 0, 1), 0.9 * srref::parallelRectangles(1, 1, 1));
+  EXPECT_GT(G(patch, 0, 2), 0); // the floor sees the plate's face
+  for (int k = 0; k < 2; ++k)
+  {
+    EXPECT_EQ(G(blocked, k, 2), 0);
+    EXPECT_EQ(G(blocked, 2, k), 0);
+  }
+  const sr::FormFactorPatches exported = sr::formFactorPatches(scene, 0);
+  ASSERT_EQ(exported.patch, (std::vector<int>{ 0, 1 }));
+  const std::vector<float> sub = sr::exportedSubmatrix(exported, blocked.areaFormFactors, 3);
+  EXPECT_EQ(sub, (std::vector<float>{ G(blocked, 0, 0), G(blocked, 0, 1), G(blocked, 1, 0), G(blocked, 1, 1) }));
 }
 
 // ClosureCorrection scales the gathering solver's stored matrix; progressive refinement

@@ -136,8 +136,13 @@ FormFactorPatches formFactorPatches(const Scene& scene, std::int64_t firstCell)
 {
   FormFactorPatches p;
   const int channels = scene.channels();
-  for (const Patch& patch : scene.patches())
+  for (std::size_t k = 0; k < scene.patches().size(); ++k)
   {
+    const Patch& patch = scene.patches()[k];
+    if (patch.obstruction)
+    {
+      continue;
+    }
     double reflectance = 0;
     for (int c = 0; c < channels; ++c)
     {
@@ -146,8 +151,24 @@ FormFactorPatches formFactorPatches(const Scene& scene, std::int64_t firstCell)
     p.area.push_back(patch.area);
     p.emissivity.push_back(1.0 - reflectance / channels);
     p.cell.push_back(firstCell + patch.inputCell);
+    p.patch.push_back(static_cast<int>(k));
   }
   return p;
+}
+
+std::vector<float> exportedSubmatrix(const FormFactorPatches& patches,
+  const std::vector<float>& areaFormFactors, std::size_t n)
+{
+  const std::size_t m = patches.patch.size();
+  std::vector<float> out(m * m);
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    for (std::size_t j = 0; j < m; ++j)
+    {
+      out[i * m + j] = areaFormFactors[static_cast<std::size_t>(patches.patch[i]) * n + patches.patch[j]];
+    }
+  }
+  return out;
 }
 
 FormFactorFormat resolveFormFactorFormat(FormFactorFormat format, const std::string& fileName)

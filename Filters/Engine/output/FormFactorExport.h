@@ -48,11 +48,18 @@ struct FormFactorPatches
   std::vector<double> area;
   std::vector<double> emissivity;  ///< 1 - reflectance (channel mean)
   std::vector<std::int64_t> cell;  ///< output cell id: firstCell + the patch's input polygon
+  std::vector<int> patch;          ///< the scene's patch each row and column is
 };
 
-/// Areas, emissivities and cell ids of the scene's patches; `firstCell` is the cell id
-/// of the first input polygon (vertices and lines come before polygons in VTK's order).
+/// Areas, emissivities and cell ids of the scene's patches but its obstructions, which
+/// take no part in the exchange (as in View3D); `firstCell` is the cell id of the first
+/// input polygon (vertices and lines come before polygons in VTK's order).
 FormFactorPatches formFactorPatches(const Scene& scene, std::int64_t firstCell);
+
+/// The rows and columns of `patches` (FormFactorPatches::patch) out of the solve's
+/// n x n matrix A_i F_ij, for a scene with obstructions.
+std::vector<float> exportedSubmatrix(const FormFactorPatches& patches,
+  const std::vector<float>& areaFormFactors, std::size_t n);
 
 /// Automatic resolved by the file name's extension (".mtx", any case).
 FormFactorFormat resolveFormFactorFormat(FormFactorFormat format, const std::string& fileName);

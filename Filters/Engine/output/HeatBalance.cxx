@@ -23,6 +23,11 @@ HeatBalance heatBalance(const Scene& scene, const RadiosityResult& result, doubl
     h.netFlux[i] = B - H;
     h.emittedPower += p.area * m2 * p.emission[0];
     h.netPower += p.area * m2 * h.netFlux[i];
+    if (p.obstruction)
+    {
+      h.netFlux[i] = 0; // takes no part in the exchange
+      continue;
+    }
     if (i < result.rowSum.size() && result.rowSum[i] >= 0)
     {
       h.skyView[i] = std::max(0.0, 1 - result.rowSum[i]);

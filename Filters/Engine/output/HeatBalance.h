@@ -17,7 +17,7 @@ struct HeatBalance
 {
   std::vector<double> netFlux; ///< per patch, W/m^2, leaving it
   /// Per patch: 1 less its row sum (at least 0), the part of its hemisphere no patch
-  /// fills; -1 where the solve did not know the row.
+  /// fills; -1 where the solve did not know the row, and on obstructions.
   std::vector<double> skyView;
   double emittedPower = 0; ///< W: sum A E over the patches
   double netPower = 0;     ///< W: sum A q, what leaves the patches (to the sky, if open)

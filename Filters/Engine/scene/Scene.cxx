@@ -192,6 +192,11 @@ bool checkInput(const SceneInput& in, std::string& error)
     error = "emission and reflectance need one value per polygon and channel";
     return false;
   }
+  if (!in.obstruction.empty() && in.obstruction.size() != cells)
+  {
+    error = "obstruction flags need one value per polygon, or none";
+    return false;
+  }
   for (std::size_t i = 0; i < in.points.size(); ++i)
   {
     if (!isFinite(in.points[i]))
@@ -203,6 +208,10 @@ bool checkInput(const SceneInput& in, std::string& error)
   for (std::size_t i = 0; i < cells * in.channels; ++i)
   {
     const std::size_t cell = i / in.channels;
+    if (!in.obstruction.empty() && in.obstruction[cell] != 0)
+    {
+      continue; // not read
+    }
     if (!(in.emission[i] >= 0) || !std::isfinite(in.emission[i]))
     {
       error = cellMessage("emission must be finite and not negative", cell);
@@ -271,11 +280,12 @@ bool makePatch(const SceneInput& in, std::size_t cell, const std::vector<Vec3>& 
   patch.normal = normalize(newellNormal(poly));
   patch.centroid = weighted / patch.area;
   patch.box = box;
+  patch.obstruction = !in.obstruction.empty() && in.obstruction[cell] != 0;
   for (int c = 0; c < 3; ++c)
   {
     const int src = in.channels == 3 ? c : 0;
-    patch.emission[c] = in.emission[cell * in.channels + src];
-    patch.reflectance[c] = in.reflectance[cell * in.channels + src];
+    patch.emission[c] = patch.obstruction ? 0.0 : in.emission[cell * in.channels + src];
+    patch.reflectance[c] = patch.obstruction ? 0.0 : in.reflectance[cell * in.channels + src];
   }
   return true;
 }

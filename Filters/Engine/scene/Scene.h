@@ -23,6 +23,11 @@ struct SceneInput
   int channels = 1;                                 ///< 1 (grey) or 3 (RGB)
   std::vector<double> emission;    ///< polygons.size() * channels, >= 0
   std::vector<double> reflectance; ///< polygons.size() * channels, in [0, 1)
+  /// Per polygon, or empty for none: 1 marks an obstruction (View3D's obstruction-only
+  /// surface), which blocks light from both sides but takes no part in the exchange: no
+  /// radiosity, no form factor to or from it, no row or column in an export. Its
+  /// emission and reflectance are not read.
+  std::vector<char> obstruction;
 };
 
 struct Triangle
@@ -42,6 +47,7 @@ struct Patch
   Box box;                ///< the patch's reference box
   std::array<double, 3> emission{ 0, 0, 0 };
   std::array<double, 3> reflectance{ 0, 0, 0 };
+  bool obstruction = false; ///< blocks only (SceneInput::obstruction)
 };
 
 /// Why an input cell did not become a patch.

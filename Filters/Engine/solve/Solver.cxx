@@ -874,7 +874,11 @@ void solveGathering(const Scene& scene, const Transport& transport,
     result.closureCorrected = true;
   }
   storedRowSums(scene, m, result);
-  const std::vector<double> sky = skyIrradiance(result.rowSum, options.skyRadiosity);
+  std::vector<double> sky = skyIrradiance(result.rowSum, options.skyRadiosity);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    sky[i] = scene.patches()[i].obstruction ? 0.0 : sky[i]; // takes no part
+  }
   // The power that enters the scene, which the residual is measured against: what the
   // patches emit and what they receive from the sky.
   double emitted = st.emittedPower();

@@ -117,9 +117,10 @@ bool Transport::backFacing(const Scene& scene, int a, int b)
 PairFactor Transport::pairFormFactor(int emitter, int receiver, double tolerance,
   PairScratch& scratch, VisibilityStats& stats) const
 {
-  if (emitter == receiver || cancelled())
+  const std::vector<Patch>& patches = TheScene.patches();
+  if (emitter == receiver || cancelled() || patches[emitter].obstruction || patches[receiver].obstruction)
   {
-    return {};
+    return {}; // an obstruction only blocks
   }
   ++stats.pairs;
   if (backFacing(TheScene, emitter, receiver))
