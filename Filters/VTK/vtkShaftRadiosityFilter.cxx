@@ -101,9 +101,34 @@ sr::RadiosityOptions toOptions(vtkShaftRadiosityFilter* self)
   return options;
 }
 
-/// FormFactorFileName, when set: the matrix the solve kept, written by the engine. False
-/// (with an error) when it was not kept or cannot be written.
-bool exportFormFactors(vtkShaftRadiosityFilter* self, const sr::Scene& built,
+/// A View3D model's surfaces, for the export: per exported patch, its cell's Combine
+/// where that is non-zero, else its SurfaceId (cell arrays of the View3D reader). Empty
+/// when the input lacks either array or every patch is a surface of its own.
+std::vector<std::int64_t> view3DSurfaces(vtkPolyData* input, const sr::FormFactorPatches& patches)
+{
+  vtkDataArray* id = vtkDataArray::SafeDownCast(input->GetCellData()->GetAbstractArray("SurfaceId"));
+  vtkDataArray* cmb = vtkDataArray::SafeDownCast(input->GetCellData()->GetAbstractArray("Combine"));
+  if (!id || !cmb || id->GetNumberOfTuples() < input->GetNumberOfCells() ||
+    cmb->GetNumberOfTuples() < input->GetNumberOfCells())
+  {
+    return {};
+  }
+  std::vector<std::int64_t> group;
+  for (const std::int64_t cell : patches.cell)
+  {
+    const auto combined = static_cast<std::int64_t>(cmb->GetComponent(cell, 0));
+    group.push_back(combined != 0 ? combined : static_cast<std::int64_t>(id->GetComponent(cell, 0)));
+  }
+  std::vector<std::int64_t> sorted = group;
+  std::sort(sorted.begin(), sorted.end());
+  const bool merges = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+  return merges ? group : std::vector<std::int64_t>();
+}
+
+/// FormFactorFileName, when set: the matrix the solve kept, written by the engine, over
+/// the patches but the obstructions and, for a View3D model, over its surfaces
+/// (view3DSurfaces). False (with an error) when it was not kept or cannot be written.
+bool exportFormFactors(vtkShaftRadiosityFilter* self, vtkPolyData* input, const sr::Scene& built,
   vtkIdType firstPoly, const sr::RadiosityResult& result)
 {
   const char* fileName = self->GetFormFactorFileName();
@@ -119,12 +144,21 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, const sr::Scene& built,
     return false;
   }
   std::string error;
-  const sr::FormFactorPatches patches = sr::formFactorPatches(built, firstPoly);
+  sr::FormFactorPatches patches = sr::formFactorPatches(built, firstPoly);
   const std::size_t n = built.patches().size();
+  const std::vector<std::int64_t> surfaces = view3DSurfaces(input, patches);
+  std::vector<float> reduced;
+  if (patches.patch.size() != n || !surfaces.empty())
+  {
+    reduced = patches.patch.size() == n ? result.areaFormFactors
+                                        : sr::exportedSubmatrix(patches, result.areaFormFactors, n);
+  }
+  if (!surfaces.empty())
+  {
+    sr::groupPatches(surfaces, patches, reduced);
+  }
   if (!sr::writeFormFactors(fileName, static_cast<sr::FormFactorFormat>(self->GetFormFactorFormat()),
-        patches,
-        patches.patch.size() == n ? result.areaFormFactors
-                                  : sr::exportedSubmatrix(patches, result.areaFormFactors, n),
+        patches, reduced.empty() ? result.areaFormFactors : reduced,
         /*enclosure=*/result.closureCorrected, error))
   {
     vtkErrorWithObjectMacro(self, << error);
@@ -371,7 +405,7 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
   {
     *factors = result.keptMatrix; // null when another solver ran
   }
-  if (!reportSolve(self, result) || (role.lead && !exportFormFactors(self, built, firstPoly, result)))
+  if (!reportSolve(self, result) || (role.lead && !exportFormFactors(self, input, built, firstPoly, result)))
   {
     return false; // outputs stay empty
   }

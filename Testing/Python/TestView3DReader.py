@@ -203,6 +203,33 @@ class TestView3DReader(unittest.TestCase):
         self.assertGreater(patch[floor, plate], 0.1)
         self.assertAlmostEqual(blocked[floor].sum() + patch[floor, plate], 1.0, delta=1e-4)
 
+    def test_combined_surfaces_are_one_row(self):
+        """Surface 7 is combined with surface 1 (cmb): the export is over View3D's six
+        surfaces, and the combined floor's factors are the cube's closed forms."""
+        import scipy.io
+        _, out, errors, _ = read(os.path.join(DATA, "cube_split_floor.vs3"))
+        self.assertEqual(errors.count, 0, errors.messages)
+        self.assertEqual(out.GetNumberOfCells(), 7)
+        with temporary_folder("view3d-combine-") as folder:
+            path = os.path.join(folder, "cube.mtx")
+            lit = shaftradiosity.vtkShaftRadiosityFilter()
+            lit.SetInputData(out)
+            lit.SetSolverToGathering()
+            lit.SetTargetError(1e-5)
+            lit.SetFormFactorFileName(path)
+            errors = ErrorCounter(lit)
+            lit.Update()
+            self.assertEqual(errors.count, 0, errors.messages)
+            F = scipy.io.mmread(path).toarray()
+        self.assertEqual(F.shape, (6, 6))
+        opposite, adjacent = 0.1998244, 0.2000438
+        # Rows in the order the surfaces first appear: floor, ceiling, y0, y1, x0, x1.
+        pairs = {0: 1, 1: 0, 2: 3, 3: 2, 4: 5, 5: 4}
+        for i in range(6):
+            for j in range(6):
+                want = 0.0 if i == j else opposite if pairs[i] == j else adjacent
+                self.assertAlmostEqual(F[i, j], want, delta=2e-5, msg="F[%d, %d]" % (i, j))
+
     def test_bad_file_names_its_line(self):
         path = os.path.join(DATA, "undefined_vertex.vs3")
         _, out, errors, status = read(path)

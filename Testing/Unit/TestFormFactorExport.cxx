@@ -336,3 +336,25 @@ TEST(FormFactorExport, GatheringAndProgressiveKeepTheSameMatrix)
   EXPECT_LT(worstAgreement, 1e-6 * largest);
   EXPECT_LT(worstRowSum, 1e-9);
 }
+
+// Grouped patches (View3D's surfaces): A F adds over the members, areas add,
+// emissivities are area-weighted, and a group keeps its first member's cell.
+TEST(FormFactorExport, GroupedPatchesAddUp)
+{
+  sr::FormFactorPatches p;
+  p.area = { 1, 2, 3 };
+  p.emissivity = { 0.5, 0.8, 0.2 };
+  p.cell = { 10, 11, 12 };
+  p.patch = { 0, 1, 2 };
+  std::vector<float> G = { 0, 0.1f, 0.2f, 0.1f, 0, 0.4f, 0.2f, 0.4f, 0 };
+  sr::groupPatches({ 5, 7, 5 }, p, G);
+  ASSERT_EQ(p.area, (std::vector<double>{ 4, 2 }));
+  EXPECT_DOUBLE_EQ(p.emissivity[0], (1 * 0.5 + 3 * 0.2) / 4);
+  EXPECT_DOUBLE_EQ(p.emissivity[1], 0.8);
+  EXPECT_EQ(p.cell, (std::vector<std::int64_t>{ 10, 11 }));
+  ASSERT_EQ(G.size(), 4u);
+  EXPECT_FLOAT_EQ(G[0], 0.2f + 0.2f); // the two members' factors to each other
+  EXPECT_FLOAT_EQ(G[1], 0.1f + 0.4f);
+  EXPECT_FLOAT_EQ(G[2], 0.1f + 0.4f);
+  EXPECT_FLOAT_EQ(G[3], 0.0f);
+}

@@ -3,6 +3,7 @@
 #include "base/ReplaceFile.h"
 #include "scene/Scene.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <iomanip>
 #include <locale>
 #include <stdexcept>
+#include <unordered_map>
 
 
 #ifndef SHAFTRADIOSITY_VERSION
@@ -169,6 +171,44 @@ std::vector<float> exportedSubmatrix(const FormFactorPatches& patches,
     }
   }
   return out;
+}
+
+void groupPatches(const std::vector<std::int64_t>& group, FormFactorPatches& patches,
+  std::vector<float>& areaFormFactors)
+{
+  const std::size_t n = patches.area.size();
+  std::vector<std::size_t> row(n);
+  std::unordered_map<std::int64_t, std::size_t> rowOfGroup;
+  FormFactorPatches out;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const auto [found, added] = rowOfGroup.emplace(group[k], rowOfGroup.size());
+    row[k] = found->second;
+    if (added)
+    {
+      out.area.push_back(0);
+      out.emissivity.push_back(0);
+      out.cell.push_back(patches.cell[k]);
+      out.patch.push_back(patches.patch[k]);
+    }
+    out.area[row[k]] += patches.area[k];
+    out.emissivity[row[k]] += patches.area[k] * patches.emissivity[k];
+  }
+  const std::size_t m = rowOfGroup.size();
+  for (std::size_t g = 0; g < m; ++g)
+  {
+    out.emissivity[g] /= out.area[g];
+  }
+  std::vector<float> sums(m * m, 0.0f);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      sums[row[i] * m + row[j]] += areaFormFactors[i * n + j];
+    }
+  }
+  areaFormFactors.swap(sums);
+  patches = std::move(out);
 }
 
 FormFactorFormat resolveFormFactorFormat(FormFactorFormat format, const std::string& fileName)

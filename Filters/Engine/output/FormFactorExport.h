@@ -61,6 +61,15 @@ FormFactorPatches formFactorPatches(const Scene& scene, std::int64_t firstCell);
 std::vector<float> exportedSubmatrix(const FormFactorPatches& patches,
   const std::vector<float>& areaFormFactors, std::size_t n);
 
+/// Merges the exported patches that share a `group` value (one per exported patch, in
+/// the order of `patches`) into one row and column each, in the order groups first
+/// appear: A F adds over the members (rows and columns summed, the members' factors to
+/// each other staying on the diagonal), areas add, emissivities are area-weighted, and
+/// a group keeps its first member's cell id. View3D's surfaces: the patches of one
+/// surface number, and the surfaces combined with it (cmb).
+void groupPatches(const std::vector<std::int64_t>& group, FormFactorPatches& patches,
+  std::vector<float>& areaFormFactors);
+
 /// Automatic resolved by the file name's extension (".mtx", any case).
 FormFactorFormat resolveFormFactorFormat(FormFactorFormat format, const std::string& fileName);
 
