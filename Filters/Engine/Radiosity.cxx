@@ -393,6 +393,15 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
   {
     unboundDiskErrors(result);
   }
+  else if (options.estimator == VisibilityEstimator::Sampled && result.visibility.raysCast > 0)
+  {
+    // Measured: on a 40-box room at 4 emitter samples the estimate was 0.85 of the true
+    // power error (docs/benchmarks/accuracy-modes.md).
+    result.warnings.push_back("the Sampled estimator's error estimate counts the receiver "
+      "quadrature's error, not that of its " + std::to_string(options.emitterSamples) +
+      " emitter cells' shadow rays, so ErrorEstimate may fall short of the true error "
+      "(more EmitterSamples make both smaller; the Exact estimator, the default, bounds it)");
+  }
   return result;
 }
 

@@ -344,6 +344,40 @@ TEST(Solver, ObstructionsBlockButTakeNoPart)
   EXPECT_EQ(sub, (std::vector<float>{ G(blocked, 0, 0), G(blocked, 0, 1), G(blocked, 1, 0), G(blocked, 1, 1) }));
 }
 
+// A stored matrix that is not positive definite (rows summing past 1 / rho, here made
+// so by hand through a kept matrix) breaks the conjugate gradients down: the solve says
+// so, scales the rows above 1 down to 1 and solves again, to a finite, non-negative
+// answer within its tolerance whose estimate carries what the scaling moved.
+TEST(Solver, ABreakdownScalesTheRowsAndSolvesAgain)
+{
+  const sr::Scene scene = srtest::buildScene(srtest::goodInput()); // rho 0.5 both
+  sr::Executor executor;
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  options.keepMatrix = true;
+  const sr::RadiosityResult first = sr::solveRadiosity(scene, options, executor);
+  ASSERT_TRUE(first.ok && first.keptMatrix) << first.error;
+  auto bad = std::make_shared<sr::KeptMatrix>(*first.keptMatrix);
+  bad->areaFactors[1] = bad->areaFactors[2] = 3.0f; // F_01 = F_10 = 3: rows past 1 / rho
+  options.reuseMatrix = bad;
+  const sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.matrixReused);
+  int said = 0;
+  for (const std::string& w : r.warnings)
+  {
+    said += w.find("broke down") != std::string::npos && w.find("scaled down") != std::string::npos;
+  }
+  EXPECT_EQ(said, 1);
+  EXPECT_LE(r.residual, options.tolerance);
+  for (int i = 0; i < 2; ++i)
+  {
+    EXPECT_TRUE(std::isfinite(r.radiosity[i]) && r.radiosity[i] >= 0) << r.radiosity[i];
+    EXPECT_LE(r.rowSum[i], 1 + 1e-6);
+    EXPECT_GT(r.radiosityError[i], 0.1 * r.radiosity[i]) << "the scaling moved the factor by 2";
+  }
+}
+
 // ClosureCorrection scales the gathering solver's stored matrix; progressive refinement
 // has none to scale: the result says whether it was applied, and warns when it was not.
 TEST(Solver, ClosureCorrectionSaysWhetherItWasApplied)

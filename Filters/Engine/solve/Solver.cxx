@@ -572,8 +572,10 @@ std::vector<double> gather(const StoredMatrix& m, const std::vector<double>& x)
 // Closure correction for closed scenes: symmetric Sinkhorn scaling G_ij <- x_i G_ij x_j
 // with x chosen so that every row sums to its patch's area (row sums of F equal to 1).
 // Symmetric, so reciprocity holds after it too. What it changes is added to the errors:
-// a correction is a claim about the scene (closed), not a measurement.
-void correctClosure(const Scene& scene, StoredMatrix& m)
+// a correction is a claim about the scene (closed), not a measurement. `downOnly`
+// scales only the rows above 1 down to 1, for any scene: what makes the matrix
+// positive definite again after a breakdown.
+void correctClosure(const Scene& scene, StoredMatrix& m, bool downOnly = false)
 {
   const std::size_t n = m.n;
   std::vector<double> x(n, 1.0);
@@ -587,9 +589,9 @@ void correctClosure(const Scene& scene, StoredMatrix& m)
       {
         s += double(m.G[i * n + j]) * x[j];
       }
-      if (s > 0)
+      const double target = scene.patches()[i].area;
+      if (s > 0 && (!downOnly || x[i] * s > target))
       {
-        const double target = scene.patches()[i].area;
         worst = std::max(worst, std::fabs(x[i] * s / target - 1));
         x[i] = std::sqrt(x[i] * target / s);
       }
@@ -672,7 +674,7 @@ SymmetricSystem channelSystem(const Scene& scene, const StoredMatrix& m, int c,
 // the `total` of the channels before. Returns the iterations taken (result.aborted when
 // the caller asked to stop).
 int solveChannel(const SymmetricSystem& sys, const std::vector<double>& b, std::vector<double>& x,
-  int c, int total, int limit, double emitted, double tolerance, SolveState& st)
+  int c, int total, int limit, double emitted, double tolerance, SolveState& st, bool& brokeDown)
 {
   const std::vector<Patch>& patches = st.scene.patches();
   const std::size_t n = sys.m.n;
@@ -692,15 +694,15 @@ int solveChannel(const SymmetricSystem& sys, const std::vector<double>& b, std::
     }
     return rel <= tolerance / ch;
   };
-  bool brokeDown = false;
   const int it = conjugateGradients(sys, b, x, limit, converged, &brokeDown);
   if (brokeDown)
   {
     st.result.warnings.push_back("conjugate gradients broke down on channel " +
       std::to_string(c) + " after " + std::to_string(it) +
       " steps: the stored matrix is not positive definite (form-factor rows summing above "
-      "1 / reflectance); the solve stopped there, short of its tolerance (Residual says by "
-      "how much; ClosureCorrection or a smaller TargetError keeps the rows below 1)");
+      "1 / reflectance); its rows above 1 were scaled down to 1 (symmetrically, what that "
+      "moved added to RadiosityError) and the solve repeated (a smaller TargetError keeps "
+      "the rows below 1)");
   }
   return it;
 }
@@ -806,6 +808,53 @@ std::vector<double> skyIrradiance(const std::vector<double>& rowSum, double skyR
   return sky;
 }
 
+// Every channel solved on matrix m into `result`, from its row sums and the sky: the
+// radiosity, irradiance, errors, iterations and residual. `brokeDown` says whether the
+// conjugate gradients broke down on a channel (result.aborted whether the caller asked
+// to stop).
+void solveChannels(const Scene& scene, const StoredMatrix& m, const RadiosityOptions& options,
+  SolveState& st, bool& brokeDown)
+{
+  RadiosityResult& result = st.result;
+  const std::size_t n = st.patches;
+  const int ch = st.channels;
+  storedRowSums(scene, m, result);
+  std::vector<double> sky = skyIrradiance(result.rowSum, options.skyRadiosity);
+  // The power that enters the scene, which the residual is measured against: what the
+  // patches emit and what they receive from the sky (an obstruction takes none).
+  double emitted = st.emittedPower();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    sky[i] = scene.patches()[i].obstruction ? 0.0 : sky[i];
+    emitted += ch * scene.patches()[i].area * sky[i];
+  }
+  result.radiosity.assign(n * ch, 0.0);
+  result.irradiance.assign(n * ch, 0.0);
+  result.radiosityError.assign(n * ch, 0.0);
+  const int limit = cgLimit(scene, options);
+  int total = 0;
+  double residual = 0;
+  brokeDown = false;
+  for (int c = 0; c < ch && !result.aborted; ++c)
+  {
+    std::vector<double> x, b;
+    const SymmetricSystem sys = channelSystem(scene, m, c, sky, b, x);
+    bool broke = false;
+    total += solveChannel(sys, b, x, c, total, limit, emitted, gatheringTolerance(scene, options), st, broke);
+    brokeDown = brokeDown || broke;
+    if (result.aborted)
+    {
+      break;
+    }
+    const std::vector<double> s =
+      finalGather(scene, m, sys, x, c, sky, options.skyRadiosity, result, residual);
+    channelError(sys, s, c, limit, ch, scene.maxReflectance(), result);
+  }
+  result.iterations = total;
+  result.residual = emitted > 0 ? residual / emitted : 0;
+  st.record(total, result.residual, true);
+}
+
 } // namespace
 
 std::uint64_t matrixFingerprint(const Scene& scene, const RadiosityOptions& options)
@@ -852,7 +901,6 @@ void solveGathering(const Scene& scene, const Transport& transport,
 {
   SolveState st(scene, progress, result);
   const std::size_t n = st.patches;
-  const int ch = st.channels;
   StoredMatrix m;
   const std::uint64_t print =
     options.keepMatrix || options.reuseMatrix ? matrixFingerprint(scene, options) : 0;
@@ -873,42 +921,19 @@ void solveGathering(const Scene& scene, const Transport& transport,
     correctClosure(scene, m);
     result.closureCorrected = true;
   }
-  storedRowSums(scene, m, result);
-  std::vector<double> sky = skyIrradiance(result.rowSum, options.skyRadiosity);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    sky[i] = scene.patches()[i].obstruction ? 0.0 : sky[i]; // takes no part
-  }
-  // The power that enters the scene, which the residual is measured against: what the
-  // patches emit and what they receive from the sky.
-  double emitted = st.emittedPower();
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    emitted += ch * scene.patches()[i].area * sky[i];
-  }
-  result.radiosity.assign(n * ch, 0.0);
-  result.irradiance.assign(n * ch, 0.0);
-  result.radiosityError.assign(n * ch, 0.0);
-  const int limit = cgLimit(scene, options);
-  int total = 0;
-  double residual = 0;
   st.record(0, 1.0, true);
-  for (int c = 0; c < ch; ++c)
+  bool brokeDown = false;
+  solveChannels(scene, m, options, st, brokeDown);
+  if (brokeDown && !result.aborted)
   {
-    std::vector<double> x, b;
-    const SymmetricSystem sys = channelSystem(scene, m, c, sky, b, x);
-    total += solveChannel(sys, b, x, c, total, limit, emitted, gatheringTolerance(scene, options), st);
-    if (result.aborted)
-    {
-      return;
-    }
-    const std::vector<double> s =
-      finalGather(scene, m, sys, x, c, sky, options.skyRadiosity, result, residual);
-    channelError(sys, s, c, limit, ch, scene.maxReflectance(), result);
+    // Not positive definite: rows above 1 / rho. Scaled down to 1, it is again.
+    correctClosure(scene, m, /*downOnly=*/true);
+    solveChannels(scene, m, options, st, brokeDown);
   }
-  result.iterations = total;
-  result.residual = emitted > 0 ? residual / emitted : 0;
-  st.record(total, result.residual, true);
+  if (result.aborted)
+  {
+    return;
+  }
   if (options.keepMatrix)
   {
     auto kept = std::make_shared<KeptMatrix>();
