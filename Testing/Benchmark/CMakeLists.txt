@@ -59,3 +59,12 @@ target_link_libraries(ShaftRadiosityHierarchicalBench PRIVATE ShaftRadiosityEngi
 set_target_properties(ShaftRadiosityHierarchicalBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 add_test(NAME Bench.Hierarchical COMMAND ShaftRadiosityHierarchicalBench --quick)
 set_tests_properties(Bench.Hierarchical PROPERTIES LABELS bench)
+
+# What a thermal engineer with a View3D model sees: every facet's view factors of an
+# urban canopy to a Matrix Market file, with View3D beside it where VIEW3D names one;
+# `./run bench-thermal`.
+add_executable(ShaftRadiosityThermalBench ThermalBench.cxx)
+target_link_libraries(ShaftRadiosityThermalBench PRIVATE ShaftRadiosityEngine)
+set_target_properties(ShaftRadiosityThermalBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+add_test(NAME Bench.Thermal COMMAND ShaftRadiosityThermalBench --quick)
+set_tests_properties(Bench.Thermal PROPERTIES LABELS bench)

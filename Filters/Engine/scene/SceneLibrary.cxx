@@ -1,6 +1,7 @@
 #include "scene/SceneLibrary.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace sr
@@ -57,6 +58,26 @@ void appendBoxFaces(SceneInput& s, const Vec3& lo, const Vec3& hi, int n, bool i
       appendFacing(s, q[0], q[1], q[2], q[3], inward ? center : away, n, n, e, r);
     }
   }
+}
+
+// Walls and roof of the box building over ground cells [x0, x1) x [y0, y1), `floors`
+// cells high, each face meshed into cells of side h, facing out.
+void appendBuilding(SceneInput& s, int x0, int y0, int x1, int y1, int floors, double h,
+  const double* e, const double* r)
+{
+  const double ax = x0 * h, ay = y0 * h, bx = x1 * h, by = y1 * h, top = floors * h;
+  const Vec3 center((ax + bx) / 2, (ay + by) / 2, top / 2);
+  const int w = x1 - x0, d = y1 - y0;
+  appendFacing(s, { ax, ay, 0 }, { bx, ay, 0 }, { bx, ay, top }, { ax, ay, top },
+    { center[0], ay - 1, center[2] }, w, floors, e, r);
+  appendFacing(s, { ax, by, 0 }, { bx, by, 0 }, { bx, by, top }, { ax, by, top },
+    { center[0], by + 1, center[2] }, w, floors, e, r);
+  appendFacing(s, { ax, ay, 0 }, { ax, by, 0 }, { ax, by, top }, { ax, ay, top },
+    { ax - 1, center[1], center[2] }, d, floors, e, r);
+  appendFacing(s, { bx, ay, 0 }, { bx, by, 0 }, { bx, by, top }, { bx, ay, top },
+    { bx + 1, center[1], center[2] }, d, floors, e, r);
+  appendFacing(s, { ax, ay, top }, { bx, ay, top }, { bx, by, top }, { ax, by, top },
+    { center[0], center[1], top + 1 }, w, d, e, r);
 }
 
 } // namespace
@@ -236,6 +257,42 @@ SceneInput partitionedRoom(int partitions, int n)
     appendBoxFaces(s, { x0, 0.001, 0.3 }, { x1, 0.999, 0.999 }, m, false, &black, &wall);
     appendBoxFaces(s, { x0, 0.001, 0.001 }, { x1, 0.4, 0.3 }, std::max(1, m / 2), false, &black, &wall);
     appendBoxFaces(s, { x0, 0.6, 0.001 }, { x1, 0.999, 0.3 }, std::max(1, m / 2), false, &black, &wall);
+  }
+  return s;
+}
+
+SceneInput urbanCanopy(int facets, unsigned seed)
+{
+  // About 36 ground-or-roof quads and 44 wall quads a plot (mean footprint 3 x 3, mean
+  // height 3.5 floors).
+  const int plotCells = 6, plots = std::max(1, int(std::lround(std::sqrt(facets / 80.0))));
+  const int cells = plots * plotCells;
+  const double h = 3, one = 1, none = 0;
+  SceneInput s;
+  std::vector<char> covered(std::size_t(cells) * cells, 0);
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> side(2, 4), floors(1, 6);
+  for (int py = 0; py < plots; ++py)
+  {
+    for (int px = 0; px < plots; ++px)
+    {
+      // At least one ground cell between a building and its plot's edge: no two touch.
+      const int w = side(rng), d = side(rng);
+      const int x0 = px * plotCells + 1 + int(rng() % unsigned(plotCells - 1 - w));
+      const int y0 = py * plotCells + 1 + int(rng() % unsigned(plotCells - 1 - d));
+      appendBuilding(s, x0, y0, x0 + w, y0 + d, floors(rng), h, &one, &none);
+      for (int y = y0; y < y0 + d; ++y)
+        std::fill_n(covered.begin() + std::size_t(y) * cells + x0, w, char(1));
+    }
+  }
+  for (int y = 0; y < cells; ++y)
+  {
+    for (int x = 0; x < cells; ++x)
+    {
+      if (!covered[std::size_t(y) * cells + x])
+        appendFacing(s, { x * h, y * h, 0 }, { (x + 1) * h, y * h, 0 }, { (x + 1) * h, (y + 1) * h, 0 },
+          { x * h, (y + 1) * h, 0 }, { (x + 0.5) * h, (y + 0.5) * h, 1 }, 1, 1, &one, &none);
+    }
   }
   return s;
 }

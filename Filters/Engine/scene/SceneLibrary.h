@@ -41,6 +41,15 @@ SceneInput openGround(int objects = 6, int n = 24, unsigned seed = 3);
 /// at the floor. Most shafts between two bays are blocked whole by a partition.
 SceneInput partitionedRoom(int partitions = 3, int n = 12);
 
+/// The thermal benchmark's urban canopy, open to the sky: a square ground of quads of
+/// side 3 cut into plots of 6 x 6 quads, each holding one box building (footprint 2 to 4
+/// quads a side, 1 to 6 quads high, from `seed`; plots keep them apart) meshed into quads
+/// of that size, walls and roof, no floor; the ground under a building is left out. The
+/// plots are as many as bring the facets closest to `facets` (about 80 a plot). Every
+/// facet emits 1 and reflects nothing: the radiosity is each patch's row sum of view
+/// factors, what a view-factor export wants.
+SceneInput urbanCanopy(int facets, unsigned seed = 1);
+
 /// Appends an axis-aligned box's six outward-facing quads (no points shared with others).
 void appendBox(SceneInput& scene, const Vec3& lo, const Vec3& hi, const double* emission,
   const double* reflectance);
