@@ -374,7 +374,8 @@ std::string skipReason(const Args& a, const std::vector<Row>& done, int facets, 
     const Row& before = done[done.size() - 2];
     p = std::log(last.seconds / before.seconds) / std::log(double(last.patches) / before.patches);
   }
-  const double grow = double(facets) / last.patches;
+  // The canopy's own patch count, not the one asked for: the plots come in whole numbers.
+  const double grow = double(sr::urbanCanopy(facets).polygons.size()) / last.patches;
   seconds = last.seconds * std::pow(grow, p);
   mib = last.peakMiB * grow * grow;
   char why[160] = "";
@@ -444,6 +445,28 @@ void printTargets(const Args& a, const std::vector<Row>& done, const std::vector
   }
 }
 
+// Why the targets are missed, from the same measurements: the growth in time, the dense
+// matrix's bytes, and the accuracy each side bought for its time.
+void printWhy(const std::vector<Row>& done, int largest)
+{
+  if (done.size() < 2)
+    return;
+  const Row &a = done[done.size() - 2], &b = done.back();
+  const double p = std::log(b.seconds / a.seconds) / std::log(double(b.patches) / a.patches);
+  const double n = sr::urbanCanopy(largest).polygons.size();
+  std::printf("\nWhy: every one of the n(n-1)/2 pairs is integrated, so time grows as n^%.2f "
+              "(%d to %d patches) and the 22,000-facet run would take about %.0f times the "
+              "%d-patch one; the matrix kept and written is dense, 4 n^2 bytes (%.0f MiB at %.0f "
+              "patches) before the solver's own copies, so 1 GiB needs a matrix that is not dense.",
+    p, a.patches, b.patches, std::pow(n / b.patches, p), b.patches, 4 * n * n / 1048576.0, n);
+  if (b.viewRan && b.tightMean > 0)
+    std::printf(" At the same time View3D's rows lie %.1f times further from the tight rows than ours "
+                "(mean L1 over the row sum): the time goes into accuracy (TargetError 1e-3 against "
+                "View3D's eps 1e-4 and six printed decimals), not speed.",
+      b.viewTightMean / b.tightMean);
+  std::printf("\n");
+}
+
 Args parse(int argc, char** argv)
 {
   Args a;
@@ -510,5 +533,6 @@ int main(int argc, char** argv)
     done.push_back(r);
   }
   printTargets(a, done, skipped);
+  printWhy(done, *std::max_element(a.sizes.begin(), a.sizes.end()));
   return 0;
 }
