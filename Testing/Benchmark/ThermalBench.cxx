@@ -438,9 +438,12 @@ void printTargets(const Args& a, const std::vector<Row>& done, const std::vector
   }
   for (const Estimate& e : skipped)
   {
+    // An estimate within a tenth of the target says neither: it moves that much between runs.
+    const double ofTarget = e.seconds / (a.threads == 1 ? 2 : 1) / 600;
     std::printf("- %d facets: not run; estimated %.0f s on %d thread(s) and %.0f MiB from the measured "
-                "growth: %s the 600 s target even at twice the speed on 2 cores, %s the 1 GiB target.\n",
-      e.facets, e.seconds, a.threads, e.mib, e.seconds / (a.threads == 1 ? 2 : 1) > 600 ? "misses" : "may meet",
+                "growth: %s the 600 s target at twice the speed on 2 cores, %s the 1 GiB target.\n",
+      e.facets, e.seconds, a.threads, e.mib,
+      ofTarget > 1.1 ? "misses" : ofTarget < 0.9 ? "may meet" : "is about at (within the estimate's noise)",
       e.mib > 1024 ? "misses" : "may meet");
   }
 }
