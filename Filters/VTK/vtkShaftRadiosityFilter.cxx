@@ -157,9 +157,10 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, vtkPolyData* input, const 
   {
     sr::groupPatches(surfaces, patches, reduced);
   }
+  const std::vector<float>& matrix = reduced.empty() ? result.areaFormFactors : reduced;
   if (!sr::writeFormFactors(fileName, static_cast<sr::FormFactorFormat>(self->GetFormFactorFormat()),
-        patches, reduced.empty() ? result.areaFormFactors : reduced,
-        /*enclosure=*/result.closureCorrected, error))
+        patches, matrix, /*enclosure=*/result.closureCorrected, error) ||
+    !sr::writeRowTable(std::string(fileName) + ".rows.csv", patches, matrix, error))
   {
     vtkErrorWithObjectMacro(self, << error);
     return false;

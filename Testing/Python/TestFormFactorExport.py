@@ -161,7 +161,8 @@ class TestFormFactorExport(unittest.TestCase):
             for path in (mtx, vf):
                 f, errors = solve(pd, path)
                 self.assertEqual(errors.count, 0, errors.messages)
-            self.assertEqual(sorted(os.listdir(folder)), ["room.mtx", "room.txt"])  # no temporary
+            self.assertEqual(sorted(os.listdir(folder)),  # no temporary
+                             ["room.mtx", "room.mtx.rows.csv", "room.txt", "room.txt.rows.csv"])
             F, patches = read_matrix_market(mtx)
             v3 = read_view3d(vf)
         print("worst |F - closed form|: %.2e" % abs(F - expected).max())
@@ -286,7 +287,7 @@ class TestFormFactorExport(unittest.TestCase):
                 run = subprocess.run([sys.executable, script, path, str(limit), here],
                                      capture_output=True, text=True, timeout=240)
                 self.assertEqual(run.returncode, 0, run.stderr)
-                self.assertEqual(sorted(os.listdir(folder)), ["child.py", "room.txt"])
+                self.assertEqual(sorted(os.listdir(folder)), ["child.py", "room.txt", "room.txt.rows.csv"])
                 with open(path) as f:
                     after = f.read()
                 if limit:

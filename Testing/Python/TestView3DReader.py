@@ -164,6 +164,16 @@ class TestView3DReader(unittest.TestCase):
             self.assertEqual(len(entries), 2)
             for row, column, value in entries:
                 self.assertAlmostEqual(float(value), 0.199825, delta=1e-5)
+            # The row sums and sky remainders, which the matrix file has no place for.
+            import csv
+            with open(path + ".rows.csv") as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual([r["row"] for r in rows], ["1", "2"])
+            for r in rows:
+                self.assertAlmostEqual(float(r["row_sum"]), 0.199825, delta=1e-5)
+                self.assertAlmostEqual(float(r["sky"]), 1 - 0.199825, delta=1e-5)
+                self.assertAlmostEqual(float(r["area"]), 1.0, delta=1e-12)
+                self.assertAlmostEqual(float(r["emissivity"]), 1.0, delta=1e-12)
         sums = lit.GetOutput().GetCellData().GetArray("FormFactorRowSum")
         sky = lit.GetOutput().GetCellData().GetArray("SkyViewFactor")
         for cell in range(2):

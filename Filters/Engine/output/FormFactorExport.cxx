@@ -283,4 +283,40 @@ bool writeFormFactors(const std::string& fileName, FormFactorFormat format,
     error);
 }
 
+bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches,
+  const std::vector<float>& areaFormFactors, std::string& error)
+{
+  error = checkInput(patches, areaFormFactors);
+  if (!error.empty())
+  {
+    error = "cannot write the row table " + fileName + ": " + error;
+    return false;
+  }
+  const std::size_t n = patches.area.size();
+  return replaceFile(fileName, "cannot write the row table ",
+    [&](const std::string& temporary)
+    {
+      std::ofstream out;
+      out.exceptions(std::ios::failbit | std::ios::badbit);
+      out.open(temporary, std::ios::out | std::ios::trunc);
+      out.imbue(std::locale::classic());
+      out << std::setprecision(Digits);
+      out << "row,cell,area,emissivity,row_sum,sky\n";
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        double sum = 0;
+        for (std::size_t j = 0; j < n; ++j)
+        {
+          sum += areaFormFactors[i * n + j];
+        }
+        sum /= patches.area[i];
+        out << i + 1 << ',' << patches.cell[i] << ',' << patches.area[i] << ','
+            << patches.emissivity[i] << ',' << sum << ',' << std::max(0.0, 1 - sum) << '\n';
+      }
+      out.flush();
+      out.close();
+    },
+    error);
+}
+
 } // namespace sr

@@ -70,6 +70,14 @@ std::vector<float> exportedSubmatrix(const FormFactorPatches& patches,
 void groupPatches(const std::vector<std::int64_t>& group, FormFactorPatches& patches,
   std::vector<float>& areaFormFactors);
 
+/// The companion table of a form-factor file, since View3D's format has no place for it:
+/// `fileName` + ".rows.csv", a header and one line per row: the row (1-based), its output
+/// cell id, area, emissivity, row sum and sky remainder (1 less the row sum, at least 0),
+/// written as writeFormFactors writes (never a truncated file). False with `error` set
+/// when it cannot be written.
+bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches,
+  const std::vector<float>& areaFormFactors, std::string& error);
+
 /// Automatic resolved by the file name's extension (".mtx", any case).
 FormFactorFormat resolveFormFactorFormat(FormFactorFormat format, const std::string& fileName);
 
