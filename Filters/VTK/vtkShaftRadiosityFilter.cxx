@@ -344,47 +344,39 @@ void writeHistory(const sr::RadiosityResult& result, vtkTable* history)
 
 using shaftradiosity::SolveRole;
 
-/// The serial solve of `input` (the filter's input, or under MPI the whole scene on
-/// rank 0) into `output` and `history`, with its display colours; false (said, outputs
-/// empty) on bad input, a failed or aborted solve. When `kept` is given, the solve is
-/// kept there for a later change of Exposure alone (serial runs only: under MPI each
-/// rank's output is its own piece, not the scene solved here).
-bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractArray* emission,
-  vtkAbstractArray* reflectance, vtkPolyData* output, vtkTable* history,
-  std::shared_ptr<shaftradiosity::ColoredSolve>* kept, const SolveRole& role = SolveRole(),
-  std::shared_ptr<const sr::KeptMatrix>* factors = nullptr)
+/// Points, polygons, radiometry and obstructions of `input` into `scene` and `built`,
+/// checked (said through `self`).
+bool convertScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractArray* emission,
+  vtkAbstractArray* reflectance, sr::SceneInput& scene, vtkIdType& firstPoly, sr::Scene& built)
 {
-  // Convert: points, polygons and radiometry, checked.
-  sr::SceneInput scene;
-  vtkIdType firstPoly = 0;
-  sr::Scene built;
-  if (!shaftradiosity::toSceneInput(self, input, scene, firstPoly) ||
-    !shaftradiosity::setRadiometry(
-      self, emission, reflectance, self->GetDefaultReflectance(), firstPoly, scene) ||
-    !shaftradiosity::readObstructions(self, input, firstPoly,
-      static_cast<vtkIdType>(scene.polygons.size()), scene.obstruction) ||
-    !shaftradiosity::buildScene(self, scene, built))
+  return shaftradiosity::toSceneInput(self, input, scene, firstPoly) &&
+    shaftradiosity::setRadiometry(
+      self, emission, reflectance, self->GetDefaultReflectance(), firstPoly, scene) &&
+    shaftradiosity::readObstructions(
+      self, input, firstPoly, static_cast<vtkIdType>(scene.polygons.size()), scene.obstruction) &&
+    shaftradiosity::buildScene(self, scene, built);
+}
+
+/// FormFactorFileName can be written, or an error (by the lead only: under MPI rank 0
+/// has checked it for every rank).
+bool checkFileBeforeSolve(vtkShaftRadiosityFilter* self)
+{
+  const char* fileName = self->GetFormFactorFileName();
+  const std::string bad = fileName && *fileName ? sr::checkFormFactorFileName(fileName) : "";
+  if (!bad.empty())
   {
+    vtkErrorWithObjectMacro(self, "Cannot write FormFactorFileName: " << bad << ".");
     return false;
   }
+  return true;
+}
 
-  // A form-factor file that cannot be written is refused before the solve, not after
-  // (by the lead only: under MPI rank 0 has checked it for every rank).
-  const char* fileName = self->GetFormFactorFileName();
-  if (role.lead && fileName && *fileName)
-  {
-    const std::string bad = sr::checkFormFactorFileName(fileName);
-    if (!bad.empty())
-    {
-      vtkErrorWithObjectMacro(self, "Cannot write FormFactorFileName: " << bad << ".");
-      return false;
-    }
-  }
-
-  // Run the engine.
-  const vtkShaftRadiosityExecutor executor(self->GetNumberOfThreads());
+/// The engine's options for this solve: the filter's, the thermal mode's sky and kept
+/// view factors, and the rank's share under MPI.
+sr::RadiosityOptions solveOptions(vtkShaftRadiosityFilter* self, sr::RadiosityMode mode,
+  const SolveRole& role, std::shared_ptr<const sr::KeptMatrix>* factors)
+{
   sr::RadiosityOptions options = toOptions(self);
-  const auto mode = static_cast<sr::RadiosityMode>(self->GetModeUsed());
   if (mode == sr::RadiosityMode::Thermal)
   {
     options.skyRadiosity = sr::blackbodyExitance(self->GetSkyTemperature());
@@ -396,6 +388,34 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
   {
     options.memoryBudgetBytes = role.memoryBudgetBytes;
   }
+  return options;
+}
+
+/// The serial solve of `input` (the filter's input, or under MPI the whole scene on
+/// rank 0) into `output` and `history`, with its display colours; false (said, outputs
+/// empty) on bad input, a failed or aborted solve. When `kept` is given, the solve is
+/// kept there for a later change of Exposure alone (serial runs only: under MPI each
+/// rank's output is its own piece, not the scene solved here).
+bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractArray* emission,
+  vtkAbstractArray* reflectance, vtkPolyData* output, vtkTable* history,
+  std::shared_ptr<shaftradiosity::ColoredSolve>* kept, const SolveRole& role = SolveRole(),
+  std::shared_ptr<const sr::KeptMatrix>* factors = nullptr)
+{
+  // Convert: points, polygons and radiometry, checked; a form-factor file that cannot be
+  // written is refused before the solve, not after.
+  sr::SceneInput scene;
+  vtkIdType firstPoly = 0;
+  sr::Scene built;
+  if (!convertScene(self, input, emission, reflectance, scene, firstPoly, built) ||
+    (role.lead && !checkFileBeforeSolve(self)))
+  {
+    return false;
+  }
+
+  // Run the engine.
+  const vtkShaftRadiosityExecutor executor(self->GetNumberOfThreads());
+  const auto mode = static_cast<sr::RadiosityMode>(self->GetModeUsed());
+  const sr::RadiosityOptions options = solveOptions(self, mode, role, factors);
   const sr::RadiosityResult result = sr::solveRadiosity(built, options, executor,
     [self](double progress)
     {
