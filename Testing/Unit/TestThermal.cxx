@@ -9,7 +9,10 @@
 #include "scene/Thermal.h"
 #include "UnitTestSupport.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 
 namespace
 {
@@ -284,4 +287,98 @@ TEST(Thermal, NewTemperaturesReuseTheKeptMatrix)
   reusing.targetError = options.targetError;
   in.points[0].x += 1e-9;
   EXPECT_FALSE(sr::solveRadiosity(scene(kelvin), reusing, executor).matrixReused);
+}
+
+namespace
+{
+
+// A geodesic sphere: the icosahedron split `level` times, its corners on the unit
+// sphere; appended to `in` scaled by `radius`, facing out (or in).
+void appendGeodesicSphere(sr::SceneInput& in, int level, double radius, bool inward)
+{
+  const double g = (1 + std::sqrt(5.0)) / 2;
+  std::vector<sr::Vec3> p = { { -1, g, 0 }, { 1, g, 0 }, { -1, -g, 0 }, { 1, -g, 0 }, { 0, -1, g },
+    { 0, 1, g }, { 0, -1, -g }, { 0, 1, -g }, { g, 0, -1 }, { g, 0, 1 }, { -g, 0, -1 }, { -g, 0, 1 } };
+  std::vector<std::array<int, 3>> t = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
+    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 },
+    { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 },
+    { 8, 6, 7 }, { 9, 8, 1 } };
+  for (sr::Vec3& q : p)
+  {
+    q = q / length(q);
+  }
+  for (int l = 0; l < level; ++l)
+  {
+    std::map<std::pair<int, int>, int> middle;
+    auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto found = middle.find(key);
+      if (found != middle.end())
+      {
+        return found->second;
+      }
+      const sr::Vec3 v = (p[a] + p[b]) * 0.5;
+      p.push_back(v / length(v));
+      return middle[key] = static_cast<int>(p.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> next;
+    for (const auto& f : t)
+    {
+      const int a = mid(f[0], f[1]), b = mid(f[1], f[2]), c = mid(f[2], f[0]);
+      next.insert(next.end(), { { f[0], a, c }, { f[1], b, a }, { f[2], c, b }, { a, b, c } });
+    }
+    t.swap(next);
+  }
+  const std::int64_t base = static_cast<std::int64_t>(in.points.size());
+  for (const sr::Vec3& q : p)
+  {
+    in.points.push_back(q * radius);
+  }
+  for (const auto& f : t)
+  {
+    in.polygons.push_back({ base + f[0], base + (inward ? f[2] : f[1]), base + (inward ? f[1] : f[2]) });
+  }
+}
+
+} // namespace
+
+// Concentric spheres as meshes (a geodesic sphere of 80 facets at 800 K inside one of 80
+// at 300 K): the inner's net flux against the two-surface series formula
+// q1 = sigma (T1^4 - T2^4) / (1 / eps1 + A1 / A2 (1 / eps2 - 1)), with the meshes' areas;
+// the inner is convex, so all it sends reaches the outer. Each facet and their mean
+// within 1e-4 of sigma T1^4.
+TEST(Thermal, ConcentricSpheresAgainstTheSeriesFormula)
+{
+  Thermal t;
+  appendGeodesicSphere(t.in, 1, 0.5, false);
+  const std::size_t inner = t.in.polygons.size();
+  appendGeodesicSphere(t.in, 1, 1.0, true);
+  for (std::size_t k = 0; k < t.in.polygons.size(); ++k)
+  {
+    t.kelvin.push_back(k < inner ? 800 : 300);
+    t.emissivity.push_back(k < inner ? 0.6 : 0.3);
+  }
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  sr::Scene scene;
+  const sr::RadiosityResult r = solveThermal(t, options, scene);
+  ASSERT_TRUE(r.ok) << r.error;
+  const sr::HeatBalance h = sr::heatBalance(scene, r, 1.0);
+  double a1 = 0, a2 = 0, q1 = 0;
+  for (std::size_t i = 0; i < scene.patches().size(); ++i)
+  {
+    const double area = scene.patches()[i].area;
+    (i < inner ? a1 : a2) += area;
+    q1 += i < inner ? area * h.netFlux[i] : 0.0;
+  }
+  const double q = (sr::blackbodyExitance(800) - sr::blackbodyExitance(300)) /
+    (1 / 0.6 + a1 / a2 * (1 / 0.3 - 1));
+  const double scale = sr::blackbodyExitance(800);
+  EXPECT_NEAR(q1 / a1, q, 1e-4 * scale);
+  for (std::size_t i = 0; i < inner; ++i)
+  {
+    EXPECT_NEAR(h.netFlux[i], q, 1e-4 * scale) << "facet " << i;
+  }
+  // What the inner sends, the outer takes.
+  EXPECT_NEAR(q1, -(h.netPower - q1), h.closurePower + h.residualPower + 1e-9 * h.emittedPower);
 }
