@@ -260,6 +260,32 @@ void writeArrays(const sr::SceneInput& scene, const sr::Scene& built, vtkIdType 
   output->GetPointData()->AddArray(pointRadiosity);
 }
 
+/// The hierarchical solve's links and shafts, as field data "Hierarchy..." (only when
+/// that solver ran): what a user needs to see where its time and its error went.
+void writeHierarchyFieldData(const sr::HierarchyStats& h, vtkFieldData* fd)
+{
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyLinks", h.links);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyLeafLinks", h.leafLinks);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyClusterLinks", h.clusterLinks);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyRefinements", h.refinements);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyPairIntegrals", h.leafPairIntegrations);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyLinksFacingAway", h.facingAway);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyShaftsEmpty", h.shaftsEmpty);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyShaftsBlocked", h.shaftsBlocked);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyShaftsPartial", h.shaftsPartial);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyShadowRays", h.shadowRays);
+  addFieldValue<vtkIntArray>(fd, "HierarchyPasses", h.passes);
+  addFieldValue<vtkIntArray>(fd, "HierarchyStoppedByBudget", h.stoppedByBudget ? 1 : 0);
+  addFieldValue<vtkIntArray>(fd, "HierarchyTargetMet", h.targetMet ? 1 : 0);
+  addFieldValue<vtkDoubleArray>(fd, "HierarchyLinkMiB", double(h.linkBytes) / 1048576.0);
+  auto byLevel = shaftradiosity::namedArray<vtkIdTypeArray>("HierarchyLinksByLevel");
+  for (const std::int64_t n : h.linksByLevel)
+  {
+    byLevel->InsertNextValue(static_cast<vtkIdType>(n));
+  }
+  fd->AddArray(byLevel);
+}
+
 /// The input's field data, then the solve's statistics and error estimates.
 void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   double tolerance, vtkPolyData* input, vtkPolyData* output)
@@ -289,6 +315,10 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkDoubleArray>(fd, "ClosureError", result.closureError);
   addFieldValue<vtkIntArray>(fd, "ErrorEstimateIsUniformBound", result.errorEstimateIsUniformBound ? 1 : 0);
   addFieldValue<vtkIntArray>(fd, "SolverUsed", static_cast<int>(result.solverUsed));
+  if (result.solverUsed == sr::SolverKind::Hierarchical)
+  {
+    writeHierarchyFieldData(result.hierarchy, fd);
+  }
   addFieldValue<vtkIdTypeArray>(fd, "ContourPairs", v.contourPairs);
   addFieldValue<vtkIdTypeArray>(fd, "PointEvaluations", v.pointEvaluations);
   addFieldValue<vtkIdTypeArray>(fd, "ElementsDark", v.elementsDark);

@@ -146,6 +146,22 @@ class TestOutputs(unittest.TestCase):
         self.assertIn("%d of " % int(get("PairsShortOfTarget")), said[0])
         self.assertIn("MaxSubdivision 1", said[0])
 
+    def test_hierarchical_solve_reports_its_links(self):
+        # The hierarchical solver's links and shafts as field data, consistent with each
+        # other; the pairwise solvers write none of them.
+        _, f = cornell(2, Solver=3)
+        f.Update()
+        get = lambda name: f.GetOutput().GetFieldData().GetArray(name).GetTuple1(0)
+        self.assertEqual(get("SolverUsed"), 3)
+        self.assertGreater(get("HierarchyLinks"), 0)
+        self.assertEqual(get("HierarchyLinks"), get("HierarchyLeafLinks") + get("HierarchyClusterLinks"))
+        by_level = f.GetOutput().GetFieldData().GetArray("HierarchyLinksByLevel")
+        self.assertEqual(sum(by_level.GetValue(i) for i in range(by_level.GetNumberOfTuples())),
+                         get("HierarchyLinks"))
+        self.assertGreater(get("HierarchyPasses"), 0)
+        self.assertGreater(get("HierarchyLinkMiB"), 0)
+        self.assertIsNone(self.filter.GetOutput().GetFieldData().GetArray("HierarchyLinks"))
+
     def test_stopped_by_max_iterations_is_marked_partial(self):
         # Three shots of progressive refinement: a warning, Converged 0, an estimate that
         # says the answer cannot be bounded, and still B = E + rho H on every patch.
