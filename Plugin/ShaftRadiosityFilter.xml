@@ -129,6 +129,20 @@
         </Documentation>
       </StringVectorProperty>
 
+      <IntVectorProperty name="ClusterLevel"
+                         label="Cluster Level"
+                         command="SetClusterLevel"
+                         number_of_elements="1"
+                         default_values="-1"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="-1" max="64" />
+        <Documentation>
+          At 0 or more, cell data Cluster: each patch's cluster of the hierarchical
+          solve's tree at that depth (0: the root), to colour by and see the hierarchy.
+          -1 (default): none.
+        </Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="LengthScale"
                             label="Length Scale"
                             command="SetLengthScale"

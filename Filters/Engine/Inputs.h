@@ -4,6 +4,7 @@
 // layer includes the engine only through the headers at this folder's root.
 #pragma once
 
+#include "scene/ClusterTree.h"
 #include "scene/RadiometryTable.h"
 #include "scene/Scene.h"
 #include "scene/SceneLibrary.h"

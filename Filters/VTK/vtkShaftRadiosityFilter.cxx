@@ -286,6 +286,27 @@ void writeHierarchyFieldData(const sr::HierarchyStats& h, vtkFieldData* fd)
   fd->AddArray(byLevel);
 }
 
+/// Cell data "Cluster": each patch's cluster at depth `level` of the hierarchical
+/// solve's tree, -1 on cells that are no patch.
+void writeClusters(const sr::Scene& built, vtkIdType firstPoly, int level, vtkPolyData* output)
+{
+  sr::ClusterTree tree;
+  tree.build(built);
+  const std::vector<int> cluster = tree.clustersAtLevel(level);
+  auto a = shaftradiosity::namedArray<vtkIntArray>("Cluster");
+  a->SetNumberOfTuples(output->GetNumberOfCells());
+  a->Fill(-1);
+  const std::vector<int>& patchOfCell = built.patchOfCell();
+  for (std::size_t k = 0; k < patchOfCell.size(); ++k)
+  {
+    if (patchOfCell[k] >= 0)
+    {
+      a->SetValue(firstPoly + static_cast<vtkIdType>(k), cluster[patchOfCell[k]]);
+    }
+  }
+  output->GetCellData()->AddArray(a);
+}
+
 /// The input's field data, then the solve's statistics and error estimates.
 void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   double tolerance, vtkPolyData* input, vtkPolyData* output)
@@ -466,6 +487,10 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
   writeFieldData(built, result, self->GetConvergenceTolerance(), input, output);
   shaftradiosity::addFieldValue<vtkIntArray>(output->GetFieldData(), "FormFactorsReused", result.matrixReused ? 1 : 0);
   writeHistory(result, history);
+  if (self->GetClusterLevel() >= 0)
+  {
+    writeClusters(built, firstPoly, self->GetClusterLevel(), output);
+  }
   if (mode == sr::RadiosityMode::Thermal || mode == sr::RadiosityMode::ViewFactors)
   {
     shaftradiosity::writeHeatBalance(
@@ -693,5 +718,6 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FormFactorFormat: " << this->FormFactorFormat << "\n";
   os << indent << "Mode: " << this->Mode << " (used: " << this->ModeUsed << ")\n";
   os << indent << "LengthScale: " << this->LengthScale << " m\n";
+  os << indent << "ClusterLevel: " << this->ClusterLevel << "\n";
   os << indent << "SkyTemperature: " << this->SkyTemperature << " K\n";
 }

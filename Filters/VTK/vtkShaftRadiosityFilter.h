@@ -173,6 +173,18 @@ public:
 
   ///@{
   /**
+   * The hierarchy made visible: at 0 or more, the output gains cell data "Cluster", each
+   * patch's cluster of the hierarchical solve's tree at that depth (0: the root, one
+   * cluster; deeper, more and smaller ones), numbered from 0 in the tree's leaf order
+   * (-1 on cells that are no patch). Default -1: none. The tree depends on the geometry
+   * alone, so it can be drawn whatever the solver.
+   */
+  vtkSetClampMacro(ClusterLevel, int, -1, 64);
+  vtkGetMacro(ClusterLevel, int);
+  ///@}
+
+  ///@{
+  /**
    * Thermal mode: metres per mesh unit, for the powers in field data (W). Default 1.
    */
   vtkSetClampMacro(LengthScale, double, 1e-300, 1e300);
@@ -427,6 +439,7 @@ protected:
   std::shared_ptr<const sr::KeptMatrix> KeptFactors;
   int ModeUsed = MODE_RADIOMETRIC;
   double LengthScale = 1.0;
+  int ClusterLevel = -1;
   double SkyTemperature = 0.0;
 
 private:

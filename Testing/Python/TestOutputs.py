@@ -161,6 +161,17 @@ class TestOutputs(unittest.TestCase):
         self.assertGreater(get("HierarchyPasses"), 0)
         self.assertGreater(get("HierarchyLinkMiB"), 0)
         self.assertIsNone(self.filter.GetOutput().GetFieldData().GetArray("HierarchyLinks"))
+        self.assertIsNone(self.filter.GetOutput().GetCellData().GetArray("Cluster"))
+        # The hierarchy drawn: each patch's cluster at a level, more of them deeper.
+        counts = []
+        for level in (0, 2, 4):
+            f.SetClusterLevel(level)
+            f.Update()
+            a = f.GetOutput().GetCellData().GetArray("Cluster")
+            counts.append(len(set(a.GetValue(i) for i in range(a.GetNumberOfTuples()))))
+        self.assertEqual(counts[0], 1)
+        self.assertLessEqual(counts[1], 4)
+        self.assertGreater(counts[2], counts[1])
 
     def test_stopped_by_max_iterations_is_marked_partial(self):
         # Three shots of progressive refinement: a warning, Converged 0, an estimate that

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <set>
 #include <vector>
 
 namespace
@@ -295,4 +296,34 @@ TEST(Hierarchical, AutomaticNeverPicksIt)
   ASSERT_TRUE(r.ok);
   EXPECT_NE(r.solverUsed, sr::SolverKind::Hierarchical);
   EXPECT_STREQ(sr::toString(sr::SolverKind::Hierarchical), "Hierarchical");
+}
+
+// Clusters at a level: one at the root, every patch its own past the deepest leaf, and at
+// each level in between as many as the tree has nodes there or leaves above it, each a
+// node's whole member range.
+TEST(Hierarchical, ClustersAtALevelAreTheTreesNodes)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredRoom(10, 2));
+  sr::ClusterTree tree;
+  tree.build(scene);
+  const std::size_t n = scene.patches().size();
+  const std::vector<int> root = tree.clustersAtLevel(0);
+  EXPECT_EQ(std::set<int>(root.begin(), root.end()), std::set<int>{ 0 });
+  const std::vector<int> leaves = tree.clustersAtLevel(64);
+  EXPECT_EQ(std::set<int>(leaves.begin(), leaves.end()).size(), n);
+  for (int level = 1; level < 6; ++level)
+  {
+    std::size_t expected = 0;
+    for (const sr::ClusterNode& node : tree.nodes())
+    {
+      expected += node.depth == level || (node.leaf() && node.depth < level);
+    }
+    const std::vector<int> at = tree.clustersAtLevel(level);
+    EXPECT_EQ(std::set<int>(at.begin(), at.end()).size(), expected) << "level " << level;
+    // A cluster's patches are one run of the leaf order.
+    for (std::size_t k = 1; k < tree.members().size(); ++k)
+    {
+      EXPECT_LE(at[tree.members()[k - 1]], at[tree.members()[k]]);
+    }
+  }
 }

@@ -110,4 +110,24 @@ int ClusterTree::buildNode(const Scene& scene, int first, int count, int parent,
   return id;
 }
 
+std::vector<int> ClusterTree::clustersAtLevel(int level) const
+{
+  std::vector<int> number(Nodes.size(), -1), out(LeafOf.size(), 0);
+  int next = 0;
+  for (const int patch : Members) // leaf order: numbers grow along the tree
+  {
+    int n = LeafOf[patch];
+    while (Nodes[n].depth > level)
+    {
+      n = Nodes[n].parent;
+    }
+    if (number[n] < 0)
+    {
+      number[n] = next++;
+    }
+    out[patch] = number[n];
+  }
+  return out;
+}
+
 } // namespace sr

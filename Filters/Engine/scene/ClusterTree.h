@@ -49,6 +49,10 @@ public:
   const std::vector<int>& leafOf() const { return LeafOf; }
   static constexpr int root = 0;
 
+  /// Each patch's cluster at depth `level` (its leaf where that is shallower), numbered
+  /// 0, 1, ... in leaf order: what a user colours by to see the hierarchy.
+  std::vector<int> clustersAtLevel(int level) const;
+
 private:
   int buildNode(const Scene& scene, int first, int count, int parent, int depth);
   std::vector<ClusterNode> Nodes;
