@@ -64,6 +64,21 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="ClusterLevel"
+                         label="Cluster Level"
+                         command="SetClusterLevel"
+                         number_of_elements="1"
+                         default_values="-1"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="-1" max="64" />
+        <Documentation>
+          A link of the hierarchical solve: at 0 or more, each item grows to the clusters
+          of the hierarchical solve's tree at that depth that hold its cells (Shaft
+          Radiosity's Cluster Level colours the same clusters), and the shaft is the one
+          between the clusters' boxes. -1 (default): the items as given.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="EmitterCellIds"
                          command="AddEmitterCellId"
                          clean_command="ClearEmitterCellIds"

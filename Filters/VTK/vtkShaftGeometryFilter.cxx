@@ -23,6 +23,7 @@
 #include "Inputs.h"
 #include "ShaftInspection.h"
 
+#include <set>
 #include <vector>
 
 vtkStandardNewMacro(vtkShaftGeometryFilter);
@@ -179,6 +180,25 @@ std::vector<vtkIdType> idsOf(vtkIdList* list)
   return ids;
 }
 
+/// `item` grown to every patch of the clusters at depth `level` that hold one of its
+/// patches (the hierarchical solve's tree).
+void growToClusters(const sr::ClusterTree& tree, int level, sr::ReferencePatches& item)
+{
+  const std::vector<int> cluster = tree.clustersAtLevel(level);
+  std::set<int> wanted;
+  for (const int p : item)
+  {
+    wanted.insert(cluster[p]);
+  }
+  for (std::size_t p = 0; p < cluster.size(); ++p)
+  {
+    if (wanted.count(cluster[p]))
+    {
+      item.insert(static_cast<int>(p));
+    }
+  }
+}
+
 /// The emitter and receiver items: EmitterId/ReceiverId, or the cell lists.
 bool chooseReferenceItems(vtkShaftGeometryFilter* self, vtkPolyData* input,
   const sr::Scene& scene, vtkIdType firstPoly, vtkIdType numPolys, sr::ReferencePatches& emitter,
@@ -194,13 +214,24 @@ bool chooseReferenceItems(vtkShaftGeometryFilter* self, vtkPolyData* input,
   {
     return false;
   }
+  if (self->GetClusterLevel() >= 0)
+  {
+    sr::ClusterTree tree;
+    tree.build(scene);
+    growToClusters(tree, self->GetClusterLevel(), emitter);
+    growToClusters(tree, self->GetClusterLevel(), receiver);
+  }
   for (int p : emitter)
   {
     if (receiver.count(p))
     {
       vtkErrorWithObjectMacro(self, "Cell " << firstPoly + scene.patches()[p].inputCell
                                             << " is both emitter and receiver: a shaft needs "
-                                               "two distinct reference items.");
+                                               "two distinct reference items"
+                                            << (self->GetClusterLevel() >= 0
+                                                 ? " (at this ClusterLevel both lie in one "
+                                                   "cluster: choose a deeper level)."
+                                                 : "."));
       return false;
     }
   }
@@ -373,6 +404,7 @@ void vtkShaftGeometryFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EmitterId: " << this->EmitterId << "\n";
   os << indent << "ReceiverId: " << this->ReceiverId << "\n";
   os << indent << "UseCellLists: " << (this->UseCellLists ? "On" : "Off") << "\n";
+  os << indent << "ClusterLevel: " << this->ClusterLevel << "\n";
   auto printList = [&os](vtkIdList* ids) {
     for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
     {

@@ -99,6 +99,19 @@ public:
 
   ///@{
   /**
+   * A link of the hierarchical solve: at 0 or more, each reference item grows to the
+   * clusters of the hierarchical solve's tree at that depth that hold its cells (the
+   * radiosity filter's ClusterLevel draws the same clusters), and the shaft is the one
+   * between the clusters' boxes, as that solver forms it for their link. Two cells in one
+   * cluster at that depth are an error: choose a deeper level. Default -1: the items as
+   * given.
+   */
+  vtkSetClampMacro(ClusterLevel, int, -1, 64);
+  vtkGetMacro(ClusterLevel, int);
+  ///@}
+
+  ///@{
+  /**
    * The input cells making up the emitter (the receiver) in cell-list mode. The lists
    * are copied; AddEmitterCellId/ClearEmitterCellIds are what ParaView's repeatable
    * property calls.
@@ -132,6 +145,7 @@ protected:
   vtkIdType EmitterId = 0;
   vtkIdType ReceiverId = 1;
   bool UseCellLists = false;
+  int ClusterLevel = -1;
   vtkNew<vtkIdList> EmitterCellIds;
   vtkNew<vtkIdList> ReceiverCellIds;
   bool OutputVisitedItems = true;
