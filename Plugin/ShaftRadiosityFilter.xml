@@ -390,6 +390,24 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <StringVectorProperty name="FormFactorInputFileName"
+                            label="Form Factor Input File Name"
+                            command="SetFormFactorInputFileName"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <FileListDomain name="files" />
+        <Hints>
+          <FileChooser extensions="mtx" file_description="View factors this filter wrote (Matrix Market .mtx)" />
+        </Hints>
+        <Documentation>
+          A view-factor file this filter wrote (.mtx) to solve from instead of
+          integrating every pair: its patches must be this mesh's (cell ids and areas).
+          Solved by the Gathering solver; its factors' own errors are unknown, which a
+          warning says. Empty (default): none.
+        </Documentation>
+      </StringVectorProperty>
+
       <StringVectorProperty name="FormFactorFileName"
                             label="Form Factor File Name"
                             command="SetFormFactorFileName"

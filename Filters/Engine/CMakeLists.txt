@@ -50,6 +50,7 @@ add_library(ShaftRadiosityEngine STATIC
   solve/Solver.cxx
   # output/: the form-factor files and the tone map
   output/FormFactorExport.cxx
+  output/FormFactorImport.cxx
   output/HeatBalance.cxx
   output/ToneMap.cxx
   # the entries

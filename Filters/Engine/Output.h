@@ -5,5 +5,6 @@
 #pragma once
 
 #include "output/FormFactorExport.h"
+#include "output/FormFactorImport.h"
 #include "output/HeatBalance.h"
 #include "output/ToneMap.h"

@@ -348,6 +348,13 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
     return result;
   }
   pickSolver(scene, options, result);
+  if (options.matrixFromFile && result.solverUsed != SolverKind::Gathering)
+  {
+    result.error = std::string("view factors read from a file are solved by the Gathering "
+      "solver only; this solve would use ") + toString(result.solverUsed) +
+      " (set Solver to Gathering, or raise MemoryBudget for its matrix)";
+    return result;
+  }
   if (options.skyRadiosity > 0 && result.solverUsed != SolverKind::Gathering)
   {
     result.error = std::string("a bright sky needs every row sum before the solve, which only "
@@ -382,6 +389,11 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
     return result;
   }
   summarizeErrors(scene, result);
+  if (options.matrixFromFile)
+  {
+    result.warnings.push_back("the view factors were read from a file, which keeps no error "
+      "estimate: ErrorEstimate counts their float rounding and the solver's residual only");
+  }
   warnShortOfTarget(scene, options, result);
   if (options.closureCorrection && !result.closureCorrected)
   {
@@ -403,6 +415,11 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
       "(more EmitterSamples make both smaller; the Exact estimator, the default, bounds it)");
   }
   return result;
+}
+
+std::uint64_t keptMatrixFingerprint(const Scene& scene, const RadiosityOptions& options)
+{
+  return matrixFingerprint(scene, options);
 }
 
 } // namespace sr

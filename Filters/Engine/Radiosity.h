@@ -21,4 +21,8 @@ std::size_t solveBaseBytes(const Scene& scene, int threads);
 RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& options,
   const Executor& executor, const ProgressCallback& progress = {});
 
+/// The fingerprint a kept matrix of `scene` solved with `options` carries: a matrix
+/// read from a file for this scene gets it (RadiosityOptions::reuseMatrix).
+std::uint64_t keptMatrixFingerprint(const Scene& scene, const RadiosityOptions& options);
+
 } // namespace sr

@@ -442,6 +442,36 @@ sr::RadiosityOptions solveOptions(vtkShaftRadiosityFilter* self, sr::RadiosityMo
   return options;
 }
 
+/// FormFactorInputFileName, when set: its matrix as the solve's start (options.reuseMatrix),
+/// checked against the mesh; false (said) when it cannot be read or is not this mesh's.
+bool readInputFactors(vtkShaftRadiosityFilter* self, vtkPolyData* input, const sr::Scene& built,
+  vtkIdType firstPoly, sr::RadiosityOptions& options)
+{
+  const char* fileName = self->GetFormFactorInputFileName();
+  if (!fileName || !*fileName)
+  {
+    return true;
+  }
+  const sr::FormFactorPatches patches = sr::formFactorPatches(built, firstPoly);
+  if (!view3DSurfaces(input, patches).empty())
+  {
+    vtkErrorWithObjectMacro(self, "FormFactorInputFileName " << fileName
+        << ": this mesh's factors are written over its View3D surfaces (SurfaceId, Combine), "
+           "which cannot be split back into patches.");
+    return false;
+  }
+  std::string error;
+  options.reuseMatrix = sr::readFormFactors(
+    fileName, built, patches, sr::keptMatrixFingerprint(built, options), error);
+  options.matrixFromFile = true;
+  if (!options.reuseMatrix)
+  {
+    vtkErrorWithObjectMacro(self, "FormFactorInputFileName: " << error << ".");
+    return false;
+  }
+  return true;
+}
+
 /// The serial solve of `input` (the filter's input, or under MPI the whole scene on
 /// rank 0) into `output` and `history`, with its display colours; false (said, outputs
 /// empty) on bad input, a failed or aborted solve. When `kept` is given, the solve is
@@ -466,7 +496,11 @@ bool solveScene(vtkShaftRadiosityFilter* self, vtkPolyData* input, vtkAbstractAr
   // Run the engine.
   const vtkShaftRadiosityExecutor executor(self->GetNumberOfThreads());
   const auto mode = static_cast<sr::RadiosityMode>(self->GetModeUsed());
-  const sr::RadiosityOptions options = solveOptions(self, mode, role, factors);
+  sr::RadiosityOptions options = solveOptions(self, mode, role, factors);
+  if (!readInputFactors(self, input, built, firstPoly, options))
+  {
+    return false;
+  }
   const sr::RadiosityResult result = sr::solveRadiosity(built, options, executor,
     [self](double progress)
     {
@@ -553,6 +587,7 @@ vtkShaftRadiosityFilter::vtkShaftRadiosityFilter()
 vtkShaftRadiosityFilter::~vtkShaftRadiosityFilter()
 {
   this->SetFormFactorFileName(nullptr);
+  this->SetFormFactorInputFileName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -716,6 +751,8 @@ void vtkShaftRadiosityFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FormFactorFileName: "
      << (this->FormFactorFileName ? this->FormFactorFileName : "(none)") << "\n";
   os << indent << "FormFactorFormat: " << this->FormFactorFormat << "\n";
+  os << indent << "FormFactorInputFileName: "
+     << (this->FormFactorInputFileName ? this->FormFactorInputFileName : "(none)") << "\n";
   os << indent << "Mode: " << this->Mode << " (used: " << this->ModeUsed << ")\n";
   os << indent << "LengthScale: " << this->LengthScale << " m\n";
   os << indent << "ClusterLevel: " << this->ClusterLevel << "\n";

@@ -399,6 +399,19 @@ public:
    */
   vtkSetStringMacro(FormFactorFileName);
   vtkGetStringMacro(FormFactorFileName);
+  ///@}
+
+  ///@{
+  /**
+   * A view-factor file this filter wrote (Matrix Market, `.mtx`) to solve from instead of
+   * integrating every pair: computed once, its temperatures or emissions changed later.
+   * It must be this mesh's, patch by patch (cell ids and areas; obstructions left out as
+   * written), or the solve is refused; the Gathering solver solves it. Its factors' own
+   * errors are unknown (the file keeps none): ErrorEstimate then counts their rounding
+   * and the residual only, and a warning says so. Empty (the default): none.
+   */
+  vtkSetStringMacro(FormFactorInputFileName);
+  vtkGetStringMacro(FormFactorInputFileName);
   vtkSetClampMacro(FormFactorFormat, int, FORM_FACTOR_FORMAT_AUTOMATIC, FORM_FACTOR_FORMAT_MATRIX_MARKET);
   vtkGetMacro(FormFactorFormat, int);
   void SetFormFactorFormatToAutomatic() { this->SetFormFactorFormat(FORM_FACTOR_FORMAT_AUTOMATIC); }
@@ -432,6 +445,7 @@ protected:
   int NumberOfThreads = 0;
   double MemoryBudget = 0.0;
   char* FormFactorFileName = nullptr;
+  char* FormFactorInputFileName = nullptr;
   int FormFactorFormat = FORM_FACTOR_FORMAT_AUTOMATIC;
   int Mode = MODE_AUTOMATIC;
   /// Thermal mode, serial runs: the last gathering solve's view factors, which a solve of

@@ -181,6 +181,37 @@ class Thermal(unittest.TestCase):
         f.Update()
         self.assertEqual(get(f, "FormFactorsReused"), 0)
 
+    def test_view_factors_read_back_from_their_file(self):
+        # Written once, read back in a later solve with new temperatures: no pair
+        # integrated, the answer of a fresh solve to the file's float precision; a file
+        # of another mesh is refused, naming what differs.
+        kelvin = [300, 420, 350, 800, 290, 500]
+        eps = [0.9, 0.3, 0.75, 0.5, 0.95, 0.2]
+        mesh, _ = self.cube_mesh(kelvin, eps)
+        with temporary_folder("factors-back-") as folder:
+            path = os.path.join(folder, "cube.mtx")
+            first = thermal_filter(mesh, FormFactorFileName=path)
+            first.Update()
+            warmer, _ = self.cube_mesh([300, 420, 350, 1100, 290, 500], eps)
+            fresh = thermal_filter(warmer)
+            fresh.Update()
+            again = thermal_filter(warmer, FormFactorInputFileName=path)
+            errors = ErrorCounter(again)
+            again.Update()
+            self.assertEqual(errors.count, 0, errors.messages)
+            self.assertEqual(get(again, "FormFactorsReused"), 1)
+            self.assertEqual(get(again, "ContourPairs"), 0)
+            scale = SIGMA * 1100 ** 4
+            numpy.testing.assert_allclose(cells(again, "NetHeatFlux"), cells(fresh, "NetHeatFlux"),
+                                          rtol=0, atol=1e-6 * scale)
+            other, _ = self.cube_mesh(kelvin, eps)
+            other.GetPoints().SetPoint(0, (0.0, 0.0, -0.5))
+            wrong = thermal_filter(other, FormFactorInputFileName=path)
+            errors = ErrorCounter(wrong)
+            wrong.Update()
+            self.assertEqual(wrong.GetOutput().GetNumberOfCells(), 0)
+            self.assertTrue(any("another mesh" in m for m in errors.messages), errors.messages)
+
     def test_bad_thermal_input_is_named(self):
         mesh, _ = self.cube_mesh([300] * 6, [0.5, 0.5, 0.0, 0.5, 0.5, 0.5])
         f = thermal_filter(mesh)

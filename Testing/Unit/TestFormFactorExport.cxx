@@ -5,6 +5,7 @@
 // to the solve's own row sums, and give the closed-form factor of two facing squares.
 #include "base/Executor.h"
 #include "output/FormFactorExport.h"
+#include "output/FormFactorImport.h"
 #include "Radiosity.h"
 #include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"
@@ -357,4 +358,44 @@ TEST(FormFactorExport, GroupedPatchesAddUp)
   EXPECT_FLOAT_EQ(G[1], 0.1f + 0.4f);
   EXPECT_FLOAT_EQ(G[2], 0.1f + 0.4f);
   EXPECT_FLOAT_EQ(G[3], 0.0f);
+}
+
+// A file this engine wrote reads back as the matrix it holds, for the mesh it was written
+// for; anything else is refused with its line.
+TEST(FormFactorExport, AFileReadsBackForItsMeshOnly)
+{
+  const fs::path folder = scratchFolder("import");
+  const sr::Scene scene = srtest::buildScene(srtest::goodInput());
+  sr::Executor executor;
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  options.keepFormFactors = true;
+  const sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
+  ASSERT_TRUE(r.ok) << r.error;
+  const sr::FormFactorPatches patches = sr::formFactorPatches(scene, 0);
+  const std::string path = (folder / "pair.mtx").string();
+  std::string error;
+  ASSERT_TRUE(sr::writeFormFactors(path, sr::FormFactorFormat::Automatic, patches, r.areaFormFactors, false, error));
+  const auto kept = sr::readFormFactors(path, scene, patches, 42, error);
+  ASSERT_TRUE(kept) << error;
+  EXPECT_EQ(kept->fingerprint, 42u);
+  for (int k = 0; k < 4; ++k)
+  {
+    EXPECT_NEAR(kept->areaFactors[k], r.areaFormFactors[k], 1e-7 * r.areaFormFactors[1]) << k;
+  }
+  const std::string text = readAll(path);
+  auto refused = [&](const std::string& content, const std::string& says) {
+    const std::string bad = (folder / "bad.mtx").string();
+    std::ofstream(bad) << content;
+    std::string why;
+    EXPECT_FALSE(sr::readFormFactors(bad, scene, patches, 0, why)) << says;
+    EXPECT_NE(why.find(says), std::string::npos) << why;
+  };
+  refused("%%MatrixMarket matrix array real general\n", "line 1: not a Matrix Market");
+  std::string otherArea = text;
+  otherArea.replace(otherArea.find("% patch 2 1 1"), 13, "% patch 2 1 2");
+  refused(otherArea, "another mesh");
+  refused(text + "3 1 0.5\n", "within the matrix");
+  EXPECT_FALSE(sr::readFormFactors((folder / "none.mtx").string(), scene, patches, 0, error));
+  fs::remove_all(folder);
 }

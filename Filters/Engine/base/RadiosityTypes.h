@@ -130,6 +130,9 @@ struct RadiosityOptions
   /// solve's (the same geometry and transport options, matrixFingerprint); otherwise
   /// ignored. Its errors come with it, so the estimates stay those of its pairs.
   std::shared_ptr<const KeptMatrix> reuseMatrix;
+  /// The reuseMatrix was read from a file (FormFactorImport): the solve must start from
+  /// it or be refused, and says that the factors' own errors are unknown.
+  bool matrixFromFile = false;
 };
 
 /// A gathering solve's matrix and its errors, and what it was computed for.

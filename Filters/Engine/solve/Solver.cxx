@@ -912,6 +912,11 @@ void solveGathering(const Scene& scene, const Transport& transport,
     m.error = reuse->errors;
     result.matrixReused = true;
   }
+  else if (options.matrixFromFile)
+  {
+    result.error = "the view factors read from a file are not for this scene and these options";
+    return;
+  }
   else if (!buildStoredMatrix(scene, transport, executor, progress, options.distribution, result, m))
   {
     return;
