@@ -52,8 +52,9 @@ set_target_properties(ShaftRadiosityClusterListBench PROPERTIES RUNTIME_OUTPUT_D
 add_test(NAME Bench.ClusterList COMMAND ShaftRadiosityClusterListBench --quick)
 set_tests_properties(Bench.ClusterList PROPERTIES LABELS bench)
 
-# Gathering against the hierarchical solver on rooms of growing size (not in ctest's
-# default runs: label bench).
+# Gathering against the hierarchical solver as scenes grow: rooms at a constant density,
+# the urban canopy, a room of tessellated spheres; `./run bench-hierarchical` (CSV + plot;
+# not in ctest's default runs: label bench).
 add_executable(ShaftRadiosityHierarchicalBench HierarchicalBench.cxx)
 target_link_libraries(ShaftRadiosityHierarchicalBench PRIVATE ShaftRadiosityEngine)
 set_target_properties(ShaftRadiosityHierarchicalBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -80,6 +80,39 @@ void appendBuilding(SceneInput& s, int x0, int y0, int x1, int y1, int floors, d
     { center[0], center[1], top + 1 }, w, d, e, r);
 }
 
+// A sphere's triangles, counter-clockwise seen from outside (outward normals): `rings`
+// latitude bands of 2 rings segments, the quads between two rings split in two, so that
+// every patch is planar.
+void appendSphere(SceneInput& s, const Vec3& c, double radius, int rings, const double* e, const double* r)
+{
+  const double pi = 3.14159265358979323846;
+  const int seg = 2 * rings;
+  const std::int64_t north = static_cast<std::int64_t>(s.points.size());
+  s.points.push_back(c + Vec3(0, 0, radius));
+  for (int i = 1; i < rings; ++i)
+  {
+    const double t = pi * i / rings;
+    for (int j = 0; j < seg; ++j)
+    {
+      const double f = 2 * pi * j / seg;
+      s.points.push_back(c + Vec3(std::sin(t) * std::cos(f), std::sin(t) * std::sin(f), std::cos(t)) * radius);
+    }
+  }
+  const std::int64_t south = static_cast<std::int64_t>(s.points.size());
+  s.points.push_back(c - Vec3(0, 0, radius));
+  auto at = [&](int i, int j) { return north + 1 + std::int64_t(i - 1) * seg + (j % seg); };
+  for (int j = 0; j < seg; ++j)
+  {
+    addPolygon(s, { north, at(1, j), at(1, j + 1) }, e, r);
+    addPolygon(s, { south, at(rings - 1, j + 1), at(rings - 1, j) }, e, r);
+    for (int i = 1; i + 1 < rings; ++i)
+    {
+      addPolygon(s, { at(i, j), at(i + 1, j), at(i + 1, j + 1) }, e, r);
+      addPolygon(s, { at(i, j), at(i + 1, j + 1), at(i, j + 1) }, e, r);
+    }
+  }
+}
+
 } // namespace
 
 void appendGrid(SceneInput& s, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, int n,
@@ -215,6 +248,44 @@ SceneInput scalingRoom(int boxes, int n, unsigned seed)
   {
     const Vec3 corner(pos(rng), pos(rng), pos(rng));
     appendBox(s, corner, corner + Vec3(size(rng), size(rng), size(rng)), &black, &boxR);
+  }
+  return s;
+}
+
+SceneInput densityRoom(int boxes, int n, unsigned seed)
+{
+  boxes = std::max(1, boxes);
+  n = std::max(1, n);
+  const double side = std::cbrt(double(boxes)), black = 0, wall = 0.6, light = 20, boxR = 0.5;
+  SceneInput s;
+  appendBoxFaces(s, { 0, 0, 0 }, { side, side, side }, int(std::ceil(side * n)), true, &black, &wall);
+  const double a = 0.4 * side, b = 0.6 * side, top = side - 0.01;
+  appendFacing(s, { a, a, top }, { b, a, top }, { b, b, top }, { a, b, top }, { a, a, 0 }, 2, 2, &light, &wall);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(0.0, std::max(0.0, side - 0.5)), size(0.1, 0.5);
+  for (int k = 0; k < boxes; ++k)
+  {
+    const Vec3 corner(pos(rng), pos(rng), pos(rng));
+    appendBox(s, corner, corner + Vec3(size(rng), size(rng), size(rng)), &black, &boxR);
+  }
+  return s;
+}
+
+SceneInput sphereRoom(int rings, unsigned seed)
+{
+  rings = std::max(2, rings);
+  const double black = 0, wall = 0.6, light = 20, ball = 0.5, side = 4;
+  SceneInput s;
+  appendBoxFaces(s, { 0, 0, 0 }, { side, side, side }, 6, true, &black, &wall);
+  appendFacing(s, { 1.6, 1.6, 3.99 }, { 2.4, 1.6, 3.99 }, { 2.4, 2.4, 3.99 }, { 1.6, 2.4, 3.99 },
+    { 2, 2, 0 }, 2, 2, &light, &wall);
+  // One sphere in each quarter of the floor plan, at a height of its own: none touch.
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2), height(0.8, 2.8);
+  for (int k = 0; k < 4; ++k)
+  {
+    const Vec3 c(1 + 2 * (k % 2) + jitter(rng), 1 + 2 * (k / 2) + jitter(rng), height(rng));
+    appendSphere(s, c, 0.6, rings, &black, &ball);
   }
   return s;
 }

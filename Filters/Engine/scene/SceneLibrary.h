@@ -31,6 +31,19 @@ SceneInput clutteredFurnace(double reflectance, double floorGap = 0.01, int boxe
 /// patches.
 SceneInput scalingRoom(int boxes, int subdivisions = 12, unsigned seed = 1);
 
+/// A closed room of `boxes` boxes (0.1 to 0.5 m, from `seed`) at a constant density: its side
+/// grows as cbrt(boxes) (one cubic metre a box, so the boxes fill about 3% of it whatever
+/// their count), walls meshed into quads of side 1 / `subdivisions` m, a ceiling light of
+/// a fifth of the side. 40 / 200 / 1000 / 4500 boxes at 2 give about 540 / 2 100 /
+/// 8 400 / 33 500 patches.
+SceneInput densityRoom(int boxes, int subdivisions = 2, unsigned seed = 1);
+
+/// A room of side 4 (6 x 6 quads a wall, a ceiling light) holding four spheres of radius
+/// 0.6, each a latitude-longitude mesh of `rings` bands cut into 4 rings^2 - 4 rings
+/// triangles facing out: rings 6 / 12 / 24 / 48 give about 700 / 2 300 / 9 100 / 36 300
+/// patches.
+SceneInput sphereRoom(int rings, unsigned seed = 1);
+
 /// An open scene: a ground plane of n x n quads, a large sky-side light above it facing
 /// down, and `objects` boxes standing on the ground (most shafts between ground patches
 /// and the light are empty).
