@@ -258,9 +258,9 @@ Solve measureOrSkip(const Args& a, const std::vector<Size>& done, const Size& si
   if (kind == sr::SolverKind::Gathering && std::size_t(patches) > a.gatheringLimit)
     std::snprintf(s.why, sizeof s.why, "above --no-gathering-above");
   else if (est > a.timeLimit)
-    std::snprintf(s.why, sizeof s.why, "estimated %.0f s, past the %.0f s limit", est, a.timeLimit);
+    std::snprintf(s.why, sizeof s.why, "past the %.0f s limit", a.timeLimit);
   else if (spent + est > a.budget)
-    std::snprintf(s.why, sizeof s.why, "estimated %.0f s, past the run's %.0f s budget", est, a.budget);
+    std::snprintf(s.why, sizeof s.why, "past what is left of the run's %.0f s budget", a.budget);
   else
     s = runChild(a, size.spec, kind, std::min(2 * a.timeLimit, std::max(a.budget - spent, 60.0)), weighted);
   if (!s.ran)
@@ -287,7 +287,7 @@ std::string seconds(const Solve& s)
   else if (s.killed || s.ran)
     std::snprintf(b, sizeof b, "%s", s.why);
   else if (s.estimate > 0)
-    std::snprintf(b, sizeof b, "skipped (~%.0f, %s)", s.estimate, s.why);
+    std::snprintf(b, sizeof b, "skipped (estimated %.0f s, %s)", s.estimate, s.why);
   else
     std::snprintf(b, sizeof b, "skipped (%s)", s.why);
   return b;
@@ -314,6 +314,13 @@ void printHeader(const Args& a)
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
+std::string links(const Solve& h)
+{
+  if (!h.ok)
+    return "-";
+  return std::to_string(h.links) + " (" + std::to_string(h.leafLinks) + "/" + std::to_string(h.clusterLinks) + ")";
+}
+
 void printRow(const Size& s)
 {
   auto num = [](double v, const char* fmt) {
@@ -324,11 +331,11 @@ void printRow(const Size& s)
   };
   const bool both = s.h.ok && s.g.ok;
   const bool diff = s.l1Diff >= 0;
-  std::printf("| %s | %s | %d | %s | %s | %s | %s | %s | %lld (%lld/%lld) | %s | %s | %s | %s | %s | %s | %s |\n",
+  std::printf("| %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
     s.family.c_str(), s.spec.c_str(), s.h.patches, seconds(s.g).c_str(), seconds(s.h).c_str(),
     both ? num(s.g.seconds / s.h.seconds, "%.2f").c_str() : "-",
     s.g.ok ? num(s.g.peakMiB, "%.0f").c_str() : "-", s.h.ok ? num(s.h.peakMiB, "%.0f").c_str() : "-",
-    s.h.links, s.h.leafLinks, s.h.clusterLinks, s.h.ok ? num(double(s.h.pairIntegrals), "%.0f").c_str() : "-",
+    links(s.h).c_str(), s.h.ok ? num(double(s.h.pairIntegrals), "%.0f").c_str() : "-",
     s.g.ok ? num(double(s.g.pairIntegrals), "%.0f").c_str() : "-",
     diff ? num(s.powerDiff, "%+.2e").c_str() : "-", diff ? num(s.l1Diff, "%.2e").c_str() : "-",
     estimateCell(s.g).c_str(), estimateCell(s.h).c_str(), s.h.ok ? std::to_string(s.h.passes).c_str() : "-");
@@ -505,7 +512,7 @@ void printThirtyThousand(const std::vector<Size>& done)
     }
     const bool ran = s->h.ran && s->h.ok;
     const double t = ran ? s->h.seconds : s->h.estimate;
-    std::printf("- ~30 000 patches under 2 minutes on %s: %s%s (%d patches, %s %.0f s).\n", f.c_str(),
+    std::printf("- ~30 000 patches under 2 minutes on 2 cores, %s: %s%s (%d patches, %s %.0f s).\n", f.c_str(),
       t > 0 ? verdict(t <= 120) : "not measured", ran || t <= 0 ? "" : " (estimated)", s->h.patches,
       ran ? "measured" : "estimated", t);
   }
