@@ -292,6 +292,27 @@ TEST(CrowdedPairs, FacetedConvexBlockerAgainstItsProjectedHull)
   expectWithin("faceted blocker, target 1e-4", crowdedFactor(scene, 1e-4), reference, noise, 2e-4);
 }
 
+// A curved blocker tessellated into triangles no plane merges: a geodesic ellipsoid of
+// 1,280 triangles, every one a blocker polygon of its own.
+TEST(CrowdedPairs, TessellatedEllipsoidAgainstItsProjectedHull)
+{
+  sr::SceneInput in;
+  appendSquares(in, 1);
+  const std::size_t first = in.points.size();
+  srtest::appendGeodesicSphere(in, 3, { 0.52, 0.48, 0.5 }, { 0.28, 0.22, 0.11 }, false);
+  in.emission.resize(in.polygons.size(), 0.0);
+  in.reflectance.resize(in.polygons.size(), 0.5);
+  const std::vector<Vec3> corners(in.points.begin() + first, in.points.end());
+  const sr::Scene scene = srtest::buildScene(in);
+  ASSERT_EQ(scene.patches().size(), 2u + 1280u);
+  const double coarse = convexBlockerReference(corners, 200);
+  const double reference = convexBlockerReference(corners, 400);
+  const double noise = std::fabs(reference - coarse) / 3;
+  ASSERT_LT(noise, 2e-5 * reference);
+  expectWithin("tessellated ellipsoid, default target", crowdedFactor(scene, 1e-3), reference, noise, 1e-3);
+  expectWithin("tessellated ellipsoid, target 1e-4", crowdedFactor(scene, 1e-4), reference, noise, 2e-4);
+}
+
 TEST(CrowdedPairs, DISABLED_ManySmallBoxesReferenceFromTheSplitScene)
 {
   const int split = 4;

@@ -289,58 +289,6 @@ TEST(Thermal, NewTemperaturesReuseTheKeptMatrix)
   EXPECT_FALSE(sr::solveRadiosity(scene(kelvin), reusing, executor).matrixReused);
 }
 
-namespace
-{
-
-// A geodesic sphere: the icosahedron split `level` times, its corners on the unit
-// sphere; appended to `in` scaled by `radius`, facing out (or in).
-void appendGeodesicSphere(sr::SceneInput& in, int level, double radius, bool inward)
-{
-  const double g = (1 + std::sqrt(5.0)) / 2;
-  std::vector<sr::Vec3> p = { { -1, g, 0 }, { 1, g, 0 }, { -1, -g, 0 }, { 1, -g, 0 }, { 0, -1, g },
-    { 0, 1, g }, { 0, -1, -g }, { 0, 1, -g }, { g, 0, -1 }, { g, 0, 1 }, { -g, 0, -1 }, { -g, 0, 1 } };
-  std::vector<std::array<int, 3>> t = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
-    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 },
-    { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 },
-    { 8, 6, 7 }, { 9, 8, 1 } };
-  for (sr::Vec3& q : p)
-  {
-    q = q / length(q);
-  }
-  for (int l = 0; l < level; ++l)
-  {
-    std::map<std::pair<int, int>, int> middle;
-    auto mid = [&](int a, int b) {
-      const auto key = std::minmax(a, b);
-      const auto found = middle.find(key);
-      if (found != middle.end())
-      {
-        return found->second;
-      }
-      const sr::Vec3 v = (p[a] + p[b]) * 0.5;
-      p.push_back(v / length(v));
-      return middle[key] = static_cast<int>(p.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> next;
-    for (const auto& f : t)
-    {
-      const int a = mid(f[0], f[1]), b = mid(f[1], f[2]), c = mid(f[2], f[0]);
-      next.insert(next.end(), { { f[0], a, c }, { f[1], b, a }, { f[2], c, b }, { a, b, c } });
-    }
-    t.swap(next);
-  }
-  const std::int64_t base = static_cast<std::int64_t>(in.points.size());
-  for (const sr::Vec3& q : p)
-  {
-    in.points.push_back(q * radius);
-  }
-  for (const auto& f : t)
-  {
-    in.polygons.push_back({ base + f[0], base + (inward ? f[2] : f[1]), base + (inward ? f[1] : f[2]) });
-  }
-}
-
-} // namespace
 
 // Concentric spheres as meshes (a geodesic sphere of 80 facets at 800 K inside one of 80
 // at 300 K): the inner's net flux against the two-surface series formula
@@ -350,9 +298,9 @@ void appendGeodesicSphere(sr::SceneInput& in, int level, double radius, bool inw
 TEST(Thermal, ConcentricSpheresAgainstTheSeriesFormula)
 {
   Thermal t;
-  appendGeodesicSphere(t.in, 1, 0.5, false);
+  srtest::appendGeodesicSphere(t.in, 1, { 0, 0, 0 }, { 0.5, 0.5, 0.5 }, false);
   const std::size_t inner = t.in.polygons.size();
-  appendGeodesicSphere(t.in, 1, 1.0, true);
+  srtest::appendGeodesicSphere(t.in, 1, { 0, 0, 0 }, { 1, 1, 1 }, true);
   for (std::size_t k = 0; k < t.in.polygons.size(); ++k)
   {
     t.kelvin.push_back(k < inner ? 800 : 300);
