@@ -4,6 +4,7 @@ wall left, the green wall right, the light white, the room not black. Usage: Exa
 import os
 import subprocess
 import sys
+import time
 
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -16,11 +17,15 @@ command = [pvpython, "--force-offscreen-rendering",
            os.path.join(root, "Examples", "paraview_cornell_box.py"),
            "--output", out, "--size", "300"]
 # pvpython has aborted at its first render with "bad X server connection" while other
-# Xvfb servers started and stopped on the same machine (never when alone):
-# one more try when, and only when, it died by a signal before writing anything.
+# Xvfb servers started and stopped on the same machine (never when alone), and a try
+# right after could die the same way: up to three more tries, a few seconds apart, when,
+# and only when, it died by a signal before writing anything.
 run = subprocess.run(command)
-if run.returncode < 0 and not os.path.exists(png):
-    print("pvpython died by signal %d; retrying once" % -run.returncode, flush=True)
+for retry in range(3):
+    if not (run.returncode < 0 and not os.path.exists(png)):
+        break
+    print("pvpython died by signal %d; trying again" % -run.returncode, flush=True)
+    time.sleep(3)
     run = subprocess.run(command)
 if run.returncode != 0:
     raise SystemExit("pvpython failed with %d" % run.returncode)
