@@ -1,6 +1,6 @@
 // FormFactorImport: a view-factor file this engine wrote (Matrix Market), read back so
 // that a solve starts from it instead of integrating every pair: a thermal model's
-// factors computed once, its temperatures changed in later sessions. The file must
+// factors computed once, its temperatures changed in later runs. The file must
 // describe the scene it is read for, patch by patch (cell id and area), or it is
 // refused.
 #pragma once
