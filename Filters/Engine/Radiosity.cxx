@@ -27,7 +27,10 @@ void VisibilityStats::add(const VisibilityStats& o)
   {
     this->*c += o.*c;
   }
-  seconds += o.seconds;
+  for (double VisibilityStats::*c : Sums)
+  {
+    this->*c += o.*c;
+  }
 }
 
 const char* toString(VisibilityMode mode)
@@ -278,14 +281,16 @@ void warnShortOfTarget(const Scene& scene, const RadiosityOptions& options, Radi
   }
   const VisibilityStats& v = result.visibility;
   const std::int64_t facing = v.pairs - v.backFacingPairs;
-  char text[160];
+  char text[160], share[96];
   std::snprintf(text, sizeof text, "PowerErrorEstimate %.2g is above TargetError %.2g: ",
     result.powerErrorEstimate, options.targetError);
+  std::snprintf(share, sizeof share, "; they hold %.3g%% of the pairs' summed form-factor error",
+    100 * v.shortOfTargetShare());
   result.warnings.push_back(text + std::to_string(v.pairsShortOfTarget()) + " of " +
     std::to_string(facing) + " facing pairs stopped at the depth limit (MaxSubdivision " +
     std::to_string(Transport::depthLimit(scene, transportOptions(options))) +
-    ") above their error target (field data PairsShortOfTarget); a larger MaxSubdivision "
-    "refines them further");
+    ") above their error target" + share + " (field data PairsShortOfTarget, "
+    "ShortOfTargetErrorShare); a larger MaxSubdivision refines them further");
 }
 
 } // namespace

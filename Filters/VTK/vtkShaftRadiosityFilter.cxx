@@ -347,6 +347,7 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkIdTypeArray>(fd, "PairsAtDepthLimit", v.pairsAtDepthLimit);
   addFieldValue<vtkIdTypeArray>(fd, "CrowdedPairs", v.crowdedPairs);
   addFieldValue<vtkIdTypeArray>(fd, "PairsShortOfTarget", v.pairsShortOfTarget());
+  addFieldValue<vtkDoubleArray>(fd, "ShortOfTargetErrorShare", v.shortOfTargetShare());
   addFieldValue<vtkDoubleArray>(fd, "SolveSeconds", result.solveSeconds);
   addFieldValue<vtkDoubleArray>(fd, "VisibilitySeconds", v.seconds);
   vtkIdType tooFewPoints = 0;

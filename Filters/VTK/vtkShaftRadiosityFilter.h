@@ -42,7 +42,9 @@
  *   a point), PairsAtDepthLimit (pairs stopped by the depth limit above their error
  *   target), CrowdedPairs (pairs of more than 48 blocker polygons, cut exactly by the
  *   union of their shadows), PairsShortOfTarget (pairs that stopped short of their
- *   error target; a warning names them when PowerErrorEstimate misses TargetError), Iterations, Residual (unshot power / emitted
+ *   error target; a warning names them when PowerErrorEstimate misses TargetError),
+ *   ShortOfTargetErrorShare (their share of the pairs' summed form-factor error, 0 to 1),
+ *   Iterations, Residual (unshot power / emitted
  *   power where the solve stopped), ErrorBound (bound on the power still missing from
  *   the answer relative to the emitted power, Residual / (1 - max reflectance): the
  *   solver's part alone, form-factor errors are in ErrorEstimate), SolveSeconds,

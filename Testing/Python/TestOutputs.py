@@ -10,7 +10,8 @@ from srtesting import ErrorCounter, finite
 FIELDS = ("RaysCast", "ShaftsBuilt", "ShaftsEmpty", "MeanCandidates", "Iterations",
           "Residual", "SolveSeconds", "VisibilitySeconds", "SkippedCells",
           "BackFacingPairs", "ElementsDark", "ElementsLit", "PairsAnsweredByShadowCache",
-          "PairsAtDepthLimit", "CrowdedPairs", "PairsShortOfTarget")
+          "PairsAtDepthLimit", "CrowdedPairs", "PairsShortOfTarget",
+          "ShortOfTargetErrorShare")
 
 
 def cornell(subdivisions=3, **options):
@@ -145,6 +146,10 @@ class TestOutputs(unittest.TestCase):
         self.assertEqual(len(said), 1, warnings.messages)
         self.assertIn("%d of " % int(get("PairsShortOfTarget")), said[0])
         self.assertIn("MaxSubdivision 1", said[0])
+        share = get("ShortOfTargetErrorShare")
+        self.assertGreater(share, 0)
+        self.assertLessEqual(share, 1)
+        self.assertIn("hold %.3g%% of" % (100 * share), said[0])
 
     def test_hierarchical_solve_reports_its_links(self):
         # The hierarchical solver's links and shafts as field data, consistent with each

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -267,6 +268,24 @@ TEST(Solver, ShortOfTargetIsAnnounced)
   ASSERT_EQ(said.size(), 1u);
   EXPECT_NE(said[0].find(std::to_string(missed.visibility.pairsShortOfTarget()) + " of "), std::string::npos) << said[0];
   EXPECT_NE(said[0].find("MaxSubdivision 1"), std::string::npos) << said[0];
+  // The share they hold: of the pairs' summed error, which the stored matrix holds twice
+  // (A_i dF_ij in row i, the same in row j), with each float's rounding (2^-24 of its
+  // value), so its row sums' errors add up to it twice and that rounding.
+  const sr::VisibilityStats& v = missed.visibility;
+  double rows = 0, rounding = 0;
+  for (std::size_t i = 0; i < scene.patches().size(); ++i)
+  {
+    rows += scene.patches()[i].area * missed.rowSumError[i];
+    rounding += 6.0e-8 * scene.patches()[i].area * missed.rowSum[i];
+  }
+  EXPECT_NEAR(2 * v.pairError + rounding, rows, 1e-6 * rows);
+  EXPECT_GT(v.pairErrorShortOfTarget, 0);
+  EXPECT_LE(v.pairErrorShortOfTarget, v.pairError);
+  char share[32];
+  std::snprintf(share, sizeof share, "hold %.3g%% of", 100 * v.shortOfTargetShare());
+  EXPECT_NE(said[0].find(share), std::string::npos) << said[0];
+  // Within its target, fewer pairs stop short, and they hold less of the error.
+  EXPECT_LT(met.visibility.shortOfTargetShare(), v.shortOfTargetShare());
 }
 
 // An open scene under a bright sky: two parallel unit squares a unit apart, neither

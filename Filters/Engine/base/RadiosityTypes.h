@@ -183,9 +183,16 @@ struct VisibilityStats
   std::int64_t pairsSubdivided = 0;   ///< pairs refined past the first subdivision
   std::int64_t pairsAtDepthLimit = 0; ///< pairs whose error stopped only at maxSubdivision
   double seconds = 0;                 ///< thread time in visibility (shafts + rays)
+  /// The pairs' summed form-factor error, A_receiver |dF| over every pair integrated, and
+  /// the part of it the pairs short of their target hold: the share of the error that a
+  /// deeper subdivision could still remove.
+  double pairError = 0;
+  double pairErrorShortOfTarget = 0;
   /// Pairs that stopped short of their error target: at the depth limit (or the element
   /// budget) with their error above it.
   std::int64_t pairsShortOfTarget() const { return pairsAtDepthLimit; }
+  /// Their share of pairError (0 where no pair erred).
+  double shortOfTargetShare() const { return pairError > 0 ? pairErrorShortOfTarget / pairError : 0; }
   double meanCandidates() const
   {
     return shaftsBuilt > 0 ? double(candidates) / double(shaftsBuilt) : 0;
@@ -201,6 +208,9 @@ struct VisibilityStats
     &VisibilityStats::pointEvaluations, &VisibilityStats::elementsDark, &VisibilityStats::elementsLit,
     &VisibilityStats::crowdedPairs,
     &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit };
+  /// The sums that are not counts, as Counters (summed by add() and across processes).
+  static constexpr double VisibilityStats::*Sums[] = { &VisibilityStats::seconds,
+    &VisibilityStats::pairError, &VisibilityStats::pairErrorShortOfTarget };
 };
 
 /// What the hierarchical solver built (empty under the other solvers).

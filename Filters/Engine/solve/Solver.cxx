@@ -446,7 +446,10 @@ std::vector<double> packStats(const VisibilityStats& v)
   {
     p.push_back(double(v.*c));
   }
-  p.push_back(v.seconds);
+  for (double VisibilityStats::*c : VisibilityStats::Sums)
+  {
+    p.push_back(v.*c);
+  }
   return p;
 }
 
@@ -458,7 +461,10 @@ VisibilityStats unpackStats(const std::vector<double>& p)
   {
     v.*c = static_cast<std::int64_t>(p[k++]);
   }
-  v.seconds = p[k];
+  for (double VisibilityStats::*c : VisibilityStats::Sums)
+  {
+    v.*c = p[k++];
+  }
   return v;
 }
 

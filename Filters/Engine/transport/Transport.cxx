@@ -132,6 +132,7 @@ PairFactor Transport::pairFormFactor(int emitter, int receiver, double tolerance
   const Clock::time_point start = Clock::now();
   Visibility.prepare(pair, scratch.visibility, stats);
   pair.budget = errorBudget(pair, tolerance);
+  const std::int64_t shortBefore = stats.pairsShortOfTarget();
   PairFactor f;
   if (pair.fullyBlocked)
   {
@@ -148,6 +149,12 @@ PairFactor Transport::pairFormFactor(int emitter, int receiver, double tolerance
   if (Visibility.occludes())
   {
     stats.seconds += secondsSince(start);
+  }
+  const double areaError = patches[receiver].area * f.error;
+  stats.pairError += areaError;
+  if (stats.pairsShortOfTarget() > shortBefore)
+  {
+    stats.pairErrorShortOfTarget += areaError;
   }
   return f;
 }
