@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace srref
 {
@@ -57,6 +58,86 @@ inline double occludedParallelReference(const Rect& b, double h, int n)
     }
   }
   return sum / (double(n) * n);
+}
+
+/// Gauss-Legendre nodes and weights on [-1, 1], by Newton's iteration on P_n.
+inline void gaussLegendre(int n, double* x, double* w)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    double z = std::cos(Pi * (i + 0.75) / (n + 0.5)), dp = 1;
+    for (int it = 0; it < 100; ++it)
+    {
+      double p0 = 1, p1 = z;
+      for (int k = 2; k <= n; ++k)
+      {
+        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (z * p1 - p0) / (z * z - 1);
+      const double step = p1 / dp;
+      z -= step;
+      if (std::fabs(step) < 1e-16)
+      {
+        break;
+      }
+    }
+    x[i] = z;
+    w[i] = 2 / ((1 - z * z) * dp * dp);
+  }
+}
+
+// The same factor to rounding: the point factor is analytic in px between the positions
+// where the blocker's shadow edges cross the emitter's (px (1 - s) + x_b s = 0 or 1) and
+// likewise in py, so Gauss-Legendre on the pieces between those kinks converges
+// exponentially, where the midpoint rule's grid of 1000 is good to about 1e-6.
+inline double occludedParallelGauss(const Rect& b, double h)
+{
+  const double s = 1 / h;
+  auto kinks = [&](double lo, double hi) {
+    std::vector<double> at{ 0, 1 };
+    for (const double edge : { lo, hi })
+    {
+      for (const double c : { 0.0, 1.0 })
+      {
+        const double p = (c - edge * s) / (1 - s);
+        if (p > 0 && p < 1)
+        {
+          at.push_back(p);
+        }
+      }
+    }
+    std::sort(at.begin(), at.end());
+    return at;
+  };
+  const std::vector<double> xs = kinks(b.x0, b.x1), ys = kinks(b.y0, b.y1);
+  constexpr int order = 24;
+  double node[order], weight[order];
+  gaussLegendre(order, node, weight);
+  const Rect emitter{ 0, 1, 0, 1 };
+  double sum = 0;
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+  {
+    for (std::size_t j = 0; j + 1 < ys.size(); ++j)
+    {
+      const double hx = 0.5 * (xs[i + 1] - xs[i]), hy = 0.5 * (ys[j + 1] - ys[j]);
+      for (int a = 0; a < order; ++a)
+      {
+        for (int c = 0; c < order; ++c)
+        {
+          const double px = xs[i] + hx * (1 + node[a]), py = ys[j] + hy * (1 + node[c]);
+          const Rect shadow{ px + (b.x0 - px) * s, px + (b.x1 - px) * s, py + (b.y0 - py) * s,
+            py + (b.y1 - py) * s };
+          const Rect hidden{ std::max(shadow.x0, emitter.x0), std::min(shadow.x1, emitter.x1),
+            std::max(shadow.y0, emitter.y0), std::min(shadow.y1, emitter.y1) };
+          sum += hx * hy * weight[a] * weight[c] *
+            (pointToParallelRect(px, py, emitter, 1) - pointToParallelRect(px, py, hidden, 1));
+        }
+      }
+    }
+  }
+  return sum;
 }
 
 /// Howell's parallel, directly opposed rectangles a x b at distance c.

@@ -530,12 +530,14 @@ TEST(Accuracy, ErrorEstimatesBracketTheTrueErrorOnASuite)
 
 // A tighter TargetError reaches a closer answer at the automatic depth: an occluded pair
 // against the independent integration, at 1e-3, 1e-4 and 1e-5. The error must shrink
-// with the target and stay covered by the estimate.
+// with the target and stay covered by the estimate. The reference is the Gauss rule
+// between the shadow's kinks, exact to rounding: the midpoint grid's 7e-7 would be as
+// large as the error judged at 1e-5.
 TEST(Accuracy, TheAutomaticDepthFollowsTheTarget)
 {
   const Rect blocker{ 0.1, 0.45, 0.3, 0.95 };
   const sr::Scene scene = srtest::buildScene(parallelWithBlocker(blocker, 0.05, 1));
-  const double ref = occludedParallelReference(blocker, 0.05, 1000);
+  const double ref = occludedParallelGauss(blocker, 0.05);
   double previous = 1;
   for (const double target : { 1e-3, 1e-4, 1e-5 })
   {
@@ -550,19 +552,21 @@ TEST(Accuracy, TheAutomaticDepthFollowsTheTarget)
     if (target < 1e-3)
     {
       // Refined to the asked tolerance, not stopped by a depth measured for a looser
-      // one (at the default target this pair stops at depth 2, its estimate four times
-      // its last difference, and is counted in PairsAtDepthLimit).
+      // one (at the default target this pair stops at depth 2 and is counted in
+      // PairsAtDepthLimit).
       EXPECT_LE(f.error, target * ref) << target;
     }
     EXPECT_LT(error, previous) << target;
     previous = error;
   }
-  // The depth the old rule stopped at for every target below 1.75e-4 (3) does not reach
-  // 1e-5: what the automatic depth adds is needed.
+  // Stopped shallower than the target asks (depth 3), its estimate still covers its error.
   sr::RadiosityOptions fixed;
   fixed.targetError = 1e-5;
   fixed.maxSubdivision = 3;
-  EXPECT_GT(factor(scene, fixed, 1, 0).error, 1e-5 * ref);
+  const sr::PairFactor shallow = factor(scene, fixed, 1, 0);
+  std::cout << "  depth 3: error " << std::fabs(shallow.value - ref) / ref << " relative, estimated "
+            << shallow.error / ref << "\n";
+  EXPECT_GE(shallow.error, std::fabs(shallow.value - ref));
 }
 
 TEST(Accuracy, TheDeepestSubdivisionStaysWithinItsBudget)

@@ -65,11 +65,8 @@ struct Refinement
     return e;
   }
   std::size_t size() const { return open.size() + closed.size(); }
-  // The pair's factor and error: each element's last difference, at the depth limit as
-  // anywhere (measured against a converged integration of 3,000 random pairs of the
-  // Cornell box and a cluttered room, those at the limit report 27 to 39 times their
-  // true error in sum, and 7 to 10 times without the fourfold margin they once had; one
-  // in a hundred falls short alone, none in a solve's estimate).
+  // The pair's factor and error: each element's reported error (its last difference,
+  // shrunk by the observed rate of convergence), at the depth limit as anywhere.
   PairFactor sum() const
   {
     PairFactor f;
@@ -78,14 +75,50 @@ struct Refinement
       for (const QuadratureElement& e : *set)
       {
         f.value += e.share * e.fine;
-        f.error += e.share * e.error;
+        f.error += e.share * e.reportedError();
       }
     }
     return f;
   }
 };
 
+// The rate a split converged at: the four quarters' summed signed differences over
+// their parent's, 1 where the parent's is 0.
+double convergenceRate(const QuadratureElement& parent, const QuadratureElement (&quarter)[4])
+{
+  double after = 0;
+  for (const QuadratureElement& q : quarter)
+  {
+    after += q.share * q.difference;
+  }
+  const double before = parent.share * parent.difference;
+  return before != 0 ? std::fabs(after / before) : 1.0;
+}
+
 } // namespace
+
+// An element's difference is the error of the coarser rule more than of its own finer
+// estimate. Where the split that made it converged at an observed rate r (differences
+// falling r-fold a level, as a geometric series), what the finer estimate still misses is
+// the rest of that series, d r / (1 - r): Richardson's extrapolation with the order read
+// from the element's own refinement. No faster than h (r >= 1/2) or unknown (a first
+// element, whose difference stands alone) keeps the difference whole; the rate counts no
+// faster than h^2 (1/4), the rate of the 3-point rule where the visible factor has kinks
+// (a penumbra's edges), as a lucky cancellation of the quarters' differences reads a
+// rate the rule does not attain. Bounds (dark hulls) and exact elements report their
+// error as is.
+// Measured against converged integrations of the Cornell box's and a cluttered room's
+// stored matrices, a difference alone reports 5 to 7 times the true error summed over
+// the pairs; the refinement itself still follows the differences.
+double QuadratureElement::reportedError() const
+{
+  if (exact || bounded || !(rate < 0.5))
+  {
+    return error;
+  }
+  const double r = std::max(rate, 0.25);
+  return error * r / (1 - r);
+}
 
 ReceiverQuadrature::ReceiverQuadrature(const Scene& scene, const TransportOptions& options,
   int depth, const std::vector<PatchContacts>& contacts, const PairVisibility& visibility,
@@ -199,11 +232,22 @@ PairFactor ReceiverQuadrature::integrateAdaptively(const PatchPair& pair, double
     const Element e = r.takeLargest();
     Vec3 child[4][3];
     quarters(e.corners[0], e.corners[1], e.corners[2], child);
+    Element quarter[4];
     for (int k = 0; k < 4; ++k)
     {
       const ElementView view = elementView(pair, child[k][0], child[k][1], child[k][2], scratch);
-      r.place(makeElement(pair, child[k][0], child[k][1], child[k][2], 0.25 * e.share, e.part[k],
-        e.depth + 1, view, scratch, stats));
+      quarter[k] = makeElement(pair, child[k][0], child[k][1], child[k][2], 0.25 * e.share,
+        e.part[k], e.depth + 1, view, scratch, stats);
+    }
+    // Without visibility the differences are already a third (makeElement); sampled
+    // visibility (rays to emitter cells, disks) is noise no rate can be read from.
+    const bool exactPoints = Kernel == FormFactorKernel::PointToPolygon &&
+      Estimator == VisibilityEstimator::Exact;
+    const double rate = Visibility.occludes() && exactPoints ? convergenceRate(e, quarter) : 1.0;
+    for (Element& q : quarter)
+    {
+      q.rate = rate;
+      r.place(q);
     }
   }
   if (split)
@@ -288,6 +332,7 @@ ReceiverQuadrature::Element ReceiverQuadrature::makeElement(const PatchPair& pai
   {
     ++stats.elementsDark;
     e.error = std::fabs(coarse);
+    e.difference = -coarse;
     return e;
   }
   if (view == ElementView::Lit && litElementFits(pair, a, b, c))
@@ -306,7 +351,8 @@ ReceiverQuadrature::Element ReceiverQuadrature::makeElement(const PatchPair& pai
   // The rules may not depend on what the visibility mode knows (an empty shaft), or the
   // modes would integrate different points: only "no visibility at all" counts as smooth.
   const bool smooth = !Visibility.occludes();
-  e.error = std::fabs(e.fine - coarse) / (smooth ? 3.0 : 1.0);
+  e.difference = (e.fine - coarse) / (smooth ? 3.0 : 1.0);
+  e.error = std::fabs(e.difference);
   if (std::fabs(coarse) <= DarkFactor && std::fabs(e.fine) <= DarkFactor)
   {
     boundDarkElement(pair, e, scratch, stats);
@@ -344,9 +390,11 @@ void ReceiverQuadrature::boundDarkElement(
     dark[k] = !(f > DarkFactor);
     lit = std::max(lit, f);
   }
-  if (lit > 0)
+  const double outside = lit * shareOutsideDarkHull(Rule, dark, inset);
+  if (outside > e.error)
   {
-    e.error = std::max(e.error, lit * shareOutsideDarkHull(Rule, dark, inset));
+    e.error = outside;
+    e.bounded = true;
   }
 }
 

@@ -37,10 +37,20 @@ struct QuadratureElement
   double part[4] = { 0, 0, 0, 0 };
   double fine = 0;
   double error = 0;
+  /// fine - coarse, signed, as `error` scales it: what the rate of convergence is read from.
+  double difference = 0;
+  /// The observed rate of convergence of the split that made this element: its and its
+  /// three siblings' summed differences over their parent's (1 where unknown or no faster
+  /// than h: the difference is then the error).
+  double rate = 1;
   int depth = 0;
   /// Integrated whole by the contour integral (nothing can hide the target from it):
   /// `fine` is exact to `error`, and splitting would not lower it.
   bool exact = false;
+  /// `error` is a bound of light the points missed (boundDarkElement), not a difference.
+  bool bounded = false;
+  /// The error reported for `fine` (see Refinement::sum in ReceiverQuadrature.cxx).
+  double reportedError() const;
 };
 
 /// ReceiverQuadrature's per-thread scratch of one pair: its elements, and the exact
