@@ -27,6 +27,25 @@ namespace
 // 9 significant digits: a float (the stored matrix's type) survives the round trip.
 constexpr int Digits = 9;
 
+// Writes a text file through a checked stream (any failure throws, so replaceFile never
+// leaves a truncated file), with "C" numbers whatever the process's locale (a decimal
+// comma would break readers) at full precision.
+template <typename Body>
+bool writeText(const std::string& fileName, const std::string& failurePrefix, Body body,
+  std::string& error)
+{
+  return replaceFile(fileName, failurePrefix, [&](const std::string& temporary) {
+    std::ofstream out;
+    out.exceptions(std::ios::failbit | std::ios::badbit);
+    out.open(temporary, std::ios::out | std::ios::trunc);
+    out.imbue(std::locale::classic());
+    out << std::setprecision(Digits);
+    body(static_cast<std::ostream&>(out));
+    out.flush();
+    out.close();
+  }, error);
+}
+
 double viewFactor(const FormFactorPatches& p, const std::vector<float>& G, std::size_t i,
   std::size_t j)
 {
@@ -260,27 +279,16 @@ bool writeFormFactors(const std::string& fileName, FormFactorFormat format,
     return false;
   }
   format = resolveFormFactorFormat(format, fileName);
-  return replaceFile(fileName, "cannot write form factors to ",
-    [&](const std::string& temporary)
+  return writeText(fileName, "cannot write form factors to ", [&](std::ostream& out) {
+    if (format == FormFactorFormat::MatrixMarket)
     {
-      std::ofstream out;
-      out.exceptions(std::ios::failbit | std::ios::badbit);
-      out.open(temporary, std::ios::out | std::ios::trunc);
-      // "C" numbers whatever the process's locale (a decimal comma would break readers).
-      out.imbue(std::locale::classic());
-      out << std::setprecision(Digits);
-      if (format == FormFactorFormat::MatrixMarket)
-      {
-        writeMatrixMarket(out, patches, areaFormFactors, enclosure);
-      }
-      else
-      {
-        writeView3D(out, patches, areaFormFactors, enclosure);
-      }
-      out.flush();
-      out.close();
-    },
-    error);
+      writeMatrixMarket(out, patches, areaFormFactors, enclosure);
+    }
+    else
+    {
+      writeView3D(out, patches, areaFormFactors, enclosure);
+    }
+  }, error);
 }
 
 bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches,
@@ -293,30 +301,20 @@ bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches
     return false;
   }
   const std::size_t n = patches.area.size();
-  return replaceFile(fileName, "cannot write the row table ",
-    [&](const std::string& temporary)
+  return writeText(fileName, "cannot write the row table ", [&](std::ostream& out) {
+    out << "row,cell,area,emissivity,row_sum,sky\n";
+    for (std::size_t i = 0; i < n; ++i)
     {
-      std::ofstream out;
-      out.exceptions(std::ios::failbit | std::ios::badbit);
-      out.open(temporary, std::ios::out | std::ios::trunc);
-      out.imbue(std::locale::classic());
-      out << std::setprecision(Digits);
-      out << "row,cell,area,emissivity,row_sum,sky\n";
-      for (std::size_t i = 0; i < n; ++i)
+      double sum = 0;
+      for (std::size_t j = 0; j < n; ++j)
       {
-        double sum = 0;
-        for (std::size_t j = 0; j < n; ++j)
-        {
-          sum += areaFormFactors[i * n + j];
-        }
-        sum /= patches.area[i];
-        out << i + 1 << ',' << patches.cell[i] << ',' << patches.area[i] << ','
-            << patches.emissivity[i] << ',' << sum << ',' << std::max(0.0, 1 - sum) << '\n';
+        sum += areaFormFactors[i * n + j];
       }
-      out.flush();
-      out.close();
-    },
-    error);
+      sum /= patches.area[i];
+      out << i + 1 << ',' << patches.cell[i] << ',' << patches.area[i] << ','
+          << patches.emissivity[i] << ',' << sum << ',' << std::max(0.0, 1 - sum) << '\n';
+    }
+  }, error);
 }
 
 } // namespace sr
