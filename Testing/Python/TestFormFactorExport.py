@@ -6,7 +6,6 @@ rectangles, Howell's catalogue as in /work/shared/reference/analytic.md, compute
 from the formulas), for reciprocity A_i F_ij = A_j F_ji, and for row sums against the
 solve's own FormFactorRowSum cell data and ClosureError field data; the patch -> cell
 map of the .mtx header against the output's cells; bad paths refused before the solve."""
-import math
 import os
 import subprocess
 import sys
@@ -18,7 +17,8 @@ import scipy.io
 import shaftradiosity
 from vtkmodules.vtkCommonCore import vtkIdList
 
-from srtesting import ErrorCounter, cube, polydata, temporary_folder
+from srtesting import (ErrorCounter, cube, parallel_rectangles, perpendicular_rectangles,
+                       polydata, temporary_folder)
 
 # A child that writes the View3D file of room(3) (54 patches: about 30 KB) under a file
 # size limit (SIGXFSZ ignored, so that write() fails with EFBIG as on a full disk).
@@ -33,28 +33,6 @@ CHILD = textwrap.dedent('''
     f, errors = t.solve(t.room(3)[0], path)
     print("errors", errors.count, "cells", f.GetOutput().GetNumberOfCells())
 ''')
-
-
-# --- Closed forms (Howell; Incropera Table 13.2) -------------------------------------------
-def parallel_rectangles(a, b, c):
-    """F between directly opposed a x b rectangles at distance c."""
-    X, Y = a / c, b / c
-    return 2 / (math.pi * X * Y) * (
-        math.log(math.sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y)))
-        + X * math.sqrt(1 + Y * Y) * math.atan(X / math.sqrt(1 + Y * Y))
-        + Y * math.sqrt(1 + X * X) * math.atan(Y / math.sqrt(1 + X * X))
-        - X * math.atan(X) - Y * math.atan(Y))
-
-
-def perpendicular_rectangles(l, w, h):
-    """F from the l x w rectangle to the l x h one, sharing the edge of length l."""
-    H, W = h / l, w / l
-    S = H * H + W * W
-    log_term = math.log((1 + W * W) * (1 + H * H) / (1 + S)
-                        * (W * W * (1 + S) / ((1 + W * W) * S)) ** (W * W)
-                        * (H * H * (1 + S) / ((1 + H * H) * S)) ** (H * H))
-    return 1 / (math.pi * W) * (W * math.atan(1 / W) + H * math.atan(1 / H)
-                                - math.sqrt(S) * math.atan(1 / math.sqrt(S)) + log_term / 4)
 
 
 # --- Reading the files back ---------------------------------------------------------------

@@ -1,7 +1,6 @@
 """The thermal and view-factor modes through the filter: a closed cube of gray walls
 against the enclosure method on closed-form view factors, plates under a sky, a
 geometry-only model's view factors written and read back, and bad thermal input."""
-import math
 import os
 import unittest
 
@@ -11,30 +10,10 @@ import scipy.io
 import shaftradiosity
 from vtkmodules.vtkCommonCore import vtkDoubleArray
 
-from srtesting import ErrorCounter, cube, polydata, temporary_folder
+from srtesting import (ErrorCounter, cube, parallel_rectangles, perpendicular_rectangles,
+                       polydata, temporary_folder)
 
 SIGMA = 5.670374419e-8
-
-
-def perpendicular(l, w, h):
-    """Perpendicular rectangles sharing an edge of length l: from l x w to l x h."""
-    H, W = h / l, w / l
-    S = H * H + W * W
-    log = math.log((1 + W * W) * (1 + H * H) / (1 + S)
-                   * (W * W * (1 + S) / ((1 + W * W) * S)) ** (W * W)
-                   * (H * H * (1 + S) / ((1 + H * H) * S)) ** (H * H))
-    return (W * math.atan(1 / W) + H * math.atan(1 / H)
-            - math.sqrt(S) * math.atan(1 / math.sqrt(S)) + 0.25 * log) / (math.pi * W)
-
-
-def parallel(a, b, c):
-    """Directly opposed a x b rectangles, c apart."""
-    X, Y = a / c, b / c
-    return 2 / (math.pi * X * Y) * (
-        math.log(math.sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y)))
-        + X * math.sqrt(1 + Y * Y) * math.atan(X / math.sqrt(1 + Y * Y))
-        + Y * math.sqrt(1 + X * X) * math.atan(Y / math.sqrt(1 + X * X))
-        - X * math.atan(X) - Y * math.atan(Y))
 
 
 def cell_values(name, values):
@@ -75,10 +54,10 @@ class Thermal(unittest.TestCase):
 
     def cube_factors(self):
         # Faces in pairs across each axis: (0, 1), (2, 3), (4, 5).
-        F = numpy.full((6, 6), perpendicular(1, 1, 1))
+        F = numpy.full((6, 6), perpendicular_rectangles(1, 1, 1))
         for i in range(6):
             F[i, i] = 0
-            F[i, i ^ 1] = parallel(1, 1, 1)
+            F[i, i ^ 1] = parallel_rectangles(1, 1, 1)
         return F
 
     def test_closed_cube_against_the_enclosure_method(self):
@@ -124,7 +103,7 @@ class Thermal(unittest.TestCase):
         errors = ErrorCounter(f)
         f.Update()
         self.assertEqual(errors.count, 0, errors.messages)
-        p = parallel(2, 1, 0.7)
+        p = parallel_rectangles(2, 1, 0.7)
         S = SIGMA * 250 ** 4
         F = numpy.array([[0, p], [p, 0]])
         E = numpy.array([0.8 * SIGMA * 600 ** 4, 0.4 * SIGMA * 310 ** 4])

@@ -39,6 +39,28 @@ class WarningCounter(ErrorCounter):
         obj.AddObserver(vtkCommand.WarningEvent, self)
 
 
+# --- Closed forms (Howell; Incropera Table 13.2) -------------------------------------------
+def parallel_rectangles(a, b, c):
+    """F between directly opposed a x b rectangles at distance c."""
+    X, Y = a / c, b / c
+    return 2 / (math.pi * X * Y) * (
+        math.log(math.sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y)))
+        + X * math.sqrt(1 + Y * Y) * math.atan(X / math.sqrt(1 + Y * Y))
+        + Y * math.sqrt(1 + X * X) * math.atan(Y / math.sqrt(1 + X * X))
+        - X * math.atan(X) - Y * math.atan(Y))
+
+
+def perpendicular_rectangles(l, w, h):
+    """F from the l x w rectangle to the l x h one, sharing the edge of length l."""
+    H, W = h / l, w / l
+    S = H * H + W * W
+    log_term = math.log((1 + W * W) * (1 + H * H) / (1 + S)
+                        * (W * W * (1 + S) / ((1 + W * W) * S)) ** (W * W)
+                        * (H * H * (1 + S) / ((1 + H * H) * S)) ** (H * H))
+    return 1 / (math.pi * W) * (W * math.atan(1 / W) + H * math.atan(1 / H)
+                                - math.sqrt(S) * math.atan(1 / math.sqrt(S)) + log_term / 4)
+
+
 def cell_array(name, tuples):
     a = vtkDoubleArray()
     a.SetName(name)
