@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace
@@ -266,6 +267,21 @@ void expectWithin(const char* what, const Measured& m, double reference, double 
 constexpr double BoxesReference = 0.075800336;
 constexpr double BoxesReferenceError = 1.54e-6;
 
+// A convex blocker with corners `corners` between the squares of `in`: the receiver's
+// factor at the default target and at 1e-4 against Lambert less the projected hull, the
+// midpoint rule's own error taken from two resolutions (it falls like h^2).
+void expectWithinTheHullReference(const std::string& what, const sr::SceneInput& in,
+  const std::vector<Vec3>& corners)
+{
+  const sr::Scene scene = srtest::buildScene(in);
+  const double coarse = convexBlockerReference(corners, 200);
+  const double reference = convexBlockerReference(corners, 400);
+  const double noise = std::fabs(reference - coarse) / 3;
+  ASSERT_LT(noise, 2e-5 * reference);
+  expectWithin((what + ", default target").c_str(), crowdedFactor(scene, 1e-3), reference, noise, 1e-3);
+  expectWithin((what + ", target 1e-4").c_str(), crowdedFactor(scene, 1e-4), reference, noise, 2e-4);
+}
+
 sr::SceneInput boxesBetweenSquares(int split)
 {
   sr::SceneInput in;
@@ -282,14 +298,7 @@ TEST(CrowdedPairs, FacetedConvexBlockerAgainstItsProjectedHull)
   appendSquares(in, 1);
   std::vector<Vec3> corners;
   appendEllipsoid(in, { 0.5, 0.47, 0.5 }, { 0.3, 0.24, 0.12 }, 14, 48, corners);
-  const sr::Scene scene = srtest::buildScene(in);
-  // The midpoint rule's own error, from two resolutions: it falls like h^2.
-  const double coarse = convexBlockerReference(corners, 200);
-  const double reference = convexBlockerReference(corners, 400);
-  const double noise = std::fabs(reference - coarse) / 3;
-  ASSERT_LT(noise, 2e-5 * reference);
-  expectWithin("faceted blocker, default target", crowdedFactor(scene, 1e-3), reference, noise, 1e-3);
-  expectWithin("faceted blocker, target 1e-4", crowdedFactor(scene, 1e-4), reference, noise, 2e-4);
+  expectWithinTheHullReference("faceted blocker", in, corners);
 }
 
 // A curved blocker tessellated into triangles no plane merges: a geodesic ellipsoid of
@@ -302,15 +311,9 @@ TEST(CrowdedPairs, TessellatedEllipsoidAgainstItsProjectedHull)
   srtest::appendGeodesicSphere(in, 3, { 0.52, 0.48, 0.5 }, { 0.28, 0.22, 0.11 }, false);
   in.emission.resize(in.polygons.size(), 0.0);
   in.reflectance.resize(in.polygons.size(), 0.5);
+  ASSERT_EQ(srtest::buildScene(in).patches().size(), 2u + 1280u); // no two merged
   const std::vector<Vec3> corners(in.points.begin() + first, in.points.end());
-  const sr::Scene scene = srtest::buildScene(in);
-  ASSERT_EQ(scene.patches().size(), 2u + 1280u);
-  const double coarse = convexBlockerReference(corners, 200);
-  const double reference = convexBlockerReference(corners, 400);
-  const double noise = std::fabs(reference - coarse) / 3;
-  ASSERT_LT(noise, 2e-5 * reference);
-  expectWithin("tessellated ellipsoid, default target", crowdedFactor(scene, 1e-3), reference, noise, 1e-3);
-  expectWithin("tessellated ellipsoid, target 1e-4", crowdedFactor(scene, 1e-4), reference, noise, 2e-4);
+  expectWithinTheHullReference("tessellated ellipsoid", in, corners);
 }
 
 TEST(CrowdedPairs, DISABLED_ManySmallBoxesReferenceFromTheSplitScene)
