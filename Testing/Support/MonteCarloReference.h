@@ -12,7 +12,9 @@
 //
 // `batches` independent batches give as many unbiased estimates of the matrix; the
 // spread of their solutions gives each patch's standard error (the reference's own
-// uncertainty, reported beside it).
+// uncertainty, reported beside it), and the spread of their area-weighted powers the
+// power's. The per-patch errors do not give the power's: a ray one patch misses
+// lands on another, so their errors cancel in large part in the sum.
 #pragma once
 
 #include "base/RayBox.h"
@@ -25,6 +27,7 @@
 #endif
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -39,6 +42,12 @@ struct MonteCarloRadiosity
   int channels = 1;
   std::vector<double> radiosity;     ///< per patch and channel, from the mean matrix
   std::vector<double> standardError; ///< per patch and channel, across the batches
+  /// Area-weighted power, sum of A B over patches and channels: of `radiosity`, and of
+  /// each batch's own solution (independent estimates of it).
+  double power = 0;
+  std::vector<double> batchPower;
+  /// The power's standard error: the spread of batchPower over sqrt(batches).
+  double powerStandardError = 0;
   std::int64_t rays = 0;
   double seconds = 0;
 };
@@ -191,9 +200,9 @@ private:
 #endif
 };
 
-/// Row i of one batch's matrix: F(i -> j) for every j.
+/// Row i of one batch's matrix: F(i -> j) for every j, from about `raysPerPatch` rays.
 inline void monteCarloRow(const sr::Scene& scene, const FirstHit& firstHit, int i,
-  int raysPerPatch, std::uint64_t seed, std::vector<double>& row)
+  std::int64_t raysPerPatch, std::uint64_t seed, std::vector<double>& row)
 {
   // A Kronecker (R4) lattice, shifted at random per patch and batch (Cranley-Patterson):
   // each batch stays unbiased, and the lattice covers the 4-d space of (point, direction)
@@ -210,9 +219,9 @@ inline void monteCarloRow(const sr::Scene& scene, const FirstHit& firstHit, int 
   {
     const sr::Vec3 &a = scene.vertex(t, 0), &b = scene.vertex(t, 1), &c = scene.vertex(t, 2);
     const double share = 0.5 * sr::length(sr::cross(b - a, c - a)) / p.area;
-    const int count = std::max(1, static_cast<int>(std::lround(share * raysPerPatch)));
+    const std::int64_t count = std::max<std::int64_t>(1, std::llround(share * raysPerPatch));
     const double weight = share / count;
-    for (int k = 0; k < count; ++k)
+    for (std::int64_t k = 0; k < count; ++k)
     {
       for (int d = 0; d < 4; ++d)
       {
@@ -269,10 +278,21 @@ inline std::vector<double> solve(const sr::Scene& scene, const std::vector<doubl
 
 } // namespace detail
 
-/// The reference: `batches` independent batches of `raysPerPatch` rays from every patch,
-/// on `threads` threads (0: one per core).
-inline MonteCarloRadiosity monteCarloRadiosity(
-  const sr::Scene& scene, int raysPerPatch, int batches, int threads, std::uint64_t seed = 7)
+/// How a batch's rays are spread over the patches.
+enum class RaySpread
+{
+  PerPatch, ///< the same number from every patch
+  /// In proportion to each patch's area, the same number in all (at least a sixteenth
+  /// of the mean per patch): the area-weighted power's noise comes from the rows of
+  /// the large patches, which the boxes of a cluttered room leave with few rays when
+  /// every patch has the same number.
+  ByArea
+};
+
+/// The reference: `batches` independent batches of `raysPerPatch` rays per patch on
+/// average (spread as `spread` says), on `threads` threads (0: one per core).
+inline MonteCarloRadiosity monteCarloRadiosity(const sr::Scene& scene, int raysPerPatch,
+  int batches, int threads, std::uint64_t seed = 7, RaySpread spread = RaySpread::PerPatch)
 {
   threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const auto start = std::chrono::steady_clock::now();
@@ -280,20 +300,38 @@ inline MonteCarloRadiosity monteCarloRadiosity(
   const detail::FirstHit firstHit(scene);
   MonteCarloRadiosity out;
   out.channels = scene.channels();
+  std::vector<std::int64_t> rays(n, raysPerPatch);
+  if (spread == RaySpread::ByArea)
+  {
+    double area = 0;
+    for (const sr::Patch& p : scene.patches())
+    {
+      area += p.area;
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      const double share = scene.patches()[i].area / area;
+      rays[i] = std::max<std::int64_t>(
+        std::max(1, raysPerPatch / 16), std::llround(share * n * double(raysPerPatch)));
+    }
+  }
   std::vector<double> mean(static_cast<std::size_t>(n) * n, 0.0);
   std::vector<std::vector<double>> solutions;
   for (int s = 0; s < batches; ++s)
   {
     std::vector<double> F(static_cast<std::size_t>(n) * n, 0.0);
     std::vector<std::thread> pool;
+    // Rows taken in turn as threads come free (their costs differ by the rays): each
+    // row's stream depends on the patch and batch alone, not on which thread takes it.
+    std::atomic<int> next{ 0 };
     for (int w = 0; w < threads; ++w)
     {
-      pool.emplace_back([&, w] {
+      pool.emplace_back([&] {
         std::vector<double> row(n);
-        for (int i = w; i < n; i += threads)
+        for (int i = next++; i < n; i = next++)
         {
           std::fill(row.begin(), row.end(), 0.0);
-          detail::monteCarloRow(scene, firstHit, i, raysPerPatch, seed + s, row);
+          detail::monteCarloRow(scene, firstHit, i, rays[i], seed + s, row);
           std::copy(row.begin(), row.end(), F.begin() + static_cast<std::ptrdiff_t>(i) * n);
         }
       });
@@ -309,6 +347,26 @@ inline MonteCarloRadiosity monteCarloRadiosity(
     solutions.push_back(detail::solve(scene, F));
   }
   out.radiosity = detail::solve(scene, mean);
+  const auto powerOf = [&](const std::vector<double>& B) {
+    double sum = 0;
+    for (std::size_t k = 0; k < B.size(); ++k)
+    {
+      sum += scene.patches()[k / out.channels].area * B[k];
+    }
+    return sum;
+  };
+  out.power = powerOf(out.radiosity);
+  double meanPower = 0, powerVariance = 0;
+  for (const std::vector<double>& b : solutions)
+  {
+    out.batchPower.push_back(powerOf(b));
+    meanPower += out.batchPower.back() / batches;
+  }
+  for (const double p : out.batchPower)
+  {
+    powerVariance += batches > 1 ? (p - meanPower) * (p - meanPower) / (batches - 1) : 0;
+  }
+  out.powerStandardError = std::sqrt(powerVariance / batches);
   out.standardError.assign(out.radiosity.size(), 0.0);
   for (std::size_t k = 0; k < out.radiosity.size() && batches > 1; ++k)
   {
@@ -323,7 +381,10 @@ inline MonteCarloRadiosity monteCarloRadiosity(
     }
     out.standardError[k] = std::sqrt(var / batches);
   }
-  out.rays = static_cast<std::int64_t>(n) * batches * raysPerPatch;
+  for (const std::int64_t r : rays)
+  {
+    out.rays += r * batches;
+  }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
