@@ -3,7 +3,9 @@
 // reported error). `./run bench-accuracy` runs it and plots the CSV.
 //   ShaftRadiosityAccuracyBench [--quick] [--csv FILE] [--family TEXT] [--append]
 // The per-visibility-mode families run only when asked for (--family "mode:"; ./run
-// bench-accuracy does, into out/bench/accuracy_modes.csv).
+// bench-accuracy does, into out/bench/accuracy_modes.csv), and so does the 200-box
+// room's default solve (--family "default options"; ./run bench-accuracy appends it to
+// out/bench/accuracy.csv).
 // References: closed forms (white furnaces: 1 / (1 - rho)), an independent integration
 // (Testing/Support/IndependentReferences.h) for the occluded pair, and for the Cornell box
 // and the cluttered room, which have neither, an independent Monte Carlo solve of our own
@@ -154,6 +156,83 @@ double seconds(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// 4. The cluttered room at 200 boxes: clutter dense enough that many pairs have many
+/// blockers (crowded pairs among them), where a shortcut in the visibility would show.
+/// One solve at the default options (minutes on one thread: a sweep is out of reach),
+/// judged on the area-weighted power, sum A B, against the Monte Carlo reference: that
+/// is the quantity the reference pins down best (its per-patch noise is many times
+/// larger), so it is where a small bias of the solve can be seen at all. The reference
+/// spreads its rays by area, which cuts the power's noise about fourfold at the same
+/// rays here (measured at 1,024 rays per patch: 9.9e-4 against 3.9e-3 for the same
+/// rays from every patch); 8,192 per patch on average keep it under 5e-4 (2.3e-4
+/// measured). Selected by --family "default options" only (as the per-mode families
+/// are by "mode:"): ./run bench-accuracy runs it as a step of its own.
+void clutteredRoom200(bool quick, const sr::Executor& executor, std::FILE* f)
+{
+  sr::Scene scene;
+  std::string error;
+  scene.build(sr::clutteredRoom(200, 3, 1), error);
+  const int patches = static_cast<int>(scene.patches().size());
+  const std::string name = "cluttered room 200 boxes " + std::to_string(patches) + " patches";
+  const int rays = quick ? 1 << 13 : 1 << 15, batches = 16;
+  const srref::MonteCarloRadiosity ref =
+    srref::monteCarloRadiosity(scene, rays, batches, 0, 7, srref::RaySpread::ByArea);
+  const int channels = scene.channels();
+  double uncertainty = 0;
+  for (std::size_t k = 0; k < ref.radiosity.size(); ++k)
+  {
+    uncertainty += scene.patches()[k / channels].area * ref.standardError[k];
+  }
+  const double noise = ref.powerStandardError / ref.power;
+
+  const sr::RadiosityResult res = sr::solveRadiosity(scene, sr::RadiosityOptions{}, executor);
+  double power = 0, off = 0;
+  for (std::size_t k = 0; k < ref.radiosity.size(); ++k)
+  {
+    const double area = scene.patches()[k / channels].area;
+    power += area * res.radiosity[k];
+    off += area * std::fabs(res.radiosity[k] - ref.radiosity[k]);
+  }
+  const double difference = (power - ref.power) / ref.power;
+  // Two standard errors: a solve without bias lands within them 19 times in 20.
+  const double multiple = 2;
+  const sr::VisibilityStats& v = res.visibility;
+  std::printf("\n%s at the default options (RadiosityOptions{}) against the Monte Carlo "
+              "reference:\n\n", name.c_str());
+  std::printf("| quantity | value |\n|---|---|\n");
+  std::printf("| patches | %d |\n", patches);
+  std::printf("| reference | %lld rays (%d per patch on average, by area, in each of %d "
+              "batches), %.1f s on all cores |\n",
+    (long long)ref.rays, rays, batches, ref.seconds);
+  std::printf("| reference's power noise: standard error of sum A B, relative (the %d "
+              "batches' powers' spread / sqrt(%d)) | %.2g |\n",
+    batches, batches, noise);
+  std::printf("| solve | %.1f s on %d thread%s |\n", res.solveSeconds, executor.threads,
+    executor.threads == 1 ? "" : "s");
+  std::printf("| power, (ours - reference) / reference | %+.2g |\n", difference);
+  std::printf("| agrees within its noise: abs difference <= %g x noise | %s (%.2g x noise) |\n",
+    multiple, std::fabs(difference) <= multiple * noise ? "yes" : "**no**",
+    std::fabs(difference) / noise);
+  std::printf("| L1: sum A abs(B - B_ref) / sum A B_ref | %.2g (the reference's own "
+              "uncertainty: %.2g) |\n",
+    off / ref.power, uncertainty / ref.power);
+  std::printf("| PowerErrorEstimate | %.2g (covers the power difference: %s) |\n",
+    res.powerErrorEstimate, std::fabs(difference) <= res.powerErrorEstimate ? "yes" : "**no**");
+  std::printf("| CrowdedPairs | %lld |\n", (long long)v.crowdedPairs);
+  std::printf("| PairsAtDepthLimit (PairsShortOfTarget) | %lld of %lld facing pairs |\n",
+    (long long)v.pairsShortOfTarget(), (long long)(v.pairs - v.backFacingPairs));
+  std::printf("| warnings | %zu |\n\n", res.warnings.size());
+  for (const std::string& w : res.warnings)
+  {
+    std::printf("warning: %s\n", w.c_str());
+  }
+  std::fprintf(f, "%s,Monte Carlo (ours),Exact: default options,defaults,%.6g,%lld,%lld,%.6g,"
+                  "%.6g,%.6g\n",
+    name.c_str(), res.solveSeconds, (long long)v.raysCast, (long long)v.pointEvaluations,
+    off / ref.power, res.powerErrorEstimate, uncertainty / ref.power);
+  std::fflush(f);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -261,8 +340,20 @@ int main(int argc, char** argv)
   };
   const Reference scenes[] = { { "Cornell box 154 patches", sr::cornellBox(4) },
     { "cluttered room 40 boxes", sr::clutteredRoom(40, 4) } };
+  std::vector<Setting> swept;
+  for (const Setting& s : settings(quick, only))
+  {
+    if (!s.heavy)
+    {
+      swept.push_back(s);
+    }
+  }
   for (const Reference& sc : scenes)
   {
+    if (swept.empty())
+    {
+      break; // nothing to judge against it: no reference
+    }
     sr::Scene scene;
     std::string error;
     scene.build(sc.input, error);
@@ -278,12 +369,8 @@ int main(int argc, char** argv)
     }
     std::printf("%s: Monte Carlo reference, %lld rays, %.1f s, standard error %.2g\n", sc.name,
       (long long)ref.rays, ref.seconds, uncertainty / power);
-    for (const Setting& s : settings(quick, only))
+    for (const Setting& s : swept)
     {
-      if (s.heavy)
-      {
-        continue;
-      }
       const sr::RadiosityResult res = sr::solveRadiosity(scene, s.options, executor);
       double off = 0;
       for (std::size_t k = 0; k < ref.radiosity.size(); ++k)
@@ -296,6 +383,11 @@ int main(int argc, char** argv)
         uncertainty / power);
       std::fflush(f);
     }
+  }
+  // 4. The 200-box room at the default options, only when asked for (clutteredRoom200).
+  if (!only.empty() && std::string("Exact: default options").find(only) != std::string::npos)
+  {
+    clutteredRoom200(quick, executor, f);
   }
   std::fclose(f);
   std::printf("wrote %s\n", csv.c_str());

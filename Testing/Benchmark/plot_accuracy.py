@@ -14,6 +14,9 @@ import matplotlib.pyplot as plt
 
 rows = list(csv.DictReader(open(sys.argv[1])))
 scenes = list(dict.fromkeys(r["scene"] for r in rows))
+# One colour per family in every panel (a family only some scenes run, such as the
+# 200-box room's default solve, would otherwise take another family's colour).
+colours = {f: "C%d" % (k % 10) for k, f in enumerate(dict.fromkeys(r["family"] for r in rows))}
 columns = 3
 panels = (len(scenes) + columns - 1) // columns
 fig, axes = plt.subplots(panels, columns, figsize=(5.2 * columns, 4.4 * panels), squeeze=False)
@@ -24,8 +27,8 @@ for ax, scene in zip(axes.flat, scenes):
     for r in rows:
         if r["scene"] == scene:
             families[r["family"]].append(r)
-    for k, (family, runs) in enumerate(families.items()):
-        colour = "C%d" % k
+    for family, runs in families.items():
+        colour = colours[family]
         t = [max(float(r["seconds"]), 1e-6) for r in runs]
         e = [max(float(r["true_error"]), 1e-16) for r in runs]
         rep = [max(float(r["reported_error"]), 1e-16) for r in runs]
