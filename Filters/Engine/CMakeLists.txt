@@ -8,6 +8,7 @@ add_library(ShaftRadiosityEngine STATIC
   # scene/: the scene, its built-in scenes, faces, contact lines, radiometry, View3D
   # input files, the BVHs
   scene/Bvh.cxx
+  scene/ClosedSolids.cxx
   scene/ClusterTree.cxx
   scene/ContactLines.cxx
   scene/PlanarFaces.cxx

@@ -372,6 +372,7 @@ bool Scene::build(const SceneInput& in, std::string& error)
     OutlineStart.push_back(static_cast<int>(OutlineCorners.size()));
   }
   Faces = mergePlanarFaces(*this, SelfHitOffset, MaxOutlineCorners);
+  Solids = findClosedSolids(*this, Faces);
   return true;
 }
 

@@ -5,6 +5,7 @@
 
 #include "base/Box.h"
 #include "base/Vec3.h"
+#include "scene/ClosedSolids.h"
 #include "scene/PlanarFaces.h"
 
 #include <array>
@@ -104,6 +105,10 @@ public:
   /// exact visibility cuts out instead of their patches one by one (PlanarFaces.h).
   const PlanarFaces& planarFaces() const { return Faces; }
 
+  /// The closed, outward-wound surfaces among the patches (ClosedSolids.h): whose faces
+  /// seen from behind the exact visibility may leave out.
+  const ClosedSolids& closedSolids() const { return Solids; }
+
 private:
   int Channels = 1;
   std::vector<Vec3> Points;
@@ -118,6 +123,7 @@ private:
   std::vector<Vec3> OutlineCorners;
   std::vector<int> OutlineStart{ 0 }; ///< per patch, plus an end
   PlanarFaces Faces;
+  ClosedSolids Solids;
 };
 
 /// Splits a planar polygon (convex or concave, given in order) into triangles by ear

@@ -325,8 +325,21 @@ void PairVisibility::gatherAndProve(PatchPair& pair, VisibilityScratch& scratch)
     {
       gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
     }
+    // A crowded pair leaves out the faces of solids seen from behind, after the proofs
+    // (a solid's back face alone may close a shaft its front faces close only together).
+    // It stays crowded, refining as deep: the shadows are as fine. What is left picks the
+    // cut (visiblePolygonFactor: one by one up to MaxFragmentCutBlockers). Every point's
+    // factor is the same to rounding, but fewer faces also change which elements are
+    // proven dark, and with them the refinement: on the cluttered furnace at rho 0.999,
+    // where no pair is crowded, leaving them out of every pair moved its worst patch from
+    // 3.6e-3 to 5.1e-3 (within its estimate, past the test's target of 5e-3) for 1.5 times
+    // the speed. Crowded pairs alone, where the union is the cost, take it for now.
     pair.crowded = scratch.polygons.size() > static_cast<std::size_t>(MaxFragmentCutBlockers);
-    if (!pair.crowded)
+    if (pair.crowded)
+    {
+      dropFacesSeenFromBehind(pair, scratch);
+    }
+    if (scratch.polygons.size() <= static_cast<std::size_t>(MaxFragmentCutBlockers))
     {
       orderLargestFirst(scratch.polygons, pair.from->centroid, scratch.polygonOrder, scratch.spare);
     }
@@ -626,6 +639,54 @@ void PairVisibility::dropTouchingBlockers(
     }
   }
   blockers.resize(kept);
+}
+
+void PairVisibility::dropFacesSeenFromBehind(const PatchPair& pair, VisibilityScratch& scratch) const
+{
+  const ClosedSolids& solids = TheScene.closedSolids();
+  BlockerPolygons& polygons = scratch.polygons;
+  if (solids.size() == 0 || polygons.size() == 0)
+  {
+    return;
+  }
+  const double offset = TheScene.selfHitOffset();
+  const Box from = pair.from->box.padded(offset), to = pair.to->box.padded(offset);
+  const Patch& side = *pair.from;
+  auto seenFromBehind = [&](int b) {
+    const int solid = polygons.solids[b];
+    if (solid < 0 || solids.boxes[solid].overlaps(from) || solids.boxes[solid].overlaps(to))
+    {
+      return false;
+    }
+    // Every corner of the integrated side strictly behind the face's plane: so is all of
+    // it, and every point integrated on it.
+    const Vec3& normal = polygons.normals[b];
+    const Vec3& on = polygons.corners[polygons.starts[b]];
+    for (int t = side.firstTriangle; t < side.firstTriangle + side.triangleCount; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (!(dot(normal, TheScene.vertex(t, c) - on) < -offset))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  };
+  BlockerPolygons& kept = scratch.spare;
+  kept.clear();
+  for (int b = 0; b < polygons.size(); ++b)
+  {
+    if (!seenFromBehind(b))
+    {
+      kept.add(polygons, b);
+    }
+  }
+  if (kept.size() < polygons.size())
+  {
+    std::swap(polygons, kept);
+  }
 }
 
 } // namespace sr

@@ -159,6 +159,10 @@ private:
   /// A pair with blockers: gathered into polygons, proven closed, or (exact cut) marked
   /// crowded, else ordered for the cut.
   void gatherAndProve(PatchPair& pair, VisibilityScratch& scratch) const;
+  /// Leaves out the blocker polygons that bound a closed solid and face away from the
+  /// whole integrated side, where neither patch reaches into the solid's box: a front
+  /// face of the same solid cuts every segment they would (ClosedSolids.h).
+  void dropFacesSeenFromBehind(const PatchPair& pair, VisibilityScratch& scratch) const;
   bool occludedThroughShaft(const ShadowSegment& s, VisibilityScratch& scratch) const;
   /// The list's blocker of the latest ray, into the pair's latest blockers.
   void rememberBlocker(VisibilityScratch& scratch) const;

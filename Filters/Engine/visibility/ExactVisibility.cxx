@@ -377,15 +377,17 @@ void BlockerPolygons::clear()
   corners.clear();
   starts.assign(1, 0);
   normals.clear();
+  solids.clear();
 }
 
-void BlockerPolygons::add(const Vec3* polygon, int count)
+void BlockerPolygons::add(const Vec3* polygon, int count, int solid)
 {
   corners.insert(corners.end(), polygon, polygon + count);
   starts.push_back(static_cast<int>(corners.size()));
   const Vec3 area = areaVector(polygon, count);
   const double len = length(area);
   normals.push_back(len > 0 ? area / len : Vec3());
+  solids.push_back(solid);
 }
 
 void BlockerPolygons::add(const BlockerPolygons& from, int b)
@@ -394,6 +396,7 @@ void BlockerPolygons::add(const BlockerPolygons& from, int b)
   corners.insert(corners.end(), polygon + from.starts[b], polygon + from.starts[b + 1]);
   starts.push_back(static_cast<int>(corners.size()));
   normals.push_back(from.normals[b]);
+  solids.push_back(from.solids[b]);
 }
 
 void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,
@@ -405,6 +408,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
   // A patch's triangles are consecutive ids: a run of the patch's full count is all of it.
   const PlanarFaces& faces = scene.planarFaces();
+  const ClosedSolids& solids = scene.closedSolids();
   const int emitterFace = faces.faceOfPatch[emitter];
   const std::size_t size = sorted.size();
   for (std::size_t i = 0; i < size;)
@@ -428,7 +432,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
     }
     else if (outline && static_cast<int>(j - i) == scene.patches()[patch].triangleCount)
     {
-      out.add(outline, count);
+      out.add(outline, count, solids.solidOfPatch[patch]);
     }
     else
     {
@@ -436,7 +440,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
       {
         const Vec3 corners[3] = { scene.vertex(sorted[k], 0), scene.vertex(sorted[k], 1),
           scene.vertex(sorted[k], 2) };
-        out.add(corners, 3);
+        out.add(corners, 3, solids.solidOfPatch[patch]);
       }
     }
     i = j;
@@ -448,7 +452,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
   {
     int count = 0;
     const Vec3* outline = faces.outline(*f, count);
-    out.add(outline, count);
+    out.add(outline, count, solids.solidOfFace[*f]);
   }
 }
 

@@ -27,10 +27,12 @@ struct BlockerPolygons
   /// Unit normal of each polygon's plane, from its whole fan (zero for a degenerate one):
   /// the cut reads it at every receiver point, and a slab-clipped piece has the same.
   std::vector<Vec3> normals;
+  /// The closed solid each polygon bounds (Scene::closedSolids), or -1.
+  std::vector<int> solids;
   int size() const { return static_cast<int>(starts.size()) - 1; }
   void clear();
   /// Appends a polygon, its normal computed.
-  void add(const Vec3* polygon, int count);
+  void add(const Vec3* polygon, int count, int solid = -1);
   /// Appends polygon `b` of `from`, its normal copied.
   void add(const BlockerPolygons& from, int b);
 };

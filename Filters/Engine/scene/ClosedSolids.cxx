@@ -1,0 +1,142 @@
+#include "scene/ClosedSolids.h"
+
+#include "scene/PlanarFaces.h"
+#include "scene/Scene.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <numeric>
+#include <tuple>
+#include <unordered_map>
+
+namespace sr
+{
+namespace
+{
+
+// Points at the same position get the same id: the smallest point id found there.
+std::vector<int> weldedPoints(const Scene& scene)
+{
+  const std::vector<Vec3>& points = scene.points();
+  std::map<std::tuple<double, double, double>, int> at;
+  std::vector<int> id(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Vec3& p = points[i];
+    id[i] = at.emplace(std::make_tuple(p.x, p.y, p.z), static_cast<int>(i)).first->second;
+  }
+  return id;
+}
+
+int findRoot(std::vector<int>& parent, int i)
+{
+  while (parent[i] != i)
+  {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+} // namespace
+
+ClosedSolids findClosedSolids(const Scene& scene, const PlanarFaces& faces)
+{
+  const std::vector<Triangle>& triangles = scene.triangles();
+  const std::vector<int> welded = weldedPoints(scene);
+  // Each directed edge and the triangles that use it; the components of triangles that
+  // share an edge (a patch's own triangles are one component by construction).
+  const int nt = static_cast<int>(triangles.size());
+  std::vector<int> parent(nt);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto key = [](int a, int b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); };
+  std::unordered_map<std::uint64_t, int> directed; // edge -> uses; -1 once used twice
+  directed.reserve(3 * std::size_t(nt));
+  for (int t = 0; t < nt; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = welded[triangles[t].v[c]], b = welded[triangles[t].v[(c + 1) % 3]];
+      int& uses = directed[key(a, b)];
+      uses = uses == 0 ? t + 1 : -1; // the first user (+1), or more than one
+    }
+  }
+  // Closed and consistently wound: every directed edge used once, its reverse once too.
+  std::vector<char> open(nt, 0);
+  for (int t = 0; t < nt; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = welded[triangles[t].v[c]], b = welded[triangles[t].v[(c + 1) % 3]];
+      const auto forward = directed.find(key(a, b));
+      const auto reverse = directed.find(key(b, a));
+      if (a == b || forward->second < 0 || reverse == directed.end() || reverse->second < 0)
+      {
+        open[t] = 1;
+        continue;
+      }
+      const int other = reverse->second - 1;
+      const int ra = findRoot(parent, t), rb = findRoot(parent, other);
+      parent[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  }
+  // A component is a solid when none of its triangles is open and it encloses a positive
+  // volume (outward normals): the divergence theorem over its triangles.
+  // Taken about a corner of the component, not the origin: far from the origin the
+  // products' rounding would swamp a small solid's volume.
+  std::vector<double> volume(nt, 0.0);
+  std::vector<char> broken(nt, 0), seen(nt, 0);
+  std::vector<Vec3> about(nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    const int r = findRoot(parent, t);
+    if (!seen[r])
+    {
+      seen[r] = 1;
+      about[r] = scene.vertex(t, 0);
+    }
+    broken[r] = broken[r] || open[t];
+    const Vec3 a = scene.vertex(t, 0) - about[r], b = scene.vertex(t, 1) - about[r],
+               c = scene.vertex(t, 2) - about[r];
+    volume[r] += dot(a, cross(b, c)) / 6;
+  }
+  ClosedSolids out;
+  std::vector<int> solidOfRoot(nt, -1);
+  out.solidOfPatch.assign(scene.patches().size(), -1);
+  for (std::size_t p = 0; p < scene.patches().size(); ++p)
+  {
+    const Patch& patch = scene.patches()[p];
+    if (patch.triangleCount == 0)
+    {
+      continue;
+    }
+    const int r = findRoot(parent, patch.firstTriangle);
+    if (broken[r] || !(volume[r] > 0))
+    {
+      continue;
+    }
+    if (solidOfRoot[r] < 0)
+    {
+      solidOfRoot[r] = out.size();
+      out.boxes.emplace_back();
+    }
+    out.solidOfPatch[p] = solidOfRoot[r];
+    out.boxes[solidOfRoot[r]].expand(patch.box);
+  }
+  out.solidOfFace.assign(faces.size(), -2); // -2: no patch seen yet
+  for (std::size_t p = 0; p < faces.faceOfPatch.size(); ++p)
+  {
+    const int f = faces.faceOfPatch[p];
+    if (f >= 0)
+    {
+      int& s = out.solidOfFace[f];
+      s = s == -2 || s == out.solidOfPatch[p] ? out.solidOfPatch[p] : -1;
+    }
+  }
+  std::replace(out.solidOfFace.begin(), out.solidOfFace.end(), -2, -1);
+  return out;
+}
+
+} // namespace sr
