@@ -329,11 +329,12 @@ void PairVisibility::gatherAndProve(PatchPair& pair, VisibilityScratch& scratch)
     // (a solid's back face alone may close a shaft its front faces close only together).
     // It stays crowded, refining as deep: the shadows are as fine. What is left picks the
     // cut (visiblePolygonFactor: one by one up to MaxFragmentCutBlockers). Every point's
-    // factor is the same to rounding, but fewer faces also change which elements are
-    // proven dark, and with them the refinement: on the cluttered furnace at rho 0.999,
-    // where no pair is crowded, leaving them out of every pair moved its worst patch from
-    // 3.6e-3 to 5.1e-3 (within its estimate, past the test's target of 5e-3) for 1.5 times
-    // the speed. Crowded pairs alone, where the union is the cost, take it for now.
+    // factor is the same to rounding, but rounding flips some refinement decisions: on
+    // the cluttered furnace at rho 0.999, where no pair is crowded, leaving the faces out
+    // of every pair moved its worst patch from 3.6e-3 to 5.1e-3 (within its estimate,
+    // past the test's target of 5e-3) for 1.3 to 1.5 times the speed, even with the faces
+    // kept as proofs that elements are dark. Crowded pairs alone, where the union is the
+    // cost, take it: the golden solves stay bit for bit.
     pair.crowded = scratch.polygons.size() > static_cast<std::size_t>(MaxFragmentCutBlockers);
     if (pair.crowded)
     {
