@@ -38,11 +38,6 @@ sr::SceneInput reversed(sr::SceneInput in)
   return in;
 }
 
-const sr::ClosedSolids& solidsOf(const sr::Scene& scene)
-{
-  return scene.closedSolids();
-}
-
 } // namespace
 
 // A box of six quads with no point shared (sr::appendBox repeats its corners): edges are
@@ -50,7 +45,7 @@ const sr::ClosedSolids& solidsOf(const sr::Scene& scene)
 TEST(ClosedSolids, ABoxIsOneSolid)
 {
   const sr::Scene scene = srtest::buildScene(withBox({ 1, 2, 3 }, { 2, 4, 3.5 }));
-  const sr::ClosedSolids& s = solidsOf(scene);
+  const sr::ClosedSolids& s = scene.closedSolids();
   ASSERT_EQ(s.size(), 1);
   for (const int solid : s.solidOfPatch)
   {
@@ -64,22 +59,22 @@ TEST(ClosedSolids, ABoxIsOneSolid)
 TEST(ClosedSolids, InwardOpenOrCrackedSurfacesAreNotSolids)
 {
   // Wound inward (a room seen from inside): no solid.
-  EXPECT_EQ(solidsOf(srtest::buildScene(reversed(withBox({ 0, 0, 0 }, { 1, 1, 1 })))).size(), 0);
+  EXPECT_EQ(srtest::buildScene(reversed(withBox({ 0, 0, 0 }, { 1, 1, 1 }))).closedSolids().size(), 0);
   // One face missing.
   sr::SceneInput open = withBox({ 0, 0, 0 }, { 1, 1, 1 });
   open.polygons.pop_back();
   open.emission.pop_back();
   open.reflectance.pop_back();
-  EXPECT_EQ(solidsOf(srtest::buildScene(open)).size(), 0);
+  EXPECT_EQ(srtest::buildScene(open).closedSolids().size(), 0);
   // One face wound the wrong way: every edge of it used twice the same way.
   sr::SceneInput flipped = withBox({ 0, 0, 0 }, { 1, 1, 1 });
   std::reverse(flipped.polygons[2].begin(), flipped.polygons[2].end());
-  EXPECT_EQ(solidsOf(srtest::buildScene(flipped)).size(), 0);
+  EXPECT_EQ(srtest::buildScene(flipped).closedSolids().size(), 0);
   // A T-junction: the top split 2 x 2 where its neighbours' edges are whole.
   sr::SceneInput cracked;
   sr::appendBox(cracked, { 0, 0, 0 }, { 1, 1, 1 }, Dark, Grey);
   const sr::Scene whole = srtest::buildScene(cracked);
-  ASSERT_EQ(solidsOf(whole).size(), 1);
+  ASSERT_EQ(whole.closedSolids().size(), 1);
   std::size_t top = 0;
   while (top < whole.patches().size() && !(whole.patches()[top].normal.z > 0.5))
   {
@@ -90,7 +85,7 @@ TEST(ClosedSolids, InwardOpenOrCrackedSurfacesAreNotSolids)
   cracked.emission.erase(cracked.emission.begin() + top);
   cracked.reflectance.erase(cracked.reflectance.begin() + top);
   sr::appendGrid(cracked, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 }, 2, 2, Dark, Grey);
-  EXPECT_EQ(solidsOf(srtest::buildScene(cracked)).size(), 0);
+  EXPECT_EQ(srtest::buildScene(cracked).closedSolids().size(), 0);
 }
 
 TEST(ClosedSolids, SolidsBesideOpenSurfaces)
@@ -108,7 +103,7 @@ TEST(ClosedSolids, SolidsBesideOpenSurfaces)
     p = p + Vec3{ 5e6, -3e6, 2e6 };
   }
   const sr::Scene scene = srtest::buildScene(in);
-  const sr::ClosedSolids& s = solidsOf(scene);
+  const sr::ClosedSolids& s = scene.closedSolids();
   ASSERT_EQ(s.size(), 3);
   for (int p = 0; p < 9; ++p)
   {
@@ -143,6 +138,22 @@ sr::Scene squaresAndEllipsoids(std::vector<double> zs, bool inward)
   return srtest::buildScene(in);
 }
 
+struct Crowded
+{
+  sr::PairFactor f;
+  sr::VisibilityStats stats;
+};
+
+// The receiver's factor from the emitter (patches 0 and 1) at the default options.
+Crowded receiverFactor(const sr::Scene& scene)
+{
+  const sr::Transport transport(scene, sr::transportOptions(sr::RadiosityOptions{}));
+  sr::PairScratch scratch;
+  Crowded c;
+  c.f = transport.pairFormFactor(1, 0, transport.pairTolerance(), scratch, c.stats);
+  return c;
+}
+
 } // namespace
 
 TEST(ClosedSolids, LeavingTheFarSideOutKeepsTheFactor)
@@ -150,17 +161,12 @@ TEST(ClosedSolids, LeavingTheFarSideOutKeepsTheFactor)
   const sr::Scene solid = squaresAndEllipsoids({ 0.5 }, false), hollow = squaresAndEllipsoids({ 0.5 }, true);
   ASSERT_EQ(solid.closedSolids().size(), 1);
   ASSERT_EQ(hollow.closedSolids().size(), 0);
-  sr::RadiosityOptions options;
-  const sr::Transport a(solid, sr::transportOptions(options)), b(hollow, sr::transportOptions(options));
-  sr::PairScratch scratch;
-  sr::VisibilityStats sa, sb;
-  const sr::PairFactor fa = a.pairFormFactor(1, 0, a.pairTolerance(), scratch, sa);
-  const sr::PairFactor fb = b.pairFormFactor(1, 0, b.pairTolerance(), scratch, sb);
-  EXPECT_EQ(sa.crowdedPairs, 1);
-  EXPECT_EQ(sb.crowdedPairs, 1);
-  EXPECT_GT(fa.value, 0.1);
-  EXPECT_NEAR(fa.value, fb.value, 1e-12 * fb.value);
-  EXPECT_NEAR(fa.error, fb.error, 1e-9 * fb.error);
+  const Crowded a = receiverFactor(solid), b = receiverFactor(hollow);
+  EXPECT_EQ(a.stats.crowdedPairs, 1);
+  EXPECT_EQ(b.stats.crowdedPairs, 1);
+  EXPECT_GT(a.f.value, 0.1);
+  EXPECT_NEAR(a.f.value, b.f.value, 1e-12 * b.f.value);
+  EXPECT_NEAR(a.f.error, b.f.error, 1e-9 * b.f.error);
 }
 
 // A patch that reaches into the solid (the ellipsoid sunk into it, its points under the
@@ -173,12 +179,7 @@ TEST(ClosedSolids, APatchInsideTheSolidsBoxKeepsEveryFace)
   const sr::Scene solid = squaresAndEllipsoids({ 0.05, 0.95 }, false),
                   hollow = squaresAndEllipsoids({ 0.05, 0.95 }, true);
   ASSERT_EQ(solid.closedSolids().size(), 2);
-  sr::RadiosityOptions options;
-  const sr::Transport a(solid, sr::transportOptions(options)), b(hollow, sr::transportOptions(options));
-  sr::PairScratch scratch;
-  sr::VisibilityStats sa, sb;
-  const sr::PairFactor fa = a.pairFormFactor(1, 0, a.pairTolerance(), scratch, sa);
-  const sr::PairFactor fb = b.pairFormFactor(1, 0, b.pairTolerance(), scratch, sb);
-  EXPECT_EQ(sa.crowdedPairs, 1);
-  EXPECT_NEAR(fa.value, fb.value, 1e-12 * fb.value);
+  const Crowded a = receiverFactor(solid), b = receiverFactor(hollow);
+  EXPECT_EQ(a.stats.crowdedPairs, 1);
+  EXPECT_NEAR(a.f.value, b.f.value, 1e-12 * b.f.value);
 }

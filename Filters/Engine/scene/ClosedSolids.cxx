@@ -1,5 +1,6 @@
 #include "scene/ClosedSolids.h"
 
+#include "base/DisjointSets.h"
 #include "scene/PlanarFaces.h"
 #include "scene/Scene.h"
 
@@ -28,16 +29,6 @@ std::vector<int> weldedPoints(const Scene& scene)
     id[i] = at.emplace(std::make_tuple(p.x, p.y, p.z), static_cast<int>(i)).first->second;
   }
   return id;
-}
-
-int findRoot(std::vector<int>& parent, int i)
-{
-  while (parent[i] != i)
-  {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
 }
 
 } // namespace

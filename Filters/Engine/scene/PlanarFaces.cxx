@@ -1,5 +1,6 @@
 #include "scene/PlanarFaces.h"
 
+#include "base/DisjointSets.h"
 #include "scene/Scene.h"
 
 #include <algorithm>
@@ -11,16 +12,6 @@ namespace sr
 {
 namespace
 {
-
-int findRoot(std::vector<int>& parent, int i)
-{
-  while (parent[i] != i)
-  {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
 
 // Every corner of `q`'s outline within `offset` of `p`'s plane, both facing one way.
 bool coplanar(const Scene& scene, int p, int q, double offset)

@@ -652,7 +652,9 @@ void PairVisibility::dropFacesSeenFromBehind(const PatchPair& pair, VisibilitySc
   }
   const double offset = TheScene.selfHitOffset();
   const Box from = pair.from->box.padded(offset), to = pair.to->box.padded(offset);
-  const Patch& side = *pair.from;
+  // The proofs are done with their workspace: its corners serve here.
+  std::vector<Vec3>& side = scratch.proof.fromCorners;
+  distinctCorners(TheScene, *pair.from, side);
   auto seenFromBehind = [&](int b) {
     const int solid = polygons.solids[b];
     if (solid < 0 || solids.boxes[solid].overlaps(from) || solids.boxes[solid].overlaps(to))
@@ -663,17 +665,8 @@ void PairVisibility::dropFacesSeenFromBehind(const PatchPair& pair, VisibilitySc
     // it, and every point integrated on it.
     const Vec3& normal = polygons.normals[b];
     const Vec3& on = polygons.corners[polygons.starts[b]];
-    for (int t = side.firstTriangle; t < side.firstTriangle + side.triangleCount; ++t)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        if (!(dot(normal, TheScene.vertex(t, c) - on) < -offset))
-        {
-          return false;
-        }
-      }
-    }
-    return true;
+    return std::all_of(side.begin(), side.end(),
+      [&](const Vec3& x) { return dot(normal, x - on) < -offset; });
   };
   BlockerPolygons& kept = scratch.spare;
   kept.clear();
