@@ -274,6 +274,7 @@ void writeHierarchyFieldData(const sr::HierarchyStats& h, vtkFieldData* fd)
   addFieldValue<vtkIdTypeArray>(fd, "HierarchyShaftsBlocked", h.shaftsBlocked);
   addFieldValue<vtkIdTypeArray>(fd, "HierarchyShaftsPartial", h.shaftsPartial);
   addFieldValue<vtkIdTypeArray>(fd, "HierarchyShadowRays", h.shadowRays);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyGeometrySplits", h.geometrySplits);
   addFieldValue<vtkIntArray>(fd, "HierarchyPasses", h.passes);
   addFieldValue<vtkIntArray>(fd, "HierarchyStoppedByBudget", h.stoppedByBudget ? 1 : 0);
   addFieldValue<vtkIntArray>(fd, "HierarchyTargetMet", h.targetMet ? 1 : 0);

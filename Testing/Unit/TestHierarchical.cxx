@@ -233,6 +233,9 @@ TEST(Hierarchical, LargerRoomCountersAndClusterLinks)
   }
   EXPECT_EQ(byLevel, h.hierarchy.links);
   EXPECT_GT(h.hierarchy.shaftsPartial + h.hierarchy.shaftsBlocked + h.hierarchy.shaftsEmpty, 0);
+  // Near links split on their open estimate without a shaft; each is one refinement.
+  EXPECT_GT(h.hierarchy.geometrySplits, 0);
+  EXPECT_LE(h.hierarchy.geometrySplits, h.hierarchy.refinements);
 }
 
 // The speed lever, counted rather than timed: at the default TargetError the links

@@ -230,6 +230,8 @@ struct HierarchyStats
   std::int64_t shaftsBlocked = 0;
   std::int64_t shaftsPartial = 0;
   std::int64_t shadowRays = 0;   ///< cast for cluster links' estimates
+  /// links split on their open estimate alone (no shaft formed, no ray cast)
+  std::int64_t geometrySplits = 0;
   int passes = 0;                ///< refine-and-solve rounds
   bool stoppedByBudget = false;  ///< the link budget stopped the refinement
   bool targetMet = false;        ///< PowerErrorEstimate within TargetError at the end

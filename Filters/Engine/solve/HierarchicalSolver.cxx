@@ -133,7 +133,8 @@ private:
   double epsilon(double scale) const;
   bool refine(std::vector<Link> work, double eps, std::vector<Link>& accepted);
   bool evaluate(std::vector<Link>& fresh);
-  bool estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which);
+  bool estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which,
+    bool geometryOnly = false);
   /// The radiosity-error energy a link's factor error `error` may cause.
   double energy(const Link& l, double error) const
   {
@@ -155,7 +156,7 @@ private:
     return sum;
   }
   void estimateClusterLink(Link& link, CandidateList& list, ReferencePatches& refs,
-    HierarchyStats& stats) const;
+    HierarchyStats& stats, bool geometryOnly = false) const;
   bool sweep(int& iterations);
   void gatherIrradiance(const std::vector<double>& x, std::vector<double>& leafH) const;
   /// With `clusterOnly`, the share of the cluster links alone (no pair integral, no residual).
@@ -314,17 +315,46 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
       }
     }
     // The estimates of this level's undecided links, in parallel, each into its own slot.
-    std::vector<std::size_t> all(undecided.size());
-    for (std::size_t k = 0; k < all.size(); ++k)
+    std::vector<std::size_t> fresh;
+    for (std::size_t k = 0; k < undecided.size(); ++k)
     {
-      all[k] = k;
+      if (!undecided[k].evaluated)
+      {
+        fresh.push_back(k);
+      }
     }
-    if (!estimateAll(undecided, all))
+    // Geometry first: a link whose open estimate (no shaft, no rays) already errs too
+    // much splits without its shaft being formed. Only a link kept is estimated whole.
+    std::vector<Link> probes = undecided;
+    if (!estimateAll(probes, fresh, true))
     {
       return false;
     }
-    for (Link& l : undecided)
+    std::vector<std::size_t> whole;
+    std::vector<char> splitOnGeometry(undecided.size(), 0);
+    for (const std::size_t k : fresh)
     {
+      if (energy(probes[k], probes[k].error) > eps)
+      {
+        splitOnGeometry[k] = 1;
+      }
+      else
+      {
+        whole.push_back(k);
+      }
+    }
+    if (!estimateAll(undecided, whole))
+    {
+      return false;
+    }
+    for (std::size_t k = 0; k < undecided.size(); ++k)
+    {
+      Link& l = undecided[k];
+      if (splitOnGeometry[k])
+      {
+        l.factor = probes[k].factor;
+        l.error = probes[k].error;
+      }
       const bool leaves = node(l.receiver).leaf() && node(l.sender).leaf();
       if (leaves && energy(l, l.error) > eps)
       {
@@ -335,6 +365,7 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
       }
       else if (energy(l, l.error) > eps && budgetLeft())
       {
+        stats.geometrySplits += splitOnGeometry[k];
         splitLink(l);
       }
       else
@@ -364,7 +395,7 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
 //   (the rule of three where all rays agree).
 // A leaf pair whose estimate errs too little is kept on it: no pair integral.
 void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
-  ReferencePatches& refs, HierarchyStats& stats) const
+  ReferencePatches& refs, HierarchyStats& stats, bool geometryOnly) const
 {
   const ClusterNode& r = node(link.receiver);
   const ClusterNode& s = node(link.sender);
@@ -422,27 +453,30 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
     }
     return f;
   };
-  Shaft shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
-  // An input patch sees nothing on or behind its own plane: nothing there can block.
-  for (const ClusterNode* end : { &r, &s })
-  {
-    if (end->leaf())
-    {
-      const Patch& p = patches[members[end->first]];
-      addReferencePlane(shaft, p.normal, p.centroid);
-    }
-  }
-  refs.clear();
-  for (int k = r.first; k < r.first + r.count; ++k)
-  {
-    refs.insert(members[k]);
-  }
-  for (int k = s.first; k < s.first + s.count; ++k)
-  {
-    refs.insert(members[k]);
-  }
   list.clear();
-  buildCandidateList(shaft, Hierarchy, TheScene, refs, list);
+  if (!geometryOnly)
+  {
+    Shaft shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
+    // An input patch sees nothing on or behind its own plane: nothing there can block.
+    for (const ClusterNode* end : { &r, &s })
+    {
+      if (end->leaf())
+      {
+        const Patch& p = patches[members[end->first]];
+        addReferencePlane(shaft, p.normal, p.centroid);
+      }
+    }
+    refs.clear();
+    for (int k = r.first; k < r.first + r.count; ++k)
+    {
+      refs.insert(members[k]);
+    }
+    for (int k = s.first; k < s.first + s.count; ++k)
+    {
+      refs.insert(members[k]);
+    }
+    buildCandidateList(shaft, Hierarchy, TheScene, refs, list);
+  }
   const bool open = list.empty();
   int cast = 0, visible = 0;
   double sampledSender = 0, halfArea[2] = { 0, 0 };
@@ -549,6 +583,10 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
   // not sampled: then the worst. Rays that all stop keep the rule of three.
   const bool informed = complete ? unoccluded > 0 : mean > 0;
   link.error = informed ? std::min(worst, spreadR + spreadS + rays + orientation) : worst;
+  if (geometryOnly)
+  {
+    return; // a probe: the factor and error of the open estimate, not evaluated
+  }
   link.evaluated = true;
   stats.shadowRays += cast;
   if (open)
@@ -644,7 +682,8 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
 }
 
 // The estimates of links[which[k]], in parallel, each into its own slot. False on an abort.
-bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which)
+bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which,
+  bool geometryOnly)
 {
   std::mutex merge;
   parallelForPolling(Exec, which.size(), [&](std::size_t begin, std::size_t end) {
@@ -653,7 +692,7 @@ bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<
     ReferencePatches refs;
     for (std::size_t k = begin; k < end && !TheTransport.cancelled(); ++k)
     {
-      estimateClusterLink(links[which[k]], list, refs, local);
+      estimateClusterLink(links[which[k]], list, refs, local, geometryOnly);
     }
     std::lock_guard<std::mutex> lock(merge);
     HierarchyStats& h = Result.hierarchy;
@@ -920,9 +959,11 @@ void HierarchicalSolve::run()
       {
         const bool over = !l.leafPair && energy(l, l.error) > eps;
         Link again = l;
-        again.evaluated = false;
         // Two input patches cannot split: their estimate gives way to the pair integral.
+        // A cluster link's estimate does not depend on the radiosity: it is kept, and the
+        // link splits on it without being estimated again.
         again.leafPair = node(l.receiver).leaf() && node(l.sender).leaf();
+        again.evaluated = !again.leafPair;
         (over ? work : kept).push_back(over ? again : l);
       }
       Links.swap(kept);

@@ -8,7 +8,9 @@
 //   diagonal), where eps = TargetError * (1 - rhoMax) * (sum A B) / (patches), tightened
 //   while the solved PowerErrorEstimate stays above TargetError and the estimated links'
 //   share of it is not yet small (what is left then is the pair integrals' own error,
-//   the gathering solver's). A link is estimated from receiver points (an input patch's
+//   the gathering solver's). A link is first estimated open (no shaft, no rays): one
+//   whose error is too large even so splits at once, and most near links do, so no shaft
+//   is formed for them. A kept link is estimated whole from receiver points (an input patch's
 //   2 x 2 Gauss points, a cluster's member centroids) and sender members (all of a small
 //   cluster), exact point-to-patch factors, shadow rays through the candidate list of the
 //   shaft between the two boxes (none when it is empty); its error from the quadrature,
