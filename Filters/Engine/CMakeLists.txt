@@ -46,6 +46,7 @@ add_library(ShaftRadiosityEngine STATIC
   transport/TransportProbe.cxx
   # solve/: progressive refinement and gathering
   solve/ConjugateGradients.cxx
+  solve/ClusterShaftProof.cxx
   solve/HierarchicalSolver.cxx
   solve/Links.cxx
   solve/Solver.cxx

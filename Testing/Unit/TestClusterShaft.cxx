@@ -8,6 +8,7 @@
 #include "scene/Scene.h"
 #include "shaft/CandidateList.h"
 #include "shaft/Shaft.h"
+#include "solve/ClusterShaftProof.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
@@ -297,4 +298,113 @@ TEST(ClusterShaft, NeighbouringClustersOnOneFloorListNothing)
   sr::CandidateList plain;
   sr::buildCandidateList(shaft, bvh, scene, -1, -1, plain);
   EXPECT_FALSE(plain.empty()) << "without the members left out, they would be candidates";
+}
+
+namespace
+{
+
+// Does the segment p-q cross the convex planar polygon `poly`? (Brute force: the point
+// where it meets the polygon's plane, inside every edge.)
+bool segmentCrosses(const Vec3& p, const Vec3& q, const std::vector<Vec3>& poly)
+{
+  const Vec3 n = sr::cross(poly[1] - poly[0], poly[2] - poly[0]);
+  const double hp = sr::dot(n, p - poly[0]), hq = sr::dot(n, q - poly[0]);
+  if (!(hp * hq < 0))
+  {
+    return false;
+  }
+  const Vec3 x = p + (q - p) * (hp / (hp - hq));
+  for (std::size_t k = 0; k < poly.size(); ++k)
+  {
+    const Vec3& a = poly[k];
+    const Vec3& b = poly[(k + 1) % poly.size()];
+    if (sr::dot(sr::cross(b - a, x - a), n) < 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+struct WallCase
+{
+  double half;   ///< the wall's half width about the shaft's axis
+  double height; ///< where it stands between the floor (0 to 0.5) and ceiling (5.5 to 6)
+};
+
+// Two clusters of clusterScene's kind (a floor grid with a block, a ceiling grid with a
+// block) and one wall quad between them: whether the proof closes their shaft.
+bool wallClosesShaft(const srtest::Rotation& turn, const WallCase& w, std::mt19937& rng,
+  int& segmentsMissing)
+{
+  SceneBuilder b(turn);
+  sr::ReferencePatches a, c;
+  std::set<int> wall;
+  b.grid(0, 0, 0, 3, true, a);
+  b.box(Box({ 0.5, 0.5, 0 }, { 1, 1, 0.5 }), a);
+  b.grid(1, 1, 6, 3, false, c);
+  b.box(Box({ 2.5, 2.5, 5.5 }, { 3, 3, 6 }), c);
+  const double m = 2.0; // the shaft's axis passes over (2, 2)
+  const std::vector<Vec3> quad = { { m - w.half, m - w.half, w.height },
+    { m + w.half, m - w.half, w.height }, { m + w.half, m + w.half, w.height },
+    { m - w.half, m + w.half, w.height } };
+  b.polygon(quad);
+  const sr::Scene scene = srtest::buildScene(b.In);
+  sr::Bvh bvh;
+  bvh.build(scene);
+  const Box boxA = clusterBox(scene, a), boxC = clusterBox(scene, c);
+  const sr::Shaft shaft = sr::formShaft(boxA, boxC, scene.selfHitOffset());
+  sr::ReferencePatches members = a;
+  members.insert(c.begin(), c.end());
+  sr::CandidateList list;
+  sr::buildCandidateList(shaft, bvh, scene, members, list);
+  sr::ClusterProofScratch scratch;
+  const bool closed =
+    sr::clusterShaftClosed(scene, bvh, shaft, list, boxA, boxC, *c.begin(), scratch);
+  // Brute force: segments between the two boxes (corner to corner, and random) that miss
+  // the wall.
+  std::vector<Vec3> turned;
+  for (const Vec3& p : quad)
+  {
+    turned.push_back(turn(p));
+  }
+  segmentsMissing = 0;
+  for (int i = 0; i < 8; ++i)
+  {
+    for (int j = 0; j < 8; ++j)
+    {
+      segmentsMissing += segmentCrosses(boxA.corner(i), boxC.corner(j), turned) ? 0 : 1;
+    }
+  }
+  for (int k = 0; k < 20000; ++k)
+  {
+    const Vec3 p = srtest::randomPointIn(boxA, rng), q = srtest::randomPointIn(boxC, rng);
+    segmentsMissing += segmentCrosses(p, q, turned) ? 0 : 1;
+  }
+  return closed;
+}
+
+} // namespace
+
+// A wall wide enough to cross every segment between two clusters' boxes closes their
+// shaft (the link carries no light); one a little too narrow, or standing inside a
+// cluster's box, does not. Brute force over random segments between the boxes agrees.
+TEST(ClusterShaft, OneWallClosesTheShaftOnlyWhereItCrossesEverySegment)
+{
+  std::mt19937 rng(5);
+  for (const srtest::Rotation& turn : { srtest::rotationFromAngles(0, 0, 0),
+         srtest::rotationFromAngles(0.08, -0.05, 0.7) })
+  {
+    int missing = 0;
+    // At height 3, the segments from [0, 3]^2 x [0, 0.5] to [1, 4]^2 x [5.5, 6] cross
+    // within [0.45, 3.55]^2; turned, the boxes are those of the turned clusters, larger,
+    // and their corners' segments cross within [-1.08, 5.08]^2.
+    EXPECT_TRUE(wallClosesShaft(turn, { 3.5, 3.0 }, rng, missing));
+    EXPECT_EQ(missing, 0);
+    EXPECT_FALSE(wallClosesShaft(turn, { 1.4, 3.0 }, rng, missing));
+    EXPECT_GT(missing, 0);
+    // Inside the floor cluster's box (its block reaches 0.5): never closed, although
+    // most segments cross it.
+    EXPECT_FALSE(wallClosesShaft(turn, { 3.0, 0.3 }, rng, missing));
+  }
 }

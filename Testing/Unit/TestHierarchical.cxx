@@ -47,7 +47,8 @@ void printStats(const char* name, const sr::RadiosityResult& r)
             << h.clusterLinks << " cluster), " << h.leafPairIntegrations
             << " pair integrals, " << h.refinements << " refinements, " << h.passes
             << " passes, shafts empty/blocked/partial " << h.shaftsEmpty << "/" << h.shaftsBlocked
-            << "/" << h.shaftsPartial << ", PowerErrorEstimate " << r.powerErrorEstimate
+            << "/" << h.shaftsPartial << " (proven closed " << h.shaftsProvenBlocked
+            << "), PowerErrorEstimate " << r.powerErrorEstimate
             << ", ErrorEstimate " << r.errorEstimate << ", " << r.solveSeconds << " s\n";
 }
 
@@ -236,6 +237,9 @@ TEST(Hierarchical, LargerRoomCountersAndClusterLinks)
   // Near links split on their open estimate without a shaft; each is one refinement.
   EXPECT_GT(h.hierarchy.geometrySplits, 0);
   EXPECT_LE(h.hierarchy.geometrySplits, h.hierarchy.refinements);
+  // The boxes' faces close some shafts whose rays all stopped: those links carry nothing.
+  EXPECT_GT(h.hierarchy.shaftsProvenBlocked, 0);
+  EXPECT_LE(h.hierarchy.shaftsProvenBlocked, h.hierarchy.shaftsBlocked);
 }
 
 // The speed lever, counted rather than timed: at the default TargetError the links

@@ -6,6 +6,7 @@
 #include "scene/ClusterTree.h"
 #include "shaft/CandidateList.h"
 #include "shaft/Shaft.h"
+#include "solve/ClusterShaftProof.h"
 #include "solve/Links.h"
 #include "transport/Transport.h"
 #include "visibility/ShadowRay.h"
@@ -156,7 +157,7 @@ private:
     return sum;
   }
   void estimateClusterLink(Link& link, CandidateList& list, ReferencePatches& refs,
-    HierarchyStats& stats, bool geometryOnly = false) const;
+    ClusterProofScratch& proof, HierarchyStats& stats, bool geometryOnly = false) const;
   bool sweep(int& iterations);
   void gatherIrradiance(const std::vector<double>& x, std::vector<double>& leafH) const;
   /// With `clusterOnly`, the share of the cluster links alone (no pair integral, no residual).
@@ -395,7 +396,8 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
 //   (the rule of three where all rays agree).
 // A leaf pair whose estimate errs too little is kept on it: no pair integral.
 void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
-  ReferencePatches& refs, HierarchyStats& stats, bool geometryOnly) const
+  ReferencePatches& refs, ClusterProofScratch& proof, HierarchyStats& stats,
+  bool geometryOnly) const
 {
   const ClusterNode& r = node(link.receiver);
   const ClusterNode& s = node(link.sender);
@@ -454,9 +456,10 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
     return f;
   };
   list.clear();
+  Shaft shaft;
   if (!geometryOnly)
   {
-    Shaft shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
+    shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
     // An input patch sees nothing on or behind its own plane: nothing there can block.
     for (const ClusterNode* end : { &r, &s })
     {
@@ -538,6 +541,18 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
     {
       half[h] += halfArea[h] > 0 ? pw[a] * toHalf[h] * (s.area / halfArea[h]) : 0;
     }
+  }
+  if (!open && cast > 0 && visible == 0 &&
+    clusterShaftClosed(TheScene, Hierarchy, shaft, list, r.box, s.box, members[s.first], proof))
+  {
+    // Every ray stopped, and one blocker is proven to stop every other: no light at all.
+    link.factor = 0;
+    link.error = 0;
+    link.evaluated = true;
+    stats.shadowRays += cast;
+    ++stats.shaftsBlocked;
+    ++stats.shaftsProvenBlocked;
+    return;
   }
   const double upper = std::min(link.upper, 1.0);
   const double mean = sum / weight;
@@ -690,15 +705,17 @@ bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<
     HierarchyStats local;
     CandidateList list;
     ReferencePatches refs;
+    ClusterProofScratch proof;
     for (std::size_t k = begin; k < end && !TheTransport.cancelled(); ++k)
     {
-      estimateClusterLink(links[which[k]], list, refs, local, geometryOnly);
+      estimateClusterLink(links[which[k]], list, refs, proof, local, geometryOnly);
     }
     std::lock_guard<std::mutex> lock(merge);
     HierarchyStats& h = Result.hierarchy;
     h.shaftsEmpty += local.shaftsEmpty;
     h.shaftsBlocked += local.shaftsBlocked;
     h.shaftsPartial += local.shaftsPartial;
+    h.shaftsProvenBlocked += local.shaftsProvenBlocked;
     h.shadowRays += local.shadowRays;
   }, TheTransport.abortPoll(Progress, Fraction));
   if (TheTransport.cancelled())

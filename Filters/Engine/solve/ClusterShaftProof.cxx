@@ -1,0 +1,100 @@
+#include "solve/ClusterShaftProof.h"
+
+#include "scene/PlanarFaces.h"
+#include "scene/Scene.h"
+#include "shaft/FullyBlocked.h"
+
+#include <algorithm>
+
+namespace sr
+{
+namespace
+{
+
+void boxCorners(const Box& box, std::vector<Vec3>& out)
+{
+  out.clear();
+  for (int k = 0; k < 8; ++k)
+  {
+    out.push_back({ k & 1 ? box.hi[0] : box.lo[0], k & 2 ? box.hi[1] : box.lo[1],
+      k & 4 ? box.hi[2] : box.lo[2] });
+  }
+}
+
+// The blocker's plane stands for the boxes' planes too, through a corner of each, each
+// facing the other box: what the proof reads of them is how far every crossing stays from
+// the boxes.
+bool closesBetween(const Vec3* polygon, int count, const Vec3& across,
+  const ClusterProofScratch& scratch, double margin)
+{
+  Vec3 normal = areaVector(polygon, count);
+  const double len = length(normal);
+  if (!(len > 0))
+  {
+    return false;
+  }
+  normal = normal / len;
+  if (dot(normal, across) < 0)
+  {
+    normal = -normal;
+  }
+  return blocksEverySegment(polygon, count, scratch.receiverCorners, normal,
+    scratch.senderCorners, -normal, margin);
+}
+
+} // namespace
+
+bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
+  const CandidateList& list, const Box& receiver, const Box& sender, int senderPatch,
+  ClusterProofScratch& scratch)
+{
+  scratch.triangles.clear();
+  appendListTriangles(shaft, bvh, list, scratch.triangles);
+  if (scratch.triangles.empty())
+  {
+    return false;
+  }
+  boxCorners(receiver, scratch.receiverCorners);
+  boxCorners(sender, scratch.senderCorners);
+  const Vec3 across = sender.center() - receiver.center();
+  const PlanarFaces& faces = scene.planarFaces();
+  const int senderFace = faces.faceOfPatch[senderPatch];
+  // Each blocker once: a triangle stands for its patch's merged face where it has one,
+  // else for its patch's outline (a blocker whole, whatever part the list holds), else
+  // for itself.
+  std::vector<int>& seen = scratch.seen;
+  seen.clear();
+  for (const int t : scratch.triangles)
+  {
+    const int patch = scene.triangles()[t].patch;
+    const int face = faces.faceOfPatch[patch];
+    if (patch == senderPatch || (face >= 0 && face == senderFace))
+    {
+      continue;
+    }
+    const int key = face >= 0 ? face : -2 - patch;
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+    {
+      continue;
+    }
+    seen.push_back(key);
+    int count = 0;
+    const Vec3* outline = face >= 0 ? faces.outline(face, count) : scene.outline(patch, count);
+    Vec3 corners[3];
+    if (!outline)
+    {
+      corners[0] = scene.vertex(t, 0);
+      corners[1] = scene.vertex(t, 1);
+      corners[2] = scene.vertex(t, 2);
+      outline = corners;
+      count = 3;
+    }
+    if (closesBetween(outline, count, across, scratch, scene.selfHitOffset()))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+} // namespace sr
