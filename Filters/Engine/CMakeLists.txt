@@ -5,6 +5,7 @@ add_library(ShaftRadiosityEngine STATIC
   # base/: vectors, boxes, 2D polygons, clipping, ray tests, the executor, options
   base/Executor.cxx
   base/RayTriangle.cxx
+  base/SparseMatrix.cxx
   # scene/: the scene, its built-in scenes, faces, contact lines, radiometry, View3D
   # input files, the BVHs
   scene/Bvh.cxx

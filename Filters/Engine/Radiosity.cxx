@@ -122,15 +122,44 @@ double mebibytes(std::size_t bytes)
 }
 
 // Automatic: the stored symmetric matrix (each pair once, conjugate gradients, exact
-// error propagation) wherever it fits the budget; progressive refinement beyond.
+// error propagation) wherever it fits the budget; progressive refinement beyond. How
+// many of its pairs are not zero is known only once they are integrated, so the
+// gathering solver is tried first and falls back when its matrix passes the budget
+// (fallBackToProgressive). The few bytes per row it needs even without entries are
+// checked here.
 SolverKind chooseSolver(const Scene& scene, const RadiosityOptions& options)
 {
-  const bool fits = storedMatrixBytes(scene.patches().size()) <= options.formFactorCacheBytes;
+  const bool fits = storedMatrixBytes(0, scene.patches().size()) <= options.formFactorCacheBytes;
   if (options.solver == SolverKind::ProgressiveRefinement || !fits)
   {
     return SolverKind::ProgressiveRefinement;
   }
   return SolverKind::Gathering;
+}
+
+// Unordered pairs of patches that face each other (Transport::backFacing), obstructions
+// left out: what a matrix of the pairs that transfer light holds at most.
+std::size_t facingPairs(const Scene& scene, const Executor& executor)
+{
+  const std::vector<Patch>& patches = scene.patches();
+  const std::size_t n = patches.size();
+  std::vector<std::size_t> perRow(n, 0);
+  executor.parallelFor(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      for (std::size_t j = i + 1; j < n && !patches[i].obstruction; ++j)
+      {
+        perRow[i] += !patches[j].obstruction &&
+          !Transport::backFacing(scene, static_cast<int>(i), static_cast<int>(j));
+      }
+    }
+  });
+  std::size_t total = 0;
+  for (const std::size_t k : perRow)
+  {
+    total += k;
+  }
+  return total;
 }
 
 void summarizeErrors(const Scene& scene, RadiosityResult& result)
@@ -226,34 +255,69 @@ void pickSolver(const Scene& scene, const RadiosityOptions& options, RadiosityRe
   if (options.solver == SolverKind::Gathering && result.solverUsed != SolverKind::Gathering)
   {
     result.warnings.push_back("the gathering solver's matrix would need " +
-      std::to_string(mebibytes(storedMatrixBytes(scene.patches().size()))) +
-      " MiB, more than the " + std::to_string(mebibytes(options.formFactorCacheBytes)) +
+      std::to_string(mebibytes(storedMatrixBytes(0, scene.patches().size()))) +
+      " MiB for its rows alone, more than the " +
+      std::to_string(mebibytes(options.formFactorCacheBytes)) +
       " MiB the memory budget leaves for it; solved by progressive refinement instead");
   }
 }
 
-// The export's matrix: the gathering solver's own (no extra memory), or n^2 floats
-// taken out of progressive refinement's row-cache share (the cache gets the rest);
-// refused before the solve, not after it.
-bool reserveExportMatrix(const Scene& scene, RadiosityOptions& options, RadiosityResult& result)
+// Progressive refinement's export matrix: its entries (at most both orders of every
+// pair facing the other) gathered column by column and turned into rows, the two side
+// by side at the end; bytes for values and indices, no errors.
+std::size_t progressiveExportBytes(std::size_t facing, std::size_t n)
 {
-  const std::size_t exportBytes = scene.patches().size() * scene.patches().size() * sizeof(float);
+  const std::size_t entries = 2 * facing;
+  return 2 * ((n + 1) * sizeof(std::size_t) + entries * (sizeof(std::uint32_t) + sizeof(float)));
+}
+
+// The export's matrix: the gathering solver's own (no extra memory), or what progressive
+// refinement's entries may take, out of its row-cache share (the cache gets the rest);
+// refused before the solve, not after it.
+bool reserveExportMatrix(const Scene& scene, const Executor& executor, RadiosityOptions& options,
+  RadiosityResult& result)
+{
   // The hierarchical solver keeps no matrix and refuses the export itself.
   if (!options.keepFormFactors || result.solverUsed == SolverKind::Gathering ||
     result.solverUsed == SolverKind::Hierarchical)
   {
     return true;
   }
+  const std::size_t n = scene.patches().size();
+  const std::size_t exportBytes = progressiveExportBytes(facingPairs(scene, executor), n);
   if (exportBytes > options.formFactorCacheBytes)
   {
-    result.error = "the form-factor export needs the whole matrix, " +
-      std::to_string(mebibytes(exportBytes)) + " MiB, more than the " +
-      std::to_string(mebibytes(options.formFactorCacheBytes)) +
+    result.error = "the form-factor export needs the whole matrix, up to " +
+      std::to_string(mebibytes(exportBytes)) + " MiB for the pairs that face each other, "
+      "more than the " + std::to_string(mebibytes(options.formFactorCacheBytes)) +
       " MiB the memory budget leaves for it (MemoryBudget): raise it or use fewer patches";
     return false;
   }
   options.formFactorCacheBytes -= exportBytes;
   return true;
+}
+
+// The gathering solver's matrix passed its share of the budget: progressive refinement
+// instead, said where Gathering was asked for, refused where only gathering will do (a
+// bright sky) or the export does not fit. False when refused.
+bool fallBackToProgressive(const Scene& scene, const Executor& executor,
+  RadiosityOptions& options, RadiosityResult& result)
+{
+  const std::string passed = "the gathering solver's matrix passed the " +
+    std::to_string(mebibytes(options.formFactorCacheBytes)) +
+    " MiB the memory budget leaves for it";
+  if (options.skyRadiosity > 0)
+  {
+    result.error = passed + ", and a bright sky needs every row sum before the solve, which "
+      "only the Gathering solver has (raise MemoryBudget or use fewer patches)";
+    return false;
+  }
+  result.solverUsed = SolverKind::ProgressiveRefinement;
+  if (options.solver == SolverKind::Gathering)
+  {
+    result.warnings.push_back(passed + "; solved by progressive refinement instead");
+  }
+  return reserveExportMatrix(scene, executor, options, result);
 }
 
 // The disk approximation converges to the disk kernel's value, not to the form factor:
@@ -367,7 +431,7 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
       " (set Solver to Gathering, or raise MemoryBudget for its matrix)";
     return result;
   }
-  if (!reserveExportMatrix(scene, options, result))
+  if (!reserveExportMatrix(scene, executor, options, result))
   {
     return result;
   }
@@ -375,11 +439,16 @@ RadiosityResult solveRadiosity(const Scene& scene, const RadiosityOptions& reque
   {
     solveHierarchical(scene, transport, options, executor, progress, result);
   }
-  else if (result.solverUsed == SolverKind::Gathering)
+  else if (result.solverUsed == SolverKind::Gathering &&
+    !solveGathering(scene, transport, options, executor, progress, result))
   {
-    solveGathering(scene, transport, options, executor, progress, result);
+    if (!fallBackToProgressive(scene, executor, options, result))
+    {
+      return result;
+    }
+    solveProgressive(scene, transport, options, executor, progress, result);
   }
-  else
+  else if (result.solverUsed == SolverKind::ProgressiveRefinement)
   {
     solveProgressive(scene, transport, options, executor, progress, result);
   }

@@ -136,7 +136,7 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, vtkPolyData* input, const 
   {
     return true;
   }
-  if (result.areaFormFactors.empty())
+  if (result.areaFormFactors.n == 0)
   {
     // solveRadiosity keeps it whenever asked and refuses the solve where it cannot.
     vtkErrorWithObjectMacro(self, "FormFactorFileName " << fileName
@@ -147,17 +147,17 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, vtkPolyData* input, const 
   sr::FormFactorPatches patches = sr::formFactorPatches(built, firstPoly);
   const std::size_t n = built.patches().size();
   const std::vector<std::int64_t> surfaces = view3DSurfaces(input, patches);
-  std::vector<float> reduced;
+  sr::SparseMatrix reduced;
   if (patches.patch.size() != n || !surfaces.empty())
   {
     reduced = patches.patch.size() == n ? result.areaFormFactors
-                                        : sr::exportedSubmatrix(patches, result.areaFormFactors, n);
+                                        : sr::exportedSubmatrix(patches, result.areaFormFactors);
   }
   if (!surfaces.empty())
   {
     sr::groupPatches(surfaces, patches, reduced);
   }
-  const std::vector<float>& matrix = reduced.empty() ? result.areaFormFactors : reduced;
+  const sr::SparseMatrix& matrix = reduced.n == 0 ? result.areaFormFactors : reduced;
   if (!sr::writeFormFactors(fileName, static_cast<sr::FormFactorFormat>(self->GetFormFactorFormat()),
         patches, matrix, /*enclosure=*/result.closureCorrected, error) ||
     !sr::writeRowTable(std::string(fileName) + ".rows.csv", patches, matrix, error))
@@ -325,6 +325,12 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkIdTypeArray>(fd, "PairsAnsweredByShadowCache", v.pairsAnsweredByShadowCache);
   addFieldValue<vtkDoubleArray>(fd, "MeanCandidates", v.meanCandidates());
   addFieldValue<vtkIdTypeArray>(fd, "BackFacingPairs", v.backFacingPairs);
+  if (result.solverUsed == sr::SolverKind::Gathering)
+  {
+    // The stored matrix keeps only its non-zero entries: what it took, as the
+    // hierarchical solver's links are reported.
+    addFieldValue<vtkDoubleArray>(fd, "StoredMatrixMiB", double(result.matrixBytes) / 1048576.0);
+  }
   addFieldValue<vtkIntArray>(fd, "Iterations", result.iterations);
   // 0 when MaxIterations stopped the solver above ConvergenceTolerance: a partial answer,
   // consistent (B = E + rho H for what was gathered) but not as close as asked.

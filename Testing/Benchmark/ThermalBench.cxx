@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,7 +47,7 @@ struct Args
 struct Row
 {
   int asked = 0, patches = 0;
-  double seconds = 0, peakMiB = 0;
+  double seconds = 0, peakMiB = 0, matrixMiB = 0;
   long long nonzeros = 0;
   double reciprocity = 0, worstRowSum = 0;
   long long rowsOver = 0;
@@ -118,20 +119,22 @@ sr::RadiosityOptions viewFactorOptions(double targetError)
   return o;
 }
 
-// Reciprocity, row sums and nonzeros of the kept matrix M = A_i F_ij.
-void matrixChecks(const sr::Scene& scene, const std::vector<float>& m, Row& r)
+// Reciprocity, row sums and nonzeros of the kept matrix M = A_i F_ij (its stored
+// entries: the others are zero, and so is their mirror where reciprocity holds; an
+// entry whose mirror is missing is compared against 0 from its own row).
+void matrixChecks(const sr::Scene& scene, const sr::SparseMatrix& m, Row& r)
 {
   const std::size_t n = scene.patches().size();
   double biggest = 0, asym = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
     double sum = 0;
-    for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
     {
-      const double v = m[i * n + j];
+      const double v = m.value[k];
       r.nonzeros += v != 0;
       biggest = std::max(biggest, std::abs(v));
-      asym = std::max(asym, std::abs(v - double(m[j * n + i])));
+      asym = std::max(asym, std::abs(v - double(m.at(m.column[k], i))));
       sum += v;
     }
     sum /= scene.patches()[i].area;
@@ -139,6 +142,21 @@ void matrixChecks(const sr::Scene& scene, const std::vector<float>& m, Row& r)
     r.rowsOver += sum > 1 + 1e-6;
   }
   r.reciprocity = biggest > 0 ? asym / biggest : 0;
+}
+
+// Row i of a matrix, written out whole into the vector.
+using DenseRow = std::function<void(std::size_t, std::vector<float>&)>;
+
+DenseRow rowsOf(const sr::SparseMatrix& m)
+{
+  return [&m](std::size_t i, std::vector<float>& row) { m.denseRow(i, row); };
+}
+
+DenseRow rowsOf(const std::vector<float>& m, std::size_t n)
+{
+  return [&m, n](std::size_t i, std::vector<float>& row) {
+    row.assign(m.begin() + static_cast<std::ptrdiff_t>(i * n), m.begin() + static_cast<std::ptrdiff_t>((i + 1) * n));
+  };
 }
 
 // 20 rows spread over the patches from a TargetError 1e-5 transport: row i is
@@ -170,18 +188,20 @@ Reference tightRows(const sr::Scene& scene, const sr::Executor& executor)
 }
 
 // Over the reference rows: sum_j |F_ij - Fref_ij| / sum_j Fref_ij, worst and mean, with
-// F_ij = m[i n + j] / scale_i (scale: the areas for the kept matrix, 1 for View3D's).
-void tightError(const Reference& ref, const std::vector<float>& m, const std::vector<double>& scale,
+// F_ij = m(i, j) / scale_i (scale: the areas for the kept matrix, 1 for View3D's).
+void tightError(const Reference& ref, const DenseRow& m, const std::vector<double>& scale,
   double& worst, double& mean)
 {
   const std::size_t n = scale.size();
+  std::vector<float> row;
   for (std::size_t k = 0; k < ref.rows.size(); ++k)
   {
     const std::size_t i = ref.rows[k];
+    m(i, row);
     double diff = 0, sum = 0;
     for (std::size_t j = 0; j < n; ++j)
     {
-      diff += std::abs(m[i * n + j] / scale[i] - ref.f[k][j]);
+      diff += std::abs(row[j] / scale[i] - ref.f[k][j]);
       sum += ref.f[k][j];
     }
     const double rel = sum > 0 ? diff / sum : 0;
@@ -251,16 +271,18 @@ bool runView3D(const Args& a, const std::string& dir, Row& r)
 }
 
 // Per row i: sum_j |F_ij - G_ij| (G View3D's) and |sum_j F_ij - sum_j G_ij|, worst and mean.
-void compareView3D(const sr::Scene& scene, const std::vector<float>& m, const std::vector<float>& g, Row& r)
+void compareView3D(const sr::Scene& scene, const sr::SparseMatrix& m, const std::vector<float>& g, Row& r)
 {
   const std::size_t n = scene.patches().size();
+  std::vector<float> row;
   for (std::size_t i = 0; i < n; ++i)
   {
     const double ai = scene.patches()[i].area;
+    m.denseRow(i, row);
     double l1 = 0, ours = 0, theirs = 0;
     for (std::size_t j = 0; j < n; ++j)
     {
-      const double f = m[i * n + j] / ai;
+      const double f = row[j] / ai;
       l1 += std::abs(f - g[i * n + j]);
       ours += f;
       theirs += g[i * n + j];
@@ -272,7 +294,7 @@ void compareView3D(const sr::Scene& scene, const std::vector<float>& m, const st
   }
 }
 
-void view3DSide(const Args& a, const sr::Scene& scene, const std::vector<float>& m,
+void view3DSide(const Args& a, const sr::Scene& scene, const sr::SparseMatrix& m,
   const Reference& ref, const std::string& dir, Row& r)
 {
   if (a.view3d.empty())
@@ -295,7 +317,8 @@ void view3DSide(const Args& a, const sr::Scene& scene, const std::vector<float>&
   }
   r.viewRan = true;
   compareView3D(scene, m, g, r);
-  tightError(ref, g, std::vector<double>(scene.patches().size(), 1.0), r.viewTightWorst, r.viewTightMean);
+  tightError(ref, rowsOf(g, scene.patches().size()), std::vector<double>(scene.patches().size(), 1.0),
+    r.viewTightWorst, r.viewTightMean);
 }
 
 // One size, in the child: scene to Matrix Market file (timed, peak memory taken there),
@@ -323,13 +346,14 @@ Row measure(const Args& a, int facets)
   }
   r.seconds = since(t0);
   r.peakMiB = peakMiB(RUSAGE_SELF);
+  r.matrixMiB = double(result.matrixBytes) / 1048576.0;
   r.patches = static_cast<int>(scene.patches().size());
   matrixChecks(scene, result.areaFormFactors, r);
   const Reference ref = tightRows(scene, executor);
   std::vector<double> areas;
   for (const sr::Patch& p : scene.patches())
     areas.push_back(p.area);
-  tightError(ref, result.areaFormFactors, areas, r.tightWorst, r.tightMean);
+  tightError(ref, rowsOf(result.areaFormFactors), areas, r.tightWorst, r.tightMean);
   view3DSide(a, scene, result.areaFormFactors, ref, dir, r);
   return r;
 }
@@ -394,17 +418,17 @@ void printHeader(const Args& a)
     a.threads, a.timeLimit);
   if (!a.view3d.empty())
     std::printf("View3D: %s (its own build, outside this project)\n\n", a.view3d.c_str());
-  std::printf("| facets asked | patches | seconds to .mtx | peak MiB | nonzeros | reciprocity error | "
+  std::printf("| facets asked | patches | seconds to .mtx | peak MiB | stored matrix MiB | nonzeros | reciprocity error | "
               "worst row sum | rows > 1+1e-6 | tight L1/row sum worst (mean), 20 rows | View3D seconds | "
               "View3D peak MiB | ours / View3D time | View3D tight L1/row sum worst (mean) | "
               "row L1 diff worst (mean) | row sum diff worst (mean) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void printRow(const Row& r)
 {
-  std::printf("| %d | %d | %.2f | %.0f | %lld | %.2e | %.6f | %lld | %.2e (%.2e) | ", r.asked, r.patches,
-    r.seconds, r.peakMiB, r.nonzeros, r.reciprocity, r.worstRowSum, r.rowsOver, r.tightWorst, r.tightMean);
+  std::printf("| %d | %d | %.2f | %.0f | %.1f | %lld | %.2e | %.6f | %lld | %.2e (%.2e) | ", r.asked, r.patches,
+    r.seconds, r.peakMiB, r.matrixMiB, r.nonzeros, r.reciprocity, r.worstRowSum, r.rowsOver, r.tightWorst, r.tightMean);
   if (r.viewRan)
     std::printf("%.2f | %.0f | %.3f | %.2e (%.2e) | %.2e (%.2e) | %.2e (%.2e) |\n", r.viewSeconds,
       r.viewPeakMiB, r.seconds / r.viewSeconds, r.viewTightWorst, r.viewTightMean, r.viewRowWorst,
@@ -428,9 +452,9 @@ void printTargets(const Args& a, const std::vector<Row>& done, const std::vector
   for (const Row& r : done)
   {
     const double dense = 4.0 * r.patches * double(r.patches) / 1048576.0;
-    std::printf("- %d patches: %.1f s on %d thread(s)%s, peak %.0f MiB (the dense float matrix alone "
-                "%.0f MiB)", r.patches, r.seconds, a.threads, a.threads == 1 ? " (2 cores at best half)" : "",
-      r.peakMiB, dense);
+    std::printf("- %d patches: %.1f s on %d thread(s)%s, peak %.0f MiB (the stored matrix %.1f MiB, "
+                "where its dense floats alone would take %.0f MiB)", r.patches, r.seconds, a.threads,
+      a.threads == 1 ? " (2 cores at best half)" : "", r.peakMiB, r.matrixMiB, dense);
     if (r.viewRan)
       std::printf("; View3D / ours %.2fx, %s the 5x target", r.viewSeconds / r.seconds,
         r.viewSeconds >= 5 * r.seconds ? "meets" : "misses");
@@ -448,7 +472,7 @@ void printTargets(const Args& a, const std::vector<Row>& done, const std::vector
   }
 }
 
-// Why the targets are missed, from the same measurements: the growth in time, the dense
+// Why the targets are missed, from the same measurements: the growth in time, the
 // matrix's bytes, and the accuracy each side bought for its time.
 void printWhy(const std::vector<Row>& done, int largest)
 {
@@ -458,10 +482,13 @@ void printWhy(const std::vector<Row>& done, int largest)
   const double p = std::log(b.seconds / a.seconds) / std::log(double(b.patches) / a.patches);
   const double n = sr::urbanCanopy(largest).polygons.size();
   std::printf("\nWhy: every one of the n(n-1)/2 pairs is integrated, so time grows as n^%.2f "
-              "(%d to %d patches) and the 22,000-facet run would take about %.0f times the "
-              "%d-patch one; the matrix kept and written is dense, 4 n^2 bytes (%.0f MiB at %.0f "
-              "patches) before the solver's own copies, so 1 GiB needs a matrix that is not dense.",
-    p, a.patches, b.patches, std::pow(n / b.patches, p), b.patches, 4 * n * n / 1048576.0, n);
+              "(%d to %d patches) and the %d-facet run would take about %.0f times the "
+              "%d-patch one; the matrix kept and written holds only its non-zero entries "
+              "(%.1f%% of the %d x %d at %d patches: %.1f MiB with their errors and column "
+              "indices, where the dense floats alone would take %.0f MiB).",
+    p, a.patches, b.patches, largest, std::pow(n / b.patches, p), b.patches,
+    100.0 * double(b.nonzeros) / (double(b.patches) * b.patches), b.patches, b.patches, b.patches,
+    b.matrixMiB, 4.0 * b.patches * double(b.patches) / 1048576.0);
   if (b.viewRan && b.tightMean > 0)
     std::printf(" At the same time View3D's rows lie %.1f times further from the tight rows than ours "
                 "(mean L1 over the row sum): the time goes into accuracy (TargetError 1e-3 against "
@@ -521,7 +548,7 @@ int main(int argc, char** argv)
     const std::string why = skipReason(a, done, facets, seconds, mib);
     if (!why.empty())
     {
-      std::printf("| %d | - | skipped: %s (about %.0f MiB) | - | - | - | - | - | - | - | - | - | - | - | - |\n",
+      std::printf("| %d | - | skipped: %s (about %.0f MiB) | - | - | - | - | - | - | - | - | - | - | - | - | - |\n",
         facets, why.c_str(), mib);
       skipped.push_back({ facets, seconds, mib });
       continue;

@@ -2,6 +2,7 @@
 // by hand: a small enclosure's (D - G) x = b against its direct solution, and the
 // breakdown on a matrix that is not positive definite, which must be reported.
 #include "solve/ConjugateGradients.h"
+#include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -14,11 +15,8 @@ namespace
 // Three patches of areas 1, 2, 3; G_ij = A_i F_ij symmetric, rows of F summing below 1.
 sr::StoredMatrix enclosure()
 {
-  sr::StoredMatrix m;
-  m.n = 3;
-  m.G = { 0.0f, 0.5f, 0.3f, 0.5f, 0.2f, 0.9f, 0.3f, 0.9f, 0.6f };
-  m.error.assign(9, 0.0f);
-  return m;
+  return srtest::sparseFromDense(3, { 0.0f, 0.5f, 0.3f, 0.5f, 0.2f, 0.9f, 0.3f, 0.9f, 0.6f },
+    std::vector<float>(9, 0.0f));
 }
 
 } // namespace
@@ -47,7 +45,7 @@ TEST(ConjugateGradients, SolvesAnEnclosureToItsDirectSolution)
   {
     for (int j = 0; j < 3; ++j)
     {
-      a[i][j] = (i == j ? sys.diagonal[i] : 0.0) - double(m.G[i * 3 + j]);
+      a[i][j] = (i == j ? sys.diagonal[i] : 0.0) - double(m.at(i, j));
     }
   }
   auto det = [](const double (&q)[3][3]) {
@@ -74,10 +72,8 @@ TEST(ConjugateGradients, ReportsTheBreakdownOfAnIndefiniteMatrix)
 {
   // D - G = [[1, -2], [-2, 1]]: eigenvalues -1 and 3. Rows of F summing to 2 / rho: no
   // physical enclosure, and CG's first step meets p.Ap < 0.
-  sr::StoredMatrix m;
-  m.n = 2;
-  m.G = { 0.0f, 2.0f, 2.0f, 0.0f };
-  m.error.assign(4, 0.0f);
+  const sr::StoredMatrix m =
+    srtest::sparseFromDense(2, { 0.0f, 2.0f, 2.0f, 0.0f }, std::vector<float>(4, 0.0f));
   sr::SymmetricSystem sys{ m, { 1.0, 1.0 }, { 1, 1 } };
   std::vector<double> b = { 1, 1 }, x(2, 0.0);
   bool brokeDown = false;

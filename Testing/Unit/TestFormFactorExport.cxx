@@ -36,7 +36,8 @@ namespace fs = std::filesystem;
 struct Table
 {
   sr::FormFactorPatches patches;
-  std::vector<float> G;
+  std::vector<float> G; ///< row-major, 3 x 3
+  sr::SparseMatrix rows() const { return srtest::sparseFromDense(patches.area.size(), G); }
 };
 
 Table smallTable()
@@ -88,7 +89,7 @@ TEST(FormFactorExport, View3DTextLayout)
   std::string error;
   const fs::path path = folder / "factors.txt";
   ASSERT_TRUE(sr::writeFormFactors(path.string(), sr::FormFactorFormat::Automatic, t.patches,
-    t.G, /*enclosure=*/true, error)) << error;
+    t.rows(), /*enclosure=*/true, error)) << error;
   const std::string text = readAll(path);
   // The header as View3D's SaveVF pads it: 30 characters and a newline.
   const std::string header = text.substr(0, text.find('\n'));
@@ -138,7 +139,7 @@ TEST(FormFactorExport, MatrixMarketLayout)
   std::string error;
   const fs::path path = folder / "factors.MTX"; // the extension in any case
   ASSERT_TRUE(sr::writeFormFactors(path.string(), sr::FormFactorFormat::Automatic, t.patches,
-    t.G, /*enclosure=*/false, error)) << error;
+    t.rows(), /*enclosure=*/false, error)) << error;
   std::istringstream in(readAll(path));
   std::string line;
   std::getline(in, line);
@@ -203,14 +204,13 @@ TEST(FormFactorExport, RefusesBadPathsAndInconsistentInput)
   Table t = smallTable();
   std::string error;
   EXPECT_FALSE(sr::writeFormFactors((folder / "missing" / "f.mtx").string(),
-    sr::FormFactorFormat::Automatic, t.patches, t.G, false, error));
+    sr::FormFactorFormat::Automatic, t.patches, t.rows(), false, error));
   EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
   EXPECT_FALSE(sr::writeFormFactors(folder.string(), sr::FormFactorFormat::Automatic,
-    t.patches, t.G, false, error));
+    t.patches, t.rows(), false, error));
   EXPECT_NE(error.find("is a folder"), std::string::npos) << error;
-  t.G.pop_back();
   EXPECT_FALSE(sr::writeFormFactors((folder / "f.mtx").string(),
-    sr::FormFactorFormat::Automatic, t.patches, t.G, false, error));
+    sr::FormFactorFormat::Automatic, t.patches, srtest::sparseFromDense(2, { 0, 1, 1, 0 }), false, error));
   EXPECT_NE(error.find("size"), std::string::npos) << error;
   EXPECT_TRUE(listing(folder).empty());
   fs::remove_all(folder);
@@ -226,7 +226,7 @@ TEST(FormFactorExport, FailedWriteLeavesEarlierFile)
   const Table t = smallTable();
   std::string error;
   ASSERT_TRUE(sr::writeFormFactors(path.string(), sr::FormFactorFormat::Automatic, t.patches,
-    t.G, false, error)) << error;
+    t.rows(), false, error)) << error;
   const std::string before = readAll(path);
   // A matrix of 300 patches: tens of KiB of text, past a 4 KiB limit.
   const std::size_t n = 300;
@@ -252,7 +252,7 @@ TEST(FormFactorExport, FailedWriteLeavesEarlierFile)
       }
       std::string childError;
       const bool ok = sr::writeFormFactors(path.string(), sr::FormFactorFormat::Automatic, big,
-        G, false, childError);
+        srtest::sparseFromDense(n, G), false, childError);
       ::_exit(ok ? 0 : 3);
     }
     int status = 0;
@@ -281,7 +281,7 @@ TEST(FormFactorExport, SolveKeepsAnalyticFactor)
   const sr::Scene scene = srtest::buildScene(srtest::goodInput());
   sr::Executor executor;
   sr::RadiosityOptions options;
-  EXPECT_TRUE(sr::solveRadiosity(scene, options, executor).areaFormFactors.empty())
+  EXPECT_EQ(sr::solveRadiosity(scene, options, executor).areaFormFactors.n, 0u)
     << "kept without being asked";
   options.keepFormFactors = true;
   for (const sr::SolverKind solver : { sr::SolverKind::Gathering, sr::SolverKind::ProgressiveRefinement })
@@ -289,11 +289,13 @@ TEST(FormFactorExport, SolveKeepsAnalyticFactor)
     options.solver = solver;
     const sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
     ASSERT_TRUE(r.ok) << r.error;
-    ASSERT_EQ(r.areaFormFactors.size(), 4u) << sr::toString(solver);
-    EXPECT_NEAR(r.areaFormFactors[1], 0.1998249, 2e-4) << sr::toString(solver);
-    EXPECT_NEAR(r.areaFormFactors[2], 0.1998249, 2e-4) << sr::toString(solver);
-    EXPECT_EQ(r.areaFormFactors[0], 0.0f);
-    EXPECT_EQ(r.areaFormFactors[3], 0.0f);
+    ASSERT_EQ(r.areaFormFactors.n, 2u) << sr::toString(solver);
+    const std::vector<float> G = srtest::denseValues(r.areaFormFactors);
+    EXPECT_NEAR(G[1], 0.1998249, 2e-4) << sr::toString(solver);
+    EXPECT_NEAR(G[2], 0.1998249, 2e-4) << sr::toString(solver);
+    EXPECT_EQ(G[0], 0.0f);
+    EXPECT_EQ(G[3], 0.0f);
+    EXPECT_EQ(r.areaFormFactors.entries(), 2u) << "a zero entry is stored";
   }
 }
 
@@ -312,19 +314,21 @@ TEST(FormFactorExport, GatheringAndProgressiveKeepTheSameMatrix)
   options.solver = sr::SolverKind::ProgressiveRefinement;
   const sr::RadiosityResult p = sr::solveRadiosity(scene, options, executor);
   ASSERT_TRUE(g.ok && p.ok) << g.error << p.error;
-  ASSERT_EQ(g.areaFormFactors.size(), n * n);
-  ASSERT_EQ(p.areaFormFactors.size(), n * n);
+  ASSERT_EQ(g.areaFormFactors.n, n);
+  ASSERT_EQ(p.areaFormFactors.n, n);
+  const std::vector<float> gDense = srtest::denseValues(g.areaFormFactors);
+  const std::vector<float> pDense = srtest::denseValues(p.areaFormFactors);
   double largest = 0, worstRowSum = 0, worstSymmetry = 0, worstAgreement = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
     double sum = 0;
     for (std::size_t j = 0; j < n; ++j)
     {
-      const double gij = g.areaFormFactors[i * n + j], pij = p.areaFormFactors[i * n + j];
+      const double gij = gDense[i * n + j], pij = pDense[i * n + j];
       largest = std::max(largest, gij);
       sum += gij;
-      worstSymmetry = std::max(worstSymmetry, std::fabs(pij - p.areaFormFactors[j * n + i]));
-      EXPECT_EQ(g.areaFormFactors[i * n + j], g.areaFormFactors[j * n + i]);
+      worstSymmetry = std::max(worstSymmetry, std::fabs(pij - pDense[j * n + i]));
+      EXPECT_EQ(gDense[i * n + j], gDense[j * n + i]);
       worstAgreement = std::max(worstAgreement, std::fabs(gij - pij));
     }
     worstRowSum = std::max(worstRowSum, std::fabs(sum / scene.patches()[i].area - g.rowSum[i]));
@@ -347,8 +351,9 @@ TEST(FormFactorExport, GroupedPatchesAddUp)
   p.emissivity = { 0.5, 0.8, 0.2 };
   p.cell = { 10, 11, 12 };
   p.patch = { 0, 1, 2 };
-  std::vector<float> G = { 0, 0.1f, 0.2f, 0.1f, 0, 0.4f, 0.2f, 0.4f, 0 };
-  sr::groupPatches({ 5, 7, 5 }, p, G);
+  sr::SparseMatrix rows = srtest::sparseFromDense(3, { 0, 0.1f, 0.2f, 0.1f, 0, 0.4f, 0.2f, 0.4f, 0 });
+  sr::groupPatches({ 5, 7, 5 }, p, rows);
+  const std::vector<float> G = srtest::denseValues(rows);
   ASSERT_EQ(p.area, (std::vector<double>{ 4, 2 }));
   EXPECT_DOUBLE_EQ(p.emissivity[0], (1 * 0.5 + 3 * 0.2) / 4);
   EXPECT_DOUBLE_EQ(p.emissivity[1], 0.8);
@@ -379,9 +384,12 @@ TEST(FormFactorExport, AFileReadsBackForItsMeshOnly)
   const auto kept = sr::readFormFactors(path, scene, patches, 42, error);
   ASSERT_TRUE(kept) << error;
   EXPECT_EQ(kept->fingerprint, 42u);
+  const std::vector<float> read = srtest::denseValues(kept->areaFactors);
+  const std::vector<float> written = srtest::denseValues(r.areaFormFactors);
+  ASSERT_EQ(read.size(), 4u);
   for (int k = 0; k < 4; ++k)
   {
-    EXPECT_NEAR(kept->areaFactors[k], r.areaFormFactors[k], 1e-7 * r.areaFormFactors[1]) << k;
+    EXPECT_NEAR(read[k], written[k], 1e-7 * written[1]) << k;
   }
   const std::string text = readAll(path);
   auto refused = [&](const std::string& content, const std::string& says) {

@@ -89,8 +89,9 @@ std::string serialize(const sr::RadiosityResult& r)
   out << "powerErrorEstimate " << hex(r.powerErrorEstimate) << '\n';
   out << "closureError " << hex(r.closureError) << '\n';
   out << "errorEstimateIsUniformBound " << r.errorEstimateIsUniformBound << '\n';
-  out << "areaFormFactors " << r.areaFormFactors.size() << ' ' << fnv1a(r.areaFormFactors)
-      << '\n';
+  // Hashed as the dense n x n floats it stands for, zeros included.
+  const std::vector<float> dense = srtest::denseValues(r.areaFormFactors);
+  out << "areaFormFactors " << dense.size() << ' ' << fnv1a(dense) << '\n';
   int index = 0; // VisibilityStats::Counters' order
   for (std::int64_t sr::VisibilityStats::*counter : sr::VisibilityStats::Counters)
   {

@@ -286,7 +286,7 @@ TEST(Hierarchical, RefusesFormFactorExport)
   const sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("use Gathering or ProgressiveRefinement"), std::string::npos) << r.error;
-  EXPECT_TRUE(r.areaFormFactors.empty());
+  EXPECT_EQ(r.areaFormFactors.n, 0u);
 }
 
 TEST(Hierarchical, AutomaticNeverPicksIt)

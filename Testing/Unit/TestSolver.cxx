@@ -348,7 +348,7 @@ TEST(Solver, ObstructionsBlockButTakeNoPart)
   ASSERT_TRUE(patch.ok && blocked.ok) << patch.error << blocked.error;
   EXPECT_GT(patch.radiosity[2], 0);
   EXPECT_EQ(blocked.radiosity[2], 0);
-  const auto G = [](const sr::RadiosityResult& r, int i, int j) { return r.areaFormFactors[i * 3 + j]; };
+  const auto G = [](const sr::RadiosityResult& r, int i, int j) { return r.areaFormFactors.at(i, j); };
   EXPECT_EQ(G(blocked, 0, 1), G(patch, 0, 1)); // blocked as the patch blocked
   EXPECT_LT(G(blocked, 0, 1), 0.9 * srref::parallelRectangles(1, 1, 1));
   EXPECT_GT(G(patch, 0, 2), 0); // the floor sees the plate's face
@@ -359,8 +359,8 @@ TEST(Solver, ObstructionsBlockButTakeNoPart)
   }
   const sr::FormFactorPatches exported = sr::formFactorPatches(scene, 0);
   ASSERT_EQ(exported.patch, (std::vector<int>{ 0, 1 }));
-  const std::vector<float> sub = sr::exportedSubmatrix(exported, blocked.areaFormFactors, 3);
-  EXPECT_EQ(sub, (std::vector<float>{ G(blocked, 0, 0), G(blocked, 0, 1), G(blocked, 1, 0), G(blocked, 1, 1) }));
+  const sr::SparseMatrix sub = sr::exportedSubmatrix(exported, blocked.areaFormFactors);
+  EXPECT_EQ(srtest::denseValues(sub), (std::vector<float>{ G(blocked, 0, 0), G(blocked, 0, 1), G(blocked, 1, 0), G(blocked, 1, 1) }));
 }
 
 // A stored matrix that is not positive definite (rows summing past 1 / rho, here made
@@ -377,7 +377,9 @@ TEST(Solver, ABreakdownScalesTheRowsAndSolvesAgain)
   const sr::RadiosityResult first = sr::solveRadiosity(scene, options, executor);
   ASSERT_TRUE(first.ok && first.keptMatrix) << first.error;
   auto bad = std::make_shared<sr::KeptMatrix>(*first.keptMatrix);
-  bad->areaFactors[1] = bad->areaFactors[2] = 3.0f; // F_01 = F_10 = 3: rows past 1 / rho
+  // F_01 = F_10 = 3: rows past 1 / rho (the pair's two entries, one in each row).
+  ASSERT_EQ(bad->areaFactors.entries(), 2u);
+  bad->areaFactors.value[0] = bad->areaFactors.value[1] = 3.0f;
   options.reuseMatrix = bad;
   const sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
   ASSERT_TRUE(r.ok) << r.error;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "base/Box.h"
+#include "base/SparseMatrix.h"
 #include "base/Vec3.h"
 #include "scene/Bvh.h"
 #include "scene/Scene.h"
@@ -23,6 +24,39 @@
 
 namespace srtest
 {
+
+/// The n x n row-major matrix as sparse rows, every entry but the +0.0f ones (with
+/// `errors` beside the values where given, else none kept).
+inline sr::SparseMatrix sparseFromDense(
+  std::size_t n, const std::vector<float>& values, const std::vector<float>& errors = {})
+{
+  sr::SparseMatrix m;
+  m.n = n;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    sr::SparseRow row;
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      row.add(j, values[i * n + j], errors.empty() ? 0.0f : errors[i * n + j]);
+    }
+    m.appendRow(row, !errors.empty());
+  }
+  return m;
+}
+
+/// The values of `m` written out as n x n floats, row-major, zeros where nothing is stored.
+inline std::vector<float> denseValues(const sr::SparseMatrix& m)
+{
+  std::vector<float> dense(m.n * m.n, 0.0f);
+  for (std::size_t i = 0; i < m.n; ++i)
+  {
+    for (std::size_t k = m.rowStart[i]; k < m.rowStart[i + 1]; ++k)
+    {
+      dense[i * m.n + m.column[k]] = m.value[k];
+    }
+  }
+  return dense;
+}
 
 /// Builds `in`, failing the test (not aborting it) when the engine refuses it.
 inline sr::Scene buildScene(const sr::SceneInput& in)

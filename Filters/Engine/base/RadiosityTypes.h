@@ -3,6 +3,8 @@
 // top of them.
 #pragma once
 
+#include "base/SparseMatrix.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -97,7 +99,8 @@ struct RadiosityOptions
   double skyRadiosity = 0;
   double tolerance = 1e-4; ///< stop when unshot (or residual) power / emitted power < this
   int maxIterations = 0;   ///< shots (progressive) or sweeps (gathering); 0 = automatic
-  /// Form-factor rows kept for reuse when a patch shoots again, in bytes.
+  /// Form-factor rows kept for reuse when a patch shoots again, in bytes; also what the
+  /// gathering solver's stored matrix may take.
   std::size_t formFactorCacheBytes = std::size_t(1) << 30;
   /// All the solve may allocate, in bytes; 0 = defaultMemoryBudgetBytes() (a quarter of
   /// physical memory). The stored matrix and the row cache get what the per-patch state
@@ -106,8 +109,9 @@ struct RadiosityOptions
   /// Keep the matrix A_i F_ij the solve used in RadiosityResult::areaFormFactors (for
   /// exporting it, FormFactorExport.h). Gathering hands over its stored matrix;
   /// progressive refinement fills the rows it did not shoot with the same
-  /// Transport::formFactorsTo its shots use; those n^2 floats come out of the row
-  /// cache's share of the memory budget, and a solve where they do not fit is refused.
+  /// Transport::formFactorsTo its shots use; what those entries may take (every pair
+  /// that faces the other) comes out of the row cache's share of the memory budget,
+  /// and a solve where it does not fit is refused.
   bool keepFormFactors = false;
   /// Several processes solving one scene together (MPI ranks under ParaView): each
   /// computes the stored matrix's rows of its share (every `ranks`-th block of rows),
@@ -138,10 +142,10 @@ struct RadiosityOptions
 /// A gathering solve's matrix and its errors, and what it was computed for.
 struct KeptMatrix
 {
-  std::size_t n = 0;
-  std::vector<float> areaFactors; ///< n * n: A_i F(i -> j), after ClosureCorrection
-  std::vector<float> errors;      ///< n * n: the error of each
-  std::uint64_t fingerprint = 0;  ///< matrixFingerprint of the solve that made it
+  /// A_i F(i -> j) after ClosureCorrection, each with its error: the entries that are
+  /// not zero, by rows.
+  SparseMatrix areaFactors;
+  std::uint64_t fingerprint = 0; ///< matrixFingerprint of the solve that made it
 };
 
 struct ConvergenceStep
@@ -278,10 +282,14 @@ struct RadiosityResult
   /// The gathering solver started from RadiosityOptions::reuseMatrix: no pair was
   /// integrated.
   bool matrixReused = false;
-  /// With RadiosityOptions::keepFormFactors: n * n floats, row-major, entry (i, j) =
-  /// A_i F(i -> j), symmetric; the matrix the solve used (after ClosureCorrection).
-  /// Empty otherwise.
-  std::vector<float> areaFormFactors;
+  /// With RadiosityOptions::keepFormFactors: entry (i, j) = A_i F(i -> j), the entries
+  /// that are not zero by rows (symmetric under Gathering, with the errors; progressive
+  /// refinement keeps no errors); the matrix the solve used (after ClosureCorrection).
+  /// Of no rows otherwise.
+  SparseMatrix areaFormFactors;
+  /// Gathering: bytes of the stored matrix the solve used (values, errors, column
+  /// indices, row starts); 0 under the other solvers.
+  std::size_t matrixBytes = 0;
   double solveSeconds = 0;
   VisibilityStats visibility;
   /// Gathering: the pairs this process integrated itself (RadiosityOptions::distribution;

@@ -46,11 +46,9 @@ bool writeText(const std::string& fileName, const std::string& failurePrefix, Bo
   }, error);
 }
 
-double viewFactor(const FormFactorPatches& p, const std::vector<float>& G, std::size_t i,
-  std::size_t j)
+double viewFactor(const FormFactorPatches& p, float areaFactor, std::size_t i)
 {
-  const std::size_t n = p.area.size();
-  return double(G[i * n + j]) / p.area[i];
+  return double(areaFactor) / p.area[i];
 }
 
 // View3D's header line: the fields sscanf("%s %s %d %d %d %d") reads, blank-padded to 30
@@ -70,7 +68,7 @@ std::string view3DHeader(std::size_t n, bool enclosure)
   return header + "\n";
 }
 
-void writeView3D(std::ostream& out, const FormFactorPatches& p, const std::vector<float>& G,
+void writeView3D(std::ostream& out, const FormFactorPatches& p, const SparseMatrix& G,
   bool enclosure)
 {
   const std::size_t n = p.area.size();
@@ -82,9 +80,13 @@ void writeView3D(std::ostream& out, const FormFactorPatches& p, const std::vecto
   out << "\n";
   for (std::size_t i = 0; i < n; ++i)
   {
+    // Every column printed, the ones the row leaves out as zeros.
+    std::size_t k = G.rowBegin(i);
     for (std::size_t j = 0; j < n; ++j)
     {
-      out << (j ? " " : "") << viewFactor(p, G, i, j);
+      const bool stored = k < G.rowEnd(i) && G.column[k] == j;
+      out << (j ? " " : "") << viewFactor(p, stored ? G.value[k] : 0.0f, i);
+      k += stored ? 1 : 0;
     }
     out << "\n";
   }
@@ -95,12 +97,13 @@ void writeView3D(std::ostream& out, const FormFactorPatches& p, const std::vecto
   out << "\n";
 }
 
-void writeMatrixMarket(std::ostream& out, const FormFactorPatches& p,
-  const std::vector<float>& G, bool enclosure)
+void writeMatrixMarket(std::ostream& out, const FormFactorPatches& p, const SparseMatrix& G,
+  bool enclosure)
 {
   const std::size_t n = p.area.size();
+  // An entry kept for its error alone has a zero value: not written.
   std::size_t nonZero = 0;
-  for (const float g : G)
+  for (const float g : G.value)
   {
     nonZero += g != 0.0f ? 1 : 0;
   }
@@ -120,24 +123,24 @@ void writeMatrixMarket(std::ostream& out, const FormFactorPatches& p,
   out << n << " " << n << " " << nonZero << "\n";
   for (std::size_t i = 0; i < n; ++i)
   {
-    for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = G.rowBegin(i); k < G.rowEnd(i); ++k)
     {
-      if (G[i * n + j] != 0.0f)
+      if (G.value[k] != 0.0f)
       {
-        out << i + 1 << " " << j + 1 << " " << viewFactor(p, G, i, j) << "\n";
+        out << i + 1 << " " << G.column[k] + 1 << " " << viewFactor(p, G.value[k], i) << "\n";
       }
     }
   }
 }
 
-std::string checkInput(const FormFactorPatches& p, const std::vector<float>& G)
+std::string checkInput(const FormFactorPatches& p, const SparseMatrix& G)
 {
   const std::size_t n = p.area.size();
   if (n == 0)
   {
     return "no patches";
   }
-  if (p.emissivity.size() != n || p.cell.size() != n || G.size() != n * n)
+  if (p.emissivity.size() != n || p.cell.size() != n || G.n != n || G.rowStart.size() != n + 1)
   {
     return "the matrix and the patch lists differ in size";
   }
@@ -177,23 +180,74 @@ FormFactorPatches formFactorPatches(const Scene& scene, std::int64_t firstCell)
   return p;
 }
 
-std::vector<float> exportedSubmatrix(const FormFactorPatches& patches,
-  const std::vector<float>& areaFormFactors, std::size_t n)
+SparseMatrix exportedSubmatrix(const FormFactorPatches& patches, const SparseMatrix& areaFormFactors)
 {
-  const std::size_t m = patches.patch.size();
-  std::vector<float> out(m * m);
-  for (std::size_t i = 0; i < m; ++i)
+  // Exported patches come in the scene's order, so the columns kept stay ascending.
+  std::vector<std::int64_t> exported(areaFormFactors.n, -1);
+  for (std::size_t k = 0; k < patches.patch.size(); ++k)
   {
-    for (std::size_t j = 0; j < m; ++j)
+    exported[static_cast<std::size_t>(patches.patch[k])] = static_cast<std::int64_t>(k);
+  }
+  SparseMatrix out;
+  out.n = patches.patch.size();
+  SparseRow row;
+  for (const int i : patches.patch)
+  {
+    row.column.clear();
+    row.value.clear();
+    row.error.clear();
+    for (std::size_t k = areaFormFactors.rowBegin(i); k < areaFormFactors.rowEnd(i); ++k)
     {
-      out[i * m + j] = areaFormFactors[static_cast<std::size_t>(patches.patch[i]) * n + patches.patch[j]];
+      const std::int64_t j = exported[areaFormFactors.column[k]];
+      if (j >= 0)
+      {
+        row.add(static_cast<std::size_t>(j), areaFormFactors.value[k], 0.0f);
+      }
     }
+    out.appendRow(row, /*withErrors=*/false);
   }
   return out;
 }
 
+namespace
+{
+
+// Group g's row: the sum of its members' rows (members in ascending order, each over
+// its entries in ascending column order: for every sum the order a dense n x n loop
+// adds in, so the floats come out the same), columns merged by group. `sum` is a scratch
+// row of m zeros on entry and on return.
+void groupRow(const SparseMatrix& G, const std::vector<std::size_t>& members,
+  const std::vector<std::size_t>& groupOf, std::vector<float>& sum, SparseRow& row)
+{
+  std::vector<std::size_t> touched;
+  for (const std::size_t i : members)
+  {
+    for (std::size_t k = G.rowBegin(i); k < G.rowEnd(i); ++k)
+    {
+      const std::size_t g = groupOf[G.column[k]];
+      if (!isStoredEntry(sum[g], 0.0f))
+      {
+        touched.push_back(g);
+      }
+      sum[g] += G.value[k];
+    }
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  row.column.clear();
+  row.value.clear();
+  row.error.clear();
+  for (const std::size_t g : touched)
+  {
+    row.add(g, sum[g], 0.0f);
+    sum[g] = 0.0f;
+  }
+}
+
+} // namespace
+
 void groupPatches(const std::vector<std::int64_t>& group, FormFactorPatches& patches,
-  std::vector<float>& areaFormFactors)
+  SparseMatrix& areaFormFactors)
 {
   const std::size_t n = patches.area.size();
   std::vector<std::size_t> row(n);
@@ -218,15 +272,21 @@ void groupPatches(const std::vector<std::int64_t>& group, FormFactorPatches& pat
   {
     out.emissivity[g] /= out.area[g];
   }
-  std::vector<float> sums(m * m, 0.0f);
-  for (std::size_t i = 0; i < n; ++i)
+  std::vector<std::vector<std::size_t>> members(m);
+  for (std::size_t k = 0; k < n; ++k)
   {
-    for (std::size_t j = 0; j < n; ++j)
-    {
-      sums[row[i] * m + row[j]] += areaFormFactors[i * n + j];
-    }
+    members[row[k]].push_back(k);
   }
-  areaFormFactors.swap(sums);
+  SparseMatrix sums;
+  sums.n = m;
+  std::vector<float> scratch(m, 0.0f);
+  SparseRow merged;
+  for (std::size_t g = 0; g < m; ++g)
+  {
+    groupRow(areaFormFactors, members[g], row, scratch, merged);
+    sums.appendRow(merged, /*withErrors=*/false);
+  }
+  areaFormFactors = std::move(sums);
   patches = std::move(out);
 }
 
@@ -265,7 +325,7 @@ std::string checkFormFactorFileName(const std::string& fileName)
 }
 
 bool writeFormFactors(const std::string& fileName, FormFactorFormat format,
-  const FormFactorPatches& patches, const std::vector<float>& areaFormFactors, bool enclosure,
+  const FormFactorPatches& patches, const SparseMatrix& areaFormFactors, bool enclosure,
   std::string& error)
 {
   error = checkInput(patches, areaFormFactors);
@@ -292,7 +352,7 @@ bool writeFormFactors(const std::string& fileName, FormFactorFormat format,
 }
 
 bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches,
-  const std::vector<float>& areaFormFactors, std::string& error)
+  const SparseMatrix& areaFormFactors, std::string& error)
 {
   error = checkInput(patches, areaFormFactors);
   if (!error.empty())
@@ -306,9 +366,9 @@ bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches
     for (std::size_t i = 0; i < n; ++i)
     {
       double sum = 0;
-      for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t k = areaFormFactors.rowBegin(i); k < areaFormFactors.rowEnd(i); ++k)
       {
-        sum += areaFormFactors[i * n + j];
+        sum += areaFormFactors.value[k];
       }
       sum /= patches.area[i];
       out << i + 1 << ',' << patches.cell[i] << ',' << patches.area[i] << ','

@@ -20,11 +20,16 @@
 // Emissivity = 1 - reflectance (Kirchhoff, for opaque grey diffuse surfaces), the mean
 // over the colour channels when the reflectance is RGB.
 //
+// Both are written from the matrix's sparse rows, one row at a time: View3D's dense rows
+// print the zeros the rows leave out, without an n x n array in memory.
+//
 // Files are written to a temporary name in the target's folder through a stream that
 // throws on any failure (closing included) and renamed on success, as the .vdb writer
 // does (OccupancyVoxelizer::write): a failed write leaves no partial file and an earlier
 // file untouched.
 #pragma once
+
+#include "base/SparseMatrix.h"
 
 #include <cstdint>
 #include <string>
@@ -57,9 +62,8 @@ struct FormFactorPatches
 FormFactorPatches formFactorPatches(const Scene& scene, std::int64_t firstCell);
 
 /// The rows and columns of `patches` (FormFactorPatches::patch) out of the solve's
-/// n x n matrix A_i F_ij, for a scene with obstructions.
-std::vector<float> exportedSubmatrix(const FormFactorPatches& patches,
-  const std::vector<float>& areaFormFactors, std::size_t n);
+/// matrix A_i F_ij, for a scene with obstructions (values only, no errors).
+SparseMatrix exportedSubmatrix(const FormFactorPatches& patches, const SparseMatrix& areaFormFactors);
 
 /// Merges the exported patches that share a `group` value (one per exported patch, in
 /// the order of `patches`) into one row and column each, in the order groups first
@@ -68,7 +72,7 @@ std::vector<float> exportedSubmatrix(const FormFactorPatches& patches,
 /// a group keeps its first member's cell id. View3D's surfaces: the patches of one
 /// surface number, and the surfaces combined with it (cmb).
 void groupPatches(const std::vector<std::int64_t>& group, FormFactorPatches& patches,
-  std::vector<float>& areaFormFactors);
+  SparseMatrix& areaFormFactors);
 
 /// The companion table of a form-factor file, since View3D's format has no place for it:
 /// `fileName` + ".rows.csv", a header and one line per row: the row (1-based), its output
@@ -76,7 +80,7 @@ void groupPatches(const std::vector<std::int64_t>& group, FormFactorPatches& pat
 /// written as writeFormFactors writes (never a truncated file). False with `error` set
 /// when it cannot be written.
 bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches,
-  const std::vector<float>& areaFormFactors, std::string& error);
+  const SparseMatrix& areaFormFactors, std::string& error);
 
 /// Automatic resolved by the file name's extension (".mtx", any case).
 FormFactorFormat resolveFormFactorFormat(FormFactorFormat format, const std::string& fileName);
@@ -85,11 +89,11 @@ FormFactorFormat resolveFormFactorFormat(FormFactorFormat format, const std::str
 /// Otherwise the reason, for the user.
 std::string checkFormFactorFileName(const std::string& fileName);
 
-/// Writes F(i -> j) = areaFormFactors[i * n + j] / area[i] with the patches' areas and
+/// Writes F(i -> j) = areaFormFactors(i, j) / area[i] with the patches' areas and
 /// emissivities (n = patches.area.size()). False with `error` set when the input is
 /// inconsistent or the file cannot be written.
 bool writeFormFactors(const std::string& fileName, FormFactorFormat format,
-  const FormFactorPatches& patches, const std::vector<float>& areaFormFactors, bool enclosure,
+  const FormFactorPatches& patches, const SparseMatrix& areaFormFactors, bool enclosure,
   std::string& error);
 
 } // namespace sr

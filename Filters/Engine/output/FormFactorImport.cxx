@@ -1,5 +1,6 @@
 #include "output/FormFactorImport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <locale>
@@ -35,9 +36,16 @@ bool readPatchLine(const std::string& line, std::size_t& seen, const FormFactorP
   return true;
 }
 
-// One entry "i j F" into the full matrix (rows of the exported patches).
+// An entry of the file, in the scene's patch numbers.
+struct Entry
+{
+  std::size_t row, column;
+  double areaFactor; ///< A_i F(i -> j)
+};
+
+// One entry "i j F" of the exported patches' matrix.
 bool readEntry(const std::string& line, std::size_t m, const FormFactorPatches& patches,
-  std::size_t n, KeptMatrix& kept, std::string& error)
+  std::vector<Entry>& entries, std::string& error)
 {
   std::istringstream in(line);
   in.imbue(std::locale::classic());
@@ -50,10 +58,39 @@ bool readEntry(const std::string& line, std::size_t m, const FormFactorPatches& 
   }
   const std::size_t a = static_cast<std::size_t>(patches.patch[i - 1]);
   const std::size_t b = static_cast<std::size_t>(patches.patch[j - 1]);
-  const double g = patches.area[i - 1] * f;
-  kept.areaFactors[a * n + b] = static_cast<float>(g);
-  kept.errors[a * n + b] = static_cast<float>(6.0e-8 * g);
+  entries.push_back({ a, b, patches.area[i - 1] * f });
   return true;
+}
+
+// The entries as rows of the whole scene's matrix: sorted by row and column, the last
+// of an entry given twice winning (as a later line overwrites an earlier one).
+SparseMatrix toRows(std::vector<Entry>& entries, std::size_t n)
+{
+  std::stable_sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) {
+    return x.row != y.row ? x.row < y.row : x.column < y.column;
+  });
+  SparseMatrix m;
+  m.n = n;
+  SparseRow row;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    row.column.clear();
+    row.value.clear();
+    row.error.clear();
+    for (; k < entries.size() && entries[k].row == i; ++k)
+    {
+      const bool repeated = k + 1 < entries.size() && entries[k + 1].row == i &&
+        entries[k + 1].column == entries[k].column;
+      const double g = entries[k].areaFactor;
+      if (!repeated)
+      {
+        row.add(entries[k].column, static_cast<float>(g), static_cast<float>(6.0e-8 * g));
+      }
+    }
+    m.appendRow(row, /*withErrors=*/true);
+  }
+  return m;
 }
 
 } // namespace
@@ -69,10 +106,8 @@ std::shared_ptr<const KeptMatrix> readFormFactors(const std::string& fileName, c
   }
   const std::size_t n = scene.patches().size(), m = patches.area.size();
   auto kept = std::make_shared<KeptMatrix>();
-  kept->n = n;
   kept->fingerprint = fingerprint;
-  kept->areaFactors.assign(n * n, 0.0f);
-  kept->errors.assign(n * n, 0.0f);
+  std::vector<Entry> entries;
   std::string line;
   std::size_t number = 0, seen = 0;
   bool sized = false;
@@ -104,7 +139,7 @@ std::shared_ptr<const KeptMatrix> readFormFactors(const std::string& fileName, c
     }
     else
     {
-      ok = readEntry(line, m, patches, n, *kept, error);
+      ok = readEntry(line, m, patches, entries, error);
     }
     if (!ok)
     {
@@ -117,6 +152,7 @@ std::shared_ptr<const KeptMatrix> readFormFactors(const std::string& fileName, c
     error = fileName + ": no matrix in it";
     return nullptr;
   }
+  kept->areaFactors = toRows(entries, n);
   return kept;
 }
 

@@ -4,6 +4,8 @@
 // tested on systems made by hand.
 #pragma once
 
+#include "base/SparseMatrix.h"
+
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -11,13 +13,10 @@
 namespace sr
 {
 
-// The stored transport of the gathering solver: G[i * n + j] = A_i F(i -> j), symmetric by
-// reciprocity (one integral per unordered pair), and its error estimate likewise.
-struct StoredMatrix
-{
-  std::size_t n = 0;
-  std::vector<float> G, error;
-};
+// The stored transport of the gathering solver: entry (i, j) = A_i F(i -> j), symmetric by
+// reciprocity (one integral per unordered pair), with its error estimate beside it; the
+// entries that are not zero, by rows.
+using StoredMatrix = SparseMatrix;
 
 // Solves (D - G_UU) x = b by conjugate gradients with the Jacobi preconditioner, where
 // D = A / rho and U the patches of non-zero reflectance (the others are fixed at their
@@ -40,11 +39,11 @@ struct SymmetricSystem
         y[i] = 0;
         continue;
       }
-      const float* row = &m.G[i * n];
+      // Ascending columns, as a dense row would be summed: the zeros left out add nothing.
       double s = 0;
-      for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
       {
-        s += double(row[j]) * x[j];
+        s += double(m.value[k]) * x[m.column[k]];
       }
       y[i] = diagonal[i] * x[i] - s;
     }

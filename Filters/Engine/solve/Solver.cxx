@@ -221,10 +221,11 @@ void progressiveErrorEstimate(const Scene& scene,
 
 // The whole matrix A_i F(i -> j) for an export (keepFormFactors): the rows that shot
 // come from the cache, the others from the same Transport::formFactorsTo the shots use
-// (row[j] = F(j -> i), so row i fills column i). solveRadiosity has taken the matrix's
-// bytes out of the row cache's share of the budget, so cache and matrix together stay
-// inside it. The extra rows are the export's work, not the solve's: they stay out of the
-// solve's statistics.
+// (row[j] = F(j -> i), so row i fills column i: the columns are gathered as rows of the
+// transpose, then turned). solveRadiosity has taken what the entries may need out of the
+// row cache's share of the budget, so cache and matrix together stay inside it. The
+// extra rows are the export's work, not the solve's: they stay out of the solve's
+// statistics.
 void keepProgressiveMatrix(const Scene& scene, const Transport& transport,
   const Executor& executor, const ProgressCallback& progress,
   std::vector<std::unique_ptr<std::vector<float>>>& cache,
@@ -232,8 +233,10 @@ void keepProgressiveMatrix(const Scene& scene, const Transport& transport,
 {
   const std::vector<Patch>& patches = scene.patches();
   const std::size_t n = patches.size();
-  std::vector<float> G(n * n, 0.0f);
+  SparseMatrix columns;
+  columns.n = n;
   std::vector<float> row, rowError;
+  SparseRow column;
   VisibilityStats exportStats;
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -248,14 +251,18 @@ void keepProgressiveMatrix(const Scene& scene, const Transport& transport,
         return;
       }
     }
+    column.column.clear();
+    column.value.clear();
+    column.error.clear();
     for (std::size_t j = 0; j < n; ++j)
     {
-      G[j * n + i] = static_cast<float>(patches[j].area * double((*r)[j]));
+      column.add(j, static_cast<float>(patches[j].area * double((*r)[j])), 0.0f);
     }
+    columns.appendRow(column, /*withErrors=*/false);
     cache[i].reset();
     errorCache[i].reset();
   }
-  result.areaFormFactors = std::move(G);
+  result.areaFormFactors = transposed(columns);
 }
 
 // The rows of form factors kept for patches that shoot again (within the cache budget),
@@ -468,41 +475,148 @@ VisibilityStats unpackStats(const std::vector<double>& p)
   return v;
 }
 
-// Adds the float matrix up over the processes, in chunks (doubles: a float plus zeros is
-// that float again, so the sum is exactly what one process would have stored).
-void sumMatrix(std::vector<float>& values, const RadiosityOptions::Distribution& d)
+// The slots [first, first + count) of the rows laid end to end (row i from start[i]),
+// each visited as (row, entry within it, slot - first).
+template <typename Visit>
+void forEachSlot(const std::vector<std::size_t>& start, std::size_t first, std::size_t count,
+  std::size_t& row, Visit visit)
 {
-  std::vector<double> chunk;
-  const std::size_t step = std::size_t(1) << 20;
-  for (std::size_t first = 0; first < values.size(); first += step)
+  while (start[row + 1] <= first)
   {
-    const std::size_t count = std::min(step, values.size() - first);
-    chunk.assign(values.begin() + first, values.begin() + first + count);
-    d.sum(chunk.data(), count);
-    for (std::size_t k = 0; k < count; ++k)
+    ++row;
+  }
+  for (std::size_t i = row; i + 1 < start.size() && start[i] < first + count; ++i)
+  {
+    const std::size_t from = std::max(start[i], first), to = std::min(start[i + 1], first + count);
+    for (std::size_t slot = from; slot < to; ++slot)
     {
-      values[first + k] = static_cast<float>(chunk[k]);
+      visit(i, slot - start[i], slot - first);
     }
   }
 }
 
-bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Executor& executor,
-  const ProgressCallback& progress, const RadiosityOptions::Distribution& d,
-  RadiosityResult& result, StoredMatrix& m)
+// Every process's rows to all of them, by the sum alone. The row lengths first (a row
+// is one process's; the others hold it empty), then the columns, values and errors in
+// chunks of doubles: each slot written by the process that computed it and zero on the
+// others, so that the sums are exact (a float or an index plus zeros is itself). False,
+// on every process alike and before anything is allocated, when the whole matrix would
+// pass `limit`.
+bool combineRows(std::vector<SparseRow>& upper, const RadiosityOptions::Distribution& d,
+  std::size_t limit)
 {
+  const std::size_t n = upper.size();
+  std::vector<double> length(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    length[i] = double(upper[i].size());
+  }
+  d.sum(length.data(), n);
+  std::vector<std::size_t> start(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    start[i + 1] = start[i] + static_cast<std::size_t>(length[i]);
+  }
+  if (storedMatrixBytes(start[n], n) > limit)
+  {
+    return false;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    // Another process's row arrives as zeros filled in below.
+    upper[i].column.resize(start[i + 1] - start[i], 0);
+    upper[i].value.resize(start[i + 1] - start[i], 0.0f);
+    upper[i].error.resize(start[i + 1] - start[i], 0.0f);
+  }
+  std::vector<double> chunk;
+  const std::size_t step = std::size_t(1) << 20;
+  for (std::size_t first = 0; first < start[n]; first += step)
+  {
+    const std::size_t count = std::min(step, start[n] - first);
+    for (int field = 0; field < 3; ++field)
+    {
+      std::size_t row = 0;
+      chunk.assign(count, 0.0);
+      forEachSlot(start, first, count, row, [&](std::size_t i, std::size_t e, std::size_t k) {
+        const SparseRow& r = upper[i];
+        chunk[k] = field == 0 ? double(r.column[e]) : field == 1 ? double(r.value[e]) : double(r.error[e]);
+      });
+      d.sum(chunk.data(), count);
+      row = 0;
+      forEachSlot(start, first, count, row, [&](std::size_t i, std::size_t e, std::size_t k) {
+        SparseRow& r = upper[i];
+        if (field == 0)
+        {
+          r.column[e] = static_cast<std::uint32_t>(chunk[k]);
+        }
+        else
+        {
+          (field == 1 ? r.value : r.error)[e] = static_cast<float>(chunk[k]);
+        }
+      });
+    }
+  }
+  return true;
+}
+
+// Why the stored matrix was not built.
+enum class BuildStop
+{
+  None,
+  Aborted,
+  OverBudget,
+};
+
+// The upper triangle of rows [first, first + count) of the balanced order into `upper`,
+// each row's pairs compacted as they come (rows are a thread's own, so the result does
+// not depend on the thread count).
+void buildUpperRows(const Scene& scene, const Transport& transport, const Executor& executor,
+  const ProgressCallback& progress, std::size_t first, std::size_t count,
+  std::vector<SparseRow>& upper, VisibilityStats& mine)
+{
+  const std::size_t n = upper.size();
+  std::mutex merge;
+  parallelForPolling(executor, count, [&](std::size_t begin, std::size_t end) {
+    VisibilityStats local;
+    PairScratch scratch;
+    for (std::size_t k = first + begin; k < first + end && !transport.cancelled(); ++k)
+    {
+      const std::size_t i = balancedRow(k, n);
+      const double area = scene.patches()[i].area;
+      SparseRow& row = upper[i];
+      for (std::size_t j = i + 1; j < n; ++j)
+      {
+        const PairFactor f = transport.pairFormFactor(static_cast<int>(j), static_cast<int>(i),
+          transport.pairTolerance(), scratch, local);
+        const float g = static_cast<float>(area * f.value);
+        // The float the value is stored in rounds it by up to 2^-24: part of the error.
+        const float e = static_cast<float>(area * f.error + 6.0e-8 * std::fabs(area * f.value));
+        row.add(j, g, e);
+      }
+    }
+    std::lock_guard<std::mutex> lock(merge);
+    mine.add(local);
+  }, transport.abortPoll(progress, 0.5 * double(first) / double(n)));
+}
+
+// The stored matrix, one integral per unordered pair: rows' upper triangles in blocks
+// (this process's share of them when distributed), then mirrored into the symmetric
+// matrix. Stops with OverBudget as soon as what the entries need passes `limit`.
+BuildStop buildStoredMatrix(const Scene& scene, const Transport& transport, const Executor& executor,
+  const ProgressCallback& progress, const RadiosityOptions& options, RadiosityResult& result,
+  StoredMatrix& m)
+{
+  const RadiosityOptions::Distribution& d = options.distribution;
   const std::size_t n = scene.patches().size();
-  m.n = n;
-  m.G.assign(n * n, 0.0f);
-  m.error.assign(n * n, 0.0f);
+  std::vector<SparseRow> upper(n);
   // Rows go out in blocks, the progress callback (and so an abort) between blocks: about
   // 8192 pairs a block, so that an abort is seen after a fraction of a second even in a
   // large scene, and at least 4 rows, so that every thread has work.
   const std::size_t block = std::min<std::size_t>(std::max<std::size_t>(1, n),
     std::max<std::size_t>(4, 8192 / std::max<std::size_t>(1, n)));
-  std::mutex merge;
   const bool distributed = d.ranks > 1 && d.sum;
   VisibilityStats mine; // this process's pairs (summed over the processes below)
-  bool aborted = false;
+  std::size_t pairs = 0; // non-zero pairs this process holds
+  BuildStop stop = BuildStop::None;
   for (std::size_t first = 0; first < n; first += block)
   {
     if (distributed && (first / block) % static_cast<std::size_t>(d.ranks) != static_cast<std::size_t>(d.rank))
@@ -510,53 +624,50 @@ bool buildStoredMatrix(const Scene& scene, const Transport& transport, const Exe
       continue; // another process's block
     }
     const std::size_t count = std::min(block, n - first);
-    parallelForPolling(executor, count, [&](std::size_t begin, std::size_t end) {
-      VisibilityStats local;
-      PairScratch scratch;
-      for (std::size_t k = first + begin; k < first + end && !transport.cancelled(); ++k)
-      {
-        const std::size_t i = balancedRow(k, n);
-        const double area = scene.patches()[i].area;
-        for (std::size_t j = i + 1; j < n; ++j)
-        {
-          const PairFactor f = transport.pairFormFactor(static_cast<int>(j), static_cast<int>(i),
-            transport.pairTolerance(), scratch, local);
-          const float g = static_cast<float>(area * f.value);
-          // The float the value is stored in rounds it by up to 2^-24: part of the error.
-          const float e = static_cast<float>(area * f.error + 6.0e-8 * std::fabs(area * f.value));
-          m.G[i * n + j] = m.G[j * n + i] = g;
-          m.error[i * n + j] = m.error[j * n + i] = e;
-        }
-      }
-      std::lock_guard<std::mutex> lock(merge);
-      mine.add(local);
-    }, transport.abortPoll(progress, 0.5 * double(first) / double(n)));
+    buildUpperRows(scene, transport, executor, progress, first, count, upper, mine);
+    for (std::size_t k = first; k < first + count; ++k)
+    {
+      pairs += upper[balancedRow(k, n)].size();
+    }
     if (transport.cancelled() || (progress && !progress(0.5 * double(first + count) / double(n))))
     {
-      aborted = true;
+      stop = BuildStop::Aborted;
+      break;
+    }
+    if (storedMatrixBytes(pairs, n) > options.formFactorCacheBytes)
+    {
+      stop = BuildStop::OverBudget;
       break;
     }
   }
   result.pairsHere = mine.pairs;
   if (distributed)
   {
-    // Every process gets here exactly once, aborted or not: the sums below are what
+    // Every process gets here exactly once, stopped or not: the sums below are what
     // the others wait on.
-    double flag = aborted ? 1.0 : 0.0;
-    d.sum(&flag, 1);
-    aborted = flag > 0;
+    double flags[2] = { stop == BuildStop::Aborted ? 1.0 : 0.0, stop == BuildStop::OverBudget ? 1.0 : 0.0 };
+    d.sum(flags, 2);
+    stop = flags[0] > 0 ? BuildStop::Aborted : flags[1] > 0 ? BuildStop::OverBudget : BuildStop::None;
     std::vector<double> stats = packStats(mine);
     d.sum(stats.data(), stats.size());
     mine = unpackStats(stats);
-    if (!aborted)
+    if (stop == BuildStop::None && !combineRows(upper, d, options.formFactorCacheBytes))
     {
-      sumMatrix(m.G, d);
-      sumMatrix(m.error, d);
+      stop = BuildStop::OverBudget;
     }
   }
+  if (stop == BuildStop::OverBudget)
+  {
+    result.pairsHere = 0;
+    return stop; // the caller solves another way: these pairs' work is not its
+  }
   result.visibility.add(mine);
-  result.aborted = aborted;
-  return !aborted;
+  result.aborted = stop == BuildStop::Aborted;
+  if (stop == BuildStop::None)
+  {
+    m = symmetricFromUpper(upper);
+  }
+  return stop;
 }
 
 // y = G x for the full stored matrix (the gathered power A_i H_i when x is B).
@@ -566,10 +677,9 @@ std::vector<double> gather(const StoredMatrix& m, const std::vector<double>& x)
   std::vector<double> y(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
   {
-    const float* row = &m.G[i * n];
-    for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
     {
-      y[i] += double(row[j]) * x[j];
+      y[i] += double(m.value[k]) * x[m.column[k]];
     }
   }
   return y;
@@ -591,9 +701,9 @@ void correctClosure(const Scene& scene, StoredMatrix& m, bool downOnly = false)
     for (std::size_t i = 0; i < n; ++i)
     {
       double s = 0;
-      for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
       {
-        s += double(m.G[i * n + j]) * x[j];
+        s += double(m.value[k]) * x[m.column[k]];
       }
       const double target = scene.patches()[i].area;
       if (s > 0 && (!downOnly || x[i] * s > target))
@@ -607,14 +717,15 @@ void correctClosure(const Scene& scene, StoredMatrix& m, bool downOnly = false)
       break;
     }
   }
+  // Entries not stored are zero before and after: nothing to scale, nothing to add.
   for (std::size_t i = 0; i < n; ++i)
   {
-    for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
     {
-      const double before = m.G[i * n + j];
-      const double after = x[i] * before * x[j];
-      m.G[i * n + j] = static_cast<float>(after);
-      m.error[i * n + j] = static_cast<float>(m.error[i * n + j] + std::fabs(after - before));
+      const double before = m.value[k];
+      const double after = x[i] * before * x[m.column[k]];
+      m.value[k] = static_cast<float>(after);
+      m.error[k] = static_cast<float>(m.error[k] + std::fabs(after - before));
     }
   }
 }
@@ -665,9 +776,10 @@ SymmetricSystem channelSystem(const Scene& scene, const StoredMatrix& m, int c,
     }
     // Light from the patches that do not reflect and from the sky: known.
     double fixed = patches[i].area * skyIrradiance[i];
-    for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t e = m.rowBegin(i); e < m.rowEnd(i); ++e)
     {
-      fixed += sys.unknown[k] ? 0.0 : double(m.G[i * n + k]) * patches[k].emission[c];
+      const std::size_t k = m.column[e];
+      fixed += sys.unknown[k] ? 0.0 : double(m.value[e]) * patches[k].emission[c];
     }
     b[i] = sys.diagonal[i] * patches[i].emission[c] + fixed;
     x[i] = patches[i].emission[c];
@@ -743,10 +855,10 @@ std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
     residualPower += patches[i].area * std::fabs(R);
     // The sky's share is 1 less the row sum: the row's error is its error too.
     double spread = 0, rowError = 0;
-    for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
     {
-      spread += double(m.error[i * n + j]) * std::fabs(B[j]);
-      rowError += double(m.error[i * n + j]);
+      spread += double(m.error[k]) * std::fabs(B[m.column[k]]);
+      rowError += double(m.error[k]);
     }
     spread += rowError * skyRadiosity;
     s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R) + spread : 0;
@@ -789,10 +901,10 @@ void storedRowSums(const Scene& scene, const StoredMatrix& m, RadiosityResult& r
   for (std::size_t i = 0; i < n; ++i)
   {
     double sum = 0, err = 0;
-    for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
     {
-      sum += m.G[i * n + j];
-      err += m.error[i * n + j];
+      sum += m.value[k];
+      err += m.error[k];
     }
     result.rowSum[i] = sum / scene.patches()[i].area;
     result.rowSumError[i] = err / scene.patches()[i].area;
@@ -896,12 +1008,14 @@ std::uint64_t matrixFingerprint(const Scene& scene, const RadiosityOptions& opti
   return h;
 }
 
-std::size_t storedMatrixBytes(std::size_t patches)
+std::size_t storedMatrixBytes(std::size_t pairs, std::size_t patches)
 {
-  return 2 * patches * patches * sizeof(float);
+  // The symmetric matrix holds both orders of each pair; the upper triangle it is
+  // mirrored from is alive beside it until the mirroring is done.
+  return sparseMatrixBytes(2 * pairs, patches) + sparseMatrixBytes(pairs, patches);
 }
 
-void solveGathering(const Scene& scene, const Transport& transport,
+bool solveGathering(const Scene& scene, const Transport& transport,
   const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
   RadiosityResult& result)
 {
@@ -911,22 +1025,27 @@ void solveGathering(const Scene& scene, const Transport& transport,
   const std::uint64_t print =
     options.keepMatrix || options.reuseMatrix ? matrixFingerprint(scene, options) : 0;
   const KeptMatrix* reuse = options.reuseMatrix.get();
-  if (reuse && reuse->fingerprint == print && reuse->n == n && options.distribution.ranks <= 1)
+  if (reuse && reuse->fingerprint == print && reuse->areaFactors.n == n &&
+    reuse->areaFactors.error.size() == reuse->areaFactors.entries() &&
+    options.distribution.ranks <= 1)
   {
-    m.n = n;
-    m.G = reuse->areaFactors;
-    m.error = reuse->errors;
+    m = reuse->areaFactors;
     result.matrixReused = true;
   }
   else if (options.matrixFromFile)
   {
     result.error = "the view factors read from a file are not for this scene and these options";
-    return;
+    return true;
   }
-  else if (!buildStoredMatrix(scene, transport, executor, progress, options.distribution, result, m))
+  else
   {
-    return;
+    const BuildStop stop = buildStoredMatrix(scene, transport, executor, progress, options, result, m);
+    if (stop != BuildStop::None)
+    {
+      return stop != BuildStop::OverBudget;
+    }
   }
+  result.matrixBytes = m.bytes();
   if (options.closureCorrection)
   {
     correctClosure(scene, m);
@@ -943,21 +1062,20 @@ void solveGathering(const Scene& scene, const Transport& transport,
   }
   if (result.aborted)
   {
-    return;
+    return true;
   }
   if (options.keepMatrix)
   {
     auto kept = std::make_shared<KeptMatrix>();
-    kept->n = n;
-    kept->areaFactors = options.keepFormFactors ? m.G : std::move(m.G);
-    kept->errors = std::move(m.error);
+    kept->areaFactors = options.keepFormFactors ? m : std::move(m);
     kept->fingerprint = print;
     result.keptMatrix = kept;
   }
   if (options.keepFormFactors)
   {
-    result.areaFormFactors = std::move(m.G); // the matrix solved, already in memory
+    result.areaFormFactors = std::move(m); // the matrix solved, already in memory
   }
+  return true;
 }
 
 } // namespace sr

@@ -29,11 +29,18 @@ void solveProgressive(const Scene& scene, const Transport& transport,
 /// matrix reused under another reflectance carries the errors it was computed with.
 std::uint64_t matrixFingerprint(const Scene& scene, const RadiosityOptions& options);
 
-void solveGathering(const Scene& scene, const Transport& transport,
+/// The stored matrix keeps only the pairs whose factor or error is not zero (pairs
+/// facing away and pairs blocked take no memory), and may take at most
+/// options.formFactorCacheBytes: false, with nothing solved and the partial build's
+/// statistics dropped, when its entries pass that (the caller solves another way);
+/// true otherwise, aborted and refused solves included.
+bool solveGathering(const Scene& scene, const Transport& transport,
   const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
   RadiosityResult& result);
 
-/// Bytes the gathering solver's stored matrix (values and errors) takes for `patches`.
-std::size_t storedMatrixBytes(std::size_t patches);
+/// Bytes the gathering solver needs at most for a stored matrix of `pairs` unordered
+/// pairs with a non-zero entry among `patches`: both orders of each pair, with their
+/// errors, and the upper triangle they are mirrored from.
+std::size_t storedMatrixBytes(std::size_t pairs, std::size_t patches);
 
 } // namespace sr
