@@ -151,6 +151,21 @@ class TestOutputs(unittest.TestCase):
         self.assertLessEqual(share, 1)
         self.assertIn("hold %.3g%% of" % (100 * share), said[0])
 
+    def test_gathering_reports_its_stored_matrix(self):
+        # The stored matrix keeps its non-zero entries only: its memory as field data,
+        # at most what every entry with its error and column index would take; the
+        # other solvers keep none and write none.
+        _, f = cornell(2, Solver=1)
+        f.Update()
+        fd = f.GetOutput().GetFieldData()
+        n = fd.GetArray("Patches").GetTuple1(0)
+        mib = fd.GetArray("StoredMatrixMiB").GetTuple1(0)
+        self.assertGreater(mib, 0)
+        self.assertLessEqual(mib, (12 * n * n + 8 * (n + 1)) / 1048576.0)
+        _, p = cornell(2, Solver=0)
+        p.Update()
+        self.assertIsNone(p.GetOutput().GetFieldData().GetArray("StoredMatrixMiB"))
+
     def test_hierarchical_solve_reports_its_links(self):
         # The hierarchical solver's links and shafts as field data, consistent with each
         # other; the pairwise solvers write none of them.

@@ -1,6 +1,7 @@
 // RadiosityOptions::distribution: several processes (here threads standing in for MPI
-// ranks) share the stored matrix's rows and add it up; each must end with the very
-// answer one process gives alone, and an abort on one must reach them all.
+// ranks) share the stored matrix's rows and combine them through the sum; each must end
+// with the very matrix and answer one process gives alone, and an abort on one must
+// reach them all.
 #include "base/Executor.h"
 #include "Radiosity.h"
 #include "scene/SceneLibrary.h"
@@ -94,16 +95,22 @@ TEST(DistributedSolve, EveryRankGetsTheSerialAnswerBitForBit)
   const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.9, 0.01, 6, 3));
   sr::RadiosityOptions options;
   options.solver = sr::SolverKind::Gathering;
+  options.keepMatrix = true; // the rows every rank ends with, errors included
   sr::Executor one;
   one.threads = 1;
   const sr::RadiosityResult serial = sr::solveRadiosity(scene, options, one);
-  ASSERT_TRUE(serial.ok) << serial.error;
+  ASSERT_TRUE(serial.ok && serial.keptMatrix) << serial.error;
+  const sr::SparseMatrix& whole = serial.keptMatrix->areaFactors;
   for (int ranks : { 2, 3 })
   {
     const std::vector<sr::RadiosityResult> got = solveOnRanks(scene, options, ranks);
     for (int r = 0; r < ranks; ++r)
     {
-      ASSERT_TRUE(got[r].ok) << got[r].error;
+      ASSERT_TRUE(got[r].ok && got[r].keptMatrix) << got[r].error;
+      const sr::SparseMatrix& mine = got[r].keptMatrix->areaFactors;
+      EXPECT_TRUE(mine.rowStart == whole.rowStart && mine.column == whole.column &&
+        mine.value == whole.value && mine.error == whole.error)
+        << ranks << " ranks, rank " << r << ": not the serial matrix";
       EXPECT_TRUE(got[r].radiosity == serial.radiosity) << ranks << " ranks, rank " << r;
       EXPECT_TRUE(got[r].radiosityError == serial.radiosityError) << ranks << " ranks, rank " << r;
       EXPECT_EQ(got[r].visibility.pairs, serial.visibility.pairs);

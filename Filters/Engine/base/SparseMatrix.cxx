@@ -26,6 +26,13 @@ void SparseRow::add(std::size_t j, float v, float e)
   }
 }
 
+void SparseRow::shrink()
+{
+  column.shrink_to_fit();
+  value.shrink_to_fit();
+  error.shrink_to_fit();
+}
+
 void SparseRow::release()
 {
   std::vector<std::uint32_t>().swap(column);

@@ -29,6 +29,8 @@ struct SparseRow
   /// Appends (j, value, error) unless it is a zero entry; j must exceed the last column.
   void add(std::size_t j, float v, float e);
   std::size_t size() const { return column.size(); }
+  /// Gives back what the vectors hold beyond their entries (they grow by doubling).
+  void shrink();
   /// Frees the row's memory (clear() alone keeps it).
   void release();
 };

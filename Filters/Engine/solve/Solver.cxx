@@ -592,6 +592,7 @@ void buildUpperRows(const Scene& scene, const Transport& transport, const Execut
         const float e = static_cast<float>(area * f.error + 6.0e-8 * std::fabs(area * f.value));
         row.add(j, g, e);
       }
+      row.shrink(); // the budget counts entries, not the vectors' spare room
     }
     std::lock_guard<std::mutex> lock(merge);
     mine.add(local);
