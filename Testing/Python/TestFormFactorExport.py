@@ -278,8 +278,9 @@ class TestFormFactorExport(unittest.TestCase):
 
     def test_matrix_past_the_memory_budget_is_an_error(self):
         # 384 patches: the per-patch state (about 1.2 MiB) fits 1.3 MiB, the gathering
-        # matrix does not (progressive instead), nor the export's 576 KiB of floats:
-        # refused before the solve, with empty outputs.
+        # matrix does not (its build stops at the budget: progressive instead), nor the
+        # export's entries for the pairs facing each other: refused before the
+        # progressive solve, with empty outputs.
         pd, _ = room(8)
         with temporary_folder("formfactors") as folder:
             path = os.path.join(folder, "room.mtx")
