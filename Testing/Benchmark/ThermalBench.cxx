@@ -482,11 +482,14 @@ void printWhy(const std::vector<Row>& done, int largest)
   const double p = std::log(b.seconds / a.seconds) / std::log(double(b.patches) / a.patches);
   const double n = sr::urbanCanopy(largest).polygons.size();
   std::printf("\nWhy: every one of the n(n-1)/2 pairs is integrated, so time grows as n^%.2f "
-              "(%d to %d patches) and the %d-facet run would take about %.0f times the "
-              "%d-patch one; the matrix kept and written holds only its non-zero entries "
-              "(%.1f%% of the %d x %d at %d patches: %.1f MiB with their errors and column "
-              "indices, where the dense floats alone would take %.0f MiB).",
-    p, a.patches, b.patches, largest, std::pow(n / b.patches, p), b.patches,
+              "(%d to %d patches)", p, a.patches, b.patches);
+  // The largest size asked was skipped: how far past the last one run it lies.
+  if (n > 1.05 * b.patches)
+    std::printf(" and the %d-facet run would take about %.0f times the %d-patch one", largest,
+      std::pow(n / b.patches, p), b.patches);
+  std::printf("; the matrix kept and written holds only its non-zero entries (%.1f%% of the "
+              "%d x %d at %d patches: %.1f MiB with their errors and column indices, where the "
+              "dense floats alone would take %.0f MiB).",
     100.0 * double(b.nonzeros) / (double(b.patches) * b.patches), b.patches, b.patches, b.patches,
     b.matrixMiB, 4.0 * b.patches * double(b.patches) / 1048576.0);
   if (b.viewRan && b.tightMean > 0)
