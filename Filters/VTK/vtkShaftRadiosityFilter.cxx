@@ -324,6 +324,7 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkIdTypeArray>(fd, "ShaftsEmpty", v.shaftsEmpty);
   addFieldValue<vtkIdTypeArray>(fd, "ShaftsOnlyTouched", v.shaftsOnlyTouched);
   addFieldValue<vtkIdTypeArray>(fd, "ShaftsFullyBlocked", v.shaftsFullyBlocked);
+  addFieldValue<vtkIdTypeArray>(fd, "PairsClosedByRecentBlocker", v.pairsClosedByRecentBlocker);
   addFieldValue<vtkIdTypeArray>(fd, "PairsAnsweredByShadowCache", v.pairsAnsweredByShadowCache);
   addFieldValue<vtkDoubleArray>(fd, "MeanCandidates", v.meanCandidates());
   addFieldValue<vtkIdTypeArray>(fd, "BackFacingPairs", v.backFacingPairs);

@@ -5,6 +5,8 @@
 #include "Radiosity.h"
 #include "scene/SceneLibrary.h"
 #include "shaft/FullyBlocked.h"
+#include "transport/Transport.h"
+#include "transport/TransportOptions.h"
 #include "transport/TransportProbe.h"
 #include "UnitTestSupport.h"
 #include "visibility/ExactVisibility.h"
@@ -315,4 +317,41 @@ TEST(FullyBlocked, PairsClosedBySlabsTogetherAreBlockedEverywhere)
   EXPECT_GT(segments, 10000);
   std::cout << "  " << patches << " patches: " << closed << " pairs closed, " << closedByOne
             << " of them by one blocker; " << segments << " segments all blocked\n";
+}
+
+// A row of pairs tries the polygon that closed the previous pair's shaft before walking
+// its own (PairVisibility's recentCloser): pairs behind one wall come in runs. Each pair
+// gets bit for bit the factor and error it gets alone, with nothing recent, where its
+// own walk and one-blocker proof decide; and the shortcut answers some of them.
+TEST(FullyBlocked, ThePreviousPairsCloserAnswersAsTheWalkWould)
+{
+  for (const sr::SceneInput& in : { sr::partitionedRoom(2, 3), sr::urbanCanopy(300) })
+  {
+    const sr::Scene scene = srtest::buildScene(in);
+    const sr::RadiosityOptions options;
+    const sr::Transport transport(scene, sr::transportOptions(options));
+    const int n = static_cast<int>(scene.patches().size());
+    sr::VisibilityStats inRow, alone;
+    std::int64_t compared = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      sr::PairScratch row;
+      for (int j = i + 1; j < n; ++j)
+      {
+        sr::PairScratch fresh;
+        const sr::PairFactor a = transport.pairFormFactor(j, i, transport.pairTolerance(), row, inRow);
+        const sr::PairFactor b = transport.pairFormFactor(j, i, transport.pairTolerance(), fresh, alone);
+        ASSERT_EQ(a.value, b.value) << "pair " << i << ", " << j;
+        ASSERT_EQ(a.error, b.error) << "pair " << i << ", " << j;
+        ++compared;
+      }
+    }
+    EXPECT_EQ(inRow.shaftsFullyBlocked, alone.shaftsFullyBlocked);
+    EXPECT_EQ(alone.pairsClosedByRecentBlocker, 0);
+    EXPECT_GT(inRow.pairsClosedByRecentBlocker, 0);
+    EXPECT_LT(inRow.shaftsBuilt, alone.shaftsBuilt);
+    std::cout << "  " << n << " patches, " << compared << " pairs: "
+              << inRow.pairsClosedByRecentBlocker << " of " << inRow.shaftsFullyBlocked
+              << " closed shafts answered by the previous pair's closer\n";
+  }
 }

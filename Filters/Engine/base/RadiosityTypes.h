@@ -186,6 +186,9 @@ struct VisibilityStats
   std::int64_t crowdedPairs = 0;      ///< Exact estimator: pairs cut by their shadows' union
   std::int64_t pairsSubdivided = 0;   ///< pairs refined past the first subdivision
   std::int64_t pairsAtDepthLimit = 0; ///< pairs whose error stopped only at maxSubdivision
+  /// of shaftsFullyBlocked: closed by the polygon that closed the thread's previous one,
+  /// tried before the walk (no shaft built)
+  std::int64_t pairsClosedByRecentBlocker = 0;
   double seconds = 0;                 ///< thread time in visibility (shafts + rays)
   /// The pairs' summed form-factor error, A_receiver |dF| over every pair integrated, and
   /// the part of it the pairs short of their target hold: the share of the error that a
@@ -211,7 +214,8 @@ struct VisibilityStats
     &VisibilityStats::candidates, &VisibilityStats::walkNodes, &VisibilityStats::contourPairs,
     &VisibilityStats::pointEvaluations, &VisibilityStats::elementsDark, &VisibilityStats::elementsLit,
     &VisibilityStats::crowdedPairs,
-    &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit };
+    &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit,
+    &VisibilityStats::pairsClosedByRecentBlocker };
   /// The sums that are not counts, as Counters (summed by add() and across processes).
   static constexpr double VisibilityStats::*Sums[] = { &VisibilityStats::seconds,
     &VisibilityStats::pairError, &VisibilityStats::pairErrorShortOfTarget };

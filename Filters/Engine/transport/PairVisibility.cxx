@@ -248,6 +248,15 @@ void PairVisibility::prepare(PatchPair& pair, VisibilityScratch& scratch, Visibi
 
 void PairVisibility::walkShaft(PatchPair& pair, VisibilityScratch& scratch, VisibilityStats& stats) const
 {
+  if (closedByRecentCloser(pair, scratch))
+  {
+    // Its own walk would list that polygon and gather it whole, and the one-blocker
+    // proof would close the shaft with it: the same answer, without the walk.
+    pair.fullyBlocked = true;
+    ++stats.pairsClosedByRecentBlocker;
+    scratch.cache.recent.setLastPairProven(true);
+    return;
+  }
   walkShaftAndProve(pair, scratch, stats);
   scratch.cache.recent.setLastPairProven(pair.unblocked || pair.fullyBlocked);
 }
@@ -420,6 +429,20 @@ double planeGroup(const BlockerPolygons& polygons, int i, int axis, double low, 
 
 } // namespace
 
+bool PairVisibility::closedByRecentCloser(const PatchPair& pair, VisibilityScratch& scratch) const
+{
+  // Where the proofs run at all: the exact cut, blockers from the shaft.
+  if (!ExactCut || Rules.everyTriangle || !Rules.occlusion || scratch.recentCloser.empty())
+  {
+    return false;
+  }
+  ProofScratch& proof = scratch.proof;
+  distinctCorners(TheScene, *pair.from, proof.fromCorners);
+  distinctCorners(TheScene, *pair.to, proof.toCorners);
+  return blocksEverySegment(scratch.recentCloser.data(), static_cast<int>(scratch.recentCloser.size()),
+    proof.fromCorners, pair.from->normal, proof.toCorners, pair.to->normal, TheScene.selfHitOffset());
+}
+
 bool PairVisibility::closedByOneBlocker(const PatchPair& pair, VisibilityScratch& scratch) const
 {
   // Exact, so every mode may use it: rays in any mode would all be blocked, and the
@@ -431,10 +454,14 @@ bool PairVisibility::closedByOneBlocker(const PatchPair& pair, VisibilityScratch
   for (int b = 0; b < polygons.size(); ++b)
   {
     const int first = polygons.starts[b];
-    if (blocksEverySegment(&polygons.corners[first], polygons.starts[b + 1] - first,
-          proof.fromCorners, pair.from->normal, proof.toCorners, pair.to->normal,
-          TheScene.selfHitOffset()))
+    const int count = polygons.starts[b + 1] - first;
+    if (blocksEverySegment(&polygons.corners[first], count, proof.fromCorners,
+          pair.from->normal, proof.toCorners, pair.to->normal, TheScene.selfHitOffset()))
     {
+      if (b >= polygons.firstFace || count == 3)
+      {
+        scratch.recentCloser.assign(&polygons.corners[first], &polygons.corners[first] + count);
+      }
       return true;
     }
   }

@@ -86,6 +86,11 @@ struct VisibilityScratch
   std::vector<std::pair<double, int>> polygonOrder;
   ElementHull pairHull; ///< the hull of the pair's two patches (dropBlockersOutsidePairHull)
   ProofScratch proof;
+  /// The last polygon that closed a pair's shaft alone, where every pair it closes
+  /// gathers it as it is (a merged face or a triangle; a patch's outline is gathered
+  /// only where all its triangles are candidates): the next pair tries it before its
+  /// walk. Pairs in a row come in runs behind one wall.
+  std::vector<Vec3> recentCloser;
   ShadowCacheScratch cache;
   /// When set, every shadow segment the pair casts is appended here (TransportProbe).
   std::vector<ShadowSegment>* cast = nullptr;
@@ -179,6 +184,8 @@ private:
   /// One of the gathered blocker polygons crosses every segment of the pair, or several
   /// in one plane do together (FullyBlocked.h).
   bool closedByOneBlocker(const PatchPair& pair, VisibilityScratch& scratch) const;
+  /// The one-blocker proof with the last polygon that closed a pair (recentCloser).
+  bool closedByRecentCloser(const PatchPair& pair, VisibilityScratch& scratch) const;
   bool closedByCoplanarBlockers(const PatchPair& pair, VisibilityScratch& scratch) const;
 
   /// Blocker polygons past which no plane's group is tried (closedByCoplanarBlockers).

@@ -378,6 +378,7 @@ void BlockerPolygons::clear()
   starts.assign(1, 0);
   normals.clear();
   solids.clear();
+  firstFace = 0;
 }
 
 void BlockerPolygons::add(const Vec3* polygon, int count, int solid)
@@ -446,6 +447,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
     i = j;
   }
   // Faces after the lone patches, each once however many of its patches the list holds.
+  out.firstFace = out.size();
   std::sort(sorted.begin() + size, sorted.end());
   const auto last = std::unique(sorted.begin() + size, sorted.end());
   for (auto f = sorted.begin() + size; f != last; ++f)

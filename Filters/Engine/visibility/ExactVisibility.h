@@ -29,6 +29,9 @@ struct BlockerPolygons
   std::vector<Vec3> normals;
   /// The closed solid each polygon bounds (Scene::closedSolids), or -1.
   std::vector<int> solids;
+  /// gatherBlockerPolygons: the first polygon that is a merged planar face (they come
+  /// last). Before it, patch outlines and single triangles.
+  int firstFace = 0;
   int size() const { return static_cast<int>(starts.size()) - 1; }
   void clear();
   /// Appends a polygon, its normal computed.
