@@ -26,6 +26,13 @@ void SparseRow::add(std::size_t j, float v, float e)
   }
 }
 
+void SparseRow::clear()
+{
+  column.clear();
+  value.clear();
+  error.clear();
+}
+
 void SparseRow::shrink()
 {
   column.shrink_to_fit();
@@ -48,22 +55,24 @@ SparseMatrix SparseMatrix::zero(std::size_t n)
   return m;
 }
 
-float SparseMatrix::at(std::size_t i, std::size_t j) const
+std::size_t SparseMatrix::find(std::size_t i, std::size_t j) const
 {
   const auto first = column.begin() + static_cast<std::ptrdiff_t>(rowStart[i]);
   const auto last = column.begin() + static_cast<std::ptrdiff_t>(rowStart[i + 1]);
   const auto found = std::lower_bound(first, last, static_cast<std::uint32_t>(j));
-  return found != last && *found == j ? value[static_cast<std::size_t>(found - column.begin())] : 0.0f;
+  return found != last && *found == j ? static_cast<std::size_t>(found - column.begin()) : entries();
+}
+
+float SparseMatrix::at(std::size_t i, std::size_t j) const
+{
+  const std::size_t k = find(i, j);
+  return k < entries() ? value[k] : 0.0f;
 }
 
 float SparseMatrix::errorAt(std::size_t i, std::size_t j) const
 {
-  const auto first = column.begin() + static_cast<std::ptrdiff_t>(rowStart[i]);
-  const auto last = column.begin() + static_cast<std::ptrdiff_t>(rowStart[i + 1]);
-  const auto found = std::lower_bound(first, last, static_cast<std::uint32_t>(j));
-  return found != last && *found == j && hasErrors()
-    ? error[static_cast<std::size_t>(found - column.begin())]
-    : 0.0f;
+  const std::size_t k = find(i, j);
+  return k < entries() && hasErrors() ? error[k] : 0.0f;
 }
 
 void SparseMatrix::denseRow(std::size_t i, std::vector<float>& dense) const

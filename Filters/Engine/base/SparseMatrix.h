@@ -29,6 +29,8 @@ struct SparseRow
   /// Appends (j, value, error) unless it is a zero entry; j must exceed the last column.
   void add(std::size_t j, float v, float e);
   std::size_t size() const { return column.size(); }
+  /// Empties the row, keeping its memory for the next.
+  void clear();
   /// Gives back what the vectors hold beyond their entries (they grow by doubling).
   void shrink();
   /// Frees the row's memory (clear() alone keeps it).
@@ -60,6 +62,10 @@ struct SparseMatrix
   void appendRow(const SparseRow& row, bool withErrors);
   /// Memory held by the arrays, in bytes.
   std::size_t bytes() const;
+
+private:
+  /// Where entry (i, j) is stored, or `entries()` where it is not.
+  std::size_t find(std::size_t i, std::size_t j) const;
 };
 
 /// Bytes of a matrix with `entries` stored entries over `n` rows, errors included.

@@ -16,8 +16,7 @@ void boxCorners(const Box& box, std::vector<Vec3>& out)
   out.clear();
   for (int k = 0; k < 8; ++k)
   {
-    out.push_back({ k & 1 ? box.hi[0] : box.lo[0], k & 2 ? box.hi[1] : box.lo[1],
-      k & 4 ? box.hi[2] : box.lo[2] });
+    out.push_back(box.corner(k));
   }
 }
 

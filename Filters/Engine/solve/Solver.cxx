@@ -251,9 +251,7 @@ void keepProgressiveMatrix(const Scene& scene, const Transport& transport,
         return;
       }
     }
-    column.column.clear();
-    column.value.clear();
-    column.error.clear();
+    column.clear();
     for (std::size_t j = 0; j < n; ++j)
     {
       column.add(j, static_cast<float>(patches[j].area * double((*r)[j])), 0.0f);
