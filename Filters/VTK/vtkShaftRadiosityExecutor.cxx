@@ -31,10 +31,10 @@ void vtkShaftRadiosityExecutor::parallelFor(
     body(0, n);
     return;
   }
-  // A grain of 1 makes STDThread far slower than sequential on light loops; give each
-  // thread a few chunks so uneven rows still balance.
+  // A grain of 1 makes STDThread far slower than sequential on light loops; many chunks
+  // per thread still balance items whose costs differ by orders of magnitude.
   const vtkIdType grain =
-    std::max<vtkIdType>(1, static_cast<vtkIdType>(n) / (4 * this->threads));
+    std::max<vtkIdType>(1, static_cast<vtkIdType>(n) / (32 * this->threads));
   vtkSMPTools::For(0, static_cast<vtkIdType>(n), grain,
     [&body](vtkIdType begin, vtkIdType end)
     { body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end)); });

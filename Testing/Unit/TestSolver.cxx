@@ -424,3 +424,39 @@ TEST(Solver, ClosureCorrectionSaysWhetherItWasApplied)
     EXPECT_EQ(said, gathering ? 0 : 1) << sr::toString(solver);
   }
 }
+
+// The stored matrix's rows go to whichever thread is free, and each starts with caches
+// that forget earlier rows: the values, their errors and every counter are then the same
+// on one thread and on three. A canopy, whose rows differ in cost, and in Sampled mode,
+// where the shadow cache counts rays.
+TEST(Solver, StoredRowsCountTheSameOnAnyThreadCount)
+{
+  const sr::Scene scene = srtest::buildScene(sr::urbanCanopy(300));
+  for (const sr::VisibilityEstimator estimator : { sr::VisibilityEstimator::Exact, sr::VisibilityEstimator::Sampled })
+  {
+    sr::RadiosityOptions options;
+    options.solver = sr::SolverKind::Gathering;
+    options.estimator = estimator;
+    options.keepFormFactors = true;
+    sr::RadiosityResult r[2];
+    for (int k = 0; k < 2; ++k)
+    {
+      sr::Executor executor;
+      executor.threads = k == 0 ? 1 : 3;
+      r[k] = sr::solveRadiosity(scene, options, executor);
+      ASSERT_TRUE(r[k].ok) << r[k].error;
+    }
+    EXPECT_EQ(r[0].radiosity, r[1].radiosity);
+    EXPECT_EQ(r[0].radiosityError, r[1].radiosityError);
+    EXPECT_EQ(r[0].areaFormFactors.value, r[1].areaFormFactors.value);
+    EXPECT_EQ(r[0].areaFormFactors.error, r[1].areaFormFactors.error);
+    int index = 0;
+    for (std::int64_t sr::VisibilityStats::*counter : sr::VisibilityStats::Counters)
+    {
+      EXPECT_EQ(r[0].visibility.*counter, r[1].visibility.*counter) << "counter " << index++;
+    }
+    // What the per-thread caches count is there to differ.
+    EXPECT_GT(estimator == sr::VisibilityEstimator::Exact ? r[0].visibility.pairsClosedByRecentBlocker
+                                                          : r[0].visibility.raysCast, 0);
+  }
+}

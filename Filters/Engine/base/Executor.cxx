@@ -16,8 +16,10 @@ void Executor::parallelFor(
 {
   std::size_t count = threads > 0 ? static_cast<std::size_t>(threads)
                                   : std::max(1u, std::thread::hardware_concurrency());
-  // A few chunks per thread balance uneven rows without paying a grain of one.
-  const std::size_t chunks = std::min(n, count * 4);
+  // Many chunks per thread, taken as threads come free: items differ in cost by orders of
+  // magnitude (a link between two clusters against one between two patches), and with a
+  // few fixed shares one thread ends a costly share while the other waits.
+  const std::size_t chunks = std::min(n, count * 32);
   if (count <= 1 || chunks <= 1)
   {
     if (n > 0)

@@ -5,11 +5,13 @@
 #include "transport/Transport.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 namespace sr
 {
@@ -564,21 +566,50 @@ enum class BuildStop
   OverBudget,
 };
 
-// The upper triangle of rows [first, first + count) of the balanced order into `upper`,
-// each row's pairs compacted as they come (rows are a thread's own, so the result does
-// not depend on the thread count).
+// The rows of the balanced order this process computes: all of them, or when the solve is
+// distributed, every ranks-th block of `block` rows from this rank's on.
+std::vector<std::size_t> rowsHere(std::size_t n, std::size_t block, const RadiosityOptions::Distribution& d)
+{
+  const bool distributed = d.ranks > 1 && d.sum;
+  std::vector<std::size_t> order;
+  order.reserve(distributed ? n / static_cast<std::size_t>(d.ranks) + block : n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (!distributed || (k / block) % static_cast<std::size_t>(d.ranks) == static_cast<std::size_t>(d.rank))
+    {
+      order.push_back(balancedRow(k, n));
+    }
+  }
+  return order;
+}
+
+// The upper triangles of `rows` into `upper`, each row's pairs compacted as they come.
+// Every worker takes the next row as it ends one: rows differ in cost by orders of
+// magnitude (a roof sees little, a street much), and fixed shares left one thread idle
+// while another ended its costly rows. A row is one worker's own and starts with caches
+// that forget earlier rows, so its values and counters do not depend on the thread
+// count or on which thread took it. Stops early, with `overBudget` set, once the entries
+// kept pass `limit` bytes.
 void buildUpperRows(const Scene& scene, const Transport& transport, const Executor& executor,
-  const ProgressCallback& progress, std::size_t first, std::size_t count,
-  std::vector<SparseRow>& upper, VisibilityStats& mine)
+  const ProgressCallback& progress, const std::vector<std::size_t>& rows, std::size_t limit,
+  std::vector<SparseRow>& upper, VisibilityStats& mine, bool& overBudget)
 {
   const std::size_t n = upper.size();
+  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(rows.size(),
+    executor.threads > 0 ? static_cast<std::size_t>(executor.threads)
+                         : std::max(1u, std::thread::hardware_concurrency())));
+  std::atomic_size_t next{ 0 };
+  std::atomic_size_t done{ 0 };
+  std::atomic_size_t entries{ 0 };
+  std::atomic_bool over{ false };
   std::mutex merge;
-  parallelForPolling(executor, count, [&](std::size_t begin, std::size_t end) {
+  const auto worker = [&]() {
     VisibilityStats local;
     PairScratch scratch;
-    for (std::size_t k = first + begin; k < first + end && !transport.cancelled(); ++k)
+    for (std::size_t q = next++; q < rows.size() && !transport.cancelled() && !over; q = next++)
     {
-      const std::size_t i = balancedRow(k, n);
+      const std::size_t i = rows[q];
+      scratch.visibility.forgetEarlierPairs();
       const double area = scene.patches()[i].area;
       SparseRow& row = upper[i];
       for (std::size_t j = i + 1; j < n; ++j)
@@ -591,15 +622,34 @@ void buildUpperRows(const Scene& scene, const Transport& transport, const Execut
         row.add(j, g, e);
       }
       row.shrink(); // the budget counts entries, not the vectors' spare room
+      if (storedMatrixBytes(entries += row.size(), n) > limit)
+      {
+        over = true;
+      }
+      ++done;
     }
     std::lock_guard<std::mutex> lock(merge);
     mine.add(local);
-  }, transport.abortPoll(progress, 0.5 * double(first) / double(n)));
+  };
+  const auto poll = [&]() {
+    if (progress && !transport.cancelled() && !progress(0.5 * double(done) / double(n)))
+    {
+      transport.cancel();
+    }
+  };
+  // One index per worker: each runs the loop above.
+  parallelForPolling(executor, workers, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t w = begin; w < end; ++w)
+    {
+      worker();
+    }
+  }, progress ? std::function<void()>(poll) : std::function<void()>());
+  overBudget = over;
 }
 
-// The stored matrix, one integral per unordered pair: rows' upper triangles in blocks
-// (this process's share of them when distributed), then mirrored into the symmetric
-// matrix. Stops with OverBudget as soon as what the entries need passes `limit`.
+// The stored matrix, one integral per unordered pair: rows' upper triangles (this
+// process's share of them when distributed), then mirrored into the symmetric matrix.
+// Stops with OverBudget as soon as what the entries need passes the cache's budget.
 BuildStop buildStoredMatrix(const Scene& scene, const Transport& transport, const Executor& executor,
   const ProgressCallback& progress, const RadiosityOptions& options, RadiosityResult& result,
   StoredMatrix& m)
@@ -607,37 +657,22 @@ BuildStop buildStoredMatrix(const Scene& scene, const Transport& transport, cons
   const RadiosityOptions::Distribution& d = options.distribution;
   const std::size_t n = scene.patches().size();
   std::vector<SparseRow> upper(n);
-  // Rows go out in blocks, the progress callback (and so an abort) between blocks: about
-  // 8192 pairs a block, so that an abort is seen after a fraction of a second even in a
-  // large scene, and at least 4 rows, so that every thread has work.
+  // Processes share the rows in blocks of about 8192 pairs, at least 4 rows.
   const std::size_t block = std::min<std::size_t>(std::max<std::size_t>(1, n),
     std::max<std::size_t>(4, 8192 / std::max<std::size_t>(1, n)));
   const bool distributed = d.ranks > 1 && d.sum;
   VisibilityStats mine; // this process's pairs (summed over the processes below)
-  std::size_t pairs = 0; // non-zero pairs this process holds
+  bool overBudget = false;
+  buildUpperRows(scene, transport, executor, progress, rowsHere(n, block, d),
+    options.formFactorCacheBytes, upper, mine, overBudget);
   BuildStop stop = BuildStop::None;
-  for (std::size_t first = 0; first < n; first += block)
+  if (transport.cancelled() || (progress && !progress(0.5)))
   {
-    if (distributed && (first / block) % static_cast<std::size_t>(d.ranks) != static_cast<std::size_t>(d.rank))
-    {
-      continue; // another process's block
-    }
-    const std::size_t count = std::min(block, n - first);
-    buildUpperRows(scene, transport, executor, progress, first, count, upper, mine);
-    for (std::size_t k = first; k < first + count; ++k)
-    {
-      pairs += upper[balancedRow(k, n)].size();
-    }
-    if (transport.cancelled() || (progress && !progress(0.5 * double(first + count) / double(n))))
-    {
-      stop = BuildStop::Aborted;
-      break;
-    }
-    if (storedMatrixBytes(pairs, n) > options.formFactorCacheBytes)
-    {
-      stop = BuildStop::OverBudget;
-      break;
-    }
+    stop = BuildStop::Aborted;
+  }
+  else if (overBudget)
+  {
+    stop = BuildStop::OverBudget;
   }
   result.pairsHere = mine.pairs;
   if (distributed)

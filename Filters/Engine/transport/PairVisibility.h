@@ -94,6 +94,14 @@ struct VisibilityScratch
   ShadowCacheScratch cache;
   /// When set, every shadow segment the pair casts is appended here (TransportProbe).
   std::vector<ShadowSegment>* cast = nullptr;
+
+  /// Forgets what earlier pairs left (the recent closer, the shadow cache): what follows
+  /// then counts and costs the same on whichever thread, after whichever pairs, it runs.
+  void forgetEarlierPairs()
+  {
+    recentCloser.clear();
+    cache.recent.clear();
+  }
 };
 
 /// What the visibility mode decides, read from it in one switch (visibilityRules).

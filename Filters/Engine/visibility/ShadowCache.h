@@ -46,6 +46,12 @@ public:
   /// the rays it answers: the pair after one walks first.
   bool lastPairProven() const { return LastPairProven; }
   void setLastPairProven(bool proven) { LastPairProven = proven; }
+  /// Forgets the blockers held, as a cache new to the run.
+  void clear()
+  {
+    Recent.clear();
+    LastPairProven = false;
+  }
 
 private:
   CandidateList Recent; ///< most recent first
