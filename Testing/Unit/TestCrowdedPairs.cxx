@@ -54,9 +54,10 @@ void addPolygon(sr::SceneInput& in, std::vector<std::int64_t> ids)
 
 // A faceted ellipsoid (latitude-longitude quads, which an affine image of a sphere keeps
 // planar, and triangle caps): a closed convex polyhedron of `rings` x `sectors` faces
-// whose faces no plane merges. Its corners are appended to `corners`.
+// whose faces no plane merges. Its corners are appended to `corners`. With `triangles`,
+// each quad is two triangles, as a mesher writes a sphere.
 void appendEllipsoid(sr::SceneInput& in, const Vec3& c, const Vec3& axes, int rings, int sectors,
-  std::vector<Vec3>& corners)
+  std::vector<Vec3>& corners, bool triangles = false)
 {
   const double pi = std::acos(-1.0);
   auto at = [&](double theta, double phi) {
@@ -82,7 +83,15 @@ void appendEllipsoid(sr::SceneInput& in, const Vec3& c, const Vec3& axes, int ri
     addPolygon(in, { top, ring[0][j], ring[0][k] });
     for (int i = 0; i + 1 < rings - 1; ++i)
     {
-      addPolygon(in, { ring[i][j], ring[i + 1][j], ring[i + 1][k], ring[i][k] });
+      if (triangles)
+      {
+        addPolygon(in, { ring[i][j], ring[i + 1][j], ring[i + 1][k] });
+        addPolygon(in, { ring[i][j], ring[i + 1][k], ring[i][k] });
+      }
+      else
+      {
+        addPolygon(in, { ring[i][j], ring[i + 1][j], ring[i + 1][k], ring[i][k] });
+      }
     }
     addPolygon(in, { bottom, ring[rings - 2][k], ring[rings - 2][j] });
   }
@@ -314,6 +323,18 @@ TEST(CrowdedPairs, TessellatedEllipsoidAgainstItsProjectedHull)
   ASSERT_EQ(srtest::buildScene(in).patches().size(), 2u + 1280u); // no two merged
   const std::vector<Vec3> corners(in.points.begin() + first, in.points.end());
   expectWithinTheHullReference("tessellated ellipsoid", in, corners);
+}
+
+// A sphere-like blocker as a mesher writes it: 1,920 triangles (31 rings of 32 sectors,
+// each quad two triangles), an ellipsoid so that it is no sphere.
+TEST(CrowdedPairs, TriangulatedEllipsoidOf1920TrianglesAgainstItsProjectedHull)
+{
+  sr::SceneInput in;
+  appendSquares(in, 1);
+  std::vector<Vec3> corners;
+  appendEllipsoid(in, { 0.49, 0.52, 0.5 }, { 0.29, 0.25, 0.13 }, 31, 32, corners, true);
+  ASSERT_EQ(in.polygons.size(), 2u + 1920u);
+  expectWithinTheHullReference("triangulated ellipsoid", in, corners);
 }
 
 TEST(CrowdedPairs, DISABLED_ManySmallBoxesReferenceFromTheSplitScene)
