@@ -1,10 +1,11 @@
 // View3D input files (View3DInput.h): a small enclosure read right, comments, blank
-// lines and the end marker, obstructions, names, and every bad input refused with the
-// number of its line.
+// lines and the end marker, obstructions, names, the BLAST format (F 3a) against the
+// same surfaces written as F 3, and every bad input refused with the number of its line.
 #include "scene/View3DInput.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -172,8 +173,9 @@ const std::vector<BadCase>& badCases()
     { "M 1 1 2 3 4 0 0 0.5 m\n", 7, "mask and null surfaces" },
     { "N 1 1 2 3 4 0 0 0.5 m\n", 7, "mask and null surfaces" },
     { "X 1 0 0 0\n", 7, "coordinate transformations (X lines) are not supported" },
-    { "F 3a\n", 7, "BLAST surface format (F 3a) is not supported" },
-    { "F 2\n", 7, "geometry format '2' is not View3D's 3-D format" },
+    { "F 3a\n", 7, "F 3a after vertices or surfaces of F 3: the F line comes before them" },
+    { "F 2\n", 7, "geometry format '2' is none of View3D's 3-D formats" },
+    { "S 1 R 0 0 0.5 a\n", 7, "surface 1: 'R' is a shape of the BLAST format (R, Q and T): write F 3a" },
     { "F\n", 7, "no format" },
     { "V 5 1 2\n", 7, "expected V n x y z (5 fields), found 4" },
     { "V 5 1 2 3 4\n", 7, "expected V n x y z (5 fields), found 6" },
@@ -229,6 +231,200 @@ TEST(View3DInput, EveryBadInputNamesItsLine)
     sr::View3DInput in;
     std::string error;
     EXPECT_FALSE(sr::parseView3DInput(std::string(Square) + c.text, in, error));
+    const std::string where = "line " + std::to_string(c.line) + ": ";
+    EXPECT_EQ(error.rfind(where, 0), 0u) << error;
+    EXPECT_NE(error.find(c.message), std::string::npos) << error;
+  }
+}
+
+// The box of the other tests, 2 x 1 x 1, written twice: as F 3 and as F 3a (BLAST's
+// shapes, placed by origin, azimuth and tilt), with its floor in two combined halves, its
+// east wall in two triangles and a bare obstruction. Every facing of a box wall comes
+// up: azimuths 0, 90, 180 and 270, tilts 0, 90 and 180.
+const char* const TwinVertexFormat = R"(T  box, vertex format
+C  encl=1
+F  3
+V  1   0   0   0
+V  2   2   0   0
+V  3   2   1   0
+V  4   0   1   0
+V  5   0   0   1
+V  6   2   0   1
+V  7   2   1   1
+V  8   0   1   1
+V  9   1   0   0
+V 10   1   1   0
+V 11   1.5 0.25 0.5
+V 12   0.5 0.25 0.5
+V 13   0.5 0.75 0.5
+V 14   1.5 0.75 0.5
+S  1   1  9 10  4   0  0  0.9  floor
+S  2   5  8  7  6   0  0  0.8  ceiling
+S  3   1  5  6  2   0  0  0.7  south
+S  4   4  3  7  8   0  0  0.6  north
+S  5   1  4  8  5   0  0  0.5  west
+S  6   2  6  7  0   0  0  0.4  east-a
+S  7   2  7  3  0   0  6  0.4  east-b
+S  8   9  2  3 10   0  1  0.9  floor-b
+O  9  11 12 13 14
+End of data
+)";
+
+const char* const TwinBlastFormat = R"(T  box, BLAST format
+C  encl=1
+F  3a
+!  n shape base cmb emit name
+S  1  R  0 0 0.9 floor         ! faces up: tilt 0, u = +x for azimuth 180
+   0 0 0   180 0   1 1
+S  2  Q  0 0 0.8 ceiling       ! faces down: tilt 180, u = -x for azimuth 0
+   2 0 1   0 180
+   2 0   2 1   0 1   0 0
+S  3  r  0 0 0.7 south         ! faces north (+y): its lower left corner is x = 2
+   2 0 0   0 90   2 1
+S  4  R  0 0 0.6 north         ! faces south
+   0 1 0   180 90   2 1
+S  5  R  0 0 0.5 west          ! faces east
+   0 0 0   90 90   1 1
+S  6  T  0 0 0.4 east-a        ! faces west; u = -y from y = 1
+   2 1 0   270 90   1 0   1 1   0 1
+S  7  t  0 6 0.4 east-b
+   2 1 0
+   270 90
+   1 0   0 1
+   0 0
+S  8  R  0 1 0.9 floor-b
+   1 0 0   180 0   1 1
+O  9  R
+   1.5 0.25 0.5   0 180   1 0.5
+End of data
+)";
+
+/// The surface's corners, as points, from the first one.
+std::vector<sr::Vec3> corners(const sr::View3DInput& in, const sr::View3DSurface& s)
+{
+  std::vector<sr::Vec3> p;
+  for (const int v : s.vertices)
+  {
+    p.push_back(in.vertices.at(v));
+  }
+  return p;
+}
+
+/// `b` is `a` started at another corner, the same way round.
+bool samePolygon(const std::vector<sr::Vec3>& a, const std::vector<sr::Vec3>& b)
+{
+  for (std::size_t start = 0; start < b.size() && a.size() == b.size(); ++start)
+  {
+    bool same = true;
+    for (std::size_t k = 0; k < a.size() && same; ++k)
+    {
+      same = a[k] == b[(start + k) % b.size()];
+    }
+    if (same)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+TEST(View3DInput, BlastFormatGivesTheSamePolygonsAsVertexFormat)
+{
+  const sr::View3DInput vertex = parsed(TwinVertexFormat);
+  const sr::View3DInput blast = parsed(TwinBlastFormat);
+  ASSERT_EQ(blast.surfaces.size(), vertex.surfaces.size());
+  EXPECT_EQ(blast.enclosure, 1);
+  EXPECT_EQ(blast.title, "box, BLAST format");
+  for (std::size_t k = 0; k < vertex.surfaces.size(); ++k)
+  {
+    const sr::View3DSurface& a = vertex.surfaces[k];
+    const sr::View3DSurface& b = blast.surfaces[k];
+    SCOPED_TRACE(a.name.empty() ? "obstruction" : a.name);
+    EXPECT_EQ(b.number, a.number);
+    EXPECT_EQ(b.name, a.name);
+    EXPECT_EQ(b.base, a.base);
+    EXPECT_EQ(b.combine, a.combine);
+    EXPECT_EQ(b.emissivity, a.emissivity);
+    EXPECT_EQ(b.obstruction, a.obstruction);
+    // The same corners to the bit (the azimuths and tilts are multiples of 90 degrees),
+    // the same way round: the same active side.
+    EXPECT_TRUE(samePolygon(corners(vertex, a), corners(blast, b)));
+  }
+  // Each F 3a surface's corners are vertices of their own, numbered on from 1.
+  EXPECT_EQ(blast.vertices.size(), 34u);
+  EXPECT_EQ(blast.surfaces[0].vertices, (std::vector<int>{ 1, 2, 3, 4 }));
+  EXPECT_EQ(blast.surfaces[5].vertices, (std::vector<int>{ 21, 22, 23 }));
+  EXPECT_EQ(blast.surfaces[6].line, 18);
+  // A rectangle's first corner is the origin, its lower left corner seen from the front.
+  EXPECT_EQ(corners(blast, blast.surfaces[2])[0], sr::Vec3(2, 0, 0));
+}
+
+TEST(View3DInput, BlastFormatPlacesATiltedRectangle)
+{
+  // Facing azimuth 30 (east of north), 60 degrees from straight up.
+  const sr::View3DInput in =
+    parsed("F 3a\nS 4 R 0 0 0.5 roof\n1 2 3  30 60  2 0.5\n");
+  ASSERT_EQ(in.surfaces.size(), 1u);
+  const std::vector<sr::Vec3> p = corners(in, in.surfaces[0]);
+  ASSERT_EQ(p.size(), 4u);
+  const double d = 3.14159265358979323846 / 180;
+  const sr::Vec3 front(std::sin(60 * d) * std::sin(30 * d), std::sin(60 * d) * std::cos(30 * d),
+    std::cos(60 * d));
+  const sr::Vec3 u(-std::cos(30 * d), std::sin(30 * d), 0); // horizontal, right seen from the front
+  const sr::Vec3 v = cross(front, u);                          // up the slope
+  const sr::Vec3 want[4] = { { 1, 2, 3 }, sr::Vec3(1, 2, 3) + 2 * u, sr::Vec3(1, 2, 3) + 2 * u + 0.5 * v,
+    sr::Vec3(1, 2, 3) + 0.5 * v };
+  for (int k = 0; k < 4; ++k)
+  {
+    EXPECT_LT(length(p[k] - want[k]), 1e-14) << k;
+  }
+  EXPECT_GT(v.z, 0);
+  // Counter-clockwise seen from the front: the right-hand normal is the front.
+  const sr::Vec3 n = normalize(areaVector(p.data(), 4));
+  EXPECT_LT(length(n - front), 1e-14);
+  EXPECT_NEAR(length(areaVector(p.data(), 4)), 2 * 2 * 0.5, 1e-14); // twice the area
+}
+
+// Lines 1 and 2 of every bad F 3a case.
+const char* const BlastStart = "T bad\nF 3a\n";
+
+TEST(View3DInput, EveryBadBlastInputNamesItsLine)
+{
+  const std::vector<BadCase> cases = {
+    { "V 1 0 0 0\n", 3, "V lines belong to F 3: in F 3a each surface gives its corners" },
+    { "S 1 X 0 0 0.5 a\n", 3, "surface 1: shape 'X' is none of F 3a's R (rectangle), Q" },
+    { "S 1 RR 0 0 0.5 a\n", 3, "shape 'RR' is none of" },
+    { "S 1 1 2 3 4 0 0 0.5 a\n", 3, "expected S n shape base cmb emit name (7 fields" },
+    { "S 1 R 0 0 0.5\n", 3, "found 6" },
+    { "O 1 R 0 0\n", 3, "expected O n shape [base cmb emit name] (3 or 7 fields" },
+    { "S x R 0 0 0.5 a\n", 3, "surface number 'x' is no positive integer" },
+    { "S 1 R 0 0 1.5 a\n", 3, "surface 1: emissivity 1.5 is outside (0, 1]" },
+    { "S 1 R 0 2 0.5 a\n", 3, "cmb 2 names no surface defined before this one" },
+    { "S 1 R 0 0 0.5 a\n0 0 0 0 90\nS 2 R 0 0 0.5 b\n", 5,
+      "surface 1 (line 3, shape R): 'S' is no number, after 5 of the 7 that place it "
+      "(x0 y0 z0 azimuth tilt width height)" },
+    { "S 1 R 0 0 0.5 a\n0 0 0 0 90 1 1 1\n", 4, "more numbers than the 7 that place it" },
+    { "S 1 R 0 0 0.5 a\n0 0 0 0 north 1 1\n", 4, "'north' is no number, after 4 of the 7" },
+    { "S 1 Q 0 0 0.5 a\n0 0 0 0 90\n0 0 1 0 1 1\n", 5,
+      "surface 1 (line 3, shape Q): the input ends after 11 of the 13 numbers that place it "
+      "(x0 y0 z0 azimuth tilt and 4 corners u v)" },
+    { "S 1 T 0 0 0.5 a\n0 0 0 0 90 0 0 1 0\nEnd of data\n", 5, "'End' is no number, after 9 of the 11" },
+    { "S 1 R 0 0 0.5 a\n0 0 0 0 90 0 1\n", 4, "a rectangle's width and height must be positive" },
+    { "S 1 R 0 0 0.5 a\n0 0 0 0 90 1 -1\n", 4, "width and height must be positive" },
+    { "S 1 Q 0 0 0.5 a\n0 0 0 0 90\n0 0 0 1 1 1 1 0\n", 5, "surface 1: its corners run clockwise" },
+    { "S 1 Q 0 0 0.5 a\n0 0 0 0 90\n0 0 2 0 0.5 0.5 0 2\n", 5, "surface 1 is not convex" },
+    { "S 1 T 0 0 0.5 a\n0 0 0 0 90\n0 0 1 0 2 0\n", 5, "surface 1 has zero area" },
+    { "S 1 R 0 0 0.5 a\n0 0 0 0 90 1 1\nS 1 R 0 0 0.5 b\n", 5,
+      "surface 1 is defined twice (first on line 3)" },
+    { "S 1 R 0 0 0.5 a\n0 0 0 0 90 1 1\nF 3\n", 5, "F 3 after vertices or surfaces of F 3a" },
+    { "S 1 R 0 0 0.5 a\n0 0 0 0 90 1 1\nM 2 R 1 0 0.5 m\n", 5, "mask and null surfaces" },
+  };
+  for (const BadCase& c : cases)
+  {
+    SCOPED_TRACE(c.text);
+    sr::View3DInput in;
+    std::string error;
+    EXPECT_FALSE(sr::parseView3DInput(std::string(BlastStart) + c.text, in, error));
     const std::string where = "line " + std::to_string(c.line) + ": ";
     EXPECT_EQ(error.rfind(where, 0), 0u) << error;
     EXPECT_NE(error.find(c.message), std::string::npos) << error;

@@ -113,6 +113,58 @@ std::string shapeProblem(const std::vector<Vec3>& p)
   return {};
 }
 
+/// sin and cos of an angle in degrees, exact at the multiples of 90 (a wall's azimuth and
+/// tilt), so that an axis-aligned F 3a surface has the same corners as its F 3 twin.
+double sinDegrees(double degrees)
+{
+  double r = std::fmod(degrees, 360.0);
+  r = r < 0 ? r + 360.0 : r;
+  if (r == 0 || r == 180)
+  {
+    return 0;
+  }
+  if (r == 90 || r == 270)
+  {
+    return r == 90 ? 1 : -1;
+  }
+  return std::sin(r * 3.14159265358979323846 / 180);
+}
+
+double cosDegrees(double degrees)
+{
+  double r = std::fmod(degrees, 360.0);
+  r = r < 0 ? r + 360.0 : r;
+  if (r == 90 || r == 270)
+  {
+    return 0;
+  }
+  if (r == 0 || r == 180)
+  {
+    return r == 0 ? 1 : -1;
+  }
+  return std::cos(r * 3.14159265358979323846 / 180);
+}
+
+/// An F 3a shape letter (either case): R a rectangle, Q a quadrilateral, T a triangle.
+char shapeLetter(const std::string& word)
+{
+  const char c = word.size() == 1 ? static_cast<char>(std::toupper(static_cast<unsigned char>(word[0]))) : 0;
+  return c == 'R' || c == 'Q' || c == 'T' ? c : 0;
+}
+
+/// How many numbers place an F 3a surface of that shape, and what they are.
+std::size_t shapeNumbers(char shape)
+{
+  return shape == 'R' ? 7 : shape == 'Q' ? 13 : 11;
+}
+
+std::string shapeLayout(char shape)
+{
+  const std::string frame = "x0 y0 z0 azimuth tilt";
+  return shape == 'R' ? frame + " width height"
+    : frame + (shape == 'Q' ? " and 4 corners u v" : " and 3 corners u v");
+}
+
 /// One pass over the text, line by line; each element's reader checks its own line.
 class Reader
 {
@@ -142,11 +194,21 @@ private:
   bool bases();
   const View3DSurface* find(int number) const;
   bool surfaceShape(const View3DSurface& s);
+  bool blastSurface(const std::vector<std::string>& words, bool obstruction);
+  bool placementNumbers(const std::vector<std::string>& words);
+  bool placeSurface();
 
   View3DInput& input_;
   std::string& error_;
   int line_ = 0;
   bool ended_ = false;
+  bool blast_ = false;    ///< F 3a
+  bool geometry_ = false; ///< a V, S or O line was read (the format is fixed from then on)
+  /// F 3a: the surface whose placing numbers are still being read, its shape and them.
+  bool placing_ = false;
+  View3DSurface placed_;
+  char shape_ = 0;
+  std::vector<double> numbers_;
 };
 
 bool Reader::line(const std::string& raw)
@@ -156,6 +218,10 @@ bool Reader::line(const std::string& raw)
   if (words.empty())
   {
     return true; // blank, or a comment alone
+  }
+  if (placing_)
+  {
+    return placementNumbers(words);
   }
   // View3D reads an element's kind from the first character of the line's first word.
   const char type = static_cast<char>(std::toupper(static_cast<unsigned char>(words[0][0])));
@@ -263,19 +329,28 @@ bool Reader::format(const std::vector<std::string>& words)
     return fail("the geometry line F takes one value (F 3), found " +
       std::to_string(words.size() - 1));
   }
-  if (lower(words[1]) == "3a")
+  const bool blast = lower(words[1]) == "3a";
+  if (!blast && words[1] != "3")
   {
-    return fail("the BLAST surface format (F 3a) is not supported: only F 3");
+    return fail("geometry format '" + words[1] +
+      "' is none of View3D's 3-D formats (F 3, or F 3a for BLAST's surfaces)");
   }
-  if (words[1] != "3")
+  if (geometry_ && blast != blast_)
   {
-    return fail("geometry format '" + words[1] + "' is not View3D's 3-D format (F 3)");
+    return fail("F " + words[1] + " after vertices or surfaces of F " + (blast_ ? "3a" : "3") +
+      ": the F line comes before them");
   }
+  blast_ = blast;
   return true;
 }
 
 bool Reader::vertex(const std::vector<std::string>& words)
 {
+  if (blast_)
+  {
+    return fail("V lines belong to F 3: in F 3a each surface gives its corners on the lines after it");
+  }
+  geometry_ = true;
   if (words.size() != 5)
   {
     return fail("expected V n x y z (5 fields), found " + std::to_string(words.size()));
@@ -303,6 +378,17 @@ bool Reader::vertex(const std::vector<std::string>& words)
 
 bool Reader::surface(const std::vector<std::string>& words, bool obstruction)
 {
+  geometry_ = true;
+  if (blast_)
+  {
+    return blastSurface(words, obstruction);
+  }
+  if (words.size() >= 3 && shapeLetter(words[2]))
+  {
+    return fail("surface " + words[1] + ": '" + words[2] +
+      "' is a shape of the BLAST format (R, Q and T): write F 3a before the surfaces, "
+      "or name the vertices (S n v1 v2 v3 v4 base cmb emit name)");
+  }
   // S n v1 v2 v3 v4 base cmb emit name (v4 may be left out for a triangle); an O line
   // may stop after its vertices.
   const std::size_t count = words.size();
@@ -449,6 +535,123 @@ const View3DSurface* Reader::find(int number) const
   return nullptr;
 }
 
+bool Reader::blastSurface(const std::vector<std::string>& words, bool obstruction)
+{
+  // S n shape base cmb emit name; an O line may stop after its shape.
+  const std::size_t count = words.size();
+  if (count != 7 && !(obstruction && count == 3))
+  {
+    return fail(std::string("expected ") +
+      (obstruction ? "O n shape [base cmb emit name] (3 or 7 fields" : "S n shape base cmb emit name (7 fields") +
+      " in F 3a, the numbers that place it on the lines after it), found " + std::to_string(count));
+  }
+  View3DSurface s;
+  s.obstruction = obstruction;
+  s.line = line_;
+  if (!toInteger(words[1], s.number) || s.number <= 0)
+  {
+    return fail("surface number '" + words[1] + "' is no positive integer");
+  }
+  if (const View3DSurface* other = find(s.number))
+  {
+    return fail("surface " + words[1] + " is defined twice (first on line " +
+      std::to_string(other->line) + ")");
+  }
+  shape_ = shapeLetter(words[2]);
+  if (!shape_)
+  {
+    return fail("surface " + words[1] + ": shape '" + words[2] +
+      "' is none of F 3a's R (rectangle), Q (quadrilateral) and T (triangle)");
+  }
+  if (count == 7 && !surfaceData(words, 3, s))
+  {
+    return false;
+  }
+  placed_ = s;
+  placing_ = true;
+  numbers_.clear();
+  return true;
+}
+
+bool Reader::placementNumbers(const std::vector<std::string>& words)
+{
+  const std::size_t needed = shapeNumbers(shape_);
+  const std::string what = "surface " + std::to_string(placed_.number) + " (line " +
+    std::to_string(placed_.line) + ", shape " + shape_ + "): ";
+  for (const std::string& word : words)
+  {
+    double v = 0;
+    if (!toReal(word, v))
+    {
+      return fail(what + "'" + word + "' is no number, after " + std::to_string(numbers_.size()) +
+        " of the " + std::to_string(needed) + " that place it (" + shapeLayout(shape_) + ")");
+    }
+    if (numbers_.size() == needed)
+    {
+      return fail(what + "more numbers than the " + std::to_string(needed) + " that place it (" +
+        shapeLayout(shape_) + ")");
+    }
+    numbers_.push_back(v);
+  }
+  return numbers_.size() < needed || placeSurface();
+}
+
+bool Reader::placeSurface()
+{
+  placing_ = false;
+  View3DSurface& s = placed_;
+  const std::string what = "surface " + std::to_string(s.number) + ": ";
+  const double* n = numbers_.data();
+  const Vec3 origin(n[0], n[1], n[2]);
+  const double sa = sinDegrees(n[3]), ca = cosDegrees(n[3]);
+  const double st = sinDegrees(n[4]), ct = cosDegrees(n[4]);
+  const Vec3 u(-ca, sa, 0), v(-ct * sa, -ct * ca, st);
+  std::vector<std::pair<double, double>> corners;
+  if (shape_ == 'R')
+  {
+    if (!(n[5] > 0 && n[6] > 0))
+    {
+      return fail(what + "a rectangle's width and height must be positive, found " +
+        std::to_string(n[5]) + " x " + std::to_string(n[6]));
+    }
+    corners = { { 0, 0 }, { n[5], 0 }, { n[5], n[6] }, { 0, n[6] } };
+  }
+  else
+  {
+    for (std::size_t k = 5; k + 1 < numbers_.size(); k += 2)
+    {
+      corners.emplace_back(n[k], n[k + 1]);
+    }
+  }
+  // Counter-clockwise in (u, v) is counter-clockwise seen from the front the azimuth and
+  // tilt give: a clockwise list would make the other side active.
+  double twiceArea = 0, extent = 0;
+  for (std::size_t k = 0; k < corners.size(); ++k)
+  {
+    const auto& a = corners[k];
+    const auto& b = corners[(k + 1) % corners.size()];
+    twiceArea += a.first * b.second - b.first * a.second;
+    extent = std::max({ extent, std::fabs(a.first - b.first), std::fabs(a.second - b.second) });
+  }
+  if (twiceArea < -1e-12 * extent * extent)
+  {
+    return fail(what + "its corners run clockwise seen from the front its azimuth and tilt "
+                       "give: list them counter-clockwise");
+  }
+  for (const auto& c : corners)
+  {
+    const int number = input_.vertices.empty() ? 1 : input_.vertices.rbegin()->first + 1;
+    input_.vertices.emplace(number, origin + c.first * u + c.second * v);
+    s.vertices.push_back(number);
+  }
+  if (!surfaceShape(s))
+  {
+    return false;
+  }
+  input_.surfaces.push_back(s);
+  return true;
+}
+
 bool Reader::surfaceShape(const View3DSurface& s)
 {
   std::vector<Vec3> p;
@@ -484,6 +687,13 @@ bool Reader::finish()
   {
     error_ = "the input is empty: no surface (S or O line)";
     return false;
+  }
+  if (placing_)
+  {
+    return fail("surface " + std::to_string(placed_.number) + " (line " +
+      std::to_string(placed_.line) + ", shape " + shape_ + "): the input ends after " +
+      std::to_string(numbers_.size()) + " of the " + std::to_string(shapeNumbers(shape_)) +
+      " numbers that place it (" + shapeLayout(shape_) + ")");
   }
   if (input_.surfaces.empty())
   {
