@@ -146,6 +146,11 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, vtkPolyData* input, const 
   std::string error;
   sr::FormFactorPatches patches = sr::formFactorPatches(built, firstPoly);
   const std::size_t n = built.patches().size();
+  for (const int patch : patches.patch)
+  {
+    const auto p = static_cast<std::size_t>(patch);
+    patches.rowSumError.push_back(p < result.rowSumError.size() ? result.rowSumError[p] : -1.0);
+  }
   const std::vector<std::int64_t> surfaces = view3DSurfaces(input, patches);
   sr::SparseMatrix reduced;
   if (patches.patch.size() != n || !surfaces.empty())
@@ -209,6 +214,7 @@ void writeArrays(const sr::SceneInput& scene, const sr::Scene& built, vtkIdType 
   auto cellIrradiance = makeCellArray("Irradiance", channels, numCells);
   auto cellError = makeCellArray("RadiosityError", channels, numCells);
   auto cellRowSum = makeCellArray("FormFactorRowSum", 1, numCells);
+  auto cellRowSumError = makeCellArray("FormFactorRowSumError", 1, numCells);
   auto pointRadiosity = makeCellArray("Radiosity", channels, numPoints);
   std::vector<double> pointWeight(numPoints, 0.0);
   const std::vector<int>& patchOfCell = built.patchOfCell();
@@ -231,6 +237,8 @@ void writeArrays(const sr::SceneInput& scene, const sr::Scene& built, vtkIdType 
         firstPoly + k, c, result.radiosityError[static_cast<std::size_t>(patch) * channels + c]);
     }
     cellRowSum->SetTypedComponent(firstPoly + k, 0, result.rowSum[patch]);
+    cellRowSumError->SetTypedComponent(firstPoly + k, 0,
+      static_cast<std::size_t>(patch) < result.rowSumError.size() ? result.rowSumError[patch] : -1.0);
     for (const std::int64_t pid : scene.polygons[k])
     {
       pointWeight[pid] += area;
@@ -257,6 +265,7 @@ void writeArrays(const sr::SceneInput& scene, const sr::Scene& built, vtkIdType 
   output->GetCellData()->AddArray(cellIrradiance);
   output->GetCellData()->AddArray(cellError);
   output->GetCellData()->AddArray(cellRowSum);
+  output->GetCellData()->AddArray(cellRowSumError);
   output->GetPointData()->AddArray(pointRadiosity);
 }
 

@@ -365,6 +365,42 @@ TEST(FormFactorExport, GroupedPatchesAddUp)
   EXPECT_FLOAT_EQ(G[3], 0.0f);
 }
 
+// The row sums' errors group as the rows do (A e adds over the members), an unknown
+// member makes its group's unknown, and the row table writes them beside the sums.
+TEST(FormFactorExport, GroupedRowSumErrorsAndTheRowTable)
+{
+  sr::FormFactorPatches p;
+  p.area = { 1, 2, 3, 1 };
+  p.emissivity = { 1, 1, 1, 1 };
+  p.cell = { 0, 1, 2, 3 };
+  p.patch = { 0, 1, 2, 3 };
+  p.rowSumError = { 1e-4, 2e-5, 3e-6, -1 };
+  sr::SparseMatrix rows = srtest::sparseFromDense(4, { 0, 0.1f, 0.2f, 0, 0.1f, 0, 0.4f, 0,
+    0.2f, 0.4f, 0, 0.3f, 0, 0, 0.3f, 0 });
+  sr::groupPatches({ 5, 7, 5, 7 }, p, rows);
+  ASSERT_EQ(p.rowSumError.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.rowSumError[0], (1 * 1e-4 + 3 * 3e-6) / 4);
+  EXPECT_EQ(p.rowSumError[1], -1.0);
+  const fs::path folder = scratchFolder("rows");
+  const std::string path = (folder / "f.txt.rows.csv").string();
+  std::string error;
+  ASSERT_TRUE(sr::writeRowTable(path, p, rows, error)) << error;
+  std::istringstream table(readAll(path));
+  std::string header, first, second;
+  std::getline(table, header);
+  std::getline(table, first);
+  std::getline(table, second);
+  EXPECT_EQ(header, "row,cell,area,emissivity,row_sum,sky,row_sum_error");
+  EXPECT_EQ(first.substr(first.rfind(',') + 1), "2.725e-05");
+  EXPECT_EQ(second.substr(second.rfind(',') + 1), "-1");
+  // Patches given no errors: every row's is unknown.
+  p.rowSumError.clear();
+  ASSERT_TRUE(sr::writeRowTable(path, p, rows, error)) << error;
+  const std::string unknown = readAll(path);
+  EXPECT_EQ(unknown.substr(unknown.size() - 4), ",-1\n");
+  fs::remove_all(folder);
+}
+
 // A file this engine wrote reads back as the matrix it holds, for the mesh it was written
 // for; anything else is refused with its line.
 TEST(FormFactorExport, AFileReadsBackForItsMeshOnly)

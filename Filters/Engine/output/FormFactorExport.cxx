@@ -268,9 +268,24 @@ void groupPatches(const std::vector<std::int64_t>& group, FormFactorPatches& pat
     out.emissivity[row[k]] += patches.area[k] * patches.emissivity[k];
   }
   const std::size_t m = rowOfGroup.size();
+  const bool errors = patches.rowSumError.size() == n;
+  if (errors)
+  {
+    // A_g e_g = sum of A_k e_k: the group's row is the sum of its members' rows.
+    out.rowSumError.assign(m, 0.0);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      double& e = out.rowSumError[row[k]];
+      e = e < 0 || patches.rowSumError[k] < 0 ? -1.0 : e + patches.area[k] * patches.rowSumError[k];
+    }
+  }
   for (std::size_t g = 0; g < m; ++g)
   {
     out.emissivity[g] /= out.area[g];
+    if (errors && out.rowSumError[g] >= 0)
+    {
+      out.rowSumError[g] /= out.area[g];
+    }
   }
   std::vector<std::vector<std::size_t>> members(m);
   for (std::size_t k = 0; k < n; ++k)
@@ -362,7 +377,7 @@ bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches
   }
   const std::size_t n = patches.area.size();
   return writeText(fileName, "cannot write the row table ", [&](std::ostream& out) {
-    out << "row,cell,area,emissivity,row_sum,sky\n";
+    out << "row,cell,area,emissivity,row_sum,sky,row_sum_error\n";
     for (std::size_t i = 0; i < n; ++i)
     {
       double sum = 0;
@@ -371,8 +386,10 @@ bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches
         sum += areaFormFactors.value[k];
       }
       sum /= patches.area[i];
+      const double sumError = i < patches.rowSumError.size() ? patches.rowSumError[i] : -1.0;
       out << i + 1 << ',' << patches.cell[i] << ',' << patches.area[i] << ','
-          << patches.emissivity[i] << ',' << sum << ',' << std::max(0.0, 1 - sum) << '\n';
+          << patches.emissivity[i] << ',' << sum << ',' << std::max(0.0, 1 - sum) << ','
+          << sumError << '\n';
     }
   }, error);
 }

@@ -54,6 +54,9 @@ struct FormFactorPatches
   std::vector<double> emissivity;  ///< 1 - reflectance (channel mean)
   std::vector<std::int64_t> cell;  ///< output cell id: firstCell + the patch's input polygon
   std::vector<int> patch;          ///< the scene's patch each row and column is
+  /// The estimated error of each row's sum, the sum of its factors' error estimates
+  /// (RadiosityResult::rowSumError; -1 where unknown); empty where none was given.
+  std::vector<double> rowSumError;
 };
 
 /// Areas, emissivities and cell ids of the scene's patches but its obstructions, which
@@ -68,16 +71,17 @@ SparseMatrix exportedSubmatrix(const FormFactorPatches& patches, const SparseMat
 /// Merges the exported patches that share a `group` value (one per exported patch, in
 /// the order of `patches`) into one row and column each, in the order groups first
 /// appear: A F adds over the members (rows and columns summed, the members' factors to
-/// each other staying on the diagonal), areas add, emissivities are area-weighted, and
-/// a group keeps its first member's cell id. View3D's surfaces: the patches of one
+/// each other staying on the diagonal), areas add, emissivities and row-sum errors are
+/// area-weighted (an unknown member's error makes the group's unknown), and a group
+/// keeps its first member's cell id. View3D's surfaces: the patches of one
 /// surface number, and the surfaces combined with it (cmb).
 void groupPatches(const std::vector<std::int64_t>& group, FormFactorPatches& patches,
   SparseMatrix& areaFormFactors);
 
 /// The companion table of a form-factor file, since View3D's format has no place for it:
 /// `fileName` + ".rows.csv", a header and one line per row: the row (1-based), its output
-/// cell id, area, emissivity, row sum and sky remainder (1 less the row sum, at least 0),
-/// written as writeFormFactors writes (never a truncated file). False with `error` set
+/// cell id, area, emissivity, row sum, sky remainder (1 less the row sum, at least 0) and
+/// the row sum's estimated error (-1 where unknown), written as writeFormFactors writes (never a truncated file). False with `error` set
 /// when it cannot be written.
 bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches,
   const SparseMatrix& areaFormFactors, std::string& error);
