@@ -1,7 +1,8 @@
 // Thermal solves against the enclosure method on closed-form view factors: a closed box
 // of six gray walls at different temperatures and emissivities (the net heat flux of
 // each wall within 1e-4 of sigma T_max^4, the fluxes summing to zero within the rows'
-// closure), and two parallel plates open to a sky at its own temperature.
+// closure), and two parallel plates open to a sky at its own temperature; concentric
+// spheres and cylinders as meshes against the two-surface series formula.
 #include "IndependentReferences.h"
 #include "Output.h"
 #include "Radiosity.h"
@@ -12,7 +13,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <map>
+#include <memory>
+#include <string>
+#include <utility>
 
 namespace
 {
@@ -329,4 +334,148 @@ TEST(Thermal, ConcentricSpheresAgainstTheSeriesFormula)
   }
   // What the inner sends, the outer takes.
   EXPECT_NEAR(q1, -(h.netPower - q1), h.closurePower + h.residualPower + 1e-9 * h.emittedPower);
+}
+
+namespace
+{
+
+// Two coaxial prisms of n sides (corners on circles of radius r1 and r2 at the same
+// angles), length `length` in `rings` rings of facets, and the annulus between them
+// closed at z = 0 and z = length by one quad per side: the inner's facets first (facing
+// out), then the outer's (facing in), then the end caps (facing into the annulus).
+void appendCoaxialPrisms(sr::SceneInput& in, int n, double r1, double r2, double length, int rings)
+{
+  auto circle = [&](double r, double z) {
+    const auto first = static_cast<std::int64_t>(in.points.size());
+    for (int k = 0; k < n; ++k)
+    {
+      const double a = 2 * Pi * k / n;
+      in.points.push_back({ r * std::cos(a), r * std::sin(a), z });
+    }
+    return first;
+  };
+  std::vector<std::int64_t> inner, outer;
+  for (int j = 0; j <= rings; ++j)
+  {
+    inner.push_back(circle(r1, length * j / rings));
+    outer.push_back(circle(r2, length * j / rings));
+  }
+  for (const bool isInner : { true, false })
+  {
+    const std::vector<std::int64_t>& c = isInner ? inner : outer;
+    for (int j = 0; j < rings; ++j)
+    {
+      for (int k = 0; k < n; ++k)
+      {
+        const int m = (k + 1) % n;
+        if (isInner)
+        {
+          in.polygons.push_back({ c[j] + k, c[j] + m, c[j + 1] + m, c[j + 1] + k });
+        }
+        else
+        {
+          in.polygons.push_back({ c[j] + k, c[j + 1] + k, c[j + 1] + m, c[j] + m });
+        }
+      }
+    }
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    const int m = (k + 1) % n;
+    in.polygons.push_back({ inner[0] + k, outer[0] + k, outer[0] + m, inner[0] + m });
+    in.polygons.push_back({ inner[rings] + k, inner[rings] + m, outer[rings] + m, outer[rings] + k });
+  }
+}
+
+} // namespace
+
+// Concentric cylinders as meshes: a 16-sided prism of radius 1 at 800 K (eps 0.6) inside
+// one of radius 1.25 at 300 K (eps 0.3), 40 long in 10 rings, the annulus closed at both
+// ends by caps that belong to the outer surface (300 K, eps 0.3).
+//
+// Why the series formula is the reference for the middle of this mesh. It holds exactly
+// for infinitely long prisms: their rotations and translations carry every facet of a
+// surface onto every other, so each surface's radiosity is uniform; the inner is convex,
+// so F12 = 1, and F21 = A1 / A2 = 1 / 1.25 (the perimeters' ratio); the two-surface
+// algebra then gives q1 = sigma (T1^4 - T2^4) / (1 / eps1 + A1 / A2 (1 / eps2 - 1)).
+// A finite mesh departs from it near its ends, and how far the ends reach is measured on
+// this mesh: an inner facet's flux depends linearly and monotonically on the radiance
+// entering the annulus through its end planes ((I - rho F)^-1 has no negative entry:
+// every reflection adds), and whatever lies beyond an end plane (these caps, or the rest
+// of an infinitely long annulus) sends in radiance between a black body's at 300 K and
+// at 800 K (no radiosity in the system leaves that range). So the fluxes with black caps
+// at 800 K and at 300 K bracket what any ends give, the infinite annulus included, and
+// the bracket's width bounds the end effect. On the four middle rings (12 or more from
+// either end: 48 gaps) it is at most 2.6e-5 of sigma T1^4, where it is 1.7e-3 one ring
+// from an end and 3.9e-2 on the end rings; those middle facets lie within 1e-5 of the
+// formula (7.5e-6; asserted: 1e-4). The three solves share one
+// matrix (kept and reused), converged far below that (tolerance 1e-10), so the gray caps'
+// fluxes lie inside the bracket to rounding.
+TEST(Thermal, ConcentricCylindersAgainstTheSeriesFormula)
+{
+  const int sides = 16, rings = 10;
+  const double r2 = 1.25, length = 40, t1 = 800, t2 = 300, eps1 = 0.6, eps2 = 0.3;
+  Thermal t;
+  appendCoaxialPrisms(t.in, sides, 1.0, r2, length, rings);
+  const std::size_t inner = sides * rings, walls = 2 * inner, all = t.in.polygons.size();
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  options.tolerance = 1e-10;
+  options.keepMatrix = true;
+  std::shared_ptr<const sr::KeptMatrix> kept;
+  auto fluxes = [&](double capKelvin, double capEps) {
+    t.kelvin.assign(all, capKelvin);
+    t.emissivity.assign(all, capEps);
+    for (std::size_t k = 0; k < walls; ++k)
+    {
+      t.kelvin[k] = k < inner ? t1 : t2;
+      t.emissivity[k] = k < inner ? eps1 : eps2;
+    }
+    sr::RadiosityOptions o = options;
+    o.reuseMatrix = kept;
+    sr::Scene scene;
+    const sr::RadiosityResult r = solveThermal(t, o, scene);
+    EXPECT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.matrixReused, kept != nullptr);
+    kept = kept ? kept : r.keptMatrix;
+    const sr::HeatBalance h = sr::heatBalance(scene, r, 1.0);
+    // What the inner sends, the outer and the caps take.
+    double inward = 0;
+    for (std::size_t i = 0; i < inner; ++i)
+    {
+      inward += scene.patches()[i].area * h.netFlux[i];
+    }
+    EXPECT_NEAR(inward, -(h.netPower - inward), h.closurePower + h.residualPower + 1e-9 * h.emittedPower);
+    return std::make_pair(h.netFlux, scene);
+  };
+  const auto [gray, scene] = fluxes(t2, eps2);
+  const std::vector<double> hot = fluxes(t1, 1).first, cold = fluxes(t2, 1).first;
+  double a1 = 0, a2 = 0;
+  for (std::size_t i = 0; i < walls; ++i)
+  {
+    (i < inner ? a1 : a2) += scene.patches()[i].area;
+  }
+  EXPECT_NEAR(a1 / a2, 1 / r2, 1e-12);
+  const double q = (sr::blackbodyExitance(t1) - sr::blackbodyExitance(t2)) /
+    (1 / eps1 + a1 / a2 * (1 / eps2 - 1));
+  const double scale = sr::blackbodyExitance(t1);
+  double widest = 0, worst = 0;
+  for (int ring = 3; ring < rings - 3; ++ring)
+  {
+    for (int k = 0; k < sides; ++k)
+    {
+      const std::size_t i = static_cast<std::size_t>(ring * sides + k);
+      SCOPED_TRACE("ring " + std::to_string(ring) + ", side " + std::to_string(k));
+      widest = std::max(widest, std::fabs(hot[i] - cold[i]) / scale);
+      worst = std::max(worst, std::fabs(gray[i] - q) / scale);
+      EXPECT_LE(std::min(hot[i], cold[i]), gray[i] + 1e-9 * scale);
+      EXPECT_GE(std::max(hot[i], cold[i]), gray[i] - 1e-9 * scale);
+      EXPECT_NEAR(gray[i], q, 1e-4 * scale);
+    }
+  }
+  EXPECT_LT(widest, 3e-5) << "the ends reach the middle rings";
+  std::cout << "  middle rings: end effect at most " << widest << ", off the formula by at most "
+            << worst << " (of sigma T1^4)\n";
+  // The end rings are no infinite annulus: the bracket is wide there.
+  EXPECT_GT(std::fabs(hot[0] - cold[0]) / scale, 1e-2);
 }
