@@ -78,6 +78,14 @@ class TestView3DExamples(unittest.TestCase):
         self.assertLess(abs(af - af.T).max(), 1e-7 * af.max())
         return true.max()
 
+    def test_references_are_sound(self):
+        """The references' own checks: the closed forms against plain quadrature and the
+        published cube values, the room's quadrature at two orders, its rows against 1."""
+        worst = ref.self_check()
+        self.assertLess(worst.pop("published cube"), 5e-10)  # 9 published digits
+        for what, value in worst.items():
+            self.assertLess(value, 1e-12, what)
+
     def test_unit_cube(self):
         F, area = ref.unit_cube()
         # The references reproduce the published values (View3D's manual, Hottel's

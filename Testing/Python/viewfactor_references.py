@@ -5,10 +5,11 @@ axis-aligned rectangles, view-factor algebra (sums over the pieces of a surface,
 reciprocity), and, where part of a pair is hidden, Gauss-Legendre quadrature of exact
 integrands split at every kink, which converges to near rounding.
 
-Closed forms (Ehlert and Smith, "View factors for perpendicular and parallel rectangular
-plates", J. Thermophysics 7, 1993: the corner sums that integrate Howell's differential
-factors over both rectangles), checked here against Howell's directly opposed and
-shared-edge formulas and the published cube values 0.199824896 and 0.200043776.
+Closed forms: the corner sums that integrate the differential factor over both of two
+axis-aligned rectangles, parallel or perpendicular (as in Ehlert and Smith, "View factors
+for perpendicular and parallel rectangular plates", J. Thermophysics 7, 1993), checked
+by self_check against the published cube values 0.199824896 and 0.200043776 and against
+plain Gauss-Legendre quadrature of the kernel over two offset pairs.
 
 Pinney & Bean test 4 (BRE 1988): a room 3 high on the plan L = [0,3]x[0,1] u [0,1]x[0,3],
 every surface an axis-aligned rectangle, the floor and ceiling each in three rectangles
@@ -353,20 +354,20 @@ def _flat(at, facing, x0, x1, y0, y1, name=""):
 # arm, or one in the hub) and is wholly seen, or lies in the two arms, E = [1,3]x[0,1]
 # and N = [0,1]x[1,3], and may be partly hidden.
 PINNEY_BEAN_PIECES = [
-    (1, "hub", _wall(1, 0, +1, 0, 1, "srf-1 x<1")),
-    (1, "E", _wall(1, 0, +1, 1, 3, "srf-1 x>1")),
-    (2, "E", _wall(0, 3, -1, 0, 1, "srf-2")),
-    (3, "E", _wall(1, 1, -1, 1, 3, "srf-3")),
-    (4, "N", _wall(0, 1, -1, 1, 3, "srf-4")),
-    (5, "N", _wall(1, 3, -1, 0, 1, "srf-5")),
-    (6, "hub", _wall(0, 0, +1, 0, 1, "srf-6 y<1")),
-    (6, "N", _wall(0, 0, +1, 1, 3, "srf-6 y>1")),
-    (7, "hub", _flat(HEIGHT, -1, 0, 1, 0, 1, "srf-7")),
-    (8, "hub", _flat(0, +1, 0, 1, 0, 1, "srf-8")),
-    (9, "N", _flat(HEIGHT, -1, 0, 1, 1, 3, "srf-9, combined with 7")),
-    (10, "E", _flat(HEIGHT, -1, 1, 3, 0, 1, "srf-10, combined with 7")),
-    (11, "N", _flat(0, +1, 0, 1, 1, 3, "srf-11, combined with 8")),
-    (12, "E", _flat(0, +1, 1, 3, 0, 1, "srf-12, combined with 8")),
+    (1, "hub", _wall(1, 0, +1, 0, 1, "wall y = 0, x < 1")),
+    (1, "E", _wall(1, 0, +1, 1, 3, "wall y = 0, x > 1")),
+    (2, "E", _wall(0, 3, -1, 0, 1, "wall x = 3")),
+    (3, "E", _wall(1, 1, -1, 1, 3, "wall y = 1")),
+    (4, "N", _wall(0, 1, -1, 1, 3, "wall x = 1")),
+    (5, "N", _wall(1, 3, -1, 0, 1, "wall y = 3")),
+    (6, "hub", _wall(0, 0, +1, 0, 1, "wall x = 0, y < 1")),
+    (6, "N", _wall(0, 0, +1, 1, 3, "wall x = 0, y > 1")),
+    (7, "hub", _flat(HEIGHT, -1, 0, 1, 0, 1, "ceiling, corner square")),
+    (8, "hub", _flat(0, +1, 0, 1, 0, 1, "floor, corner square")),
+    (9, "N", _flat(HEIGHT, -1, 0, 1, 1, 3, "ceiling, north arm")),
+    (10, "E", _flat(HEIGHT, -1, 1, 3, 0, 1, "ceiling, east arm")),
+    (11, "N", _flat(0, +1, 0, 1, 1, 3, "floor, north arm")),
+    (12, "E", _flat(0, +1, 1, 3, 0, 1, "floor, east arm")),
 ]
 # View3D's combination (cmb) of the file's surfaces: 9 and 10 into 7, 11 and 12 into 8.
 PINNEY_BEAN_COMBINED = {k: k for k in range(1, 9)} | {9: 7, 10: 7, 11: 8, 12: 8}
@@ -408,10 +409,11 @@ def pinney_bean(order=24, combined=True):
 
 
 def unit_cube():
-    """The cube of View3D's example cube.vs3 (surfaces zeq0, xeq0, yeq0, zeq1, xeq1, yeq1)."""
-    faces = [_flat(0, +1, 0, 1, 0, 1, "zeq0"), Rect(0, 0, +1, [0, 0, 0], [0, 1, 1], "xeq0"),
-             Rect(1, 0, +1, [0, 0, 0], [1, 0, 1], "yeq0"), _flat(1, -1, 0, 1, 0, 1, "zeq1"),
-             Rect(0, 1, -1, [1, 0, 0], [1, 1, 1], "xeq1"), Rect(1, 1, -1, [0, 1, 0], [1, 1, 1], "yeq1")]
+    """The unit cube, its faces in the order of View3D's example: z = 0, x = 0, y = 0,
+    z = 1, x = 1, y = 1, each facing in."""
+    faces = [_flat(0, +1, 0, 1, 0, 1, "z = 0"), Rect(0, 0, +1, [0, 0, 0], [0, 1, 1], "x = 0"),
+             Rect(1, 0, +1, [0, 0, 0], [1, 0, 1], "y = 0"), _flat(1, -1, 0, 1, 0, 1, "z = 1"),
+             Rect(0, 1, -1, [1, 0, 0], [1, 1, 1], "x = 1"), Rect(1, 1, -1, [0, 1, 0], [1, 1, 1], "y = 1")]
     return np.array([[unobstructed(p, q) for q in faces] for p in faces]), np.ones(6)
 
 
@@ -475,9 +477,35 @@ def script_f(F, emissivity):
     return e[:, None] * (F @ np.linalg.inv(np.eye(n) - (1 - e)[:, None] * F)) * e[None, :]
 
 
+def _quadrature_check(order=40):
+    """The corner sums against the kernel integrated by plain Gauss-Legendre over two
+    pairs apart from each other (a smooth integrand): the worst relative difference."""
+    x, w = _gauss(order)
+
+    def nodes(lo, hi):
+        return 0.5 * (lo + hi) + 0.5 * (hi - lo) * x, 0.5 * (hi - lo) * w
+
+    worst = 0.0
+    for a, b, c in (((0, 1, 0, 2), (2, 3, 1, 4), 1.5), ((0.5, 2, 0, 1), (-1, 0.7, 2, 3), 0.7)):
+        (X, WX), (Y, WY), (XI, WXI), (ET, WET) = nodes(*a[:2]), nodes(*a[2:]), nodes(*b[:2]), nodes(*b[2:])
+        u, v = X[:, None, None, None] - XI[None, None, :, None], Y[None, :, None, None] - ET[None, None, None, :]
+        weights = WX[:, None, None, None] * WY[None, :, None, None] * WXI[None, None, :, None] * WET[None, None, None, :]
+        direct = (weights * c * c / (PI * (u * u + v * v + c * c) ** 2)).sum() / ((a[1] - a[0]) * (a[3] - a[2]))
+        worst = max(worst, abs(parallel_rectangles(a, b, c) / direct - 1))
+    for a, b in (((1, 2, 0, 3), (0.5, 3, 1, 4)), ((0.3, 1, 0, 1), (1, 3, 2, 5))):
+        (X, WX), (Y, WY), (XI, WXI), (ET, WET) = nodes(*a[:2]), nodes(*a[2:]), nodes(*b[:2]), nodes(*b[2:])
+        px, py = X[:, None, None, None], Y[None, :, None, None]
+        qx, qy = XI[None, None, :, None], ET[None, None, None, :]
+        weights = WX[:, None, None, None] * WY[None, :, None, None] * WXI[None, None, :, None] * WET[None, None, None, :]
+        direct = (weights * px * qx / (PI * (px * px + qx * qx + (py - qy) ** 2) ** 2)).sum() / (
+            (a[1] - a[0]) * (a[3] - a[2]))
+        worst = max(worst, abs(perpendicular_rectangles(a, b) / direct - 1))
+    return worst
+
+
 def self_check():
     """The checks that make these references trustworthy; returns the worst deviations."""
-    worst = {}
+    worst = {"closed forms against quadrature (relative)": _quadrature_check()}
     worst["published cube"] = max(abs(unobstructed(_flat(0, 1, 0, 1, 0, 1), _flat(1, -1, 0, 1, 0, 1)) - 0.199824896),
                                   abs(unit_cube()[0][0, 1] - 0.200043776))
     fine, area = pinney_bean(48)
