@@ -4,7 +4,9 @@
  *
  * vtkView3DReader reads the 3-D input of View3D (G. Walton, NIST), the view-factor
  * program: vertices (V lines) and surfaces (S lines, and O lines for obstructions that
- * block but take no part in the exchange), a title (T) and control values (C). The
+ * block but take no part in the exchange), or in BLAST's format (F 3a) surfaces given
+ * as rectangles, quadrilaterals and triangles placed by origin, azimuth and tilt, with
+ * a title (T) and control values (C). The
  * engine's sr::readView3DInput reads and checks the text (Filters/Engine/scene/
  * View3DInput.h says what is read and what is refused).
  *
