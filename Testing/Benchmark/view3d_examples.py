@@ -114,8 +114,8 @@ def main():
               check["pinney-bean orders 24 and 48"], check["square obstruction orders 24 and 48"],
               check["pinney-bean row sums"], check["published cube"]))
     print()
-    print("| example | surfaces | ours, TargetError 1e-3: max abs diff | reported worst row error | "
-          "seconds | ours, 1e-6: max abs diff | reported | seconds | View3D: max abs diff | "
+    print("| example | surfaces | ours, TargetError 1e-3: max abs diff | worst row: true / reported "
+          "error | seconds | ours, 1e-6: max abs diff | worst row | seconds | View3D: max abs diff | "
           "View3D seconds |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     notes = []
@@ -132,7 +132,9 @@ def main():
         for target in TARGETS:
             seconds, got, reported = ours(path, os.path.join(a.out, "%s.%g.mtx" % (name, target)),
                                           target, a.repeats)
-            cells += ["%.1e" % abs(got - F).max(), "%.1e" % reported.max(), "%.4f" % seconds]
+            true = abs(got - F)
+            row = int(np.argmax(true.sum(axis=1) / reported))
+            cells += ["%.1e" % true.max(), "%.1e / %.1e" % (true[row].sum(), reported[row]), "%.4f" % seconds]
         v = view3d(a.view3d, a.out, name, a.repeats) if a.view3d else None
         if v is None:
             cells += ["not run" if not a.view3d else "View3D failed", ""]
@@ -145,6 +147,10 @@ def main():
                              "the reference's, eps_i [F (I - (1 - eps) F)^-1]_ij eps_j over the "
                              "combined surfaces; ours are the geometric factors." % name)
         print("| %s (%s) | %d | %s |" % (name, title, len(F), " | ".join(cells)))
+    print()
+    print("The worst row is the one whose true error (the sum over the row of |F - F_ref|) is the "
+          "largest share of the error the solver reports for it (the row table's row_sum_error): "
+          "beyond 1 the estimate fell short.")
     print()
     print("Ours: the median of %d runs of reader, solve and export in one Python process; "
           "View3D's: the median of %d runs of its process, start to exit (it writes 6 "
