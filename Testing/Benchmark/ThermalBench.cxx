@@ -5,8 +5,10 @@
 // With VIEW3D=/path/to/View3D, View3D runs on the same mesh (written as .vs3), one
 // thread each side, and its factors are compared. Usage:
 //   ShaftRadiosityThermalBench [--quick] [--sizes N,N,...] [--threads T]
-//     [--time-limit SECONDS] [--out DIR] [--no-view3d-above N]
+//     [--also-threads T2] [--time-limit SECONDS] [--out DIR] [--no-view3d-above N]
 // Each size runs in a child process of its own, so that its peak memory is its own.
+// --also-threads times the same scene to the same file once more on T2 threads, in a
+// child of its own: View3D is compared on one thread, the 10-minute target is on 2 cores.
 #include "Radiosity.h"
 #include "output/FormFactorExport.h"
 #include "scene/SceneLibrary.h"
@@ -37,6 +39,7 @@ struct Args
 {
   std::vector<int> sizes{ 2000, 5000, 22000 };
   int threads = 1;
+  int alsoThreads = 0;      // > 0: the time to the file once more on this many threads
   double timeLimit = 1200;  // seconds a size may take, ours or View3D's
   std::string out = "out/bench/thermal";
   std::string view3d;       // $VIEW3D
@@ -57,6 +60,7 @@ struct Row
   double viewSeconds = 0, viewPeakMiB = 0;
   double viewRowWorst = 0, viewRowMean = 0, viewSumWorst = 0, viewSumMean = 0;
   double viewTightWorst = 0, viewTightMean = 0;
+  double alsoSeconds = -1, alsoPeakMiB = -1; // on Args::alsoThreads threads
 };
 
 double since(std::chrono::steady_clock::time_point t0)
@@ -321,6 +325,37 @@ void view3DSide(const Args& a, const sr::Scene& scene, const sr::SparseMatrix& m
     r.viewTightWorst, r.viewTightMean);
 }
 
+// The view factors of `scene` to a Matrix Market file at `path`; exits on failure.
+sr::RadiosityResult solveToFile(const sr::Scene& scene, const sr::Executor& executor,
+  const std::string& path, int facets)
+{
+  const sr::RadiosityResult result = sr::solveRadiosity(scene, viewFactorOptions(1e-3), executor);
+  std::string error;
+  if (!result.ok || !sr::writeFormFactors(path, sr::FormFactorFormat::MatrixMarket,
+                      sr::formFactorPatches(scene, 0), result.areaFormFactors, false, error))
+  {
+    std::fprintf(stderr, "%d facets: %s%s\n", facets, result.error.c_str(), error.c_str());
+    std::exit(1);
+  }
+  return result;
+}
+
+// The same size once more, in a child of its own, on Args::alsoThreads threads: the
+// time from the mesh to the file and the peak memory, nothing else.
+Row timeAlso(const Args& a, int facets)
+{
+  Row r;
+  const sr::SceneInput input = sr::urbanCanopy(facets);
+  sr::Executor executor;
+  executor.threads = a.alsoThreads;
+  const auto t0 = std::chrono::steady_clock::now();
+  const sr::Scene scene = srbench::build(input);
+  solveToFile(scene, executor, a.out + "/" + std::to_string(facets) + "/canopy-threads.mtx", facets);
+  r.alsoSeconds = since(t0);
+  r.alsoPeakMiB = peakMiB(RUSAGE_SELF);
+  return r;
+}
+
 // One size, in the child: scene to Matrix Market file (timed, peak memory taken there),
 // then the checks and View3D, whose memory the peak above does not include.
 Row measure(const Args& a, int facets)
@@ -336,14 +371,7 @@ Row measure(const Args& a, int facets)
   executor.threads = a.threads;
   const auto t0 = std::chrono::steady_clock::now();
   const sr::Scene scene = srbench::build(input);
-  const sr::RadiosityResult result = sr::solveRadiosity(scene, viewFactorOptions(1e-3), executor);
-  std::string error;
-  if (!result.ok || !sr::writeFormFactors(dir + "/canopy.mtx", sr::FormFactorFormat::MatrixMarket,
-                      sr::formFactorPatches(scene, 0), result.areaFormFactors, false, error))
-  {
-    std::fprintf(stderr, "%d facets: %s%s\n", facets, result.error.c_str(), error.c_str());
-    std::exit(1);
-  }
+  const sr::RadiosityResult result = solveToFile(scene, executor, dir + "/canopy.mtx", facets);
   r.seconds = since(t0);
   r.peakMiB = peakMiB(RUSAGE_SELF);
   r.matrixMiB = double(result.matrixBytes) / 1048576.0;
@@ -358,7 +386,7 @@ Row measure(const Args& a, int facets)
   return r;
 }
 
-bool runChild(const Args& a, int facets, Row& r)
+bool runChild(const std::function<Row()>& measure, Row& r)
 {
   int fd[2];
   if (pipe(fd) != 0)
@@ -368,7 +396,7 @@ bool runChild(const Args& a, int facets, Row& r)
   if (pid == 0)
   {
     close(fd[0]);
-    const Row row = measure(a, facets);
+    const Row row = measure();
     const bool sent = write(fd[1], &row, sizeof row) == static_cast<ssize_t>(sizeof row);
     _exit(sent ? 0 : 1);
   }
@@ -421,20 +449,26 @@ void printHeader(const Args& a)
   std::printf("| facets asked | patches | seconds to .mtx | peak MiB | stored matrix MiB | nonzeros | reciprocity error | "
               "worst row sum | rows > 1+1e-6 | tight L1/row sum worst (mean), 20 rows | View3D seconds | "
               "View3D peak MiB | ours / View3D time | View3D tight L1/row sum worst (mean) | "
-              "row L1 diff worst (mean) | row sum diff worst (mean) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "row L1 diff worst (mean) | row sum diff worst (mean) |");
+  if (a.alsoThreads > 0)
+    std::printf(" seconds to .mtx on %d threads | peak MiB on %d threads |", a.alsoThreads, a.alsoThreads);
+  std::printf("\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|%s\n",
+    a.alsoThreads > 0 ? "---|---|" : "");
 }
 
-void printRow(const Row& r)
+void printRow(const Args& a, const Row& r)
 {
   std::printf("| %d | %d | %.2f | %.0f | %.1f | %lld | %.2e | %.6f | %lld | %.2e (%.2e) | ", r.asked, r.patches,
     r.seconds, r.peakMiB, r.matrixMiB, r.nonzeros, r.reciprocity, r.worstRowSum, r.rowsOver, r.tightWorst, r.tightMean);
   if (r.viewRan)
-    std::printf("%.2f | %.0f | %.3f | %.2e (%.2e) | %.2e (%.2e) | %.2e (%.2e) |\n", r.viewSeconds,
+    std::printf("%.2f | %.0f | %.3f | %.2e (%.2e) | %.2e (%.2e) | %.2e (%.2e) |", r.viewSeconds,
       r.viewPeakMiB, r.seconds / r.viewSeconds, r.viewTightWorst, r.viewTightMean, r.viewRowWorst,
       r.viewRowMean, r.viewSumWorst, r.viewSumMean);
   else
-    std::printf("%s | - | - | - | - | - |\n", r.viewNote);
+    std::printf("%s | - | - | - | - | - |", r.viewNote);
+  if (a.alsoThreads > 0)
+    std::printf(" %.2f | %.0f |", r.alsoSeconds, r.alsoPeakMiB);
+  std::printf("\n");
   std::fflush(stdout);
 }
 
@@ -455,6 +489,11 @@ void printTargets(const Args& a, const std::vector<Row>& done, const std::vector
     std::printf("- %d patches: %.1f s on %d thread(s)%s, peak %.0f MiB (the stored matrix %.1f MiB, "
                 "where its dense floats alone would take %.0f MiB)", r.patches, r.seconds, a.threads,
       a.threads == 1 ? " (2 cores at best half)" : "", r.peakMiB, r.matrixMiB, dense);
+    if (r.alsoSeconds > 0)
+      std::printf("; on %d threads %.1f s at a peak of %.0f MiB%s", a.alsoThreads, r.alsoSeconds,
+        r.alsoPeakMiB, r.asked < 22000 ? "" : a.alsoThreads > 2 ? " (more than 2 threads: not the target's)"
+          : r.alsoSeconds <= 600 && r.alsoPeakMiB <= 1024 ? ", within the 600 s and 1 GiB targets"
+                                                           : ", missing the 600 s or 1 GiB target");
     if (r.viewRan)
       std::printf("; View3D / ours %.2fx, %s the 5x target", r.viewSeconds / r.seconds,
         r.viewSeconds >= 5 * r.seconds ? "meets" : "misses");
@@ -519,6 +558,8 @@ Args parse(int argc, char** argv)
     }
     else if (arg == "--threads" && more)
       a.threads = std::atoi(argv[++k]);
+    else if (arg == "--also-threads" && more)
+      a.alsoThreads = std::atoi(argv[++k]);
     else if (arg == "--time-limit" && more)
       a.timeLimit = std::atof(argv[++k]);
     else if (arg == "--out" && more)
@@ -551,18 +592,21 @@ int main(int argc, char** argv)
     const std::string why = skipReason(a, done, facets, seconds, mib);
     if (!why.empty())
     {
-      std::printf("| %d | - | skipped: %s (about %.0f MiB) | - | - | - | - | - | - | - | - | - | - | - | - | - |\n",
-        facets, why.c_str(), mib);
+      std::printf("| %d | - | skipped: %s (about %.0f MiB) | - | - | - | - | - | - | - | - | - | - | - | - | - |%s\n",
+        facets, why.c_str(), mib, a.alsoThreads > 0 ? " - | - |" : "");
       skipped.push_back({ facets, seconds, mib });
       continue;
     }
-    Row r;
-    if (!runChild(a, facets, r))
+    Row r, also;
+    if (!runChild([&] { return measure(a, facets); }, r) ||
+      (a.alsoThreads > 0 && !runChild([&] { return timeAlso(a, facets); }, also)))
     {
       std::fprintf(stderr, "%d facets: the measuring process failed\n", facets);
       return 1;
     }
-    printRow(r);
+    r.alsoSeconds = also.alsoSeconds;
+    r.alsoPeakMiB = also.alsoPeakMiB;
+    printRow(a, r);
     done.push_back(r);
   }
   printTargets(a, done, skipped);
