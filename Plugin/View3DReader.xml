@@ -8,7 +8,8 @@
         long_help="The surfaces of a View3D input file, with their numbers, names, emissivities and obstruction flags.">
         Reads the 3-D input file of View3D (the NIST view-factor program), in its vertex
         format (F 3) or BLAST's surface format (F 3a): its vertices and surfaces become
-        points and polygons (a triangle or a quad per surface, in View3D's vertex order), with cell arrays Emissivity, SurfaceId, SurfaceName,
+        points and polygons (a triangle or a quad per surface, in View3D's vertex order),
+        with cell arrays Emissivity, SurfaceId, SurfaceName,
         Obstruction (1 for obstruction-only surfaces), Base and Combine, and field data
         Title, ConvergenceEps, Enclosure and ControlValues. A bad file is an error naming
         its line, and gives an empty output.

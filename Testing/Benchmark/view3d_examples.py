@@ -34,6 +34,15 @@ EXAMPLES = [
 TARGETS = (1e-3, 1e-6)  # the default TargetError, and a tight one
 
 
+def worst_row(true, reported):
+    """The row whose true error is the largest share of its reported one: a row reported
+    0 with any true error is the worst; a row whose error is unknown (negative) is left out."""
+    known = reported >= 0
+    share = np.where(reported > 0, true / np.where(reported > 0, reported, 1.0),
+                     np.where(true > 0, np.inf, 0.0))
+    return int(np.argmax(np.where(known, share, -1.0)))
+
+
 def example_text(source, name):
     """The example's text from a checkout (examples/NAME) or a git repository (HEAD)."""
     path = os.path.join(source, "examples", name)
@@ -133,7 +142,7 @@ def main():
             seconds, got, reported = ours(path, os.path.join(a.out, "%s.%g.mtx" % (name, target)),
                                           target, a.repeats)
             true = abs(got - F)
-            row = int(np.argmax(true.sum(axis=1) / reported))
+            row = worst_row(true.sum(axis=1), reported)
             cells += ["%.1e" % true.max(), "%.1e / %.1e" % (true[row].sum(), reported[row]), "%.4f" % seconds]
         v = view3d(a.view3d, a.out, name, a.repeats) if a.view3d else None
         if v is None:

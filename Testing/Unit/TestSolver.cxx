@@ -426,8 +426,8 @@ TEST(Solver, ClosureCorrectionSaysWhetherItWasApplied)
 }
 
 // The stored matrix's rows go to whichever thread is free, and each starts with caches
-// that forget earlier rows: the values, their errors and every counter are then the same
-// on one thread and on three. A canopy, whose rows differ in cost, and in Sampled mode,
+// that forget earlier rows: the values, their errors, every counter and the pairs' summed
+// errors are then the same on one thread and on three. A canopy, whose rows differ in cost, and in Sampled mode,
 // where the shadow cache counts rays.
 TEST(Solver, StoredRowsCountTheSameOnAnyThreadCount)
 {
@@ -455,6 +455,10 @@ TEST(Solver, StoredRowsCountTheSameOnAnyThreadCount)
     {
       EXPECT_EQ(r[0].visibility.*counter, r[1].visibility.*counter) << "counter " << index++;
     }
+    // The pairs' summed errors (doubles, added row by row in a fixed order).
+    EXPECT_EQ(r[0].visibility.pairError, r[1].visibility.pairError);
+    EXPECT_EQ(r[0].visibility.pairErrorShortOfTarget, r[1].visibility.pairErrorShortOfTarget);
+    EXPECT_GT(r[0].visibility.pairError, 0);
     // What the per-thread caches count is there to differ.
     EXPECT_GT(estimator == sr::VisibilityEstimator::Exact ? r[0].visibility.pairsClosedByRecentBlocker
                                                           : r[0].visibility.raysCast, 0);

@@ -414,6 +414,7 @@ TEST(View3DInput, EveryBadBlastInputNamesItsLine)
     { "S 1 Q 0 0 0.5 a\n0 0 0 0 90\n0 0 0 1 1 1 1 0\n", 5, "surface 1: its corners run clockwise" },
     { "S 1 Q 0 0 0.5 a\n0 0 0 0 90\n0 0 2 0 0.5 0.5 0 2\n", 5, "surface 1 is not convex" },
     { "S 1 T 0 0 0.5 a\n0 0 0 0 90\n0 0 1 0 2 0\n", 5, "surface 1 has zero area" },
+    { "S 1 R 0 0 0.9 a\n1.5e308 0 0 180 90 1e308 1\n", 4, "surface 1 has coordinates too large" },
     { "S 1 R 0 0 0.5 a\n0 0 0 0 90 1 1\nS 1 R 0 0 0.5 b\n", 5,
       "surface 1 is defined twice (first on line 3)" },
     { "S 1 R 0 0 0.5 a\n0 0 0 0 90 1 1\nF 3\n", 5, "F 3 after vertices or surfaces of F 3a" },

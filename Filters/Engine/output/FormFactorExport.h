@@ -81,8 +81,8 @@ void groupPatches(const std::vector<std::int64_t>& group, FormFactorPatches& pat
 /// The companion table of a form-factor file, since View3D's format has no place for it:
 /// `fileName` + ".rows.csv", a header and one line per row: the row (1-based), its output
 /// cell id, area, emissivity, row sum, sky remainder (1 less the row sum, at least 0) and
-/// the row sum's estimated error (-1 where unknown), written as writeFormFactors writes (never a truncated file). False with `error` set
-/// when it cannot be written.
+/// the row sum's estimated error (-1 where unknown), written as writeFormFactors writes
+/// (never a truncated file). False with `error` set when it cannot be written.
 bool writeRowTable(const std::string& fileName, const FormFactorPatches& patches,
   const SparseMatrix& areaFormFactors, std::string& error);
 

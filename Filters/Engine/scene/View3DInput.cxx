@@ -89,7 +89,13 @@ std::string shapeProblem(const std::vector<Vec3>& p)
 {
   const double d = diameter(p);
   const Vec3 a = areaVector(p.data(), static_cast<int>(p.size()));
-  if (!(d > 0) || length(a) <= 1e-12 * d * d)
+  if (!std::isfinite(d) || !std::isfinite(length(a)))
+  {
+    // Finite numbers can still place a corner past the largest double (an F 3a origin
+    // and a width near it): nothing downstream can compute with infinities.
+    return "has coordinates too large to compute with";
+  }
+  if (!(d > 0) || !(length(a) > 1e-12 * d * d))
   {
     return "has zero area";
   }

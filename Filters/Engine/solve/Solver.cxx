@@ -5,6 +5,7 @@
 #include "transport/Transport.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -585,14 +586,15 @@ std::vector<std::size_t> rowsHere(std::size_t n, std::size_t block, const Radios
 
 // The upper triangles of `rows` into `upper`, each row's pairs compacted as they come.
 // Every worker takes the next row as it ends one: rows differ in cost by orders of
-// magnitude (a roof sees little, a street much), and fixed shares left one thread idle
-// while another ended its costly rows. A row is one worker's own and starts with caches
-// that forget earlier rows, so its values and counters do not depend on the thread
-// count or on which thread took it. Stops early, with `overBudget` set, once the entries
-// kept pass `limit` bytes.
-void buildUpperRows(const Scene& scene, const Transport& transport, const Executor& executor,
-  const ProgressCallback& progress, const std::vector<std::size_t>& rows, std::size_t limit,
-  std::vector<SparseRow>& upper, VisibilityStats& mine, bool& overBudget)
+// magnitude (a roof sees little, a street much), and with fixed shares one thread ends
+// its share while another is still on a costly row. A row is one worker's own and starts
+// with caches that forget earlier rows, so its values and counters do not depend on the
+// thread count or on which thread took it; the pairs' summed errors are added row by row
+// in `rows` order for the same reason. Stops early, with `overBudget` set, once the
+// entries kept pass `limit` bytes. Returns the rows' counters.
+VisibilityStats buildUpperRows(const Scene& scene, const Transport& transport,
+  const Executor& executor, const ProgressCallback& progress, const std::vector<std::size_t>& rows,
+  std::size_t limit, std::vector<SparseRow>& upper, bool& overBudget)
 {
   const std::size_t n = upper.size();
   const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(rows.size(),
@@ -602,7 +604,10 @@ void buildUpperRows(const Scene& scene, const Transport& transport, const Execut
   std::atomic_size_t done{ 0 };
   std::atomic_size_t entries{ 0 };
   std::atomic_bool over{ false };
+  VisibilityStats mine;
   std::mutex merge;
+  // Each row's pairError and pairErrorShortOfTarget: doubles, whose sum depends on order.
+  std::vector<std::array<double, 2>> rowError(rows.size(), { 0.0, 0.0 });
   const auto worker = [&]() {
     VisibilityStats local;
     PairScratch scratch;
@@ -612,16 +617,19 @@ void buildUpperRows(const Scene& scene, const Transport& transport, const Execut
       scratch.visibility.forgetEarlierPairs();
       const double area = scene.patches()[i].area;
       SparseRow& row = upper[i];
+      VisibilityStats inRow;
       for (std::size_t j = i + 1; j < n; ++j)
       {
         const PairFactor f = transport.pairFormFactor(static_cast<int>(j), static_cast<int>(i),
-          transport.pairTolerance(), scratch, local);
+          transport.pairTolerance(), scratch, inRow);
         const float g = static_cast<float>(area * f.value);
         // The float the value is stored in rounds it by up to 2^-24: part of the error.
         const float e = static_cast<float>(area * f.error + 6.0e-8 * std::fabs(area * f.value));
         row.add(j, g, e);
       }
       row.shrink(); // the budget counts entries, not the vectors' spare room
+      rowError[q] = { inRow.pairError, inRow.pairErrorShortOfTarget };
+      local.add(inRow);
       if (storedMatrixBytes(entries += row.size(), n) > limit)
       {
         over = true;
@@ -632,7 +640,8 @@ void buildUpperRows(const Scene& scene, const Transport& transport, const Execut
     mine.add(local);
   };
   const auto poll = [&]() {
-    if (progress && !transport.cancelled() && !progress(0.5 * double(done) / double(n)))
+    if (progress && !transport.cancelled() &&
+      !progress(0.5 * double(done) / double(std::max<std::size_t>(1, rows.size()))))
     {
       transport.cancel();
     }
@@ -644,7 +653,14 @@ void buildUpperRows(const Scene& scene, const Transport& transport, const Execut
       worker();
     }
   }, progress ? std::function<void()>(poll) : std::function<void()>());
+  mine.pairError = mine.pairErrorShortOfTarget = 0;
+  for (const std::array<double, 2>& e : rowError)
+  {
+    mine.pairError += e[0];
+    mine.pairErrorShortOfTarget += e[1];
+  }
   overBudget = over;
+  return mine;
 }
 
 // The stored matrix, one integral per unordered pair: rows' upper triangles (this
@@ -661,10 +677,10 @@ BuildStop buildStoredMatrix(const Scene& scene, const Transport& transport, cons
   const std::size_t block = std::min<std::size_t>(std::max<std::size_t>(1, n),
     std::max<std::size_t>(4, 8192 / std::max<std::size_t>(1, n)));
   const bool distributed = d.ranks > 1 && d.sum;
-  VisibilityStats mine; // this process's pairs (summed over the processes below)
   bool overBudget = false;
-  buildUpperRows(scene, transport, executor, progress, rowsHere(n, block, d),
-    options.formFactorCacheBytes, upper, mine, overBudget);
+  // This process's pairs (summed over the processes below).
+  VisibilityStats mine = buildUpperRows(scene, transport, executor, progress,
+    rowsHere(n, block, d), options.formFactorCacheBytes, upper, overBudget);
   BuildStop stop = BuildStop::None;
   if (transport.cancelled() || (progress && !progress(0.5)))
   {
