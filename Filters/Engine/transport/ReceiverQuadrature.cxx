@@ -225,11 +225,9 @@ PairFactor ReceiverQuadrature::integrateAdaptively(const PatchPair& pair, double
   // Stop once what refinement can still remove is within the tolerance, or at the element
   // budget (a deep maxSubdivision on a hard pair would otherwise run for hours).
   bool split = false;
-  while (r.total > tolerance && r.total - r.locked > tolerance && !r.open.empty() &&
-    r.size() < MaxElements && !cancelled())
-  {
-    split = true;
-    const Element e = r.takeLargest();
+  const bool exactPoints = Kernel == FormFactorKernel::PointToPolygon &&
+    Estimator == VisibilityEstimator::Exact;
+  const auto splitElement = [&](const Element& e) {
     Vec3 child[4][3];
     quarters(e.corners[0], e.corners[1], e.corners[2], child);
     Element quarter[4];
@@ -241,14 +239,38 @@ PairFactor ReceiverQuadrature::integrateAdaptively(const PatchPair& pair, double
     }
     // Without visibility the differences are already a third (makeElement); sampled
     // visibility (rays to emitter cells, disks) is noise no rate can be read from.
-    const bool exactPoints = Kernel == FormFactorKernel::PointToPolygon &&
-      Estimator == VisibilityEstimator::Exact;
     const double rate = Visibility.occludes() && exactPoints ? convergenceRate(e, quarter) : 1.0;
     for (Element& q : quarter)
     {
       q.rate = rate;
       r.place(q);
     }
+  };
+  // A first element's difference is a single sample of its error: its coarse rule and its
+  // quarters' can agree by chance while both are off (a shadow's corner singularity where
+  // a blocker touches the integrated side), and the pair then stops on the other first
+  // elements' budget with the worst one unseen. Once a shadowed pair must refine at all,
+  // every first element splits, so that each error read comes from two levels.
+  if (r.total > tolerance && r.total - r.locked > tolerance && Visibility.occludes() &&
+    exactPoints && !pair.unblocked)
+  {
+    std::vector<Element>& firsts = scratch.quadrature.firstSplit;
+    firsts.clear();
+    while (!r.open.empty())
+    {
+      firsts.push_back(r.takeLargest());
+    }
+    for (const Element& e : firsts)
+    {
+      split = true;
+      splitElement(e);
+    }
+  }
+  while (r.total > tolerance && r.total - r.locked > tolerance && !r.open.empty() &&
+    r.size() < MaxElements && !cancelled())
+  {
+    split = true;
+    splitElement(r.takeLargest());
   }
   if (split)
   {

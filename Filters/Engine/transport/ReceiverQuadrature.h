@@ -60,6 +60,8 @@ struct QuadratureScratch
   /// The adaptive integration's elements: the first level, then those that may still be
   /// split (a max-heap) and those at the depth limit.
   std::vector<QuadratureElement> first, elements, closed;
+  /// The open first elements as they are split together (integrateAdaptively).
+  std::vector<QuadratureElement> firstSplit;
   /// The integrated side's triangles, cut along its contact lines (ContactLines.h).
   std::vector<Triangle3> pieces;
   /// Exact cut: the blockers of the element being integrated (ElementBlockers.h), and
