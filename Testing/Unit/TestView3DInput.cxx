@@ -159,7 +159,7 @@ const char* const First = "S 1 1 2 3 4 0 0 0.5 a\n"; // a good surface on line 7
 
 struct BadCase
 {
-  std::string text; ///< after Square
+  std::string text; ///< after the file's start (Square, or BlastStart for F 3a)
   int line;
   std::string message;
 };
@@ -223,18 +223,25 @@ const std::vector<BadCase>& badCases()
   return cases;
 }
 
-TEST(View3DInput, EveryBadInputNamesItsLine)
+// Each case's text after `start` is refused, the message starting with its line and
+// holding its words.
+void expectEachRefusedOnItsLine(const char* start, const std::vector<BadCase>& cases)
 {
-  for (const BadCase& c : badCases())
+  for (const BadCase& c : cases)
   {
     SCOPED_TRACE(c.text);
     sr::View3DInput in;
     std::string error;
-    EXPECT_FALSE(sr::parseView3DInput(std::string(Square) + c.text, in, error));
+    EXPECT_FALSE(sr::parseView3DInput(std::string(start) + c.text, in, error));
     const std::string where = "line " + std::to_string(c.line) + ": ";
     EXPECT_EQ(error.rfind(where, 0), 0u) << error;
     EXPECT_NE(error.find(c.message), std::string::npos) << error;
   }
+}
+
+TEST(View3DInput, EveryBadInputNamesItsLine)
+{
+  expectEachRefusedOnItsLine(Square, badCases());
 }
 
 // The box of the other tests, 2 x 1 x 1, written twice: as F 3 and as F 3a (BLAST's
@@ -420,16 +427,7 @@ TEST(View3DInput, EveryBadBlastInputNamesItsLine)
     { "S 1 R 0 0 0.5 a\n0 0 0 0 90 1 1\nF 3\n", 5, "F 3 after vertices or surfaces of F 3a" },
     { "S 1 R 0 0 0.5 a\n0 0 0 0 90 1 1\nM 2 R 1 0 0.5 m\n", 5, "mask and null surfaces" },
   };
-  for (const BadCase& c : cases)
-  {
-    SCOPED_TRACE(c.text);
-    sr::View3DInput in;
-    std::string error;
-    EXPECT_FALSE(sr::parseView3DInput(std::string(BlastStart) + c.text, in, error));
-    const std::string where = "line " + std::to_string(c.line) + ": ";
-    EXPECT_EQ(error.rfind(where, 0), 0u) << error;
-    EXPECT_NE(error.find(c.message), std::string::npos) << error;
-  }
+  expectEachRefusedOnItsLine(BlastStart, cases);
 }
 
 TEST(View3DInput, EmptyTextHasNoSurface)

@@ -11,11 +11,15 @@
 namespace sr
 {
 
+std::size_t Executor::threadCount() const
+{
+  return threads > 0 ? static_cast<std::size_t>(threads) : std::max(1u, std::thread::hardware_concurrency());
+}
+
 void Executor::parallelFor(
   std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) const
 {
-  std::size_t count = threads > 0 ? static_cast<std::size_t>(threads)
-                                  : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t count = threadCount();
   // Many chunks per thread, taken as threads come free: items differ in cost by orders of
   // magnitude (a link between two clusters against one between two patches), and with a
   // few fixed shares one thread ends a costly share while the other waits.

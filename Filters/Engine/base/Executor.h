@@ -19,6 +19,8 @@ public:
     std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) const;
   /// Threads used (1 = sequential); 0 picks std::thread::hardware_concurrency().
   int threads = 0;
+  /// The threads a loop runs on: `threads`, or the hardware's count where it is 0.
+  std::size_t threadCount() const;
 };
 
 /// executor.parallelFor(n, body), while the calling thread calls `poll` about every

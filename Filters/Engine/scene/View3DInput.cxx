@@ -138,17 +138,7 @@ double sinDegrees(double degrees)
 
 double cosDegrees(double degrees)
 {
-  double r = std::fmod(degrees, 360.0);
-  r = r < 0 ? r + 360.0 : r;
-  if (r == 90 || r == 270)
-  {
-    return 0;
-  }
-  if (r == 0 || r == 180)
-  {
-    return r == 0 ? 1 : -1;
-  }
-  return std::cos(r * 3.14159265358979323846 / 180);
+  return sinDegrees(degrees + 90); // exact at the multiples of 90 as sinDegrees is
 }
 
 /// An F 3a shape letter (either case): R a rectangle, Q a quadrilateral, T a triangle.

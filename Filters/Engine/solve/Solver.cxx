@@ -12,7 +12,6 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <thread>
 
 namespace sr
 {
@@ -597,9 +596,7 @@ VisibilityStats buildUpperRows(const Scene& scene, const Transport& transport,
   std::size_t limit, std::vector<SparseRow>& upper, bool& overBudget)
 {
   const std::size_t n = upper.size();
-  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(rows.size(),
-    executor.threads > 0 ? static_cast<std::size_t>(executor.threads)
-                         : std::max(1u, std::thread::hardware_concurrency())));
+  const std::size_t workers = std::max<std::size_t>(1, std::min(rows.size(), executor.threadCount()));
   std::atomic_size_t next{ 0 };
   std::atomic_size_t done{ 0 };
   std::atomic_size_t entries{ 0 };
