@@ -283,6 +283,7 @@ void writeHierarchyFieldData(const sr::HierarchyStats& h, vtkFieldData* fd)
   addFieldValue<vtkIdTypeArray>(fd, "HierarchyShaftsBlocked", h.shaftsBlocked);
   addFieldValue<vtkIdTypeArray>(fd, "HierarchyShaftsPartial", h.shaftsPartial);
   addFieldValue<vtkIdTypeArray>(fd, "HierarchyShaftsProvenBlocked", h.shaftsProvenBlocked);
+  addFieldValue<vtkIdTypeArray>(fd, "HierarchyShaftsProvenBySolid", h.shaftsProvenBySolid);
   addFieldValue<vtkIdTypeArray>(fd, "HierarchyShadowRays", h.shadowRays);
   addFieldValue<vtkIdTypeArray>(fd, "HierarchyGeometrySplits", h.geometrySplits);
   addFieldValue<vtkIntArray>(fd, "HierarchyPasses", h.passes);

@@ -360,7 +360,7 @@ bool wallClosesShaft(const srtest::Rotation& turn, const WallCase& w, std::mt199
   sr::buildCandidateList(shaft, bvh, scene, members, list);
   sr::ClusterProofScratch scratch;
   const bool closed =
-    sr::clusterShaftClosed(scene, bvh, shaft, list, boxA, boxC, *c.begin(), scratch);
+    sr::clusterShaftClosed(scene, bvh, shaft, list, sr::ConvexSolids{}, sr::LinkMembers{}, boxA, boxC, *c.begin(), scratch);
   // Brute force: segments between the two boxes (corner to corner, and random) that miss
   // the wall.
   std::vector<Vec3> turned;

@@ -47,7 +47,8 @@ void printStats(const char* name, const sr::RadiosityResult& r)
             << h.clusterLinks << " cluster), " << h.leafPairIntegrations
             << " pair integrals, " << h.refinements << " refinements, " << h.passes
             << " passes, shafts empty/blocked/partial " << h.shaftsEmpty << "/" << h.shaftsBlocked
-            << "/" << h.shaftsPartial << " (proven closed " << h.shaftsProvenBlocked
+            << "/" << h.shaftsPartial << " (proven closed " << h.shaftsProvenBlocked << ", by a solid "
+            << h.shaftsProvenBySolid
             << "), PowerErrorEstimate " << r.powerErrorEstimate
             << ", ErrorEstimate " << r.errorEstimate << ", " << r.solveSeconds << " s\n";
 }
@@ -262,6 +263,38 @@ TEST(Hierarchical, DefaultRoomIntegratesUnderHalfThePairs)
   sr::RadiosityOptions defaults;
   const double ph = areaPower(scene, h.radiosity), pg = areaPower(scene, g.radiosity);
   std::cout << "  default room: power difference " << std::fabs(ph - pg) / pg << "\n";
+  EXPECT_LT(std::fabs(ph - pg) / pg, defaults.targetError);
+  for (std::size_t k = 0; k < h.radiosity.size(); ++k)
+  {
+    EXPECT_LE(std::fabs(h.radiosity[k] - g.radiosity[k]),
+      (h.radiosityError[k] + g.radiosityError[k]) * (1 + 1e-9) + 1e-12)
+      << "patch " << k;
+  }
+}
+
+// An urban canopy reflecting half its light: the buildings, convex solids without floors,
+// prove links dark that no one face closes (a street behind a building from a wall). A
+// link proven dark wrongly would drop light the gathering solver finds: the two agree
+// patch by patch within their errors, and in power within TargetError, on one thread
+// and on three alike.
+TEST(Hierarchical, CanopyBuildingsProveLinksDarkAndAgreeWithGathering)
+{
+  sr::SceneInput in = sr::urbanCanopy(500);
+  std::fill(in.reflectance.begin(), in.reflectance.end(), 0.5);
+  const sr::Scene scene = srtest::buildScene(in);
+  const sr::RadiosityResult h = solve(scene, sr::SolverKind::Hierarchical, 1);
+  const sr::RadiosityResult h3 = solve(scene, sr::SolverKind::Hierarchical, 3);
+  const sr::RadiosityResult g = solve(scene, sr::SolverKind::Gathering);
+  ASSERT_TRUE(h.ok && h3.ok && g.ok) << h.error << g.error;
+  printStats("canopy", h);
+  std::cout << "  canopy: " << h.hierarchy.shaftsProvenBySolid << " shafts proven closed by a building\n";
+  EXPECT_GT(h.hierarchy.shaftsProvenBySolid, 1000);
+  EXPECT_LE(h.hierarchy.shaftsProvenBySolid, h.hierarchy.shaftsProvenBlocked);
+  EXPECT_EQ(h.radiosity, h3.radiosity);
+  EXPECT_EQ(h.hierarchy.shaftsProvenBySolid, h3.hierarchy.shaftsProvenBySolid);
+  sr::RadiosityOptions defaults;
+  const double ph = areaPower(scene, h.radiosity), pg = areaPower(scene, g.radiosity);
+  std::cout << "  canopy: power difference " << (ph - pg) / pg << "\n";
   EXPECT_LT(std::fabs(ph - pg) / pg, defaults.targetError);
   for (std::size_t k = 0; k < h.radiosity.size(); ++k)
   {

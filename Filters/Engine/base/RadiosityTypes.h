@@ -239,6 +239,8 @@ struct HierarchyStats
   std::int64_t shaftsPartial = 0;
   /// of the blocked ones, proven closed by one blocker: no light and no error
   std::int64_t shaftsProvenBlocked = 0;
+  /// of those, by a convex solid's faces together (ConvexSolids.h), where no one face did
+  std::int64_t shaftsProvenBySolid = 0;
   std::int64_t shadowRays = 0;   ///< cast for cluster links' estimates
   /// links split on their open estimate alone (no shaft formed, no ray cast)
   std::int64_t geometrySplits = 0;

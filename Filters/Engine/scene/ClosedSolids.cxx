@@ -14,11 +14,8 @@
 
 namespace sr
 {
-namespace
-{
-
 // Points at the same position get the same id: the smallest point id found there.
-std::vector<int> weldedPoints(const Scene& scene)
+std::vector<int> weldedPointIds(const Scene& scene)
 {
   const std::vector<Vec3>& points = scene.points();
   std::map<std::tuple<double, double, double>, int> at;
@@ -31,12 +28,10 @@ std::vector<int> weldedPoints(const Scene& scene)
   return id;
 }
 
-} // namespace
-
 ClosedSolids findClosedSolids(const Scene& scene, const PlanarFaces& faces)
 {
   const std::vector<Triangle>& triangles = scene.triangles();
-  const std::vector<int> welded = weldedPoints(scene);
+  const std::vector<int> welded = weldedPointIds(scene);
   // Each directed edge and the triangles that use it; the components of triangles that
   // share an edge (a patch's own triangles are one component by construction).
   const int nt = static_cast<int>(triangles.size());

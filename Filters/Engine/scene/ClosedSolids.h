@@ -33,4 +33,8 @@ struct ClosedSolids
 
 ClosedSolids findClosedSolids(const Scene& scene, const PlanarFaces& faces);
 
+/// Per scene point: the smallest id of the points at the same position (meshes often
+/// repeat a corner on every face; edges are matched by position).
+std::vector<int> weldedPointIds(const Scene& scene);
+
 } // namespace sr

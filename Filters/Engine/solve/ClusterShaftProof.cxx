@@ -44,9 +44,14 @@ bool closesBetween(const Vec3* polygon, int count, const Vec3& across,
 } // namespace
 
 bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
-  const CandidateList& list, const Box& receiver, const Box& sender, int senderPatch,
-  ClusterProofScratch& scratch)
+  const CandidateList& list, const ConvexSolids& solids, const LinkMembers& members,
+  const Box& receiver, const Box& sender, int senderPatch, ClusterProofScratch& scratch,
+  bool* bySolid)
 {
+  if (bySolid)
+  {
+    *bySolid = false;
+  }
   scratch.triangles.clear();
   appendListTriangles(shaft, bvh, list, scratch.triangles);
   if (scratch.triangles.empty())
@@ -63,9 +68,15 @@ bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
   // for itself.
   std::vector<int>& seen = scratch.seen;
   seen.clear();
+  scratch.solids.clear();
   for (const int t : scratch.triangles)
   {
     const int patch = scene.triangles()[t].patch;
+    const int solid = solids.solidOfPatch.empty() ? -1 : solids.solidOfPatch[patch];
+    if (solid >= 0 && std::find(scratch.solids.begin(), scratch.solids.end(), solid) == scratch.solids.end())
+    {
+      scratch.solids.push_back(solid);
+    }
     const int face = faces.faceOfPatch[patch];
     if (patch == senderPatch || (face >= 0 && face == senderFace))
     {
@@ -90,6 +101,20 @@ bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
     }
     if (closesBetween(outline, count, across, scratch, scene.selfHitOffset()))
     {
+      return true;
+    }
+  }
+  // No one polygon: a solid's faces together (a building between a street and a wall).
+  for (const int solid : scratch.solids)
+  {
+    const ConvexSolid& c = solids.solids[solid];
+    if (std::none_of(c.patches.begin(), c.patches.end(), [&](int p) { return members.holds(p); }) &&
+      meetsEverySegmentBetween(c, receiver, sender, scene.selfHitOffset()))
+    {
+      if (bySolid)
+      {
+        *bySolid = true;
+      }
       return true;
     }
   }

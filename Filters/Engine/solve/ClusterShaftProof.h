@@ -14,6 +14,7 @@
 
 #include "base/Box.h"
 #include "base/Vec3.h"
+#include "scene/ConvexSolids.h"
 #include "shaft/CandidateList.h"
 
 #include <vector>
@@ -24,18 +25,35 @@ namespace sr
 class Bvh;
 class Scene;
 
+/// The two clusters' members: a patch's position in the cluster tree's member order, and
+/// each cluster's range of positions (a solid whose own face is a member cannot close it).
+struct LinkMembers
+{
+  const std::vector<int>* position = nullptr;
+  int receiverFirst = 0, receiverCount = 0, senderFirst = 0, senderCount = 0;
+  bool holds(int patch) const
+  {
+    const int at = (*position)[patch];
+    return (at >= receiverFirst && at < receiverFirst + receiverCount) ||
+      (at >= senderFirst && at < senderFirst + senderCount);
+  }
+};
+
 /// Scratch space for one thread.
 struct ClusterProofScratch
 {
-  std::vector<int> triangles, seen;
+  std::vector<int> triangles, seen, solids;
   std::vector<Vec3> receiverCorners, senderCorners;
 };
 
 /// True when one polygon of what `list` (built for `shaft`) stands for crosses every
-/// segment from box `receiver` to box `sender`. `senderPatch` is any patch of the
-/// sender (its own face cannot hide it). False, the safe answer, otherwise.
+/// segment from box `receiver` to box `sender`, or one convex solid among `solids` that
+/// the list's triangles belong to, none of whose faces is among `members`, meets every
+/// such segment. `senderPatch` is any patch of the sender (its own face cannot hide it).
+/// False, the safe answer, otherwise. `bySolid`, where given, says which proof held.
 bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
-  const CandidateList& list, const Box& receiver, const Box& sender, int senderPatch,
-  ClusterProofScratch& scratch);
+  const CandidateList& list, const ConvexSolids& solids, const LinkMembers& members,
+  const Box& receiver, const Box& sender, int senderPatch, ClusterProofScratch& scratch,
+  bool* bySolid = nullptr);
 
 } // namespace sr

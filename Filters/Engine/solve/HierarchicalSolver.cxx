@@ -4,6 +4,7 @@
 #include "kernels/FormFactor.h"
 #include "scene/Bvh.h"
 #include "scene/ClusterTree.h"
+#include "scene/ConvexSolids.h"
 #include "shaft/CandidateList.h"
 #include "shaft/Shaft.h"
 #include "solve/ClusterShaftProof.h"
@@ -90,6 +91,12 @@ public:
   {
     Tree.build(scene);
     Hierarchy.build(scene);
+    Solids = findConvexSolids(scene, Hierarchy);
+    MemberPosition.resize(N);
+    for (std::size_t p = 0; p < N; ++p)
+    {
+      MemberPosition[p] = Tree.nodes()[Tree.leafOf()[p]].first;
+    }
     const std::size_t nodes = Tree.nodes().size();
     B.assign(nodes * Ch, 0.0);
     Bmax.assign(nodes * Ch, 0.0);
@@ -174,6 +181,8 @@ private:
   const std::size_t N;
   ClusterTree Tree;
   Bvh Hierarchy;
+  ConvexSolids Solids;
+  std::vector<int> MemberPosition; ///< per patch: where it is in the tree's member order
   std::vector<Link> Links;
   std::unordered_map<std::uint64_t, PairEntry> Pairs;
   std::vector<double> B, Bmax, Bmin; ///< per node and channel: area average, largest and smallest member
@@ -542,16 +551,21 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
       half[h] += halfArea[h] > 0 ? pw[a] * toHalf[h] * (s.area / halfArea[h]) : 0;
     }
   }
+  bool bySolid = false;
   if (!open && cast > 0 && visible == 0 &&
-    clusterShaftClosed(TheScene, Hierarchy, shaft, list, r.box, s.box, members[s.first], proof))
+    clusterShaftClosed(TheScene, Hierarchy, shaft, list, Solids,
+      LinkMembers{ &MemberPosition, r.first, r.count, s.first, s.count }, r.box, s.box,
+      members[s.first], proof, &bySolid))
   {
-    // Every ray stopped, and one blocker is proven to stop every other: no light at all.
+    // Every ray stopped, and one blocker (or one convex solid) is proven to stop every
+    // other: no light at all.
     link.factor = 0;
     link.error = 0;
     link.evaluated = true;
     stats.shadowRays += cast;
     ++stats.shaftsBlocked;
     ++stats.shaftsProvenBlocked;
+    stats.shaftsProvenBySolid += bySolid ? 1 : 0;
     return;
   }
   const double upper = std::min(link.upper, 1.0);
@@ -686,6 +700,7 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
   {
     return false;
   }
+  Links.reserve(Links.size() + fresh.size());
   for (const Link& l : fresh)
   {
     if (l.factor > 0 || l.error > 0)
@@ -716,6 +731,7 @@ bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<
     h.shaftsBlocked += local.shaftsBlocked;
     h.shaftsPartial += local.shaftsPartial;
     h.shaftsProvenBlocked += local.shaftsProvenBlocked;
+    h.shaftsProvenBySolid += local.shaftsProvenBySolid;
     h.shadowRays += local.shadowRays;
   }, TheTransport.abortPoll(Progress, Fraction));
   if (TheTransport.cancelled())
@@ -972,6 +988,7 @@ void HierarchicalSolve::run()
       // give way to their children.
       const double eps = epsilon(scale);
       std::vector<Link> kept;
+      kept.reserve(Links.size());
       for (const Link& l : Links)
       {
         const bool over = !l.leafPair && energy(l, l.error) > eps;

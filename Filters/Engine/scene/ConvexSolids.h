@@ -1,0 +1,65 @@
+// ConvexSolids: the scene's convex solids, such as a building (walls and roof on the
+// ground, its floor left out) or a box or a tessellated sphere, as the planes that bound
+// them. What they are for: a segment that passes through a solid's interior is blocked,
+// and by convexity, when every segment between the corners of two boxes passes through a
+// convex solid, so does every segment between the boxes. A cluster link a solid stands
+// across carries no light, proven with 64 segments.
+//
+// Found from the mesh alone: triangles joined across convex (or flat) edges, matched by
+// position, wound the same way. A set of them is a solid when
+// - every vertex of it lies on or behind every one of its planes (convex, outward
+//   normals),
+// - its open edges, if any, all lie in one plane with the whole set behind it: at most one
+//   face (the floor) is missing, and a segment through the interior cannot enter and leave
+//   through that one plane, so it crosses one of the faces that are there;
+// - no other triangle of the scene meets it but along an edge (from inside, a segment
+//   could leave through the missing face; a patch lying on a face sees out unblocked).
+// A solid of many planes (a tessellated sphere) is tested through the ball inscribed in
+// it, a convex part of it: the segments that meet the ball meet the solid.
+#pragma once
+
+#include "base/Box.h"
+#include "base/Vec3.h"
+
+#include <vector>
+
+namespace sr
+{
+
+class Bvh;
+class Scene;
+
+struct ConvexSolid
+{
+  std::vector<Vec3> normals;   ///< unit, outward
+  std::vector<double> offsets; ///< inside: dot(normals[k], x) <= offsets[k]
+  Box box;
+  std::vector<int> patches; ///< its faces
+  Vec3 centre;        ///< its vertices' mean
+  double radius = 0;  ///< of the ball about the centre inside every plane
+};
+
+/// Solids of more planes are tested through their inscribed ball.
+constexpr int PlaneTestLimit = 32;
+
+struct ConvexSolids
+{
+  std::vector<int> solidOfPatch; ///< per patch: its solid, or -1
+  std::vector<ConvexSolid> solids;
+  int size() const { return static_cast<int>(solids.size()); }
+};
+
+/// The convex solids among the scene's patches; `bvh` over the scene's triangles finds
+/// what touches one.
+ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh);
+
+/// True when every segment between a corner of box `a` and a corner of box `b` meets
+/// the solid widened by `margin` (of up to PlaneTestLimit planes; beyond, the inscribed
+/// ball's interior, less the margin). Then, by convexity, every segment between the boxes
+/// does, and all but a set of no measure pass through its interior: blocked. Such a set
+/// lies in a plane through an edge or face of the solid, where a patch holding both ends
+/// sends nothing along it, or ends on the solid's own faces, which the caller must
+/// exclude (no face of the solid among the boxes' members).
+bool meetsEverySegmentBetween(const ConvexSolid& solid, const Box& a, const Box& b, double margin);
+
+} // namespace sr

@@ -1,0 +1,299 @@
+// ConvexSolids: which sets of patches bound a convex solid (a building without its floor,
+// a box, a tessellated sphere), and the corner test that proves every segment between two
+// boxes passes through one, against segments traced through the solid's own triangles.
+#include "base/RayTriangle.h"
+#include "scene/Bvh.h"
+#include "scene/ConvexSolids.h"
+#include "scene/Scene.h"
+#include "scene/SceneLibrary.h"
+#include "shaft/CandidateList.h"
+#include "shaft/Shaft.h"
+#include "solve/ClusterShaftProof.h"
+#include "UnitTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace
+{
+
+using sr::Box;
+using sr::Vec3;
+
+const double Dark[1] = { 0 }, Grey[1] = { 0.5 };
+
+sr::ConvexSolids solidsOf(const sr::Scene& scene)
+{
+  sr::Bvh bvh;
+  bvh.build(scene);
+  return sr::findConvexSolids(scene, bvh);
+}
+
+void addQuad(sr::SceneInput& in, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  const std::int64_t first = static_cast<std::int64_t>(in.points.size());
+  in.points.insert(in.points.end(), { a, b, c, d });
+  in.polygons.push_back({ first, first + 1, first + 2, first + 3 });
+  in.emission.push_back(0);
+  in.reflectance.push_back(0.5);
+}
+
+// A building of side 2 and height 3 on (1, 1) - (3, 3), walls and roof wound outward, no
+// floor, on a ground of unit quads over (0, 0) - (5, 4) with its footprint left out.
+sr::SceneInput buildingOnGround()
+{
+  sr::SceneInput in;
+  for (int y = 0; y < 4; ++y)
+  {
+    for (int x = 0; x < 5; ++x)
+    {
+      if (x >= 1 && x < 3 && y >= 1 && y < 3)
+      {
+        continue;
+      }
+      addQuad(in, { double(x), double(y), 0 }, { x + 1.0, double(y), 0 }, { x + 1.0, y + 1.0, 0 },
+        { double(x), y + 1.0, 0 });
+    }
+  }
+  const double a = 1, b = 3, h = 3;
+  addQuad(in, { a, a, 0 }, { b, a, 0 }, { b, a, h }, { a, a, h }); // y = 1, facing -y
+  addQuad(in, { b, a, 0 }, { b, b, 0 }, { b, b, h }, { b, a, h }); // x = 3, facing +x
+  addQuad(in, { b, b, 0 }, { a, b, 0 }, { a, b, h }, { b, b, h }); // y = 3, facing +y
+  addQuad(in, { a, b, 0 }, { a, a, 0 }, { a, a, h }, { a, b, h }); // x = 1, facing -x
+  addQuad(in, { a, a, h }, { b, a, h }, { b, b, h }, { a, b, h }); // roof
+  return in;
+}
+
+sr::SceneInput withBox(const Vec3& lo, const Vec3& hi)
+{
+  sr::SceneInput in;
+  sr::appendBox(in, lo, hi, Dark, Grey);
+  return in;
+}
+
+sr::SceneInput without(sr::SceneInput in, std::size_t polygon)
+{
+  in.polygons.erase(in.polygons.begin() + polygon);
+  in.emission.erase(in.emission.begin() + polygon);
+  in.reflectance.erase(in.reflectance.begin() + polygon);
+  return in;
+}
+
+// Whether the segment p q crosses a triangle of `patches` strictly between its ends.
+bool hitsPatches(const sr::Scene& scene, const std::vector<int>& patches, const Vec3& p, const Vec3& q)
+{
+  const sr::WatertightRay ray(p, q - p);
+  for (const int id : patches)
+  {
+    const sr::Patch& patch = scene.patches()[id];
+    for (int t = patch.firstTriangle; t < patch.firstTriangle + patch.triangleCount; ++t)
+    {
+      double at = 0;
+      if (sr::intersectWatertight(ray, scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2),
+            1e-12, 1 - 1e-12, at))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+Vec3 pointIn(const Box& b, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0, 1);
+  const Vec3 d = b.diagonal();
+  return b.lo + Vec3{ d.x * u(rng), d.y * u(rng), d.z * u(rng) };
+}
+
+} // namespace
+
+// The building's five faces are one solid: their five planes and the floor's, the box of
+// the building. The ground, flat, is none, and no ground quad belongs to the solid.
+TEST(ConvexSolids, ABuildingWithoutItsFloorIsOneSolid)
+{
+  const sr::Scene scene = srtest::buildScene(buildingOnGround());
+  const sr::ConvexSolids s = solidsOf(scene);
+  ASSERT_EQ(s.size(), 1);
+  EXPECT_EQ(s.solids[0].normals.size(), 6u);
+  EXPECT_EQ(s.solids[0].patches.size(), 5u);
+  EXPECT_EQ(s.solids[0].box.lo.x, 1);
+  EXPECT_EQ(s.solids[0].box.hi.z, 3);
+  for (std::size_t p = 0; p < scene.patches().size(); ++p)
+  {
+    EXPECT_EQ(s.solidOfPatch[p] == 0, scene.patches()[p].box.hi.z > 0) << "patch " << p;
+  }
+  // The inscribed ball about the vertices' mean (2, 2, 1.5) reaches the walls.
+  EXPECT_NEAR(s.solids[0].radius, 1.0, 1e-12);
+}
+
+// Each of the canopy's buildings, and the four spheres of the sphere room (many planes,
+// tested through their inscribed balls, of a radius just under the spheres' 0.6).
+TEST(ConvexSolids, CanopyBuildingsAndTessellatedSpheres)
+{
+  const sr::Scene canopy = srtest::buildScene(sr::urbanCanopy(500));
+  const sr::ConvexSolids c = solidsOf(canopy);
+  EXPECT_EQ(c.size(), 9); // 3 x 3 plots, a building each
+  for (const sr::ConvexSolid& solid : c.solids)
+  {
+    EXPECT_EQ(solid.normals.size(), 6u);
+  }
+  const sr::Scene room = srtest::buildScene(sr::sphereRoom(6));
+  const sr::ConvexSolids s = solidsOf(room);
+  ASSERT_EQ(s.size(), 4);
+  for (const sr::ConvexSolid& solid : s.solids)
+  {
+    EXPECT_GT(int(solid.normals.size()), sr::PlaneTestLimit);
+    EXPECT_GT(solid.radius, 0.5);
+    EXPECT_LT(solid.radius, 0.6);
+  }
+}
+
+TEST(ConvexSolids, WhatIsNotConvexWholeAndAloneIsNoSolid)
+{
+  // A closed box is one; wound inward (a room seen from inside) it is none.
+  EXPECT_EQ(solidsOf(srtest::buildScene(withBox({ 0, 0, 0 }, { 1, 1, 1 }))).size(), 1);
+  sr::SceneInput inward = withBox({ 0, 0, 0 }, { 1, 1, 1 });
+  for (std::vector<std::int64_t>& p : inward.polygons)
+  {
+    std::reverse(p.begin(), p.end());
+  }
+  EXPECT_EQ(solidsOf(srtest::buildScene(inward)).size(), 0);
+  // One face missing is a floor; two are not (their open edges lie in two planes).
+  EXPECT_EQ(solidsOf(srtest::buildScene(without(withBox({ 0, 0, 0 }, { 1, 1, 1 }), 0))).size(), 1);
+  EXPECT_EQ(solidsOf(srtest::buildScene(without(without(withBox({ 0, 0, 0 }, { 1, 1, 1 }), 0), 0))).size(), 0);
+  // An L-shaped prism: its re-entrant edge is concave.
+  sr::SceneInput ell;
+  const Vec3 outline[6] = { { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 1, 1, 0 }, { 1, 2, 0 }, { 0, 2, 0 } };
+  const Vec3 up{ 0, 0, 1 };
+  for (int k = 0; k < 6; ++k)
+  {
+    const Vec3 &a = outline[k], &b = outline[(k + 1) % 6];
+    addQuad(ell, a, b, b + up, a + up);
+  }
+  std::int64_t base = static_cast<std::int64_t>(ell.points.size());
+  for (int k = 0; k < 6; ++k)
+  {
+    ell.points.push_back(outline[k]);
+  }
+  ell.polygons.push_back({ base + 5, base + 4, base + 3, base + 2, base + 1, base });
+  base = static_cast<std::int64_t>(ell.points.size());
+  for (int k = 0; k < 6; ++k)
+  {
+    ell.points.push_back(outline[k] + up);
+  }
+  ell.polygons.push_back({ base, base + 1, base + 2, base + 3, base + 4, base + 5 });
+  ell.emission.resize(ell.polygons.size(), 0);
+  ell.reflectance.resize(ell.polygons.size(), 0.5);
+  EXPECT_EQ(solidsOf(srtest::buildScene(ell)).size(), 0);
+  // Something inside a box, or lying on one of its faces, makes it none.
+  sr::SceneInput holding = withBox({ 0, 0, 0 }, { 1, 1, 1 });
+  addQuad(holding, { 0.4, 0.4, 0.5 }, { 0.6, 0.4, 0.5 }, { 0.6, 0.6, 0.5 }, { 0.4, 0.6, 0.5 });
+  EXPECT_EQ(solidsOf(srtest::buildScene(holding)).size(), 0);
+  sr::SceneInput poster = withBox({ 0, 0, 0 }, { 1, 1, 1 });
+  addQuad(poster, { 0.2, 0.2, 1 }, { 0.8, 0.2, 1 }, { 0.8, 0.8, 1 }, { 0.2, 0.8, 1 });
+  EXPECT_EQ(solidsOf(srtest::buildScene(poster)).size(), 0);
+  // A quad touching it along part of an edge, outside, leaves it one. (Sharing the edge
+  // whole, a third triangle along the box's edge, it would not: the box's edge would no
+  // longer be one of two triangles.)
+  sr::SceneInput beside = withBox({ 0, 0, 0 }, { 1, 1, 1 });
+  addQuad(beside, { 1, 0.25, 0 }, { 2, 0.25, 0 }, { 2, 0.75, 0 }, { 1, 0.75, 0 });
+  EXPECT_EQ(solidsOf(srtest::buildScene(beside)).size(), 1);
+}
+
+// Random pairs of boxes about the building. Where the corner test says every segment
+// meets the solid, every random segment between the boxes crosses one of the building's
+// five faces (the floor is not there): the test's proof, checked by tracing. Both answers
+// occur.
+TEST(ConvexSolids, CornerSegmentsDecideForEverySegment)
+{
+  const sr::Scene scene = srtest::buildScene(buildingOnGround());
+  const sr::ConvexSolids s = solidsOf(scene);
+  ASSERT_EQ(s.size(), 1);
+  const sr::ConvexSolid& solid = s.solids[0];
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(-3, 7), z(0, 5), side(0, 1.5);
+  int proven = 0, refused = 0;
+  for (int k = 0; k < 4000; ++k)
+  {
+    Box a, b;
+    for (Box* box : { &a, &b })
+    {
+      const Vec3 lo{ x(rng), x(rng), z(rng) < 1.5 ? 0.0 : z(rng) };
+      *box = Box(lo, lo + Vec3{ side(rng), side(rng), lo.z == 0 ? 0.0 : side(rng) });
+    }
+    if (a.overlaps(solid.box) || b.overlaps(solid.box))
+    {
+      continue;
+    }
+    if (!sr::meetsEverySegmentBetween(solid, a, b, scene.selfHitOffset()))
+    {
+      ++refused;
+      continue;
+    }
+    ++proven;
+    for (int q = 0; q < 200; ++q)
+    {
+      const Vec3 p = pointIn(a, rng), r = pointIn(b, rng);
+      ASSERT_TRUE(hitsPatches(scene, solid.patches, p, r))
+        << "boxes " << k << ": a segment from (" << p.x << ", " << p.y << ", " << p.z << ") to ("
+        << r.x << ", " << r.y << ", " << r.z << ") passes the building";
+    }
+  }
+  EXPECT_GT(proven, 100);
+  EXPECT_GT(refused, 100);
+}
+
+// A street corner south-west of the building and a panel north-east of it: segments
+// enter through the west or the south wall and leave through the north or the east one,
+// so no one face hides them all; the solid does. A link whose own members include a face
+// of the building is not closed by it.
+TEST(ConvexSolids, ClosesAClusterShaftNoOneFaceCloses)
+{
+  sr::SceneInput in = buildingOnGround();
+  // A panel across the diagonal beyond the building, facing south-west, 0.2 to 2.5 high.
+  addQuad(in, { 3.2, 4.5, 0.2 }, { 4.5, 3.2, 0.2 }, { 4.5, 3.2, 2.5 }, { 3.2, 4.5, 2.5 });
+  const sr::Scene scene = srtest::buildScene(in);
+  sr::Bvh bvh;
+  bvh.build(scene);
+  const sr::ConvexSolids solids = sr::findConvexSolids(scene, bvh);
+  ASSERT_EQ(solids.size(), 1);
+  const int panel = static_cast<int>(scene.patches().size()) - 1;
+  int corner = -1; // the ground quad (0, 0) - (1, 1)
+  for (std::size_t p = 0; p < scene.patches().size(); ++p)
+  {
+    const Box& b = scene.patches()[p].box;
+    corner = b.hi.z == 0 && b.hi.x <= 1 && b.hi.y <= 1 ? static_cast<int>(p) : corner;
+  }
+  ASSERT_GE(corner, 0);
+  const Box streetBox = scene.patches()[corner].box, panelBox = scene.patches()[panel].box;
+  const sr::Shaft shaft = sr::formShaft(streetBox, panelBox, scene.selfHitOffset());
+  sr::CandidateList list;
+  sr::buildCandidateList(shaft, bvh, scene, corner, panel, list);
+  // Member positions: the corner quad first, the panel after, the rest outside.
+  std::vector<int> position(scene.patches().size(), -1);
+  position[corner] = 0;
+  position[panel] = 1;
+  const sr::LinkMembers members{ &position, 0, 1, 1, 1 };
+  sr::ClusterProofScratch scratch;
+  EXPECT_FALSE(sr::clusterShaftClosed(scene, bvh, shaft, list, sr::ConvexSolids{}, members,
+    streetBox, panelBox, panel, scratch)) << "one face closed it: the test proves nothing";
+  EXPECT_TRUE(sr::clusterShaftClosed(scene, bvh, shaft, list, solids, members, streetBox,
+    panelBox, panel, scratch));
+  // Every segment between the boxes is indeed blocked by the building's faces.
+  std::mt19937 rng(3);
+  for (int q = 0; q < 2000; ++q)
+  {
+    ASSERT_TRUE(hitsPatches(scene, solids.solids[0].patches, pointIn(streetBox, rng), pointIn(panelBox, rng)));
+  }
+  // With the building's south wall among the receiver's members it proves nothing.
+  std::vector<int> withWall = position;
+  withWall[solids.solids[0].patches[0]] = 0;
+  const sr::LinkMembers holding{ &withWall, 0, 1, 1, 1 };
+  EXPECT_FALSE(sr::clusterShaftClosed(scene, bvh, shaft, list, solids, holding, streetBox,
+    panelBox, panel, scratch));
+}
