@@ -231,7 +231,9 @@ struct HierarchyStats
   std::int64_t clusterLinks = 0; ///< of those, with a cluster at one end at least
   std::int64_t refinements = 0;  ///< links split, over all passes
   std::int64_t leafPairIntegrations = 0; ///< unordered pairs integrated (pairFormFactor)
-  std::int64_t facingAway = 0;   ///< links dropped: orientation bounds prove no light moves
+  /// links dropped: orientation bounds prove no light moves, or every pair of their
+  /// members faces away
+  std::int64_t facingAway = 0;
   /// Cluster links' shafts: no candidate (unoccluded), every sample ray blocked (not a
   /// proof: the link keeps its error), some rays through (partial).
   std::int64_t shaftsEmpty = 0;

@@ -163,6 +163,21 @@ private:
     }
     return sum;
   }
+  /// Whether every member of r faces away from every member of s (Transport::backFacing).
+  bool everyPairFacesAway(const ClusterNode& r, const ClusterNode& s) const
+  {
+    for (int a = r.first; a < r.first + r.count; ++a)
+    {
+      for (int b = s.first; b < s.first + s.count; ++b)
+      {
+        if (!Transport::backFacing(TheScene, Tree.members()[a], Tree.members()[b]))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
   void estimateClusterLink(Link& link, CandidateList& list, ReferencePatches& refs,
     ClusterProofScratch& proof, HierarchyStats& stats, bool geometryOnly = false) const;
   bool sweep(int& iterations);
@@ -342,9 +357,15 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
     }
     std::vector<std::size_t> whole;
     std::vector<char> splitOnGeometry(undecided.size(), 0);
+    std::vector<char> facingAway(undecided.size(), 0);
     for (const std::size_t k : fresh)
     {
-      if (energy(probes[k], probes[k].error) > eps)
+      if (probes[k].upper == 0)
+      {
+        facingAway[k] = 1; // every pair of members faces away: no light, dropped
+        ++stats.facingAway;
+      }
+      else if (energy(probes[k], probes[k].error) > eps)
       {
         splitOnGeometry[k] = 1;
       }
@@ -360,6 +381,10 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
     for (std::size_t k = 0; k < undecided.size(); ++k)
     {
       Link& l = undecided[k];
+      if (facingAway[k])
+      {
+        continue;
+      }
       if (splitOnGeometry[k])
       {
         l.factor = probes[k].factor;
@@ -611,6 +636,17 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
   // over the horizon of some points only), nor samples that see nothing of the members
   // not sampled: then the worst. Rays that all stop keep the rule of three.
   const bool informed = complete ? unoccluded > 0 : mean > 0;
+  if (complete && !informed && everyPairFacesAway(r, s))
+  {
+    // The samples saw nothing because nothing is there to see: each pair of members
+    // faces away (one wholly on or behind the other's plane), exactly no light. Without
+    // this the link's error is its whole bound, and it splits down to pairs that carry
+    // nothing.
+    link.factor = link.error = link.upper = 0;
+    link.evaluated = !geometryOnly;
+    stats.shadowRays += geometryOnly ? 0 : cast;
+    return;
+  }
   link.error = informed ? std::min(worst, spreadR + spreadS + rays + orientation) : worst;
   if (geometryOnly)
   {
