@@ -66,15 +66,27 @@ bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
   // Each blocker once: a triangle stands for its patch's merged face where it has one,
   // else for its patch's outline (a blocker whole, whatever part the list holds), else
   // for itself.
-  std::vector<int>& seen = scratch.seen;
-  seen.clear();
+  const std::size_t faceCount = std::size_t(std::max(0, faces.size()));
+  const std::size_t solidCount = std::size_t(std::max(0, solids.size()));
+  if (scratch.proof == 0 || scratch.patchSeen.size() != scene.patches().size() ||
+    scratch.faceSeen.size() != faceCount || scratch.solidSeen.size() != solidCount)
+  {
+    // First use, another scene, or the stamp wrapped round (a proof stamped 0 finds every
+    // blocker seen and proves nothing: the safe answer).
+    scratch.faceSeen.assign(faceCount, 0);
+    scratch.patchSeen.assign(scene.patches().size(), 0);
+    scratch.solidSeen.assign(solidCount, 0);
+    scratch.proof = 0;
+  }
+  const unsigned stamp = ++scratch.proof;
   scratch.solids.clear();
   for (const int t : scratch.triangles)
   {
     const int patch = scene.triangles()[t].patch;
     const int solid = solids.solidOfPatch.empty() ? -1 : solids.solidOfPatch[patch];
-    if (solid >= 0 && std::find(scratch.solids.begin(), scratch.solids.end(), solid) == scratch.solids.end())
+    if (solid >= 0 && scratch.solidSeen[solid] != stamp)
     {
+      scratch.solidSeen[solid] = stamp;
       scratch.solids.push_back(solid);
     }
     const int face = faces.faceOfPatch[patch];
@@ -82,12 +94,12 @@ bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
     {
       continue;
     }
-    const int key = face >= 0 ? face : -2 - patch;
-    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+    unsigned& seen = face >= 0 ? scratch.faceSeen[face] : scratch.patchSeen[patch];
+    if (seen == stamp)
     {
       continue;
     }
-    seen.push_back(key);
+    seen = stamp;
     int count = 0;
     const Vec3* outline = face >= 0 ? faces.outline(face, count) : scene.outline(patch, count);
     Vec3 corners[3];

@@ -42,7 +42,11 @@ struct LinkMembers
 /// Scratch space for one thread.
 struct ClusterProofScratch
 {
-  std::vector<int> triangles, seen, solids;
+  std::vector<int> triangles, solids;
+  /// Per merged face, patch and solid: the proof that last saw it (each blocker is tried
+  /// once; a linear search of those seen was quadratic in a long list).
+  std::vector<unsigned> faceSeen, patchSeen, solidSeen;
+  unsigned proof = 0;
   std::vector<Vec3> receiverCorners, senderCorners;
 };
 
