@@ -65,6 +65,14 @@ int patchSamplePoints(const Scene& scene, const Patch& p, Vec3 (&out)[SamplesPer
   return found;
 }
 
+/// What a link's open estimate decided (HierarchicalSolve::estimateClusterLink).
+enum class ProbeOutcome : char
+{
+  Whole,           ///< kept: estimated whole, through its shaft
+  SplitOnGeometry, ///< its open estimate already errs too much: it splits
+  FacingAway,      ///< every pair of its members faces away: dropped
+};
+
 struct PairEntry
 {
   PairFactor f; ///< F(a -> b) for the key's a < b
@@ -141,8 +149,9 @@ private:
   double epsilon(double scale) const;
   bool refine(std::vector<Link> work, double eps, std::vector<Link>& accepted);
   bool evaluate(std::vector<Link>& fresh);
+  /// With `probes` (one a link of `which`), each is probed first against `eps`.
   bool estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which,
-    bool geometryOnly = false);
+    double eps = 0, std::vector<ProbeOutcome>* probes = nullptr);
   /// The radiosity-error energy a link's factor error `error` may cause.
   double energy(const Link& l, double error) const
   {
@@ -178,8 +187,12 @@ private:
     }
     return true;
   }
+  /// With `probe`, the open estimate first (no shaft, no rays): a link whose open
+  /// estimate moves more than `eps` of energy error, or whose members all face away, is
+  /// not estimated further, and `probe` says which.
   void estimateClusterLink(Link& link, CandidateList& list, ReferencePatches& refs,
-    ClusterProofScratch& proof, HierarchyStats& stats, bool geometryOnly = false) const;
+    ClusterProofScratch& proof, HierarchyStats& stats, double eps = 0,
+    ProbeOutcome* probe = nullptr) const;
   bool sweep(int& iterations);
   void gatherIrradiance(const std::vector<double>& x, std::vector<double>& leafH) const;
   /// With `clusterOnly`, the share of the cluster links alone (no pair integral, no residual).
@@ -349,34 +362,20 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
       }
     }
     // Geometry first: a link whose open estimate (no shaft, no rays) already errs too
-    // much splits without its shaft being formed. Only a link kept is estimated whole.
-    std::vector<Link> probes = undecided;
-    if (!estimateAll(probes, fresh, true))
+    // much splits without its shaft being formed. Only a link kept is estimated whole,
+    // from the same unoccluded factors.
+    std::vector<ProbeOutcome> outcome;
+    if (!estimateAll(undecided, fresh, eps, &outcome))
     {
       return false;
     }
-    std::vector<std::size_t> whole;
     std::vector<char> splitOnGeometry(undecided.size(), 0);
     std::vector<char> facingAway(undecided.size(), 0);
-    for (const std::size_t k : fresh)
+    for (std::size_t f = 0; f < fresh.size(); ++f)
     {
-      if (probes[k].upper == 0)
-      {
-        facingAway[k] = 1; // every pair of members faces away: no light, dropped
-        ++stats.facingAway;
-      }
-      else if (energy(probes[k], probes[k].error) > eps)
-      {
-        splitOnGeometry[k] = 1;
-      }
-      else
-      {
-        whole.push_back(k);
-      }
-    }
-    if (!estimateAll(undecided, whole))
-    {
-      return false;
+      facingAway[fresh[f]] = outcome[f] == ProbeOutcome::FacingAway;
+      splitOnGeometry[fresh[f]] = outcome[f] == ProbeOutcome::SplitOnGeometry;
+      stats.facingAway += facingAway[fresh[f]];
     }
     for (std::size_t k = 0; k < undecided.size(); ++k)
     {
@@ -384,11 +383,6 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
       if (facingAway[k])
       {
         continue;
-      }
-      if (splitOnGeometry[k])
-      {
-        l.factor = probes[k].factor;
-        l.error = probes[k].error;
       }
       const bool leaves = node(l.receiver).leaf() && node(l.sender).leaf();
       if (leaves && energy(l, l.error) > eps)
@@ -430,8 +424,8 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
 //   (the rule of three where all rays agree).
 // A leaf pair whose estimate errs too little is kept on it: no pair integral.
 void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
-  ReferencePatches& refs, ClusterProofScratch& proof, HierarchyStats& stats,
-  bool geometryOnly) const
+  ReferencePatches& refs, ClusterProofScratch& proof, HierarchyStats& stats, double eps,
+  ProbeOutcome* probe) const
 {
   const ClusterNode& r = node(link.receiver);
   const ClusterNode& s = node(link.sender);
@@ -489,9 +483,193 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
     }
     return f;
   };
+  // The unoccluded factors, once for the open estimate and the whole one alike.
+  double kernel[MaxEnumerated][MaxEnumerated];
+  for (int a = 0; a < kr; ++a)
+  {
+    for (int b = 0; b < ks; ++b)
+    {
+      kernel[a][b] = toMember(px[a], pn[a], patches[ps[b]]);
+    }
+  }
+  double atCentre = 0;
+  if (r.leaf())
+  {
+    const Patch& p = patches[members[r.first]];
+    for (int b = 0; b < ks; ++b)
+    {
+      atCentre += toMember(centre, p.normal, patches[ps[b]]);
+    }
+  }
   list.clear();
   Shaft shaft;
-  if (!geometryOnly)
+  // The estimate from the kernel values: open (a probe: no list, no rays, nothing
+  // counted) or whole, through the shaft's list.
+  auto assess = [&](bool geometryOnly) {
+    const bool open = list.empty();
+    int cast = 0, visible = 0;
+    double sampledSender = 0, halfArea[2] = { 0, 0 };
+    for (int b = 0; b < ks; ++b)
+    {
+      sampledSender += patches[ps[b]].area;
+      halfArea[b & 1] += patches[ps[b]].area;
+    }
+    const double toAll = s.area / sampledSender;
+    // A lone sender's ray targets: its points as the receiver's (or its centroid).
+    Vec3 tx[SamplesPerSide];
+    int nt = 0;
+    if (s.leaf())
+    {
+      const Patch& p = patches[members[s.first]];
+      nt = patchSamplePoints(TheScene, p, tx);
+      if (nt == 0)
+      {
+        tx[nt++] = p.centroid;
+      }
+    }
+    double sum = 0, weight = 0, unoccluded = 0, half[2] = { 0, 0 };
+    double perPoint[MaxEnumerated];
+    for (int a = 0; a < kr; ++a)
+    {
+      double toSender = 0, toHalf[2] = { 0, 0 }, open0 = 0;
+      for (int b = 0; b < ks; ++b)
+      {
+        const Patch& pb = patches[ps[b]];
+        double f = kernel[a][b];
+        open0 += f;
+        if (f > 0 && !open)
+        {
+          // A lone sender patch is aimed at through its own four points (more rays, a
+          // tighter visible fraction); a member of a cluster through its centroid.
+          const int targets = s.leaf() ? nt : 1;
+          int through = 0;
+          for (int q = 0; q < targets; ++q)
+          {
+            ++cast;
+            const ShadowSegment seg = makeShadowSegment(px[a], pn[a], s.leaf() ? tx[q] : pb.centroid,
+              pb.normal, TheScene.selfHitOffset(), pid[a], ps[b]);
+            if (!occludedByCandidates(TheScene, Hierarchy, list, seg))
+            {
+              ++through;
+            }
+          }
+          visible += through;
+          f *= double(through) / targets;
+        }
+        toSender += f;
+        toHalf[b & 1] += f;
+      }
+      unoccluded += pw[a] * open0 * toAll;
+      perPoint[a] = toSender * toAll;
+      sum += pw[a] * perPoint[a];
+      weight += pw[a];
+      for (int h = 0; h < 2; ++h)
+      {
+        half[h] += halfArea[h] > 0 ? pw[a] * toHalf[h] * (s.area / halfArea[h]) : 0;
+      }
+    }
+    bool bySolid = false;
+    if (!open && cast > 0 && visible == 0 &&
+      clusterShaftClosed(TheScene, Hierarchy, shaft, list, Solids,
+        LinkMembers{ &MemberPosition, r.first, r.count, s.first, s.count }, r.box, s.box,
+        members[s.first], proof, &bySolid))
+    {
+      // Every ray stopped, and one blocker (or one convex solid) is proven to stop every
+      // other: no light at all.
+      link.factor = 0;
+      link.error = 0;
+      link.evaluated = true;
+      stats.shadowRays += cast;
+      ++stats.shaftsBlocked;
+      ++stats.shaftsProvenBlocked;
+      stats.shaftsProvenBySolid += bySolid ? 1 : 0;
+      return;
+    }
+    const double upper = std::min(link.upper, 1.0);
+    const double mean = sum / weight;
+    link.factor = std::clamp(mean, 0.0, upper);
+    double spreadR = 0;
+    if (r.leaf())
+    {
+      // The one-point rule against the four-point one, unoccluded: the quadrature's error.
+      spreadR = std::fabs(atCentre * toAll - unoccluded / weight);
+    }
+    else
+    {
+      for (int a = 0; a < kr; ++a)
+      {
+        spreadR = std::max(spreadR, std::fabs(perPoint[a] - mean));
+      }
+    }
+    const double spreadS = enumerated ? 0.0 : ks > 1 ? 0.5 * std::fabs(half[0] - half[1]) / weight : mean;
+    double rays = 0;
+    if (cast > 0)
+    {
+      const double p = double(visible) / cast, f0 = unoccluded / weight;
+      // Two standard deviations of the visible fraction; where every ray agrees, three in
+      // `cast` of them might still have gone the other way (the rule of three).
+      rays = visible == 0 || visible == cast ? std::min(1.0, 3.0 / cast) * f0
+                                             : 2 * f0 * std::sqrt(p * (1 - p) / cast);
+    }
+    const double worst = std::max(upper - link.factor, link.factor);
+    const bool complete = enumerated && (r.leaf() || kr == r.count);
+    // Samples that see nothing say nothing of the members not sampled: then the worst.
+    // Where every member is sampled, their own orientations are in the samples already.
+    // Members not sampled may see anything from 0 to the bound, as their orientations let
+    // them: the orientation spread scales the bound (small for far, flat clusters).
+    const double orientation = complete ? 0.0 : upper * orientationSpread(r, s);
+    // Points that see nothing unoccluded say nothing of the rest of the patch (a sender
+    // over the horizon of some points only), nor samples that see nothing of the members
+    // not sampled: then the worst. Rays that all stop keep the rule of three.
+    const bool informed = complete ? unoccluded > 0 : mean > 0;
+    if (complete && !informed && everyPairFacesAway(r, s))
+    {
+      // The samples saw nothing because nothing is there to see: each pair of members
+      // faces away (one wholly on or behind the other's plane), exactly no light. Without
+      // this the link's error is its whole bound, and it splits down to pairs that carry
+      // nothing.
+      link.factor = link.error = link.upper = 0;
+      link.evaluated = !geometryOnly;
+      stats.shadowRays += geometryOnly ? 0 : cast;
+      return;
+    }
+    link.error = informed ? std::min(worst, spreadR + spreadS + rays + orientation) : worst;
+    if (geometryOnly)
+    {
+      return; // a probe: the factor and error of the open estimate, not evaluated
+    }
+    link.evaluated = true;
+    stats.shadowRays += cast;
+    if (open)
+    {
+      ++stats.shaftsEmpty;
+    }
+    else if (visible == 0)
+    {
+      ++stats.shaftsBlocked;
+    }
+    else
+    {
+      ++stats.shaftsPartial;
+    }
+  };
+  if (probe != nullptr)
+  {
+    // Geometry first: where the open estimate (no shaft, no rays) already errs too much,
+    // the link splits without its shaft being formed.
+    assess(true);
+    if (link.upper == 0)
+    {
+      *probe = ProbeOutcome::FacingAway;
+      return;
+    }
+    if (energy(link, link.error) > eps)
+    {
+      *probe = ProbeOutcome::SplitOnGeometry;
+      return;
+    }
+    *probe = ProbeOutcome::Whole;
+  }
   {
     shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
     // An input patch sees nothing on or behind its own plane: nothing there can block.
@@ -514,158 +692,7 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
     }
     buildCandidateList(shaft, Hierarchy, TheScene, refs, list);
   }
-  const bool open = list.empty();
-  int cast = 0, visible = 0;
-  double sampledSender = 0, halfArea[2] = { 0, 0 };
-  for (int b = 0; b < ks; ++b)
-  {
-    sampledSender += patches[ps[b]].area;
-    halfArea[b & 1] += patches[ps[b]].area;
-  }
-  const double toAll = s.area / sampledSender;
-  // A lone sender's ray targets: its points as the receiver's (or its centroid).
-  Vec3 tx[SamplesPerSide];
-  int nt = 0;
-  if (s.leaf())
-  {
-    const Patch& p = patches[members[s.first]];
-    nt = patchSamplePoints(TheScene, p, tx);
-    if (nt == 0)
-    {
-      tx[nt++] = p.centroid;
-    }
-  }
-  double sum = 0, weight = 0, unoccluded = 0, half[2] = { 0, 0 };
-  double perPoint[MaxEnumerated];
-  for (int a = 0; a < kr; ++a)
-  {
-    double toSender = 0, toHalf[2] = { 0, 0 }, open0 = 0;
-    for (int b = 0; b < ks; ++b)
-    {
-      const Patch& pb = patches[ps[b]];
-      double f = toMember(px[a], pn[a], pb);
-      open0 += f;
-      if (f > 0 && !open)
-      {
-        // A lone sender patch is aimed at through its own four points (more rays, a
-        // tighter visible fraction); a member of a cluster through its centroid.
-        const int targets = s.leaf() ? nt : 1;
-        int through = 0;
-        for (int q = 0; q < targets; ++q)
-        {
-          ++cast;
-          const ShadowSegment seg = makeShadowSegment(px[a], pn[a], s.leaf() ? tx[q] : pb.centroid,
-            pb.normal, TheScene.selfHitOffset(), pid[a], ps[b]);
-          if (!occludedByCandidates(TheScene, Hierarchy, list, seg))
-          {
-            ++through;
-          }
-        }
-        visible += through;
-        f *= double(through) / targets;
-      }
-      toSender += f;
-      toHalf[b & 1] += f;
-    }
-    unoccluded += pw[a] * open0 * toAll;
-    perPoint[a] = toSender * toAll;
-    sum += pw[a] * perPoint[a];
-    weight += pw[a];
-    for (int h = 0; h < 2; ++h)
-    {
-      half[h] += halfArea[h] > 0 ? pw[a] * toHalf[h] * (s.area / halfArea[h]) : 0;
-    }
-  }
-  bool bySolid = false;
-  if (!open && cast > 0 && visible == 0 &&
-    clusterShaftClosed(TheScene, Hierarchy, shaft, list, Solids,
-      LinkMembers{ &MemberPosition, r.first, r.count, s.first, s.count }, r.box, s.box,
-      members[s.first], proof, &bySolid))
-  {
-    // Every ray stopped, and one blocker (or one convex solid) is proven to stop every
-    // other: no light at all.
-    link.factor = 0;
-    link.error = 0;
-    link.evaluated = true;
-    stats.shadowRays += cast;
-    ++stats.shaftsBlocked;
-    ++stats.shaftsProvenBlocked;
-    stats.shaftsProvenBySolid += bySolid ? 1 : 0;
-    return;
-  }
-  const double upper = std::min(link.upper, 1.0);
-  const double mean = sum / weight;
-  link.factor = std::clamp(mean, 0.0, upper);
-  double spreadR = 0;
-  if (r.leaf())
-  {
-    // The one-point rule against the four-point one, unoccluded: the quadrature's error.
-    const Patch& p = patches[members[r.first]];
-    double atCentre = 0;
-    for (int b = 0; b < ks; ++b)
-    {
-      atCentre += toMember(centre, p.normal, patches[ps[b]]);
-    }
-    spreadR = std::fabs(atCentre * toAll - unoccluded / weight);
-  }
-  else
-  {
-    for (int a = 0; a < kr; ++a)
-    {
-      spreadR = std::max(spreadR, std::fabs(perPoint[a] - mean));
-    }
-  }
-  const double spreadS = enumerated ? 0.0 : ks > 1 ? 0.5 * std::fabs(half[0] - half[1]) / weight : mean;
-  double rays = 0;
-  if (cast > 0)
-  {
-    const double p = double(visible) / cast, f0 = unoccluded / weight;
-    // Two standard deviations of the visible fraction; where every ray agrees, three in
-    // `cast` of them might still have gone the other way (the rule of three).
-    rays = visible == 0 || visible == cast ? std::min(1.0, 3.0 / cast) * f0
-                                           : 2 * f0 * std::sqrt(p * (1 - p) / cast);
-  }
-  const double worst = std::max(upper - link.factor, link.factor);
-  const bool complete = enumerated && (r.leaf() || kr == r.count);
-  // Samples that see nothing say nothing of the members not sampled: then the worst.
-  // Where every member is sampled, their own orientations are in the samples already.
-  // Members not sampled may see anything from 0 to the bound, as their orientations let
-  // them: the orientation spread scales the bound (small for far, flat clusters).
-  const double orientation = complete ? 0.0 : upper * orientationSpread(r, s);
-  // Points that see nothing unoccluded say nothing of the rest of the patch (a sender
-  // over the horizon of some points only), nor samples that see nothing of the members
-  // not sampled: then the worst. Rays that all stop keep the rule of three.
-  const bool informed = complete ? unoccluded > 0 : mean > 0;
-  if (complete && !informed && everyPairFacesAway(r, s))
-  {
-    // The samples saw nothing because nothing is there to see: each pair of members
-    // faces away (one wholly on or behind the other's plane), exactly no light. Without
-    // this the link's error is its whole bound, and it splits down to pairs that carry
-    // nothing.
-    link.factor = link.error = link.upper = 0;
-    link.evaluated = !geometryOnly;
-    stats.shadowRays += geometryOnly ? 0 : cast;
-    return;
-  }
-  link.error = informed ? std::min(worst, spreadR + spreadS + rays + orientation) : worst;
-  if (geometryOnly)
-  {
-    return; // a probe: the factor and error of the open estimate, not evaluated
-  }
-  link.evaluated = true;
-  stats.shadowRays += cast;
-  if (open)
-  {
-    ++stats.shaftsEmpty;
-  }
-  else if (visible == 0)
-  {
-    ++stats.shaftsBlocked;
-  }
-  else
-  {
-    ++stats.shaftsPartial;
-  }
+  assess(false);
 }
 
 // Evaluates fresh links: the pair integrals not yet known (each unordered pair once, in
@@ -749,8 +776,12 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
 
 // The estimates of links[which[k]], in parallel, each into its own slot. False on an abort.
 bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which,
-  bool geometryOnly)
+  double eps, std::vector<ProbeOutcome>* probes)
 {
+  if (probes)
+  {
+    probes->assign(which.size(), ProbeOutcome::Whole);
+  }
   std::mutex merge;
   parallelForPolling(Exec, which.size(), [&](std::size_t begin, std::size_t end) {
     HierarchyStats local;
@@ -759,7 +790,8 @@ bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<
     ClusterProofScratch proof;
     for (std::size_t k = begin; k < end && !TheTransport.cancelled(); ++k)
     {
-      estimateClusterLink(links[which[k]], list, refs, proof, local, geometryOnly);
+      estimateClusterLink(links[which[k]], list, refs, proof, local, eps,
+        probes ? &(*probes)[k] : nullptr);
     }
     std::lock_guard<std::mutex> lock(merge);
     HierarchyStats& h = Result.hierarchy;
