@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <vector>
 
@@ -205,30 +206,25 @@ TEST(ConvexSolids, WhatIsNotConvexWholeAndAloneIsNoSolid)
   EXPECT_EQ(solidsOf(srtest::buildScene(beside)).size(), 1);
 }
 
-// Random pairs of boxes about the building. Where the corner test says every segment
-// meets the solid, every random segment between the boxes crosses one of the building's
-// five faces (the floor is not there): the test's proof, checked by tracing. Both answers
-// occur.
-TEST(ConvexSolids, CornerSegmentsDecideForEverySegment)
+// Random pairs of boxes about a solid, some overlapping it. Where the corner test says
+// every segment meets the solid, every random segment between points of the boxes
+// outside the solid crosses one of its faces (traced through its own triangles), but
+// for segments in the floor's plane (two ground points: no light moves along it).
+// Returns how often the test said closed and how often not.
+void traceCornerTest(const sr::Scene& scene, const sr::ConvexSolid& solid, const Vec3& centre,
+  double half, double largestSide, double floor, unsigned seed, int& proven, int& refused)
 {
-  const sr::Scene scene = srtest::buildScene(buildingOnGround());
-  const sr::ConvexSolids s = solidsOf(scene);
-  ASSERT_EQ(s.size(), 1);
-  const sr::ConvexSolid& solid = s.solids[0];
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> x(-3, 7), z(0, 5), side(0, 1.5);
-  int proven = 0, refused = 0;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> x(-half, half), side(0, largestSide), u(0, 1);
+  proven = refused = 0;
   for (int k = 0; k < 4000; ++k)
   {
     Box a, b;
     for (Box* box : { &a, &b })
     {
-      const Vec3 lo{ x(rng), x(rng), z(rng) < 1.5 ? 0.0 : z(rng) };
-      *box = Box(lo, lo + Vec3{ side(rng), side(rng), lo.z == 0 ? 0.0 : side(rng) });
-    }
-    if (a.overlaps(solid.box) || b.overlaps(solid.box))
-    {
-      continue;
+      const bool ground = u(rng) < 0.3;
+      const Vec3 at{ centre.x + x(rng), centre.y + x(rng), ground ? floor : std::max(floor, centre.z + x(rng)) };
+      *box = Box(at, at + Vec3{ side(rng), side(rng), ground ? 0.0 : side(rng) });
     }
     if (!sr::meetsEverySegmentBetween(solid, a, b, scene.selfHitOffset()))
     {
@@ -239,11 +235,42 @@ TEST(ConvexSolids, CornerSegmentsDecideForEverySegment)
     for (int q = 0; q < 200; ++q)
     {
       const Vec3 p = pointIn(a, rng), r = pointIn(b, rng);
+      const Box& s = solid.box;
+      const bool inside = [&](const Vec3& v) {
+        return v.x > s.lo.x && v.x < s.hi.x && v.y > s.lo.y && v.y < s.hi.y && v.z > s.lo.z && v.z < s.hi.z;
+      }(p) || [&](const Vec3& v) {
+        return v.x > s.lo.x && v.x < s.hi.x && v.y > s.lo.y && v.y < s.hi.y && v.z > s.lo.z && v.z < s.hi.z;
+      }(r);
+      if (inside || (p.z == floor && r.z == floor))
+      {
+        continue;
+      }
       ASSERT_TRUE(hitsPatches(scene, solid.patches, p, r))
         << "boxes " << k << ": a segment from (" << p.x << ", " << p.y << ", " << p.z << ") to ("
-        << r.x << ", " << r.y << ", " << r.z << ") passes the building";
+        << r.x << ", " << r.y << ", " << r.z << ") passes the solid";
     }
   }
+}
+
+// The building (planes), and a tessellated sphere (its inscribed ball). Both answers
+// occur.
+TEST(ConvexSolids, CornerSegmentsDecideForEverySegment)
+{
+  const sr::Scene scene = srtest::buildScene(buildingOnGround());
+  const sr::ConvexSolids s = solidsOf(scene);
+  ASSERT_EQ(s.size(), 1);
+  int proven = 0, refused = 0;
+  traceCornerTest(scene, s.solids[0], { 2, 2, 2.5 }, 5, 1.5, 0, 7, proven, refused);
+  std::cout << "  building: " << proven << " pairs of boxes closed, " << refused << " not\n";
+  EXPECT_GT(proven, 100);
+  EXPECT_GT(refused, 100);
+  const sr::Scene room = srtest::buildScene(sr::sphereRoom(6));
+  const sr::ConvexSolids balls = solidsOf(room);
+  ASSERT_EQ(balls.size(), 4);
+  const sr::ConvexSolid& ball = balls.solids[0];
+  ASSERT_GT(int(ball.normals.size()), sr::PlaneTestLimit);
+  traceCornerTest(room, ball, ball.box.center(), 1.6, 0.25, -100, 11, proven, refused);
+  std::cout << "  sphere: " << proven << " pairs of boxes closed, " << refused << " not\n";
   EXPECT_GT(proven, 100);
   EXPECT_GT(refused, 100);
 }

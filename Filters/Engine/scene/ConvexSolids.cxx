@@ -223,13 +223,15 @@ bool touchesAnother(const Scene& scene, const Bvh& bvh, const ConvexSolid& solid
       {
         a[c] = scene.vertex(t, c);
       }
-      for (std::size_t q = 0; q < solid.normals.size() && count > 0; ++q)
+      bool full = false;
+      for (std::size_t q = 0; q < solid.normals.size() && count > 0 && !full; ++q)
       {
         // Keep dot(-n, y) + (d + tol) >= 0: inside the widened plane.
         count = clipConvexPolygon(a, count, -solid.normals[q], solid.offsets[q] + tol, b, 16);
         std::copy(b, b + count, a);
+        full = count == 16; // corners may have been dropped: call it touching (the safe side)
       }
-      if (count >= 3 && length(areaVector(a, count)) > 4 * tol * perimeter(a, count))
+      if (full || (count >= 3 && length(areaVector(a, count)) > 4 * tol * perimeter(a, count)))
       {
         return true;
       }
@@ -370,8 +372,19 @@ bool passesWithin(const Vec3& p, const Vec3& q, const Vec3& centre, double radiu
   return dot(gap, gap) < radius * radius;
 }
 
+bool finiteBox(const Box& box)
+{
+  return !box.empty() && std::isfinite(box.lo.x) && std::isfinite(box.lo.y) &&
+    std::isfinite(box.lo.z) && std::isfinite(box.hi.x) && std::isfinite(box.hi.y) &&
+    std::isfinite(box.hi.z);
+}
+
 bool meetsEverySegmentBetween(const ConvexSolid& solid, const Box& a, const Box& b, double margin)
 {
+  if (!finiteBox(a) || !finiteBox(b))
+  {
+    return false;
+  }
   if (int(solid.normals.size()) > PlaneTestLimit)
   {
     const double r = solid.radius - margin;

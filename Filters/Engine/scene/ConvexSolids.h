@@ -6,7 +6,8 @@
 // across carries no light, proven with 64 segments.
 //
 // Found from the mesh alone: triangles joined across convex (or flat) edges, matched by
-// position, wound the same way. A set of them is a solid when
+// position, consistently wound (a shared edge runs one way in each). A set of them is a
+// solid when
 // - every vertex of it lies on or behind every one of its planes (convex, outward
 //   normals),
 // - its open edges, if any, all lie in one plane with the whole set behind it: at most one
@@ -55,11 +56,17 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh);
 
 /// True when every segment between a corner of box `a` and a corner of box `b` meets
 /// the solid widened by `margin` (of up to PlaneTestLimit planes; beyond, the inscribed
-/// ball's interior, less the margin). Then, by convexity, every segment between the boxes
-/// does, and all but a set of no measure pass through its interior: blocked. Such a set
-/// lies in a plane through an edge or face of the solid, where a patch holding both ends
-/// sends nothing along it, or ends on the solid's own faces, which the caller must
-/// exclude (no face of the solid among the boxes' members).
+/// ball less the margin). Then, by convexity, every segment between the boxes does, and
+/// is blocked, but for those that only touch the solid or pass within the margin of it:
+/// - those that only touch it lie in a plane through one of its edges or faces. A set
+///   of them of any measure lies in the plane of both its ends' patches (the ground a
+///   building stands on, a row of walls in line), which send nothing along it;
+/// - those within the margin (the self-hit offset, the distance below which the engine
+///   counts two points as one surface) carry light of that relative order: a billionth;
+/// - those that end on the solid's own faces the caller must exclude (no face of the
+///   solid among the boxes' members).
+/// Shrinking the solid by the margin instead would refuse the touching ones, the rows
+/// of walls in line among them. Empty or non-finite boxes prove nothing.
 bool meetsEverySegmentBetween(const ConvexSolid& solid, const Box& a, const Box& b, double margin);
 
 } // namespace sr

@@ -71,8 +71,8 @@ bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
   if (scratch.proof == 0 || scratch.patchSeen.size() != scene.patches().size() ||
     scratch.faceSeen.size() != faceCount || scratch.solidSeen.size() != solidCount)
   {
-    // First use, another scene, or the stamp wrapped round (a proof stamped 0 finds every
-    // blocker seen and proves nothing: the safe answer).
+    // First use, another scene, or the stamp wrapped round. A stamp left from another scene
+    // of the same sizes is older than this proof's, so it marks nothing seen.
     scratch.faceSeen.assign(faceCount, 0);
     scratch.patchSeen.assign(scene.patches().size(), 0);
     scratch.solidSeen.assign(solidCount, 0);

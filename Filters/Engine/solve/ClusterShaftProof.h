@@ -31,8 +31,13 @@ struct LinkMembers
 {
   const std::vector<int>* position = nullptr;
   int receiverFirst = 0, receiverCount = 0, senderFirst = 0, senderCount = 0;
+  /// Without positions every patch counts as a member: no solid can close the link.
   bool holds(int patch) const
   {
+    if (!position)
+    {
+      return true;
+    }
     const int at = (*position)[patch];
     return (at >= receiverFirst && at < receiverFirst + receiverCount) ||
       (at >= senderFirst && at < senderFirst + senderCount);
@@ -43,8 +48,9 @@ struct LinkMembers
 struct ClusterProofScratch
 {
   std::vector<int> triangles, solids;
-  /// Per merged face, patch and solid: the proof that last saw it (each blocker is tried
-  /// once; a linear search of those seen was quadratic in a long list).
+  /// Per merged face, patch and solid: the proof that last saw it, so that each blocker is
+  /// tried once in time linear in the list. Sized to the scene on first use: keep one
+  /// scratch a thread for a whole solve.
   std::vector<unsigned> faceSeen, patchSeen, solidSeen;
   unsigned proof = 0;
   std::vector<Vec3> receiverCorners, senderCorners;

@@ -501,6 +501,33 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
       atCentre += toMember(centre, p.normal, patches[ps[b]]);
     }
   }
+  // Samples that see nothing with every member sampled: where that is because each pair of
+  // members faces away (one wholly on or behind the other's plane), exactly no light moves.
+  // Without this the link's error is its whole bound, and it splits down to pairs that
+  // carry nothing.
+  bool seesNothing = true;
+  for (int a = 0; a < kr; ++a)
+  {
+    for (int b = 0; b < ks; ++b)
+    {
+      seesNothing = seesNothing && !(kernel[a][b] > 0);
+    }
+  }
+  if (seesNothing && s.count <= MaxEnumerated && (r.leaf() || kr == r.count) &&
+    everyPairFacesAway(r, s))
+  {
+    link.factor = link.error = link.upper = 0;
+    if (probe)
+    {
+      *probe = ProbeOutcome::FacingAway; // counted where the refinement drops it
+    }
+    else
+    {
+      link.evaluated = true;
+      ++stats.facingAway;
+    }
+    return;
+  }
   list.clear();
   Shaft shaft;
   // The estimate from the kernel values: open (a probe: no list, no rays, nothing
@@ -622,17 +649,6 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
     // over the horizon of some points only), nor samples that see nothing of the members
     // not sampled: then the worst. Rays that all stop keep the rule of three.
     const bool informed = complete ? unoccluded > 0 : mean > 0;
-    if (complete && !informed && everyPairFacesAway(r, s))
-    {
-      // The samples saw nothing because nothing is there to see: each pair of members
-      // faces away (one wholly on or behind the other's plane), exactly no light. Without
-      // this the link's error is its whole bound, and it splits down to pairs that carry
-      // nothing.
-      link.factor = link.error = link.upper = 0;
-      link.evaluated = !geometryOnly;
-      stats.shadowRays += geometryOnly ? 0 : cast;
-      return;
-    }
     link.error = informed ? std::min(worst, spreadR + spreadS + rays + orientation) : worst;
     if (geometryOnly)
     {
@@ -658,11 +674,6 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
     // Geometry first: where the open estimate (no shaft, no rays) already errs too much,
     // the link splits without its shaft being formed.
     assess(true);
-    if (link.upper == 0)
-    {
-      *probe = ProbeOutcome::FacingAway;
-      return;
-    }
     if (energy(link, link.error) > eps)
     {
       *probe = ProbeOutcome::SplitOnGeometry;
@@ -787,7 +798,8 @@ bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<
     HierarchyStats local;
     CandidateList list;
     ReferencePatches refs;
-    ClusterProofScratch proof;
+    // The proof's stamps are sized to the scene: one a thread, not one a chunk.
+    thread_local ClusterProofScratch proof;
     for (std::size_t k = begin; k < end && !TheTransport.cancelled(); ++k)
     {
       estimateClusterLink(links[which[k]], list, refs, proof, local, eps,
@@ -800,6 +812,7 @@ bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<
     h.shaftsPartial += local.shaftsPartial;
     h.shaftsProvenBlocked += local.shaftsProvenBlocked;
     h.shaftsProvenBySolid += local.shaftsProvenBySolid;
+    h.facingAway += local.facingAway;
     h.shadowRays += local.shadowRays;
   }, TheTransport.abortPoll(Progress, Fraction));
   if (TheTransport.cancelled())
