@@ -236,12 +236,10 @@ void traceCornerTest(const sr::Scene& scene, const sr::ConvexSolid& solid, const
     {
       const Vec3 p = pointIn(a, rng), r = pointIn(b, rng);
       const Box& s = solid.box;
-      const bool inside = [&](const Vec3& v) {
+      auto inside = [&](const Vec3& v) {
         return v.x > s.lo.x && v.x < s.hi.x && v.y > s.lo.y && v.y < s.hi.y && v.z > s.lo.z && v.z < s.hi.z;
-      }(p) || [&](const Vec3& v) {
-        return v.x > s.lo.x && v.x < s.hi.x && v.y > s.lo.y && v.y < s.hi.y && v.z > s.lo.z && v.z < s.hi.z;
-      }(r);
-      if (inside || (p.z == floor && r.z == floor))
+      };
+      if (inside(p) || inside(r) || (p.z == floor && r.z == floor))
       {
         continue;
       }

@@ -5,6 +5,7 @@
 #include "shaft/FullyBlocked.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace sr
 {
@@ -68,11 +69,12 @@ bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
   // for itself.
   const std::size_t faceCount = std::size_t(std::max(0, faces.size()));
   const std::size_t solidCount = std::size_t(std::max(0, solids.size()));
-  if (scratch.proof == 0 || scratch.patchSeen.size() != scene.patches().size() ||
-    scratch.faceSeen.size() != faceCount || scratch.solidSeen.size() != solidCount)
+  if (scratch.proof == std::numeric_limits<unsigned>::max() ||
+    scratch.patchSeen.size() != scene.patches().size() || scratch.faceSeen.size() != faceCount ||
+    scratch.solidSeen.size() != solidCount)
   {
-    // First use, another scene, or the stamp wrapped round. A stamp left from another scene
-    // of the same sizes is older than this proof's, so it marks nothing seen.
+    // First use, another scene, or the stamps used up. A stamp left from another scene of
+    // the same sizes is older than this proof's, so it marks nothing seen.
     scratch.faceSeen.assign(faceCount, 0);
     scratch.patchSeen.assign(scene.patches().size(), 0);
     scratch.solidSeen.assign(solidCount, 0);
@@ -120,7 +122,9 @@ bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
   for (const int solid : scratch.solids)
   {
     const ConvexSolid& c = solids.solids[solid];
-    if (std::none_of(c.patches.begin(), c.patches.end(), [&](int p) { return members.holds(p); }) &&
+    // A face of the solid among the members lies in both boxes: apart from them, none is.
+    const bool apart = !c.box.overlaps(receiver) && !c.box.overlaps(sender);
+    if ((apart || std::none_of(c.patches.begin(), c.patches.end(), [&](int p) { return members.holds(p); })) &&
       meetsEverySegmentBetween(c, receiver, sender, scene.selfHitOffset()))
     {
       if (bySolid)

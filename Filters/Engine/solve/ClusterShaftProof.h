@@ -9,7 +9,9 @@
 // The proof is FullyBlocked's (blocksEverySegment) with each box's eight corners
 // standing for its members, whose points all lie in the corners' convex hull; the
 // blocker's plane must pass strictly between the boxes, at least the self-hit offset
-// from either (as FullyBlocked asks of two patches).
+// from either (as FullyBlocked asks of two patches). Where no one polygon does, a convex
+// solid the candidates belong to (a building) may: every segment between the corners
+// meeting it proves the same of every segment between the boxes (ConvexSolids.h).
 #pragma once
 
 #include "base/Box.h"

@@ -149,7 +149,7 @@ private:
   double epsilon(double scale) const;
   bool refine(std::vector<Link> work, double eps, std::vector<Link>& accepted);
   bool evaluate(std::vector<Link>& fresh);
-  /// With `probes` (one a link of `which`), each is probed first against `eps`.
+  /// With `probes` (one for each link of `which`), each link is probed first against `eps`.
   bool estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which,
     double eps = 0, std::vector<ProbeOutcome>* probes = nullptr);
   /// The radiosity-error energy a link's factor error `error` may cause.
@@ -505,6 +505,7 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
   // members faces away (one wholly on or behind the other's plane), exactly no light moves.
   // Without this the link's error is its whole bound, and it splits down to pairs that
   // carry nothing.
+  const bool complete = enumerated && (r.leaf() || kr == r.count);
   bool seesNothing = true;
   for (int a = 0; a < kr; ++a)
   {
@@ -513,8 +514,7 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
       seesNothing = seesNothing && !(kernel[a][b] > 0);
     }
   }
-  if (seesNothing && s.count <= MaxEnumerated && (r.leaf() || kr == r.count) &&
-    everyPairFacesAway(r, s))
+  if (complete && seesNothing && everyPairFacesAway(r, s))
   {
     link.factor = link.error = link.upper = 0;
     if (probe)
@@ -639,7 +639,6 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
                                              : 2 * f0 * std::sqrt(p * (1 - p) / cast);
     }
     const double worst = std::max(upper - link.factor, link.factor);
-    const bool complete = enumerated && (r.leaf() || kr == r.count);
     // Samples that see nothing say nothing of the members not sampled: then the worst.
     // Where every member is sampled, their own orientations are in the samples already.
     // Members not sampled may see anything from 0 to the bound, as their orientations let
@@ -681,28 +680,26 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
     }
     *probe = ProbeOutcome::Whole;
   }
+  shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
+  // An input patch sees nothing on or behind its own plane: nothing there can block.
+  for (const ClusterNode* end : { &r, &s })
   {
-    shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
-    // An input patch sees nothing on or behind its own plane: nothing there can block.
-    for (const ClusterNode* end : { &r, &s })
+    if (end->leaf())
     {
-      if (end->leaf())
-      {
-        const Patch& p = patches[members[end->first]];
-        addReferencePlane(shaft, p.normal, p.centroid);
-      }
+      const Patch& p = patches[members[end->first]];
+      addReferencePlane(shaft, p.normal, p.centroid);
     }
-    refs.clear();
-    for (int k = r.first; k < r.first + r.count; ++k)
-    {
-      refs.insert(members[k]);
-    }
-    for (int k = s.first; k < s.first + s.count; ++k)
-    {
-      refs.insert(members[k]);
-    }
-    buildCandidateList(shaft, Hierarchy, TheScene, refs, list);
   }
+  refs.clear();
+  for (int k = r.first; k < r.first + r.count; ++k)
+  {
+    refs.insert(members[k]);
+  }
+  for (int k = s.first; k < s.first + s.count; ++k)
+  {
+    refs.insert(members[k]);
+  }
+  buildCandidateList(shaft, Hierarchy, TheScene, refs, list);
   assess(false);
 }
 
