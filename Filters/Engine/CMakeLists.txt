@@ -10,6 +10,7 @@ add_library(ShaftRadiosityEngine STATIC
   # input files, the BVHs
   scene/Bvh.cxx
   scene/ClosedSolids.cxx
+  scene/Enclosure.cxx
   scene/ConvexSolids.cxx
   scene/ClusterTree.cxx
   scene/ContactLines.cxx

@@ -354,6 +354,7 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkDoubleArray>(fd, "PowerErrorEstimate", result.powerErrorEstimate);
   addFieldValue<vtkDoubleArray>(fd, "ClosureError", result.closureError);
   addFieldValue<vtkIntArray>(fd, "ErrorEstimateIsUniformBound", result.errorEstimateIsUniformBound ? 1 : 0);
+  addFieldValue<vtkIntArray>(fd, "RowSumsProvenClosed", result.provenClosed ? 1 : 0);
   addFieldValue<vtkIntArray>(fd, "SolverUsed", static_cast<int>(result.solverUsed));
   if (result.solverUsed == sr::SolverKind::Hierarchical)
   {

@@ -34,7 +34,9 @@
  *   scalars) and field data Exposure, the exposure used (see SetExposure),
  * - field data ErrorEstimate (worst relative patch error estimated), PowerErrorEstimate
  *   (the same, area-weighted over the scene), ClosureError
- *   (worst excess of a row sum over 1), ErrorEstimateIsUniformBound, SolverUsed,
+ *   (worst excess of a row sum over 1), ErrorEstimateIsUniformBound, RowSumsProvenClosed
+ *   (1 where the scene was proven closed: the error estimates then use the rows' known
+ *   signed errors), SolverUsed,
  *   RaysCast, ShaftsBuilt, ShaftsEmpty, ShaftsOnlyTouched (shafts whose candidates only
  *   touch them: no ray cast), ShaftsFullyBlocked (shafts closed by one convex blocker:
  *   factor 0, no ray cast, no point integrated), MeanCandidates, BackFacingPairs, ContourPairs,

@@ -285,6 +285,10 @@ struct RadiosityResult
   /// exactly (every progressive solve: its rows are not all known): the estimate is then
   /// the uniform bound max / (1 - max reflectance).
   bool errorEstimateIsUniformBound = false;
+  /// The scene was proven closed (scene/Enclosure.h): every row's signed error is then
+  /// known, and the gathering and hierarchical solvers' error estimates use it where it
+  /// is the tighter bound.
+  bool provenClosed = false;
   /// RadiosityOptions::closureCorrection was applied: only the gathering solver's stored
   /// matrix can be scaled, so a progressive solve leaves it false (and warns when asked).
   bool closureCorrected = false;

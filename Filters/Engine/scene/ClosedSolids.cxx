@@ -28,7 +28,7 @@ std::vector<int> weldedPointIds(const Scene& scene)
   return id;
 }
 
-ClosedSolids findClosedSolids(const Scene& scene, const PlanarFaces& faces)
+SurfaceComponents surfaceComponents(const Scene& scene)
 {
   const std::vector<Triangle>& triangles = scene.triangles();
   const std::vector<int> welded = weldedPointIds(scene);
@@ -68,28 +68,40 @@ ClosedSolids findClosedSolids(const Scene& scene, const PlanarFaces& faces)
       parent[std::max(ra, rb)] = std::min(ra, rb);
     }
   }
-  // A component is a solid when none of its triangles is open and it encloses a positive
-  // volume (outward normals): the divergence theorem over its triangles.
-  // Taken about a corner of the component, not the origin: far from the origin the
-  // products' rounding would swamp a small solid's volume.
-  std::vector<double> volume(nt, 0.0);
-  std::vector<char> broken(nt, 0), seen(nt, 0);
-  std::vector<Vec3> about(nt);
+  // The signed volume by the divergence theorem over each component's triangles, taken
+  // about a corner of the component, not the origin: far from the origin the products'
+  // rounding would swamp a small solid's volume.
+  SurfaceComponents out;
+  out.ofTriangle.assign(nt, -1);
+  std::vector<int> number(nt, -1);
+  std::vector<Vec3> about;
   for (int t = 0; t < nt; ++t)
   {
     const int r = findRoot(parent, t);
-    if (!seen[r])
+    if (number[r] < 0)
     {
-      seen[r] = 1;
-      about[r] = scene.vertex(t, 0);
+      number[r] = static_cast<int>(out.closed.size());
+      out.closed.push_back(1);
+      out.volume.push_back(0.0);
+      about.push_back(scene.vertex(t, 0));
     }
-    broken[r] = broken[r] || open[t];
-    const Vec3 a = scene.vertex(t, 0) - about[r], b = scene.vertex(t, 1) - about[r],
-               c = scene.vertex(t, 2) - about[r];
-    volume[r] += dot(a, cross(b, c)) / 6;
+    const int k = number[r];
+    out.ofTriangle[t] = k;
+    out.closed[k] = out.closed[k] && !open[t];
+    const Vec3 a = scene.vertex(t, 0) - about[k], b = scene.vertex(t, 1) - about[k],
+               c = scene.vertex(t, 2) - about[k];
+    out.volume[k] += dot(a, cross(b, c)) / 6;
   }
+  return out;
+}
+
+ClosedSolids findClosedSolids(const Scene& scene, const PlanarFaces& faces)
+{
+  // A component is a solid when it is closed and encloses a positive volume (outward
+  // normals).
+  const SurfaceComponents components = surfaceComponents(scene);
   ClosedSolids out;
-  std::vector<int> solidOfRoot(nt, -1);
+  std::vector<int> solidOfRoot(components.size(), -1);
   out.solidOfPatch.assign(scene.patches().size(), -1);
   for (std::size_t p = 0; p < scene.patches().size(); ++p)
   {
@@ -98,8 +110,8 @@ ClosedSolids findClosedSolids(const Scene& scene, const PlanarFaces& faces)
     {
       continue;
     }
-    const int r = findRoot(parent, patch.firstTriangle);
-    if (broken[r] || !(volume[r] > 0))
+    const int r = components.ofTriangle[patch.firstTriangle];
+    if (!components.closed[r] || !(components.volume[r] > 0))
     {
       continue;
     }

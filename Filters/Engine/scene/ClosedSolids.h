@@ -33,6 +33,19 @@ struct ClosedSolids
 
 ClosedSolids findClosedSolids(const Scene& scene, const PlanarFaces& faces);
 
+/// The scene's triangles in connected surfaces, joined across edges that two triangles
+/// share once each way (matched by position). A component is closed when every one of
+/// its edges is so shared; its signed volume is positive for outward normals.
+struct SurfaceComponents
+{
+  std::vector<int> ofTriangle; ///< per triangle: its component
+  std::vector<char> closed;    ///< per component
+  std::vector<double> volume;  ///< per component: the signed volume it encloses
+  int size() const { return static_cast<int>(closed.size()); }
+};
+
+SurfaceComponents surfaceComponents(const Scene& scene);
+
 /// Per scene point: the smallest id of the points at the same position (meshes often
 /// repeat a corner on every face; edges are matched by position).
 std::vector<int> weldedPointIds(const Scene& scene);

@@ -33,33 +33,6 @@ void appendFacing(SceneInput& s, Vec3 a, Vec3 b, Vec3 c, Vec3 d, const Vec3& tow
   appendGrid(s, a, b, c, d, n, m, e, r);
 }
 
-// The six faces of the box lo..hi, each split n x n, facing into the box (inward) or out
-// of it. Faces go -x, +x, -y, +y, -z, +z; quad corners (lo, lo), (hi, lo), (hi, hi),
-// (lo, hi) in the face's two other axes, taken cyclically after the normal axis.
-void appendBoxFaces(SceneInput& s, const Vec3& lo, const Vec3& hi, int n, bool inward,
-  const double* e, const double* r)
-{
-  const Vec3 center = (lo + hi) * 0.5;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int side = 0; side < 2; ++side)
-    {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      Vec3 q[4];
-      for (int k = 0; k < 4; ++k)
-      {
-        q[k][axis] = side ? hi[axis] : lo[axis];
-        q[k][u] = (k == 1 || k == 2) ? hi[u] : lo[u];
-        q[k][v] = (k >= 2) ? hi[v] : lo[v];
-      }
-      // Outward: a point beyond the face, outside the box.
-      Vec3 away = q[0];
-      away[axis] += (side ? 1 : -1) * (hi[axis] - lo[axis] + 1);
-      appendFacing(s, q[0], q[1], q[2], q[3], inward ? center : away, n, n, e, r);
-    }
-  }
-}
-
 // Walls and roof of the box building over ground cells [x0, x1) x [y0, y1), `floors`
 // cells high, each face meshed into cells of side h, facing out.
 void appendBuilding(SceneInput& s, int x0, int y0, int x1, int y1, int floors, double h,
@@ -114,6 +87,33 @@ void appendSphere(SceneInput& s, const Vec3& c, double radius, int rings, const 
 }
 
 } // namespace
+
+// The six faces of the box lo..hi, each split n x n, facing into the box (inward) or out
+// of it. Faces go -x, +x, -y, +y, -z, +z; quad corners (lo, lo), (hi, lo), (hi, hi),
+// (lo, hi) in the face's two other axes, taken cyclically after the normal axis.
+void appendBoxFaces(SceneInput& s, const Vec3& lo, const Vec3& hi, int n, bool inward,
+  const double* e, const double* r)
+{
+  const Vec3 center = (lo + hi) * 0.5;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      Vec3 q[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        q[k][axis] = side ? hi[axis] : lo[axis];
+        q[k][u] = (k == 1 || k == 2) ? hi[u] : lo[u];
+        q[k][v] = (k >= 2) ? hi[v] : lo[v];
+      }
+      // Outward: a point beyond the face, outside the box.
+      Vec3 away = q[0];
+      away[axis] += (side ? 1 : -1) * (hi[axis] - lo[axis] + 1);
+      appendFacing(s, q[0], q[1], q[2], q[3], inward ? center : away, n, n, e, r);
+    }
+  }
+}
 
 void appendGrid(SceneInput& s, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, int n,
   int m, const double* e, const double* r)

@@ -63,6 +63,11 @@ SceneInput partitionedRoom(int partitions = 3, int n = 12);
 /// factors, what a view-factor export wants.
 SceneInput urbanCanopy(int facets, unsigned seed = 1);
 
+/// Appends the six faces of the box lo..hi, each split n x n, facing into the box
+/// (`inward`: a room) or out of it. Neighbouring faces' edges meet point for point.
+void appendBoxFaces(SceneInput& scene, const Vec3& lo, const Vec3& hi, int n, bool inward,
+  const double* emission, const double* reflectance);
+
 /// Appends an axis-aligned box's six outward-facing quads (no points shared with others).
 void appendBox(SceneInput& scene, const Vec3& lo, const Vec3& hi, const double* emission,
   const double* reflectance);

@@ -9,6 +9,7 @@
 #include "shaft/Shaft.h"
 #include "solve/ClusterShaftProof.h"
 #include "solve/Links.h"
+#include "solve/Solver.h"
 #include "transport/Transport.h"
 #include "visibility/ShadowRay.h"
 
@@ -100,6 +101,8 @@ public:
     Tree.build(scene);
     Hierarchy.build(scene);
     Solids = findConvexSolids(scene, Hierarchy);
+    Closed = rowsSumToOne(scene, options);
+    result.provenClosed = Closed;
     MemberPosition.resize(N);
     for (std::size_t p = 0; p < N; ++p)
     {
@@ -196,7 +199,10 @@ private:
   bool sweep(int& iterations);
   void gatherIrradiance(const std::vector<double>& x, std::vector<double>& leafH) const;
   /// With `clusterOnly`, the share of the cluster links alone (no pair integral, no residual).
-  void errors(bool clusterOnly = false);
+  /// With `closedBound`, in a scene proven closed, the tighter of the plain bound and the
+  /// one from the rows' known signed errors (for the report only: refinement keeps the
+  /// plain one, whose slack covers link estimates that fall short).
+  void errors(bool clusterOnly = false, bool closedBound = false);
   bool aborted();
 
   const Scene& TheScene;
@@ -218,6 +224,7 @@ private:
   std::vector<double> LastChange; ///< per patch and channel: the last sweep's |residual|
   std::size_t MaxLinks = 0;
   double Fraction = 0;
+  bool Closed = false; ///< the scene is proven closed: every leaf's factors sum to 1
 };
 
 // Node radiosity from the leaves' (already in B for the leaves): area averages and maxima,
@@ -923,11 +930,22 @@ bool HierarchicalSolve::sweep(int& iterations)
 // holding it of error(F) * Bmax(sender)) + the last sweep's residual, then
 // e = s + rho F e through the same links to 0.1%, with the rest of the geometric tail
 // added. Row sums (of the factors the patch gathers through) with their errors.
-void HierarchicalSolve::errors(bool clusterOnly)
+void HierarchicalSolve::errors(bool clusterOnly, bool closedBound)
 {
   const std::vector<Patch>& patches = TheScene.patches();
   const std::vector<ClusterNode>& nodes = Tree.nodes();
   std::vector<double> sNode(nodes.size() * Ch, 0.0), fSum(nodes.size(), 0.0), fErr(nodes.size(), 0.0);
+  // In a scene proven closed, each leaf's links' factors sum to exactly 1 (the links
+  // partition its senders; those dropped carry exactly nothing), so the summed signed
+  // error D is known, and about any radiosity c (the scene's mean here)
+  //   |sum_l dF_l B_l| <= |D| |c| + sum_l |dF_l| |B_l - c|:
+  // the same sums, taken about c, beside the plain ones.
+  const bool about = Closed && closedBound && !clusterOnly;
+  std::vector<double> sAbout(about ? nodes.size() * Ch : 0, 0.0), mean(Ch, 0.0);
+  for (int c = 0; c < Ch && about; ++c)
+  {
+    mean[c] = B[ClusterTree::root * Ch + c];
+  }
   for (const Link& l : Links)
   {
     fSum[l.receiver] += l.factor;
@@ -940,8 +958,13 @@ void HierarchicalSolve::errors(bool clusterOnly)
     {
       // The factor's error at the brightest member, and the members' own radiosity
       // against their average: |sum F_j B_j - F B| <= F (Bmax - Bmin).
-      sNode[l.receiver * Ch + c] += l.error * Bmax[l.sender * Ch + c] +
-        l.factor * (Bmax[l.sender * Ch + c] - Bmin[l.sender * Ch + c]);
+      const double hi = Bmax[l.sender * Ch + c], lo = Bmin[l.sender * Ch + c];
+      sNode[l.receiver * Ch + c] += l.error * hi + l.factor * (hi - lo);
+      if (about)
+      {
+        sAbout[l.receiver * Ch + c] +=
+          l.error * std::max(std::fabs(hi - mean[c]), std::fabs(lo - mean[c])) + l.factor * (hi - lo);
+      }
     }
   }
   for (std::size_t k = 1; k < nodes.size(); ++k)
@@ -951,6 +974,21 @@ void HierarchicalSolve::errors(bool clusterOnly)
     for (int c = 0; c < Ch; ++c)
     {
       sNode[k * Ch + c] += sNode[nodes[k].parent * Ch + c];
+      if (about)
+      {
+        sAbout[k * Ch + c] += sAbout[nodes[k].parent * Ch + c];
+      }
+    }
+  }
+  if (about)
+  {
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+    {
+      for (int c = 0; c < Ch && nodes[k].leaf(); ++c)
+      {
+        const double closedBound = std::fabs(fSum[k] - 1) * std::fabs(mean[c]) + sAbout[k * Ch + c];
+        sNode[k * Ch + c] = std::min(sNode[k * Ch + c], closedBound);
+      }
     }
   }
   std::vector<double> s(N * Ch);
@@ -1137,7 +1175,7 @@ void HierarchicalSolve::run()
     ++tightenings;
     tightened = true;
   }
-  errors();
+  errors(false, /*closedBound=*/true);
   stats.targetMet = powerError(TheScene, Result) <= Options.targetError;
   Result.iterations = iterations;
   stats.links = std::int64_t(Links.size());

@@ -1,6 +1,7 @@
 #include "solve/Solver.h"
 
 #include "base/Executor.h"
+#include "scene/Enclosure.h"
 #include "solve/ConjugateGradients.h"
 #include "transport/Transport.h"
 
@@ -872,15 +873,43 @@ int solveChannel(const SymmetricSystem& sys, const std::vector<double>& b, std::
   return it;
 }
 
+// Row i's gathering error sum_k dG_ik B_k where the row's true sum is its area (a closed
+// scene): with D = sum_k dG_ik known exactly (the stored sum less the area), for any c
+//   |sum_k dG_ik B_k| <= |D| |c| + sum_k |dG_ik| |B_k - c|,
+// taken at the errors' mean of B (near the best c, a weighted median, and one pass).
+// Infinite where an entry's error is (the disk kernel's).
+double rowErrorAbout(const StoredMatrix& m, const std::vector<double>& B, std::size_t i, double area)
+{
+  double D = -area, weight = 0, weighted = 0;
+  for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
+  {
+    D += double(m.value[k]);
+    weight += double(m.error[k]);
+    weighted += double(m.error[k]) * B[m.column[k]];
+  }
+  if (!std::isfinite(weight))
+  {
+    return weight;
+  }
+  const double about = weight > 0 ? weighted / weight : 0;
+  double bound = std::fabs(D) * std::fabs(about);
+  for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
+  {
+    bound += double(m.error[k]) * std::fabs(B[m.column[k]] - about);
+  }
+  return bound;
+}
+
 // One last gather, B = E + rho H with H from the CG answer, so that the output's
 // radiosity and irradiance obey the radiosity equation exactly; it moves B by the
 // residual R_i = E_i + rho_i H_i - B_i, whose power is added to `residualPower`.
 // Returns the right side of the error system (I - rho F) e = |R| + rho |dF| B, in the
-// same symmetric form.
+// same symmetric form; in a scene proven closed, |dF| B is the tighter of it and the
+// bound from the row's known signed error (rowErrorAbout).
 std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
   const SymmetricSystem& sys, const std::vector<double>& x, int c,
-  const std::vector<double>& skyIrradiance, double skyRadiosity, RadiosityResult& result,
-  double& residualPower)
+  const std::vector<double>& skyIrradiance, double skyRadiosity, bool closed,
+  RadiosityResult& result, double& residualPower)
 {
   const std::size_t n = m.n;
   const int ch = scene.channels();
@@ -906,6 +935,10 @@ std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
     {
       spread += double(m.error[k]) * std::fabs(B[m.column[k]]);
       rowError += double(m.error[k]);
+    }
+    if (closed)
+    {
+      spread = std::min(spread, rowErrorAbout(m, B, i, patches[i].area));
     }
     spread += rowError * skyRadiosity;
     s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R) + spread : 0;
@@ -1012,7 +1045,7 @@ void solveChannels(const Scene& scene, const StoredMatrix& m, const RadiosityOpt
       break;
     }
     const std::vector<double> s =
-      finalGather(scene, m, sys, x, c, sky, options.skyRadiosity, result, residual);
+      finalGather(scene, m, sys, x, c, sky, options.skyRadiosity, result.provenClosed, result, residual);
     channelError(sys, s, c, limit, ch, scene.maxReflectance(), result);
   }
   result.iterations = total;
@@ -1021,6 +1054,12 @@ void solveChannels(const Scene& scene, const StoredMatrix& m, const RadiosityOpt
 }
 
 } // namespace
+
+bool rowsSumToOne(const Scene& scene, const RadiosityOptions& options)
+{
+  // Without occlusion the factors are not those of the scene's geometry.
+  return options.visibility != VisibilityMode::None && proveEnclosure(scene).closed;
+}
 
 std::uint64_t matrixFingerprint(const Scene& scene, const RadiosityOptions& options)
 {
@@ -1093,6 +1132,7 @@ bool solveGathering(const Scene& scene, const Transport& transport,
     }
   }
   result.matrixBytes = m.bytes();
+  result.provenClosed = rowsSumToOne(scene, options);
   if (options.closureCorrection)
   {
     correctClosure(scene, m);

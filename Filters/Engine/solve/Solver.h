@@ -29,6 +29,11 @@ void solveProgressive(const Scene& scene, const Transport& transport,
 /// matrix reused under another reflectance carries the errors it was computed with.
 std::uint64_t matrixFingerprint(const Scene& scene, const RadiosityOptions& options);
 
+/// Whether every row of the scene's form factors sums to exactly 1 (a scene proven closed,
+/// scene/Enclosure.h, with occlusion on): then the gathering and hierarchical error
+/// estimates may use each row's known signed error.
+bool rowsSumToOne(const Scene& scene, const RadiosityOptions& options);
+
 /// The stored matrix keeps only the pairs whose factor or error is not zero (pairs
 /// facing away and pairs blocked take no memory), and may take at most
 /// options.formFactorCacheBytes: false, with nothing solved and the partial build's
