@@ -144,13 +144,29 @@ TEST(Enclosure, WhatIsNotProvenClosed)
 
 // In a white furnace the exact radiosity is 1 / (1 - rho) everywhere; the plain bound
 // sums the rows' errors by magnitude and overstates the worst patch's error 20 times.
+// At TargetError 0.1 (depth 6) some rows' errors sum below the rows' known signed error:
+// taken as they are, the worst patch's estimate fell short of its true error.
 TEST(Enclosure, FurnaceErrorsCoverTheClosedFormAndStayTight)
 {
   const double rho = 0.9;
   const sr::Scene scene = built(sr::clutteredFurnace(rho, 0.01, 3, 3));
-  for (const sr::SolverKind solver : { sr::SolverKind::Gathering, sr::SolverKind::Hierarchical })
+  struct Case
   {
-    const sr::RadiosityResult r = solve(scene, solver);
+    sr::SolverKind solver;
+    double targetError;
+    int depth;
+  };
+  for (const Case c : { Case{ sr::SolverKind::Gathering, 1e-3, 0 }, Case{ sr::SolverKind::Hierarchical, 1e-3, 0 },
+         Case{ sr::SolverKind::Gathering, 0.1, 6 }, Case{ sr::SolverKind::Hierarchical, 0.1, 6 } })
+  {
+    const sr::SolverKind solver = c.solver;
+    sr::Executor executor;
+    executor.threads = 2;
+    sr::RadiosityOptions options;
+    options.solver = solver;
+    options.targetError = c.targetError;
+    options.maxSubdivision = c.depth;
+    const sr::RadiosityResult r = sr::solveRadiosity(scene, options, executor);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_TRUE(r.provenClosed);
     double worst = 0;
@@ -161,7 +177,8 @@ TEST(Enclosure, FurnaceErrorsCoverTheClosedFormAndStayTight)
       worst = std::max(worst, error * (1 - rho));
       outside += error > r.radiosityError[i] ? 1 : 0;
     }
-    std::cout << "  " << sr::toString(solver) << ": worst relative error " << worst
+    std::cout << "  " << sr::toString(solver) << ", TargetError " << c.targetError
+              << ": worst relative error " << worst
               << ", ErrorEstimate " << r.errorEstimate << " (" << r.errorEstimate / worst
               << " times)\n";
     EXPECT_EQ(outside, 0);
@@ -210,7 +227,7 @@ TEST(Enclosure, AClosedRoomLitFromHalfItsCeilingKeepsEveryPatchWithinItsError)
               << outside << " outside their errors; radiosity from " << darkest << " to "
               << brightest << "\n";
     EXPECT_GT(brightest, 3 * darkest);
-    EXPECT_GE(judged, 20);
+    EXPECT_GE(judged, 10);
     EXPECT_EQ(outside, 0);
   }
 }

@@ -937,11 +937,13 @@ void HierarchicalSolve::errors(bool clusterOnly, bool closedBound)
   std::vector<double> sNode(nodes.size() * Ch, 0.0), fSum(nodes.size(), 0.0), fErr(nodes.size(), 0.0);
   // In a scene proven closed, each leaf's links' factors sum to exactly 1 (the links
   // partition its senders; those dropped carry exactly nothing), so the summed signed
-  // error D is known, and about any radiosity c (the scene's mean here)
+  // error D is known: the links' errors cannot sum below |D| (where they do, they are
+  // scaled up to it), and about any radiosity c (the scene's mean here)
   //   |sum_l dF_l B_l| <= |D| |c| + sum_l |dF_l| |B_l - c|:
-  // the same sums, taken about c, beside the plain ones.
+  // the errors' and the spreads' sums kept apart, and the errors' also about c.
   const bool about = Closed && closedBound && !clusterOnly;
-  std::vector<double> sAbout(about ? nodes.size() * Ch : 0, 0.0), mean(Ch, 0.0);
+  const std::size_t kept = about ? nodes.size() * Ch : 0;
+  std::vector<double> sError(kept, 0.0), sErrorAbout(kept, 0.0), mean(Ch, 0.0);
   for (int c = 0; c < Ch && about; ++c)
   {
     mean[c] = B[ClusterTree::root * Ch + c];
@@ -962,8 +964,9 @@ void HierarchicalSolve::errors(bool clusterOnly, bool closedBound)
       sNode[l.receiver * Ch + c] += l.error * hi + l.factor * (hi - lo);
       if (about)
       {
-        sAbout[l.receiver * Ch + c] +=
-          l.error * std::max(std::fabs(hi - mean[c]), std::fabs(lo - mean[c])) + l.factor * (hi - lo);
+        sError[l.receiver * Ch + c] += l.error * hi;
+        sErrorAbout[l.receiver * Ch + c] +=
+          l.error * std::max(std::fabs(hi - mean[c]), std::fabs(lo - mean[c]));
       }
     }
   }
@@ -976,19 +979,27 @@ void HierarchicalSolve::errors(bool clusterOnly, bool closedBound)
       sNode[k * Ch + c] += sNode[nodes[k].parent * Ch + c];
       if (about)
       {
-        sAbout[k * Ch + c] += sAbout[nodes[k].parent * Ch + c];
+        sError[k * Ch + c] += sError[nodes[k].parent * Ch + c];
+        sErrorAbout[k * Ch + c] += sErrorAbout[nodes[k].parent * Ch + c];
       }
     }
   }
-  if (about)
+  for (std::size_t k = 0; k < nodes.size() && about; ++k)
   {
-    for (std::size_t k = 0; k < nodes.size(); ++k)
+    if (!nodes[k].leaf())
     {
-      for (int c = 0; c < Ch && nodes[k].leaf(); ++c)
-      {
-        const double closedBound = std::fabs(fSum[k] - 1) * std::fabs(mean[c]) + sAbout[k * Ch + c];
-        sNode[k * Ch + c] = std::min(sNode[k * Ch + c], closedBound);
-      }
+      continue;
+    }
+    const double D = std::fabs(fSum[k] - 1);
+    const double scale = fErr[k] > 0 ? std::max(1.0, D / fErr[k]) : 1.0;
+    for (int c = 0; c < Ch; ++c)
+    {
+      const double spreads = sNode[k * Ch + c] - sError[k * Ch + c];
+      // Links said exact whose factors still miss 1: that at the brightest.
+      const double unseen = fErr[k] > 0 ? 0.0 : D * Bmax[ClusterTree::root * Ch + c];
+      const double plain = scale * sError[k * Ch + c] + spreads + unseen;
+      const double closedBound = D * std::fabs(mean[c]) + scale * sErrorAbout[k * Ch + c] + spreads + unseen;
+      sNode[k * Ch + c] = std::min(plain, closedBound);
     }
   }
   std::vector<double> s(N * Ch);

@@ -874,38 +874,51 @@ int solveChannel(const SymmetricSystem& sys, const std::vector<double>& b, std::
 }
 
 // Row i's gathering error sum_k dG_ik B_k where the row's true sum is its area (a closed
-// scene): with D = sum_k dG_ik known exactly (the stored sum less the area), for any c
-//   |sum_k dG_ik B_k| <= |D| |c| + sum_k |dG_ik| |B_k - c|,
-// taken at the errors' mean of B (near the best c, a weighted median, and one pass).
-// Infinite where an entry's error is (the disk kernel's).
-double rowErrorAbout(const StoredMatrix& m, const std::vector<double>& B, std::size_t i, double area)
+// scene). D = sum_k dG_ik is then known exactly (the stored sum less the area), and:
+// - the entries' errors cannot sum below |D|: where they do, they are scaled up to it;
+// - for any c, |sum_k dG_ik B_k| <= |D| |c| + sum_k |dG_ik| |B_k - c|,
+//   taken at c the errors' mean of B (near the best c, a weighted median, in one pass).
+// Returns the smaller of that and the plain sum_k |dG_ik| B_k, both with the scaled
+// errors; infinite where an entry's error is (the disk kernel's).
+double closedRowError(const StoredMatrix& m, const std::vector<double>& B, std::size_t i, double area)
 {
   double D = -area, weight = 0, weighted = 0;
   for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
   {
     D += double(m.value[k]);
     weight += double(m.error[k]);
-    weighted += double(m.error[k]) * B[m.column[k]];
+    weighted += double(m.error[k]) * std::fabs(B[m.column[k]]);
   }
   if (!std::isfinite(weight))
   {
     return weight;
   }
-  const double about = weight > 0 ? weighted / weight : 0;
-  double bound = std::fabs(D) * std::fabs(about);
+  if (!(weight > 0))
+  {
+    // Entries said exact, yet the row may not sum to its area by rounding: that at the
+    // brightest.
+    double brightest = 0;
+    for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
+    {
+      brightest = std::max(brightest, std::fabs(B[m.column[k]]));
+    }
+    return std::fabs(D) * brightest;
+  }
+  const double scale = std::max(1.0, std::fabs(D) / weight);
+  const double about = weighted / weight;
+  double spread = 0;
   for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
   {
-    bound += double(m.error[k]) * std::fabs(B[m.column[k]] - about);
+    spread += double(m.error[k]) * std::fabs(B[m.column[k]] - about);
   }
-  return bound;
+  return std::min(scale * weighted, std::fabs(D) * about + scale * spread);
 }
 
 // One last gather, B = E + rho H with H from the CG answer, so that the output's
 // radiosity and irradiance obey the radiosity equation exactly; it moves B by the
 // residual R_i = E_i + rho_i H_i - B_i, whose power is added to `residualPower`.
 // Returns the right side of the error system (I - rho F) e = |R| + rho |dF| B, in the
-// same symmetric form; in a scene proven closed, |dF| B is the tighter of it and the
-// bound from the row's known signed error (rowErrorAbout).
+// same symmetric form; in a scene proven closed, |dF| B is closedRowError's.
 std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
   const SymmetricSystem& sys, const std::vector<double>& x, int c,
   const std::vector<double>& skyIrradiance, double skyRadiosity, bool closed,
@@ -938,7 +951,7 @@ std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
     }
     if (closed)
     {
-      spread = std::min(spread, rowErrorAbout(m, B, i, patches[i].area));
+      spread = closedRowError(m, B, i, patches[i].area);
     }
     spread += rowError * skyRadiosity;
     s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R) + spread : 0;
