@@ -50,6 +50,7 @@ add_library(ShaftRadiosityEngine STATIC
   # solve/: progressive refinement and gathering
   solve/ConjugateGradients.cxx
   solve/ClusterShaftProof.cxx
+  solve/Distribution.cxx
   solve/HierarchicalSolver.cxx
   solve/Links.cxx
   solve/Solver.cxx

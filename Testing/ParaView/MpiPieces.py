@@ -93,6 +93,8 @@ elif mode not in ("serial", "whole-on-0"):
     sys.exit("unknown mode " + mode)
 
 lit = make("ShaftRadiosity")(Input=scene)
+if os.environ.get("SR_MPI_SOLVER"):
+    lit.Solver = os.environ["SR_MPI_SOLVER"]
 # The light (cells 80..83 of this box) against a floor patch: the shaft of one pair.
 shaft = make("ShaftGeometry")(Input=scene, EmitterId=81, ReceiverId=5)
 grid = make("OccupancyGridOpenVDB")(Input=scene)

@@ -5,7 +5,8 @@ serial pvbatch run of the same pipeline (MpiPieces.py writes what each rank outp
 
 Runs, each in its own folder: serial; 2 ranks with the whole scene on rank 0 (rank 1's
 piece empty); 2 and 3 ranks with the cells redistributed, with global ids and (2 ranks)
-without, as RedistributeDataSet leaves them. Then checks, per run:
+without, as RedistributeDataSet leaves them; serial, 2 and 3 ranks redistributed under
+the hierarchical solver. Then checks, per run:
 - no rank printed an error (an empty piece must not say "Empty input", a piece without
   the light must not say "No emitter"),
 - Shaft Radiosity: every serial cell comes back exactly once over the ranks, each rank
@@ -43,8 +44,8 @@ def fail(message):
     failures.append(message)
 
 
-def run(mode, ranks, expect_errors=None):
-    folder = os.path.join(workdir, "%s_%d" % (mode, ranks))
+def run(mode, ranks, expect_errors=None, solver=None):
+    folder = os.path.join(workdir, "%s_%d%s" % (mode, ranks, "_" + solver if solver else ""))
     shutil.rmtree(folder, ignore_errors=True)
     os.makedirs(folder)
     command = [pvbatch, "--force-offscreen-rendering", script, plugin, folder, mode]
@@ -53,7 +54,7 @@ def run(mode, ranks, expect_errors=None):
         if os.getuid() == 0:
             launcher.append("--allow-run-as-root")
         command = launcher + [pvbatch, "--sym"] + command[1:]
-    env = dict(os.environ, PV_PLUGIN_PATH="",
+    env = dict(os.environ, PV_PLUGIN_PATH="", SR_MPI_SOLVER=solver or "",
                OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
     done = subprocess.run(command, capture_output=True, text=True, env=env, timeout=400)
@@ -235,6 +236,16 @@ for mode, ranks in (("whole-on-0", 2), ("redistribute", 2), ("redistribute", 3),
     if warned != (mode == "redistribute-plain"):
         fail("%s/%d ranks: the warning about global point ids %s" % (
             mode, ranks, "missing" if not warned else "given where ids exist"))
+
+# The hierarchical solver: the ranks share its pair integrals and link estimates.
+serial_hierarchical, _ = run("serial", 1, solver="Hierarchical")
+for ranks in (2, 3):
+    if failures:
+        break
+    folder, _ = run("redistribute", ranks, solver="Hierarchical")
+    check_radiosity(serial_hierarchical, folder, "redistribute", ranks)
+if not failures and field_values(read(serial_hierarchical, "radiosity", 0)).get("SolverUsed")[0] != 3:
+    fail("the hierarchical runs did not use the hierarchical solver")
 
 # Bad input, judged on the whole scene.
 for mode, expected in (("no-emitter", {"No emitter": 1}), ("empty", {"Empty input": 1}),

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -162,5 +163,66 @@ TEST(DistributedSolve, AnAbortOnOneRankStopsThemAll)
   {
     EXPECT_FALSE(r.ok);
     EXPECT_TRUE(r.aborted);
+  }
+}
+
+// The hierarchical solve's pair integrals and link estimates are shared the same way:
+// each rank makes its blocks of them, the sums give every rank all of them, and every
+// rank then refines, solves and reports exactly what one process does alone.
+TEST(DistributedSolve, HierarchicalRanksShareTheLinksAndGetTheSerialAnswerBitForBit)
+{
+  // The Cornell box: its pairs lean on the blockers recent pairs found (its blocks).
+  const sr::Scene scene = srtest::buildScene(sr::cornellBox(4));
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Hierarchical;
+  sr::Executor one;
+  one.threads = 1;
+  const sr::RadiosityResult serial = sr::solveRadiosity(scene, options, one);
+  ASSERT_TRUE(serial.ok) << serial.error;
+  EXPECT_EQ(serial.pairsHere, serial.hierarchy.leafPairIntegrations);
+  ASSERT_GT(serial.hierarchy.estimatesHere, 0);
+  for (int ranks : { 2, 3 })
+  {
+    const std::vector<sr::RadiosityResult> got = solveOnRanks(scene, options, ranks);
+    std::int64_t pairs = 0, estimates = 0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      const sr::RadiosityResult& g = got[r];
+      ASSERT_TRUE(g.ok) << g.error;
+      EXPECT_TRUE(g.radiosity == serial.radiosity) << ranks << " ranks, rank " << r;
+      EXPECT_TRUE(g.radiosityError == serial.radiosityError) << ranks << " ranks, rank " << r;
+      EXPECT_EQ(g.hierarchy.links, serial.hierarchy.links);
+      EXPECT_EQ(g.hierarchy.shadowRays, serial.hierarchy.shadowRays);
+      EXPECT_EQ(g.hierarchy.shaftsProvenBlocked, serial.hierarchy.shaftsProvenBlocked);
+      // The costs too: each block of pairs starts its shadow cache afresh, wherever it runs.
+      for (std::int64_t sr::VisibilityStats::*c : sr::VisibilityStats::Counters)
+      {
+        EXPECT_EQ(g.visibility.*c, serial.visibility.*c) << ranks << " ranks, rank " << r;
+      }
+      EXPECT_GT(g.pairsHere, 0) << ranks << " ranks, rank " << r;
+      EXPECT_LT(g.pairsHere, serial.pairsHere) << ranks << " ranks, rank " << r;
+      EXPECT_GT(g.hierarchy.estimatesHere, 0) << ranks << " ranks, rank " << r;
+      EXPECT_LT(g.hierarchy.estimatesHere, serial.hierarchy.estimatesHere) << ranks << " ranks, rank " << r;
+      pairs += g.pairsHere;
+      estimates += g.hierarchy.estimatesHere;
+    }
+    EXPECT_EQ(pairs, serial.pairsHere) << ranks << " ranks";
+    EXPECT_EQ(estimates, serial.hierarchy.estimatesHere) << ranks << " ranks";
+  }
+}
+
+TEST(DistributedSolve, AnAbortOnOneRankStopsEveryHierarchicalRank)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(0.9, 0.01, 6, 3));
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Hierarchical;
+  for (int onRank : { 0, 1 })
+  {
+    const std::vector<sr::RadiosityResult> got = solveOnRanks(scene, options, 2, onRank);
+    for (const sr::RadiosityResult& r : got)
+    {
+      EXPECT_FALSE(r.ok) << "abort on rank " << onRank;
+      EXPECT_TRUE(r.aborted) << "abort on rank " << onRank;
+    }
   }
 }

@@ -205,7 +205,7 @@ struct VisibilityStats
     return shaftsBuilt > 0 ? double(candidates) / double(shaftsBuilt) : 0;
   }
   void add(const VisibilityStats& o);
-  /// Every counter above, once: add() and the sums across processes (Solver.cxx) go
+  /// Every counter above, once: add() and the sums across processes (solve/Distribution.h) go
   /// through this list, so a new counter is added in one place.
   static constexpr std::int64_t VisibilityStats::*Counters[] = { &VisibilityStats::raysCast,
     &VisibilityStats::pairs, &VisibilityStats::backFacingPairs, &VisibilityStats::shaftsBuilt,
@@ -246,6 +246,9 @@ struct HierarchyStats
   std::int64_t shadowRays = 0;   ///< cast for cluster links' estimates
   /// links split on their open estimate alone (no shaft formed, no ray cast)
   std::int64_t geometrySplits = 0;
+  /// cluster-link estimates this process made itself (all of them on a single process;
+  /// RadiosityOptions::distribution shares them)
+  std::int64_t estimatesHere = 0;
   int passes = 0;                ///< refine-and-solve rounds
   bool stoppedByBudget = false;  ///< the link budget stopped the refinement
   bool targetMet = false;        ///< PowerErrorEstimate within TargetError at the end
@@ -308,8 +311,9 @@ struct RadiosityResult
   std::size_t matrixBytes = 0;
   double solveSeconds = 0;
   VisibilityStats visibility;
-  /// Gathering: the pairs this process integrated itself (RadiosityOptions::distribution;
-  /// all of visibility.pairs on a single process). `visibility` sums every process's.
+  /// Gathering and Hierarchical: the pairs this process integrated itself
+  /// (RadiosityOptions::distribution; all of them on a single process). `visibility` sums
+  /// every process's.
   std::int64_t pairsHere = 0;
   HierarchyStats hierarchy;
   std::vector<ConvergenceStep> history;

@@ -8,6 +8,7 @@
 #include "shaft/CandidateList.h"
 #include "shaft/Shaft.h"
 #include "solve/ClusterShaftProof.h"
+#include "solve/Distribution.h"
 #include "solve/Links.h"
 #include "solve/Solver.h"
 #include "transport/Transport.h"
@@ -28,6 +29,13 @@ namespace
 constexpr int SamplesPerSide = 4;
 // Sender clusters of up to this many members are summed whole (a box's six faces).
 constexpr int MaxEnumerated = 8;
+// Processes share the pair integrals and the link estimates in blocks of this many.
+constexpr std::size_t ShareBlock = 16;
+// The counters a link's estimate adds to.
+constexpr std::int64_t HierarchyStats::*EstimateCounters[] = { &HierarchyStats::shaftsEmpty,
+  &HierarchyStats::shaftsBlocked, &HierarchyStats::shaftsPartial,
+  &HierarchyStats::shaftsProvenBlocked, &HierarchyStats::shaftsProvenBySolid,
+  &HierarchyStats::facingAway, &HierarchyStats::shadowRays };
 // Refine-and-solve rounds at most: each either splits links or tightens eps.
 constexpr int MaxPasses = 24;
 // Times eps is tightened (by 4) while the solved error stays above the target.
@@ -103,6 +111,7 @@ public:
     Solids = findConvexSolids(scene, Hierarchy);
     Closed = rowsSumToOne(scene, options);
     result.provenClosed = Closed;
+    Shared = isDistributed(options.distribution);
     MemberPosition.resize(N);
     for (std::size_t p = 0; p < N; ++p)
     {
@@ -204,6 +213,13 @@ private:
   /// plain one, whose slack covers link estimates that fall short).
   void errors(bool clusterOnly = false, bool closedBound = false);
   bool aborted();
+  /// Whether the caller asked to stop. Shared with other processes, a stop waits for the
+  /// next exchange (every process must reach it): the transport is cancelled, so the work
+  /// up to it ends early, and false is returned.
+  bool stopAsked();
+  /// Shared: sums `values` (each process's own items, 0 elsewhere) across the processes,
+  /// with whether any was cancelled. False, on every process alike, when one was.
+  bool exchange(std::vector<double>& values);
 
   const Scene& TheScene;
   const Transport& TheTransport;
@@ -225,6 +241,7 @@ private:
   std::size_t MaxLinks = 0;
   double Fraction = 0;
   bool Closed = false; ///< the scene is proven closed: every leaf's factors sum to 1
+  bool Shared = false; ///< other processes share the pair integrals and the estimates
 };
 
 // Node radiosity from the leaves' (already in B for the leaves): area averages and maxima,
@@ -730,19 +747,59 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
     }
   }
   std::vector<PairFactor> computed(missing.size());
-  std::mutex merge;
-  parallelForPolling(Exec, missing.size(), [&](std::size_t begin, std::size_t end) {
-    VisibilityStats local;
-    PairScratch scratch;
-    for (std::size_t k = begin; k < end && !TheTransport.cancelled(); ++k)
+  // In blocks of ShareBlock pairs, each with scratch (and shadow cache) of its own, so
+  // that neither the values nor the counters depend on which thread or process took it.
+  // Shared: this process's blocks only, the others' summed in after.
+  std::vector<std::size_t> here;
+  for (std::size_t k = 0; k < missing.size(); k += ShareBlock)
+  {
+    if (isMine(k, ShareBlock, Options.distribution))
     {
-      const int a = int(missing[k] >> 32), b = int(missing[k] & 0xffffffffu);
-      // F(a -> b): b is the emitter, a the receiver.
-      computed[k] = TheTransport.pairFormFactor(b, a, TheTransport.pairTolerance(), scratch, local);
+      here.push_back(k);
+      Result.pairsHere += std::int64_t(std::min(ShareBlock, missing.size() - k));
+    }
+  }
+  VisibilityStats mine;
+  VisibilityStats& into = Shared ? mine : Result.visibility;
+  std::mutex merge;
+  parallelForPolling(Exec, here.size(), [&](std::size_t begin, std::size_t end) {
+    VisibilityStats local;
+    for (std::size_t h = begin; h < end && !TheTransport.cancelled(); ++h)
+    {
+      PairScratch scratch;
+      for (std::size_t k = here[h]; k < std::min(here[h] + ShareBlock, missing.size()); ++k)
+      {
+        const int a = int(missing[k] >> 32), b = int(missing[k] & 0xffffffffu);
+        // F(a -> b): b is the emitter, a the receiver.
+        computed[k] = TheTransport.pairFormFactor(b, a, TheTransport.pairTolerance(), scratch, local);
+      }
     }
     std::lock_guard<std::mutex> lock(merge);
-    Result.visibility.add(local);
+    into.add(local);
   }, TheTransport.abortPoll(Progress, Fraction));
+  if (Shared)
+  {
+    std::vector<double> values(2 * missing.size(), 0.0);
+    for (const std::size_t first : here)
+    {
+      for (std::size_t k = first; k < std::min(first + ShareBlock, missing.size()); ++k)
+      {
+        values[2 * k] = computed[k].value;
+        values[2 * k + 1] = computed[k].error;
+      }
+    }
+    const std::vector<double> counters = packStats(mine);
+    values.insert(values.end(), counters.begin(), counters.end());
+    if (!exchange(values))
+    {
+      return false;
+    }
+    for (std::size_t k = 0; k < missing.size(); ++k)
+    {
+      computed[k] = PairFactor{ values[2 * k], values[2 * k + 1] };
+    }
+    Result.visibility.add(unpackStats(std::vector<double>(values.begin() + 2 * missing.size(), values.end())));
+  }
   if (TheTransport.cancelled())
   {
     return false;
@@ -797,28 +854,80 @@ bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<
   {
     probes->assign(which.size(), ProbeOutcome::Whole);
   }
+  // Shared: this process's blocks of the links only, the others' summed in after.
+  std::vector<std::size_t> here;
+  for (std::size_t k = 0; k < which.size(); ++k)
+  {
+    if (isMine(k, ShareBlock, Options.distribution))
+    {
+      here.push_back(k);
+    }
+  }
+  Result.hierarchy.estimatesHere += std::int64_t(here.size());
+  HierarchyStats mine;
+  HierarchyStats& into = Shared ? mine : Result.hierarchy;
   std::mutex merge;
-  parallelForPolling(Exec, which.size(), [&](std::size_t begin, std::size_t end) {
+  parallelForPolling(Exec, here.size(), [&](std::size_t begin, std::size_t end) {
     HierarchyStats local;
     CandidateList list;
     ReferencePatches refs;
     // The proof's stamps are sized to the scene: one a thread, not one a chunk.
     thread_local ClusterProofScratch proof;
-    for (std::size_t k = begin; k < end && !TheTransport.cancelled(); ++k)
+    for (std::size_t h = begin; h < end && !TheTransport.cancelled(); ++h)
     {
+      const std::size_t k = here[h];
       estimateClusterLink(links[which[k]], list, refs, proof, local, eps,
         probes ? &(*probes)[k] : nullptr);
     }
     std::lock_guard<std::mutex> lock(merge);
-    HierarchyStats& h = Result.hierarchy;
-    h.shaftsEmpty += local.shaftsEmpty;
-    h.shaftsBlocked += local.shaftsBlocked;
-    h.shaftsPartial += local.shaftsPartial;
-    h.shaftsProvenBlocked += local.shaftsProvenBlocked;
-    h.shaftsProvenBySolid += local.shaftsProvenBySolid;
-    h.facingAway += local.facingAway;
-    h.shadowRays += local.shadowRays;
+    for (std::int64_t HierarchyStats::*c : EstimateCounters)
+    {
+      into.*c += local.*c;
+    }
   }, TheTransport.abortPoll(Progress, Fraction));
+  if (Shared)
+  {
+    // Per link what its estimate set (factor, error, bound, evaluated, the probe's
+    // outcome), then the counters.
+    constexpr std::size_t PerLink = 5;
+    std::vector<double> values(PerLink * which.size(), 0.0);
+    for (const std::size_t k : here)
+    {
+      const Link& l = links[which[k]];
+      double* v = &values[PerLink * k];
+      v[0] = l.factor;
+      v[1] = l.error;
+      v[2] = l.upper;
+      v[3] = l.evaluated ? 1.0 : 0.0;
+      v[4] = probes ? double(static_cast<int>((*probes)[k])) : 0.0;
+    }
+    for (std::int64_t HierarchyStats::*c : EstimateCounters)
+    {
+      values.push_back(double(mine.*c));
+    }
+    if (!exchange(values))
+    {
+      return false;
+    }
+    for (std::size_t k = 0; k < which.size(); ++k)
+    {
+      Link& l = links[which[k]];
+      const double* v = &values[PerLink * k];
+      l.factor = v[0];
+      l.error = v[1];
+      l.upper = v[2];
+      l.evaluated = v[3] > 0;
+      if (probes)
+      {
+        (*probes)[k] = static_cast<ProbeOutcome>(static_cast<int>(v[4]));
+      }
+    }
+    std::size_t at = PerLink * which.size();
+    for (std::int64_t HierarchyStats::*c : EstimateCounters)
+    {
+      Result.hierarchy.*c += static_cast<std::int64_t>(values[at++]);
+    }
+  }
   if (TheTransport.cancelled())
   {
     Result.aborted = true;
@@ -903,7 +1012,7 @@ bool HierarchicalSolve::sweep(int& iterations)
     ++iterations;
     residual = emitted > 0 ? change / emitted : 0;
     Result.history.push_back({ iterations, 0.0, residual, Result.visibility.raysCast });
-    if (Progress && !Progress(Fraction))
+    if (stopAsked())
     {
       Result.aborted = true;
       return false;
@@ -1068,11 +1177,39 @@ void HierarchicalSolve::errors(bool clusterOnly, bool closedBound)
 
 bool HierarchicalSolve::aborted()
 {
-  if (TheTransport.cancelled() || (Progress && !Progress(Fraction)))
+  if (TheTransport.cancelled() || stopAsked())
   {
     Result.aborted = true;
   }
   return Result.aborted;
+}
+
+bool HierarchicalSolve::stopAsked()
+{
+  if (!Progress || Progress(Fraction))
+  {
+    return false;
+  }
+  if (Shared)
+  {
+    TheTransport.cancel();
+    return false;
+  }
+  return true;
+}
+
+bool HierarchicalSolve::exchange(std::vector<double>& values)
+{
+  values.push_back(TheTransport.cancelled() ? 1.0 : 0.0);
+  Options.distribution.sum(values.data(), values.size());
+  const bool cancelled = values.back() > 0;
+  values.pop_back();
+  if (cancelled)
+  {
+    TheTransport.cancel();
+    Result.aborted = true;
+  }
+  return !cancelled;
 }
 
 // The power error the solved links leave, relative to the radiosity power (as the front

@@ -3,6 +3,7 @@
 #include "base/Executor.h"
 #include "scene/Enclosure.h"
 #include "solve/ConjugateGradients.h"
+#include "solve/Distribution.h"
 #include "transport/Transport.h"
 
 #include <algorithm>
@@ -445,37 +446,6 @@ std::size_t balancedRow(std::size_t k, std::size_t n)
   return k % 2 == 0 ? k / 2 : n - 1 - k / 2;
 }
 
-// The counters of a solve's visibility, as doubles (exact below 2^53) for a sum across
-// processes, and back.
-std::vector<double> packStats(const VisibilityStats& v)
-{
-  std::vector<double> p;
-  for (std::int64_t VisibilityStats::*c : VisibilityStats::Counters)
-  {
-    p.push_back(double(v.*c));
-  }
-  for (double VisibilityStats::*c : VisibilityStats::Sums)
-  {
-    p.push_back(v.*c);
-  }
-  return p;
-}
-
-VisibilityStats unpackStats(const std::vector<double>& p)
-{
-  VisibilityStats v;
-  std::size_t k = 0;
-  for (std::int64_t VisibilityStats::*c : VisibilityStats::Counters)
-  {
-    v.*c = static_cast<std::int64_t>(p[k++]);
-  }
-  for (double VisibilityStats::*c : VisibilityStats::Sums)
-  {
-    v.*c = p[k++];
-  }
-  return v;
-}
-
 // The slots [first, first + count) of the rows laid end to end (row i from start[i]),
 // each visited as (row, entry within it, slot - first).
 template <typename Visit>
@@ -571,12 +541,11 @@ enum class BuildStop
 // distributed, every ranks-th block of `block` rows from this rank's on.
 std::vector<std::size_t> rowsHere(std::size_t n, std::size_t block, const RadiosityOptions::Distribution& d)
 {
-  const bool distributed = d.ranks > 1 && d.sum;
   std::vector<std::size_t> order;
-  order.reserve(distributed ? n / static_cast<std::size_t>(d.ranks) + block : n);
+  order.reserve(isDistributed(d) ? n / static_cast<std::size_t>(d.ranks) + block : n);
   for (std::size_t k = 0; k < n; ++k)
   {
-    if (!distributed || (k / block) % static_cast<std::size_t>(d.ranks) == static_cast<std::size_t>(d.rank))
+    if (isMine(k, block, d))
     {
       order.push_back(balancedRow(k, n));
     }
@@ -674,7 +643,7 @@ BuildStop buildStoredMatrix(const Scene& scene, const Transport& transport, cons
   // Processes share the rows in blocks of about 8192 pairs, at least 4 rows.
   const std::size_t block = std::min<std::size_t>(std::max<std::size_t>(1, n),
     std::max<std::size_t>(4, 8192 / std::max<std::size_t>(1, n)));
-  const bool distributed = d.ranks > 1 && d.sum;
+  const bool distributed = isDistributed(d);
   bool overBudget = false;
   // This process's pairs (summed over the processes below).
   VisibilityStats mine = buildUpperRows(scene, transport, executor, progress,
