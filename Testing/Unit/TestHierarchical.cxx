@@ -109,6 +109,46 @@ TEST(Hierarchical, ClusterTreeHoldsEveryPatchOnce)
 
 // The bound must hold for every point of the receiver: checked against the exact
 // point-to-patch factors of member centroids, unoccluded, summed over the sender.
+// Members facing apart split by orientation before space: a box of six faces, each
+// meshed 3 x 3, comes apart into its faces, so that every cluster of up to nine patches
+// faces one way (a split at the median of the centroids mixes faces along every edge).
+// The canopy's buildings likewise: no cluster of one building's patches mixes a wall
+// with the roof or with another wall.
+TEST(Hierarchical, ClusterTreeSplitsByOrientationFirst)
+{
+  sr::SceneInput box;
+  const double e[1] = { 0 }, r[1] = { 0.5 };
+  sr::appendBoxFaces(box, { 0, 0, 0 }, { 1, 2, 3 }, 3, false, e, r);
+  for (const sr::SceneInput& input : { box, sr::urbanCanopy(500) })
+  {
+    const sr::Scene scene = srtest::buildScene(input);
+    sr::ClusterTree tree;
+    tree.build(scene);
+    int mixed = 0, small = 0;
+    for (const sr::ClusterNode& node : tree.nodes())
+    {
+      if (node.count > 9)
+      {
+        continue;
+      }
+      ++small;
+      const sr::Vec3& n0 = scene.patches()[tree.members()[node.first]].normal;
+      for (int m = node.first; m < node.first + node.count; ++m)
+      {
+        if (sr::dot(scene.patches()[tree.members()[m]].normal, n0) < 1 - 1e-9)
+        {
+          ++mixed;
+          break;
+        }
+      }
+    }
+    std::cout << "  " << scene.patches().size() << " patches: " << mixed << " of " << small
+              << " clusters of up to 9 patches mix orientations\n";
+    EXPECT_GT(small, 0);
+    EXPECT_EQ(mixed, 0);
+  }
+}
+
 TEST(Hierarchical, UpperBoundHoldsForMemberPoints)
 {
   const sr::Scene scene = srtest::buildScene(sr::clutteredRoom(6, 4));

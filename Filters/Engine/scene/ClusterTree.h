@@ -38,8 +38,10 @@ struct ClusterNode
 class ClusterTree
 {
 public:
-  /// Builds over every patch of `scene`: median split of the members' centroids along
-  /// the longest axis of their centroids' box, down to single patches. Deterministic.
+  /// Builds over every patch of `scene` down to single patches: members whose normals
+  /// spread more than 30 degrees split into two groups of orientation where those differ
+  /// by more than that, the others at the median of their centroids along the longest
+  /// axis of their centroids' box. Deterministic.
   void build(const Scene& scene);
 
   const std::vector<ClusterNode>& nodes() const { return Nodes; }
@@ -55,6 +57,10 @@ public:
 
 private:
   int buildNode(const Scene& scene, int first, int count, int parent, int depth);
+  /// Reorders Members[first, first + count) into the two children's ranges; returns the
+  /// first one's size.
+  int orientationSplit(const Scene& scene, int first, int count, const ClusterNode& node);
+  int medianSplit(const Scene& scene, int first, int count);
   std::vector<ClusterNode> Nodes;
   std::vector<int> Members;
   std::vector<int> LeafOf;
