@@ -5,6 +5,7 @@
 #include "base/Executor.h"
 #include "Radiosity.h"
 #include "scene/SceneLibrary.h"
+#include "solve/HierarchicalSolver.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
@@ -64,7 +65,7 @@ private:
 };
 
 std::vector<sr::RadiosityResult> solveOnRanks(const sr::Scene& scene, sr::RadiosityOptions options,
-  int ranks, int abortOnRank = -1)
+  int ranks, int abortOnRank = -1, const std::vector<int>& threadsOf = {})
 {
   ThreadSum reducer(ranks);
   std::vector<sr::RadiosityResult> results(ranks);
@@ -77,7 +78,7 @@ std::vector<sr::RadiosityResult> solveOnRanks(const sr::Scene& scene, sr::Radios
       mine.distribution.ranks = ranks;
       mine.distribution.sum = [&reducer, r](double* v, std::size_t n) { reducer.sum(r, v, n); };
       sr::Executor one;
-      one.threads = 1;
+      one.threads = threadsOf.empty() ? 1 : threadsOf[r];
       results[r] = sr::solveRadiosity(scene, mine, one,
         [r, abortOnRank](double) { return r != abortOnRank; });
     });
@@ -224,5 +225,29 @@ TEST(DistributedSolve, AnAbortOnOneRankStopsEveryHierarchicalRank)
       EXPECT_FALSE(r.ok) << "abort on rank " << onRank;
       EXPECT_TRUE(r.aborted) << "abort on rank " << onRank;
     }
+  }
+}
+
+// The link budget comes from MemoryBudget less what each process's threads need: ranks
+// with different thread counts must still refine alike (rank 0's budget for all), or
+// their sums would pair different links.
+TEST(DistributedSolve, HierarchicalRanksWithDifferentThreadsShareOneLinkBudget)
+{
+  const sr::Scene scene = srtest::buildScene(sr::cornellBox(4));
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Hierarchical;
+  // Room for about 3000 links beside one thread's share, so the budget binds.
+  options.memoryBudgetBytes = sr::solveBaseBytes(scene, 1) + 3000 * sr::hierarchicalLinkBytes();
+  sr::Executor one;
+  one.threads = 1;
+  const sr::RadiosityResult serial = sr::solveRadiosity(scene, options, one);
+  ASSERT_TRUE(serial.ok) << serial.error;
+  ASSERT_TRUE(serial.hierarchy.stoppedByBudget);
+  const std::vector<sr::RadiosityResult> got = solveOnRanks(scene, options, 2, -1, { 1, 4 });
+  for (int r = 0; r < 2; ++r)
+  {
+    ASSERT_TRUE(got[r].ok) << got[r].error;
+    EXPECT_EQ(got[r].hierarchy.links, serial.hierarchy.links) << "rank " << r;
+    EXPECT_TRUE(got[r].radiosity == serial.radiosity) << "rank " << r;
   }
 }

@@ -17,6 +17,8 @@
 namespace
 {
 
+using sr::Vec3;
+
 const double Dark[1] = { 0 }, Grey[1] = { 0.5 };
 
 sr::Scene built(const sr::SceneInput& input)
@@ -137,6 +139,42 @@ TEST(Enclosure, WhatIsNotProvenClosed)
     sr::SceneInput two = room();
     sr::appendBoxFaces(two, { 2, 0, 0 }, { 3, 1, 1 }, 1, true, Dark, Grey);
     EXPECT_EQ(notClosedBecause(two), "more than one surface faces inward");
+  }
+  {
+    // One closed surface crossing itself: a room whose floor opens into a pillar that
+    // rises through the ceiling. The ceiling inside the pillar sees only its insides.
+    sr::SceneInput pillar;
+    sr::appendBoxFaces(pillar, { 0, 0, 0 }, { 10, 10, 10 }, 5, true, Dark, Grey);
+    sr::appendBoxFaces(pillar, { 4, 4, 0 }, { 6, 6, 12 }, 1, false, Dark, Grey);
+    sr::SceneInput cut;
+    cut.points = pillar.points;
+    for (std::size_t p = 0; p < pillar.polygons.size(); ++p)
+    {
+      bool hole = true;
+      for (const std::int64_t id : pillar.polygons[p])
+      {
+        const Vec3& x = pillar.points[id];
+        hole = hole && x.z == 0 && x.x >= 4 && x.x <= 6 && x.y >= 4 && x.y <= 6;
+      }
+      if (!hole)
+      {
+        cut.polygons.push_back(pillar.polygons[p]);
+        cut.emission.push_back(0);
+        cut.reflectance.push_back(0.5);
+      }
+    }
+    EXPECT_EQ(notClosedBecause(cut), "a closed surface touches or crosses itself");
+  }
+  {
+    // A sheet meshed on both sides: closed, but it faces both ways and holds nothing.
+    sr::SceneInput sheet = room();
+    const std::int64_t first = static_cast<std::int64_t>(sheet.points.size());
+    sheet.points.insert(sheet.points.end(), { { 0.3, 0.3, 0.5 }, { 0.7, 0.3, 0.5 }, { 0.7, 0.7, 0.5 }, { 0.3, 0.7, 0.5 } });
+    sheet.polygons.push_back({ first, first + 1, first + 2, first + 3 });
+    sheet.polygons.push_back({ first + 3, first + 2, first + 1, first });
+    sheet.emission.resize(sheet.polygons.size(), 0.0);
+    sheet.reflectance.resize(sheet.polygons.size(), 0.5);
+    EXPECT_EQ(notClosedBecause(sheet), "a closed surface encloses no volume (a sheet meshed on both sides)");
   }
   // The Cornell box's blocks stand on its floor.
   EXPECT_NE(notClosedBecause(sr::cornellBox(2)), "closed");

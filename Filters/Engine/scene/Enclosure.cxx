@@ -128,6 +128,11 @@ bool surfacesApart(const Scene& scene, const Surfaces& s, double margin, Enclosu
     const Box boxA = s.boxes[a].padded(margin);
     for (int j = i + 1; j < n && s.boxes[order[j]].lo.x <= boxA.hi.x; ++j)
     {
+      if (++pairs > MaxTrianglePairs)
+      {
+        proof.reason = "too many surfaces near one another to check within the work bound";
+        return false;
+      }
       const int b = order[j];
       const Box boxB = s.boxes[b].padded(margin);
       if (!boxA.overlaps(boxB))
@@ -151,7 +156,8 @@ bool surfacesApart(const Scene& scene, const Surfaces& s, double margin, Enclosu
       };
       near(s.triangles[a], boxB, nearA);
       near(s.triangles[b], boxA, nearB);
-      pairs += std::int64_t(nearA.size()) * std::int64_t(nearB.size());
+      pairs += std::int64_t(s.triangles[a].size() + s.triangles[b].size()) +
+        std::int64_t(nearA.size()) * std::int64_t(nearB.size());
       if (pairs > MaxTrianglePairs)
       {
         proof.reason = "too many surfaces near one another to check within the work bound";
@@ -169,6 +175,70 @@ bool surfacesApart(const Scene& scene, const Surfaces& s, double margin, Enclosu
             return false;
           }
         }
+      }
+    }
+  }
+  return true;
+}
+
+// No surface crosses or touches itself away from its own edges: its triangles that share
+// no corner, swept along x, are apart by more than `margin` (a pillar through the
+// ceiling of a room it stands in is one closed surface, and the ceiling inside it sees
+// nothing). Triangles that share a corner are a manifold's neighbours, taken as such.
+bool surfaceApartFromItself(const Scene& scene, const std::vector<int>& triangles,
+  const std::vector<int>& welded, double margin, std::int64_t& work, EnclosureProof& proof)
+{
+  struct Item
+  {
+    Box box;
+    int t;
+  };
+  std::vector<Item> items;
+  items.reserve(triangles.size());
+  for (const int t : triangles)
+  {
+    Box b;
+    for (int c = 0; c < 3; ++c)
+    {
+      b.expand(scene.vertex(t, c));
+    }
+    items.push_back({ b.padded(margin), t });
+  }
+  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    return a.box.lo.x < b.box.lo.x || (a.box.lo.x == b.box.lo.x && a.t < b.t);
+  });
+  const std::vector<Triangle>& tri = scene.triangles();
+  for (std::size_t i = 0; i < items.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < items.size() && items[j].box.lo.x <= items[i].box.hi.x; ++j)
+    {
+      if (++work > MaxTrianglePairs)
+      {
+        proof.reason = "too many surfaces near one another to check within the work bound";
+        return false;
+      }
+      if (!items[i].box.overlaps(items[j].box))
+      {
+        continue;
+      }
+      const int a = items[i].t, b = items[j].t;
+      bool shared = false;
+      for (int u = 0; u < 3 && !shared; ++u)
+      {
+        for (int v = 0; v < 3 && !shared; ++v)
+        {
+          shared = welded[tri[a].v[u]] == welded[tri[b].v[v]];
+        }
+      }
+      if (shared)
+      {
+        continue;
+      }
+      if (!separated({ scene.vertex(a, 0), scene.vertex(a, 1), scene.vertex(a, 2) },
+            { scene.vertex(b, 0), scene.vertex(b, 1), scene.vertex(b, 2) }, margin))
+      {
+        proof.reason = "a closed surface touches or crosses itself";
+        return false;
       }
     }
   }
@@ -209,6 +279,7 @@ bool solidsInsideRoomOnly(const Scene& scene, const Surfaces& s, int room, Enclo
       proof.reason = "a solid lies outside the room";
       return false;
     }
+    terms += n;
     for (int other = 0; other < n; ++other)
     {
       if (other == room || other == k || !s.boxes[other].contains(s.boxes[k]))
@@ -266,6 +337,14 @@ EnclosureProof proveEnclosure(const Scene& scene)
       proof.reason = "a surface has an open edge (a gap, a T-junction or a flipped patch)";
       return proof;
     }
+    // A closed surface of no volume (a sheet meshed on both sides) faces both ways, and
+    // rounding gives its volume either sign: refused, as any volume within rounding.
+    const double size = length(s.boxes[k].diagonal());
+    if (!(std::fabs(components.volume[k]) > 1e-9 * size * size * size))
+    {
+      proof.reason = "a closed surface encloses no volume (a sheet meshed on both sides)";
+      return proof;
+    }
     if (components.volume[k] < 0)
     {
       if (room >= 0)
@@ -284,6 +363,15 @@ EnclosureProof proveEnclosure(const Scene& scene)
   // Touching within the self-hit offset is touching: there the transport itself takes
   // the two surfaces as one.
   const double margin = 4 * scene.selfHitOffset();
+  const std::vector<int> welded = weldedPointIds(scene);
+  std::int64_t work = 0;
+  for (int k = 0; k < components.size(); ++k)
+  {
+    if (!surfaceApartFromItself(scene, s.triangles[k], welded, margin, work, proof))
+    {
+      return proof;
+    }
+  }
   if (!surfacesApart(scene, s, margin, proof) || !solidsInsideRoomOnly(scene, s, room, proof))
   {
     return proof;

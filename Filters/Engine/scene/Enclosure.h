@@ -11,11 +11,13 @@
 // What is proven (each condition sufficient, none guessed):
 // - every patch is planar and none is an obstruction (which would block without being
 //   counted);
-// - every triangle lies on a closed, consistently wound surface (SurfaceComponents);
+// - every triangle lies on a closed, consistently wound surface (SurfaceComponents) that
+//   encloses a volume beyond rounding;
 // - exactly one of them faces inward (the room: negative signed volume), the others
 //   outward (solids);
-// - no two surfaces touch or cross (separating axes between their triangles, with the
-//   self-hit offset as margin);
+// - no two surfaces touch or cross, nor any surface itself away from its edges
+//   (separating axes between their triangles, with the self-hit offset as margin;
+//   triangles sharing a corner are taken as a manifold's neighbours);
 // - every solid lies inside the room, and none inside another (winding numbers).
 // Then the fronts of all patches face one bounded cavity, whose whole boundary they
 // are: a ray leaving any front meets a front first.

@@ -759,11 +759,10 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
       Result.pairsHere += std::int64_t(std::min(ShareBlock, missing.size() - k));
     }
   }
-  VisibilityStats mine;
-  VisibilityStats& into = Shared ? mine : Result.visibility;
-  std::mutex merge;
+  // Each block's counters apart, added in block order: their sums (pairError) then do
+  // not depend on which thread ended first.
+  std::vector<VisibilityStats> perBlock(here.size());
   parallelForPolling(Exec, here.size(), [&](std::size_t begin, std::size_t end) {
-    VisibilityStats local;
     for (std::size_t h = begin; h < end && !TheTransport.cancelled(); ++h)
     {
       PairScratch scratch;
@@ -771,12 +770,16 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
       {
         const int a = int(missing[k] >> 32), b = int(missing[k] & 0xffffffffu);
         // F(a -> b): b is the emitter, a the receiver.
-        computed[k] = TheTransport.pairFormFactor(b, a, TheTransport.pairTolerance(), scratch, local);
+        computed[k] = TheTransport.pairFormFactor(b, a, TheTransport.pairTolerance(), scratch, perBlock[h]);
       }
     }
-    std::lock_guard<std::mutex> lock(merge);
-    into.add(local);
   }, TheTransport.abortPoll(Progress, Fraction));
+  VisibilityStats mine;
+  VisibilityStats& into = Shared ? mine : Result.visibility;
+  for (const VisibilityStats& block : perBlock)
+  {
+    into.add(block);
+  }
   if (Shared)
   {
     std::vector<double> values(2 * missing.size(), 0.0);
@@ -1107,8 +1110,8 @@ void HierarchicalSolve::errors(bool clusterOnly, bool closedBound)
       // Links said exact whose factors still miss 1: that at the brightest.
       const double unseen = fErr[k] > 0 ? 0.0 : D * Bmax[ClusterTree::root * Ch + c];
       const double plain = scale * sError[k * Ch + c] + spreads + unseen;
-      const double closedBound = D * std::fabs(mean[c]) + scale * sErrorAbout[k * Ch + c] + spreads + unseen;
-      sNode[k * Ch + c] = std::min(plain, closedBound);
+      const double aboutMean = D * std::fabs(mean[c]) + scale * sErrorAbout[k * Ch + c] + spreads + unseen;
+      sNode[k * Ch + c] = std::min(plain, aboutMean);
     }
   }
   std::vector<double> s(N * Ch);
@@ -1229,6 +1232,17 @@ double powerError(const Scene& scene, const RadiosityResult& r)
 
 void HierarchicalSolve::run()
 {
+  if (Shared)
+  {
+    // The link budget follows each process's own thread count (MemoryBudget less what
+    // the threads need): rank 0's for all, or the ranks would refine differently.
+    std::vector<double> budget{ Options.distribution.rank == 0 ? double(MaxLinks) : 0.0 };
+    if (!exchange(budget))
+    {
+      return;
+    }
+    MaxLinks = static_cast<std::size_t>(budget[0]);
+  }
   const std::vector<Patch>& patches = TheScene.patches();
   for (std::size_t i = 0; i < N; ++i)
   {

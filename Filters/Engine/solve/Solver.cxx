@@ -848,10 +848,12 @@ int solveChannel(const SymmetricSystem& sys, const std::vector<double>& b, std::
 // - for any c, |sum_k dG_ik B_k| <= |D| |c| + sum_k |dG_ik| |B_k - c|,
 //   taken at c the errors' mean of B (near the best c, a weighted median, in one pass).
 // Returns the smaller of that and the plain sum_k |dG_ik| B_k, both with the scaled
-// errors; infinite where an entry's error is (the disk kernel's).
-double closedRowError(const StoredMatrix& m, const std::vector<double>& B, std::size_t i, double area)
+// errors; infinite where an entry's error is (the disk kernel's). Sets D.
+double closedRowError(const StoredMatrix& m, const std::vector<double>& B, std::size_t i,
+  double area, double brightest, double& D)
 {
-  double D = -area, weight = 0, weighted = 0;
+  D = -area;
+  double weight = 0, weighted = 0;
   for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
   {
     D += double(m.value[k]);
@@ -864,13 +866,8 @@ double closedRowError(const StoredMatrix& m, const std::vector<double>& B, std::
   }
   if (!(weight > 0))
   {
-    // Entries said exact, yet the row may not sum to its area by rounding: that at the
-    // brightest.
-    double brightest = 0;
-    for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
-    {
-      brightest = std::max(brightest, std::fabs(B[m.column[k]]));
-    }
+    // Entries said exact (or none stored), yet the row misses its area by |D|: that much
+    // of the light of the scene's brightest patch.
     return std::fabs(D) * brightest;
   }
   const double scale = std::max(1.0, std::fabs(D) / weight);
@@ -903,6 +900,11 @@ std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
   }
   const std::vector<double> gathered = gather(m, B);
   std::vector<double> s(n, 0.0);
+  double brightest = 0;
+  for (const double b : B)
+  {
+    brightest = std::max(brightest, std::fabs(b));
+  }
   for (std::size_t i = 0; i < n; ++i)
   {
     const double H = gathered[i] / patches[i].area + skyIrradiance[i];
@@ -920,7 +922,10 @@ std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
     }
     if (closed)
     {
-      spread = closedRowError(m, B, i, patches[i].area);
+      // The sky's share, 1 less the row sum, is then all error: at most |D| / A.
+      double D = 0;
+      spread = closedRowError(m, B, i, patches[i].area, brightest, D);
+      rowError = std::max(rowError, std::fabs(D));
     }
     spread += rowError * skyRadiosity;
     s[i] = sys.unknown[i] ? sys.diagonal[i] * std::fabs(R) + spread : 0;
