@@ -13,6 +13,8 @@
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -101,27 +103,29 @@ TEST(Enclosure, WhatIsNotProvenClosed)
     open.reflectance.resize(open.polygons.size());
     EXPECT_EQ(notClosedBecause(open), "a surface has an open edge (a gap, a T-junction or a flipped patch)");
   }
+  // Boxes in the room: outside it, one inside another, two crossing, one through the
+  // ceiling.
+  struct Boxes
   {
-    sr::SceneInput outside = room();
-    sr::appendBox(outside, { 1.5, 0.2, 0.2 }, { 1.8, 0.5, 0.5 }, Dark, Grey);
-    EXPECT_EQ(notClosedBecause(outside), "a solid lies outside the room");
-  }
+    std::vector<std::pair<Vec3, Vec3>> boxes;
+    const char* reason;
+  };
+  const Boxes cases[] = {
+    { { { { 1.5, 0.2, 0.2 }, { 1.8, 0.5, 0.5 } } }, "a solid lies outside the room" },
+    { { { { 0.2, 0.2, 0.2 }, { 0.8, 0.8, 0.8 } }, { { 0.4, 0.4, 0.4 }, { 0.6, 0.6, 0.6 } } },
+      "a solid lies inside another" },
+    { { { { 0.2, 0.2, 0.2 }, { 0.5, 0.5, 0.5 } }, { { 0.4, 0.4, 0.4 }, { 0.7, 0.7, 0.7 } } },
+      "two closed surfaces touch or cross" },
+    { { { { 0.2, 0.2, 0.5 }, { 0.5, 0.5, 1.2 } } }, "two closed surfaces touch or cross" },
+  };
+  for (const Boxes& c : cases)
   {
-    sr::SceneInput nested = room();
-    sr::appendBox(nested, { 0.2, 0.2, 0.2 }, { 0.8, 0.8, 0.8 }, Dark, Grey);
-    sr::appendBox(nested, { 0.4, 0.4, 0.4 }, { 0.6, 0.6, 0.6 }, Dark, Grey);
-    EXPECT_EQ(notClosedBecause(nested), "a solid lies inside another");
-  }
-  {
-    sr::SceneInput crossing = room();
-    sr::appendBox(crossing, { 0.2, 0.2, 0.2 }, { 0.5, 0.5, 0.5 }, Dark, Grey);
-    sr::appendBox(crossing, { 0.4, 0.4, 0.4 }, { 0.7, 0.7, 0.7 }, Dark, Grey);
-    EXPECT_EQ(notClosedBecause(crossing), "two closed surfaces touch or cross");
-  }
-  {
-    sr::SceneInput through = room();
-    sr::appendBox(through, { 0.2, 0.2, 0.5 }, { 0.5, 0.5, 1.2 }, Dark, Grey);
-    EXPECT_EQ(notClosedBecause(through), "two closed surfaces touch or cross");
+    sr::SceneInput in = room();
+    for (const auto& box : c.boxes)
+    {
+      sr::appendBox(in, box.first, box.second, Dark, Grey);
+    }
+    EXPECT_EQ(notClosedBecause(in), c.reason);
   }
   {
     sr::SceneInput blocked = room();

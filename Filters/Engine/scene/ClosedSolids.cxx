@@ -31,7 +31,9 @@ std::vector<int> weldedPointIds(const Scene& scene)
 SurfaceComponents surfaceComponents(const Scene& scene)
 {
   const std::vector<Triangle>& triangles = scene.triangles();
-  const std::vector<int> welded = weldedPointIds(scene);
+  SurfaceComponents out;
+  out.welded = weldedPointIds(scene);
+  const std::vector<int>& welded = out.welded;
   // Each directed edge and the triangles that use it; the components of triangles that
   // share an edge (a patch's own triangles are one component by construction).
   const int nt = static_cast<int>(triangles.size());
@@ -71,7 +73,6 @@ SurfaceComponents surfaceComponents(const Scene& scene)
   // The signed volume by the divergence theorem over each component's triangles, taken
   // about a corner of the component, not the origin: far from the origin the products'
   // rounding would swamp a small solid's volume.
-  SurfaceComponents out;
   out.ofTriangle.assign(nt, -1);
   std::vector<int> number(nt, -1);
   std::vector<Vec3> about;

@@ -41,6 +41,7 @@ struct SurfaceComponents
   std::vector<int> ofTriangle; ///< per triangle: its component
   std::vector<char> closed;    ///< per component
   std::vector<double> volume;  ///< per component: the signed volume it encloses
+  std::vector<int> welded;     ///< per scene point: weldedPointIds, as the edges were matched
   int size() const { return static_cast<int>(closed.size()); }
 };
 

@@ -70,15 +70,14 @@ int ClusterTree::orientationSplit(const Scene& scene, int first, int count, cons
     a = length(sumA) > 0 ? sumA * (1.0 / length(sumA)) : a;
     b = length(sumB) > 0 ? sumB * (1.0 / length(sumB)) : b;
   }
-  std::vector<int> saved(Members.begin() + first, Members.begin() + first + count);
-  const auto middle = std::stable_partition(Members.begin() + first, Members.begin() + first + count, nearerA);
-  const int inA = static_cast<int>(middle - (Members.begin() + first));
-  if (inA > 0 && inA < count && angleBetween(a, b) > MinSplitAngle)
+  const int inA = static_cast<int>(
+    std::count_if(Members.begin() + first, Members.begin() + first + count, nearerA));
+  if (inA == 0 || inA == count || !(angleBetween(a, b) > MinSplitAngle))
   {
-    return inA;
+    return medianSplit(scene, first, count);
   }
-  std::copy(saved.begin(), saved.end(), Members.begin() + first);
-  return medianSplit(scene, first, count);
+  std::stable_partition(Members.begin() + first, Members.begin() + first + count, nearerA);
+  return inA;
 }
 
 int ClusterTree::medianSplit(const Scene& scene, int first, int count)

@@ -363,11 +363,10 @@ EnclosureProof proveEnclosure(const Scene& scene)
   // Touching within the self-hit offset is touching: there the transport itself takes
   // the two surfaces as one.
   const double margin = 4 * scene.selfHitOffset();
-  const std::vector<int> welded = weldedPointIds(scene);
   std::int64_t work = 0;
   for (int k = 0; k < components.size(); ++k)
   {
-    if (!surfaceApartFromItself(scene, s.triangles[k], welded, margin, work, proof))
+    if (!surfaceApartFromItself(scene, s.triangles[k], components.welded, margin, work, proof))
     {
       return proof;
     }

@@ -847,19 +847,12 @@ int solveChannel(const SymmetricSystem& sys, const std::vector<double>& b, std::
 // - the entries' errors cannot sum below |D|: where they do, they are scaled up to it;
 // - for any c, |sum_k dG_ik B_k| <= |D| |c| + sum_k |dG_ik| |B_k - c|,
 //   taken at c the errors' mean of B (near the best c, a weighted median, in one pass).
-// Returns the smaller of that and the plain sum_k |dG_ik| B_k, both with the scaled
-// errors; infinite where an entry's error is (the disk kernel's). Sets D.
+// `weight` is the row's summed error and `plain` its sum_k |dG_ik| |B_k|. Returns the
+// smaller bound, both with the scaled errors; infinite where an entry's error is (the
+// disk kernel's).
 double closedRowError(const StoredMatrix& m, const std::vector<double>& B, std::size_t i,
-  double area, double brightest, double& D)
+  double D, double weight, double plain, double brightest)
 {
-  D = -area;
-  double weight = 0, weighted = 0;
-  for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
-  {
-    D += double(m.value[k]);
-    weight += double(m.error[k]);
-    weighted += double(m.error[k]) * std::fabs(B[m.column[k]]);
-  }
   if (!std::isfinite(weight))
   {
     return weight;
@@ -871,13 +864,13 @@ double closedRowError(const StoredMatrix& m, const std::vector<double>& B, std::
     return std::fabs(D) * brightest;
   }
   const double scale = std::max(1.0, std::fabs(D) / weight);
-  const double about = weighted / weight;
+  const double about = plain / weight;
   double spread = 0;
   for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
   {
     spread += double(m.error[k]) * std::fabs(B[m.column[k]] - about);
   }
-  return std::min(scale * weighted, std::fabs(D) * about + scale * spread);
+  return std::min(scale * plain, std::fabs(D) * about + scale * spread);
 }
 
 // One last gather, B = E + rho H with H from the CG answer, so that the output's
@@ -914,17 +907,17 @@ std::vector<double> finalGather(const Scene& scene, const StoredMatrix& m,
     result.radiosity[i * ch + c] = updated;
     residualPower += patches[i].area * std::fabs(R);
     // The sky's share is 1 less the row sum: the row's error is its error too.
-    double spread = 0, rowError = 0;
+    double spread = 0, rowError = 0, D = -patches[i].area;
     for (std::size_t k = m.rowBegin(i); k < m.rowEnd(i); ++k)
     {
       spread += double(m.error[k]) * std::fabs(B[m.column[k]]);
       rowError += double(m.error[k]);
+      D += double(m.value[k]);
     }
     if (closed)
     {
+      spread = closedRowError(m, B, i, D, rowError, spread, brightest);
       // The sky's share, 1 less the row sum, is then all error: at most |D| / A.
-      double D = 0;
-      spread = closedRowError(m, B, i, patches[i].area, brightest, D);
       rowError = std::max(rowError, std::fabs(D));
     }
     spread += rowError * skyRadiosity;
