@@ -164,7 +164,7 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, vtkPolyData* input, const 
   }
   const sr::SparseMatrix& matrix = reduced.n == 0 ? result.areaFormFactors : reduced;
   if (!sr::writeFormFactors(fileName, static_cast<sr::FormFactorFormat>(self->GetFormFactorFormat()),
-        patches, matrix, /*enclosure=*/result.closureCorrected, error) ||
+        patches, matrix, /*enclosure=*/result.closureCorrected || result.provenClosed, error) ||
     !sr::writeRowTable(std::string(fileName) + ".rows.csv", patches, matrix, error))
   {
     vtkErrorWithObjectMacro(self, << error);

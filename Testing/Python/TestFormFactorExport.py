@@ -154,11 +154,11 @@ class TestFormFactorExport(unittest.TestCase):
         emissivity = [1 - rho(face) for face in faces]
         numpy.testing.assert_allclose([p[3] for p in patches], emissivity, rtol=1e-8)
         numpy.testing.assert_allclose(v3["emissivity"], emissivity, rtol=1e-8)
-        # View3D's header: 30 characters padded, format 0, not emissivity-scaled, not
-        # declared an enclosure (ClosureCorrection off).
+        # View3D's header: 30 characters padded, format 0, not emissivity-scaled, an
+        # enclosure (ClosureCorrection off, but the room is proven closed).
         self.assertEqual(len(v3["header"]), 31)
         self.assertEqual((v3["program"], v3["format"], v3["didemit"], v3["encl"]),
-                         ("ShaftRadiosity", 0, 0, 0))
+                         ("ShaftRadiosity", 0, 0, 1))
 
     def test_reciprocity_and_row_sums(self):
         # A subdivided room with a floating box (blocked pairs); a line cell first and
@@ -250,6 +250,33 @@ class TestFormFactorExport(unittest.TestCase):
                 flags[solver] = (read_view3d(path)["encl"], len(said))
         self.assertEqual(flags[1], (1, 0))
         self.assertEqual(flags[0], (0, 1))
+
+    def test_enclosure_flag_says_whether_the_scene_is_proven_closed(self):
+        # Without ClosureCorrection, encl is 1 where the solve proved the scene closed
+        # (every row sums to 1 within its error) and 0 where it is not: the same room
+        # with one wall missing, and with a box resting on its floor (whose bottom face
+        # sees the floor's back, not a front).
+        closed, faces = room(2)
+        box_points, box_polys, _ = cube(1, inward=False, size=0.4)
+        resting = room(2, extra=([(x + 0.3, y + 0.3, z) for (x, y, z) in box_points], box_polys))[0]
+        points = [closed.GetPoint(i) for i in range(closed.GetNumberOfPoints())]
+        polys = []
+        for c in range(closed.GetNumberOfCells()):
+            ids = vtkIdList()
+            closed.GetCellPoints(c, ids)
+            polys.append([ids.GetId(k) for k in range(ids.GetNumberOfIds())])
+        kept = [c for c in range(len(polys)) if faces[c] != 4]  # the -y wall dropped
+        emission = [(1.0,) if faces[c] == 1 else (0.0,) for c in kept]
+        open_room = polydata(points, [polys[c] for c in kept], emission=emission,
+                             reflectance=[(0.5,)] * len(kept))
+        with temporary_folder("proven") as folder:
+            seen = {}
+            for name, pd in (("closed", closed), ("open", open_room), ("resting", resting)):
+                path = os.path.join(folder, name + ".txt")
+                f, errors = solve(pd, path)
+                self.assertEqual(errors.count, 0, errors.messages)
+                seen[name] = (read_view3d(path)["encl"], field(f.GetOutput(), "RowSumsProvenClosed"))
+        self.assertEqual(seen, {"closed": (1, 1), "open": (0, 0), "resting": (0, 0)})
 
     def test_failed_write_leaves_earlier_file_and_empty_outputs(self):
         with temporary_folder("formfactors") as folder:
