@@ -5,8 +5,8 @@
 // Why: a segment between two points outside a solid that meets it first crosses a face
 // from outside, one facing the segment's start. A face seen from behind only ever cuts
 // segments that one of the solid's front faces has already cut, so the exact visibility
-// may leave it out, where nothing of the pair lies inside the solid's box. Crowded pairs
-// (the union of shadows) keep half their polygons.
+// may leave it out, where nothing of the pair lies inside the solid's box: every pair's cut
+// keeps about half its polygons.
 //
 // Edges are matched by position, not by point id: meshes often repeat a corner on every
 // face. A surface with a gap, a T-junction, an inconsistent winding or inward normals is
