@@ -9,6 +9,9 @@
 #include "shaft/CandidateList.h"
 #include "shaft/Shaft.h"
 #include "solve/ClusterShaftProof.h"
+#include "transport/PairScratch.h"
+#include "transport/Transport.h"
+#include "visibility/ExactVisibility.h"
 #include "UnitTestSupport.h"
 
 #include <gtest/gtest.h>
@@ -43,9 +46,10 @@ void addQuad(sr::SceneInput& in, const Vec3& a, const Vec3& b, const Vec3& c, co
   in.reflectance.push_back(0.5);
 }
 
-// A building of side 2 and height 3 on (1, 1) - (3, 3), walls and roof wound outward, no
-// floor, on a ground of unit quads over (0, 0) - (5, 4) with its footprint left out.
-sr::SceneInput buildingOnGround()
+// A building of side 2 and height 3 on (1, 1) - (3, 3), walls and roof wound outward (or
+// `inward`: the same blocker, no solid), no floor, on a ground of unit quads over
+// (0, 0) - (5, 4) with its footprint left out.
+sr::SceneInput buildingOnGround(bool inward = false)
 {
   sr::SceneInput in;
   for (int y = 0; y < 4; ++y)
@@ -61,11 +65,24 @@ sr::SceneInput buildingOnGround()
     }
   }
   const double a = 1, b = 3, h = 3;
-  addQuad(in, { a, a, 0 }, { b, a, 0 }, { b, a, h }, { a, a, h }); // y = 1, facing -y
-  addQuad(in, { b, a, 0 }, { b, b, 0 }, { b, b, h }, { b, a, h }); // x = 3, facing +x
-  addQuad(in, { b, b, 0 }, { a, b, 0 }, { a, b, h }, { b, b, h }); // y = 3, facing +y
-  addQuad(in, { a, b, 0 }, { a, a, 0 }, { a, a, h }, { a, b, h }); // x = 1, facing -x
-  addQuad(in, { a, a, h }, { b, a, h }, { b, b, h }, { a, b, h }); // roof
+  const Vec3 faces[5][4] = {
+    { { a, a, 0 }, { b, a, 0 }, { b, a, h }, { a, a, h } }, // y = 1, facing -y
+    { { b, a, 0 }, { b, b, 0 }, { b, b, h }, { b, a, h } }, // x = 3, facing +x
+    { { b, b, 0 }, { a, b, 0 }, { a, b, h }, { b, b, h } }, // y = 3, facing +y
+    { { a, b, 0 }, { a, a, 0 }, { a, a, h }, { a, b, h } }, // x = 1, facing -x
+    { { a, a, h }, { b, a, h }, { b, b, h }, { a, b, h } }, // roof
+  };
+  for (const auto& f : faces)
+  {
+    if (inward)
+    {
+      addQuad(in, f[3], f[2], f[1], f[0]);
+    }
+    else
+    {
+      addQuad(in, f[0], f[1], f[2], f[3]);
+    }
+  }
   return in;
 }
 
@@ -130,6 +147,81 @@ TEST(ConvexSolids, ABuildingWithoutItsFloorIsOneSolid)
   }
   // The inscribed ball about the vertices' mean (2, 2, 1.5) reaches the walls.
   EXPECT_NEAR(s.solids[0].radius, 1.0, 1e-12);
+  // The missing floor's plane, facing away from the solid: z = 0, normal -z.
+  const int open = s.solids[0].openPlane;
+  ASSERT_GE(open, 0);
+  EXPECT_EQ(s.solids[0].normals[open].z, -1);
+  EXPECT_EQ(s.solids[0].offsets[open], 0);
+  EXPECT_EQ(solidsOf(srtest::buildScene(withBox({ 0, 0, 0 }, { 1, 1, 1 }))).solids[0].openPlane, -1);
+}
+
+// What may see a building's faces from behind without their being needed: a patch
+// outside the building and not below its missing floor.
+TEST(ConvexSolids, OutsideAndOnTheFloorSide)
+{
+  const sr::Scene scene = srtest::buildScene(buildingOnGround());
+  const sr::ConvexSolids solids = solidsOf(scene);
+  ASSERT_EQ(solids.size(), 1);
+  const sr::ConvexSolid& solid = solids.solids[0];
+  auto test = [&](std::vector<Vec3> corners) {
+    return sr::outsideAndOnTheFloorSide(solid, corners.data(), int(corners.size()), 1e-9);
+  };
+  EXPECT_TRUE(test({ { 4, 0, 0 }, { 5, 0, 0 }, { 5, 1, 0 }, { 4, 1, 0 } })) << "a ground quad away from it";
+  EXPECT_TRUE(test({ { 0, 0, 5 }, { 5, 0, 5 }, { 5, 4, 5 } })) << "a sky above it";
+  EXPECT_FALSE(test({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } })) << "a ground quad touching its corner";
+  EXPECT_FALSE(test({ { 1, 1, 3 }, { 3, 1, 3 }, { 3, 3, 3 } })) << "its own roof";
+  EXPECT_FALSE(test({ { 1.2, 1.2, 1 }, { 1.8, 1.2, 1 }, { 1.8, 1.8, 1 } })) << "inside it";
+  EXPECT_FALSE(test({ { 1.2, 1.2, -1 }, { 1.8, 1.2, -1 }, { 1.8, 1.8, -1 } })) << "under its floor";
+  EXPECT_FALSE(test({ { 4, 0, -1 }, { 5, 0, -1 }, { 5, 1, -1 } })) << "below the floor's plane, beside it";
+  EXPECT_FALSE(test({ { 4, 0, -1 }, { 5, 0, 1 }, { 5, 1, 1 } })) << "across the floor's plane";
+}
+
+// The exact cut leaves out the faces of a building (a convex solid open at its floor)
+// that the whole integrated side sees from behind: against the same building wound
+// inward (no solid, every face kept), the factors of ground quads to a sky and a wall
+// across the street, and of the sky to that wall, agree to rounding. A patch under the
+// building's floor, which sees every face from behind through the ground's hole, keeps
+// them all: with its faces left out, light would come up through the building.
+TEST(ConvexSolids, TheCutLeavesOutABuildingsFacesSeenFromBehind)
+{
+  auto scene = [](bool inward) {
+    sr::SceneInput in = buildingOnGround(inward);
+    addQuad(in, { -1, -1, 6 }, { -1, 5, 6 }, { 6, 5, 6 }, { 6, -1, 6 });       // sky, facing down
+    addQuad(in, { 5.5, -1, 0 }, { 5.5, 5, 0 }, { 5.5, 5, 4 }, { 5.5, -1, 4 }); // wall, facing -x
+    addQuad(in, { 1.2, 1.2, -0.5 }, { 1.8, 1.2, -0.5 }, { 1.8, 1.8, -0.5 }, { 1.2, 1.8, -0.5 }); // under it
+    in.emission.assign(in.polygons.size(), 1.0);
+    return srtest::buildScene(in);
+  };
+  const sr::Scene solid = scene(false), hollow = scene(true);
+  ASSERT_EQ(solidsOf(solid).size(), 1);
+  ASSERT_EQ(solidsOf(hollow).size(), 0);
+  const int n = static_cast<int>(solid.patches().size());
+  const int sky = n - 3, wall = n - 2, under = n - 1;
+  const sr::Transport a(solid, sr::transportOptions(sr::RadiosityOptions{}));
+  const sr::Transport b(hollow, sr::transportOptions(sr::RadiosityOptions{}));
+  sr::PairScratch scratch;
+  sr::VisibilityStats stats;
+  auto factors = [&](int emitter, int receiver) {
+    return std::make_pair(a.pairFormFactor(emitter, receiver, a.pairTolerance(), scratch, stats),
+      b.pairFormFactor(emitter, receiver, b.pairTolerance(), scratch, stats));
+  };
+  int shadowed = 0;
+  for (int g = 0; g < 16; ++g) // the ground quads
+  {
+    for (const int target : { sky, wall })
+    {
+      const auto [f, h] = factors(target, g);
+      EXPECT_NEAR(f.value, h.value, 1e-12 * std::max(h.value, 1e-3)) << "ground " << g << " to " << target;
+      const double open = sr::pointToPatch(solid, target, solid.patches()[g].centroid, solid.patches()[g].normal);
+      shadowed += h.value < 0.99 * open ? 1 : 0;
+    }
+  }
+  EXPECT_GT(shadowed, 4) << "the building must shadow some of the ground";
+  const auto [fw, hw] = factors(wall, sky);
+  EXPECT_NEAR(fw.value, hw.value, 1e-12 * hw.value);
+  const auto [fu, hu] = factors(sky, under);
+  EXPECT_NEAR(fu.value, hu.value, 1e-12) << "light came up through the building";
+  EXPECT_LT(hu.value, 1e-12) << "the roof hides the sky from under the floor";
 }
 
 // Each of the canopy's buildings, and the four spheres of the sphere room (many planes,

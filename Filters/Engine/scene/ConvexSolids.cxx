@@ -88,7 +88,8 @@ void joinConvexEdges(const Scene& scene, double tol, std::vector<int>& parent, s
 }
 
 // Adds the plane (n, d) unless it is there already; false once there are too many.
-bool addPlane(ConvexSolid& solid, const Vec3& n, double d, double tol, int maxPlanes)
+// The index of the plane (n, d) among the solid's, or -1.
+int planeIndex(const ConvexSolid& solid, const Vec3& n, double d, double tol)
 {
   for (std::size_t k = 0; k < solid.normals.size(); ++k)
   {
@@ -96,8 +97,17 @@ bool addPlane(ConvexSolid& solid, const Vec3& n, double d, double tol, int maxPl
     if (std::fabs(dn.x) < 1e-12 && std::fabs(dn.y) < 1e-12 && std::fabs(dn.z) < 1e-12 &&
       std::fabs(solid.offsets[k] - d) <= tol)
     {
-      return true;
+      return static_cast<int>(k);
     }
+  }
+  return -1;
+}
+
+bool addPlane(ConvexSolid& solid, const Vec3& n, double d, double tol, int maxPlanes)
+{
+  if (planeIndex(solid, n, d, tol) >= 0)
+  {
+    return true;
   }
   if (int(solid.normals.size()) >= maxPlanes)
   {
@@ -310,6 +320,7 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
       Vec3 n;
       double d = 0;
       ok = openFacePlane(open, points, tol, n, d) && addPlane(solid, n, d, tol, maxPlanes + 1);
+      solid.openPlane = ok ? planeIndex(solid, n, d, tol) : -1;
     }
     // A flat set (a floor, a wall) with its open face is two planes: no interior.
     if (ok && solid.normals.size() >= 4)
@@ -359,7 +370,50 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
       }
     }
   }
+  const PlanarFaces& faces = scene.planarFaces();
+  out.solidOfFace.assign(faces.size(), -2); // -2: no patch seen yet
+  for (std::size_t p = 0; p < faces.faceOfPatch.size(); ++p)
+  {
+    const int f = faces.faceOfPatch[p];
+    if (f >= 0)
+    {
+      int& s = out.solidOfFace[f];
+      s = s == -2 || s == out.solidOfPatch[p] ? out.solidOfPatch[p] : -1;
+    }
+  }
+  std::replace(out.solidOfFace.begin(), out.solidOfFace.end(), -2, -1);
   return out;
+}
+
+bool outsideAndOnTheFloorSide(const ConvexSolid& solid, const Vec3* corners, int count, double margin)
+{
+  if (count == 0)
+  {
+    return false;
+  }
+  bool separated = false;
+  for (std::size_t k = 0; k < solid.normals.size() && !separated; ++k)
+  {
+    separated = true;
+    for (int c = 0; c < count && separated; ++c)
+    {
+      separated = dot(solid.normals[k], corners[c]) - solid.offsets[k] > margin;
+    }
+  }
+  if (!separated || solid.openPlane < 0)
+  {
+    return separated;
+  }
+  const Vec3& n = solid.normals[solid.openPlane];
+  const double d = solid.offsets[solid.openPlane];
+  for (int c = 0; c < count; ++c)
+  {
+    if (dot(n, corners[c]) - d > margin)
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 // Whether the segment p q passes within `radius` of `centre`.

@@ -38,7 +38,17 @@ struct ConvexSolid
   std::vector<int> patches; ///< its faces
   Vec3 centre;        ///< its vertices' mean
   double radius = 0;  ///< of the ball about the centre inside every plane
+  /// The missing face's plane (an index into normals and offsets), or -1 for a closed
+  /// solid: a segment from a point beyond that plane may enter through the missing face.
+  int openPlane = -1;
 };
+
+/// True when no point of the convex polygon `corners` lies inside the solid nor can reach
+/// it through its missing face: every corner lies in front of one of its planes by more
+/// than `margin`, and none beyond its open plane by more than `margin`. A segment between
+/// two such polygons that passes through the solid then enters it through a face that
+/// faces the segment's start (its plane has the start in front).
+bool outsideAndOnTheFloorSide(const ConvexSolid& solid, const Vec3* corners, int count, double margin);
 
 /// Solids of more planes are tested through their inscribed ball.
 constexpr int PlaneTestLimit = 32;
@@ -46,6 +56,8 @@ constexpr int PlaneTestLimit = 32;
 struct ConvexSolids
 {
   std::vector<int> solidOfPatch; ///< per patch: its solid, or -1
+  /// Per merged planar face (Scene::planarFaces): the solid all its patches bound, or -1.
+  std::vector<int> solidOfFace;
   std::vector<ConvexSolid> solids;
   int size() const { return static_cast<int>(solids.size()); }
 };

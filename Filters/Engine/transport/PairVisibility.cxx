@@ -52,6 +52,11 @@ PairVisibility::PairVisibility(const Scene& scene, const Bvh& bvh, const Transpo
   }
 }
 
+void PairVisibility::findSolids()
+{
+  Convex = findConvexSolids(TheScene, Hierarchy);
+}
+
 const std::string& PairVisibility::error() const
 {
   static const std::string none;
@@ -316,7 +321,8 @@ void PairVisibility::gatherAndProve(PatchPair& pair, VisibilityScratch& scratch)
   const bool gathered = !pair.unblocked && !Rules.everyTriangle && (ExactCut || Rules.shaftForRays);
   if (gathered)
   {
-    gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
+    gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons,
+      Convex.size() > 0 ? &Convex : nullptr);
     pair.fullyBlocked = closedByOneBlocker(pair, scratch);
     if (pair.fullyBlocked)
     {
@@ -332,7 +338,8 @@ void PairVisibility::gatherAndProve(PatchPair& pair, VisibilityScratch& scratch)
     // reads the blockers' order.
     if (!gathered)
     {
-      gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons);
+      gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons,
+      Convex.size() > 0 ? &Convex : nullptr);
     }
     // Every pair leaves out the faces of solids its whole integrated side sees from
     // behind, after the proofs (a solid's back face alone may close a shaft its front
@@ -667,7 +674,7 @@ void PairVisibility::dropFacesSeenFromBehind(const PatchPair& pair, VisibilitySc
 {
   const ClosedSolids& solids = TheScene.closedSolids();
   BlockerPolygons& polygons = scratch.polygons;
-  if (solids.size() == 0 || polygons.size() == 0)
+  if ((solids.size() == 0 && Convex.size() == 0) || polygons.size() == 0)
   {
     return;
   }
@@ -675,10 +682,37 @@ void PairVisibility::dropFacesSeenFromBehind(const PatchPair& pair, VisibilitySc
   const Box from = pair.from->box.padded(offset), to = pair.to->box.padded(offset);
   // The proofs are done with their workspace: its corners serve here.
   std::vector<Vec3>& side = scratch.proof.fromCorners;
+  std::vector<Vec3>& target = scratch.proof.toCorners;
   distinctCorners(TheScene, *pair.from, side);
+  target.clear();
+  std::vector<int>& outside = scratch.proof.outsideSolids;
+  std::vector<int>& notOutside = scratch.proof.notOutsideSolids;
+  outside.clear();
+  notOutside.clear();
+  // Both patches outside the convex solid and on its floor's side, found once a pair.
+  auto outsideConvex = [&](int s) {
+    if (std::find(outside.begin(), outside.end(), s) != outside.end())
+    {
+      return true;
+    }
+    if (std::find(notOutside.begin(), notOutside.end(), s) != notOutside.end())
+    {
+      return false;
+    }
+    if (target.empty())
+    {
+      distinctCorners(TheScene, *pair.to, target);
+    }
+    const ConvexSolid& solid = Convex.solids[s];
+    const bool ok = outsideAndOnTheFloorSide(solid, side.data(), int(side.size()), offset) &&
+      outsideAndOnTheFloorSide(solid, target.data(), int(target.size()), offset);
+    (ok ? outside : notOutside).push_back(s);
+    return ok;
+  };
   auto seenFromBehind = [&](int b) {
     const int solid = polygons.solids[b];
-    if (solid < 0 || solids.boxes[solid].overlaps(from) || solids.boxes[solid].overlaps(to))
+    if (solid >= 0 ? solids.boxes[solid].overlaps(from) || solids.boxes[solid].overlaps(to)
+                   : polygons.convex[b] < 0 || !outsideConvex(polygons.convex[b]))
     {
       return false;
     }

@@ -14,6 +14,7 @@
 
 #include "base/Vec3.h"
 #include "scene/Bvh.h"
+#include "scene/ConvexSolids.h"
 #include "scene/Scene.h"
 #include "shaft/CandidateHierarchy.h"
 #include "shaft/CandidateList.h"
@@ -38,6 +39,9 @@ namespace sr
 struct ProofScratch
 {
   std::vector<Vec3> fromCorners, toCorners; ///< the pair's triangle corners
+  /// dropFacesSeenFromBehind: convex solids both patches lie outside, on the floor side
+  /// of (first), and those they do not (second), as found for the pair.
+  std::vector<int> outsideSolids, notOutsideSolids;
   std::vector<char> grouped;                ///< polygons already in a plane's group
   std::vector<const Vec3*> groupCorners;    ///< the current group's polygons...
   std::vector<int> groupCounts;             ///< ...and their corner counts
@@ -128,6 +132,11 @@ public:
   /// Empty unless the mode cannot work (VisibilityMode::Embree without Embree).
   const std::string& error() const;
 
+  /// The exact cut: finds the scene's convex solids (buildings open at the floor among
+  /// them) through the hierarchy, once it is built, so that every pair's cut leaves out
+  /// their faces seen from behind as it does closed solids'.
+  void findSolids();
+
   /// Anything can block (false under VisibilityMode::None): where nothing can, every
   /// pair is fully visible, no time is counted as visibility's, and the integrand is
   /// smooth.
@@ -172,9 +181,11 @@ private:
   /// A pair with blockers: gathered into polygons, proven closed, or (exact cut) marked
   /// crowded, else ordered for the cut.
   void gatherAndProve(PatchPair& pair, VisibilityScratch& scratch) const;
-  /// Leaves out the blocker polygons that bound a closed solid and face away from the
-  /// whole integrated side, where neither patch reaches into the solid's box: a front
-  /// face of the same solid cuts every segment they would (ClosedSolids.h).
+  /// Leaves out the blocker polygons that bound a solid and face away from the whole
+  /// integrated side: a front face of the same solid cuts every segment they would. For a
+  /// closed solid (ClosedSolids.h) where neither patch reaches into its box; for a convex
+  /// one, open at its floor or not (ConvexSolids.h), where both patches lie outside it
+  /// and on its floor's side (outsideAndOnTheFloorSide).
   void dropFacesSeenFromBehind(const PatchPair& pair, VisibilityScratch& scratch) const;
   bool occludedThroughShaft(const ShadowSegment& s, VisibilityScratch& scratch) const;
   /// The list's blocker of the latest ray, into the pair's latest blockers.
@@ -213,6 +224,7 @@ private:
   const int CandidateTreeMin;  ///< TransportOptions::candidateTreeMin
   const int ShadowCacheSize;   ///< TransportOptions::shadowCacheSize
   std::shared_ptr<const EmbreeVisibility> Embree; ///< Rules.embree only
+  ConvexSolids Convex; ///< findSolids: empty until then
 };
 
 } // namespace sr

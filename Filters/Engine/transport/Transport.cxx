@@ -36,6 +36,7 @@ Transport::Transport(const Scene& scene, const TransportOptions& options)
   if (options.exactCut() && Visibility.occludes())
   {
     Contacts = findContacts(scene, Hierarchy);
+    Visibility.findSolids();
   }
 }
 

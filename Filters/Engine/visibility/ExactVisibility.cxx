@@ -2,6 +2,7 @@
 
 #include "base/ConvexClip.h"
 #include "kernels/FormFactor.h"
+#include "scene/ConvexSolids.h"
 #include "scene/Scene.h"
 
 #include <algorithm>
@@ -378,10 +379,11 @@ void BlockerPolygons::clear()
   starts.assign(1, 0);
   normals.clear();
   solids.clear();
+  convex.clear();
   firstFace = 0;
 }
 
-void BlockerPolygons::add(const Vec3* polygon, int count, int solid)
+void BlockerPolygons::add(const Vec3* polygon, int count, int solid, int convexSolid)
 {
   corners.insert(corners.end(), polygon, polygon + count);
   starts.push_back(static_cast<int>(corners.size()));
@@ -389,6 +391,7 @@ void BlockerPolygons::add(const Vec3* polygon, int count, int solid)
   const double len = length(area);
   normals.push_back(len > 0 ? area / len : Vec3());
   solids.push_back(solid);
+  convex.push_back(convexSolid);
 }
 
 void BlockerPolygons::add(const BlockerPolygons& from, int b)
@@ -398,10 +401,11 @@ void BlockerPolygons::add(const BlockerPolygons& from, int b)
   starts.push_back(static_cast<int>(corners.size()));
   normals.push_back(from.normals[b]);
   solids.push_back(from.solids[b]);
+  convex.push_back(from.convex[b]);
 }
 
 void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,
-  std::vector<int>& sorted, BlockerPolygons& out)
+  std::vector<int>& sorted, BlockerPolygons& out, const ConvexSolids* convex)
 {
   out.clear();
   sorted.assign(triangles.begin(), triangles.end());
@@ -433,7 +437,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
     }
     else if (outline && static_cast<int>(j - i) == scene.patches()[patch].triangleCount)
     {
-      out.add(outline, count, solids.solidOfPatch[patch]);
+      out.add(outline, count, solids.solidOfPatch[patch], convex ? convex->solidOfPatch[patch] : -1);
     }
     else
     {
@@ -441,7 +445,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
       {
         const Vec3 corners[3] = { scene.vertex(sorted[k], 0), scene.vertex(sorted[k], 1),
           scene.vertex(sorted[k], 2) };
-        out.add(corners, 3, solids.solidOfPatch[patch]);
+        out.add(corners, 3, solids.solidOfPatch[patch], convex ? convex->solidOfPatch[patch] : -1);
       }
     }
     i = j;
@@ -454,7 +458,7 @@ void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles
   {
     int count = 0;
     const Vec3* outline = faces.outline(*f, count);
-    out.add(outline, count, solids.solidOfFace[*f]);
+    out.add(outline, count, solids.solidOfFace[*f], convex ? convex->solidOfFace[*f] : -1);
   }
 }
 

@@ -16,6 +16,7 @@ namespace sr
 {
 
 class Scene;
+struct ConvexSolids;
 
 /// The blockers of one pair as convex polygons, in scene coordinates: a whole planar
 /// convex patch as its outline (one cone, no seam along its diagonal), other triangles
@@ -29,21 +30,24 @@ struct BlockerPolygons
   std::vector<Vec3> normals;
   /// The closed solid each polygon bounds (Scene::closedSolids), or -1.
   std::vector<int> solids;
+  /// The convex solid each polygon bounds (ConvexSolids, as gathered), or -1.
+  std::vector<int> convex;
   /// gatherBlockerPolygons: the first polygon that is a merged planar face (they come
   /// last). Before it, patch outlines and single triangles.
   int firstFace = 0;
   int size() const { return static_cast<int>(starts.size()) - 1; }
   void clear();
   /// Appends a polygon, its normal computed.
-  void add(const Vec3* polygon, int count, int solid = -1);
+  void add(const Vec3* polygon, int count, int solid = -1, int convexSolid = -1);
   /// Appends polygon `b` of `from`, its normal copied.
   void add(const BlockerPolygons& from, int b);
 };
 
 /// Groups the blocker triangles `triangles` (ids, any order) into polygons, leaving out
-/// those of patch `emitter`. `sorted` is scratch space.
+/// those of patch `emitter`. `sorted` is scratch space. With `convex`, each polygon
+/// records the convex solid it bounds.
 void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,
-  std::vector<int>& sorted, BlockerPolygons& out);
+  std::vector<int>& sorted, BlockerPolygons& out, const ConvexSolids* convex = nullptr);
 
 /// Reorders `polygons` largest first, by area over squared distance from `viewpoint`:
 /// cut first, a big blocker hides the whole emitter from many points at once (no other
