@@ -144,6 +144,10 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, vtkPolyData* input, const 
     return false;
   }
   std::string error;
+  // A proven enclosure's rows sum to 1 within their errors; a matrix read from a file
+  // keeps no error of its own (its rows are what another run made them).
+  const char* matrixFile = self->GetFormFactorInputFileName();
+  const bool fromFile = matrixFile && *matrixFile;
   sr::FormFactorPatches patches = sr::formFactorPatches(built, firstPoly);
   const std::size_t n = built.patches().size();
   for (const int patch : patches.patch)
@@ -164,7 +168,7 @@ bool exportFormFactors(vtkShaftRadiosityFilter* self, vtkPolyData* input, const 
   }
   const sr::SparseMatrix& matrix = reduced.n == 0 ? result.areaFormFactors : reduced;
   if (!sr::writeFormFactors(fileName, static_cast<sr::FormFactorFormat>(self->GetFormFactorFormat()),
-        patches, matrix, /*enclosure=*/result.closureCorrected || result.provenClosed, error) ||
+        patches, matrix, /*enclosure=*/result.closureCorrected || (result.provenClosed && !fromFile), error) ||
     !sr::writeRowTable(std::string(fileName) + ".rows.csv", patches, matrix, error))
   {
     vtkErrorWithObjectMacro(self, << error);

@@ -276,7 +276,17 @@ class TestFormFactorExport(unittest.TestCase):
                 f, errors = solve(pd, path)
                 self.assertEqual(errors.count, 0, errors.messages)
                 seen[name] = (read_view3d(path)["encl"], field(f.GetOutput(), "RowSumsProvenClosed"))
-        self.assertEqual(seen, {"closed": (1, 1), "open": (0, 0), "resting": (0, 0)})
+            # The closed room's matrix read back from a file: its rows are what the file
+            # says, with no error of their own, so the export claims no enclosure.
+            written = os.path.join(folder, "closed.mtx")
+            solve(closed, written)
+            again = os.path.join(folder, "again.txt")
+            f, errors = solve(closed, again, FormFactorInputFileName=written)
+            self.assertEqual(errors.count, 0, errors.messages)
+            self.assertEqual(field(f.GetOutput(), "FormFactorsReused"), 1)
+            seen["from a file"] = (read_view3d(again)["encl"], field(f.GetOutput(), "RowSumsProvenClosed"))
+        self.assertEqual(seen, {"closed": (1, 1), "open": (0, 0), "resting": (0, 0),
+                                "from a file": (0, 1)})
 
     def test_failed_write_leaves_earlier_file_and_empty_outputs(self):
         with temporary_folder("formfactors") as folder:

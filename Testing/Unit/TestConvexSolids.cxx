@@ -11,6 +11,7 @@
 #include "solve/ClusterShaftProof.h"
 #include "transport/PairScratch.h"
 #include "transport/Transport.h"
+#include "transport/TransportProbe.h"
 #include "visibility/ExactVisibility.h"
 #include "UnitTestSupport.h"
 
@@ -219,6 +220,16 @@ TEST(ConvexSolids, TheCutLeavesOutABuildingsFacesSeenFromBehind)
   EXPECT_GT(shadowed, 4) << "the building must shadow some of the ground";
   const auto [fw, hw] = factors(wall, sky);
   EXPECT_NEAR(fw.value, hw.value, 1e-12 * hw.value);
+  // The cut takes fewer polygons with the solid: its faces seen from behind are out.
+  const sr::TransportProbe probeA(a), probeB(b);
+  int fewer = 0;
+  for (int g = 0; g < 16; ++g)
+  {
+    fewer += probeA.cutPolygons(sky, g) < probeB.cutPolygons(sky, g) ? 1 : 0;
+  }
+  EXPECT_GT(fewer, 0) << "no pair's cut left a face out";
+  std::cout << "  " << fewer << " of 16 ground quads' cuts to the sky left faces out\n";
+  EXPECT_EQ(probeA.cutPolygons(sky, under), probeB.cutPolygons(sky, under));
   const auto [fu, hu] = factors(sky, under);
   EXPECT_NEAR(fu.value, hu.value, 1e-12) << "light came up through the building";
   EXPECT_LT(hu.value, 1e-12) << "the roof hides the sky from under the floor";

@@ -47,7 +47,9 @@ struct ConvexSolid
 /// it through its missing face: every corner lies in front of one of its planes by more
 /// than `margin`, and none beyond its open plane by more than `margin`. A segment between
 /// two such polygons that passes through the solid then enters it through a face that
-/// faces the segment's start (its plane has the start in front).
+/// faces the segment's start (its plane has the start in front), up to the margin: from
+/// a corner up to `margin` beyond the open plane, segments that graze it may enter
+/// through the missing face, light of the margin's relative order.
 bool outsideAndOnTheFloorSide(const ConvexSolid& solid, const Vec3* corners, int count, double margin);
 
 /// Solids of more planes are tested through their inscribed ball.

@@ -349,7 +349,12 @@ void PairVisibility::gatherAndProve(PatchPair& pair, VisibilityScratch& scratch)
     // (visiblePolygonFactor: one by one up to MaxFragmentCutBlockers). Every point's
     // factor is the same to rounding; the 538-patch box room solves 1.7 times as fast.
     pair.crowded = scratch.polygons.size() > static_cast<std::size_t>(MaxFragmentCutBlockers);
-    dropFacesSeenFromBehind(pair, scratch);
+    // The naive reference (every triangle) keeps every face: the modes are checked
+    // against it.
+    if (!Rules.everyTriangle)
+    {
+      dropFacesSeenFromBehind(pair, scratch);
+    }
     if (scratch.polygons.size() <= static_cast<std::size_t>(MaxFragmentCutBlockers))
     {
       orderLargestFirst(scratch.polygons, pair.from->centroid, scratch.polygonOrder, scratch.spare);

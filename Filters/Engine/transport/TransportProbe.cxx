@@ -38,6 +38,15 @@ TransportProbe::ShaftProof TransportProbe::shaftProof(
   return pair.unblocked ? ShaftProof::Visible : ShaftProof::None;
 }
 
+int TransportProbe::cutPolygons(int emitter, int receiver) const
+{
+  PairScratch scratch;
+  VisibilityStats stats;
+  PatchPair pair = T.Side.pair(emitter, receiver);
+  T.Visibility.prepare(pair, scratch.visibility, stats);
+  return pair.unblocked || pair.fullyBlocked ? 0 : scratch.visibility.polygons.size();
+}
+
 void TransportProbe::shaftSegmentsBlocked(const std::vector<ShadowSegment>& segments,
   PairScratch& scratch, std::vector<char>& blocked, VisibilityStats& stats) const
 {

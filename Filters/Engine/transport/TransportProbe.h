@@ -35,6 +35,10 @@ public:
   };
   ShaftProof shaftProof(int emitter, int receiver, PairScratch& scratch, VisibilityStats& stats) const;
 
+  /// The blocker polygons the pair's exact cut takes once prepared (a solid's faces that
+  /// its integrated side sees from behind left out); 0 where its shaft is empty or closed.
+  int cutPolygons(int emitter, int receiver) const;
+
   /// Shaft mode's answers to one pair's shadow segments (excludeA the target, excludeB
   /// the integrated side, as the solver makes them), the way the solver gets them: the
   /// shaft's proofs where they answer, the recent pairs' blockers (ShadowCache.h) while
