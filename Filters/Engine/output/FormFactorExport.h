@@ -9,10 +9,11 @@
 //   the header with fgets and sscanf("%s %s %d %d %d %d") and every number with
 //   fscanf("%f"), so whitespace separates and any float notation is read. Our variant:
 //   program "ShaftRadiosity", format 0, didemit 0 (the factors are geometric, not
-//   View3D's emissivity-scaled "script F"), encl as the caller says (1 for a scene
-//   the user declared closed or the solve proved closed), and every number with 9 significant digits where View3D
-//   writes %.6f factors, %g areas and %.3f emissivities: small factors of a fine mesh
-//   keep their digits instead of printing as 0.000000.
+//   View3D's emissivity-scaled "script F"), encl as the caller says (1 for a scene the
+//   user declared closed or the solve proved closed), and every number with 9
+//   significant digits where View3D writes %.6f factors, %g areas and %.3f
+//   emissivities: small factors of a fine mesh keep their digits instead of printing
+//   as 0.000000.
 // - Matrix Market (NIST), "coordinate real general": the non-zero F(i -> j), 1-based,
 //   after a comment header that gives each patch's input cell, area and emissivity
 //   ("% patch <k> <cell> <area> <emissivity>"). scipy.io.mmread reads it.

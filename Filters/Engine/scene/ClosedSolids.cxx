@@ -124,17 +124,7 @@ ClosedSolids findClosedSolids(const Scene& scene, const PlanarFaces& faces)
     out.solidOfPatch[p] = solidOfRoot[r];
     out.boxes[solidOfRoot[r]].expand(patch.box);
   }
-  out.solidOfFace.assign(faces.size(), -2); // -2: no patch seen yet
-  for (std::size_t p = 0; p < faces.faceOfPatch.size(); ++p)
-  {
-    const int f = faces.faceOfPatch[p];
-    if (f >= 0)
-    {
-      int& s = out.solidOfFace[f];
-      s = s == -2 || s == out.solidOfPatch[p] ? out.solidOfPatch[p] : -1;
-    }
-  }
-  std::replace(out.solidOfFace.begin(), out.solidOfFace.end(), -2, -1);
+  out.solidOfFace = sharedByFace(faces, out.solidOfPatch);
   return out;
 }
 

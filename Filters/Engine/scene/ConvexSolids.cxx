@@ -4,6 +4,7 @@
 #include "base/DisjointSets.h"
 #include "scene/Bvh.h"
 #include "scene/ClosedSolids.h"
+#include "scene/PlanarFaces.h"
 #include "scene/Scene.h"
 
 #include <algorithm>
@@ -87,7 +88,6 @@ void joinConvexEdges(const Scene& scene, double tol, std::vector<int>& parent, s
   }
 }
 
-// Adds the plane (n, d) unless it is there already; false once there are too many.
 // The index of the plane (n, d) among the solid's, or -1.
 int planeIndex(const ConvexSolid& solid, const Vec3& n, double d, double tol)
 {
@@ -103,6 +103,7 @@ int planeIndex(const ConvexSolid& solid, const Vec3& n, double d, double tol)
   return -1;
 }
 
+// Adds the plane (n, d) unless it is there already; false once there are too many.
 bool addPlane(ConvexSolid& solid, const Vec3& n, double d, double tol, int maxPlanes)
 {
   if (planeIndex(solid, n, d, tol) >= 0)
@@ -370,18 +371,7 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
       }
     }
   }
-  const PlanarFaces& faces = scene.planarFaces();
-  out.solidOfFace.assign(faces.size(), -2); // -2: no patch seen yet
-  for (std::size_t p = 0; p < faces.faceOfPatch.size(); ++p)
-  {
-    const int f = faces.faceOfPatch[p];
-    if (f >= 0)
-    {
-      int& s = out.solidOfFace[f];
-      s = s == -2 || s == out.solidOfPatch[p] ? out.solidOfPatch[p] : -1;
-    }
-  }
-  std::replace(out.solidOfFace.begin(), out.solidOfFace.end(), -2, -1);
+  out.solidOfFace = sharedByFace(scene.planarFaces(), out.solidOfPatch);
   return out;
 }
 

@@ -270,4 +270,19 @@ PlanarFaces mergePlanarFaces(const Scene& scene, double offset, int maxCorners)
   return faces;
 }
 
+std::vector<int> sharedByFace(const PlanarFaces& faces, const std::vector<int>& ofPatch)
+{
+  std::vector<int> out(faces.size(), -2); // -2: no patch seen yet
+  for (std::size_t p = 0; p < faces.faceOfPatch.size(); ++p)
+  {
+    const int f = faces.faceOfPatch[p];
+    if (f >= 0)
+    {
+      out[f] = out[f] == -2 || out[f] == ofPatch[p] ? ofPatch[p] : -1;
+    }
+  }
+  std::replace(out.begin(), out.end(), -2, -1);
+  return out;
+}
+
 } // namespace sr

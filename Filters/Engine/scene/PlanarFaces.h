@@ -38,4 +38,8 @@ struct PlanarFaces
 /// area). Groups that fail any test, and lone patches, are left out.
 PlanarFaces mergePlanarFaces(const Scene& scene, double offset, int maxCorners);
 
+/// Per face: the id (a solid's, say) that all its patches have in `ofPatch`, or -1 where
+/// they differ.
+std::vector<int> sharedByFace(const PlanarFaces& faces, const std::vector<int>& ofPatch);
+
 } // namespace sr

@@ -319,10 +319,11 @@ void PairVisibility::gatherAndProve(PatchPair& pair, VisibilityScratch& scratch)
   // every mode but the naive reference (every triangle, unproven), and for rays in Shaft
   // mode.
   const bool gathered = !pair.unblocked && !Rules.everyTriangle && (ExactCut || Rules.shaftForRays);
+  const ConvexSolids* convex = Convex.size() > 0 ? &Convex : nullptr;
   if (gathered)
   {
-    gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons,
-      Convex.size() > 0 ? &Convex : nullptr);
+    gatherBlockerPolygons(
+      TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons, convex);
     pair.fullyBlocked = closedByOneBlocker(pair, scratch);
     if (pair.fullyBlocked)
     {
@@ -338,8 +339,8 @@ void PairVisibility::gatherAndProve(PatchPair& pair, VisibilityScratch& scratch)
     // reads the blockers' order.
     if (!gathered)
     {
-      gatherBlockerPolygons(TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons,
-      Convex.size() > 0 ? &Convex : nullptr);
+      gatherBlockerPolygons(
+      TheScene, scratch.blockers, pair.target, scratch.sorted, scratch.polygons, convex);
     }
     // Every pair leaves out the faces of solids its whole integrated side sees from
     // behind, after the proofs (a solid's back face alone may close a shaft its front

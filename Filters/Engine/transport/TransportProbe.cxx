@@ -44,7 +44,7 @@ int TransportProbe::cutPolygons(int emitter, int receiver) const
   VisibilityStats stats;
   PatchPair pair = T.Side.pair(emitter, receiver);
   T.Visibility.prepare(pair, scratch.visibility, stats);
-  return pair.unblocked || pair.fullyBlocked ? 0 : scratch.visibility.polygons.size();
+  return pair.unblocked || pair.fullyBlocked ? 0 : static_cast<int>(scratch.visibility.polygons.size());
 }
 
 void TransportProbe::shaftSegmentsBlocked(const std::vector<ShadowSegment>& segments,
