@@ -39,6 +39,7 @@ add_library(ShaftRadiosityEngine STATIC
   visibility/ShadowCache.cxx
   visibility/ShadowRay.cxx
   visibility/ShadowUnion.cxx
+  visibility/Silhouette.cxx
   # transport/: form factors of patch pairs with their errors: the pair's visibility,
   # its integrated side, the receiver quadrature, ray-sampled point factors, the probe
   transport/IntegratedSide.cxx

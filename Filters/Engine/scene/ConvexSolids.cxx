@@ -8,6 +8,7 @@
 #include "scene/Scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -36,7 +37,9 @@ Vec3 triangleNormal(const Scene& scene, int t)
 
 // The triangles of a convex solid join across edges where neither triangle's far corner
 // lies in front of the other's plane (convex or flat), wound opposite ways along them.
-void joinConvexEdges(const Scene& scene, double tol, std::vector<int>& parent, std::vector<char>& joined)
+// `pairs` gets each joined edge as (t1, corner of t1 it runs from, t2).
+void joinConvexEdges(const Scene& scene, double tol, std::vector<int>& parent, std::vector<char>& joined,
+  std::vector<std::array<int, 3>>& pairs)
 {
   const std::vector<Triangle>& triangles = scene.triangles();
   const std::vector<int> welded = weldedPointIds(scene);
@@ -83,6 +86,7 @@ void joinConvexEdges(const Scene& scene, double tol, std::vector<int>& parent, s
       continue; // concave: a wall meeting the ground, an inner corner
     }
     joined[3 * std::size_t(t1) + c1] = joined[3 * std::size_t(t2) + c2] = 1;
+    pairs.push_back({ t1, c1, t2 });
     const int r1 = findRoot(parent, t1), r2 = findRoot(parent, t2);
     parent[std::max(r1, r2)] = std::min(r1, r2);
   }
@@ -103,20 +107,22 @@ int planeIndex(const ConvexSolid& solid, const Vec3& n, double d, double tol)
   return -1;
 }
 
-// Adds the plane (n, d) unless it is there already; false once there are too many.
-bool addPlane(ConvexSolid& solid, const Vec3& n, double d, double tol, int maxPlanes)
+// The index of the plane (n, d), added unless it is there already; -1 once there are too
+// many.
+int addPlane(ConvexSolid& solid, const Vec3& n, double d, double tol, int maxPlanes)
 {
-  if (planeIndex(solid, n, d, tol) >= 0)
+  const int found = planeIndex(solid, n, d, tol);
+  if (found >= 0)
   {
-    return true;
+    return found;
   }
   if (int(solid.normals.size()) >= maxPlanes)
   {
-    return false;
+    return -1;
   }
   solid.normals.push_back(n);
   solid.offsets.push_back(d);
-  return true;
+  return int(solid.normals.size()) - 1;
 }
 
 bool allBehind(const ConvexSolid& solid, const std::vector<Vec3>& points, double tol)
@@ -256,12 +262,13 @@ bool touchesAnother(const Scene& scene, const Bvh& bvh, const ConvexSolid& solid
 ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
 {
   // Past this many planes a set is not looked at further: finding them costs their
-  // number times the set's triangles.
-  constexpr int maxPlanes = 1024;
+  // number times the set's triangles (a sphere of 10,000 triangles has about 5,000).
+  constexpr int maxPlanes = 8192;
   const double tol = scene.selfHitOffset();
   std::vector<int> parent;
   std::vector<char> joined;
-  joinConvexEdges(scene, tol, parent, joined);
+  std::vector<std::array<int, 3>> joinedPairs;
+  joinConvexEdges(scene, tol, parent, joined, joinedPairs);
   const int nt = static_cast<int>(scene.triangles().size());
   // Each component's triangles, by root.
   std::vector<int> order(nt);
@@ -286,6 +293,7 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
   }
   ConvexSolids out;
   std::vector<int> solidOfTriangle(nt, -1);
+  std::vector<int> planeOfTriangle(nt, -1); // -1 for a triangle of no area
   std::vector<Vec3> points, open;
   for (std::size_t begin = 0; begin < order.size();)
   {
@@ -303,7 +311,11 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
     {
       const int t = order[k];
       const Vec3 n = triangleNormal(scene, t);
-      ok = dot(n, n) == 0 || addPlane(solid, n, dot(n, scene.vertex(t, 0)), tol, maxPlanes);
+      if (dot(n, n) > 0)
+      {
+        planeOfTriangle[t] = addPlane(solid, n, dot(n, scene.vertex(t, 0)), tol, maxPlanes);
+        ok = planeOfTriangle[t] >= 0;
+      }
       for (int c = 0; c < 3; ++c)
       {
         points.push_back(scene.vertex(t, c));
@@ -320,7 +332,7 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
     {
       Vec3 n;
       double d = 0;
-      ok = openFacePlane(open, points, tol, n, d) && addPlane(solid, n, d, tol, maxPlanes + 1);
+      ok = openFacePlane(open, points, tol, n, d) && addPlane(solid, n, d, tol, maxPlanes + 1) >= 0;
       solid.openPlane = ok ? planeIndex(solid, n, d, tol) : -1;
     }
     // A flat set (a floor, a wall) with its open face is two planes: no interior.
@@ -372,6 +384,32 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
     }
   }
   out.solidOfFace = sharedByFace(scene.planarFaces(), out.solidOfPatch);
+  // A closed solid's creases: joined edges between triangles of two of its planes. A
+  // triangle of no area has no plane: the creases through it are unknown, and a silhouette
+  // missing one would hide too much, so such a solid gets none.
+  std::vector<char> degenerate(out.solids.size(), 0);
+  for (int t = 0; t < nt; ++t)
+  {
+    const int s = solidOfTriangle[t] >= 0 ? kept[solidOfTriangle[t]] : -1;
+    if (s >= 0 && planeOfTriangle[t] < 0)
+    {
+      degenerate[s] = 1;
+    }
+  }
+  for (const std::array<int, 3>& e : joinedPairs)
+  {
+    const int s = solidOfTriangle[e[0]] >= 0 ? kept[solidOfTriangle[e[0]]] : -1;
+    if (s < 0 || solidOfTriangle[e[0]] != solidOfTriangle[e[2]] || out.solids[s].openPlane >= 0 || degenerate[s])
+    {
+      continue;
+    }
+    const int p1 = planeOfTriangle[e[0]], p2 = planeOfTriangle[e[2]];
+    if (p1 >= 0 && p2 >= 0 && p1 != p2)
+    {
+      out.solids[s].creases.push_back(
+        { scene.vertex(e[0], e[1]), scene.vertex(e[0], (e[1] + 1) % 3), { p1, p2 } });
+    }
+  }
   return out;
 }
 

@@ -41,6 +41,15 @@ struct ConvexSolid
   /// The missing face's plane (an index into normals and offsets), or -1 for a closed
   /// solid: a segment from a point beyond that plane may enter through the missing face.
   int openPlane = -1;
+  /// A closed solid's edges between two of its planes (indices into normals): seen from
+  /// a point outside, those between a plane the point is in front of and one it is behind
+  /// are its silhouette (Silhouette.h). Empty for a solid with a missing face.
+  struct Crease
+  {
+    Vec3 a, b;
+    int plane[2];
+  };
+  std::vector<Crease> creases;
 };
 
 /// True when no point of the convex polygon `corners` lies inside the solid nor can reach

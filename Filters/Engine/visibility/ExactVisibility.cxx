@@ -4,6 +4,7 @@
 #include "kernels/FormFactor.h"
 #include "scene/ConvexSolids.h"
 #include "scene/Scene.h"
+#include "visibility/Silhouette.h"
 
 #include <algorithm>
 #include <cassert>
@@ -16,9 +17,10 @@ namespace
 
 constexpr int MaxCorners = ClipWorkspace::MaxCorners;
 constexpr int MaxFragmentCorners = 60; // pointToConvexPolygon takes up to 64
-static_assert(ClipWorkspace::MaxCorners / 2 + 2 <= MaxFragmentCorners,
-  "both halves of a split fragment fit the point kernel");
 constexpr int MaxConeCorners = 8;      // an outline of 6, clipped by the slab's 2 planes
+// A silhouette's planes at most: with an emitter outline's corners and one more, what is
+// left of the outline after every plane has cut it still fits the workspace.
+constexpr int MaxSilhouettePlanes = MaxCorners - 1 - ClipWorkspace::MaxPolygonCorners;
 
 static_assert(MaxConeCorners <= ClipWorkspace::MaxPolygonCorners &&
     Scene::MaxOutlineCorners <= ClipWorkspace::MaxPolygonCorners,
@@ -78,17 +80,24 @@ bool whollyOutside(const Vec3* corners, int count, const Vec3& plane)
 }
 
 // Appends a visible convex fragment of more corners than the point-to-polygon kernel
-// takes (MaxFragmentCorners; many cuts through one fragment) as the two convex halves a
-// chord from its first corner makes, whose factors sum to its own, rather than dropping
-// it (which darkened the point). Rare: the common case stays inline in subtractCone.
+// takes (MaxFragmentCorners; many cuts through one fragment, or a silhouette's) as the
+// two convex halves a chord from its first corner makes, each halved again while it is
+// still too large, whose factors sum to its own, rather than dropping it (which darkened
+// the point). Rare: the common case stays inline in subtractCone.
 void appendSplitFragment(const Vec3* corners, int count, std::vector<Vec3>& out, std::vector<int>& outStarts)
 {
+  if (count <= MaxFragmentCorners)
+  {
+    outStarts.push_back(static_cast<int>(out.size()));
+    out.insert(out.end(), corners, corners + count);
+    return;
+  }
   const int middle = count / 2;
-  outStarts.push_back(static_cast<int>(out.size()));
-  out.insert(out.end(), corners, corners + middle + 1);
-  outStarts.push_back(static_cast<int>(out.size()));
-  out.insert(out.end(), corners + middle, corners + count);
-  out.push_back(corners[0]);
+  appendSplitFragment(corners, middle + 1, out, outStarts);
+  Vec3 second[MaxCorners];
+  std::copy(corners + middle, corners + count, second);
+  second[count - middle] = corners[0];
+  appendSplitFragment(second, count - middle + 1, out, outStarts);
 }
 
 // Cuts the cone out of one fragment: the pieces outside the cone are appended to `out`
@@ -276,6 +285,133 @@ void edgePlanes(const Vec3* a, int count, Vec3* planes)
   return shadows == 0 ? pointToConvexPolygon(n, a, count, emitterNormal) : w.shadows.visibleFactor(n);
 }
 
+// The closed convex solids among the blockers that lie wholly in the slab between the
+// point and the emitter's plane (their boxes' corners inside it by more than the offset,
+// as blockerInSlab keeps them): each is cut as its silhouette's cone, which hides what its
+// faces hide together. Records them in the workspace and returns how many blockers their
+// silhouettes stand for. `a` holds the emitter's corners relative to x.
+int findSilhouettes(const BlockerPolygons& blockers, const Vec3& emitterNormal, double height,
+  const Vec3& x, double offset, ClipWorkspace& w)
+{
+  w.silhouetteSolid.clear();
+  w.silhouetteStart.clear();
+  w.silhouetteCount.clear();
+  w.silhouetteCovers.assign(std::size_t(blockers.size()), 0);
+  // The planes' buffer only grows: resizing it down and up again would zero it each time.
+  std::size_t used = 0;
+  if (!blockers.convexSolids)
+  {
+    return 0;
+  }
+  const std::vector<ConvexSolid>& solids = blockers.convexSolids->solids;
+  int covered = 0;
+  for (int b = 0; b < blockers.size(); ++b)
+  {
+    const int id = blockers.convex[b];
+    if (id < 0 || solids[id].creases.empty())
+    {
+      continue;
+    }
+    std::size_t k = 0;
+    while (k < w.silhouetteSolid.size() && w.silhouetteSolid[k] != id)
+    {
+      ++k;
+    }
+    if (k == w.silhouetteSolid.size())
+    {
+      const ConvexSolid& solid = solids[id];
+      bool inSlab = true;
+      for (int c = 0; c < 8 && inSlab; ++c)
+      {
+        const double h = height + dot(emitterNormal, solid.box.corner(c) - x);
+        inSlab = h > offset && h < height - offset;
+      }
+      const std::size_t start = used;
+      int count = -1;
+      if (inSlab)
+      {
+        if (w.silhouette.size() < start + MaxSilhouettePlanes)
+        {
+          w.silhouette.resize(start + MaxSilhouettePlanes);
+        }
+        count = silhouettePlanes(solid, x, offset, w.silhouetteFront, &w.silhouette[start], MaxSilhouettePlanes);
+        used += std::size_t(std::max(count, 0));
+      }
+      w.silhouetteSolid.push_back(id);
+      w.silhouetteStart.push_back(int(start));
+      w.silhouetteCount.push_back(count);
+    }
+    if (w.silhouetteCount[k] >= 0)
+    {
+      w.silhouetteCovers[std::size_t(b)] = 1;
+      ++covered;
+    }
+  }
+  return covered;
+}
+
+// Subtracts `cone` from every fragment of the workspace; false when nothing is left.
+bool subtractFromFragments(const Cone& cone, ClipWorkspace& w)
+{
+  w.nextCorners.clear();
+  w.nextFragments.clear();
+  const int fragments = static_cast<int>(w.fragments.size()) - 1;
+  for (int k = 0; k < fragments; ++k)
+  {
+    subtractCone(&w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], cone, w,
+      w.nextCorners, w.nextFragments);
+  }
+  w.nextFragments.push_back(static_cast<int>(w.nextCorners.size()));
+  w.corners.swap(w.nextCorners);
+  w.fragments.swap(w.nextFragments);
+  return w.fragments.size() > 1;
+}
+
+// The corners of the workspace's largest fragment.
+int largestFragment(const ClipWorkspace& w)
+{
+  int most = 0;
+  for (std::size_t k = 0; k + 1 < w.fragments.size(); ++k)
+  {
+    most = std::max(most, w.fragments[k + 1] - w.fragments[k]);
+  }
+  return most;
+}
+
+// Cuts the solids found by findSilhouettes out of the fragments, each as one cone. A
+// fragment grows by a corner for each plane that cuts what is left of it: where the
+// largest could outgrow the workspace, the solid goes back to being cut face by face.
+// False when nothing is left.
+bool cutSilhouettes(const BlockerPolygons& blockers, ClipWorkspace& w)
+{
+  for (std::size_t k = 0; k < w.silhouetteSolid.size(); ++k)
+  {
+    const int planes = w.silhouetteCount[k];
+    if (planes < 0)
+    {
+      continue;
+    }
+    if (largestFragment(w) + planes + 1 > MaxCorners)
+    {
+      for (int b = 0; b < blockers.size(); ++b)
+      {
+        if (blockers.convex[b] == w.silhouetteSolid[k])
+        {
+          w.silhouetteCovers[std::size_t(b)] = 0;
+        }
+      }
+      w.silhouetteCount[k] = -1;
+      continue;
+    }
+    const Cone cone{ &w.silhouette[std::size_t(w.silhouetteStart[k])], planes };
+    if (!subtractFromFragments(cone, w))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 // The visible factor of one convex emitter polygon (scene coordinates) from x.
 double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterNormal,
   const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset, ClipWorkspace& w,
@@ -294,13 +430,19 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
     return 0; // one-sided: nothing is sent backwards
   }
   assert(blockers.normals.size() == static_cast<std::size_t>(blockers.size()));
-  if (method == CutMethod::ShadowUnion ||
-    (method == CutMethod::ByCount && blockers.size() > MaxFragmentCutBlockers))
+  const bool silhouettes = method == CutMethod::ByCount || method == CutMethod::Fragments;
+  const int covered = silhouettes ? findSilhouettes(blockers, emitterNormal, height, x, offset, w) : 0;
+  const int cuts = blockers.size() - covered + (covered > 0 ? int(w.silhouetteSolid.size()) : 0);
+  if (method == CutMethod::ShadowUnion || (method == CutMethod::ByCount && cuts > MaxFragmentCutBlockers))
   {
     return unionCutFactor(a, count, emitterNormal, height, x, n, blockers, offset, w);
   }
   w.corners.assign(a, a + count);
   w.fragments.assign({ 0, count });
+  if (covered > 0 && !cutSilhouettes(blockers, w))
+  {
+    return 0; // the whole polygon is hidden
+  }
   // The point's own little shaft: the planes through x and the emitter's edges. A blocker
   // wholly outside one of them cannot hide any of it; most are dropped here, for a few
   // dot products, before any clipping.
@@ -314,6 +456,10 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
   Cone cone{ w.cone };
   for (int b = 0; b < blockers.size(); ++b)
   {
+    if (covered > 0 && w.silhouetteCovers[std::size_t(b)])
+    {
+      continue; // cut with its solid's silhouette
+    }
     const int first = blockers.starts[b];
     const int corners = blockers.starts[b + 1] - first;
     for (int j = 0; j < corners; ++j)
@@ -345,18 +491,7 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
     {
       continue;
     }
-    w.nextCorners.clear();
-    w.nextFragments.clear();
-    const int fragments = static_cast<int>(w.fragments.size()) - 1;
-    for (int k = 0; k < fragments; ++k)
-    {
-      subtractCone(&w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], cone, w,
-        w.nextCorners, w.nextFragments);
-    }
-    w.nextFragments.push_back(static_cast<int>(w.nextCorners.size()));
-    w.corners.swap(w.nextCorners);
-    w.fragments.swap(w.nextFragments);
-    if (w.fragments.size() == 1)
+    if (!subtractFromFragments(cone, w))
     {
       return 0; // the whole polygon is hidden
     }
@@ -381,6 +516,7 @@ void BlockerPolygons::clear()
   solids.clear();
   convex.clear();
   firstFace = 0;
+  convexSolids = nullptr;
 }
 
 void BlockerPolygons::add(const Vec3* polygon, int count, int solid, int convexSolid)
@@ -402,12 +538,14 @@ void BlockerPolygons::add(const BlockerPolygons& from, int b)
   normals.push_back(from.normals[b]);
   solids.push_back(from.solids[b]);
   convex.push_back(from.convex[b]);
+  convexSolids = from.convexSolids;
 }
 
 void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,
   std::vector<int>& sorted, BlockerPolygons& out, const ConvexSolids* convex)
 {
   out.clear();
+  out.convexSolids = convex;
   sorted.assign(triangles.begin(), triangles.end());
   std::sort(sorted.begin(), sorted.end());
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());

@@ -35,6 +35,10 @@ struct BlockerPolygons
   /// gatherBlockerPolygons: the first polygon that is a merged planar face (they come
   /// last). Before it, patch outlines and single triangles.
   int firstFace = 0;
+  /// The solids `convex` refers to, where the polygons were gathered with them: a point's
+  /// cut then takes a closed solid's silhouette for all its faces (Silhouette.h). Copied
+  /// with each polygon taken from another set.
+  const ConvexSolids* convexSolids = nullptr;
   int size() const { return static_cast<int>(starts.size()) - 1; }
   void clear();
   /// Appends a polygon, its normal computed.
@@ -63,9 +67,10 @@ struct ClipWorkspace
   std::vector<int> fragments;    ///< start of each fragment in `corners`, plus an end
   std::vector<Vec3> nextCorners; ///< double buffers for one blocker's pass
   std::vector<int> nextFragments;
-  /// Room for one polygon and what rounding can add to it. Kept here, not on the stack:
-  /// Vec3's zero-initialisation of stack arrays cost a fifth of the whole solve.
-  static constexpr int MaxCorners = 66;
+  /// Room for one polygon and what rounding can add to it, or for what is left of an
+  /// emitter's outline after a silhouette's planes have cut it. Kept here, not on the
+  /// stack: Vec3's zero-initialisation of stack arrays cost a fifth of the whole solve.
+  static constexpr int MaxCorners = 130;
   Vec3 rest[2][MaxCorners], piece[MaxCorners], low[MaxCorners], clipped[MaxCorners];
   /// One point's emitter corners and edge planes, one blocker's corners (all relative to
   /// the point) and its cone's planes; zero-initialised at every point, on the stack,
@@ -77,6 +82,12 @@ struct ClipWorkspace
   /// the union of the shadows.
   Vec3 hemisphere[MaxCorners], edges[MaxCorners];
   ShadowUnion shadows;
+  /// One point's silhouettes: per solid met among the blockers, its id, its planes'
+  /// start in `silhouette` and their count (-1: cut face by face); per blocker, whether a
+  /// silhouette stands for it.
+  std::vector<Vec3> silhouette;
+  std::vector<int> silhouetteSolid, silhouetteStart, silhouetteCount;
+  std::vector<char> silhouetteCovers, silhouetteFront;
 };
 
 /// Blocker polygons past which a point's cut takes the union of their shadows
@@ -84,13 +95,16 @@ struct ClipWorkspace
 /// dozen the fragments the one-by-one cut leaves cost more than the union.
 constexpr int MaxFragmentCutBlockers = 48;
 
-/// How a point's cut is made: by the blockers' count (MaxFragmentCutBlockers), or, for
-/// tests that hold one to the other, always one way.
+/// How a point's cut is made: by the blockers' count (MaxFragmentCutBlockers, a closed
+/// convex solid wholly between the point and the emitter counting once, as its
+/// silhouette), or, for tests that hold one to the other, always one way: fragments
+/// (silhouettes too), the union of the shadows, or fragments face by face.
 enum class CutMethod
 {
   ByCount,
   Fragments,
-  ShadowUnion
+  ShadowUnion,
+  FaceByFace
 };
 
 /// F(x -> visible part of patch `emitter`) for a receiver point `x` with unit normal `n`.

@@ -1,0 +1,215 @@
+// Silhouette (visibility/Silhouette.h): a closed convex solid wholly between a point and
+// an emitter is cut as one cone, its silhouette's, instead of face by face. Checked on
+// - a cube, whose silhouette from a point is known: four edges seen over a face, six over
+//   a corner; from inside, none;
+// - tessellated ellipsoids between two squares: at points in the umbra, the penumbra and
+//   the open, the silhouette cut against the face-by-face cut and against the union of
+//   the faces' shadows (ShadowUnion, code the silhouette shares nothing with), to
+//   rounding. Three ellipsoids one above another make each cut after the first meet the
+//   fragments the first left; points level with an ellipsoid (not wholly in the slab)
+//   must fall back to its faces.
+#include "scene/Bvh.h"
+#include "scene/ConvexSolids.h"
+#include "scene/Scene.h"
+#include "visibility/ExactVisibility.h"
+#include "visibility/Silhouette.h"
+#include "UnitTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace
+{
+
+using sr::Vec3;
+
+void addQuad(sr::SceneInput& in, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  const std::int64_t first = static_cast<std::int64_t>(in.points.size());
+  in.points.insert(in.points.end(), { a, b, c, d });
+  in.polygons.push_back({ first, first + 1, first + 2, first + 3 });
+}
+
+// The unit cube [0, 1]^3, faces wound outward.
+sr::SceneInput unitCube()
+{
+  sr::SceneInput in;
+  addQuad(in, { 0, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 }, { 1, 0, 0 }); // z = 0, facing -z
+  addQuad(in, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 }); // z = 1
+  addQuad(in, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 0, 1 }, { 0, 0, 1 }); // y = 0
+  addQuad(in, { 0, 1, 0 }, { 0, 1, 1 }, { 1, 1, 1 }, { 1, 1, 0 }); // y = 1
+  addQuad(in, { 0, 0, 0 }, { 0, 0, 1 }, { 0, 1, 1 }, { 0, 1, 0 }); // x = 0
+  addQuad(in, { 1, 0, 0 }, { 1, 1, 0 }, { 1, 1, 1 }, { 1, 0, 1 }); // x = 1
+  in.emission.assign(6, 0.0);
+  in.reflectance.assign(6, 0.5);
+  return in;
+}
+
+sr::ConvexSolids solidsOf(const sr::Scene& scene)
+{
+  sr::Bvh bvh;
+  bvh.build(scene);
+  return sr::findConvexSolids(scene, bvh);
+}
+
+// Every supporting plane keeps the cube's corners on or behind it, and the cube's centre
+// strictly behind.
+void expectSupporting(const Vec3* planes, int count, const Vec3& x)
+{
+  for (int k = 0; k < count; ++k)
+  {
+    for (int c = 0; c < 8; ++c)
+    {
+      const Vec3 corner{ double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1) };
+      EXPECT_LE(dot(planes[k], corner - x), 1e-12 * length(planes[k]) * length(corner - x));
+    }
+    EXPECT_LT(dot(planes[k], Vec3{ 0.5, 0.5, 0.5 } - x), 0);
+  }
+}
+
+// An emitter square at z = 1 facing down over a receiver square at z = 0 facing up,
+// both (0, 0) - (1, 1); the emitter is patch 0, the receiver patch 1.
+sr::SceneInput squares()
+{
+  sr::SceneInput in;
+  addQuad(in, { 0, 0, 1 }, { 0, 1, 1 }, { 1, 1, 1 }, { 1, 0, 1 });
+  addQuad(in, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 });
+  return in;
+}
+
+struct Cuts
+{
+  int points = 0, partial = 0, bySilhouette = 0, byFaces = 0, mostPlanes = 0;
+};
+
+// At a grid of receiver points with the receiver's normal, and at points level with the
+// blockers facing the emitter: the silhouette cut against the face-by-face cut and the
+// union of the shadows.
+Cuts compareCuts(const sr::Scene& scene, const sr::ConvexSolids& solids, const std::vector<Vec3>& level,
+  int n = 12)
+{
+  std::vector<int> triangles, sorted;
+  for (int t = 0; t < static_cast<int>(scene.triangles().size()); ++t)
+  {
+    if (scene.triangles()[t].patch > 1)
+    {
+      triangles.push_back(t);
+    }
+  }
+  sr::BlockerPolygons blockers;
+  sr::gatherBlockerPolygons(scene, triangles, 0, sorted, blockers, &solids);
+  const double offset = scene.selfHitOffset();
+  sr::ClipWorkspace work;
+  Cuts cuts;
+  std::vector<std::pair<Vec3, Vec3>> at;
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      at.push_back({ { -0.2 + 1.4 * i / n, -0.2 + 1.4 * j / n, 0 }, { 0, 0, 1 } });
+    }
+  }
+  for (const Vec3& x : level)
+  {
+    at.push_back({ x, { 0, 0, 1 } });
+  }
+  for (const auto& [x, normal] : at)
+  {
+    const double open = sr::pointToPatch(scene, 0, x, normal);
+    const double silhouette =
+      sr::visiblePointToPatch(scene, 0, x, normal, blockers, offset, work, sr::CutMethod::Fragments);
+    for (std::size_t k = 0; k < work.silhouetteCount.size(); ++k)
+    {
+      (work.silhouetteCount[k] >= 3 ? cuts.bySilhouette : cuts.byFaces) += 1;
+      cuts.mostPlanes = std::max(cuts.mostPlanes, work.silhouetteCount[k]);
+    }
+    const double faces =
+      sr::visiblePointToPatch(scene, 0, x, normal, blockers, offset, work, sr::CutMethod::FaceByFace);
+    const double shadows =
+      sr::visiblePointToPatch(scene, 0, x, normal, blockers, offset, work, sr::CutMethod::ShadowUnion);
+    EXPECT_NEAR(silhouette, faces, 1e-12 * open + 1e-15) << "at " << x.x << " " << x.y << " " << x.z;
+    EXPECT_NEAR(silhouette, shadows, 1e-9 * open + 1e-15) << "at " << x.x << " " << x.y << " " << x.z;
+    cuts.partial += silhouette > 1e-6 * open && silhouette < (1 - 1e-6) * open;
+    ++cuts.points;
+  }
+  std::printf("%d points, %d partly shadowed; solids cut %d times by silhouette (of up to %d "
+              "planes), %d by faces\n",
+    cuts.points, cuts.partial, cuts.bySilhouette, cuts.mostPlanes, cuts.byFaces);
+  return cuts;
+}
+
+} // namespace
+
+TEST(Silhouette, ACubeSeenOverAFaceShowsFourEdgesAndOverACornerSix)
+{
+  const sr::Scene scene = srtest::buildScene(unitCube());
+  const sr::ConvexSolids solids = solidsOf(scene);
+  ASSERT_EQ(solids.size(), 1);
+  const sr::ConvexSolid& cube = solids.solids[0];
+  EXPECT_EQ(cube.creases.size(), 12u); // the quads' diagonals are no creases
+  std::vector<char> front;
+  Vec3 planes[16];
+  const Vec3 overFace{ 0.4, 0.7, 3 }, overCorner{ 2.5, -1.5, 3 }, inside{ 0.3, 0.6, 0.5 };
+  const int face = sr::silhouettePlanes(cube, overFace, 1e-9, front, planes, 16);
+  EXPECT_EQ(face, 4);
+  expectSupporting(planes, face, overFace);
+  const int corner = sr::silhouettePlanes(cube, overCorner, 1e-9, front, planes, 16);
+  EXPECT_EQ(corner, 6);
+  expectSupporting(planes, corner, overCorner);
+  EXPECT_EQ(sr::silhouettePlanes(cube, inside, 1e-9, front, planes, 16), -1);
+  EXPECT_EQ(sr::silhouettePlanes(cube, overCorner, 1e-9, front, planes, 5), -1) << "past the capacity";
+}
+
+TEST(Silhouette, AnOpenSolidHasNoCreases)
+{
+  sr::SceneInput in = unitCube();
+  in.polygons.erase(in.polygons.begin()); // no floor: a building
+  in.emission.pop_back();
+  in.reflectance.pop_back();
+  const sr::Scene scene = srtest::buildScene(in);
+  const sr::ConvexSolids solids = solidsOf(scene);
+  ASSERT_EQ(solids.size(), 1);
+  EXPECT_GE(solids.solids[0].openPlane, 0);
+  EXPECT_TRUE(solids.solids[0].creases.empty());
+}
+
+TEST(Silhouette, AnEllipsoidCutAsItsSilhouetteHidesWhatItsFacesHide)
+{
+  sr::SceneInput in = squares();
+  srtest::appendGeodesicSphere(in, 3, { 0.52, 0.48, 0.5 }, { 0.28, 0.22, 0.11 }, false);
+  in.emission.assign(in.polygons.size(), 0.0);
+  in.reflectance.assign(in.polygons.size(), 0.5);
+  const sr::Scene scene = srtest::buildScene(in);
+  const sr::ConvexSolids solids = solidsOf(scene);
+  ASSERT_EQ(solids.size(), 1);
+  EXPECT_EQ(solids.solids[0].creases.size(), 1920u); // 1280 triangles, no two in a plane
+  // Level with the ellipsoid's middle, beside it: the slab from there to the emitter
+  // holds only its top half, so its faces are cut.
+  const Cuts cuts = compareCuts(scene, solids, { { 0.05, 0.5, 0.5 }, { 0.9, 0.2, 0.45 } });
+  EXPECT_GT(cuts.partial, cuts.points / 5);
+  EXPECT_GT(cuts.bySilhouette, cuts.points / 2);
+  EXPECT_GE(cuts.byFaces, 2);
+}
+
+TEST(Silhouette, EllipsoidsOneAboveAnother)
+{
+  // Each cut after the first meets the fragments the planes before it left. (Where the
+  // largest could outgrow the workspace, that solid would be cut face by face; the
+  // fragments a silhouette leaves are slivers of a few corners, and none comes near.)
+  sr::SceneInput in = squares();
+  srtest::appendGeodesicSphere(in, 3, { 0.45, 0.5, 0.2 }, { 0.25, 0.2, 0.07 }, false);
+  srtest::appendGeodesicSphere(in, 3, { 0.58, 0.46, 0.5 }, { 0.22, 0.26, 0.07 }, false);
+  srtest::appendGeodesicSphere(in, 3, { 0.5, 0.55, 0.8 }, { 0.27, 0.23, 0.07 }, false);
+  in.emission.assign(in.polygons.size(), 0.0);
+  in.reflectance.assign(in.polygons.size(), 0.5);
+  const sr::Scene scene = srtest::buildScene(in);
+  const sr::ConvexSolids solids = solidsOf(scene);
+  ASSERT_EQ(solids.size(), 3);
+  const Cuts cuts = compareCuts(scene, solids, {}, 6);
+  EXPECT_GT(cuts.partial, cuts.points / 5);
+  EXPECT_EQ(cuts.bySilhouette, 3 * cuts.points);
+}
