@@ -213,3 +213,20 @@ TEST(Silhouette, EllipsoidsOneAboveAnother)
   EXPECT_GT(cuts.partial, cuts.points / 5);
   EXPECT_EQ(cuts.bySilhouette, 3 * cuts.points);
 }
+
+TEST(Silhouette, AFineEllipsoidsLongSilhouette)
+{
+  // 5,120 triangles: silhouettes of more planes than the workspace's fixed buffers hold
+  // corners (MaxCorners), cut in buffers grown to fit.
+  sr::SceneInput in = squares();
+  srtest::appendGeodesicSphere(in, 4, { 0.5, 0.5, 0.5 }, { 0.3, 0.27, 0.15 }, false);
+  in.emission.assign(in.polygons.size(), 0.0);
+  in.reflectance.assign(in.polygons.size(), 0.5);
+  const sr::Scene scene = srtest::buildScene(in);
+  const sr::ConvexSolids solids = solidsOf(scene);
+  ASSERT_EQ(solids.size(), 1);
+  const Cuts cuts = compareCuts(scene, solids, {}, 4);
+  EXPECT_GT(cuts.partial, cuts.points / 5);
+  EXPECT_EQ(cuts.bySilhouette, cuts.points);
+  EXPECT_GT(cuts.mostPlanes, sr::ClipWorkspace::MaxCorners);
+}

@@ -18,9 +18,9 @@ namespace
 constexpr int MaxCorners = ClipWorkspace::MaxCorners;
 constexpr int MaxFragmentCorners = 60; // pointToConvexPolygon takes up to 64
 constexpr int MaxConeCorners = 8;      // an outline of 6, clipped by the slab's 2 planes
-// A silhouette's planes at most: with an emitter outline's corners and one more, what is
-// left of the outline after every plane has cut it still fits the workspace.
-constexpr int MaxSilhouettePlanes = MaxCorners - 1 - ClipWorkspace::MaxPolygonCorners;
+// A silhouette's planes at most (a sphere of 10,000 triangles shows about 300); past it
+// the solid is cut face by face.
+constexpr int MaxSilhouettePlanes = 4096;
 
 static_assert(MaxConeCorners <= ClipWorkspace::MaxPolygonCorners &&
     Scene::MaxOutlineCorners <= ClipWorkspace::MaxPolygonCorners,
@@ -94,15 +94,26 @@ void appendSplitFragment(const Vec3* corners, int count, std::vector<Vec3>& out,
   }
   const int middle = count / 2;
   appendSplitFragment(corners, middle + 1, out, outStarts);
-  Vec3 second[MaxCorners];
-  std::copy(corners + middle, corners + count, second);
-  second[count - middle] = corners[0];
-  appendSplitFragment(second, count - middle + 1, out, outStarts);
+  std::vector<Vec3> second(corners + middle, corners + count);
+  second.push_back(corners[0]);
+  appendSplitFragment(second.data(), count - middle + 1, out, outStarts);
 }
 
+// Where subtractCone keeps what is left of a fragment (two buffers, written in turn), the
+// piece each plane cuts off, and the corners' dot products, each of `capacity`.
+struct ConeBuffers
+{
+  Vec3* rest[2];
+  Vec3* piece;
+  double* dots;
+  int capacity;
+};
+
 // Cuts the cone out of one fragment: the pieces outside the cone are appended to `out`
-// (corners) and `outStarts` (fragment starts); the piece inside is dropped.
-void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspace& w,
+// (corners) and `outStarts` (fragment starts); the piece inside is dropped. What is left
+// grows by at most a corner a plane: the buffers hold the fragment's corners and one more
+// for each plane, or the rest is cut short.
+inline void subtractConeWith(const Vec3* corners, int count, const Cone& cone, const ConeBuffers& b,
   std::vector<Vec3>& out, std::vector<int>& outStarts)
 {
   for (int k = 0; k < cone.count; ++k)
@@ -115,13 +126,11 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspac
       return;
     }
   }
-  Vec3(&buffers)[2][MaxCorners] = w.rest;
-  Vec3* piece = w.piece;
   // The part not yet cut off: the fragment itself until the first split.
   const Vec3* rest = corners;
-  int restCount = std::min(count, MaxCorners);
+  int restCount = std::min(count, b.capacity);
   int next = 0; // the buffer the next split writes
-  double d[MaxCorners];
+  double* d = b.dots;
   for (int k = 0; k < cone.count && restCount > 0; ++k)
   {
     // The part outside this plane is visible; the rest goes on to the next plane. With
@@ -141,20 +150,47 @@ void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspac
     const bool last = k + 1 == cone.count;
     int kept = 0;
     splitConvexPolygonByDots(
-      rest, d, restCount, piece, kept, last ? nullptr : buffers[next], restCount, MaxCorners);
+      rest, d, restCount, b.piece, kept, last ? nullptr : b.rest[next], restCount, b.capacity);
     if (kept > 0 && kept <= MaxFragmentCorners)
     {
       outStarts.push_back(static_cast<int>(out.size()));
-      out.insert(out.end(), piece, piece + kept);
+      out.insert(out.end(), b.piece, b.piece + kept);
     }
     else if (kept > MaxFragmentCorners)
     {
-      appendSplitFragment(piece, kept, out, outStarts);
+      appendSplitFragment(b.piece, kept, out, outStarts);
     }
-    rest = buffers[next];
+    rest = b.rest[next];
     next = 1 - next;
   }
   // What is left lies inside every plane: hidden.
+}
+
+// A blocker's cone (at most MaxConeCorners planes), in the workspace's fixed buffers.
+void subtractCone(const Vec3* corners, int count, const Cone& cone, ClipWorkspace& w,
+  std::vector<Vec3>& out, std::vector<int>& outStarts)
+{
+  double d[MaxCorners];
+  subtractConeWith(corners, count, cone, { { w.rest[0], w.rest[1] }, w.piece, d, MaxCorners }, out, outStarts);
+}
+
+// A silhouette's cone, of any number of planes, in buffers sized to it.
+void subtractSilhouette(const Vec3* corners, int count, const Cone& cone, ClipWorkspace& w,
+  std::vector<Vec3>& out, std::vector<int>& outStarts)
+{
+  const std::size_t capacity = std::size_t(count + cone.count + 2);
+  if (w.silhouetteRest[0].size() < capacity)
+  {
+    for (std::vector<Vec3>* buffer : { &w.silhouetteRest[0], &w.silhouetteRest[1], &w.silhouettePiece })
+    {
+      buffer->resize(capacity);
+    }
+    w.silhouetteDots.resize(capacity);
+  }
+  subtractConeWith(corners, count, cone,
+    { { w.silhouetteRest[0].data(), w.silhouetteRest[1].data() }, w.silhouettePiece.data(),
+      w.silhouetteDots.data(), int(capacity) },
+    out, outStarts);
 }
 
 // Clips a blocker polygon (relative to the point) to the slab between the emitter's
@@ -296,13 +332,13 @@ int findSilhouettes(const BlockerPolygons& blockers, const Vec3& emitterNormal, 
   w.silhouetteSolid.clear();
   w.silhouetteStart.clear();
   w.silhouetteCount.clear();
-  w.silhouetteCovers.assign(std::size_t(blockers.size()), 0);
-  // The planes' buffer only grows: resizing it down and up again would zero it each time.
-  std::size_t used = 0;
   if (!blockers.convexSolids)
   {
     return 0;
   }
+  w.silhouetteCovers.assign(std::size_t(blockers.size()), 0);
+  // The planes' buffer only grows: resizing it down and up again would zero it each time.
+  std::size_t used = 0;
   const std::vector<ConvexSolid>& solids = blockers.convexSolids->solids;
   int covered = 0;
   for (int b = 0; b < blockers.size(); ++b)
@@ -350,16 +386,25 @@ int findSilhouettes(const BlockerPolygons& blockers, const Vec3& emitterNormal, 
   return covered;
 }
 
-// Subtracts `cone` from every fragment of the workspace; false when nothing is left.
-bool subtractFromFragments(const Cone& cone, ClipWorkspace& w)
+// Subtracts `cone` (a silhouette's, or a blocker's) from every fragment of the workspace;
+// false when nothing is left.
+bool subtractFromFragments(const Cone& cone, bool silhouette, ClipWorkspace& w)
 {
   w.nextCorners.clear();
   w.nextFragments.clear();
   const int fragments = static_cast<int>(w.fragments.size()) - 1;
   for (int k = 0; k < fragments; ++k)
   {
-    subtractCone(&w.corners[w.fragments[k]], w.fragments[k + 1] - w.fragments[k], cone, w,
-      w.nextCorners, w.nextFragments);
+    const Vec3* corners = &w.corners[w.fragments[k]];
+    const int count = w.fragments[k + 1] - w.fragments[k];
+    if (silhouette)
+    {
+      subtractSilhouette(corners, count, cone, w, w.nextCorners, w.nextFragments);
+    }
+    else
+    {
+      subtractCone(corners, count, cone, w, w.nextCorners, w.nextFragments);
+    }
   }
   w.nextFragments.push_back(static_cast<int>(w.nextCorners.size()));
   w.corners.swap(w.nextCorners);
@@ -367,44 +412,18 @@ bool subtractFromFragments(const Cone& cone, ClipWorkspace& w)
   return w.fragments.size() > 1;
 }
 
-// The corners of the workspace's largest fragment.
-int largestFragment(const ClipWorkspace& w)
-{
-  int most = 0;
-  for (std::size_t k = 0; k + 1 < w.fragments.size(); ++k)
-  {
-    most = std::max(most, w.fragments[k + 1] - w.fragments[k]);
-  }
-  return most;
-}
-
-// Cuts the solids found by findSilhouettes out of the fragments, each as one cone. A
-// fragment grows by a corner for each plane that cuts what is left of it: where the
-// largest could outgrow the workspace, the solid goes back to being cut face by face.
-// False when nothing is left.
-bool cutSilhouettes(const BlockerPolygons& blockers, ClipWorkspace& w)
+// Cuts the solids found by findSilhouettes out of the fragments, each as one cone. False
+// when nothing is left.
+bool cutSilhouettes(ClipWorkspace& w)
 {
   for (std::size_t k = 0; k < w.silhouetteSolid.size(); ++k)
   {
-    const int planes = w.silhouetteCount[k];
-    if (planes < 0)
+    if (w.silhouetteCount[k] < 0)
     {
       continue;
     }
-    if (largestFragment(w) + planes + 1 > MaxCorners)
-    {
-      for (int b = 0; b < blockers.size(); ++b)
-      {
-        if (blockers.convex[b] == w.silhouetteSolid[k])
-        {
-          w.silhouetteCovers[std::size_t(b)] = 0;
-        }
-      }
-      w.silhouetteCount[k] = -1;
-      continue;
-    }
-    const Cone cone{ &w.silhouette[std::size_t(w.silhouetteStart[k])], planes };
-    if (!subtractFromFragments(cone, w))
+    const Cone cone{ &w.silhouette[std::size_t(w.silhouetteStart[k])], w.silhouetteCount[k] };
+    if (!subtractFromFragments(cone, true, w))
     {
       return false;
     }
@@ -439,7 +458,7 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
   }
   w.corners.assign(a, a + count);
   w.fragments.assign({ 0, count });
-  if (covered > 0 && !cutSilhouettes(blockers, w))
+  if (covered > 0 && !cutSilhouettes(w))
   {
     return 0; // the whole polygon is hidden
   }
@@ -491,7 +510,7 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
     {
       continue;
     }
-    if (!subtractFromFragments(cone, w))
+    if (!subtractFromFragments(cone, false, w))
     {
       return 0; // the whole polygon is hidden
     }

@@ -67,10 +67,9 @@ struct ClipWorkspace
   std::vector<int> fragments;    ///< start of each fragment in `corners`, plus an end
   std::vector<Vec3> nextCorners; ///< double buffers for one blocker's pass
   std::vector<int> nextFragments;
-  /// Room for one polygon and what rounding can add to it, or for what is left of an
-  /// emitter's outline after a silhouette's planes have cut it. Kept here, not on the
-  /// stack: Vec3's zero-initialisation of stack arrays cost a fifth of the whole solve.
-  static constexpr int MaxCorners = 130;
+  /// Room for one polygon and what rounding can add to it. Kept here, not on the stack:
+  /// Vec3's zero-initialisation of stack arrays cost a fifth of the whole solve.
+  static constexpr int MaxCorners = 66;
   Vec3 rest[2][MaxCorners], piece[MaxCorners], low[MaxCorners], clipped[MaxCorners];
   /// One point's emitter corners and edge planes, one blocker's corners (all relative to
   /// the point) and its cone's planes; zero-initialised at every point, on the stack,
@@ -84,10 +83,13 @@ struct ClipWorkspace
   ShadowUnion shadows;
   /// One point's silhouettes: per solid met among the blockers, its id, its planes'
   /// start in `silhouette` and their count (-1: cut face by face); per blocker, whether a
-  /// silhouette stands for it.
+  /// silhouette stands for it. A silhouette's cut grows what is left of a fragment by a
+  /// corner a plane: its buffers grow to fit.
   std::vector<Vec3> silhouette;
   std::vector<int> silhouetteSolid, silhouetteStart, silhouetteCount;
   std::vector<char> silhouetteCovers, silhouetteFront;
+  std::vector<Vec3> silhouetteRest[2], silhouettePiece;
+  std::vector<double> silhouetteDots;
 };
 
 /// Blocker polygons past which a point's cut takes the union of their shadows
