@@ -86,11 +86,10 @@ struct Cuts
   int points = 0, partial = 0, bySilhouette = 0, byFaces = 0, mostPlanes = 0;
 };
 
-// At a grid of receiver points with the receiver's normal, and at points level with the
-// blockers facing the emitter: the silhouette cut against the face-by-face cut and the
-// union of the shadows.
-Cuts compareCuts(const sr::Scene& scene, const sr::ConvexSolids& solids, const std::vector<Vec3>& level,
-  int n = 12)
+// At each point (with its normal), the cut of emitter patch 0 by every patch but 0 and 1:
+// the silhouette cut against the face-by-face cut and the union of the shadows.
+Cuts compareCutsAt(const sr::Scene& scene, const sr::ConvexSolids& solids,
+  const std::vector<std::pair<Vec3, Vec3>>& at)
 {
   std::vector<int> triangles, sorted;
   for (int t = 0; t < static_cast<int>(scene.triangles().size()); ++t)
@@ -105,18 +104,6 @@ Cuts compareCuts(const sr::Scene& scene, const sr::ConvexSolids& solids, const s
   const double offset = scene.selfHitOffset();
   sr::ClipWorkspace work;
   Cuts cuts;
-  std::vector<std::pair<Vec3, Vec3>> at;
-  for (int i = 0; i <= n; ++i)
-  {
-    for (int j = 0; j <= n; ++j)
-    {
-      at.push_back({ { -0.2 + 1.4 * i / n, -0.2 + 1.4 * j / n, 0 }, { 0, 0, 1 } });
-    }
-  }
-  for (const Vec3& x : level)
-  {
-    at.push_back({ x, { 0, 0, 1 } });
-  }
   for (const auto& [x, normal] : at)
   {
     const double open = sr::pointToPatch(scene, 0, x, normal);
@@ -142,6 +129,45 @@ Cuts compareCuts(const sr::Scene& scene, const sr::ConvexSolids& solids, const s
   return cuts;
 }
 
+// An n x n grid of points over (-0.2, -0.2) - (1.2, 1.2) at z = 0, facing up, and the
+// points `level` (facing up too).
+Cuts compareCuts(const sr::Scene& scene, const sr::ConvexSolids& solids, const std::vector<Vec3>& level,
+  int n = 12)
+{
+  std::vector<std::pair<Vec3, Vec3>> at;
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      at.push_back({ { -0.2 + 1.4 * i / n, -0.2 + 1.4 * j / n, 0 }, { 0, 0, 1 } });
+    }
+  }
+  for (const Vec3& x : level)
+  {
+    at.push_back({ x, { 0, 0, 1 } });
+  }
+  return compareCutsAt(scene, solids, at);
+}
+
+// The unit cube without its floor (z = 0): a building.
+void appendBuilding(sr::SceneInput& in)
+{
+  const sr::SceneInput cube = unitCube();
+  const std::int64_t base = static_cast<std::int64_t>(in.points.size());
+  in.points.insert(in.points.end(), cube.points.begin(), cube.points.end());
+  for (std::size_t p = 1; p < cube.polygons.size(); ++p)
+  {
+    std::vector<std::int64_t> polygon = cube.polygons[p];
+    for (std::int64_t& v : polygon)
+    {
+      v += base;
+    }
+    in.polygons.push_back(polygon);
+  }
+  in.emission.assign(in.polygons.size(), 0.0);
+  in.reflectance.assign(in.polygons.size(), 0.5);
+}
+
 } // namespace
 
 TEST(Silhouette, ACubeSeenOverAFaceShowsFourEdgesAndOverACornerSix)
@@ -164,12 +190,12 @@ TEST(Silhouette, ACubeSeenOverAFaceShowsFourEdgesAndOverACornerSix)
   EXPECT_EQ(sr::silhouettePlanes(cube, overCorner, 1e-9, front, planes, 5), -1) << "past the capacity";
 }
 
-TEST(Silhouette, AnOpenSolidHasNoCreases)
+TEST(Silhouette, ABuildingWithoutItsFloorHasNoCreases)
 {
-  sr::SceneInput in = unitCube();
-  in.polygons.erase(in.polygons.begin()); // no floor: a building
-  in.emission.pop_back();
-  in.reflectance.pop_back();
+  // Its faces are cut one by one: seen over one face or two, as an urban canopy's
+  // buildings mostly are, the silhouette's four to six planes cut no faster.
+  sr::SceneInput in;
+  appendBuilding(in);
   const sr::Scene scene = srtest::buildScene(in);
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 1);

@@ -113,7 +113,7 @@ struct ConeBuffers
 // (corners) and `outStarts` (fragment starts); the piece inside is dropped. What is left
 // grows by at most a corner a plane: the buffers hold the fragment's corners and one more
 // for each plane, or the rest is cut short.
-inline void subtractConeWith(const Vec3* corners, int count, const Cone& cone, const ConeBuffers& b,
+[[gnu::always_inline]] inline void subtractConeWith(const Vec3* corners, int count, const Cone& cone, const ConeBuffers& b,
   std::vector<Vec3>& out, std::vector<int>& outStarts)
 {
   for (int k = 0; k < cone.count; ++k)
@@ -332,7 +332,7 @@ int findSilhouettes(const BlockerPolygons& blockers, const Vec3& emitterNormal, 
   w.silhouetteSolid.clear();
   w.silhouetteStart.clear();
   w.silhouetteCount.clear();
-  if (!blockers.convexSolids)
+  if (blockers.silhouetted == 0)
   {
     return 0;
   }
@@ -536,6 +536,7 @@ void BlockerPolygons::clear()
   convex.clear();
   firstFace = 0;
   convexSolids = nullptr;
+  silhouetted = 0;
 }
 
 void BlockerPolygons::add(const Vec3* polygon, int count, int solid, int convexSolid)
@@ -547,6 +548,7 @@ void BlockerPolygons::add(const Vec3* polygon, int count, int solid, int convexS
   normals.push_back(len > 0 ? area / len : Vec3());
   solids.push_back(solid);
   convex.push_back(convexSolid);
+  silhouetted += convexSolid >= 0 && convexSolids && !convexSolids->solids[convexSolid].creases.empty() ? 1 : 0;
 }
 
 void BlockerPolygons::add(const BlockerPolygons& from, int b)
@@ -558,6 +560,8 @@ void BlockerPolygons::add(const BlockerPolygons& from, int b)
   solids.push_back(from.solids[b]);
   convex.push_back(from.convex[b]);
   convexSolids = from.convexSolids;
+  const int c = from.convex[b];
+  silhouetted += c >= 0 && convexSolids && !convexSolids->solids[c].creases.empty() ? 1 : 0;
 }
 
 void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,

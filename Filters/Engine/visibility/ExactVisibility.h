@@ -39,6 +39,9 @@ struct BlockerPolygons
   /// cut then takes a closed solid's silhouette for all its faces (Silhouette.h). Copied
   /// with each polygon taken from another set.
   const ConvexSolids* convexSolids = nullptr;
+  /// How many polygons bound a solid that has a silhouette (ConvexSolid::creases): where
+  /// none does, the cut looks for none.
+  int silhouetted = 0;
   int size() const { return static_cast<int>(starts.size()) - 1; }
   void clear();
   /// Appends a polygon, its normal computed.

@@ -33,13 +33,21 @@ int silhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
     {
       continue;
     }
+    // Through x and the edge; the tangent plane along a silhouette edge keeps the whole
+    // solid, its centre with it (the inscribed ball's radius away), on one side. An edge
+    // seen end-on (x on its line, as a ground point in line with a building's wall) bounds
+    // nothing, and its neighbours close the cone; one seen within 1e-10 of end-on is left
+    // out too, as rounding would turn its plane anywhere.
+    const Vec3 u = c.a - x, w = c.b - x;
+    const Vec3 v = cross(u, w);
+    if (!(dot(v, v) > 1e-20 * dot(u, u) * dot(w, w)))
+    {
+      continue;
+    }
     if (count == capacity)
     {
       return -1;
     }
-    // Through x and the edge; the tangent plane along a silhouette edge keeps the whole
-    // solid, its centre with it (the inscribed ball's radius away), on one side.
-    const Vec3 v = cross(c.a - x, c.b - x);
     planes[count++] = dot(v, centre) > 0 ? -v : v;
   }
   return count >= 3 ? count : -1;

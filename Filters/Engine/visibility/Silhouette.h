@@ -18,7 +18,8 @@ struct ConvexSolid;
 
 /// Writes to `planes` (relative to `x`: each passes through the origin, not normalised)
 /// the planes through x and each silhouette edge of `solid` seen from x: the creases
-/// between a plane x is in front of and one it is on or behind. Each is oriented so that
+/// between a plane x is in front of and one it is on or behind (those seen end-on left
+/// out: they bound nothing). Each is oriented so that
 /// the solid's centre lies on its negative side: the hidden cone is where all are
 /// negative (the exact cut's convention). Returns how many, or -1 where the solid has no
 /// creases, x is not in front of any of its planes by more than `margin`, or there are
