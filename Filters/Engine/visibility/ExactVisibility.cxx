@@ -397,7 +397,8 @@ bool subtractFromFragments(const Cone& cone, bool silhouette, ClipWorkspace& w)
   {
     const Vec3* corners = &w.corners[w.fragments[k]];
     const int count = w.fragments[k + 1] - w.fragments[k];
-    if (silhouette)
+    // A box's silhouette fits the fixed buffers as a blocker's cone does.
+    if (silhouette && count + cone.count + 2 > MaxCorners)
     {
       subtractSilhouette(corners, count, cone, w, w.nextCorners, w.nextFragments);
     }
