@@ -256,3 +256,45 @@ TEST(Silhouette, AFineEllipsoidsLongSilhouette)
   EXPECT_EQ(cuts.bySilhouette, cuts.points);
   EXPECT_GT(cuts.mostPlanes, sr::ClipWorkspace::MaxCorners);
 }
+
+TEST(Silhouette, AFloatingBoxSeenAlongItsFaces)
+{
+  // Quads: merged planes, blockers that are patch outlines, and silhouettes of four to six
+  // planes, cut in the fixed buffers. Points in the planes of its faces x = 0.3 and
+  // y = 0.35, and on the line of its edge there, see those faces end-on.
+  sr::SceneInput in = squares();
+  sr::SceneInput cube = unitCube();
+  const std::int64_t base = static_cast<std::int64_t>(in.points.size());
+  for (const Vec3& p : cube.points)
+  {
+    in.points.push_back({ 0.3 + 0.3 * p.x, 0.35 + 0.25 * p.y, 0.4 + 0.2 * p.z });
+  }
+  for (std::vector<std::int64_t> polygon : cube.polygons)
+  {
+    for (std::int64_t& v : polygon)
+    {
+      v += base;
+    }
+    in.polygons.push_back(polygon);
+  }
+  in.emission.assign(in.polygons.size(), 0.0);
+  in.reflectance.assign(in.polygons.size(), 0.5);
+  const sr::Scene scene = srtest::buildScene(in);
+  const sr::ConvexSolids solids = solidsOf(scene);
+  ASSERT_EQ(solids.size(), 1);
+  EXPECT_EQ(solids.solids[0].creases.size(), 12u);
+  const Cuts cuts = compareCuts(scene, solids, {}, 20);
+  std::vector<std::pair<Vec3, Vec3>> along;
+  for (const double t : { -0.2, 0.1, 0.35, 0.5, 0.8 })
+  {
+    along.push_back({ { 0.3, t, 0 }, { 0, 0, 1 } });
+    along.push_back({ { t, 0.35, 0 }, { 0, 0, 1 } });
+  }
+  along.push_back({ { 0.3, 0.35, 0 }, { 0, 0, 1 } });
+  const Cuts end = compareCutsAt(scene, solids, along);
+  EXPECT_GT(cuts.partial, cuts.points / 5);
+  EXPECT_EQ(cuts.bySilhouette, cuts.points);
+  EXPECT_LE(cuts.mostPlanes, 6);
+  EXPECT_GT(end.partial, 0);
+  EXPECT_EQ(end.bySilhouette, end.points);
+}
