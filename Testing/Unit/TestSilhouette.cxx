@@ -7,10 +7,14 @@
 //   the faces' shadows (ShadowUnion, code the silhouette shares nothing with), to
 //   rounding. Three ellipsoids one above another make each cut after the first meet the
 //   fragments the first left; points level with an ellipsoid (not wholly in the slab)
-//   must fall back to its faces.
+//   must fall back to its faces;
+// - a floating box (quads, merged planes) from points in its faces' planes;
+// - that the transport's pair integral reaches them.
 #include "scene/Bvh.h"
 #include "scene/ConvexSolids.h"
 #include "scene/Scene.h"
+#include "transport/PairScratch.h"
+#include "transport/Transport.h"
 #include "visibility/ExactVisibility.h"
 #include "visibility/Silhouette.h"
 #include "UnitTestSupport.h"
@@ -297,4 +301,24 @@ TEST(Silhouette, AFloatingBoxSeenAlongItsFaces)
   EXPECT_LE(cuts.mostPlanes, 6);
   EXPECT_GT(end.partial, 0);
   EXPECT_EQ(end.bySilhouette, end.points);
+}
+
+TEST(Silhouette, TheTransportsPairIntegralReachesThem)
+{
+  // Through the pair's shaft, its blockers' gathering, the face drop and each element's
+  // culled blockers to the point's cut: a lost solids pointer on the way would switch the
+  // silhouettes off with every factor unchanged.
+  sr::SceneInput in = squares();
+  srtest::appendGeodesicSphere(in, 2, { 0.5, 0.5, 0.5 }, { 0.25, 0.2, 0.1 }, false);
+  in.emission.assign(in.polygons.size(), 0.0);
+  in.emission[0] = 1;
+  in.reflectance.assign(in.polygons.size(), 0.5);
+  const sr::Scene scene = srtest::buildScene(in);
+  const sr::RadiosityOptions options;
+  const sr::Transport transport(scene, sr::transportOptions(options));
+  sr::PairScratch scratch;
+  sr::VisibilityStats stats;
+  const sr::PairFactor f = transport.pairFormFactor(0, 1, transport.pairTolerance(), scratch, stats);
+  EXPECT_GT(f.value, 0.05);
+  EXPECT_GT(scratch.quadrature.clip.silhouetteCuts, 0) << "no point cut the ellipsoid as its silhouette";
 }

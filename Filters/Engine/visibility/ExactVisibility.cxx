@@ -424,6 +424,7 @@ bool cutSilhouettes(ClipWorkspace& w)
       continue;
     }
     const Cone cone{ &w.silhouette[std::size_t(w.silhouetteStart[k])], w.silhouetteCount[k] };
+    ++w.silhouetteCuts;
     if (!subtractFromFragments(cone, true, w))
     {
       return false;

@@ -9,6 +9,7 @@
 #include "base/Vec3.h"
 #include "visibility/ShadowUnion.h"
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -93,6 +94,8 @@ struct ClipWorkspace
   std::vector<char> silhouetteCovers, silhouetteFront;
   std::vector<Vec3> silhouetteRest[2], silhouettePiece;
   std::vector<double> silhouetteDots;
+  /// Silhouettes cut with this workspace so far (each solid at each point once).
+  std::int64_t silhouetteCuts = 0;
 };
 
 /// Blocker polygons past which a point's cut takes the union of their shadows
