@@ -454,8 +454,9 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
   const bool silhouettes = method == CutMethod::ByCount || method == CutMethod::Fragments;
   const int covered = silhouettes ? findSilhouettes(blockers, emitterNormal, height, x, offset, w) : 0;
   // Each solid cut by its silhouette counts once; the others' faces are in the rest.
-  const int cuts = blockers.size() - covered +
-    int(std::count_if(w.silhouetteCount.begin(), w.silhouetteCount.end(), [](int n) { return n >= 0; }));
+  const int cuts = covered == 0 ? blockers.size()
+                                : blockers.size() - covered +
+      int(std::count_if(w.silhouetteCount.begin(), w.silhouetteCount.end(), [](int n) { return n >= 0; }));
   if (method == CutMethod::ShadowUnion || (method == CutMethod::ByCount && cuts > MaxFragmentCutBlockers))
   {
     return unionCutFactor(a, count, emitterNormal, height, x, n, blockers, offset, w);
