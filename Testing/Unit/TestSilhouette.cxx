@@ -85,6 +85,20 @@ sr::SceneInput squares()
   return in;
 }
 
+// The squares with geodesic ellipsoids of `level` (each a centre and semi-axes) between
+// them, every patch grey, none emitting.
+sr::SceneInput ellipsoidsBetweenSquares(int level, const std::vector<std::pair<Vec3, Vec3>>& ellipsoids)
+{
+  sr::SceneInput in = squares();
+  for (const auto& [centre, axes] : ellipsoids)
+  {
+    srtest::appendGeodesicSphere(in, level, centre, axes, false);
+  }
+  in.emission.assign(in.polygons.size(), 0.0);
+  in.reflectance.assign(in.polygons.size(), 0.5);
+  return in;
+}
+
 struct Cuts
 {
   int points = 0, partial = 0, bySilhouette = 0, byFaces = 0, mostPlanes = 0;
@@ -153,15 +167,19 @@ Cuts compareCuts(const sr::Scene& scene, const sr::ConvexSolids& solids, const s
   return compareCutsAt(scene, solids, at);
 }
 
-// The unit cube without its floor (z = 0): a building.
-void appendBuilding(sr::SceneInput& in)
+// The unit cube scaled by `size` from `corner`, faces wound outward, appended to `in`
+// (without its floor z = 0 where `floor` is false: a building); every patch grey.
+void appendBox(sr::SceneInput& in, const Vec3& corner, const Vec3& size, bool floor)
 {
   const sr::SceneInput cube = unitCube();
   const std::int64_t base = static_cast<std::int64_t>(in.points.size());
-  in.points.insert(in.points.end(), cube.points.begin(), cube.points.end());
-  for (std::size_t p = 1; p < cube.polygons.size(); ++p)
+  for (const Vec3& p : cube.points)
   {
-    std::vector<std::int64_t> polygon = cube.polygons[p];
+    in.points.push_back({ corner.x + size.x * p.x, corner.y + size.y * p.y, corner.z + size.z * p.z });
+  }
+  for (std::size_t f = floor ? 0 : 1; f < cube.polygons.size(); ++f)
+  {
+    std::vector<std::int64_t> polygon = cube.polygons[f];
     for (std::int64_t& v : polygon)
     {
       v += base;
@@ -199,7 +217,7 @@ TEST(Silhouette, ABuildingWithoutItsFloorHasNoCreases)
   // Its faces are cut one by one: seen over one face or two, as an urban canopy's
   // buildings mostly are, the silhouette's four to six planes cut no faster.
   sr::SceneInput in;
-  appendBuilding(in);
+  appendBox(in, { 0, 0, 0 }, { 1, 1, 1 }, false);
   const sr::Scene scene = srtest::buildScene(in);
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 1);
@@ -209,11 +227,8 @@ TEST(Silhouette, ABuildingWithoutItsFloorHasNoCreases)
 
 TEST(Silhouette, AnEllipsoidCutAsItsSilhouetteHidesWhatItsFacesHide)
 {
-  sr::SceneInput in = squares();
-  srtest::appendGeodesicSphere(in, 3, { 0.52, 0.48, 0.5 }, { 0.28, 0.22, 0.11 }, false);
-  in.emission.assign(in.polygons.size(), 0.0);
-  in.reflectance.assign(in.polygons.size(), 0.5);
-  const sr::Scene scene = srtest::buildScene(in);
+  const sr::Scene scene =
+    srtest::buildScene(ellipsoidsBetweenSquares(3, { { { 0.52, 0.48, 0.5 }, { 0.28, 0.22, 0.11 } } }));
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 1);
   EXPECT_EQ(solids.solids[0].creases.size(), 1920u); // 1280 triangles, no two in a plane
@@ -230,13 +245,9 @@ TEST(Silhouette, EllipsoidsOneAboveAnother)
   // Each cut after the first meets the fragments the planes before it left. (Where the
   // largest could outgrow the workspace, that solid would be cut face by face; the
   // fragments a silhouette leaves are slivers of a few corners, and none comes near.)
-  sr::SceneInput in = squares();
-  srtest::appendGeodesicSphere(in, 3, { 0.45, 0.5, 0.2 }, { 0.25, 0.2, 0.07 }, false);
-  srtest::appendGeodesicSphere(in, 3, { 0.58, 0.46, 0.5 }, { 0.22, 0.26, 0.07 }, false);
-  srtest::appendGeodesicSphere(in, 3, { 0.5, 0.55, 0.8 }, { 0.27, 0.23, 0.07 }, false);
-  in.emission.assign(in.polygons.size(), 0.0);
-  in.reflectance.assign(in.polygons.size(), 0.5);
-  const sr::Scene scene = srtest::buildScene(in);
+  const sr::Scene scene = srtest::buildScene(ellipsoidsBetweenSquares(3,
+    { { { 0.45, 0.5, 0.2 }, { 0.25, 0.2, 0.07 } }, { { 0.58, 0.46, 0.5 }, { 0.22, 0.26, 0.07 } },
+      { { 0.5, 0.55, 0.8 }, { 0.27, 0.23, 0.07 } } }));
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 3);
   const Cuts cuts = compareCuts(scene, solids, {}, 6);
@@ -248,11 +259,8 @@ TEST(Silhouette, AFineEllipsoidsLongSilhouette)
 {
   // 5,120 triangles: silhouettes of more planes than the workspace's fixed buffers hold
   // corners (MaxCorners), cut in buffers grown to fit.
-  sr::SceneInput in = squares();
-  srtest::appendGeodesicSphere(in, 4, { 0.5, 0.5, 0.5 }, { 0.3, 0.27, 0.15 }, false);
-  in.emission.assign(in.polygons.size(), 0.0);
-  in.reflectance.assign(in.polygons.size(), 0.5);
-  const sr::Scene scene = srtest::buildScene(in);
+  const sr::Scene scene =
+    srtest::buildScene(ellipsoidsBetweenSquares(4, { { { 0.5, 0.5, 0.5 }, { 0.3, 0.27, 0.15 } } }));
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 1);
   const Cuts cuts = compareCuts(scene, solids, {}, 4);
@@ -267,22 +275,7 @@ TEST(Silhouette, AFloatingBoxSeenAlongItsFaces)
   // planes, cut in the fixed buffers. Points in the planes of its faces x = 0.3 and
   // y = 0.35, and on the line of its edge there, see those faces end-on.
   sr::SceneInput in = squares();
-  sr::SceneInput cube = unitCube();
-  const std::int64_t base = static_cast<std::int64_t>(in.points.size());
-  for (const Vec3& p : cube.points)
-  {
-    in.points.push_back({ 0.3 + 0.3 * p.x, 0.35 + 0.25 * p.y, 0.4 + 0.2 * p.z });
-  }
-  for (std::vector<std::int64_t> polygon : cube.polygons)
-  {
-    for (std::int64_t& v : polygon)
-    {
-      v += base;
-    }
-    in.polygons.push_back(polygon);
-  }
-  in.emission.assign(in.polygons.size(), 0.0);
-  in.reflectance.assign(in.polygons.size(), 0.5);
+  appendBox(in, { 0.3, 0.35, 0.4 }, { 0.3, 0.25, 0.2 }, true);
   const sr::Scene scene = srtest::buildScene(in);
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 1);
@@ -308,11 +301,8 @@ TEST(Silhouette, TheTransportsPairIntegralReachesThem)
   // Through the pair's shaft, its blockers' gathering, the face drop and each element's
   // culled blockers to the point's cut: a lost solids pointer on the way would switch the
   // silhouettes off with every factor unchanged.
-  sr::SceneInput in = squares();
-  srtest::appendGeodesicSphere(in, 2, { 0.5, 0.5, 0.5 }, { 0.25, 0.2, 0.1 }, false);
-  in.emission.assign(in.polygons.size(), 0.0);
+  sr::SceneInput in = ellipsoidsBetweenSquares(2, { { { 0.5, 0.5, 0.5 }, { 0.25, 0.2, 0.1 } } });
   in.emission[0] = 1;
-  in.reflectance.assign(in.polygons.size(), 0.5);
   const sr::Scene scene = srtest::buildScene(in);
   const sr::RadiosityOptions options;
   const sr::Transport transport(scene, sr::transportOptions(options));

@@ -43,7 +43,8 @@ struct ConvexSolid
   int openPlane = -1;
   /// A closed solid's edges between two of its planes (indices into normals): seen from
   /// a point outside, those between a plane the point is in front of and one it is behind
-  /// are its silhouette (Silhouette.h). Empty for a solid with a missing face.
+  /// are its silhouette (Silhouette.h). Empty for a solid with a missing face, or with a
+  /// triangle of no area (no plane to name).
   struct Crease
   {
     Vec3 a, b;

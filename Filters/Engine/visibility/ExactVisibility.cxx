@@ -324,23 +324,27 @@ void edgePlanes(const Vec3* a, int count, Vec3* planes)
 // The closed convex solids among the blockers that lie wholly in the slab between the
 // point and the emitter's plane (their boxes' corners inside it by more than the offset,
 // as blockerInSlab keeps them): each is cut as its silhouette's cone, which hides what its
-// faces hide together. Records them in the workspace and returns how many blockers their
-// silhouettes stand for. `a` holds the emitter's corners relative to x.
-int findSilhouettes(const BlockerPolygons& blockers, const Vec3& emitterNormal, double height,
-  const Vec3& x, double offset, ClipWorkspace& w)
+// faces hide together. Records them in the workspace.
+struct FoundSilhouettes
+{
+  int blockers = 0; ///< the blockers the silhouettes stand for
+  int solids = 0;   ///< the solids cut by their silhouettes
+};
+FoundSilhouettes findSilhouettes(const BlockerPolygons& blockers, const Vec3& emitterNormal,
+  double height, const Vec3& x, double offset, ClipWorkspace& w)
 {
   w.silhouetteSolid.clear();
   w.silhouetteStart.clear();
   w.silhouetteCount.clear();
+  FoundSilhouettes found;
   if (blockers.silhouetted == 0)
   {
-    return 0;
+    return found;
   }
   w.silhouetteCovers.assign(std::size_t(blockers.size()), 0);
   // The planes' buffer only grows: resizing it down and up again would zero it each time.
   std::size_t used = 0;
   const std::vector<ConvexSolid>& solids = blockers.convexSolids->solids;
-  int covered = 0;
   for (int b = 0; b < blockers.size(); ++b)
   {
     const int id = blockers.convex[b];
@@ -376,14 +380,15 @@ int findSilhouettes(const BlockerPolygons& blockers, const Vec3& emitterNormal, 
       w.silhouetteSolid.push_back(id);
       w.silhouetteStart.push_back(int(start));
       w.silhouetteCount.push_back(count);
+      found.solids += count >= 0 ? 1 : 0;
     }
     if (w.silhouetteCount[k] >= 0)
     {
       w.silhouetteCovers[std::size_t(b)] = 1;
-      ++covered;
+      ++found.blockers;
     }
   }
-  return covered;
+  return found;
 }
 
 // Subtracts `cone` (a silhouette's, or a blocker's) from every fragment of the workspace;
@@ -452,11 +457,11 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
   }
   assert(blockers.normals.size() == static_cast<std::size_t>(blockers.size()));
   const bool silhouettes = method == CutMethod::ByCount || method == CutMethod::Fragments;
-  const int covered = silhouettes ? findSilhouettes(blockers, emitterNormal, height, x, offset, w) : 0;
+  const FoundSilhouettes found =
+    silhouettes ? findSilhouettes(blockers, emitterNormal, height, x, offset, w) : FoundSilhouettes{};
+  const int covered = found.blockers;
   // Each solid cut by its silhouette counts once; the others' faces are in the rest.
-  const int cuts = covered == 0 ? blockers.size()
-                                : blockers.size() - covered +
-      int(std::count_if(w.silhouetteCount.begin(), w.silhouetteCount.end(), [](int n) { return n >= 0; }));
+  const int cuts = blockers.size() - covered + found.solids;
   if (method == CutMethod::ShadowUnion || (method == CutMethod::ByCount && cuts > MaxFragmentCutBlockers))
   {
     return unionCutFactor(a, count, emitterNormal, height, x, n, blockers, offset, w);
@@ -553,7 +558,7 @@ void BlockerPolygons::add(const Vec3* polygon, int count, int solid, int convexS
   normals.push_back(len > 0 ? area / len : Vec3());
   solids.push_back(solid);
   convex.push_back(convexSolid);
-  silhouetted += convexSolid >= 0 && convexSolids && !convexSolids->solids[convexSolid].creases.empty() ? 1 : 0;
+  silhouetted += hasSilhouette(convexSolid) ? 1 : 0;
 }
 
 void BlockerPolygons::add(const BlockerPolygons& from, int b)
@@ -565,8 +570,12 @@ void BlockerPolygons::add(const BlockerPolygons& from, int b)
   solids.push_back(from.solids[b]);
   convex.push_back(from.convex[b]);
   convexSolids = from.convexSolids;
-  const int c = from.convex[b];
-  silhouetted += c >= 0 && convexSolids && !convexSolids->solids[c].creases.empty() ? 1 : 0;
+  silhouetted += hasSilhouette(from.convex[b]) ? 1 : 0;
+}
+
+bool BlockerPolygons::hasSilhouette(int convexSolid) const
+{
+  return convexSolid >= 0 && convexSolids && !convexSolids->solids[std::size_t(convexSolid)].creases.empty();
 }
 
 void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,

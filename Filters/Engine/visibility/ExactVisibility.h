@@ -49,6 +49,8 @@ struct BlockerPolygons
   void add(const Vec3* polygon, int count, int solid = -1, int convexSolid = -1);
   /// Appends polygon `b` of `from`, its normal copied.
   void add(const BlockerPolygons& from, int b);
+  /// Whether convex solid `convexSolid` (or -1) of `convexSolids` has creases.
+  bool hasSilhouette(int convexSolid) const;
 };
 
 /// Groups the blocker triangles `triangles` (ids, any order) into polygons, leaving out
