@@ -12,6 +12,7 @@ add_library(ShaftRadiosityEngine STATIC
   scene/ClosedSolids.cxx
   scene/Enclosure.cxx
   scene/ConvexSolids.cxx
+  scene/CreaseGraph.cxx
   scene/ClusterTree.cxx
   scene/ContactLines.cxx
   scene/PlanarFaces.cxx

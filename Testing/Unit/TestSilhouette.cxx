@@ -13,6 +13,7 @@
 #include "scene/Bvh.h"
 #include "scene/ConvexSolids.h"
 #include "scene/Scene.h"
+#include "scene/SceneLibrary.h"
 #include "transport/PairScratch.h"
 #include "transport/Transport.h"
 #include "visibility/ExactVisibility.h"
@@ -199,7 +200,7 @@ TEST(Silhouette, ACubeSeenOverAFaceShowsFourEdgesAndOverACornerSix)
   ASSERT_EQ(solids.size(), 1);
   const sr::ConvexSolid& cube = solids.solids[0];
   EXPECT_EQ(cube.creases.size(), 12u); // the quads' diagonals are no creases
-  std::vector<char> front;
+  sr::SilhouetteScratch front;
   Vec3 planes[16];
   const Vec3 overFace{ 0.4, 0.7, 3 }, overCorner{ 2.5, -1.5, 3 }, inside{ 0.3, 0.6, 0.5 };
   const int face = sr::silhouettePlanes(cube, overFace, 1e-9, front, planes, 16);
@@ -311,4 +312,111 @@ TEST(Silhouette, TheTransportsPairIntegralReachesThem)
   const sr::PairFactor f = transport.pairFormFactor(0, 1, transport.pairTolerance(), scratch, stats);
   EXPECT_GT(f.value, 0.05);
   EXPECT_GT(scratch.quadrature.clip.silhouetteCuts, 0) << "no point cut the ellipsoid as its silhouette";
+}
+
+// At `points`, the walk's planes against the scan's, bit for bit as sets (the walk's order
+// is its own). Counts in `scratch`.
+void expectTheWalkFindsTheScansPlanes(const sr::ConvexSolid& solid, const std::vector<Vec3>& points,
+  sr::SilhouetteScratch& scratch)
+{
+  const double margin = 1e-9;
+  std::vector<Vec3> walked(8192), scanned(8192);
+  auto order = [](const Vec3& a, const Vec3& b) {
+    return a.x != b.x ? a.x < b.x : (a.y != b.y ? a.y < b.y : a.z < b.z);
+  };
+  int differ = 0;
+  for (const Vec3& x : points)
+  {
+    const int w = sr::walkSilhouettePlanes(solid, x, margin, scratch, walked.data(), 8192);
+    const int s = sr::scanSilhouettePlanes(solid, x, margin, scratch, scanned.data(), 8192);
+    bool same = w == s;
+    if (same && w > 0)
+    {
+      std::sort(walked.begin(), walked.begin() + w, order);
+      std::sort(scanned.begin(), scanned.begin() + s, order);
+      same = std::equal(walked.begin(), walked.begin() + w, scanned.begin());
+    }
+    if (!same && ++differ <= 3)
+    {
+      ADD_FAILURE() << "at (" << x.x << ", " << x.y << ", " << x.z << ") the walk found " << w
+                    << " planes, the scan " << s;
+    }
+  }
+  EXPECT_EQ(differ, 0);
+}
+
+// Points on a grid of a cube `reach` around the solid's centre, outside, inside and on
+// its faces' planes alike.
+std::vector<Vec3> gridAround(const sr::ConvexSolid& solid, double reach, int n)
+{
+  std::vector<Vec3> points;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int k = 0; k < n; ++k)
+      {
+        const Vec3 t(i, j, k);
+        points.push_back(solid.centre + (t * (2.0 / (n - 1)) - Vec3(1, 1, 1)) * reach);
+      }
+    }
+  }
+  return points;
+}
+
+TEST(Silhouette, TheWalkAlongTheCreasesFindsWhatTheScanFinds)
+{
+  // A cube (vertices of three planes), a geodesic ellipsoid (every triangle its own
+  // plane, vertices of five and six) and a latitude-longitude sphere (planar quads, fans
+  // of triangles at the poles): from points all around, the walk's silhouette is the scan's.
+  sr::SilhouetteScratch scratch;
+  const sr::Scene cube = srtest::buildScene(unitCube());
+  const sr::ConvexSolids cubeSolids = solidsOf(cube);
+  ASSERT_EQ(cubeSolids.size(), 1);
+  expectTheWalkFindsTheScansPlanes(cubeSolids.solids[0], gridAround(cubeSolids.solids[0], 2.5, 11), scratch);
+  // The grid's step is 0.5: many points lie in the cube's faces' planes, where the walk
+  // reads a plane within the margin and hands over to the scan.
+  EXPECT_GT(scratch.scans, 1331 + 100);
+
+  const sr::Scene ellipsoid =
+    srtest::buildScene(ellipsoidsBetweenSquares(3, { { { 0.52, 0.48, 0.5 }, { 0.28, 0.22, 0.11 } } }));
+  const sr::ConvexSolids ellipsoidSolids = solidsOf(ellipsoid);
+  ASSERT_EQ(ellipsoidSolids.size(), 1);
+  scratch.walks = 0;
+  expectTheWalkFindsTheScansPlanes(ellipsoidSolids.solids[0], gridAround(ellipsoidSolids.solids[0], 0.9, 13), scratch);
+  EXPECT_GT(scratch.walks, 1500) << "the walk handed most points to the scan";
+
+  const sr::Scene room = srtest::buildScene(sr::sphereRoom(12));
+  const sr::ConvexSolids spheres = solidsOf(room);
+  ASSERT_EQ(spheres.size(), 4);
+  EXPECT_EQ(spheres.solids[0].normals.size(), 288u);
+  scratch.walks = 0;
+  expectTheWalkFindsTheScansPlanes(spheres.solids[0], gridAround(spheres.solids[0], 1.7, 13), scratch);
+  EXPECT_GT(scratch.walks, 1500);
+}
+
+TEST(Silhouette, EveryCreaseTurnsToAnotherOfItsPlaneAtEachEnd)
+{
+  // The turns the walk follows: crease k's turn[s][e] shares plane[s] and vertex[e] with
+  // it, and a turn's turn back about the same vertex across the same plane is k.
+  const sr::Scene scene = srtest::buildScene(sr::sphereRoom(6));
+  const sr::ConvexSolids solids = solidsOf(scene);
+  ASSERT_EQ(solids.size(), 4);
+  const sr::CreaseGraph& g = solids.solids[0].creases;
+  ASSERT_FALSE(g.empty());
+  for (std::size_t k = 0; k < g.size(); ++k)
+  {
+    const sr::CreaseGraph::Crease& c = g.creases[k];
+    for (int s = 0; s < 2; ++s)
+    {
+      for (int e = 0; e < 2; ++e)
+      {
+        const sr::CreaseGraph::Crease& t = g.creases[std::size_t(c.turn[s][e])];
+        EXPECT_TRUE(t.plane[0] == c.plane[s] || t.plane[1] == c.plane[s]);
+        EXPECT_TRUE(t.vertex[0] == c.vertex[e] || t.vertex[1] == c.vertex[e]);
+        const int ts = t.plane[0] == c.plane[s] ? 0 : 1, te = t.vertex[0] == c.vertex[e] ? 0 : 1;
+        EXPECT_EQ(t.turn[ts][te], int(k));
+      }
+    }
+  }
 }

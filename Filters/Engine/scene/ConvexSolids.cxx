@@ -396,6 +396,8 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
       degenerate[s] = 1;
     }
   }
+  std::vector<std::vector<std::array<Vec3, 2>>> creaseEnds(out.solids.size());
+  std::vector<std::vector<std::array<int, 2>>> creasePlanes(out.solids.size());
   for (const std::array<int, 3>& e : joinedPairs)
   {
     const int s = solidOfTriangle[e[0]] >= 0 ? kept[solidOfTriangle[e[0]]] : -1;
@@ -406,8 +408,16 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
     const int p1 = planeOfTriangle[e[0]], p2 = planeOfTriangle[e[2]];
     if (p1 >= 0 && p2 >= 0 && p1 != p2)
     {
-      out.solids[s].creases.push_back(
-        { scene.vertex(e[0], e[1]), scene.vertex(e[0], (e[1] + 1) % 3), { p1, p2 } });
+      creaseEnds[std::size_t(s)].push_back({ scene.vertex(e[0], e[1]), scene.vertex(e[0], (e[1] + 1) % 3) });
+      creasePlanes[std::size_t(s)].push_back({ p1, p2 });
+    }
+  }
+  for (std::size_t s = 0; s < out.solids.size(); ++s)
+  {
+    ConvexSolid& solid = out.solids[s];
+    if (!creaseEnds[s].empty())
+    {
+      solid.creases = buildCreaseGraph(creaseEnds[s], creasePlanes[s], solid.normals, solid.offsets, solid.centre);
     }
   }
   return out;

@@ -21,6 +21,7 @@
 
 #include "base/Box.h"
 #include "base/Vec3.h"
+#include "scene/CreaseGraph.h"
 
 #include <vector>
 
@@ -43,14 +44,9 @@ struct ConvexSolid
   int openPlane = -1;
   /// A closed solid's edges between two of its planes (indices into normals): seen from
   /// a point outside, those between a plane the point is in front of and one it is behind
-  /// are its silhouette (Silhouette.h). Empty for a solid with a missing face, or with a
-  /// triangle of no area (no plane to name).
-  struct Crease
-  {
-    Vec3 a, b;
-    int plane[2];
-  };
-  std::vector<Crease> creases;
+  /// are its silhouette (Silhouette.h), a loop the graph lets it walk. Empty for a solid
+  /// with a missing face, or with a triangle of no area (no plane to name).
+  CreaseGraph creases;
 };
 
 /// True when no point of the convex polygon `corners` lies inside the solid nor can reach

@@ -374,7 +374,7 @@ FoundSilhouettes findSilhouettes(const BlockerPolygons& blockers, const Vec3& em
         {
           w.silhouette.resize(start + MaxSilhouettePlanes);
         }
-        count = silhouettePlanes(solid, x, offset, w.silhouetteFront, &w.silhouette[start], MaxSilhouettePlanes);
+        count = silhouettePlanes(solid, x, offset, w.silhouetteScratch, &w.silhouette[start], MaxSilhouettePlanes);
         used += std::size_t(std::max(count, 0));
       }
       w.silhouetteSolid.push_back(id);

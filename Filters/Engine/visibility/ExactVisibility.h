@@ -8,6 +8,7 @@
 
 #include "base/Vec3.h"
 #include "visibility/ShadowUnion.h"
+#include "visibility/Silhouette.h"
 
 #include <cstdint>
 #include <utility>
@@ -93,7 +94,8 @@ struct ClipWorkspace
   /// corner a plane: its buffers grow to fit.
   std::vector<Vec3> silhouette;
   std::vector<int> silhouetteSolid, silhouetteStart, silhouetteCount;
-  std::vector<char> silhouetteCovers, silhouetteFront;
+  std::vector<char> silhouetteCovers;
+  SilhouetteScratch silhouetteScratch;
   std::vector<Vec3> silhouetteRest[2], silhouettePiece;
   std::vector<double> silhouetteDots;
   /// Silhouettes cut with this workspace so far (each solid at each point once).

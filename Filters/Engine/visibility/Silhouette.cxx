@@ -2,55 +2,269 @@
 
 #include "scene/ConvexSolids.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace sr
 {
 
-int silhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
-  std::vector<char>& front, Vec3* planes, int capacity)
+namespace
 {
-  if (solid.creases.empty())
+
+// Adds the plane through x and silhouette crease `c` to planes[count] (count grows), as
+// silhouettePlanes returns it; false past `capacity`.
+inline bool addPlane(const CreaseGraph& g, const CreaseGraph::Crease& c, const Vec3& x,
+  const Vec3& centre, Vec3* planes, int capacity, int& count)
+{
+  // Through x and the edge; the tangent plane along a silhouette edge keeps the whole
+  // solid, its centre with it (the inscribed ball's radius away), on one side. An edge
+  // seen end-on (x on its line, as a ground point in line with a building's wall) bounds
+  // nothing, and its neighbours close the cone; one seen within 1e-10 of end-on is left
+  // out too, as rounding would turn its plane anywhere.
+  const Vec3 u = g.vertices[std::size_t(c.vertex[0])] - x, w = g.vertices[std::size_t(c.vertex[1])] - x;
+  const Vec3 v = cross(u, w);
+  if (!(dot(v, v) > 1e-20 * dot(u, u) * dot(w, w)))
+  {
+    return true;
+  }
+  if (count == capacity)
+  {
+    return false;
+  }
+  planes[count++] = dot(v, centre) > 0 ? -v : v;
+  return true;
+}
+
+// The planes through x and the silhouette creases `loop`.
+int planesThroughCreases(const ConvexSolid& solid, const Vec3& x, const std::vector<int>& loop,
+  Vec3* planes, int capacity)
+{
+  const Vec3 centre = solid.centre - x;
+  int count = 0;
+  for (int k : loop)
+  {
+    if (!addPlane(solid.creases, solid.creases.creases[std::size_t(k)], x, centre, planes, capacity, count))
+    {
+      return -1;
+    }
+  }
+  return count >= 3 ? count : -1;
+}
+
+int otherPlane(const CreaseGraph::Crease& c, int plane)
+{
+  return c.plane[0] == plane ? c.plane[1] : c.plane[0];
+}
+
+// Which planes x is in front of, tested once each per point.
+struct Sides
+{
+  const ConvexSolid& solid;
+  const Vec3& x;
+  SilhouetteScratch& s;
+  unsigned stamp;
+  double nearest = std::numeric_limits<double>::infinity(); ///< of the planes tested
+
+  bool front(int k)
+  {
+    unsigned& m = s.side[std::size_t(k)];
+    if ((m >> 1) != stamp)
+    {
+      const double d = dot(solid.normals[std::size_t(k)], x) - solid.offsets[std::size_t(k)];
+      nearest = std::min(nearest, std::fabs(d));
+      m = (stamp << 1) | (d > 0 ? 1u : 0u);
+    }
+    return (m & 1u) != 0;
+  }
+};
+
+// The plane facing x most, by the polar measure (CreaseGraph::polar): steepest ascent
+// from the best probe, which ends at the global maximum.
+int mostFacing(const CreaseGraph& g, const Vec3& y)
+{
+  int top = g.probes[0];
+  double best = dot(g.polar[std::size_t(top)], y);
+  for (int p : g.probes)
+  {
+    const double f = dot(g.polar[std::size_t(p)], y);
+    if (f > best)
+    {
+      top = p;
+      best = f;
+    }
+  }
+  for (std::size_t step = 0; step < g.polar.size(); ++step)
+  {
+    int next = -1;
+    for (int i = g.planeStart[std::size_t(top)]; i < g.planeStart[std::size_t(top) + 1]; ++i)
+    {
+      const int j = otherPlane(g.creases[std::size_t(g.planeCreases[std::size_t(i)])], top);
+      const double f = dot(g.polar[std::size_t(j)], y);
+      if (f > best)
+      {
+        next = j;
+        best = f;
+      }
+    }
+    if (next < 0)
+    {
+      break;
+    }
+    top = next;
+  }
+  return top;
+}
+
+// From `top` (x in front of it), steepest descent to a crease between a plane x is in
+// front of and one it is not; -1 where the descent stalls (rounding).
+int firstSilhouetteCrease(const CreaseGraph& g, const Vec3& y, int top, Sides& sides)
+{
+  int at = top;
+  double here = dot(g.polar[std::size_t(at)], y);
+  for (std::size_t step = 0; step < g.polar.size(); ++step)
+  {
+    int lowest = -1;
+    double low = here;
+    for (int i = g.planeStart[std::size_t(at)]; i < g.planeStart[std::size_t(at) + 1]; ++i)
+    {
+      const int c = g.planeCreases[std::size_t(i)];
+      const int j = otherPlane(g.creases[std::size_t(c)], at);
+      if (!sides.front(j))
+      {
+        return c;
+      }
+      const double f = dot(g.polar[std::size_t(j)], y);
+      if (f < low)
+      {
+        lowest = j;
+        low = f;
+      }
+    }
+    if (lowest < 0)
+    {
+      return -1;
+    }
+    at = lowest;
+    here = low;
+  }
+  return -1;
+}
+
+// Follows the boundary of the planes in front of x from silhouette crease `first`: at
+// each vertex, turns across the planes in front until one behind, whose crease is the
+// next. A turn is a permutation of the boundary's creases, so the loop closes; false
+// only past as many steps as there are creases (a broken graph).
+bool followLoop(const CreaseGraph& g, int first, Sides& sides, std::vector<int>& loop)
+{
+  loop.assign(1, first);
+  int crease = first;
+  int side = sides.front(g.creases[std::size_t(first)].plane[0]) ? 0 : 1; // the front plane's
+  int v = g.creases[std::size_t(first)].vertex[1];
+  for (std::size_t steps = 0; steps < 4 * g.size(); ++steps)
+  {
+    const CreaseGraph::Crease& c = g.creases[std::size_t(crease)];
+    const int next = c.turn[side][c.vertex[0] == v ? 0 : 1];
+    const CreaseGraph::Crease& n = g.creases[std::size_t(next)];
+    const int plane = c.plane[side];
+    const int beyond = n.plane[0] == plane ? 1 : 0; // the plane across `next`
+    if (sides.front(n.plane[beyond]))
+    {
+      crease = next; // turn on across it, about the same vertex
+      side = beyond;
+      continue;
+    }
+    if (next == first)
+    {
+      return true;
+    }
+    loop.push_back(next);
+    crease = next;
+    side = 1 - beyond;
+    v = n.vertex[0] == v ? n.vertex[1] : n.vertex[0];
+  }
+  return false;
+}
+
+} // namespace
+
+int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
+  SilhouetteScratch& scratch, Vec3* planes, int capacity)
+{
+  const CreaseGraph& g = solid.creases;
+  if (g.empty())
   {
     return -1;
   }
+  ++scratch.scans;
   const std::size_t n = solid.normals.size();
-  front.resize(n);
-  bool outside = false;
+  scratch.side.resize(std::max(scratch.side.size(), n));
+  double furthest = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < n; ++k)
   {
-    const double s = dot(solid.normals[k], x) - solid.offsets[k];
-    front[k] = s > 0;
-    outside = outside || s > margin;
+    const double d = dot(solid.normals[k], x) - solid.offsets[k];
+    scratch.side[k] = d > 0 ? 1u : 0u; // no stamp: the next walk's stamp differs
+    furthest = std::max(furthest, d);
   }
-  if (!outside)
+  if (!(furthest > margin))
   {
     return -1;
   }
   const Vec3 centre = solid.centre - x;
   int count = 0;
-  for (const ConvexSolid::Crease& c : solid.creases)
+  for (const CreaseGraph::Crease& c : g.creases)
   {
-    if (front[c.plane[0]] == front[c.plane[1]])
-    {
-      continue;
-    }
-    // Through x and the edge; the tangent plane along a silhouette edge keeps the whole
-    // solid, its centre with it (the inscribed ball's radius away), on one side. An edge
-    // seen end-on (x on its line, as a ground point in line with a building's wall) bounds
-    // nothing, and its neighbours close the cone; one seen within 1e-10 of end-on is left
-    // out too, as rounding would turn its plane anywhere.
-    const Vec3 u = c.a - x, w = c.b - x;
-    const Vec3 v = cross(u, w);
-    if (!(dot(v, v) > 1e-20 * dot(u, u) * dot(w, w)))
-    {
-      continue;
-    }
-    if (count == capacity)
+    if (scratch.side[std::size_t(c.plane[0])] != scratch.side[std::size_t(c.plane[1])] &&
+      !addPlane(g, c, x, centre, planes, capacity, count))
     {
       return -1;
     }
-    planes[count++] = dot(v, centre) > 0 ? -v : v;
   }
   return count >= 3 ? count : -1;
+}
+
+int silhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
+  SilhouetteScratch& scratch, Vec3* planes, int capacity)
+{
+  return solid.normals.size() > SilhouetteWalkPlanes
+    ? walkSilhouettePlanes(solid, x, margin, scratch, planes, capacity)
+    : scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity);
+}
+
+int walkSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
+  SilhouetteScratch& scratch, Vec3* planes, int capacity)
+{
+  const CreaseGraph& g = solid.creases;
+  if (g.empty())
+  {
+    return -1;
+  }
+  const std::size_t n = solid.normals.size();
+  scratch.side.resize(std::max(scratch.side.size(), n));
+  // Stamps from 1: the scan leaves 0 or 1, and a fresh entry 0.
+  if (++scratch.stamp >= (1u << 30))
+  {
+    std::fill(scratch.side.begin(), scratch.side.end(), 0u);
+    scratch.stamp = 1;
+  }
+  Sides sides{ solid, x, scratch, scratch.stamp };
+  const Vec3 y = x - solid.centre;
+  const int top = mostFacing(g, y);
+  if (!(dot(solid.normals[std::size_t(top)], x) - solid.offsets[std::size_t(top)] > margin))
+  {
+    // Maybe inside, maybe a plane the climb ranks lower stands further off: the scan says.
+    return scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity);
+  }
+  sides.front(top);
+  const int first = firstSilhouetteCrease(g, y, top, sides);
+  // Near a plane the loop read, rounding may split the planes in front into two patches
+  // (two loops): read them all.
+  if (first < 0 || !followLoop(g, first, sides, scratch.loop) || !(sides.nearest > margin))
+  {
+    return scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity);
+  }
+  ++scratch.walks;
+  return planesThroughCreases(solid, x, scratch.loop, planes, capacity);
 }
 
 } // namespace sr

@@ -9,6 +9,8 @@
 
 #include "base/Vec3.h"
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace sr
@@ -16,15 +18,44 @@ namespace sr
 
 struct ConvexSolid;
 
+/// Scratch space for silhouettePlanes, kept between points: which planes the current
+/// point has been tested against, and the loop found.
+struct SilhouetteScratch
+{
+  std::vector<unsigned> side; ///< per plane: (stamp << 1) | in front
+  unsigned stamp = 0;
+  std::vector<int> loop;
+  std::int64_t walks = 0; ///< silhouettes found by walking the crease graph
+  std::int64_t scans = 0; ///< by reading every crease (near-degenerate points)
+};
+
 /// Writes to `planes` (relative to `x`: each passes through the origin, not normalised)
 /// the planes through x and each silhouette edge of `solid` seen from x: the creases
 /// between a plane x is in front of and one it is on or behind (those seen end-on left
-/// out: they bound nothing). Each is oriented so that
-/// the solid's centre lies on its negative side: the hidden cone is where all are
-/// negative (the exact cut's convention). Returns how many, or -1 where the solid has no
-/// creases, x is not in front of any of its planes by more than `margin`, or there are
-/// more than `capacity`. `front` is scratch space.
+/// out: they bound nothing). Each is oriented so that the solid's centre lies on its
+/// negative side: the hidden cone is where all are negative (the exact cut's
+/// convention). Returns how many, or -1 where the solid has no creases, x is not in front
+/// of any of its planes by more than `margin`, or there are more than `capacity`.
+///
+/// Reads every crease (scanSilhouettePlanes) or walks the crease graph
+/// (walkSilhouettePlanes) by the solid's size: the same planes either way.
 int silhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
-  std::vector<char>& front, Vec3* planes, int capacity);
+  SilhouetteScratch& scratch, Vec3* planes, int capacity);
+
+/// Past this many planes the walk is faster. Measured per point around latitude-longitude
+/// spheres: at 288 planes the scan took 0.98 us and the walk 1.12, at 1,152 planes 3.1
+/// and 2.3, at 4,608 planes 12.2 and 4.8 (its silhouette is 151 creases long).
+constexpr std::size_t SilhouetteWalkPlanes = 512;
+
+/// By testing every plane and every crease; the planes in the creases' order.
+int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
+  SilhouetteScratch& scratch, Vec3* planes, int capacity);
+
+/// By walking the crease graph (CreaseGraph.h); the planes in an order that depends on x
+/// alone. Where x is within `margin` of a plane the walk reads (rounding could then
+/// split the planes in front of x into two patches), or the descent to the silhouette
+/// stalls, it scans instead.
+int walkSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
+  SilhouetteScratch& scratch, Vec3* planes, int capacity);
 
 } // namespace sr
