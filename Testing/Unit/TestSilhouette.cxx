@@ -233,12 +233,74 @@ TEST(Silhouette, AnEllipsoidCutAsItsSilhouetteHidesWhatItsFacesHide)
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 1);
   EXPECT_EQ(solids.solids[0].creases.size(), 1920u); // 1280 triangles, no two in a plane
-  // Level with the ellipsoid's middle, beside it: the slab from there to the emitter
-  // holds only its top half, so its faces are cut.
+  // Level with the ellipsoid's middle, beside it: the silhouette's cone reaches below the
+  // point too, but a ray up to the emitter meets only the top half, as the faces do.
   const Cuts cuts = compareCuts(scene, solids, { { 0.05, 0.5, 0.5 }, { 0.9, 0.2, 0.45 } });
   EXPECT_GT(cuts.partial, cuts.points / 5);
-  EXPECT_GT(cuts.bySilhouette, cuts.points / 2);
-  EXPECT_GE(cuts.byFaces, 2);
+  EXPECT_EQ(cuts.bySilhouette, cuts.points);
+}
+
+// Points below and beside the emitter's edge x = 1 (facing up, and tilted towards it),
+// where a solid through the emitter's plane beside that edge stands between.
+std::vector<std::pair<Vec3, Vec3>> besideTheEmittersEdge()
+{
+  std::vector<std::pair<Vec3, Vec3>> at;
+  for (int i = 0; i <= 12; ++i)
+  {
+    for (int j = 0; j <= 8; ++j)
+    {
+      const double x = 1.0 + 1.8 * i / 12, y = -0.3 + 1.6 * j / 8;
+      at.push_back({ { x, y, 0 }, { 0, 0, 1 } });
+      at.push_back({ { x, y, 0.6 }, { -0.6, 0, 0.8 } });
+    }
+  }
+  return at;
+}
+
+TEST(Silhouette, ASolidThroughTheEmittersPlaneIsCutAsItsPartInFront)
+{
+  // A ray from below to the emitter (z = 1) ends in its plane, so only a solid's part
+  // below can stop it: the cut is that part's silhouette, the silhouette's creases that
+  // reach below and the edges of the cut face (in z = 1) that border a face the point
+  // sees from in front.
+  // - An ellipsoid that reaches 0.07 above the plane beside the emitter shadows it.
+  const sr::Scene low =
+    srtest::buildScene(ellipsoidsBetweenSquares(3, { { { 1.3, 0.5, 0.97 }, { 0.22, 0.2, 0.1 } } }));
+  const sr::ConvexSolids lowSolids = solidsOf(low);
+  ASSERT_EQ(lowSolids.size(), 1);
+  const Cuts cuts = compareCutsAt(low, lowSolids, besideTheEmittersEdge());
+  EXPECT_GT(cuts.partial, cuts.points / 5);
+  EXPECT_EQ(cuts.bySilhouette, cuts.points);
+  // - One that dips 0.01 below the plane beside the emitter, and above it reaches back
+  //   over the emitter's edge: the whole ellipsoid's cone would hide that edge behind its
+  //   upper part (rays that pass the emitter and go on), the cut face's edges do not.
+  const sr::Scene high =
+    srtest::buildScene(ellipsoidsBetweenSquares(3, { { { 1.2, 0.5, 1.09 }, { 0.3, 0.2, 0.1 } } }));
+  const sr::ConvexSolids highSolids = solidsOf(high);
+  ASSERT_EQ(highSolids.size(), 1);
+  const Cuts over = compareCutsAt(high, highSolids, besideTheEmittersEdge());
+  EXPECT_EQ(over.bySilhouette, over.points);
+  // - A leaning box (a solid of few planes: its creases are read, not walked), through
+  //   the plane beside the emitter and over its edge above. Points in the planes of its
+  //   sides y = 0.3 and y = 0.7 are cut face by face (the cut face's edges there would be
+  //   unsure).
+  sr::SceneInput in = squares();
+  const Vec3 b[4] = { { 1.1, 0.3, 0.95 }, { 1.4, 0.3, 0.95 }, { 1.4, 0.7, 0.95 }, { 1.1, 0.7, 0.95 } };
+  const Vec3 lean(-0.25, 0, 0.2);
+  addQuad(in, b[0], b[3], b[2], b[1]);
+  addQuad(in, b[0] + lean, b[1] + lean, b[2] + lean, b[3] + lean);
+  addQuad(in, b[0], b[1], b[1] + lean, b[0] + lean);
+  addQuad(in, b[2], b[3], b[3] + lean, b[2] + lean);
+  addQuad(in, b[3], b[0], b[0] + lean, b[3] + lean);
+  addQuad(in, b[1], b[2], b[2] + lean, b[1] + lean);
+  in.emission.assign(in.polygons.size(), 0.0);
+  in.reflectance.assign(in.polygons.size(), 0.5);
+  const sr::Scene box = srtest::buildScene(in);
+  const sr::ConvexSolids boxSolids = solidsOf(box);
+  ASSERT_EQ(boxSolids.size(), 1);
+  const Cuts boxCuts = compareCutsAt(box, boxSolids, besideTheEmittersEdge());
+  EXPECT_GT(boxCuts.partial, boxCuts.points / 5);
+  EXPECT_EQ(boxCuts.bySilhouette, boxCuts.points - 52);
 }
 
 TEST(Silhouette, EllipsoidsOneAboveAnother)

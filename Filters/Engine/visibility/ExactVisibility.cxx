@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <iterator>
+#include <limits>
 
 namespace sr
 {
@@ -321,17 +323,36 @@ void edgePlanes(const Vec3* a, int count, Vec3* planes)
   return shadows == 0 ? pointToConvexPolygon(n, a, count, emitterNormal) : w.shadows.visibleFactor(n);
 }
 
-// The closed convex solids among the blockers that lie wholly in the slab between the
-// point and the emitter's plane (their boxes' corners inside it by more than the offset,
-// as blockerInSlab keeps them): each is cut as its silhouette's cone, which hides what its
-// faces hide together. Records them in the workspace.
+// The closed convex solids among the blockers, each cut as its silhouette's cone, which
+// hides what its faces hide together: the whole solid's where its box lies in front of the
+// emitter's plane by more than the offset, else the silhouette of its part in front
+// (SolidClip), unless a vertex lies within the offset of that plane. Records them in the
+// workspace.
 struct FoundSilhouettes
 {
   int blockers = 0; ///< the blockers the silhouettes stand for
   int solids = 0;   ///< the solids cut by their silhouettes
 };
+// The cut of solid `id` by the emitter's plane, from the workspace's few recent ones.
+const SolidClip& solidClip(const ConvexSolid& solid, int id, const Vec3& normal, double planeOffset,
+  double margin, ClipWorkspace& w)
+{
+  for (const SolidClip& c : w.solidClips)
+  {
+    if (c.solid == id && c.offset == planeOffset && c.normal == normal)
+    {
+      return c;
+    }
+  }
+  SolidClip& c = w.solidClips[std::size_t(w.nextSolidClip)];
+  w.nextSolidClip = (w.nextSolidClip + 1) % int(std::size(w.solidClips));
+  c.solid = id;
+  clipSolid(solid, normal, planeOffset, margin, c);
+  return c;
+}
+
 FoundSilhouettes findSilhouettes(const BlockerPolygons& blockers, const Vec3& emitterNormal,
-  double height, const Vec3& x, double offset, ClipWorkspace& w)
+  double emitterOffset, double height, const Vec3& x, double offset, ClipWorkspace& w)
 {
   w.silhouetteSolid.clear();
   w.silhouetteStart.clear();
@@ -360,21 +381,29 @@ FoundSilhouettes findSilhouettes(const BlockerPolygons& blockers, const Vec3& em
     if (k == w.silhouetteSolid.size())
     {
       const ConvexSolid& solid = solids[id];
-      bool inSlab = true;
-      for (int c = 0; c < 8 && inSlab; ++c)
+      // Heights above the emitter's plane: a ray from x to the emitter ends there, so a
+      // solid that reaches beyond it is cut by it first. Above x's own level the solid
+      // needs nothing: a ray going down to the emitter meets it below x or not at all.
+      double lowest = std::numeric_limits<double>::infinity();
+      for (int c = 0; c < 8; ++c)
       {
-        const double h = height + dot(emitterNormal, solid.box.corner(c) - x);
-        inSlab = h > offset && h < height - offset;
+        lowest = std::min(lowest, height + dot(emitterNormal, solid.box.corner(c) - x));
       }
       const std::size_t start = used;
       int count = -1;
-      if (inSlab)
+      const SolidClip* clip = nullptr;
+      if (!(lowest > offset))
+      {
+        clip = &solidClip(solid, id, emitterNormal, emitterOffset, offset, w);
+      }
+      if (!clip || clip->usable)
       {
         if (w.silhouette.size() < start + MaxSilhouettePlanes)
         {
           w.silhouette.resize(start + MaxSilhouettePlanes);
         }
-        count = silhouettePlanes(solid, x, offset, w.silhouetteScratch, &w.silhouette[start], MaxSilhouettePlanes);
+        count = silhouettePlanes(
+          solid, x, offset, w.silhouetteScratch, &w.silhouette[start], MaxSilhouettePlanes, clip);
         used += std::size_t(std::max(count, 0));
       }
       w.silhouetteSolid.push_back(id);
@@ -458,7 +487,8 @@ double visiblePolygonFactor(const Vec3* polygon, int count, const Vec3& emitterN
   assert(blockers.normals.size() == static_cast<std::size_t>(blockers.size()));
   const bool silhouettes = method == CutMethod::ByCount || method == CutMethod::Fragments;
   const FoundSilhouettes found =
-    silhouettes ? findSilhouettes(blockers, emitterNormal, height, x, offset, w) : FoundSilhouettes{};
+    silhouettes ? findSilhouettes(blockers, emitterNormal, dot(emitterNormal, polygon[0]), height, x, offset, w)
+                : FoundSilhouettes{};
   const int covered = found.blockers;
   // Each solid cut by its silhouette counts once; the others' faces are in the rest.
   const int cuts = blockers.size() - covered + found.solids;

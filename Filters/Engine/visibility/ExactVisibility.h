@@ -96,6 +96,9 @@ struct ClipWorkspace
   std::vector<int> silhouetteSolid, silhouetteStart, silhouetteCount;
   std::vector<char> silhouetteCovers;
   SilhouetteScratch silhouetteScratch;
+  /// Solids cut by an emitter's plane, for the points of one pair: the few most recent.
+  SolidClip solidClips[4];
+  int nextSolidClip = 0;
   std::vector<Vec3> silhouetteRest[2], silhouettePiece;
   std::vector<double> silhouetteDots;
   /// Silhouettes cut with this workspace so far (each solid at each point once).

@@ -36,18 +36,59 @@ inline bool addPlane(const CreaseGraph& g, const CreaseGraph::Crease& c, const V
   return true;
 }
 
-// The planes through x and the silhouette creases `loop`.
+// With a clip, the planes through x and the edges of the cut face that border a plane x
+// is in front of, after the `count` already in `planes`: the plane through x that holds
+// the line where plane k meets the cut, g(p) = f_k(x) h(p) - h(x) f_k(p) (f_k the plane's
+// signed distance, h the cut's), which is zero at x and on that line and positive on the
+// cut solid. False past `capacity`, or where x lies within `margin` of a crossing plane.
+bool addCutFacePlanes(const ConvexSolid& solid, const SolidClip& clip, const Vec3& x, double margin,
+  Vec3* planes, int capacity, int& count)
+{
+  const double h = dot(clip.normal, x) - clip.offset;
+  for (int k : clip.crossing)
+  {
+    const Vec3& n = solid.normals[std::size_t(k)];
+    const double f = dot(n, x) - solid.offsets[std::size_t(k)];
+    if (!(std::fabs(f) > margin))
+    {
+      return false;
+    }
+    if (f < 0)
+    {
+      continue; // a plane x is behind: the edge lies between two faces facing away
+    }
+    const Vec3 v = n * h - clip.normal * f; // -grad g: the cut solid on its negative side
+    if (!(dot(v, v) > 1e-20 * (h * h + f * f)))
+    {
+      continue;
+    }
+    if (count == capacity)
+    {
+      return false;
+    }
+    planes[count++] = v;
+  }
+  return true;
+}
+
+// The planes through x and the silhouette creases `loop` (those that reach the clip's
+// side), and the cut face's.
 int planesThroughCreases(const ConvexSolid& solid, const Vec3& x, const std::vector<int>& loop,
-  Vec3* planes, int capacity)
+  Vec3* planes, int capacity, const SolidClip* clip, double margin)
 {
   const Vec3 centre = solid.centre - x;
   int count = 0;
   for (int k : loop)
   {
-    if (!addPlane(solid.creases, solid.creases.creases[std::size_t(k)], x, centre, planes, capacity, count))
+    if ((!clip || clip->creaseAbove[std::size_t(k)]) &&
+      !addPlane(solid.creases, solid.creases.creases[std::size_t(k)], x, centre, planes, capacity, count))
     {
       return -1;
     }
+  }
+  if (clip && !addCutFacePlanes(solid, *clip, x, margin, planes, capacity, count))
+  {
+    return -1;
   }
   return count >= 3 ? count : -1;
 }
@@ -188,8 +229,56 @@ bool followLoop(const CreaseGraph& g, int first, Sides& sides, std::vector<int>&
 
 } // namespace
 
+void clipSolid(const ConvexSolid& solid, const Vec3& normal, double offset, double margin, SolidClip& clip)
+{
+  const CreaseGraph& g = solid.creases;
+  clip.normal = normal;
+  clip.offset = offset;
+  clip.usable = false;
+  clip.creaseAbove.assign(g.size(), 0);
+  clip.crossing.clear();
+  clip.heights.resize(g.vertices.size());
+  bool above = false;
+  for (std::size_t v = 0; v < g.vertices.size(); ++v)
+  {
+    const double h = dot(normal, g.vertices[v]) - offset;
+    if (!(std::fabs(h) > margin))
+    {
+      return;
+    }
+    clip.heights[v] = h;
+    above = above || h > 0;
+  }
+  if (!above || g.empty())
+  {
+    return;
+  }
+  for (std::size_t c = 0; c < g.size(); ++c)
+  {
+    const CreaseGraph::Crease& k = g.creases[c];
+    clip.creaseAbove[c] = clip.heights[std::size_t(k.vertex[0])] > 0 || clip.heights[std::size_t(k.vertex[1])] > 0;
+  }
+  for (std::size_t k = 0; k + 1 < g.planeStart.size(); ++k)
+  {
+    bool up = false, down = false;
+    for (int i = g.planeStart[k]; i < g.planeStart[k + 1]; ++i)
+    {
+      const CreaseGraph::Crease& c = g.creases[std::size_t(g.planeCreases[std::size_t(i)])];
+      for (int e = 0; e < 2; ++e)
+      {
+        (clip.heights[std::size_t(c.vertex[e])] > 0 ? up : down) = true;
+      }
+    }
+    if (up && down)
+    {
+      clip.crossing.push_back(int(k));
+    }
+  }
+  clip.usable = true;
+}
+
 int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
-  SilhouetteScratch& scratch, Vec3* planes, int capacity)
+  SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip)
 {
   const CreaseGraph& g = solid.creases;
   if (g.empty())
@@ -212,10 +301,19 @@ int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
   }
   const Vec3 centre = solid.centre - x;
   int count = 0;
-  for (const CreaseGraph::Crease& c : g.creases)
+  for (std::size_t k = 0; k < g.size(); ++k)
   {
+    const CreaseGraph::Crease& c = g.creases[k];
     if (scratch.side[std::size_t(c.plane[0])] != scratch.side[std::size_t(c.plane[1])] &&
-      !addPlane(g, c, x, centre, planes, capacity, count))
+      (!clip || clip->creaseAbove[k]) && !addPlane(g, c, x, centre, planes, capacity, count))
+    {
+      return -1;
+    }
+  }
+  if (clip)
+  {
+    ++scratch.clipped;
+    if (!addCutFacePlanes(solid, *clip, x, margin, planes, capacity, count))
     {
       return -1;
     }
@@ -224,15 +322,15 @@ int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
 }
 
 int silhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
-  SilhouetteScratch& scratch, Vec3* planes, int capacity)
+  SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip)
 {
   return solid.normals.size() > SilhouetteWalkPlanes
-    ? walkSilhouettePlanes(solid, x, margin, scratch, planes, capacity)
-    : scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity);
+    ? walkSilhouettePlanes(solid, x, margin, scratch, planes, capacity, clip)
+    : scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity, clip);
 }
 
 int walkSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
-  SilhouetteScratch& scratch, Vec3* planes, int capacity)
+  SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip)
 {
   const CreaseGraph& g = solid.creases;
   if (g.empty())
@@ -253,7 +351,7 @@ int walkSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
   if (!(dot(solid.normals[std::size_t(top)], x) - solid.offsets[std::size_t(top)] > margin))
   {
     // Maybe inside, maybe a plane the climb ranks lower stands further off: the scan says.
-    return scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity);
+    return scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity, clip);
   }
   sides.front(top);
   const int first = firstSilhouetteCrease(g, y, top, sides);
@@ -261,10 +359,11 @@ int walkSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
   // (two loops): read them all.
   if (first < 0 || !followLoop(g, first, sides, scratch.loop) || !(sides.nearest > margin))
   {
-    return scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity);
+    return scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity, clip);
   }
   ++scratch.walks;
-  return planesThroughCreases(solid, x, scratch.loop, planes, capacity);
+  scratch.clipped += clip ? 1 : 0;
+  return planesThroughCreases(solid, x, scratch.loop, planes, capacity, clip, margin);
 }
 
 } // namespace sr

@@ -27,7 +27,29 @@ struct SilhouetteScratch
   std::vector<int> loop;
   std::int64_t walks = 0; ///< silhouettes found by walking the crease graph
   std::int64_t scans = 0; ///< by reading every crease (near-degenerate points)
+  std::int64_t clipped = 0; ///< silhouettes of a solid cut by the emitter's plane
 };
+
+/// A solid cut by the emitter's plane dot(normal, p) = offset, kept on the side the
+/// point is on (its positive side): a ray from the point to the emitter ends in the plane,
+/// so only that part can stop it, and its silhouette is that of the cut solid. Which
+/// creases reach that side, and which planes cross the cut (their lines in it are the cut
+/// face's edges). Computed once per solid and emitter plane (clipSolid).
+struct SolidClip
+{
+  int solid = -1; ///< the solid's id, for the workspace's cache
+  Vec3 normal;
+  double offset = 0;
+  bool usable = false;
+  std::vector<char> creaseAbove; ///< per crease: an end on the positive side
+  std::vector<int> crossing;     ///< planes with creases' ends on both sides
+  std::vector<double> heights;   ///< scratch: per crease graph vertex
+};
+
+/// Fills `clip` for `solid` and the plane; clip.usable is false where an end of a crease
+/// lies within `margin` of the plane (whether it is cut would be unsure), or nothing of
+/// the solid lies on its positive side.
+void clipSolid(const ConvexSolid& solid, const Vec3& normal, double offset, double margin, SolidClip& clip);
 
 /// Writes to `planes` (relative to `x`: each passes through the origin, not normalised)
 /// the planes through x and each silhouette edge of `solid` seen from x: the creases
@@ -39,8 +61,13 @@ struct SilhouetteScratch
 ///
 /// Reads every crease (scanSilhouettePlanes) or walks the crease graph
 /// (walkSilhouettePlanes) by the solid's size: the same planes either way.
+///
+/// With `clip` (usable, and x on its positive side), the silhouette of the solid's part
+/// on that side: the silhouette creases that reach it, and the planes through x and the
+/// edges of the cut face that border a plane x is in front of (the cut face itself faces
+/// away from x). Then -1 also where x lies within `margin` of a plane that crosses the cut.
 int silhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
-  SilhouetteScratch& scratch, Vec3* planes, int capacity);
+  SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip = nullptr);
 
 /// Past this many planes the walk is faster. Measured per point around latitude-longitude
 /// spheres: at 288 planes the scan took 0.98 us and the walk 1.12, at 1,152 planes 3.1
@@ -49,13 +76,13 @@ constexpr std::size_t SilhouetteWalkPlanes = 512;
 
 /// By testing every plane and every crease; the planes in the creases' order.
 int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
-  SilhouetteScratch& scratch, Vec3* planes, int capacity);
+  SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip = nullptr);
 
 /// By walking the crease graph (CreaseGraph.h); the planes in an order that depends on x
 /// alone. Where x is within `margin` of a plane the walk reads (rounding could then
 /// split the planes in front of x into two patches), or the descent to the silhouette
 /// stalls, it scans instead.
 int walkSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
-  SilhouetteScratch& scratch, Vec3* planes, int capacity);
+  SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip = nullptr);
 
 } // namespace sr
