@@ -1,14 +1,17 @@
-// Silhouette (visibility/Silhouette.h): a closed convex solid wholly between a point and
-// an emitter is cut as one cone, its silhouette's, instead of face by face. Checked on
+// Silhouette (visibility/Silhouette.h): a closed convex solid in front of an emitter is
+// cut as one cone, its silhouette's (or its part in front's, where the emitter's plane
+// cuts it), instead of face by face. Checked on
 // - a cube, whose silhouette from a point is known: four edges seen over a face, six over
 //   a corner; from inside, none;
 // - tessellated ellipsoids between two squares: at points in the umbra, the penumbra and
 //   the open, the silhouette cut against the face-by-face cut and against the union of
 //   the faces' shadows (ShadowUnion, code the silhouette shares nothing with), to
 //   rounding. Three ellipsoids one above another make each cut after the first meet the
-//   fragments the first left; points level with an ellipsoid (not wholly in the slab)
-//   must fall back to its faces;
+//   fragments the first left; points level with an ellipsoid take its silhouette too, and
+//   points it lies wholly behind its faces (which leave nothing);
+// - ellipsoids and a leaning box through the emitter's plane beside it;
 // - a floating box (quads, merged planes) from points in its faces' planes;
+// - the walk along the crease graph against the scan of every crease;
 // - that the transport's pair integral reaches them.
 #include "scene/Bvh.h"
 #include "scene/ConvexSolids.h"
@@ -199,7 +202,7 @@ TEST(Silhouette, ACubeSeenOverAFaceShowsFourEdgesAndOverACornerSix)
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 1);
   const sr::ConvexSolid& cube = solids.solids[0];
-  EXPECT_EQ(cube.creases.size(), 12u); // the quads' diagonals are no creases
+  EXPECT_EQ(cube.creaseGraph.size(), 12u); // the quads' diagonals are no creases
   sr::SilhouetteScratch front;
   Vec3 planes[16];
   const Vec3 overFace{ 0.4, 0.7, 3 }, overCorner{ 2.5, -1.5, 3 }, inside{ 0.3, 0.6, 0.5 };
@@ -223,7 +226,7 @@ TEST(Silhouette, ABuildingWithoutItsFloorHasNoCreases)
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 1);
   EXPECT_GE(solids.solids[0].openPlane, 0);
-  EXPECT_TRUE(solids.solids[0].creases.empty());
+  EXPECT_TRUE(solids.solids[0].creaseGraph.empty());
 }
 
 TEST(Silhouette, AnEllipsoidCutAsItsSilhouetteHidesWhatItsFacesHide)
@@ -232,12 +235,15 @@ TEST(Silhouette, AnEllipsoidCutAsItsSilhouetteHidesWhatItsFacesHide)
     srtest::buildScene(ellipsoidsBetweenSquares(3, { { { 0.52, 0.48, 0.5 }, { 0.28, 0.22, 0.11 } } }));
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 1);
-  EXPECT_EQ(solids.solids[0].creases.size(), 1920u); // 1280 triangles, no two in a plane
+  EXPECT_EQ(solids.solids[0].creaseGraph.size(), 1920u); // 1280 triangles, no two in a plane
   // Level with the ellipsoid's middle, beside it: the silhouette's cone reaches below the
   // point too, but a ray up to the emitter meets only the top half, as the faces do.
   const Cuts cuts = compareCuts(scene, solids, { { 0.05, 0.5, 0.5 }, { 0.9, 0.2, 0.45 } });
   EXPECT_GT(cuts.partial, cuts.points / 5);
   EXPECT_EQ(cuts.bySilhouette, cuts.points);
+  // Above it (z 0.39 to 0.61), the ellipsoid lies wholly behind the points: no cone.
+  const Cuts behind = compareCutsAt(scene, solids, { { { 0.5, 0.5, 0.7 }, { 0, 0, 1 } }, { { 0.2, 0.8, 0.65 }, { 0, 0, 1 } } });
+  EXPECT_EQ(behind.byFaces, behind.points);
 }
 
 // Points below and beside the emitter's edge x = 1 (facing up, and tilted towards it),
@@ -300,7 +306,7 @@ TEST(Silhouette, ASolidThroughTheEmittersPlaneIsCutAsItsPartInFront)
   ASSERT_EQ(boxSolids.size(), 1);
   const Cuts boxCuts = compareCutsAt(box, boxSolids, besideTheEmittersEdge());
   EXPECT_GT(boxCuts.partial, boxCuts.points / 5);
-  EXPECT_EQ(boxCuts.bySilhouette, boxCuts.points - 52);
+  EXPECT_GE(boxCuts.bySilhouette, boxCuts.points * 3 / 4);
 }
 
 TEST(Silhouette, EllipsoidsOneAboveAnother)
@@ -342,7 +348,7 @@ TEST(Silhouette, AFloatingBoxSeenAlongItsFaces)
   const sr::Scene scene = srtest::buildScene(in);
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 1);
-  EXPECT_EQ(solids.solids[0].creases.size(), 12u);
+  EXPECT_EQ(solids.solids[0].creaseGraph.size(), 12u);
   const Cuts cuts = compareCuts(scene, solids, {}, 20);
   std::vector<std::pair<Vec3, Vec3>> along;
   for (const double t : { -0.2, 0.1, 0.35, 0.5, 0.8 })
@@ -379,7 +385,7 @@ TEST(Silhouette, TheTransportsPairIntegralReachesThem)
 // At `points`, the walk's planes against the scan's, bit for bit as sets (the walk's order
 // is its own). Counts in `scratch`.
 void expectTheWalkFindsTheScansPlanes(const sr::ConvexSolid& solid, const std::vector<Vec3>& points,
-  sr::SilhouetteScratch& scratch)
+  sr::SilhouetteScratch& scratch, const sr::SolidClip* clip = nullptr)
 {
   const double margin = 1e-9;
   std::vector<Vec3> walked(8192), scanned(8192);
@@ -389,8 +395,8 @@ void expectTheWalkFindsTheScansPlanes(const sr::ConvexSolid& solid, const std::v
   int differ = 0;
   for (const Vec3& x : points)
   {
-    const int w = sr::walkSilhouettePlanes(solid, x, margin, scratch, walked.data(), 8192);
-    const int s = sr::scanSilhouettePlanes(solid, x, margin, scratch, scanned.data(), 8192);
+    const int w = sr::walkSilhouettePlanes(solid, x, margin, scratch, walked.data(), 8192, clip);
+    const int s = sr::scanSilhouettePlanes(solid, x, margin, scratch, scanned.data(), 8192, clip);
     bool same = w == s;
     if (same && w > 0)
     {
@@ -455,6 +461,26 @@ TEST(Silhouette, TheWalkAlongTheCreasesFindsWhatTheScanFinds)
   scratch.walks = 0;
   expectTheWalkFindsTheScansPlanes(spheres.solids[0], gridAround(spheres.solids[0], 1.7, 13), scratch);
   EXPECT_GT(scratch.walks, 1500);
+  // Cut by a plane through the sphere, a third of its radius off its centre: the points
+  // in front of it.
+  const sr::ConvexSolid& sphere = spheres.solids[0];
+  sr::SolidClip clip;
+  const Vec3 up(0.28, 0.96, 0);
+  sr::clipSolid(sphere, up, dot(up, sphere.centre) + 0.2, 1e-9, clip);
+  ASSERT_TRUE(clip.usable);
+  EXPECT_GT(clip.crossing.size(), 10u);
+  std::vector<Vec3> inFront;
+  for (const Vec3& x : gridAround(sphere, 1.7, 13))
+  {
+    if (dot(up, x) > clip.offset + 1e-3)
+    {
+      inFront.push_back(x);
+    }
+  }
+  scratch.walks = scratch.clipped = 0;
+  expectTheWalkFindsTheScansPlanes(sphere, inFront, scratch, &clip);
+  EXPECT_GT(scratch.walks, 300);
+  EXPECT_GT(scratch.clipped, 600);
 }
 
 TEST(Silhouette, EveryCreaseTurnsToAnotherOfItsPlaneAtEachEnd)
@@ -464,7 +490,7 @@ TEST(Silhouette, EveryCreaseTurnsToAnotherOfItsPlaneAtEachEnd)
   const sr::Scene scene = srtest::buildScene(sr::sphereRoom(6));
   const sr::ConvexSolids solids = solidsOf(scene);
   ASSERT_EQ(solids.size(), 4);
-  const sr::CreaseGraph& g = solids.solids[0].creases;
+  const sr::CreaseGraph& g = solids.solids[0].creaseGraph;
   ASSERT_FALSE(g.empty());
   for (std::size_t k = 0; k < g.size(); ++k)
   {

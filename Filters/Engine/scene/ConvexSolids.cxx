@@ -417,7 +417,7 @@ ConvexSolids findConvexSolids(const Scene& scene, const Bvh& bvh)
     ConvexSolid& solid = out.solids[s];
     if (!creaseEnds[s].empty())
     {
-      solid.creases = buildCreaseGraph(creaseEnds[s], creasePlanes[s], solid.normals, solid.offsets, solid.centre);
+      solid.creaseGraph = buildCreaseGraph(creaseEnds[s], creasePlanes[s], solid.normals, solid.offsets, solid.centre);
     }
   }
   return out;

@@ -46,7 +46,7 @@ struct ConvexSolid
   /// a point outside, those between a plane the point is in front of and one it is behind
   /// are its silhouette (Silhouette.h), a loop the graph lets it walk. Empty for a solid
   /// with a missing face, or with a triangle of no area (no plane to name).
-  CreaseGraph creases;
+  CreaseGraph creaseGraph;
 };
 
 /// True when no point of the convex polygon `corners` lies inside the solid nor can reach

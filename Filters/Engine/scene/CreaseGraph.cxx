@@ -82,15 +82,13 @@ CreaseGraph buildCreaseGraph(const std::vector<std::array<Vec3, 2>>& ends,
 {
   CreaseGraph g;
   const int n = static_cast<int>(normals.size());
+  bool inside = true;
   g.polar.resize(std::size_t(n));
   for (int k = 0; k < n; ++k)
   {
     const double height = offsets[std::size_t(k)] - dot(normals[std::size_t(k)], centre);
-    if (!(height > 0))
-    {
-      return {};
-    }
-    g.polar[std::size_t(k)] = normals[std::size_t(k)] / height;
+    inside = inside && height > 0;
+    g.polar[std::size_t(k)] = inside ? normals[std::size_t(k)] / height : Vec3();
   }
   auto key = [](const Vec3& p) { return std::make_tuple(p.x, p.y, p.z); };
   std::map<std::tuple<double, double, double>, int> vertexOf;
@@ -110,12 +108,9 @@ CreaseGraph buildCreaseGraph(const std::vector<std::array<Vec3, 2>>& ends,
     }
     g.creases.push_back(crease);
   }
-  if (!findTurns(g))
-  {
-    return {};
-  }
   compressedRows(alongPlane, n, g.planeStart, g.planeCreases);
-  for (int axis = 0; axis < 3 && n > 0; ++axis)
+  g.walkable = inside && findTurns(g);
+  for (int axis = 0; axis < 3 && n > 0 && g.walkable; ++axis)
   {
     for (double sign : { 1.0, -1.0 })
     {

@@ -36,6 +36,10 @@ struct CreaseGraph
   std::vector<Vec3> polar;
   /// Planes to start the climb from: those facing furthest along each axis, each way.
   std::vector<int> probes;
+  /// Whether the walk may follow it: every plane keeps the centre strictly inside (the
+  /// polar measure exists) and meets exactly two of its creases at each of its creases'
+  /// ends (the turns exist). Else the silhouette is read from every crease.
+  bool walkable = false;
 
   std::size_t size() const { return creases.size(); }
   bool empty() const { return creases.empty(); }
@@ -43,9 +47,7 @@ struct CreaseGraph
 
 /// The graph of creases between `ends[k]` on planes `planes[k]` of a solid with outward
 /// unit `normals` and `offsets` (inside: dot(n, x) <= offset) about an inner `centre`.
-/// Ends that are one vertex must be equal to the bit (they come from the mesh). Empty
-/// where a plane does not keep the centre strictly inside, or where a plane does not meet
-/// exactly two of its creases at each of its creases' ends (not a closed convex surface).
+/// Ends that are one vertex must be equal to the bit (they come from the mesh).
 CreaseGraph buildCreaseGraph(const std::vector<std::array<Vec3, 2>>& ends,
   const std::vector<std::array<int, 2>>& planes, const std::vector<Vec3>& normals,
   const std::vector<double>& offsets, const Vec3& centre);

@@ -323,34 +323,36 @@ void edgePlanes(const Vec3* a, int count, Vec3* planes)
   return shadows == 0 ? pointToConvexPolygon(n, a, count, emitterNormal) : w.shadows.visibleFactor(n);
 }
 
-// The closed convex solids among the blockers, each cut as its silhouette's cone, which
-// hides what its faces hide together: the whole solid's where its box lies in front of the
-// emitter's plane by more than the offset, else the silhouette of its part in front
-// (SolidClip), unless a vertex lies within the offset of that plane. Records them in the
-// workspace.
 struct FoundSilhouettes
 {
   int blockers = 0; ///< the blockers the silhouettes stand for
   int solids = 0;   ///< the solids cut by their silhouettes
 };
-// The cut of solid `id` by the emitter's plane, from the workspace's few recent ones.
-const SolidClip& solidClip(const ConvexSolid& solid, int id, const Vec3& normal, double planeOffset,
+// The cut of `solid` by the emitter's plane, from the workspace's recent ones. A function
+// of its key alone, so which thread cut which plane before changes nothing.
+const SolidClip& solidClip(const ConvexSolid& solid, const Vec3& normal, double planeOffset,
   double margin, ClipWorkspace& w)
 {
   for (const SolidClip& c : w.solidClips)
   {
-    if (c.solid == id && c.offset == planeOffset && c.normal == normal)
+    if (c.solid == &solid && c.offset == planeOffset && c.normal == normal && c.margin == margin)
     {
       return c;
     }
   }
   SolidClip& c = w.solidClips[std::size_t(w.nextSolidClip)];
   w.nextSolidClip = (w.nextSolidClip + 1) % int(std::size(w.solidClips));
-  c.solid = id;
+  c.solid = &solid;
+  c.margin = margin;
   clipSolid(solid, normal, planeOffset, margin, c);
   return c;
 }
 
+// The closed convex solids among the blockers, each cut as its silhouette's cone, which
+// hides what its faces hide together: the whole solid's where its box lies in front of the
+// emitter's plane by more than the offset, else the silhouette of its part in front
+// (SolidClip), unless a vertex lies within the offset of that plane. Records them in the
+// workspace.
 FoundSilhouettes findSilhouettes(const BlockerPolygons& blockers, const Vec3& emitterNormal,
   double emitterOffset, double height, const Vec3& x, double offset, ClipWorkspace& w)
 {
@@ -369,7 +371,7 @@ FoundSilhouettes findSilhouettes(const BlockerPolygons& blockers, const Vec3& em
   for (int b = 0; b < blockers.size(); ++b)
   {
     const int id = blockers.convex[b];
-    if (id < 0 || solids[id].creases.empty())
+    if (id < 0 || solids[id].creaseGraph.empty())
     {
       continue;
     }
@@ -394,9 +396,11 @@ FoundSilhouettes findSilhouettes(const BlockerPolygons& blockers, const Vec3& em
       const SolidClip* clip = nullptr;
       if (!(lowest > offset))
       {
-        clip = &solidClip(solid, id, emitterNormal, emitterOffset, offset, w);
+        clip = &solidClip(solid, emitterNormal, emitterOffset, offset, w);
       }
-      if (!clip || clip->usable)
+      // Wholly at or behind x's level it hides nothing, and its faces, left out of the
+      // slab, cost nothing: its cone would only cut the emitter into pieces.
+      if (lowest < height - offset && (!clip || clip->usable))
       {
         if (w.silhouette.size() < start + MaxSilhouettePlanes)
         {
@@ -605,7 +609,7 @@ void BlockerPolygons::add(const BlockerPolygons& from, int b)
 
 bool BlockerPolygons::hasSilhouette(int convexSolid) const
 {
-  return convexSolid >= 0 && convexSolids && !convexSolids->solids[std::size_t(convexSolid)].creases.empty();
+  return convexSolid >= 0 && convexSolids && !convexSolids->solids[std::size_t(convexSolid)].creaseGraph.empty();
 }
 
 void gatherBlockerPolygons(const Scene& scene, const std::vector<int>& triangles, int emitter,

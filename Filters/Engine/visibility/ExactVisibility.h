@@ -41,7 +41,7 @@ struct BlockerPolygons
   /// cut then takes a closed solid's silhouette for all its faces (Silhouette.h). Copied
   /// with each polygon taken from another set.
   const ConvexSolids* convexSolids = nullptr;
-  /// How many polygons bound a solid that has a silhouette (ConvexSolid::creases): where
+  /// How many polygons bound a solid that has a silhouette (ConvexSolid::creaseGraph): where
   /// none does, the cut looks for none.
   int silhouetted = 0;
   int size() const { return static_cast<int>(starts.size()) - 1; }
@@ -96,8 +96,9 @@ struct ClipWorkspace
   std::vector<int> silhouetteSolid, silhouetteStart, silhouetteCount;
   std::vector<char> silhouetteCovers;
   SilhouetteScratch silhouetteScratch;
-  /// Solids cut by an emitter's plane, for the points of one pair: the few most recent.
-  SolidClip solidClips[4];
+  /// Solids cut by an emitter's plane (one per emitter polygon), for the points of one
+  /// pair: the most recent.
+  SolidClip solidClips[16];
   int nextSolidClip = 0;
   std::vector<Vec3> silhouetteRest[2], silhouettePiece;
   std::vector<double> silhouetteDots;
@@ -125,7 +126,9 @@ enum class CutMethod
 /// F(x -> visible part of patch `emitter`) for a receiver point `x` with unit normal `n`.
 /// `blockers` may hide part of the emitter (the pair's candidate list, gathered). Parts
 /// of a blocker nearer than `offset` to the emitter's plane, or to the plane through x
-/// parallel to it, are left out: what touches a surface does not hide it.
+/// parallel to it, are left out: what touches a surface does not hide it. (A convex
+/// solid cut as its silhouette keeps such a layer, but a solid with a vertex within
+/// `offset` of the emitter's plane is cut face by face.)
 double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n,
   const BlockerPolygons& blockers, double offset, ClipWorkspace& work,
   CutMethod method = CutMethod::ByCount);

@@ -81,7 +81,7 @@ int planesThroughCreases(const ConvexSolid& solid, const Vec3& x, const std::vec
   for (int k : loop)
   {
     if ((!clip || clip->creaseAbove[std::size_t(k)]) &&
-      !addPlane(solid.creases, solid.creases.creases[std::size_t(k)], x, centre, planes, capacity, count))
+      !addPlane(solid.creaseGraph, solid.creaseGraph.creases[std::size_t(k)], x, centre, planes, capacity, count))
     {
       return -1;
     }
@@ -103,13 +103,13 @@ struct Sides
 {
   const ConvexSolid& solid;
   const Vec3& x;
-  SilhouetteScratch& s;
+  SilhouetteScratch& scratch;
   unsigned stamp;
   double nearest = std::numeric_limits<double>::infinity(); ///< of the planes tested
 
   bool front(int k)
   {
-    unsigned& m = s.side[std::size_t(k)];
+    unsigned& m = scratch.side[std::size_t(k)];
     if ((m >> 1) != stamp)
     {
       const double d = dot(solid.normals[std::size_t(k)], x) - solid.offsets[std::size_t(k)];
@@ -231,7 +231,7 @@ bool followLoop(const CreaseGraph& g, int first, Sides& sides, std::vector<int>&
 
 void clipSolid(const ConvexSolid& solid, const Vec3& normal, double offset, double margin, SolidClip& clip)
 {
-  const CreaseGraph& g = solid.creases;
+  const CreaseGraph& g = solid.creaseGraph;
   clip.normal = normal;
   clip.offset = offset;
   clip.usable = false;
@@ -280,7 +280,7 @@ void clipSolid(const ConvexSolid& solid, const Vec3& normal, double offset, doub
 int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
   SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip)
 {
-  const CreaseGraph& g = solid.creases;
+  const CreaseGraph& g = solid.creaseGraph;
   if (g.empty())
   {
     return -1;
@@ -324,7 +324,7 @@ int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
 int silhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
   SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip)
 {
-  return solid.normals.size() > SilhouetteWalkPlanes
+  return solid.normals.size() > SilhouetteWalkPlanes && solid.creaseGraph.walkable
     ? walkSilhouettePlanes(solid, x, margin, scratch, planes, capacity, clip)
     : scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity, clip);
 }
@@ -332,10 +332,10 @@ int silhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
 int walkSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
   SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip)
 {
-  const CreaseGraph& g = solid.creases;
-  if (g.empty())
+  const CreaseGraph& g = solid.creaseGraph;
+  if (!g.walkable)
   {
-    return -1;
+    return scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity, clip);
   }
   const std::size_t n = solid.normals.size();
   scratch.side.resize(std::max(scratch.side.size(), n));

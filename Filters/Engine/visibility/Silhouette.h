@@ -1,10 +1,10 @@
 // Silhouette: the cone of directions a closed convex solid hides from a point outside it,
 // as the planes through the point and the solid's silhouette edges. The solid's front
 // faces hide exactly that cone together (a ray that meets the solid enters it through one
-// of them), so where the whole solid lies between the point and an emitter's plane the
-// cut subtracts one cone instead of every front face's: a tessellated sphere's hundreds
-// of faces become a few dozen planes, and the slivers where the faces' cones meet are
-// gone.
+// of them), so the cut subtracts one cone instead of every front face's: a tessellated
+// sphere's hundreds of faces become a few dozen planes, and the slivers where the faces'
+// cones meet are gone. Where the emitter's plane cuts the solid, the cone is that of its
+// part in front (SolidClip): a ray to the emitter ends in that plane.
 #pragma once
 
 #include "base/Vec3.h"
@@ -22,7 +22,9 @@ struct ConvexSolid;
 /// point has been tested against, and the loop found.
 struct SilhouetteScratch
 {
-  std::vector<unsigned> side; ///< per plane: (stamp << 1) | in front
+  /// Per plane, in front or not: the walk's (stamp << 1) | front, for the planes it read
+  /// at its current point; the scan's 0 or 1 for every plane (no stamp is 0).
+  std::vector<unsigned> side;
   unsigned stamp = 0;
   std::vector<int> loop;
   std::int64_t walks = 0; ///< silhouettes found by walking the crease graph
@@ -34,10 +36,12 @@ struct SilhouetteScratch
 /// point is on (its positive side): a ray from the point to the emitter ends in the plane,
 /// so only that part can stop it, and its silhouette is that of the cut solid. Which
 /// creases reach that side, and which planes cross the cut (their lines in it are the cut
-/// face's edges). Computed once per solid and emitter plane (clipSolid).
+/// face's edges). Computed per solid and emitter plane (clipSolid), and kept by the
+/// workspace while that plane's points are cut.
 struct SolidClip
 {
-  int solid = -1; ///< the solid's id, for the workspace's cache
+  const ConvexSolid* solid = nullptr; ///< for the workspace's cache, with the plane and margin
+  double margin = 0;
   Vec3 normal;
   double offset = 0;
   bool usable = false;
