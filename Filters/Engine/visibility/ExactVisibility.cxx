@@ -393,13 +393,11 @@ FoundSilhouettes findSilhouettes(const BlockerPolygons& blockers, const Vec3& em
       }
       const std::size_t start = used;
       int count = -1;
-      const SolidClip* clip = nullptr;
-      if (!(lowest > offset))
-      {
-        clip = &solidClip(solid, emitterNormal, emitterOffset, offset, w);
-      }
       // Wholly at or behind x's level it hides nothing, and its faces, left out of the
       // slab, cost nothing: its cone would only cut the emitter into pieces.
+      const SolidClip* clip = lowest < height - offset && !(lowest > offset)
+        ? &solidClip(solid, emitterNormal, emitterOffset, offset, w)
+        : nullptr;
       if (lowest < height - offset && (!clip || clip->usable))
       {
         if (w.silhouette.size() < start + MaxSilhouettePlanes)

@@ -71,14 +71,30 @@ bool addCutFacePlanes(const ConvexSolid& solid, const SolidClip& clip, const Vec
   return true;
 }
 
+// What the scan and the walk return once the silhouette creases' `count` planes are in
+// `planes`: with a clip, the cut face's planes after them; -1 where fewer than three.
+int finishPlanes(const ConvexSolid& solid, const Vec3& x, double margin, const SolidClip* clip,
+  SilhouetteScratch& scratch, Vec3* planes, int capacity, int count)
+{
+  if (clip)
+  {
+    ++scratch.clipped;
+    if (!addCutFacePlanes(solid, *clip, x, margin, planes, capacity, count))
+    {
+      return -1;
+    }
+  }
+  return count >= 3 ? count : -1;
+}
+
 // The planes through x and the silhouette creases `loop` (those that reach the clip's
-// side), and the cut face's.
-int planesThroughCreases(const ConvexSolid& solid, const Vec3& x, const std::vector<int>& loop,
-  Vec3* planes, int capacity, const SolidClip* clip, double margin)
+// side), then finishPlanes.
+int planesThroughCreases(const ConvexSolid& solid, const Vec3& x, double margin,
+  const SolidClip* clip, SilhouetteScratch& scratch, Vec3* planes, int capacity)
 {
   const Vec3 centre = solid.centre - x;
   int count = 0;
-  for (int k : loop)
+  for (int k : scratch.loop)
   {
     if ((!clip || clip->creaseAbove[std::size_t(k)]) &&
       !addPlane(solid.creaseGraph, solid.creaseGraph.creases[std::size_t(k)], x, centre, planes, capacity, count))
@@ -86,11 +102,7 @@ int planesThroughCreases(const ConvexSolid& solid, const Vec3& x, const std::vec
       return -1;
     }
   }
-  if (clip && !addCutFacePlanes(solid, *clip, x, margin, planes, capacity, count))
-  {
-    return -1;
-  }
-  return count >= 3 ? count : -1;
+  return finishPlanes(solid, x, margin, clip, scratch, planes, capacity, count);
 }
 
 int otherPlane(const CreaseGraph::Crease& c, int plane)
@@ -310,21 +322,13 @@ int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
       return -1;
     }
   }
-  if (clip)
-  {
-    ++scratch.clipped;
-    if (!addCutFacePlanes(solid, *clip, x, margin, planes, capacity, count))
-    {
-      return -1;
-    }
-  }
-  return count >= 3 ? count : -1;
+  return finishPlanes(solid, x, margin, clip, scratch, planes, capacity, count);
 }
 
 int silhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
   SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip)
 {
-  return solid.normals.size() > SilhouetteWalkPlanes && solid.creaseGraph.walkable
+  return solid.normals.size() > SilhouetteWalkPlanes
     ? walkSilhouettePlanes(solid, x, margin, scratch, planes, capacity, clip)
     : scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity, clip);
 }
@@ -362,8 +366,7 @@ int walkSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
     return scanSilhouettePlanes(solid, x, margin, scratch, planes, capacity, clip);
   }
   ++scratch.walks;
-  scratch.clipped += clip ? 1 : 0;
-  return planesThroughCreases(solid, x, scratch.loop, planes, capacity, clip, margin);
+  return planesThroughCreases(solid, x, margin, clip, scratch, planes, capacity);
 }
 
 } // namespace sr
