@@ -350,10 +350,16 @@ void warnShortOfTarget(const Scene& scene, const RadiosityOptions& options, Radi
     result.powerErrorEstimate, options.targetError);
   std::snprintf(share, sizeof share, "; they hold %.3g%% of the pairs' summed form-factor error",
     100 * v.shortOfTargetShare());
+  std::string cells;
+  if (v.pairsShortOnCells > 0)
+  {
+    cells = " (" + std::to_string(v.pairsShortOnCells) + " of them held there by their emitter "
+      "cells' error, which a larger EmitterSamples lowers)";
+  }
   result.warnings.push_back(text + std::to_string(v.pairsShortOfTarget()) + " of " +
     std::to_string(facing) + " facing pairs stopped at the depth limit (MaxSubdivision " +
     std::to_string(Transport::depthLimit(scene, transportOptions(options))) +
-    ") above their error target" + share + " (field data PairsShortOfTarget, "
+    ") above their error target" + cells + share + " (field data PairsShortOfTarget, "
     "ShortOfTargetErrorShare); a larger MaxSubdivision refines them further");
 }
 

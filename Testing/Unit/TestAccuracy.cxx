@@ -153,6 +153,44 @@ TEST(Accuracy, SampledEstimatorConvergesToTheTrueFactor)
   EXPECT_LT(errors.back(), 2e-3 * ref);
 }
 
+TEST(Accuracy, TheSampledEstimateCoversTheEmitterCellsOwnError)
+{
+  // A cell's one ray counts it whole or not at all, and refining the receiver's points
+  // does not lower that: with the receiver refined deep, the error left is the cells'.
+  // The estimate must still cover it, against an independent integration, and say
+  // something (below half the factor). Single pairs can land far closer than their
+  // estimate: each receiver point errs by the cells its shadow's edge crosses, with a
+  // sign that changes from point to point.
+  const Rect blockers[] = { { 0.25, 0.75, 0.25, 0.75 }, { 0.1, 0.45, 0.3, 0.95 }, { 0.6, 1.4, -0.2, 0.5 } };
+  const double heights[] = { 0.1, 0.5, 0.9 };
+  int cases = 0;
+  double worstRatio = 0;
+  for (const Rect& b : blockers)
+  {
+    for (const double h : heights)
+    {
+      const double ref = occludedParallelReference(b, h, 1000);
+      const sr::Scene scene = srtest::buildScene(parallelWithBlocker(b, h, 1));
+      for (const int cells : { 8, 32, 128 })
+      {
+        sr::RadiosityOptions options;
+        options.estimator = sr::VisibilityEstimator::Sampled;
+        options.emitterSamples = cells;
+        options.maxSubdivision = 5;
+        const sr::PairFactor f = factor(scene, options, 1, 0);
+        const double error = std::fabs(f.value - ref);
+        std::cout << "  blocker at " << h << ", " << cells << " cells: error " << error / ref
+                  << ", estimated " << f.error / ref << " (relative)\n";
+        EXPECT_GE(f.error, error) << "height " << h << ", " << cells << " cells";
+        EXPECT_LT(f.error, 0.5 * ref) << "height " << h << ", " << cells << " cells";
+        worstRatio = std::max(worstRatio, f.error / std::max(error, 1e-12));
+        ++cases;
+      }
+    }
+  }
+  std::cout << "  " << cases << " cases, the estimate at most " << worstRatio << " times the error\n";
+}
+
 TEST(Accuracy, NearFieldParallelSquaresAtAThousandthOfTheirSize)
 {
   for (const double gap : { 1e-3, 1e-2 })

@@ -186,6 +186,9 @@ struct VisibilityStats
   std::int64_t crowdedPairs = 0;      ///< Exact estimator: pairs cut by their shadows' union
   std::int64_t pairsSubdivided = 0;   ///< pairs refined past the first subdivision
   std::int64_t pairsAtDepthLimit = 0; ///< pairs whose error stopped only at maxSubdivision
+  /// Sampled estimator: pairs whose emitter cells' own error (no depth lowers it) keeps
+  /// them above their error target
+  std::int64_t pairsShortOnCells = 0;
   /// of shaftsFullyBlocked: closed by the polygon that closed the thread's previous one,
   /// tried before the walk (no shaft built)
   std::int64_t pairsClosedByRecentBlocker = 0;
@@ -196,8 +199,8 @@ struct VisibilityStats
   double pairError = 0;
   double pairErrorShortOfTarget = 0;
   /// Pairs that stopped short of their error target: at the depth limit (or the element
-  /// budget) with their error above it.
-  std::int64_t pairsShortOfTarget() const { return pairsAtDepthLimit; }
+  /// budget) with their error above it, or held above it by their emitter cells.
+  std::int64_t pairsShortOfTarget() const { return pairsAtDepthLimit + pairsShortOnCells; }
   /// Their share of pairError (0 where no pair erred).
   double shortOfTargetShare() const { return pairError > 0 ? pairErrorShortOfTarget / pairError : 0; }
   double meanCandidates() const
@@ -215,7 +218,7 @@ struct VisibilityStats
     &VisibilityStats::pointEvaluations, &VisibilityStats::elementsDark, &VisibilityStats::elementsLit,
     &VisibilityStats::crowdedPairs,
     &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit,
-    &VisibilityStats::pairsClosedByRecentBlocker };
+    &VisibilityStats::pairsClosedByRecentBlocker, &VisibilityStats::pairsShortOnCells };
   /// The sums that are not counts, as Counters (summed by add() and across processes).
   static constexpr double VisibilityStats::*Sums[] = { &VisibilityStats::seconds,
     &VisibilityStats::pairError, &VisibilityStats::pairErrorShortOfTarget };

@@ -70,7 +70,7 @@ QuadratureRule quadratureRule(int n)
   }
 }
 
-std::vector<EmitterCell> emitterCells(const Scene& scene, int patch, int atLeast)
+std::vector<EmitterCell> emitterCells(const Scene& scene, int patch, int atLeast, int* latticePoints)
 {
   const Patch& pa = scene.patches()[patch];
   const int perTriangle = (std::max(atLeast, 1) + pa.triangleCount - 1) / pa.triangleCount;
@@ -80,21 +80,28 @@ std::vector<EmitterCell> emitterCells(const Scene& scene, int patch, int atLeast
   for (int t = pa.firstTriangle; t < pa.firstTriangle + pa.triangleCount; ++t)
   {
     const Vec3 a = scene.vertex(t, 0), u = (scene.vertex(t, 1) - a) / m, v = (scene.vertex(t, 2) - a) / m;
+    const int base = (t - pa.firstTriangle) * (m + 1) * (m + 1);
     auto at = [&](int i, int j) { return a + u * i + v * j; };
-    auto add = [&](const Vec3& p, const Vec3& q, const Vec3& r) {
-      out.push_back({ p, q, r, (p + q + r) / 3.0 });
+    auto id = [&](int i, int j) { return base + i * (m + 1) + j; };
+    auto add = [&](int i0, int j0, int i1, int j1, int i2, int j2) {
+      const Vec3 p = at(i0, j0), q = at(i1, j1), r = at(i2, j2);
+      out.push_back({ p, q, r, (p + q + r) / 3.0, { id(i0, j0), id(i1, j1), id(i2, j2) } });
     };
     for (int i = 0; i < m; ++i)
     {
       for (int j = 0; j + i < m; ++j)
       {
-        add(at(i, j), at(i + 1, j), at(i, j + 1));
+        add(i, j, i + 1, j, i, j + 1);
         if (i + j + 1 < m)
         {
-          add(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+          add(i + 1, j, i + 1, j + 1, i, j + 1);
         }
       }
     }
+  }
+  if (latticePoints)
+  {
+    *latticePoints = pa.triangleCount * (m + 1) * (m + 1);
   }
   return out;
 }

@@ -31,11 +31,15 @@ std::vector<SamplePoint> emitterSamples(const Scene& scene, int patch, int count
 struct EmitterCell
 {
   Vec3 a, b, c, centre;
+  /// The cell's corners as points of its triangle's lattice, numbered over the patch:
+  /// cells that share one are neighbours (SampledFactor's cell error).
+  int corner[3];
 };
 
 /// The emitter's triangles each split into m x m equal sub-triangles, m the smallest with
-/// at least `atLeast` cells in all.
-std::vector<EmitterCell> emitterCells(const Scene& scene, int patch, int atLeast);
+/// at least `atLeast` cells in all. `latticePoints`, where given, gets the number of
+/// corner ids the cells use.
+std::vector<EmitterCell> emitterCells(const Scene& scene, int patch, int atLeast, int* latticePoints = nullptr);
 
 /// The quadrature rule of `perTriangle` points (barycentric a, b, c and weight).
 struct QuadratureRule

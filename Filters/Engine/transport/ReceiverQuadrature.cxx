@@ -75,7 +75,7 @@ struct Refinement
       for (const QuadratureElement& e : *set)
       {
         f.value += e.share * e.fine;
-        f.error += e.share * e.reportedError();
+        f.error += e.share * (e.reportedError() + e.cellError);
       }
     }
     return f;
@@ -277,15 +277,21 @@ PairFactor ReceiverQuadrature::integrateAdaptively(const PatchPair& pair, double
     ++stats.pairsSubdivided;
   }
   // Unresolved at the depth limit (or the element budget): short of its target, counted.
+  // Else the Sampled estimator's cells may still keep it there: no depth lowers theirs.
+  const PairFactor f = r.sum();
   if (r.total > tolerance)
   {
     ++stats.pairsAtDepthLimit;
   }
-  return r.sum();
+  else if (f.error > tolerance)
+  {
+    ++stats.pairsShortOnCells;
+  }
+  return f;
 }
 
-double ReceiverQuadrature::pointFactor(
-  const PatchPair& pair, const Vec3& x, PairScratch& scratch, VisibilityStats& stats) const
+double ReceiverQuadrature::pointFactor(const PatchPair& pair, const Vec3& x, PairScratch& scratch,
+  VisibilityStats& stats, double* cellError) const
 {
   ++stats.pointEvaluations;
   if (Kernel == FormFactorKernel::Disk)
@@ -294,7 +300,7 @@ double ReceiverQuadrature::pointFactor(
   }
   if (Estimator == VisibilityEstimator::Sampled)
   {
-    return Sampled.cellFactor(pair, x, scratch.visibility, stats);
+    return Sampled.cellFactor(pair, x, scratch.visibility, stats, scratch.quadrature.cells, cellError);
   }
   if (pair.unblocked)
   {
@@ -306,13 +312,19 @@ double ReceiverQuadrature::pointFactor(
 }
 
 double ReceiverQuadrature::ruleEstimate(const PatchPair& pair, const Vec3& a, const Vec3& b,
-  const Vec3& c, PairScratch& scratch, VisibilityStats& stats) const
+  const Vec3& c, PairScratch& scratch, VisibilityStats& stats, double* cellError) const
 {
-  double sum = 0;
+  double sum = 0, cells = 0;
   for (int k = 0; k < Rule.count; ++k)
   {
     const double* w = Rule.points[k];
-    sum += w[3] * pointFactor(pair, a * w[0] + b * w[1] + c * w[2], scratch, stats);
+    double here = 0;
+    sum += w[3] * pointFactor(pair, a * w[0] + b * w[1] + c * w[2], scratch, stats, cellError ? &here : nullptr);
+    cells += w[3] * here;
+  }
+  if (cellError)
+  {
+    *cellError = cells;
   }
   return sum;
 }
@@ -367,8 +379,10 @@ ReceiverQuadrature::Element ReceiverQuadrature::makeElement(const PatchPair& pai
   quarters(a, b, c, child);
   for (int k = 0; k < 4; ++k)
   {
-    e.part[k] = ruleEstimate(pair, child[k][0], child[k][1], child[k][2], scratch, stats);
+    double cells = 0;
+    e.part[k] = ruleEstimate(pair, child[k][0], child[k][1], child[k][2], scratch, stats, &cells);
     e.fine += 0.25 * e.part[k];
+    e.cellError += 0.25 * cells;
   }
   // The rules may not depend on what the visibility mode knows (an empty shaft), or the
   // modes would integrate different points: only "no visibility at all" counts as smooth.

@@ -49,6 +49,9 @@ struct QuadratureElement
   bool exact = false;
   /// `error` is a bound of light the points missed (boundDarkElement), not a difference.
   bool bounded = false;
+  /// The Sampled estimator's emitter cells' error in `fine` (SampledFactor.h): no split
+  /// of the element lowers it, so it is reported, not refined on.
+  double cellError = 0;
   /// The error reported for `fine` (see Refinement::sum in ReceiverQuadrature.cxx).
   double reportedError() const;
 };
@@ -70,6 +73,7 @@ struct QuadratureScratch
   BlockerPolygons elementPolygons;
   const BlockerPolygons* active = nullptr;
   ElementHull hull; ///< the element's hull; its target the pair's, set once per pair
+  CellScratch cells; ///< the Sampled estimator's cells at a point
   ClipWorkspace clip; ///< the point-to-polygon cut's fragments
 };
 
@@ -100,10 +104,14 @@ private:
   double firstElements(const PatchPair& pair, PairScratch& scratch, VisibilityStats& stats) const;
   PairFactor integrateAdaptively(
     const PatchPair& pair, double tolerance, PairScratch& scratch, VisibilityStats& stats) const;
+  /// The factor at x; with `cellError`, the Sampled estimator's cells' error there in it
+  /// (0 under the other estimators).
   double pointFactor(const PatchPair& pair, const Vec3& x, PairScratch& scratch,
-    VisibilityStats& stats) const;
+    VisibilityStats& stats, double* cellError = nullptr) const;
+  /// The rule's estimate over the triangle; with `cellError`, the rule's sum of its
+  /// points' cells' errors in it.
   double ruleEstimate(const PatchPair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
-    PairScratch& scratch, VisibilityStats& stats) const;
+    PairScratch& scratch, VisibilityStats& stats, double* cellError = nullptr) const;
   Element makeElement(const PatchPair& pair, const Vec3& a, const Vec3& b, const Vec3& c,
     double share, double coarse, int depth, ElementView view, PairScratch& scratch,
     VisibilityStats& stats) const;

@@ -25,7 +25,7 @@ SampledFactor::SampledFactor(
     Cells.resize(n);
     for (int p = 0; p < n; ++p)
     {
-      Cells[p] = emitterCells(scene, p, options.emitterSamples);
+      Cells[p] = emitterCells(scene, p, options.emitterSamples, &CellCorners.emplace_back());
     }
   }
 }
@@ -48,29 +48,79 @@ double SampledFactor::diskFactor(
   return f;
 }
 
-double SampledFactor::cellFactor(
-  const PatchPair& pair, const Vec3& x, VisibilityScratch& scratch, VisibilityStats& stats) const
+double SampledFactor::cellFactor(const PatchPair& pair, const Vec3& x, VisibilityScratch& scratch,
+  VisibilityStats& stats, CellScratch& cells, double* cellError) const
 {
   // Each visible cell counts with its own exact factor: consistent as cells shrink.
+  const std::vector<EmitterCell>& all = Cells[pair.target];
+  cells.state.assign(all.size(), -1);
+  double f = 0;
   if (!pair.unblocked && Visibility.answersInPackets(scratch))
   {
-    return cellFactorInPackets(pair, x, stats);
+    f = cellFactorInPackets(pair, x, stats, cells.state);
   }
-  const Vec3& n = pair.from->normal;
-  const Patch& e = *pair.to;
-  double f = 0;
-  for (const EmitterCell& cell : Cells[pair.target])
+  else
   {
-    const double term = pointToTriangle(x, n, cell.a, cell.b, cell.c, e.normal);
-    if (term > 0 && (pair.unblocked || (++stats.raysCast, !Visibility.occluded(x, cell.centre, pair, scratch))))
+    const Vec3& n = pair.from->normal;
+    const Patch& e = *pair.to;
+    for (std::size_t k = 0; k < all.size(); ++k)
     {
-      f += term;
+      const EmitterCell& cell = all[k];
+      const double term = pointToTriangle(x, n, cell.a, cell.b, cell.c, e.normal);
+      if (term > 0)
+      {
+        const bool seen = pair.unblocked || (++stats.raysCast, !Visibility.occluded(x, cell.centre, pair, scratch));
+        cells.state[k] = seen ? 1 : 0;
+        f += seen ? term : 0.0;
+      }
     }
+  }
+  if (cellError)
+  {
+    *cellError = pair.unblocked ? 0.0 : cellEdgeError(pair, x, cells);
   }
   return f;
 }
 
-double SampledFactor::cellFactorInPackets(const PatchPair& pair, const Vec3& x, VisibilityStats& stats) const
+double SampledFactor::cellEdgeError(const PatchPair& pair, const Vec3& x, CellScratch& cells) const
+{
+  const std::vector<EmitterCell>& all = Cells[pair.target];
+  cells.touch.assign(std::size_t(CellCorners[pair.target]), 0);
+  bool both[2] = { false, false };
+  for (std::size_t k = 0; k < all.size(); ++k)
+  {
+    if (cells.state[k] >= 0)
+    {
+      both[cells.state[k]] = true;
+      for (const int c : all[k].corner)
+      {
+        cells.touch[c] |= cells.state[k] ? 1 : 2;
+      }
+    }
+  }
+  if (!both[0] || !both[1])
+  {
+    return 0; // no edge between the cells: all seen, or all hidden
+  }
+  const Vec3& n = pair.from->normal;
+  const Patch& e = *pair.to;
+  double error = 0;
+  for (std::size_t k = 0; k < all.size(); ++k)
+  {
+    const EmitterCell& cell = all[k];
+    const int other = cells.state[k] == 1 ? 2 : 1;
+    const int touching = ((cells.touch[cell.corner[0]] & other) ? 1 : 0) +
+      ((cells.touch[cell.corner[1]] & other) ? 1 : 0) + ((cells.touch[cell.corner[2]] & other) ? 1 : 0);
+    if (cells.state[k] >= 0 && touching >= 2)
+    {
+      error += CellEdgeShare * pointToTriangle(x, n, cell.a, cell.b, cell.c, e.normal);
+    }
+  }
+  return error;
+}
+
+double SampledFactor::cellFactorInPackets(const PatchPair& pair, const Vec3& x, VisibilityStats& stats,
+  std::vector<signed char>& state) const
 {
   // The same sum as cellFactor, in the same order, with one receiver point's rays handed
   // to Embree 16 at a time (its packets are about twice as fast as single rays).
@@ -79,6 +129,7 @@ double SampledFactor::cellFactorInPackets(const PatchPair& pair, const Vec3& x, 
   const Patch& e = *pair.to;
   ShadowSegment segments[P];
   double terms[P];
+  std::size_t which[P];
   bool blocked[P];
   int count = 0;
   double f = 0;
@@ -87,17 +138,21 @@ double SampledFactor::cellFactorInPackets(const PatchPair& pair, const Vec3& x, 
     for (int k = 0; k < count; ++k)
     {
       f += blocked[k] ? 0.0 : terms[k];
+      state[which[k]] = blocked[k] ? 0 : 1;
     }
     stats.raysCast += count;
     count = 0;
   };
-  for (const EmitterCell& cell : Cells[pair.target])
+  const std::vector<EmitterCell>& all = Cells[pair.target];
+  for (std::size_t c = 0; c < all.size(); ++c)
   {
+    const EmitterCell& cell = all[c];
     const double term = pointToTriangle(x, n, cell.a, cell.b, cell.c, e.normal);
     if (term > 0)
     {
       segments[count] = makeShadowSegment(x, n, cell.centre, e.normal, TheScene.selfHitOffset(),
         pair.target, pair.integrated);
+      which[count] = c;
       terms[count++] = term;
       if (count == P)
       {
