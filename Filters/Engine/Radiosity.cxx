@@ -350,16 +350,21 @@ void warnShortOfTarget(const Scene& scene, const RadiosityOptions& options, Radi
     result.powerErrorEstimate, options.targetError);
   std::snprintf(share, sizeof share, "; they hold %.3g%% of the pairs' summed form-factor error",
     100 * v.shortOfTargetShare());
-  std::string cells;
+  const std::string depth = std::to_string(Transport::depthLimit(scene, transportOptions(options)));
   if (v.pairsShortOnCells > 0)
   {
-    cells = " (" + std::to_string(v.pairsShortOnCells) + " of them held there by their emitter "
-      "cells' error, which a larger EmitterSamples lowers)";
+    // Two causes, two cures: the depth limit, and the Sampled estimator's emitter cells.
+    result.warnings.push_back(text + std::to_string(v.pairsShortOfTarget()) + " of " +
+      std::to_string(facing) + " facing pairs stopped above their error target: " +
+      std::to_string(v.pairsAtDepthLimit) + " at the depth limit (MaxSubdivision " + depth +
+      "; a larger one refines them further) and " + std::to_string(v.pairsShortOnCells) +
+      " held there by their emitter cells' error (a larger EmitterSamples lowers it)" + share +
+      " (field data PairsShortOfTarget, PairsShortOnCells, ShortOfTargetErrorShare)");
+    return;
   }
   result.warnings.push_back(text + std::to_string(v.pairsShortOfTarget()) + " of " +
-    std::to_string(facing) + " facing pairs stopped at the depth limit (MaxSubdivision " +
-    std::to_string(Transport::depthLimit(scene, transportOptions(options))) +
-    ") above their error target" + cells + share + " (field data PairsShortOfTarget, "
+    std::to_string(facing) + " facing pairs stopped at the depth limit (MaxSubdivision " + depth +
+    ") above their error target" + share + " (field data PairsShortOfTarget, "
     "ShortOfTargetErrorShare); a larger MaxSubdivision refines them further");
 }
 

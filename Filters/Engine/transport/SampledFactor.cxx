@@ -54,10 +54,11 @@ double SampledFactor::cellFactor(const PatchPair& pair, const Vec3& x, Visibilit
   // Each visible cell counts with its own exact factor: consistent as cells shrink.
   const std::vector<EmitterCell>& all = Cells[pair.target];
   cells.state.assign(all.size(), -1);
+  cells.term.resize(all.size());
   double f = 0;
   if (!pair.unblocked && Visibility.answersInPackets(scratch))
   {
-    f = cellFactorInPackets(pair, x, stats, cells.state);
+    f = cellFactorInPackets(pair, x, stats, cells);
   }
   else
   {
@@ -71,21 +72,22 @@ double SampledFactor::cellFactor(const PatchPair& pair, const Vec3& x, Visibilit
       {
         const bool seen = pair.unblocked || (++stats.raysCast, !Visibility.occluded(x, cell.centre, pair, scratch));
         cells.state[k] = seen ? 1 : 0;
+        cells.term[k] = term;
         f += seen ? term : 0.0;
       }
     }
   }
   if (cellError)
   {
-    *cellError = pair.unblocked ? 0.0 : cellEdgeError(pair, x, cells);
+    *cellError = pair.unblocked ? 0.0 : cellEdgeError(pair.target, cells);
   }
   return f;
 }
 
-double SampledFactor::cellEdgeError(const PatchPair& pair, const Vec3& x, CellScratch& cells) const
+double SampledFactor::cellEdgeError(int target, CellScratch& cells) const
 {
-  const std::vector<EmitterCell>& all = Cells[pair.target];
-  cells.touch.assign(std::size_t(CellCorners[pair.target]), 0);
+  const std::vector<EmitterCell>& all = Cells[target];
+  cells.touch.assign(std::size_t(CellCorners[target]), 0);
   bool both[2] = { false, false };
   for (std::size_t k = 0; k < all.size(); ++k)
   {
@@ -102,8 +104,6 @@ double SampledFactor::cellEdgeError(const PatchPair& pair, const Vec3& x, CellSc
   {
     return 0; // no edge between the cells: all seen, or all hidden
   }
-  const Vec3& n = pair.from->normal;
-  const Patch& e = *pair.to;
   double error = 0;
   for (std::size_t k = 0; k < all.size(); ++k)
   {
@@ -113,14 +113,14 @@ double SampledFactor::cellEdgeError(const PatchPair& pair, const Vec3& x, CellSc
       ((cells.touch[cell.corner[1]] & other) ? 1 : 0) + ((cells.touch[cell.corner[2]] & other) ? 1 : 0);
     if (cells.state[k] >= 0 && touching >= 2)
     {
-      error += CellEdgeShare * pointToTriangle(x, n, cell.a, cell.b, cell.c, e.normal);
+      error += CellEdgeShare * cells.term[k];
     }
   }
   return error;
 }
 
 double SampledFactor::cellFactorInPackets(const PatchPair& pair, const Vec3& x, VisibilityStats& stats,
-  std::vector<signed char>& state) const
+  CellScratch& cells) const
 {
   // The same sum as cellFactor, in the same order, with one receiver point's rays handed
   // to Embree 16 at a time (its packets are about twice as fast as single rays).
@@ -138,7 +138,8 @@ double SampledFactor::cellFactorInPackets(const PatchPair& pair, const Vec3& x, 
     for (int k = 0; k < count; ++k)
     {
       f += blocked[k] ? 0.0 : terms[k];
-      state[which[k]] = blocked[k] ? 0 : 1;
+      cells.state[which[k]] = blocked[k] ? 0 : 1;
+      cells.term[which[k]] = terms[k];
     }
     stats.raysCast += count;
     count = 0;

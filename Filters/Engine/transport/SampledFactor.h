@@ -26,11 +26,12 @@
 namespace sr
 {
 
-/// cellFactor's workspace: each cell's state at the point, and which of the cells'
-/// corners touch a visible or a hidden one.
+/// cellFactor's workspace: each cell's state and factor at the point, and which of the
+/// cells' corners touch a visible or a hidden one.
 struct CellScratch
 {
   std::vector<signed char> state; ///< per cell: -1 facing away, 0 hidden, 1 visible
+  std::vector<double> term;       ///< per facing cell: its factor at the point
   std::vector<unsigned char> touch; ///< per corner: 1 a visible cell, 2 a hidden one
 };
 
@@ -53,11 +54,12 @@ public:
     VisibilityStats& stats) const;
 
 private:
-  /// cellFactor with the rays handed over in packets: each facing cell's state in `state`.
+  /// cellFactor with the rays handed over in packets: each facing cell's state and
+  /// factor in `cells`.
   double cellFactorInPackets(const PatchPair& pair, const Vec3& x, VisibilityStats& stats,
-    std::vector<signed char>& state) const;
-  /// The cells' error at x from their states (see above).
-  double cellEdgeError(const PatchPair& pair, const Vec3& x, CellScratch& cells) const;
+    CellScratch& cells) const;
+  /// The cells' error at the point from their states and factors (see above).
+  double cellEdgeError(int target, CellScratch& cells) const;
 
   const Scene& TheScene;
   const PairVisibility& Visibility;
