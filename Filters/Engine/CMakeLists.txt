@@ -53,6 +53,7 @@ add_library(ShaftRadiosityEngine STATIC
   solve/ConjugateGradients.cxx
   solve/ClusterShaftProof.cxx
   solve/Distribution.cxx
+  solve/HiddenClusterPairs.cxx
   solve/HierarchicalSolver.cxx
   solve/Links.cxx
   solve/Solver.cxx

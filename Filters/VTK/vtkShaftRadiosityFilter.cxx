@@ -370,6 +370,7 @@ void writeFieldData(const sr::Scene& built, const sr::RadiosityResult& result,
   addFieldValue<vtkIdTypeArray>(fd, "ElementsLit", v.elementsLit);
   addFieldValue<vtkIdTypeArray>(fd, "PairsAtDepthLimit", v.pairsAtDepthLimit);
   addFieldValue<vtkIdTypeArray>(fd, "PairsShortOnCells", v.pairsShortOnCells);
+  addFieldValue<vtkIdTypeArray>(fd, "PairsInHiddenBlocks", v.pairsInHiddenBlocks);
   addFieldValue<vtkIdTypeArray>(fd, "CrowdedPairs", v.crowdedPairs);
   addFieldValue<vtkIdTypeArray>(fd, "PairsShortOfTarget", v.pairsShortOfTarget());
   addFieldValue<vtkDoubleArray>(fd, "ShortOfTargetErrorShare", v.shortOfTargetShare());

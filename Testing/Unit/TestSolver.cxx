@@ -427,16 +427,33 @@ TEST(Solver, ClosureCorrectionSaysWhetherItWasApplied)
 
 // The stored matrix's rows go to whichever thread is free, and each starts with caches
 // that forget earlier rows: the values, their errors, every counter and the pairs' summed
-// errors are then the same on one thread and on three. A canopy, whose rows differ in cost, and in Sampled mode,
-// where the shadow cache counts rays.
+// errors are then the same on one thread and on three. A canopy, whose rows differ in
+// cost, under the exact cut (where blocks of hidden pairs settle every closed pair) and
+// in Sampled mode (where the shadow cache counts rays), and a room of boxes under the
+// exact cut (no hidden blocks: the recent blocker closes pairs).
 TEST(Solver, StoredRowsCountTheSameOnAnyThreadCount)
 {
-  const sr::Scene scene = srtest::buildScene(sr::urbanCanopy(300));
-  for (const sr::VisibilityEstimator estimator : { sr::VisibilityEstimator::Exact, sr::VisibilityEstimator::Sampled })
+  enum class Cache
   {
+    HiddenBlocks,
+    Rays,
+    RecentBlocker
+  };
+  struct Case
+  {
+    sr::SceneInput input;
+    sr::VisibilityEstimator estimator;
+    Cache counted;
+  };
+  const Case cases[] = { { sr::urbanCanopy(300), sr::VisibilityEstimator::Exact, Cache::HiddenBlocks },
+    { sr::urbanCanopy(300), sr::VisibilityEstimator::Sampled, Cache::Rays },
+    { sr::densityRoom(40), sr::VisibilityEstimator::Exact, Cache::RecentBlocker } };
+  for (const Case& c : cases)
+  {
+    const sr::Scene scene = srtest::buildScene(c.input);
     sr::RadiosityOptions options;
     options.solver = sr::SolverKind::Gathering;
-    options.estimator = estimator;
+    options.estimator = c.estimator;
     options.keepFormFactors = true;
     sr::RadiosityResult r[2];
     for (int k = 0; k < 2; ++k)
@@ -460,7 +477,10 @@ TEST(Solver, StoredRowsCountTheSameOnAnyThreadCount)
     EXPECT_EQ(r[0].visibility.pairErrorShortOfTarget, r[1].visibility.pairErrorShortOfTarget);
     EXPECT_GT(r[0].visibility.pairError, 0);
     // What the per-thread caches count is there to differ.
-    EXPECT_GT(estimator == sr::VisibilityEstimator::Exact ? r[0].visibility.pairsClosedByRecentBlocker
-                                                          : r[0].visibility.raysCast, 0);
+    const sr::VisibilityStats& v = r[0].visibility;
+    EXPECT_GT(c.counted == Cache::HiddenBlocks ? v.pairsInHiddenBlocks
+        : c.counted == Cache::Rays             ? v.raysCast
+                                               : v.pairsClosedByRecentBlocker,
+      0);
   }
 }

@@ -189,6 +189,9 @@ struct VisibilityStats
   /// Sampled estimator: pairs whose emitter cells' own error (no depth lowers it) keeps
   /// them above their error target
   std::int64_t pairsShortOnCells = 0;
+  /// Pairs settled before they were visited: in a block of two clusters whose shaft one
+  /// blocker or one convex solid closes (HiddenClusterPairs.h), the factor 0 exactly.
+  std::int64_t pairsInHiddenBlocks = 0;
   /// of shaftsFullyBlocked: closed by the polygon that closed the thread's previous one,
   /// tried before the walk (no shaft built)
   std::int64_t pairsClosedByRecentBlocker = 0;
@@ -218,7 +221,8 @@ struct VisibilityStats
     &VisibilityStats::pointEvaluations, &VisibilityStats::elementsDark, &VisibilityStats::elementsLit,
     &VisibilityStats::crowdedPairs,
     &VisibilityStats::pairsSubdivided, &VisibilityStats::pairsAtDepthLimit,
-    &VisibilityStats::pairsClosedByRecentBlocker, &VisibilityStats::pairsShortOnCells };
+    &VisibilityStats::pairsClosedByRecentBlocker, &VisibilityStats::pairsShortOnCells,
+    &VisibilityStats::pairsInHiddenBlocks };
   /// The sums that are not counts, as Counters (summed by add() and across processes).
   static constexpr double VisibilityStats::*Sums[] = { &VisibilityStats::seconds,
     &VisibilityStats::pairError, &VisibilityStats::pairErrorShortOfTarget };

@@ -49,13 +49,21 @@ bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
   const Box& receiver, const Box& sender, int senderPatch, ClusterProofScratch& scratch,
   bool* bySolid)
 {
+  scratch.triangles.clear();
+  appendListTriangles(shaft, bvh, list, scratch.triangles);
+  return boxesSeparated(scene, scratch.triangles, solids, members, receiver, sender, senderPatch,
+    scratch, bySolid);
+}
+
+bool boxesSeparated(const Scene& scene, const std::vector<int>& triangles,
+  const ConvexSolids& solids, const LinkMembers& members, const Box& receiver, const Box& sender,
+  int senderPatch, ClusterProofScratch& scratch, bool* bySolid)
+{
   if (bySolid)
   {
     *bySolid = false;
   }
-  scratch.triangles.clear();
-  appendListTriangles(shaft, bvh, list, scratch.triangles);
-  if (scratch.triangles.empty())
+  if (triangles.empty())
   {
     return false;
   }
@@ -82,7 +90,7 @@ bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
   }
   const unsigned stamp = ++scratch.proof;
   scratch.solids.clear();
-  for (const int t : scratch.triangles)
+  for (const int t : triangles)
   {
     const int patch = scene.triangles()[t].patch;
     const int solid = solids.solidOfPatch.empty() ? -1 : solids.solidOfPatch[patch];

@@ -68,4 +68,12 @@ bool clusterShaftClosed(const Scene& scene, const Bvh& bvh, const Shaft& shaft,
   const Box& receiver, const Box& sender, int senderPatch, ClusterProofScratch& scratch,
   bool* bySolid = nullptr);
 
+/// The proof itself, over the blockers `triangles` stand for (clusterShaftClosed's, or
+/// any others that may hold the one polygon or solid: those the segment between the
+/// boxes' centres meets, since whatever crosses every segment crosses that one).
+/// `triangles` may be `scratch.triangles`.
+bool boxesSeparated(const Scene& scene, const std::vector<int>& triangles,
+  const ConvexSolids& solids, const LinkMembers& members, const Box& receiver, const Box& sender,
+  int senderPatch, ClusterProofScratch& scratch, bool* bySolid = nullptr);
+
 } // namespace sr

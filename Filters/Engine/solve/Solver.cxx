@@ -4,6 +4,7 @@
 #include "scene/Enclosure.h"
 #include "solve/ConjugateGradients.h"
 #include "solve/Distribution.h"
+#include "solve/HiddenClusterPairs.h"
 #include "transport/Transport.h"
 
 #include <algorithm>
@@ -275,6 +276,10 @@ struct RowCache
   std::size_t bytes = 0;
   std::vector<float> scratch, scratchError;
   UncachedShots uncached;
+  /// Blocks of hidden pairs (null: none), and the shooter's marks from them.
+  std::unique_ptr<HiddenClusterPairs> hidden;
+  std::vector<unsigned> hiddenMarks;
+  unsigned stamp = 0;
 
   RowCache(std::size_t n, int channels)
     : rows(n)
@@ -315,6 +320,29 @@ std::size_t brightestShooter(
   return shooter;
 }
 
+// Blocks of pairs a cluster shaft proves dark, settled before any row: the paper's shafts
+// where they pay most. In Shaft mode under the exact cut only: the other modes are the
+// measure of Shaft mode pair by pair, and the Sampled estimator's rays, trimmed at their
+// ends, let a little light past a blocker that touches a patch, which the exact cut and
+// the proof do not. Null elsewhere, or once the transport is cancelled.
+std::unique_ptr<HiddenClusterPairs> hiddenBlocks(const Scene& scene, const Transport& transport,
+  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress)
+{
+  if (options.visibility != VisibilityMode::Shaft || options.estimator != VisibilityEstimator::Exact)
+  {
+    return nullptr;
+  }
+  const std::function<void()> poll = [&]() {
+    if (progress && !transport.cancelled() && !progress(0))
+    {
+      transport.cancel();
+    }
+  };
+  auto hidden = std::make_unique<HiddenClusterPairs>(scene, executor,
+    progress ? poll : std::function<void()>(), [&]() { return transport.cancelled(); });
+  return transport.cancelled() ? nullptr : std::move(hidden);
+}
+
 // The shooter's row F(j -> shooter): cached, or computed now (and cached while the budget
 // allows). Null when the transport was cancelled.
 const std::vector<float>* shooterRow(const Transport& transport, const RadiosityOptions& options,
@@ -327,8 +355,13 @@ const std::vector<float>* shooterRow(const Transport& transport, const Radiosity
   }
   std::vector<float>& scratch = cache.scratch;
   std::vector<float>& scratchError = cache.scratchError;
+  if (cache.hidden)
+  {
+    cache.hidden->markHidden(static_cast<int>(shooter), cache.hiddenMarks, ++cache.stamp);
+  }
   transport.formFactorsTo(static_cast<int>(shooter), scratch, scratchError,
-    result.visibility, executor, progress, SolveState::logProgress(residual, options.tolerance));
+    result.visibility, executor, progress, SolveState::logProgress(residual, options.tolerance),
+    cache.hidden ? &cache.hiddenMarks : nullptr, cache.stamp);
   if (transport.cancelled())
   {
     return nullptr;
@@ -388,6 +421,8 @@ void solveProgressive(const Scene& scene, const Transport& transport,
   result.irradiance.assign(n * st.channels, 0);
   const double emitted = st.emittedPower();
   RowCache cache(n, st.channels);
+  cache.hidden = hiddenBlocks(scene, transport, options, executor, progress);
+  cache.hiddenMarks.assign(cache.hidden ? n : 0, 0u);
   const int limit = automaticShotLimit(scene, options);
   double residual = 1;
   int step = 0;
@@ -559,11 +594,13 @@ std::vector<std::size_t> rowsHere(std::size_t n, std::size_t block, const Radios
 // its share while another is still on a costly row. A row is one worker's own and starts
 // with caches that forget earlier rows, so its values and counters do not depend on the
 // thread count or on which thread took it; the pairs' summed errors are added row by row
-// in `rows` order for the same reason. Stops early, with `overBudget` set, once the
-// entries kept pass `limit` bytes. Returns the rows' counters.
+// in `rows` order for the same reason. The pairs `blocks` hides (may be null) are not
+// visited. Stops early, with `overBudget` set, once the entries kept pass `limit` bytes.
+// Returns the rows' counters.
 VisibilityStats buildUpperRows(const Scene& scene, const Transport& transport,
   const Executor& executor, const ProgressCallback& progress, const std::vector<std::size_t>& rows,
-  std::size_t limit, std::vector<SparseRow>& upper, bool& overBudget)
+  const HiddenClusterPairs* blocks, std::size_t limit, std::vector<SparseRow>& upper,
+  bool& overBudget)
 {
   const std::size_t n = upper.size();
   const std::size_t workers = std::max<std::size_t>(1, std::min(rows.size(), executor.threadCount()));
@@ -578,6 +615,8 @@ VisibilityStats buildUpperRows(const Scene& scene, const Transport& transport,
   const auto worker = [&]() {
     VisibilityStats local;
     PairScratch scratch;
+    std::vector<unsigned> hidden(blocks ? n : 0, 0u);
+    unsigned stamp = 0;
     for (std::size_t q = next++; q < rows.size() && !transport.cancelled() && !over; q = next++)
     {
       const std::size_t i = rows[q];
@@ -585,8 +624,18 @@ VisibilityStats buildUpperRows(const Scene& scene, const Transport& transport,
       const double area = scene.patches()[i].area;
       SparseRow& row = upper[i];
       VisibilityStats inRow;
+      if (blocks)
+      {
+        blocks->markHidden(static_cast<int>(i), hidden, ++stamp);
+      }
       for (std::size_t j = i + 1; j < n; ++j)
       {
+        if (blocks && hidden[j] == stamp)
+        {
+          ++inRow.pairs;
+          ++inRow.pairsInHiddenBlocks;
+          continue; // the factor 0, exactly: nothing to store
+        }
         const PairFactor f = transport.pairFormFactor(static_cast<int>(j), static_cast<int>(i),
           transport.pairTolerance(), scratch, inRow);
         const float g = static_cast<float>(area * f.value);
@@ -646,8 +695,9 @@ BuildStop buildStoredMatrix(const Scene& scene, const Transport& transport, cons
   const bool distributed = isDistributed(d);
   bool overBudget = false;
   // This process's pairs (summed over the processes below).
+  const std::unique_ptr<HiddenClusterPairs> hidden = hiddenBlocks(scene, transport, options, executor, progress);
   VisibilityStats mine = buildUpperRows(scene, transport, executor, progress,
-    rowsHere(n, block, d), options.formFactorCacheBytes, upper, overBudget);
+    rowsHere(n, block, d), hidden.get(), options.formFactorCacheBytes, upper, overBudget);
   BuildStop stop = BuildStop::None;
   if (transport.cancelled() || (progress && !progress(0.5)))
   {

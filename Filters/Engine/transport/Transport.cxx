@@ -244,7 +244,7 @@ std::function<void()> Transport::abortPoll(const ProgressCallback& progress, dou
 
 void Transport::formFactorsTo(int emitter, std::vector<float>& row, std::vector<float>& error,
   VisibilityStats& stats, const Executor& executor, const ProgressCallback& progress,
-  double fraction) const
+  double fraction, const std::vector<unsigned>* hidden, unsigned stamp) const
 {
   const std::size_t n = TheScene.patches().size();
   row.assign(n, 0.0f);
@@ -255,6 +255,12 @@ void Transport::formFactorsTo(int emitter, std::vector<float>& row, std::vector<
     PairScratch scratch;
     for (std::size_t j = begin; j < end && !cancelled(); ++j)
     {
+      if (hidden && (*hidden)[j] == stamp)
+      {
+        ++local.pairs;
+        ++local.pairsInHiddenBlocks;
+        continue; // row and error are 0 there already
+      }
       const PairFactor f = pairFormFactor(emitter, static_cast<int>(j), PairTolerance, scratch, local);
       row[j] = static_cast<float>(f.value);
       error[j] = static_cast<float>(f.error);

@@ -50,10 +50,11 @@ public:
   /// j == emitter), each pair to pairTolerance(). Receivers run in parallel; each writes
   /// only its own entries, so the row is the same on any thread count. With `progress`,
   /// the calling thread asks it (at `fraction`) several times a second whether to go on,
-  /// and cancels when told not.
+  /// and cancels when told not. With `hidden`, every j where (*hidden)[j] == stamp is
+  /// known not to see the emitter (HiddenClusterPairs.h): 0 without being visited.
   void formFactorsTo(int emitter, std::vector<float>& row, std::vector<float>& error,
     VisibilityStats& stats, const Executor& executor, const ProgressCallback& progress = {},
-    double fraction = 0) const;
+    double fraction = 0, const std::vector<unsigned>* hidden = nullptr, unsigned stamp = 0) const;
 
   /// F(receiver -> emitter) for one pair, with its error estimate, refined until the
   /// estimate is within `tolerance` of the factor (relative; the solvers pass

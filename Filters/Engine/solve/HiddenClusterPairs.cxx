@@ -1,0 +1,268 @@
+#include "solve/HiddenClusterPairs.h"
+
+#include "base/Executor.h"
+#include "base/RayBox.h"
+#include "scene/Bvh.h"
+#include "scene/ConvexSolids.h"
+#include "scene/Scene.h"
+#include "solve/ClusterShaftProof.h"
+#include "solve/Links.h"
+#include "transport/Transport.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+namespace sr
+{
+namespace
+{
+
+// Facing pairs of patches in the sample that decides whether the walk is worth its cost.
+constexpr int SampleSize = 1024;
+
+// What one walk down from a pair of sibling clusters needs: the scene's pieces, and its
+// own scratch (one a range of the parallel loop).
+struct Walk
+{
+  const Scene& scene;
+  const ClusterTree& tree;
+  const Bvh& bvh;
+  const ConvexSolids& solids;
+  const std::vector<int>& position;
+  std::int64_t minimumPairs;
+  const std::function<bool()>& cancelled;
+  ClusterProofScratch proof;
+  std::vector<int> stack;
+  std::vector<std::pair<int, int>> pending;
+  HiddenClusterStats stats;
+
+  const ClusterNode& node(int id) const { return tree.nodes()[id]; }
+
+  // Whether one blocker or one convex solid crosses every segment between the two
+  // clusters' boxes. Whatever does crosses the segment between their centres too: its
+  // blockers are the only ones tried (the triangles whose boxes that segment meets, the
+  // members' own left out), where a shaft's candidate list would hold hundreds.
+  bool closed(const ClusterNode& a, const ClusterNode& b)
+  {
+    ++stats.tried;
+    const Vec3 from = a.box.center(), to = b.box.center();
+    const Vec3 dir = to - from;
+    const Vec3 inv{ 1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z };
+    const LinkMembers members{ &position, a.first, a.count, b.first, b.count };
+    proof.triangles.clear();
+    stack.clear();
+    stack.push_back(Bvh::root);
+    const std::vector<BvhNode>& nodes = bvh.nodes();
+    while (!stack.empty())
+    {
+      const BvhNode& n = nodes[stack.back()];
+      stack.pop_back();
+      if (!intersectBox(from, inv, n.box, 0.0, 1.0))
+      {
+        continue;
+      }
+      if (!n.isLeaf())
+      {
+        stack.push_back(n.first);
+        stack.push_back(n.first + 1);
+        continue;
+      }
+      for (int k = n.first; k < n.first + n.count; ++k)
+      {
+        const LeafTriangle& t = bvh.leafTriangles()[k];
+        if (!members.holds(t.patch) && intersectBox(from, inv, t.box, 0.0, 1.0))
+        {
+          proof.triangles.push_back(t.id);
+        }
+      }
+    }
+    return boxesSeparated(scene, proof.triangles, solids, members, a.box, b.box,
+      tree.members()[b.first], proof);
+  }
+
+  // One step under clusters a and b (a != b, neither holding the other): their block is
+  // hidden (appended to `out`), or left to its pairs, or split on its larger side into
+  // the two pairs appended to `next`.
+  void step(int a, int b, std::vector<std::pair<int, int>>& out, std::vector<std::pair<int, int>>& next)
+  {
+    const ClusterNode& na = node(a);
+    const ClusterNode& nb = node(b);
+    if (std::int64_t(na.count) * nb.count < minimumPairs || (cancelled && cancelled()))
+    {
+      return;
+    }
+    const double bound = factorUpperBound(na, nb);
+    if (bound == 0)
+    {
+      return; // no member faces the other: each pair's facing test says so for less
+    }
+    if (bound < std::numeric_limits<double>::infinity() && closed(na, nb))
+    {
+      out.emplace_back(a, b);
+      ++stats.blocks;
+      stats.pairs += std::int64_t(na.count) * nb.count;
+      return;
+    }
+    if (!na.leaf() && (nb.leaf() || na.size() >= nb.size()))
+    {
+      next.emplace_back(na.left, b);
+      next.emplace_back(na.right, b);
+    }
+    else if (!nb.leaf())
+    {
+      next.emplace_back(a, nb.left);
+      next.emplace_back(a, nb.right);
+    }
+  }
+
+  // Every step under clusters a and b, depth first.
+  void visit(int a, int b, std::vector<std::pair<int, int>>& out)
+  {
+    std::vector<std::pair<int, int>>& todo = pending;
+    todo.clear();
+    todo.emplace_back(a, b);
+    while (!todo.empty())
+    {
+      const std::pair<int, int> pair = todo.back();
+      todo.pop_back();
+      step(pair.first, pair.second, out, todo);
+    }
+  }
+};
+
+// The share of a fixed sample of facing pairs of patches (SampleSize at most, drawn by a
+// fixed sequence: the same on every run) that the proof closes one by one.
+double closedShareOfSample(Walk& walk, const Scene& scene, const ClusterTree& tree)
+{
+  const std::uint64_t n = scene.patches().size();
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  auto draw = [&]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return int((state >> 33) % n);
+  };
+  int tried = 0, closed = 0;
+  for (int k = 0; k < 16 * SampleSize && tried < SampleSize; ++k)
+  {
+    const int i = draw(), j = draw();
+    if (i == j || Transport::backFacing(scene, i, j))
+    {
+      continue;
+    }
+    const ClusterNode& a = tree.nodes()[tree.leafOf()[i]];
+    const ClusterNode& b = tree.nodes()[tree.leafOf()[j]];
+    const double bound = factorUpperBound(a, b);
+    if (!(bound > 0 && bound < std::numeric_limits<double>::infinity()))
+    {
+      continue;
+    }
+    ++tried;
+    closed += walk.closed(a, b) ? 1 : 0;
+  }
+  return tried > 0 ? double(closed) / tried : 0.0;
+}
+
+} // namespace
+
+HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& executor,
+  const std::function<void()>& poll, const std::function<bool()>& cancelled,
+  std::int64_t minimumPairs)
+{
+  Tree.build(scene);
+  const std::size_t n = scene.patches().size();
+  HiddenFrom.assign(Tree.nodes().size(), {});
+  if (n < 2)
+  {
+    return;
+  }
+  Bvh bvh;
+  bvh.build(scene);
+  const ConvexSolids solids = findConvexSolids(scene, bvh);
+  std::vector<int> position(n);
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    position[p] = Tree.nodes()[Tree.leafOf()[p]].first;
+  }
+  Walk sample{ scene, Tree, bvh, solids, position, minimumPairs, cancelled, {}, {}, {}, {} };
+  const double share = closedShareOfSample(sample, scene, Tree);
+  Stats.sampleClosedShare = share;
+  if (!(share >= MinimumSampleShare))
+  {
+    Stats.tried = sample.stats.tried;
+    return;
+  }
+  // Every pair of patches lies under exactly one pair of sibling clusters (the two
+  // children of the deepest cluster holding both): the walks start from those. The
+  // largest blocks are stepped through here, one thread, so that the walks left for the
+  // threads are of like sizes (the root's two halves alone hold a quarter of the pairs).
+  const std::int64_t all = std::int64_t(n) * std::int64_t(n - 1) / 2;
+  const std::int64_t large = std::max<std::int64_t>(minimumPairs, all / 4096);
+  std::vector<std::pair<int, int>> first, tasks, next;
+  for (const ClusterNode& p : Tree.nodes())
+  {
+    if (!p.leaf())
+    {
+      first.emplace_back(p.left, p.right);
+    }
+  }
+  std::vector<std::pair<int, int>> blocks;
+  while (!first.empty())
+  {
+    next.clear();
+    for (const std::pair<int, int>& t : first)
+    {
+      const std::int64_t pairs = std::int64_t(Tree.nodes()[t.first].count) * Tree.nodes()[t.second].count;
+      if (pairs > large)
+      {
+        sample.step(t.first, t.second, blocks, next);
+      }
+      else if (pairs >= minimumPairs)
+      {
+        tasks.push_back(t);
+      }
+    }
+    first.swap(next);
+  }
+  std::vector<std::vector<std::pair<int, int>>> found(tasks.size());
+  std::vector<HiddenClusterStats> perTask(tasks.size());
+  parallelForPolling(executor, tasks.size(), [&](std::size_t begin, std::size_t end) {
+    Walk walk{ scene, Tree, bvh, solids, position, minimumPairs, cancelled, {}, {}, {}, {} };
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      walk.stats = {};
+      walk.visit(tasks[k].first, tasks[k].second, found[k]);
+      perTask[k] = walk.stats;
+    }
+  }, poll);
+  found.push_back(std::move(blocks));
+  perTask.push_back(sample.stats);
+  for (std::size_t k = 0; k < found.size(); ++k)
+  {
+    for (const std::pair<int, int>& block : found[k])
+    {
+      HiddenFrom[block.first].push_back(block.second);
+      HiddenFrom[block.second].push_back(block.first);
+    }
+    Stats.tried += perTask[k].tried;
+    Stats.blocks += perTask[k].blocks;
+    Stats.pairs += perTask[k].pairs;
+  }
+}
+
+void HiddenClusterPairs::markHidden(int patch, std::vector<unsigned>& hidden, unsigned stamp) const
+{
+  for (int k = Tree.leafOf()[patch]; k >= 0; k = Tree.nodes()[k].parent)
+  {
+    for (const int other : HiddenFrom[k])
+    {
+      const ClusterNode& o = Tree.nodes()[other];
+      for (int m = o.first; m < o.first + o.count; ++m)
+      {
+        hidden[Tree.members()[m]] = stamp;
+      }
+    }
+  }
+}
+
+} // namespace sr
