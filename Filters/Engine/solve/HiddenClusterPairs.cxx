@@ -4,6 +4,7 @@
 #include "base/RayBox.h"
 #include "scene/Bvh.h"
 #include "scene/ConvexSolids.h"
+#include "scene/PlanarFaces.h"
 #include "scene/Scene.h"
 #include "solve/ClusterShaftProof.h"
 #include "solve/Links.h"
@@ -24,11 +25,50 @@ constexpr int SampleSize = 1024;
 
 // What one walk down from a pair of sibling clusters needs: the scene's pieces, and its
 // own scratch (one a range of the parallel loop).
+// The scene's blockers as the proof reads them, one item each: a convex solid whole (what
+// its faces close, it closes), else a merged planar face, else a patch; each stands for
+// itself through one of its triangles, and its box holds all of them. A segment then
+// opens a few items where it would open every triangle of every building it passes.
+struct Blockers
+{
+  Bvh bvh;                ///< over the items' boxes
+  std::vector<int> shown; ///< per item: the triangle that stands for it
+
+  Blockers(const Scene& scene, const Bvh& triangles, const ConvexSolids& solids)
+  {
+    const PlanarFaces& faces = scene.planarFaces();
+    const int solidCount = solids.size(), faceCount = std::max(0, faces.size());
+    std::vector<int> itemOf(std::size_t(solidCount + faceCount) + scene.patches().size(), -1);
+    std::vector<Box> boxes;
+    const std::vector<Box>& triangleBoxes = triangles.triangleBoxes();
+    for (int t = 0; t < int(scene.triangles().size()); ++t)
+    {
+      const int patch = scene.triangles()[t].patch;
+      const int solid = solids.solidOfPatch.empty() ? -1 : solids.solidOfPatch[patch];
+      const int face = faces.faceOfPatch[patch];
+      const std::size_t key = solid >= 0 ? std::size_t(solid)
+        : face >= 0                      ? std::size_t(solidCount + face)
+                                         : std::size_t(solidCount + faceCount + patch);
+      if (itemOf[key] < 0)
+      {
+        itemOf[key] = int(shown.size());
+        shown.push_back(t);
+        boxes.push_back(triangleBoxes[t]);
+      }
+      else
+      {
+        boxes[itemOf[key]].expand(triangleBoxes[t]);
+      }
+    }
+    bvh.build(std::move(boxes), 2);
+  }
+};
+
 struct Walk
 {
   const Scene& scene;
   const ClusterTree& tree;
-  const Bvh& bvh;
+  const Blockers& blockers;
   const ConvexSolids& solids;
   const std::vector<int>& position;
   std::int64_t minimumPairs;
@@ -41,20 +81,21 @@ struct Walk
   const ClusterNode& node(int id) const { return tree.nodes()[id]; }
 
   // Whether one blocker or one convex solid crosses every segment between the two
-  // clusters' boxes. Whatever does crosses the segment between their centres too: its
-  // blockers are the only ones tried (the triangles whose boxes that segment meets, the
-  // members' own left out), where a shaft's candidate list would hold hundreds.
+  // clusters' boxes. Whatever does crosses the segment between their centres too: the
+  // blockers whose boxes that segment meets are the only ones tried, where a shaft's
+  // candidate list would hold hundreds.
   bool closed(const ClusterNode& a, const ClusterNode& b)
   {
     ++stats.tried;
     const Vec3 from = a.box.center(), to = b.box.center();
     const Vec3 dir = to - from;
     const Vec3 inv{ 1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z };
-    const LinkMembers members{ &position, a.first, a.count, b.first, b.count };
     proof.triangles.clear();
     stack.clear();
     stack.push_back(Bvh::root);
-    const std::vector<BvhNode>& nodes = bvh.nodes();
+    const std::vector<BvhNode>& nodes = blockers.bvh.nodes();
+    const std::vector<Box>& boxes = blockers.bvh.triangleBoxes();
+    const std::vector<int>& order = blockers.bvh.triangleOrder();
     while (!stack.empty())
     {
       const BvhNode& n = nodes[stack.back()];
@@ -71,13 +112,13 @@ struct Walk
       }
       for (int k = n.first; k < n.first + n.count; ++k)
       {
-        const LeafTriangle& t = bvh.leafTriangles()[k];
-        if (!members.holds(t.patch) && intersectBox(from, inv, t.box, 0.0, 1.0))
+        if (intersectBox(from, inv, boxes[order[k]], 0.0, 1.0))
         {
-          proof.triangles.push_back(t.id);
+          proof.triangles.push_back(blockers.shown[order[k]]);
         }
       }
     }
+    const LinkMembers members{ &position, a.first, a.count, b.first, b.count };
     return boxesSeparated(scene, proof.triangles, solids, members, a.box, b.box,
       tree.members()[b.first], proof);
   }
@@ -179,12 +220,13 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
   Bvh bvh;
   bvh.build(scene);
   const ConvexSolids solids = findConvexSolids(scene, bvh);
+  const Blockers blockers(scene, bvh, solids);
   std::vector<int> position(n);
   for (std::size_t p = 0; p < n; ++p)
   {
     position[p] = Tree.nodes()[Tree.leafOf()[p]].first;
   }
-  Walk sample{ scene, Tree, bvh, solids, position, minimumPairs, cancelled, {}, {}, {}, {} };
+  Walk sample{ scene, Tree, blockers, solids, position, minimumPairs, cancelled, {}, {}, {}, {} };
   const double share = closedShareOfSample(sample, scene, Tree);
   Stats.sampleClosedShare = share;
   if (!(share >= MinimumSampleShare))
@@ -227,7 +269,7 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
   std::vector<std::vector<std::pair<int, int>>> found(tasks.size());
   std::vector<HiddenClusterStats> perTask(tasks.size());
   parallelForPolling(executor, tasks.size(), [&](std::size_t begin, std::size_t end) {
-    Walk walk{ scene, Tree, bvh, solids, position, minimumPairs, cancelled, {}, {}, {}, {} };
+    Walk walk{ scene, Tree, blockers, solids, position, minimumPairs, cancelled, {}, {}, {}, {} };
     for (std::size_t k = begin; k < end; ++k)
     {
       walk.stats = {};
