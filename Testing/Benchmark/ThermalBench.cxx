@@ -520,8 +520,9 @@ void printWhy(const std::vector<Row>& done, int largest)
   const Row &a = done[done.size() - 2], &b = done.back();
   const double p = std::log(b.seconds / a.seconds) / std::log(double(b.patches) / a.patches);
   const double n = sr::urbanCanopy(largest).polygons.size();
-  std::printf("\nWhy: every one of the n(n-1)/2 pairs is integrated, so time grows as n^%.2f "
-              "(%d to %d patches)", p, a.patches, b.patches);
+  std::printf("\nWhy: every one of the n(n-1)/2 pairs that the cluster shafts do not settle "
+              "first (blocks of pairs hidden from each other, field data PairsInHiddenBlocks) is "
+              "integrated, so time grows as n^%.2f (%d to %d patches)", p, a.patches, b.patches);
   // The largest size asked was skipped: how far past the last one run it lies.
   if (n > 1.05 * b.patches)
     std::printf(" and the %d-facet run would take about %.0f times the %d-patch one", largest,

@@ -1,15 +1,19 @@
 // HiddenClusterPairs: blocks of pairs that cannot see each other, settled before any of
-// their pairs is visited. Over the hierarchical solve's cluster tree, pairs of clusters
-// are taken from the root down; where the shaft between two clusters' boxes is closed by
-// one blocker or one convex solid (ClusterShaftProof.h), no member of one sees any point
-// of any member of the other, and every one of their pairs has the factor 0, exactly, as
-// its own integral would have found. A building between two streets hides one street's
-// patches from the other's in one proof instead of one proof a pair.
+// their pairs is visited. Over the hierarchical solve's cluster tree, every pair of
+// patches lies under one pair of sibling clusters; from each such pair a walk goes down,
+// splitting the larger side. Where one blocker or one convex solid crosses every segment
+// between two clusters' boxes (boxesSeparated, ClusterShaftProof.h), no member of one
+// sees any point of any member of the other, and every one of their pairs has the factor
+// 0, exactly, as its own integral finds. A building between two streets hides one
+// street's patches from the other's in one proof instead of one a pair.
 //
-// The walk down stops where it cannot pay: a block of fewer than `minimumPairs` pairs is
-// left to the pairs themselves, and so is one whose shaft holds nothing (every pair sees
-// the other, or faces away) or whose members all face away (each pair's facing test is
-// cheaper than a shaft). Deterministic: the same blocks on any thread count.
+// The blockers tried are those the segment between the two boxes' centres meets (what
+// crosses every segment crosses that one), from a hierarchy of the scene's blockers: a
+// convex solid one item, else a merged planar face, else a patch. The walk stops at a
+// block whose members all face away (each pair's facing test is cheaper), and goes down
+// to single pairs, where the solids close pairs no one face does. Where a fixed sample of
+// facing pairs says the proof rarely closes one (a room of small boxes), there is no walk
+// at all. Deterministic: the same blocks on any thread count.
 #pragma once
 
 #include "scene/ClusterTree.h"
