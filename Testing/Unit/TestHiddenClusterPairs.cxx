@@ -1,9 +1,10 @@
 // Blocks of pairs hidden from each other by one blocker or one convex solid, settled
 // before their pairs are visited (solve/HiddenClusterPairs). Every pair a block hides is
-// integrated on its own by the transport, which must find exactly no light; a wall hides
-// exactly the pairs across it; a room of small boxes, where few pairs are closed, is not
-// walked at all; the gathering solve's stored matrix holds no entry for a hidden pair; and
-// both pairwise solvers give the radiosity of the pairs integrated one by one.
+// integrated on its own by the transport, which must find no light (beyond the exact
+// cut's rounding); a wall hides exactly the pairs across it; a room of small boxes, where
+// few pairs are closed, is not walked at all; the gathering solve's stored matrix holds
+// no entry for a hidden pair; and both pairwise solvers give the radiosity of the pairs
+// integrated one by one.
 #include "base/Executor.h"
 #include "scene/Scene.h"
 #include "scene/SceneLibrary.h"

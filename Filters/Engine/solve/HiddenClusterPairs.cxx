@@ -23,8 +23,6 @@ namespace
 // Facing pairs of patches in the sample that decides whether the walk is worth its cost.
 constexpr int SampleSize = 1024;
 
-// What one walk down from a pair of sibling clusters needs: the scene's pieces, and its
-// own scratch (one a range of the parallel loop).
 // The scene's blockers as the proof reads them, one item each: a convex solid whole (what
 // its faces close, it closes), else a merged planar face, else a patch; each stands for
 // itself through one of its triangles, and its box holds all of them. A segment then
@@ -64,6 +62,8 @@ struct Blockers
   }
 };
 
+// What one walk down from a pair of sibling clusters needs: the scene's pieces, and its
+// own scratch (one a range of the parallel loop).
 struct Walk
 {
   const Scene& scene;
@@ -71,7 +71,6 @@ struct Walk
   const Blockers& blockers;
   const ConvexSolids& solids;
   const std::vector<int>& position;
-  std::int64_t minimumPairs;
   const std::function<bool()>& cancelled;
   ClusterProofScratch proof;
   std::vector<int> stack;
@@ -130,7 +129,7 @@ struct Walk
   {
     const ClusterNode& na = node(a);
     const ClusterNode& nb = node(b);
-    if (std::int64_t(na.count) * nb.count < minimumPairs || (cancelled && cancelled()))
+    if (cancelled && cancelled())
     {
       return;
     }
@@ -161,14 +160,12 @@ struct Walk
   // Every step under clusters a and b, depth first.
   void visit(int a, int b, std::vector<std::pair<int, int>>& out)
   {
-    std::vector<std::pair<int, int>>& todo = pending;
-    todo.clear();
-    todo.emplace_back(a, b);
-    while (!todo.empty())
+    pending.assign(1, { a, b });
+    while (!pending.empty())
     {
-      const std::pair<int, int> pair = todo.back();
-      todo.pop_back();
-      step(pair.first, pair.second, out, todo);
+      const std::pair<int, int> pair = pending.back();
+      pending.pop_back();
+      step(pair.first, pair.second, out, pending);
     }
   }
 };
@@ -207,8 +204,7 @@ double closedShareOfSample(Walk& walk, const Scene& scene, const ClusterTree& tr
 } // namespace
 
 HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& executor,
-  const std::function<void()>& poll, const std::function<bool()>& cancelled,
-  std::int64_t minimumPairs)
+  const std::function<void()>& poll, const std::function<bool()>& cancelled)
 {
   Tree.build(scene);
   const std::size_t n = scene.patches().size();
@@ -226,12 +222,13 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
   {
     position[p] = Tree.nodes()[Tree.leafOf()[p]].first;
   }
-  Walk sample{ scene, Tree, blockers, solids, position, minimumPairs, cancelled, {}, {}, {}, {} };
-  const double share = closedShareOfSample(sample, scene, Tree);
+  // One walk on this thread: the sample's proofs, then the largest blocks' steps.
+  Walk serial{ scene, Tree, blockers, solids, position, cancelled, {}, {}, {}, {} };
+  const double share = closedShareOfSample(serial, scene, Tree);
   Stats.sampleClosedShare = share;
   if (!(share >= MinimumSampleShare))
   {
-    Stats.tried = sample.stats.tried;
+    Stats.tried = serial.stats.tried;
     return;
   }
   // Every pair of patches lies under exactly one pair of sibling clusters (the two
@@ -239,7 +236,7 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
   // largest blocks are stepped through here, one thread, so that the walks left for the
   // threads are of like sizes (the root's two halves alone hold a quarter of the pairs).
   const std::int64_t all = std::int64_t(n) * std::int64_t(n - 1) / 2;
-  const std::int64_t large = std::max<std::int64_t>(minimumPairs, all / 4096);
+  const std::int64_t large = std::max<std::int64_t>(1, all / 4096);
   std::vector<std::pair<int, int>> first, tasks, next;
   for (const ClusterNode& p : Tree.nodes())
   {
@@ -257,9 +254,9 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
       const std::int64_t pairs = std::int64_t(Tree.nodes()[t.first].count) * Tree.nodes()[t.second].count;
       if (pairs > large)
       {
-        sample.step(t.first, t.second, blocks, next);
+        serial.step(t.first, t.second, blocks, next);
       }
-      else if (pairs >= minimumPairs)
+      else
       {
         tasks.push_back(t);
       }
@@ -269,7 +266,7 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
   std::vector<std::vector<std::pair<int, int>>> found(tasks.size());
   std::vector<HiddenClusterStats> perTask(tasks.size());
   parallelForPolling(executor, tasks.size(), [&](std::size_t begin, std::size_t end) {
-    Walk walk{ scene, Tree, blockers, solids, position, minimumPairs, cancelled, {}, {}, {}, {} };
+    Walk walk{ scene, Tree, blockers, solids, position, cancelled, {}, {}, {}, {} };
     for (std::size_t k = begin; k < end; ++k)
     {
       walk.stats = {};
@@ -278,7 +275,7 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
     }
   }, poll);
   found.push_back(std::move(blocks));
-  perTask.push_back(sample.stats);
+  perTask.push_back(serial.stats);
   for (std::size_t k = 0; k < found.size(); ++k)
   {
     for (const std::pair<int, int>& block : found[k])

@@ -40,8 +40,6 @@ struct HiddenClusterStats
 class HiddenClusterPairs
 {
 public:
-  /// Blocks of at least this many pairs are tried.
-  static constexpr std::int64_t DefaultMinimumPairs = 1;
   /// The walk runs where the proof closes at least this share of a sample of facing pairs.
   static constexpr double MinimumSampleShare = 0.1;
 
@@ -49,8 +47,7 @@ public:
   /// calling thread calls `poll` (parallelForPolling; may be empty). Once `cancelled`
   /// (may be empty) says so, the walks stop: the blocks found so far stay valid.
   HiddenClusterPairs(const Scene& scene, const Executor& executor,
-    const std::function<void()>& poll = {}, const std::function<bool()>& cancelled = {},
-    std::int64_t minimumPairs = DefaultMinimumPairs);
+    const std::function<void()>& poll = {}, const std::function<bool()>& cancelled = {});
 
   /// Sets hidden[j] = stamp for every patch j the blocks prove `patch` cannot see
   /// (`hidden` holds one entry per patch; a new stamp a row clears the last row's marks).
