@@ -286,13 +286,14 @@ class TestOutputs(unittest.TestCase):
         self.assertEqual(f.GetOutputDataObject(1).GetNumberOfRows(), 0)
 
     def test_abort_inside_one_long_pair(self):
-        # Two facing combs of 2400 vertices: their one pair takes over a minute. The
-        # progress events must keep coming while it runs (on this, the calling thread),
-        # so that an abort set after 0.5 s stops the filter within about a second.
+        # Two facing combs of 6000 vertices: their one pair (the contour integral over
+        # the two boundaries) takes about 6 s. The progress events must keep coming while
+        # it runs (on this, the calling thread), so that an abort set after 0.5 s stops
+        # the filter within about a second.
         import time
         from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
         from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-        teeth, points, cells = 1200, vtkPoints(), vtkCellArray()
+        teeth, points, cells = 3000, vtkPoints(), vtkCellArray()
         emission, reflectance = vtkDoubleArray(), vtkDoubleArray()
         emission.SetName("Emission")
         reflectance.SetName("Reflectance")

@@ -559,3 +559,36 @@ TEST(SceneInput, ConcavePatchGeometry)
     }
   }
 }
+
+// The boundary the contour integral may run over instead of the triangles: kept for a
+// planar polygon that is not convex and does not cross itself, in its own order (repeated
+// corners dropped); none for a convex one (its outline serves), a warped one, one that
+// crosses itself, or one that touches itself at a corner.
+TEST(SceneInput, ABoundaryOnlyForAPlanarSimplePolygon)
+{
+  auto boundaryOf = [](const std::vector<sr::Vec3>& corners) {
+    sr::SceneInput in;
+    in.points = corners;
+    std::vector<std::int64_t> polygon;
+    for (std::size_t k = 0; k < corners.size(); ++k)
+    {
+      polygon.push_back(static_cast<std::int64_t>(k));
+    }
+    in.polygons = { polygon };
+    in.emission = { 1 };
+    in.reflectance = { 0.5 };
+    const sr::Scene scene = srtest::buildScene(in);
+    int count = -1;
+    scene.boundary(0, count);
+    return count;
+  };
+  // An L, with a corner repeated.
+  EXPECT_EQ(boundaryOf({ { 0, 0, 0 }, { 2, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 1, 1, 0 }, { 1, 2, 0 }, { 0, 2, 0 } }), 6);
+  // The same L tilted out of the axes' planes.
+  EXPECT_EQ(boundaryOf({ { 0, 0, 0 }, { 2, 0, 2 }, { 2, 1, 2 }, { 1, 1, 1 }, { 1, 2, 1 }, { 0, 2, 0 } }), 6);
+  EXPECT_EQ(boundaryOf({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } }), 0) << "convex";
+  EXPECT_EQ(boundaryOf({ { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0.1 }, { 1, 1, 0 }, { 1, 2, 0 }, { 0, 2, 0 } }), 0) << "warped";
+  EXPECT_EQ(boundaryOf({ { 0, 0, 0 }, { 2, 0, 0 }, { 0, 1, 0 }, { 2, 1, 0 } }), 0) << "a bow tie";
+  // Two squares meeting at one corner, walked as one polygon.
+  EXPECT_EQ(boundaryOf({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 2, 1, 0 }, { 2, 2, 0 }, { 1, 2, 0 }, { 1, 1, 0 }, { 0, 1, 0 } }), 0) << "touching itself";
+}

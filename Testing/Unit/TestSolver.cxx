@@ -116,16 +116,16 @@ TEST(Solver, AllowedReceiverSamplesAreTheQuadratureRules)
   }
 }
 
-// Two facing comb-shaped polygons of 2400 vertices each (about 2400 triangles a patch):
-// their one pair's contour integral takes over a minute (8 s at 400 teeth, quadratic
-// in the teeth), with no block boundary inside it. An abort asked for by the progress
-// callback after 0.3 s must still stop the solve within a second, by either solver and
-// on one thread or two: the callback keeps being asked from the calling thread while
-// the pair runs, and the pair stops at its next check.
+// Two facing comb-shaped polygons of 6000 vertices each: their one pair's contour
+// integral, over the two boundaries, takes about 6 s on one thread (quadratic in the
+// teeth), with no block boundary inside it. An abort asked for by the progress callback
+// after 0.3 s must still stop the solve within a second, by either solver and on one
+// thread or two: the callback keeps being asked from the calling thread while the pair
+// runs, and the pair stops at its next check.
 TEST(Solver, AnAbortStopsOneLongPairWithinASecond)
 {
   sr::SceneInput in;
-  const int teeth = 1200;
+  const int teeth = 3000;
   for (int side = 0; side < 2; ++side)
   {
     const std::int64_t base = static_cast<std::int64_t>(in.points.size());
@@ -146,7 +146,9 @@ TEST(Solver, AnAbortStopsOneLongPairWithinASecond)
     in.reflectance.push_back(0.5);
   }
   const sr::Scene scene = srtest::buildScene(in);
-  ASSERT_GT(scene.patches()[0].triangleCount, 2000);
+  ASSERT_GT(scene.patches()[0].triangleCount, 5000);
+  int corners = 0;
+  ASSERT_NE(scene.boundary(0, corners), nullptr) << "the long pair is the boundaries' integral";
   for (const sr::SolverKind solver : { sr::SolverKind::Gathering, sr::SolverKind::ProgressiveRefinement })
   {
     for (const int threads : { 1, 2 })

@@ -4,9 +4,11 @@
 #include "base/ConvexClip.h"
 #include "scene/Scene.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <vector>
 
 namespace sr
@@ -158,12 +160,15 @@ struct EdgePair
 
 // A patch as convex polygons relative to an origin: its outline where it has one (the
 // diagonal between its triangles would be integrated twice, only to cancel), else its
-// triangles, each with its own normal.
+// triangles, each with its own normal. A triangle repeated (a polygon that winds over its
+// own corners again and again, as a fuzzer's 3,600 triangles over 6 distinct ones) is
+// kept once with how many times it comes (`weights`): every one of its terms is the same.
 struct PatchPolygons
 {
   std::vector<std::array<Vec3, 8>> corners;
   std::vector<int> counts;
   std::vector<Vec3> normals;
+  std::vector<double> weights;
 
   PatchPolygons() = default;
   PatchPolygons(const Scene& scene, int patch, const Vec3& origin)
@@ -179,10 +184,25 @@ struct PatchPolygons
       }
       counts.push_back(count);
       normals.push_back(p.normal);
+      weights.push_back(1);
       return;
     }
+    // Only many triangles are worth looking for repeats in.
+    const bool repeats = p.triangleCount > 8;
+    std::map<std::array<double, 9>, std::size_t> seen;
     for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
     {
+      if (repeats)
+      {
+        const Vec3 &a = scene.vertex(t, 0), &b = scene.vertex(t, 1), &c = scene.vertex(t, 2);
+        const auto found = seen.emplace(
+          std::array<double, 9>{ a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z }, corners.size());
+        if (!found.second)
+        {
+          weights[found.first->second] += 1;
+          continue;
+        }
+      }
       std::array<Vec3, 8> tri;
       for (int c = 0; c < 3; ++c)
       {
@@ -191,6 +211,7 @@ struct PatchPolygons
       corners.push_back(tri);
       counts.push_back(3);
       normals.push_back(normalize(cross(tri[1] - tri[0], tri[2] - tri[0])));
+      weights.push_back(1);
     }
   }
 };
@@ -199,12 +220,16 @@ struct PatchPolygons
 // cos * double line integral of ln r; the adaptive error goes to `error`. Each edge
 // pair's term may err by `share` (absolute, in the units of the sum), or by its rounding
 // level where that is larger.
-double edgePairsSum(
-  const Vec3* polyA, int countA, const Vec3* polyB, int countB, double share, double& error)
+double edgePairsSum(const Vec3* polyA, int countA, const Vec3* polyB, int countB, double share,
+  double& error, const std::atomic<bool>* cancel = nullptr)
 {
   double sum = 0;
   for (int i = 0; i < countA; ++i)
   {
+    if (cancel && cancel->load(std::memory_order_relaxed))
+    {
+      break; // an abort: the sum is meaningless now
+    }
     const Vec3 p0 = polyA[i], u = polyA[(i + 1) % countA] - p0;
     const double lu = length(u);
     for (int j = 0; j < countB && lu > 0; ++j)
@@ -266,15 +291,16 @@ ContourResult areaFactorBetween(const PatchPolygons& polysA, const PatchPolygons
   double sum = 0, error = 0;
   // The tolerance shared out evenly over every edge pair, in the units of the edge sums
   // (2 pi A_a F). Clipping adds at most one corner to each polygon.
-  int edgePairs = 0;
-  for (const int countA : polysA.counts)
+  // Repeated triangles count as often as they come, as if each were integrated.
+  double edgePairs = 0;
+  for (std::size_t i = 0; i < polysA.counts.size(); ++i)
   {
-    for (const int countB : polysB.counts)
+    for (std::size_t j = 0; j < polysB.counts.size(); ++j)
     {
-      edgePairs += (countA + 1) * (countB + 1);
+      edgePairs += polysA.weights[i] * polysB.weights[j] * (polysA.counts[i] + 1) * (polysB.counts[j] + 1);
     }
   }
-  const double share = 2 * Pi * std::max(tolerance, 0.0) / std::max(edgePairs, 1);
+  const double share = 2 * Pi * std::max(tolerance, 0.0) / std::max(edgePairs, 1.0);
   for (std::size_t i = 0; i < polysA.counts.size(); ++i)
   {
     const Vec3& normalA = polysA.normals[i];
@@ -293,13 +319,70 @@ ContourResult areaFactorBetween(const PatchPolygons& polysA, const PatchPolygons
         cornersA, polysA.counts[i], normalB, -dot(normalB, cornersB[0]), clippedA, 8);
       const int countB = clipConvexPolygon(
         cornersB, polysB.counts[j], normalA, -dot(normalA, cornersA[0]), clippedB, 8);
-      if (countA > 0 && countB > 0)
+      const double times = polysA.weights[i] * polysB.weights[j];
+      if (countA > 0 && countB > 0 && times == 1)
       {
         sum += edgePairsSum(clippedA, countA, clippedB, countB, share, error);
+      }
+      else if (countA > 0 && countB > 0)
+      {
+        double once = 0;
+        sum += times * edgePairsSum(clippedA, countA, clippedB, countB, share, once);
+        error += times * once;
       }
     }
   }
   result.areaFactor = sum / (2 * Pi);
+  result.error = error / (2 * Pi);
+  return result;
+}
+
+// A patch's boundary as one polygon relative to `origin`, where it is not convex (a
+// convex outline is integrated as it is, clipped where it must be); empty where it has
+// none.
+std::vector<Vec3> boundaryPolygon(const Scene& scene, int patch, const Vec3& origin)
+{
+  int count = 0;
+  const Vec3* ring = scene.boundary(patch, count);
+  std::vector<Vec3> out(static_cast<std::size_t>(count));
+  for (int c = 0; c < count; ++c)
+  {
+    out[std::size_t(c)] = ring[c] - origin;
+  }
+  return out;
+}
+
+// Every corner of `a` on or in front of the plane of `b` (normal nb) and the other way
+// round: then the clipping of each to the front of the other keeps everything.
+bool inFrontOfEachOther(const Vec3* a, int ca, const Vec3& na, const Vec3* b, int cb, const Vec3& nb)
+{
+  for (int k = 0; k < ca; ++k)
+  {
+    if (!(dot(nb, a[k] - b[0]) >= 0))
+    {
+      return false;
+    }
+  }
+  for (int k = 0; k < cb; ++k)
+  {
+    if (!(dot(na, b[k] - a[0]) >= 0))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The double contour integral over two whole polygons that need no clipping: by Stokes
+// over their boundaries only, however many triangles tile them (their shared edges would
+// cancel), each edge pair's share of the tolerance as areaFactorBetween gives it.
+ContourResult areaFactorOfBoundaries(const Vec3* a, int ca, const Vec3* b, int cb,
+  const std::atomic<bool>* cancel, double tolerance)
+{
+  const double share = 2 * Pi * std::max(tolerance, 0.0) / std::max(double(ca) * cb, 1.0);
+  ContourResult result;
+  double error = 0;
+  result.areaFactor = edgePairsSum(a, ca, b, cb, share, error, cancel) / (2 * Pi);
   result.error = error / (2 * Pi);
   return result;
 }
@@ -310,10 +393,33 @@ ContourResult unoccludedAreaFactor(
   const Scene& scene, int a, int b, const std::atomic<bool>* cancel, double tolerance)
 {
   const Patch& pa = scene.patches()[a];
+  const Patch& pb = scene.patches()[b];
   // Coordinates relative to one corner of a: far from the origin, differences of
   // absolute coordinates would cost the digits the logarithms need.
   const Vec3 origin = scene.vertex(pa.firstTriangle, 0);
   const PatchPolygons polysA(scene, a, origin), polysB(scene, b, origin);
+  // A patch that is one simple polygon but not convex (its triangles many, or its outline
+  // concave) is integrated over its boundary where neither needs clipping: a zig-zag of
+  // 2,400 corners against another is 2,400 x 2,400 edge pairs, not nine times as many.
+  std::vector<Vec3> boundaryA = boundaryPolygon(scene, a, origin);
+  std::vector<Vec3> boundaryB = boundaryPolygon(scene, b, origin);
+  if (!boundaryA.empty() || !boundaryB.empty())
+  {
+    auto whole = [](const PatchPolygons& polys, std::vector<Vec3>& boundary) {
+      if (boundary.empty() && polys.counts.size() == 1)
+      {
+        boundary.assign(polys.corners[0].begin(), polys.corners[0].begin() + polys.counts[0]);
+      }
+    };
+    whole(polysA, boundaryA);
+    whole(polysB, boundaryB);
+    const int ca = int(boundaryA.size()), cb = int(boundaryB.size());
+    if (ca >= 3 && cb >= 3 &&
+      inFrontOfEachOther(boundaryA.data(), ca, pa.normal, boundaryB.data(), cb, pb.normal))
+    {
+      return areaFactorOfBoundaries(boundaryA.data(), ca, boundaryB.data(), cb, cancel, tolerance);
+    }
+  }
   return areaFactorBetween(polysA, polysB, cancel, tolerance);
 }
 
@@ -329,6 +435,15 @@ ContourResult unoccludedTriangleFactor(const Scene& scene, const Vec3 (&triangle
   }
   polysA.counts.push_back(3);
   polysA.normals.push_back(normal);
+  polysA.weights.push_back(1);
+  const std::vector<Vec3> boundaryB = boundaryPolygon(scene, b, origin);
+  if (!boundaryB.empty() &&
+    inFrontOfEachOther(polysA.corners[0].data(), 3, normal, boundaryB.data(),
+      int(boundaryB.size()), scene.patches()[b].normal))
+  {
+    return areaFactorOfBoundaries(polysA.corners[0].data(), 3, boundaryB.data(),
+      int(boundaryB.size()), cancel, tolerance);
+  }
   const PatchPolygons polysB(scene, b, origin);
   return areaFactorBetween(polysA, polysB, cancel, tolerance);
 }

@@ -21,9 +21,12 @@ struct ContourResult
   double error = 0;      ///< estimated absolute error of areaFactor
 };
 
-/// A_a F(a -> b) between patches `a` and `b` with nothing in between. Each triangle of one
-/// is first clipped to the front of each triangle of the other (the formula assumes every
-/// point of each sees the front of the other).
+/// A_a F(a -> b) between patches `a` and `b` with nothing in between. Where neither
+/// reaches behind the other's plane and one is a concave or many-cornered polygon with a
+/// boundary (Scene::boundary), over the two boundaries; else each convex outline or
+/// triangle of one is first clipped to the front of each of the other (the formula
+/// assumes every point of each sees the front of the other), a triangle repeated with the
+/// same corners integrated once and counted as often as it comes.
 /// `cancel`, when given and set, stops it between triangle pairs (an abort: the result is
 /// then meaningless). `tolerance` is the absolute error of A_a F(a -> b) aimed at; at 0
 /// the outer integrals are refined to rounding level (about 1e-11 of each edge pair's
@@ -32,7 +35,8 @@ ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b,
   const std::atomic<bool>* cancel = nullptr, double tolerance = 0);
 
 /// A_t F(t -> b) from triangle `triangle` (unit normal `normal`) to patch `b` with
-/// nothing in between: one quadrature element of a pair that no blocker can reach.
+/// nothing in between: one quadrature element of a pair that no blocker can reach
+/// (against b's boundary as above where it has one and neither is behind the other).
 ContourResult unoccludedTriangleFactor(const Scene& scene, const Vec3 (&triangle)[3],
   const Vec3& normal, int b, const std::atomic<bool>* cancel = nullptr, double tolerance = 0);
 

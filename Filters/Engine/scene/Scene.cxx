@@ -132,11 +132,10 @@ std::vector<std::array<int, 3>> triangulatePolygon(const std::vector<Vec3>& poly
 namespace
 {
 
-// Appends the polygon as the patch's outline when it is planar and strictly convex (its
-// triangles then tile exactly it), with repeated corners dropped; appends nothing else.
-// Planar means within `offset` (what counts as touching) of the patch's plane.
-void appendOutline(
-  const std::vector<Vec3>& polygon, const Patch& patch, double offset, std::vector<Vec3>& out)
+constexpr std::size_t MaxBoundaryCorners = 16384;
+
+// The polygon with repeated corners (and a closing repeat of the first) dropped.
+std::vector<Vec3> ringOf(const std::vector<Vec3>& polygon)
 {
   std::vector<Vec3> ring;
   for (const Vec3& q : polygon)
@@ -150,6 +149,96 @@ void appendOutline(
   {
     ring.pop_back();
   }
+  return ring;
+}
+
+// Whether two non-adjacent edges of a ring, in the patch's plane, meet: then it is not
+// the boundary of the region its triangles tile.
+bool crossesItself(const std::vector<Vec3>& ring, const Vec3& normal)
+{
+  // In-plane axes: the normal's largest component dropped.
+  const int drop = std::fabs(normal.x) >= std::fabs(normal.y) && std::fabs(normal.x) >= std::fabs(normal.z)
+    ? 0 : std::fabs(normal.y) >= std::fabs(normal.z) ? 1 : 2;
+  auto in2 = [&](const Vec3& v, double& u, double& w) {
+    u = drop == 0 ? v.y : v.x;
+    w = drop == 2 ? v.y : v.z;
+  };
+  const std::size_t n = ring.size();
+  std::vector<std::array<double, 2>> p(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    in2(ring[i], p[i][0], p[i][1]);
+  }
+  auto orient = [](const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c) {
+    const double v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    return (v > 0) - (v < 0);
+  };
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const auto& a = p[i];
+    const auto& b = p[(i + 1) % n];
+    const double loU = std::min(a[0], b[0]), hiU = std::max(a[0], b[0]);
+    const double loW = std::min(a[1], b[1]), hiW = std::max(a[1], b[1]);
+    for (std::size_t j = i + 2; j < n; ++j)
+    {
+      if (i == 0 && j == n - 1)
+      {
+        continue; // the closing edge is adjacent to the first
+      }
+      const auto& c = p[j];
+      const auto& d = p[(j + 1) % n];
+      if (std::max(c[0], d[0]) < loU || std::min(c[0], d[0]) > hiU ||
+        std::max(c[1], d[1]) < loW || std::min(c[1], d[1]) > hiW)
+      {
+        continue;
+      }
+      // Touching or crossing (collinear overlaps included): not a simple boundary.
+      const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+      if (o1 * o2 <= 0 && o3 * o4 <= 0)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Appends the polygon as the patch's boundary when it is planar (within `offset` of the
+// patch's plane), does not cross itself, and encloses the area its triangles tile, in
+// the patch's winding; appends nothing else.
+void appendBoundary(
+  const std::vector<Vec3>& polygon, const Patch& patch, double offset, std::vector<Vec3>& out)
+{
+  const std::vector<Vec3> ring = ringOf(polygon);
+  // Larger rings keep their triangles: the crossing test is quadratic in the corners.
+  if (ring.size() < 3 || ring.size() > MaxBoundaryCorners)
+  {
+    return;
+  }
+  Vec3 twiceArea;
+  for (std::size_t i = 0; i < ring.size(); ++i)
+  {
+    if (!(std::fabs(dot(patch.normal, ring[i] - patch.centroid)) <= offset))
+    {
+      return; // warped: its triangles are not one plane
+    }
+    twiceArea = twiceArea + cross(ring[i] - ring[0], ring[(i + 1) % ring.size()] - ring[0]);
+  }
+  const double area = 0.5 * dot(twiceArea, patch.normal);
+  if (!(std::fabs(area - patch.area) <= 1e-9 * patch.area) || crossesItself(ring, patch.normal))
+  {
+    return;
+  }
+  out.insert(out.end(), ring.begin(), ring.end());
+}
+
+// Appends the polygon as the patch's outline when it is planar and strictly convex (its
+// triangles then tile exactly it), with repeated corners dropped; appends nothing else.
+// Planar means within `offset` (what counts as touching) of the patch's plane.
+void appendOutline(
+  const std::vector<Vec3>& polygon, const Patch& patch, double offset, std::vector<Vec3>& out)
+{
+  const std::vector<Vec3> ring = ringOf(polygon);
   const int count = static_cast<int>(ring.size());
   if (count < 3 || count > Scene::MaxOutlineCorners)
   {
@@ -370,6 +459,11 @@ bool Scene::build(const SceneInput& in, std::string& error)
     cellCorners(in, static_cast<std::size_t>(patch.inputCell), poly, error); // checked above
     appendOutline(poly, patch, SelfHitOffset, OutlineCorners);
     OutlineStart.push_back(static_cast<int>(OutlineCorners.size()));
+    if (OutlineStart.back() == OutlineStart[OutlineStart.size() - 2])
+    {
+      appendBoundary(poly, patch, SelfHitOffset, BoundaryCorners); // not convex: any boundary
+    }
+    BoundaryStart.push_back(static_cast<int>(BoundaryCorners.size()));
   }
   Faces = mergePlanarFaces(*this, SelfHitOffset, MaxOutlineCorners);
   Solids = findClosedSolids(*this, Faces);

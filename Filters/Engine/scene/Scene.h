@@ -101,6 +101,16 @@ public:
   }
   static constexpr int MaxOutlineCorners = 6;
 
+  /// The patch's boundary as one planar simple polygon of any number of corners (in
+  /// order, repeated corners dropped), or nullptr with `count` 0 where it is warped or
+  /// crosses itself. The contour integral runs over it instead of over every pair of
+  /// triangles, whose shared edges would only cancel (ContourIntegral.h).
+  const Vec3* boundary(int patch, int& count) const
+  {
+    count = BoundaryStart[patch + 1] - BoundaryStart[patch];
+    return count > 0 ? &BoundaryCorners[BoundaryStart[patch]] : nullptr;
+  }
+
   /// Coplanar neighbouring patches merged into the convex polygons they tile: what the
   /// exact visibility cuts out instead of their patches one by one (PlanarFaces.h).
   const PlanarFaces& planarFaces() const { return Faces; }
@@ -122,6 +132,8 @@ private:
   double MaxReflectance = 0;
   std::vector<Vec3> OutlineCorners;
   std::vector<int> OutlineStart{ 0 }; ///< per patch, plus an end
+  std::vector<Vec3> BoundaryCorners;
+  std::vector<int> BoundaryStart{ 0 }; ///< per patch, plus an end
   PlanarFaces Faces;
   ClosedSolids Solids;
 };
