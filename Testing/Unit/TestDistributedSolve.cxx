@@ -5,6 +5,7 @@
 #include "base/Executor.h"
 #include "Radiosity.h"
 #include "scene/SceneLibrary.h"
+#include "solve/HiddenClusterPairs.h"
 #include "solve/HierarchicalSolver.h"
 #include "UnitTestSupport.h"
 
@@ -12,6 +13,8 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -163,6 +166,79 @@ TEST(DistributedSolve, AnAbortOnOneRankStopsThemAll)
   for (const sr::RadiosityResult& r : got)
   {
     EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.aborted);
+  }
+}
+
+// The walk that settles blocks of hidden pairs (HiddenClusterPairs) is shared too: each
+// rank walks its blocks of the walks, and the sums give every rank every block, so each
+// marks exactly the pairs one process marks alone, and the solve is the serial one.
+TEST(DistributedSolve, RanksShareTheHiddenBlocksWalk)
+{
+  sr::SceneInput input = sr::urbanCanopy(600);
+  std::fill(input.reflectance.begin(), input.reflectance.end(), 0.5);
+  const sr::Scene scene = srtest::buildScene(input);
+  const std::size_t n = scene.patches().size();
+  sr::Executor one;
+  one.threads = 1;
+  const sr::HiddenClusterPairs serial(scene, one);
+  ASSERT_GT(serial.stats().blocks, 0) << "the canopy is walked";
+  EXPECT_EQ(serial.stats().triedHere, serial.stats().tried);
+  auto marks = [n](const sr::HiddenClusterPairs& h) {
+    std::vector<std::vector<unsigned>> all(n, std::vector<unsigned>(n, 0u));
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      h.markHidden(int(i), all[i], 1u);
+    }
+    return all;
+  };
+  const std::vector<std::vector<unsigned>> expected = marks(serial);
+  for (int ranks : { 2, 3 })
+  {
+    ThreadSum reducer(ranks);
+    std::vector<std::unique_ptr<sr::HiddenClusterPairs>> got(ranks);
+    std::vector<std::thread> threads;
+    for (int r = 0; r < ranks; ++r)
+    {
+      threads.emplace_back([&, r] {
+        sr::RadiosityOptions::Distribution d;
+        d.rank = r;
+        d.ranks = ranks;
+        d.sum = [&reducer, r](double* v, std::size_t count) { reducer.sum(r, v, count); };
+        got[r] = std::make_unique<sr::HiddenClusterPairs>(scene, one, std::function<void()>(),
+          std::function<bool()>(), &d);
+      });
+    }
+    for (std::thread& t : threads)
+    {
+      t.join();
+    }
+    for (int r = 0; r < ranks; ++r)
+    {
+      const sr::HiddenClusterStats& s = got[r]->stats();
+      EXPECT_EQ(s.tried, serial.stats().tried) << ranks << " ranks, rank " << r;
+      EXPECT_EQ(s.blocks, serial.stats().blocks) << ranks << " ranks, rank " << r;
+      EXPECT_EQ(s.pairs, serial.stats().pairs) << ranks << " ranks, rank " << r;
+      EXPECT_LT(s.triedHere, s.tried * 3 / 4) << ranks << " ranks, rank " << r << ": not shared";
+      EXPECT_TRUE(marks(*got[r]) == expected) << ranks << " ranks, rank " << r;
+    }
+  }
+  // The whole solve, and an abort on one rank while the others walk.
+  sr::RadiosityOptions options;
+  options.solver = sr::SolverKind::Gathering;
+  const sr::RadiosityResult alone = sr::solveRadiosity(scene, options, one);
+  ASSERT_TRUE(alone.ok) << alone.error;
+  ASSERT_GT(alone.visibility.pairsInHiddenBlocks, 0);
+  const std::vector<sr::RadiosityResult> got = solveOnRanks(scene, options, 2);
+  for (const sr::RadiosityResult& r : got)
+  {
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_TRUE(r.radiosity == alone.radiosity);
+    EXPECT_TRUE(r.radiosityError == alone.radiosityError);
+    EXPECT_EQ(r.visibility.pairsInHiddenBlocks, alone.visibility.pairsInHiddenBlocks);
+  }
+  for (const sr::RadiosityResult& r : solveOnRanks(scene, options, 2, 1))
+  {
     EXPECT_TRUE(r.aborted);
   }
 }

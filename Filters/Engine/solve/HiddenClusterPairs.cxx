@@ -7,6 +7,7 @@
 #include "scene/PlanarFaces.h"
 #include "scene/Scene.h"
 #include "solve/ClusterShaftProof.h"
+#include "solve/Distribution.h"
 #include "solve/Links.h"
 #include "transport/Transport.h"
 
@@ -22,6 +23,8 @@ namespace
 
 // Facing pairs of patches in the sample that decides whether the walk is worth its cost.
 constexpr int SampleSize = 1024;
+// Processes share the walks in blocks of this many, dealt in turn.
+constexpr std::size_t TaskBlock = 8;
 
 // The scene's blockers as the proof reads them, one item each: a convex solid whole (what
 // its faces close, it closes), else a merged planar face, else a patch; each stands for
@@ -204,7 +207,8 @@ double closedShareOfSample(Walk& walk, const Scene& scene, const ClusterTree& tr
 } // namespace
 
 HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& executor,
-  const std::function<void()>& poll, const std::function<bool()>& cancelled)
+  const std::function<void()>& poll, const std::function<bool()>& cancelled,
+  const RadiosityOptions::Distribution* distribution)
 {
   Tree.build(scene);
   const std::size_t n = scene.patches().size();
@@ -228,7 +232,7 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
   Stats.sampleClosedShare = share;
   if (!(share >= MinimumSampleShare))
   {
-    Stats.tried = serial.stats.tried;
+    Stats.tried = Stats.triedHere = serial.stats.tried;
     return;
   }
   // Every pair of patches lies under exactly one pair of sibling clusters (the two
@@ -263,12 +267,24 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
     }
     first.swap(next);
   }
+  // This process's walks: all of them, or its blocks of them dealt in turn.
+  const RadiosityOptions::Distribution single;
+  const RadiosityOptions::Distribution& d = distribution ? *distribution : single;
+  std::vector<std::size_t> here;
+  for (std::size_t k = 0; k < tasks.size(); ++k)
+  {
+    if (isMine(k, TaskBlock, d))
+    {
+      here.push_back(k);
+    }
+  }
   std::vector<std::vector<std::pair<int, int>>> found(tasks.size());
   std::vector<HiddenClusterStats> perTask(tasks.size());
-  parallelForPolling(executor, tasks.size(), [&](std::size_t begin, std::size_t end) {
+  parallelForPolling(executor, here.size(), [&](std::size_t begin, std::size_t end) {
     Walk walk{ scene, Tree, blockers, solids, position, cancelled, {}, {}, {}, {} };
-    for (std::size_t k = begin; k < end; ++k)
+    for (std::size_t h = begin; h < end; ++h)
     {
+      const std::size_t k = here[h];
       walk.stats = {};
       walk.visit(tasks[k].first, tasks[k].second, found[k]);
       perTask[k] = walk.stats;
@@ -287,6 +303,67 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
     Stats.blocks += perTask[k].blocks;
     Stats.pairs += perTask[k].pairs;
   }
+  Stats.triedHere = Stats.tried;
+  if (isDistributed(d))
+  {
+    shareBlocks(d, found, perTask);
+  }
+}
+
+// The other processes' walks' blocks and counts, summed in: first how many blocks each
+// found (and the counts), then the blocks, each process's in its own stretch of one
+// buffer (a block as one number: receiver node * nodes + sender node, exact below 2^53).
+// This process's own are already in; the sample's and the largest blocks' (walked by
+// every process) are counted once.
+void HiddenClusterPairs::shareBlocks(const RadiosityOptions::Distribution& d,
+  const std::vector<std::vector<std::pair<int, int>>>& found,
+  const std::vector<HiddenClusterStats>& perTask)
+{
+  const std::size_t ranks = static_cast<std::size_t>(d.ranks), rank = static_cast<std::size_t>(d.rank);
+  const std::size_t walks = found.size() - 1; // the last: the largest blocks, every process's
+  std::vector<double> head(ranks + 3, 0.0);
+  for (std::size_t k = 0; k < walks; ++k)
+  {
+    head[rank] += double(found[k].size());
+    head[ranks] += double(perTask[k].tried);
+    head[ranks + 1] += double(perTask[k].blocks);
+    head[ranks + 2] += double(perTask[k].pairs);
+  }
+  d.sum(head.data(), head.size());
+  std::size_t total = 0, offset = 0;
+  for (std::size_t r = 0; r < ranks; ++r)
+  {
+    offset += r < rank ? static_cast<std::size_t>(head[r]) : 0;
+    total += static_cast<std::size_t>(head[r]);
+  }
+  const double nodes = double(Tree.nodes().size());
+  std::vector<double> all(total, 0.0);
+  std::size_t at = offset;
+  for (std::size_t k = 0; k < walks; ++k)
+  {
+    for (const std::pair<int, int>& block : found[k])
+    {
+      all[at++] = double(block.first) * nodes + double(block.second);
+    }
+  }
+  d.sum(all.data(), all.size());
+  for (std::size_t r = 0, start = 0; r < ranks; start += static_cast<std::size_t>(head[r]), ++r)
+  {
+    if (r == rank)
+    {
+      continue; // already in
+    }
+    for (std::size_t k = start; k < start + static_cast<std::size_t>(head[r]); ++k)
+    {
+      const int a = int(all[k] / nodes), b = int(all[k] - double(a) * nodes);
+      HiddenFrom[a].push_back(b);
+      HiddenFrom[b].push_back(a);
+    }
+  }
+  const HiddenClusterStats& everyProcess = perTask.back();
+  Stats.tried = everyProcess.tried + std::int64_t(head[ranks]);
+  Stats.blocks = everyProcess.blocks + std::int64_t(head[ranks + 1]);
+  Stats.pairs = everyProcess.pairs + std::int64_t(head[ranks + 2]);
 }
 
 void HiddenClusterPairs::markHidden(int patch, std::vector<unsigned>& hidden, unsigned stamp) const

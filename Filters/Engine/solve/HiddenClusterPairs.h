@@ -16,10 +16,12 @@
 // at all. Deterministic: the same blocks on any thread count.
 #pragma once
 
+#include "base/RadiosityTypes.h"
 #include "scene/ClusterTree.h"
 
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace sr
@@ -31,6 +33,9 @@ class Scene;
 struct HiddenClusterStats
 {
   std::int64_t tried = 0;  ///< pairs of clusters (or patches) the proof was tried on
+  /// Of those, by this process: the sample and the largest blocks, then its share of the
+  /// walks (all of them on a single process).
+  std::int64_t triedHere = 0;
   std::int64_t blocks = 0; ///< of those, proven closed (the sample's left out)
   std::int64_t pairs = 0;  ///< unordered patch pairs the closed ones hold
   /// The share of the sample of facing patch pairs the proof closed one by one.
@@ -45,9 +50,13 @@ public:
 
   /// Finds the hidden blocks of `scene`, the proofs in parallel on `executor`, while the
   /// calling thread calls `poll` (parallelForPolling; may be empty). Once `cancelled`
-  /// (may be empty) says so, the walks stop: the blocks found so far stay valid.
+  /// (may be empty) says so, the walks stop: the blocks found so far stay valid. With a
+  /// `distribution` of several processes, each walks its share of the walks and their
+  /// blocks are summed (two calls of its `sum` on every process, whatever happens): every
+  /// process ends with the same blocks as one alone.
   HiddenClusterPairs(const Scene& scene, const Executor& executor,
-    const std::function<void()>& poll = {}, const std::function<bool()>& cancelled = {});
+    const std::function<void()>& poll = {}, const std::function<bool()>& cancelled = {},
+    const RadiosityOptions::Distribution* distribution = nullptr);
 
   /// Sets hidden[j] = stamp for every patch j the blocks prove `patch` cannot see
   /// (`hidden` holds one entry per patch; a new stamp a row clears the last row's marks).
@@ -56,6 +65,10 @@ public:
   const HiddenClusterStats& stats() const { return Stats; }
 
 private:
+  void shareBlocks(const RadiosityOptions::Distribution& d,
+    const std::vector<std::vector<std::pair<int, int>>>& found,
+    const std::vector<HiddenClusterStats>& perTask);
+
   ClusterTree Tree;
   /// Per cluster node: the nodes whose members none of its members sees.
   std::vector<std::vector<int>> HiddenFrom;

@@ -326,7 +326,8 @@ std::size_t brightestShooter(
 // ends, let a little light past a blocker that touches a patch, which the exact cut and
 // the proof do not. Null elsewhere, or once the transport is cancelled.
 std::unique_ptr<HiddenClusterPairs> hiddenBlocks(const Scene& scene, const Transport& transport,
-  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress)
+  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
+  const RadiosityOptions::Distribution* distribution = nullptr)
 {
   if (options.visibility != VisibilityMode::Shaft || options.estimator != VisibilityEstimator::Exact)
   {
@@ -339,7 +340,8 @@ std::unique_ptr<HiddenClusterPairs> hiddenBlocks(const Scene& scene, const Trans
     }
   };
   auto hidden = std::make_unique<HiddenClusterPairs>(scene, executor,
-    progress ? poll : std::function<void()>(), [&]() { return transport.cancelled(); });
+    progress ? poll : std::function<void()>(), [&]() { return transport.cancelled(); },
+    distribution);
   return transport.cancelled() ? nullptr : std::move(hidden);
 }
 
@@ -695,7 +697,9 @@ BuildStop buildStoredMatrix(const Scene& scene, const Transport& transport, cons
   const bool distributed = isDistributed(d);
   bool overBudget = false;
   // This process's pairs (summed over the processes below).
-  const std::unique_ptr<HiddenClusterPairs> hidden = hiddenBlocks(scene, transport, options, executor, progress);
+  // The processes share the walk as they share the rows.
+  const std::unique_ptr<HiddenClusterPairs> hidden =
+    hiddenBlocks(scene, transport, options, executor, progress, &d);
   VisibilityStats mine = buildUpperRows(scene, transport, executor, progress,
     rowsHere(n, block, d), hidden.get(), options.formFactorCacheBytes, upper, overBudget);
   BuildStop stop = BuildStop::None;
