@@ -733,6 +733,8 @@ void DistributedScene::scatter(vtkPolyData* wholeResult, vtkPolyData* input, vtk
   // What travels: a vtkPolyData with field data only (its arrays keep their own tuple
   // counts when marshalled), cell arrays as "c_NAME", point arrays "p_NAME", the solve's
   // field data "f_NAME".
+  // The double arrays travel apart, as their bytes: the data object's marshalling writes
+  // them as text to 11 digits, and a rank's piece is to be the serial one bit for bit.
   vtkSmartPointer<vtkPolyData> mine = vtkSmartPointer<vtkPolyData>::New();
   if (this->Controller->GetLocalProcessId() == 0)
   {
@@ -743,10 +745,25 @@ void DistributedScene::scatter(vtkPolyData* wholeResult, vtkPolyData* input, vtk
       if (r == 0)
       {
         mine = result;
+        continue;
       }
-      else
+      std::vector<vtkSmartPointer<vtkDataArray>> exact;
+      vtkFieldData* fd = result->GetFieldData();
+      for (int a = fd->GetNumberOfArrays(); a-- > 0;)
       {
-        this->Controller->Send(result, r, ResultTag);
+        vtkDataArray* array = vtkDataArray::SafeDownCast(fd->GetAbstractArray(a));
+        if (array && array->GetDataType() == VTK_DOUBLE)
+        {
+          exact.insert(exact.begin(), array);
+          fd->RemoveArray(a);
+        }
+      }
+      this->Controller->Send(result, r, ResultTag);
+      int count = static_cast<int>(exact.size());
+      this->Controller->Send(&count, 1, r, ResultTag + 1);
+      for (vtkDataArray* array : exact)
+      {
+        this->Controller->Send(array, r, ResultTag + 2);
       }
     }
   }
@@ -754,6 +771,14 @@ void DistributedScene::scatter(vtkPolyData* wholeResult, vtkPolyData* input, vtk
   {
     waitSleeping(this->Controller, 0, ResultTag);
     this->Controller->Receive(mine, 0, ResultTag);
+    int count = 0;
+    this->Controller->Receive(&count, 1, 0, ResultTag + 1);
+    for (int k = 0; k < count; ++k)
+    {
+      vtkNew<vtkDoubleArray> array;
+      this->Controller->Receive(array, 0, ResultTag + 2);
+      mine->GetFieldData()->AddArray(array);
+    }
   }
   writeOwnResults(mine, input, output);
 }

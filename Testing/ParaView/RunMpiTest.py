@@ -12,7 +12,7 @@ the hierarchical solver. Then checks, per run:
 - Shaft Radiosity: every serial cell comes back exactly once over the ranks, each rank
   outputs its own piece only, and every cell array (Radiosity, Irradiance,
   RadiosityError, FormFactorRowSum) and the point data Radiosity (also on points that
-  several ranks' pieces share) equal serial to 1e-9 relative; the field data too;
+  several ranks' pieces share) equal serial bit for bit; the field data too;
   without global point ids the points that pieces share by position are left out and
   the filter must have warned about them,
 - Shaft Geometry and Occupancy Grid: rank 0 outputs what serial does (the shaft only
@@ -33,7 +33,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 pvbatch, mpiexec, plugin, workdir = sys.argv[1:5]
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "MpiPieces.py")
-RTOL = 1e-9
+RTOL = 0.0  # bit for bit: the solve is the serial one, and the doubles travel as bytes
 CELL_ARRAYS = ("Radiosity", "Irradiance", "RadiosityError", "FormFactorRowSum")
 TIMINGS = ("SolveSeconds", "VisibilitySeconds")  # differ from run to run
 failures = []
@@ -94,7 +94,7 @@ def array(attributes, name):
 
 
 def close(got, want):
-    """Relative 1e-9, value by value (exact zeros must stay zero)."""
+    """Value by value, to RTOL relative (exact zeros must stay zero)."""
     return got.shape == want.shape and bool(
         np.all(np.abs(got - want) <= RTOL * np.maximum(np.abs(got), np.abs(want))))
 
@@ -217,9 +217,9 @@ def check_rank_zero_output(serial, folder, mode, ranks, name, compare_geometry):
                     fail("%s: field %s = %s, serial %s" % (tag, field, have, want))
 
 
-# The comparison itself must see a difference of 1e-8 relative.
+# The comparison itself must see a difference in the last bit.
 a = np.array([[1.0, 2.0]])
-if close(a * (1 + 1e-8), a) or not close(a, a.copy()):
+if close(np.nextafter(a, 3.0), a) or not close(a, a.copy()):
     fail("the comparison does not discriminate")
 
 boundary_positions = [0]

@@ -782,15 +782,23 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
   }
   if (Shared)
   {
-    std::vector<double> values(2 * missing.size(), 0.0);
-    for (const std::size_t first : here)
+    // Per pair its factor and error; per block its summed pair errors, added in block
+    // order after (as one process adds them: doubles, whose sum depends on order); then
+    // the other counters.
+    const std::size_t blocks = (missing.size() + ShareBlock - 1) / ShareBlock;
+    std::vector<double> values(2 * missing.size() + 2 * blocks, 0.0);
+    for (std::size_t h = 0; h < here.size(); ++h)
     {
+      const std::size_t first = here[h];
       for (std::size_t k = first; k < std::min(first + ShareBlock, missing.size()); ++k)
       {
         values[2 * k] = computed[k].value;
         values[2 * k + 1] = computed[k].error;
       }
+      values[2 * missing.size() + 2 * (first / ShareBlock)] = perBlock[h].pairError;
+      values[2 * missing.size() + 2 * (first / ShareBlock) + 1] = perBlock[h].pairErrorShortOfTarget;
     }
+    mine.pairError = mine.pairErrorShortOfTarget = 0;
     const std::vector<double> counters = packStats(mine);
     values.insert(values.end(), counters.begin(), counters.end());
     if (!exchange(values))
@@ -801,7 +809,13 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
     {
       computed[k] = PairFactor{ values[2 * k], values[2 * k + 1] };
     }
-    Result.visibility.add(unpackStats(std::vector<double>(values.begin() + 2 * missing.size(), values.end())));
+    const std::size_t sums = 2 * missing.size() + 2 * blocks;
+    Result.visibility.add(unpackStats(std::vector<double>(values.begin() + sums, values.end())));
+    for (std::size_t b = 0; b < blocks; ++b)
+    {
+      Result.visibility.pairError += values[2 * missing.size() + 2 * b];
+      Result.visibility.pairErrorShortOfTarget += values[2 * missing.size() + 2 * b + 1];
+    }
   }
   if (TheTransport.cancelled())
   {

@@ -602,7 +602,7 @@ std::vector<std::size_t> rowsHere(std::size_t n, std::size_t block, const Radios
 VisibilityStats buildUpperRows(const Scene& scene, const Transport& transport,
   const Executor& executor, const ProgressCallback& progress, const std::vector<std::size_t>& rows,
   const HiddenClusterPairs* blocks, std::size_t limit, std::vector<SparseRow>& upper,
-  bool& overBudget)
+  bool& overBudget, std::vector<std::array<double, 2>>* rowErrors = nullptr)
 {
   const std::size_t n = upper.size();
   const std::size_t workers = std::max<std::size_t>(1, std::min(rows.size(), executor.threadCount()));
@@ -678,6 +678,10 @@ VisibilityStats buildUpperRows(const Scene& scene, const Transport& transport,
     mine.pairErrorShortOfTarget += e[1];
   }
   overBudget = over;
+  if (rowErrors)
+  {
+    rowErrors->swap(rowError);
+  }
   return mine;
 }
 
@@ -700,8 +704,9 @@ BuildStop buildStoredMatrix(const Scene& scene, const Transport& transport, cons
   // The processes share the walk as they share the rows.
   const std::unique_ptr<HiddenClusterPairs> hidden =
     hiddenBlocks(scene, transport, options, executor, progress, &d);
+  std::vector<std::array<double, 2>> rowErrors;
   VisibilityStats mine = buildUpperRows(scene, transport, executor, progress,
-    rowsHere(n, block, d), hidden.get(), options.formFactorCacheBytes, upper, overBudget);
+    rowsHere(n, block, d), hidden.get(), options.formFactorCacheBytes, upper, overBudget, &rowErrors);
   BuildStop stop = BuildStop::None;
   if (transport.cancelled() || (progress && !progress(0.5)))
   {
@@ -722,6 +727,25 @@ BuildStop buildStoredMatrix(const Scene& scene, const Transport& transport, cons
     std::vector<double> stats = packStats(mine);
     d.sum(stats.data(), stats.size());
     mine = unpackStats(stats);
+    // The rows' summed errors in the serial order, as one process adds them: each row's
+    // in its place (the others' 0), summed, then added up row by row.
+    std::vector<double> perRow(2 * n, 0.0);
+    for (std::size_t k = 0, q = 0; k < n && q < rowErrors.size(); ++k)
+    {
+      if (isMine(k, block, d))
+      {
+        perRow[2 * k] = rowErrors[q][0];
+        perRow[2 * k + 1] = rowErrors[q][1];
+        ++q;
+      }
+    }
+    d.sum(perRow.data(), perRow.size());
+    mine.pairError = mine.pairErrorShortOfTarget = 0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      mine.pairError += perRow[2 * k];
+      mine.pairErrorShortOfTarget += perRow[2 * k + 1];
+    }
     if (stop == BuildStop::None && !combineRows(upper, d, options.formFactorCacheBytes))
     {
       stop = BuildStop::OverBudget;
