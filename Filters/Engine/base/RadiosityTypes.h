@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <functional>
 #include <memory>
 #include <string>
@@ -100,8 +101,10 @@ struct RadiosityOptions
   double tolerance = 1e-4; ///< stop when unshot (or residual) power / emitted power < this
   int maxIterations = 0;   ///< shots (progressive) or sweeps (gathering); 0 = automatic
   /// Form-factor rows kept for reuse when a patch shoots again, in bytes; also what the
-  /// gathering solver's stored matrix may take.
-  std::size_t formFactorCacheBytes = std::size_t(1) << 30;
+  /// gathering solver's stored matrix and the hierarchical solver's links may take. At
+  /// most what memoryBudgetBytes leaves beside the per-patch state (the front door takes
+  /// the smaller): by default that, with no cap of its own.
+  std::size_t formFactorCacheBytes = std::numeric_limits<std::size_t>::max();
   /// All the solve may allocate, in bytes; 0 = defaultMemoryBudgetBytes() (a quarter of
   /// physical memory). The stored matrix and the row cache get what the per-patch state
   /// (solveBaseBytes) leaves; a scene whose per-patch state alone exceeds it is refused.
