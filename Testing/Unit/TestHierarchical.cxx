@@ -5,6 +5,7 @@
 #include "scene/ClusterTree.h"
 #include "scene/Scene.h"
 #include "scene/SceneLibrary.h"
+#include "solve/HierarchicalSolver.h"
 #include "solve/Links.h"
 #include "UnitTestSupport.h"
 
@@ -406,4 +407,35 @@ TEST(Hierarchical, ClustersAtALevelAreTheTreesNodes)
       EXPECT_LE(at[tree.members()[k - 1]], at[tree.members()[k]]);
     }
   }
+}
+
+// A link budget that kept some links from splitting is said, and so is whether the
+// target was reached all the same: "short of TargetError" only where it was not.
+TEST(Hierarchical, TheBudgetWarningSaysWhetherTheTargetWasMet)
+{
+  const sr::Scene scene = srtest::buildScene(sr::cornellBox(4));
+  sr::Executor one;
+  one.threads = 1;
+  auto solve = [&](std::size_t links) {
+    sr::RadiosityOptions options;
+    options.solver = sr::SolverKind::Hierarchical;
+    options.targetError = 0.2;
+    options.memoryBudgetBytes = sr::solveBaseBytes(scene, 1) + links * sr::hierarchicalLinkBytes();
+    return sr::solveRadiosity(scene, options, one);
+  };
+  auto said = [](const sr::RadiosityResult& r, const char* what) {
+    return std::any_of(r.warnings.begin(), r.warnings.end(),
+      [&](const std::string& w) { return w.find(what) != std::string::npos; });
+  };
+  const sr::RadiosityResult tight = solve(3000), roomy = solve(10000), free = solve(100000);
+  ASSERT_TRUE(tight.ok && roomy.ok && free.ok);
+  EXPECT_TRUE(tight.hierarchy.stoppedByBudget && !tight.hierarchy.targetMet);
+  EXPECT_TRUE(said(tight, "stopped its refinement short of TargetError"));
+  EXPECT_TRUE(roomy.hierarchy.stoppedByBudget && roomy.hierarchy.targetMet);
+  EXPECT_LE(roomy.powerErrorEstimate, 0.2);
+  EXPECT_FALSE(said(roomy, "short of TargetError"));
+  EXPECT_TRUE(said(roomy, "reached TargetError"));
+  EXPECT_TRUE(said(roomy, "kept some links from splitting"));
+  EXPECT_FALSE(free.hierarchy.stoppedByBudget);
+  EXPECT_FALSE(said(free, "link budget"));
 }

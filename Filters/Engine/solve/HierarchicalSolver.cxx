@@ -1365,7 +1365,7 @@ void HierarchicalSolve::run()
     ++stats.linksByLevel[l.level];
   }
   stats.linkBytes = Links.size() * sizeof(Link) + Pairs.size() * (sizeof(PairEntry) + 32);
-  if (stats.stoppedByBudget)
+  if (stats.stoppedByBudget && !stats.targetMet)
   {
     Result.warnings.push_back("the hierarchical solve's link budget (" +
       std::to_string(MaxLinks) + " links, from MemoryBudget) stopped its refinement short of "
@@ -1380,7 +1380,10 @@ void HierarchicalSolve::run()
   else
   {
     Result.warnings.push_back("the hierarchical solve's refinement reached TargetError in " +
-      std::to_string(stats.passes) + " passes (" + std::to_string(Links.size()) + " links)");
+      std::to_string(stats.passes) + " passes (" + std::to_string(Links.size()) + " links)" +
+      (stats.stoppedByBudget ? std::string(", though the link budget (") +
+          std::to_string(MaxLinks) + ", from MemoryBudget) kept some links from splitting"
+                             : std::string()));
   }
 }
 
