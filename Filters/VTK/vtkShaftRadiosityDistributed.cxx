@@ -747,7 +747,9 @@ void DistributedScene::scatter(vtkPolyData* wholeResult, vtkPolyData* input, vtk
         mine = result;
         continue;
       }
+      // Each with its place among the arrays, so that the rank gets them in serial order.
       std::vector<vtkSmartPointer<vtkDataArray>> exact;
+      std::vector<int> places;
       vtkFieldData* fd = result->GetFieldData();
       for (int a = fd->GetNumberOfArrays(); a-- > 0;)
       {
@@ -755,12 +757,17 @@ void DistributedScene::scatter(vtkPolyData* wholeResult, vtkPolyData* input, vtk
         if (array && array->GetDataType() == VTK_DOUBLE)
         {
           exact.insert(exact.begin(), array);
+          places.insert(places.begin(), a);
           fd->RemoveArray(a);
         }
       }
       this->Controller->Send(result, r, ResultTag);
       int count = static_cast<int>(exact.size());
       this->Controller->Send(&count, 1, r, ResultTag + 1);
+      if (count > 0)
+      {
+        this->Controller->Send(places.data(), count, r, ResultTag + 1);
+      }
       for (vtkDataArray* array : exact)
       {
         this->Controller->Send(array, r, ResultTag + 2);
@@ -773,12 +780,30 @@ void DistributedScene::scatter(vtkPolyData* wholeResult, vtkPolyData* input, vtk
     this->Controller->Receive(mine, 0, ResultTag);
     int count = 0;
     this->Controller->Receive(&count, 1, 0, ResultTag + 1);
-    for (int k = 0; k < count; ++k)
+    std::vector<int> places(static_cast<std::size_t>(std::max(count, 0)));
+    if (count > 0)
     {
-      vtkNew<vtkDoubleArray> array;
-      this->Controller->Receive(array, 0, ResultTag + 2);
-      mine->GetFieldData()->AddArray(array);
+      this->Controller->Receive(places.data(), count, 0, ResultTag + 1);
     }
+    // The arrays put back in their places among the others.
+    vtkFieldData* rest = mine->GetFieldData();
+    vtkNew<vtkFieldData> ordered;
+    const int total = rest->GetNumberOfArrays() + count;
+    for (int a = 0, k = 0, other = 0; a < total; ++a)
+    {
+      if (k < count && places[static_cast<std::size_t>(k)] == a)
+      {
+        vtkNew<vtkDoubleArray> array;
+        this->Controller->Receive(array, 0, ResultTag + 2);
+        ordered->AddArray(array);
+        ++k;
+      }
+      else if (other < rest->GetNumberOfArrays())
+      {
+        ordered->AddArray(rest->GetAbstractArray(other++));
+      }
+    }
+    mine->SetFieldData(ordered);
   }
   writeOwnResults(mine, input, output);
 }

@@ -151,6 +151,17 @@ def check_radiosity(serial, folder, mode, ranks):
             cells = np.arange(piece.GetNumberOfCells())
             points = np.arange(piece.GetNumberOfPoints())
         np.add.at(seen, cells, 1)
+        # The solve's arrays in serial order (a script may pick them by index): those the
+        # serial output has, among the piece's own.
+        for what, mine_arrays, serial_arrays in (
+                ("cell", piece.GetCellData(), ref.GetCellData()),
+                ("point", piece.GetPointData(), ref.GetPointData()),
+                ("field", piece.GetFieldData(), ref.GetFieldData())):
+            names = lambda data: [data.GetArrayName(i) for i in range(data.GetNumberOfArrays())]
+            theirs = names(serial_arrays)
+            ours = [n for n in names(mine_arrays) if n in theirs]
+            if ours != [n for n in theirs if n in ours]:
+                fail("%s: %s arrays in another order than serial: %s" % (tag, what, ours))
         for p in points:
             points_seen.setdefault(p, set()).add(r)
         for name in CELL_ARRAYS:

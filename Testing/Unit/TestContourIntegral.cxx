@@ -313,4 +313,32 @@ TEST(ContourIntegral, ARepeatedTriangleIsIntegratedOnce)
   EXPECT_NEAR(c.areaFactor, sum, 1e-12 * std::fabs(sum) + 1e-15);
   EXPECT_NEAR(c.error, sumError, 1e-9 * sumError + 1e-18);
   EXPECT_NE(sum, 0.0);
+  // The same against an L-shaped emitter, which has a boundary: the wound polygon's one
+  // distinct triangle must not be taken for the whole polygon, once.
+  const std::vector<std::array<double, 2>> ell{ { -0.5, -0.5 }, { 1.5, -0.5 }, { 1.5, 0.5 },
+    { 0.5, 0.5 }, { 0.5, 1.5 }, { -0.5, 1.5 } };
+  sr::SceneInput underL, splitUnderL;
+  appendPolygon(underL, ell, 1, false, 1);
+  appendPolygon(splitUnderL, ell, 1, false, 1);
+  appendPolygon(underL, wound, 0, true, 0);
+  for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
+  {
+    const std::int64_t base = static_cast<std::int64_t>(splitUnderL.points.size());
+    for (int k = 0; k < 3; ++k)
+    {
+      splitUnderL.points.push_back(scene.vertex(t, k));
+    }
+    splitUnderL.polygons.push_back({ base, base + 1, base + 2 });
+    splitUnderL.emission.push_back(0);
+    splitUnderL.reflectance.push_back(0.5);
+  }
+  const sr::Scene withL = srtest::buildScene(underL), piecesUnderL = srtest::buildScene(splitUnderL);
+  ASSERT_NE(withL.boundary(0, count), nullptr) << "the L has a boundary";
+  double sumL = 0;
+  for (int k = 1; k < static_cast<int>(piecesUnderL.patches().size()); ++k)
+  {
+    sumL += sr::unoccludedAreaFactor(piecesUnderL, k, 0).areaFactor;
+  }
+  EXPECT_NEAR(sr::unoccludedAreaFactor(withL, 1, 0).areaFactor, sumL, 1e-10 * std::fabs(sumL));
+  EXPECT_NEAR(sr::unoccludedAreaFactor(withL, 0, 1).areaFactor, sumL, 1e-10 * std::fabs(sumL));
 }

@@ -337,9 +337,8 @@ ContourResult areaFactorBetween(const PatchPolygons& polysA, const PatchPolygons
   return result;
 }
 
-// A patch's boundary as one polygon relative to `origin`, where it is not convex (a
-// convex outline is integrated as it is, clipped where it must be); empty where it has
-// none.
+// A patch's boundary as one polygon relative to `origin` (Scene::boundary: where the
+// patch has no convex outline); empty where it has none.
 std::vector<Vec3> boundaryPolygon(const Scene& scene, int patch, const Vec3& origin)
 {
   int count = 0;
@@ -406,7 +405,8 @@ ContourResult unoccludedAreaFactor(
   if (!boundaryA.empty() || !boundaryB.empty())
   {
     auto whole = [](const PatchPolygons& polys, std::vector<Vec3>& boundary) {
-      if (boundary.empty() && polys.counts.size() == 1)
+      // One polygon counted once (not one triangle standing for its repeats).
+      if (boundary.empty() && polys.counts.size() == 1 && polys.weights[0] == 1)
       {
         boundary.assign(polys.corners[0].begin(), polys.corners[0].begin() + polys.counts[0]);
       }

@@ -102,8 +102,9 @@ public:
   static constexpr int MaxOutlineCorners = 6;
 
   /// The patch's boundary as one planar simple polygon of any number of corners (in
-  /// order, repeated corners dropped), or nullptr with `count` 0 where it is warped or
-  /// crosses itself. The contour integral runs over it instead of over every pair of
+  /// order, repeated corners dropped), or nullptr with `count` 0 where it has a convex
+  /// outline (above), is warped, crosses or touches itself, encloses another area than
+  /// its triangles, or has more than 16,384 corners. The contour integral runs over it instead of over every pair of
   /// triangles, whose shared edges would only cancel (ContourIntegral.h).
   const Vec3* boundary(int patch, int& count) const
   {

@@ -312,7 +312,7 @@ HiddenClusterPairs::HiddenClusterPairs(const Scene& scene, const Executor& execu
 
 // The other processes' walks' blocks and counts, summed in: first how many blocks each
 // found (and the counts), then the blocks, each process's in its own stretch of one
-// buffer (a block as one number: receiver node * nodes + sender node, exact below 2^53).
+// buffer (a block as one number: its first cluster * nodes + its second, exact below 2^53).
 // This process's own are already in; the sample's and the largest blocks' (walked by
 // every process) are counted once.
 void HiddenClusterPairs::shareBlocks(const RadiosityOptions::Distribution& d,
@@ -355,7 +355,9 @@ void HiddenClusterPairs::shareBlocks(const RadiosityOptions::Distribution& d,
     }
     for (std::size_t k = start; k < start + static_cast<std::size_t>(head[r]); ++k)
     {
-      const int a = int(all[k] / nodes), b = int(all[k] - double(a) * nodes);
+      const std::int64_t code = static_cast<std::int64_t>(all[k]);
+      const std::int64_t count = static_cast<std::int64_t>(nodes);
+      const int a = int(code / count), b = int(code % count);
       HiddenFrom[a].push_back(b);
       HiddenFrom[b].push_back(a);
     }

@@ -52,8 +52,9 @@ public:
   /// calling thread calls `poll` (parallelForPolling; may be empty). Once `cancelled`
   /// (may be empty) says so, the walks stop: the blocks found so far stay valid. With a
   /// `distribution` of several processes, each walks its share of the walks and their
-  /// blocks are summed (two calls of its `sum` on every process, whatever happens): every
-  /// process ends with the same blocks as one alone.
+  /// blocks are summed (two calls of its `sum` on every process, cancelled or not, where
+  /// the sample lets the walk run; none on any where it does not): every process ends
+  /// with the same blocks as one alone.
   HiddenClusterPairs(const Scene& scene, const Executor& executor,
     const std::function<void()>& poll = {}, const std::function<bool()>& cancelled = {},
     const RadiosityOptions::Distribution* distribution = nullptr);
