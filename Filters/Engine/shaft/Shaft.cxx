@@ -226,6 +226,23 @@ void classifyBoxQuadByLane(const Shaft& shaft, const WideNode& node, Overlap out
 typedef double Quad __attribute__((vector_size(32)));
 typedef long long QuadMask __attribute__((vector_size(32)));
 
+// One sign bit a lane (vmovmskpd): a lane's mask is all ones or all zeros. By reference:
+// a 32-byte vector passed by value would cross a function boundary in an AVX register,
+// which code built without AVX cannot do. Functions of their own, not lambdas: clang does
+// not give a lambda the target of the function around it.
+__attribute__((target("avx"), always_inline)) inline int laneBits(const QuadMask& m)
+{
+  return __builtin_ia32_movmskpd256((Quad)m);
+}
+__attribute__((target("avx"), always_inline)) inline bool allLanes(const QuadMask& m)
+{
+  return laneBits(m) == 0xF;
+}
+__attribute__((target("avx"), always_inline)) inline bool anyLane(const QuadMask& m)
+{
+  return laneBits(m) != 0;
+}
+
 // Masks are all ones in a lane where the condition holds there. Compiled for AVX alone,
 // and called only where the processor has it: the package runs on any x86-64.
 __attribute__((target("avx"))) void classifyBoxQuadAvx(
@@ -245,13 +262,7 @@ __attribute__((target("avx"))) void classifyBoxQuadAvx(
   QuadMask inside = meets & (e.lo.x <= lo[0]) & (e.lo.y <= lo[1]) & (e.lo.z <= lo[2]) &
     (e.hi.x >= hi[0]) & (e.hi.y >= hi[1]) & (e.hi.z >= hi[2]);
   QuadMask outside = ~meets;
-  // One sign bit a lane (vmovmskpd): a lane's mask is all ones or all zeros. By
-  // reference: a 32-byte vector passed by value would cross a function boundary in an
-  // AVX register, which code built without AVX cannot do.
-  auto bits = [](const QuadMask& m) { return __builtin_ia32_movmskpd256((Quad)m); }; // the same bits
-  auto all = [&](const QuadMask& m) { return bits(m) == 0xF; };
-  auto any = [&](const QuadMask& m) { return bits(m) != 0; };
-  for (int k = 0; k < shaft.planeCount && !all(outside); ++k)
+  for (int k = 0; k < shaft.planeCount && !allLanes(outside); ++k)
   {
     const ShaftPlane& plane = shaft.planes[k];
     const int c = plane.nearCorner;
@@ -260,7 +271,7 @@ __attribute__((target("avx"))) void classifyBoxQuadAvx(
     outside |= v > plane.slack;
   }
   inside &= ~outside;
-  for (int k = 0; k < shaft.planeCount && any(inside); ++k)
+  for (int k = 0; k < shaft.planeCount && anyLane(inside); ++k)
   {
     const ShaftPlane& plane = shaft.planes[k];
     const int c = plane.farCorner;
@@ -268,7 +279,7 @@ __attribute__((target("avx"))) void classifyBoxQuadAvx(
     const Quad v = plane.normal.x * x + plane.normal.y * y + plane.normal.z * z + plane.d;
     inside &= v < 0;
   }
-  const int outsideBits = bits(outside), insideBits = bits(inside);
+  const int outsideBits = laneBits(outside), insideBits = laneBits(inside);
   for (int lane = 0; lane < WideNode::Width; ++lane)
   {
     out[lane] = (outsideBits >> lane) & 1 ? Overlap::Outside
