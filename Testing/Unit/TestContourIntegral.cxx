@@ -116,6 +116,25 @@ void appendPolygon(sr::SceneInput& in, const std::vector<std::array<double, 2>>&
   in.reflectance.push_back(0.5);
 }
 
+// Every triangle of `patch` in `scene` appended to `out` as a patch of its own (a convex
+// outline each: the clipped path of the contour integral); returns how many.
+int appendEachTriangle(const sr::Scene& scene, int patch, double emission, sr::SceneInput& out)
+{
+  const sr::Patch& p = scene.patches()[patch];
+  for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
+  {
+    const std::int64_t base = static_cast<std::int64_t>(out.points.size());
+    for (int c = 0; c < 3; ++c)
+    {
+      out.points.push_back(scene.vertex(t, c));
+    }
+    out.polygons.push_back({ base, base + 1, base + 2 });
+    out.emission.push_back(emission);
+    out.reflectance.push_back(0.5);
+  }
+  return p.triangleCount;
+}
+
 // The outline of a comb: `teeth` zig-zag teeth from y = 0.8 to 1 on a base [0, 1] x
 // [0, 0.8], shifted by `dx` along x.
 std::vector<std::array<double, 2>> comb(int teeth, double dx)
@@ -212,19 +231,7 @@ TEST(ContourIntegral, ABoundaryGivesWhatItsTrianglesGive)
   std::vector<int> side;
   for (int p = 0; p < 2; ++p)
   {
-    const sr::Patch& patch = scene.patches()[p];
-    for (int t = patch.firstTriangle; t < patch.firstTriangle + patch.triangleCount; ++t)
-    {
-      const std::int64_t base = static_cast<std::int64_t>(split.points.size());
-      for (int c = 0; c < 3; ++c)
-      {
-        split.points.push_back(scene.vertex(t, c));
-      }
-      split.polygons.push_back({ base, base + 1, base + 2 });
-      split.emission.push_back(p);
-      split.reflectance.push_back(0.5);
-      side.push_back(p);
-    }
+    side.insert(side.end(), std::size_t(appendEachTriangle(scene, p, p, split)), p);
   }
   const sr::Scene pieces = srtest::buildScene(split);
   double sum = 0, sumError = 0;
@@ -290,17 +297,7 @@ TEST(ContourIntegral, ARepeatedTriangleIsIntegratedOnce)
   // Every triangle of the wound polygon as a patch of its own, against the square.
   sr::SceneInput split;
   appendPolygon(split, { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } }, 1, false, 1);
-  for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
-  {
-    const std::int64_t base = static_cast<std::int64_t>(split.points.size());
-    for (int c = 0; c < 3; ++c)
-    {
-      split.points.push_back(scene.vertex(t, c));
-    }
-    split.polygons.push_back({ base, base + 1, base + 2 });
-    split.emission.push_back(0);
-    split.reflectance.push_back(0.5);
-  }
+  appendEachTriangle(scene, 1, 0, split);
   const sr::Scene pieces = srtest::buildScene(split);
   double sum = 0, sumError = 0;
   for (int k = 1; k < static_cast<int>(pieces.patches().size()); ++k)
@@ -321,17 +318,7 @@ TEST(ContourIntegral, ARepeatedTriangleIsIntegratedOnce)
   appendPolygon(underL, ell, 1, false, 1);
   appendPolygon(splitUnderL, ell, 1, false, 1);
   appendPolygon(underL, wound, 0, true, 0);
-  for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount; ++t)
-  {
-    const std::int64_t base = static_cast<std::int64_t>(splitUnderL.points.size());
-    for (int k = 0; k < 3; ++k)
-    {
-      splitUnderL.points.push_back(scene.vertex(t, k));
-    }
-    splitUnderL.polygons.push_back({ base, base + 1, base + 2 });
-    splitUnderL.emission.push_back(0);
-    splitUnderL.reflectance.push_back(0.5);
-  }
+  appendEachTriangle(scene, 1, 0, splitUnderL);
   const sr::Scene withL = srtest::buildScene(underL), piecesUnderL = srtest::buildScene(splitUnderL);
   ASSERT_NE(withL.boundary(0, count), nullptr) << "the L has a boundary";
   double sumL = 0;

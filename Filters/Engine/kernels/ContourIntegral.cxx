@@ -351,6 +351,34 @@ std::vector<Vec3> boundaryPolygon(const Scene& scene, int patch, const Vec3& ori
   return out;
 }
 
+// A patch as one polygon relative to `origin` where it is one: its boundary, else its
+// convex outline, else its one triangle; empty where it is several triangles.
+std::vector<Vec3> wholePolygon(const Scene& scene, int patch, const Vec3& origin)
+{
+  std::vector<Vec3> out = boundaryPolygon(scene, patch, origin);
+  if (!out.empty())
+  {
+    return out;
+  }
+  int count = 0;
+  const Patch& p = scene.patches()[patch];
+  if (const Vec3* outline = scene.outline(patch, count))
+  {
+    for (int c = 0; c < count; ++c)
+    {
+      out.push_back(outline[c] - origin);
+    }
+  }
+  else if (p.triangleCount == 1)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out.push_back(scene.vertex(p.firstTriangle, c) - origin);
+    }
+  }
+  return out;
+}
+
 // Every corner of `a` on or in front of the plane of `b` (normal nb) and the other way
 // round: then the clipping of each to the front of the other keeps everything.
 bool inFrontOfEachOther(const Vec3* a, int ca, const Vec3& na, const Vec3* b, int cb, const Vec3& nb)
@@ -396,30 +424,22 @@ ContourResult unoccludedAreaFactor(
   // Coordinates relative to one corner of a: far from the origin, differences of
   // absolute coordinates would cost the digits the logarithms need.
   const Vec3 origin = scene.vertex(pa.firstTriangle, 0);
-  const PatchPolygons polysA(scene, a, origin), polysB(scene, b, origin);
   // A patch that is one simple polygon but not convex (its triangles many, or its outline
   // concave) is integrated over its boundary where neither needs clipping: a zig-zag of
   // 2,400 corners against another is 2,400 x 2,400 edge pairs, not nine times as many.
-  std::vector<Vec3> boundaryA = boundaryPolygon(scene, a, origin);
-  std::vector<Vec3> boundaryB = boundaryPolygon(scene, b, origin);
-  if (!boundaryA.empty() || !boundaryB.empty())
+  int count = 0;
+  if (scene.boundary(a, count) || scene.boundary(b, count))
   {
-    auto whole = [](const PatchPolygons& polys, std::vector<Vec3>& boundary) {
-      // One polygon counted once (not one triangle standing for its repeats).
-      if (boundary.empty() && polys.counts.size() == 1 && polys.weights[0] == 1)
-      {
-        boundary.assign(polys.corners[0].begin(), polys.corners[0].begin() + polys.counts[0]);
-      }
-    };
-    whole(polysA, boundaryA);
-    whole(polysB, boundaryB);
-    const int ca = int(boundaryA.size()), cb = int(boundaryB.size());
+    const std::vector<Vec3> wholeA = wholePolygon(scene, a, origin);
+    const std::vector<Vec3> wholeB = wholePolygon(scene, b, origin);
+    const int ca = int(wholeA.size()), cb = int(wholeB.size());
     if (ca >= 3 && cb >= 3 &&
-      inFrontOfEachOther(boundaryA.data(), ca, pa.normal, boundaryB.data(), cb, pb.normal))
+      inFrontOfEachOther(wholeA.data(), ca, pa.normal, wholeB.data(), cb, pb.normal))
     {
-      return areaFactorOfBoundaries(boundaryA.data(), ca, boundaryB.data(), cb, cancel, tolerance);
+      return areaFactorOfBoundaries(wholeA.data(), ca, wholeB.data(), cb, cancel, tolerance);
     }
   }
+  const PatchPolygons polysA(scene, a, origin), polysB(scene, b, origin);
   return areaFactorBetween(polysA, polysB, cancel, tolerance);
 }
 

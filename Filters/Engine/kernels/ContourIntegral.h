@@ -28,9 +28,9 @@ struct ContourResult
 /// assumes every point of each sees the front of the other), a triangle repeated with the
 /// same corners integrated once and counted as often as it comes.
 /// `cancel`, when given and set, stops it between polygon pairs or boundary edges (an
-/// abort: the result is then meaningless). `tolerance` is the absolute error of A_a F(a -> b) aimed at; at 0
-/// the outer integrals are refined to rounding level (about 1e-11 of each edge pair's
-/// term), far past what a solve needs and several times slower.
+/// abort: the result is then meaningless). `tolerance` is the absolute error of
+/// A_a F(a -> b) aimed at; at 0 the outer integrals are refined to rounding level (about
+/// 1e-11 of each edge pair's term), far past what a solve needs and several times slower.
 ContourResult unoccludedAreaFactor(const Scene& scene, int a, int b,
   const std::atomic<bool>* cancel = nullptr, double tolerance = 0);
 

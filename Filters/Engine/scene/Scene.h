@@ -104,8 +104,9 @@ public:
   /// The patch's boundary as one planar simple polygon of any number of corners (in
   /// order, repeated corners dropped), or nullptr with `count` 0 where it has a convex
   /// outline (above), is warped, crosses or touches itself, encloses another area than
-  /// its triangles, or has more than 16,384 corners. The contour integral runs over it instead of over every pair of
-  /// triangles, whose shared edges would only cancel (ContourIntegral.h).
+  /// its triangles, or has more than 16,384 corners. The contour integral runs over it
+  /// instead of over every pair of triangles, whose shared edges would only cancel
+  /// (ContourIntegral.h).
   const Vec3* boundary(int patch, int& count) const
   {
     count = BoundaryStart[patch + 1] - BoundaryStart[patch];

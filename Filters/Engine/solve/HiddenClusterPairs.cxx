@@ -336,14 +336,14 @@ void HiddenClusterPairs::shareBlocks(const RadiosityOptions::Distribution& d,
     offset += r < rank ? static_cast<std::size_t>(head[r]) : 0;
     total += static_cast<std::size_t>(head[r]);
   }
-  const double nodes = double(Tree.nodes().size());
+  const std::int64_t nodes = std::int64_t(Tree.nodes().size());
   std::vector<double> all(total, 0.0);
   std::size_t at = offset;
   for (std::size_t k = 0; k < walks; ++k)
   {
     for (const std::pair<int, int>& block : found[k])
     {
-      all[at++] = double(block.first) * nodes + double(block.second);
+      all[at++] = double(std::int64_t(block.first) * nodes + block.second);
     }
   }
   d.sum(all.data(), all.size());
@@ -356,8 +356,7 @@ void HiddenClusterPairs::shareBlocks(const RadiosityOptions::Distribution& d,
     for (std::size_t k = start; k < start + static_cast<std::size_t>(head[r]); ++k)
     {
       const std::int64_t code = static_cast<std::int64_t>(all[k]);
-      const std::int64_t count = static_cast<std::int64_t>(nodes);
-      const int a = int(code / count), b = int(code % count);
+      const int a = int(code / nodes), b = int(code % nodes);
       HiddenFrom[a].push_back(b);
       HiddenFrom[b].push_back(a);
     }
