@@ -10,7 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace
@@ -68,4 +70,118 @@ TEST(ExactVisibility, AFragmentOfManyCornersIsKept)
   const double expect = lambert(visible);
   EXPECT_NEAR(f, expect, 1e-12 * expect) << "visible " << f << ", Lambert " << expect;
   EXPECT_GT(expect, 0.08); // about the disk's 0.09 / 1.09: a fair share, not a sliver
+}
+
+namespace
+{
+
+// A concave emitter at z = 1 facing down, one polygon: a comb of `teeth` teeth on a base
+// [0, 1] x [0, 0.8] when `teeth` > 0, else a U (a square with a slot cut into it).
+sr::SceneInput concaveEmitter(int teeth)
+{
+  sr::SceneInput in;
+  std::vector<std::int64_t> polygon;
+  auto corner = [&](double x, double y) {
+    in.points.push_back({ x, y, 1 });
+    polygon.push_back(static_cast<std::int64_t>(in.points.size()) - 1);
+  };
+  if (teeth > 0)
+  {
+    corner(0, 0);
+    for (int k = 0; k <= 2 * teeth; ++k)
+    {
+      corner(double(k) / (2 * teeth), k % 2 ? 1.0 : 0.8);
+    }
+    corner(1, 0);
+  }
+  else
+  {
+    const double u[][2] = { { 0, 0 }, { 0, 1 }, { 0.2, 1 }, { 0.25, 0.9 }, { 0.3, 0.3 }, { 0.5, 0.25 },
+      { 0.7, 0.3 }, { 0.75, 0.9 }, { 0.8, 1 }, { 1, 1 }, { 1, 0 }, { 0.5, 0.1 } };
+    for (const auto& c : u)
+    {
+      corner(c[0], c[1]);
+    }
+  }
+  in.polygons = { polygon };
+  in.emission = { 1 };
+  in.reflectance = { 0.5 };
+  return in;
+}
+
+void addBox(sr::BlockerPolygons& blockers, const sr::Vec3& lo, const sr::Vec3& hi)
+{
+  sr::Vec3 v[8];
+  for (int k = 0; k < 8; ++k)
+  {
+    v[k] = { k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z };
+  }
+  const int faces[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  for (const auto& f : faces)
+  {
+    const sr::Vec3 quad[4] = { v[f[0]], v[f[1]], v[f[2]], v[f[3]] };
+    blockers.add(quad, 4);
+  }
+}
+
+} // namespace
+
+// A concave emitter of many triangles is cut whole, as its boundary less the union of
+// the shadows, where it lies in front of the point: against the same emitter cut one
+// triangle at a time (CutMethod::Fragments keeps the triangles), at points under and
+// beside it, for a box, triangles across its edges and teeth, overlapping shadows, a
+// blocker hiding all of it, blockers touching its plane and the point's, and points
+// from which part of it lies behind their tangent plane (where the triangles are cut).
+TEST(ExactVisibility, AConcaveEmitterIsCutWholeAsItsTrianglesAre)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (const int teeth : { 0, 12, 40 })
+  {
+    const sr::Scene scene = srtest::buildScene(concaveEmitter(teeth));
+    int count = 0;
+    ASSERT_NE(scene.boundary(0, count), nullptr);
+    ASSERT_GT(scene.patches()[0].triangleCount, 8);
+    std::vector<sr::BlockerPolygons> sets(6);
+    addBox(sets[0], { 0.35, 0.3, 0.4 }, { 0.6, 0.55, 0.6 });
+    addBox(sets[1], { 0.1, 0.7, 0.5 }, { 0.9, 0.9, 0.7 }); // across the teeth or the slot
+    addBox(sets[1], { 0.3, 0.6, 0.3 }, { 0.5, 1.2, 0.8 }); // overlapping the first
+    for (int k = 0; k < 12; ++k)
+    {
+      const sr::Vec3 c{ unit(rng) * 1.4 - 0.2, unit(rng) * 1.4 - 0.2, 0.2 + 0.6 * unit(rng) };
+      const sr::Vec3 triangle[3] = { c, c + sr::Vec3{ 0.3, 0.05, 0.1 }, c + sr::Vec3{ -0.1, 0.25, -0.05 } };
+      sets[2].add(triangle, 3);
+    }
+    addBox(sets[3], { -1, -1, 0.5 }, { 2, 2, 0.6 }); // hides everything
+    const sr::Vec3 onPlanes[2][3] = { { { 0.2, 0.2, 1 }, { 0.6, 0.3, 1 }, { 0.4, 0.6, 0.7 } },
+      { { 0.2, 0.2, 0 }, { 0.7, 0.2, 0 }, { 0.5, 0.5, 0.4 } } };
+    sets[4].add(onPlanes[0], 3); // touching the emitter's plane
+    sets[4].add(onPlanes[1], 3); // touching the receiver points' plane
+    sets[5] = sets[0];
+    for (int b = 0; b < sets[2].size(); ++b)
+    {
+      sets[5].add(sets[2], b);
+    }
+    double largest = 0;
+    for (std::size_t s = 0; s < sets.size(); ++s)
+    {
+      for (int k = 0; k < 60; ++k)
+      {
+        // Under the emitter, facing it; every fifth point tilted so that part of the
+        // emitter lies behind its plane.
+        const sr::Vec3 x{ unit(rng) * 1.6 - 0.3, unit(rng) * 1.6 - 0.3, 0 };
+        const sr::Vec3 n = k % 5 == 4 ? sr::normalize(sr::Vec3{ 1, 0.3, 0.4 }) : sr::Vec3{ 0, 0, 1 };
+        sr::ClipWorkspace work;
+        const double whole = sr::visiblePointToPatch(scene, 0, x, n, sets[s], 1e-9, work);
+        const double pieces =
+          sr::visiblePointToPatch(scene, 0, x, n, sets[s], 1e-9, work, sr::CutMethod::Fragments);
+        const double open = sr::pointToPatch(scene, 0, x, n);
+        EXPECT_NEAR(whole, pieces, 1e-12 * open + 1e-15)
+          << "teeth " << teeth << ", blockers " << s << ", point " << k;
+        largest = std::max(largest, open - pieces);
+      }
+    }
+    EXPECT_GT(largest, 0.05) << "the blockers hide a fair share somewhere";
+  }
 }

@@ -592,3 +592,62 @@ TEST(SceneInput, ABoundaryOnlyForAPlanarSimplePolygon)
   // Two squares meeting at one corner, walked as one polygon.
   EXPECT_EQ(boundaryOf({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 2, 1, 0 }, { 2, 2, 0 }, { 1, 2, 0 }, { 1, 1, 0 }, { 0, 1, 0 } }), 0) << "touching itself";
 }
+
+// The hull of a boundary's corners: convex, wound as the boundary, every corner of the
+// boundary inside it or on it, and the corners on its edges left out (a comb's collinear
+// teeth tips), tilted out of the axes' planes too.
+TEST(SceneInput, ABoundarysCornerHullHoldsEveryCorner)
+{
+  auto check = [](std::vector<sr::Vec3> corners, int expected, const char* what) {
+    // Tilted: a rotation about (1, 1, 1) and a shift.
+    const double c = std::cos(0.7), s = std::sin(0.7);
+    for (sr::Vec3& p : corners)
+    {
+      p = sr::Vec3{ c * p.x - s * p.y, s * p.x + c * p.y, p.z };
+      p = sr::Vec3{ p.x, c * p.y - s * p.z, s * p.y + c * p.z } + sr::Vec3{ 3, -2, 5 };
+    }
+    sr::SceneInput in;
+    in.points = corners;
+    std::vector<std::int64_t> polygon;
+    for (std::size_t k = 0; k < corners.size(); ++k)
+    {
+      polygon.push_back(static_cast<std::int64_t>(k));
+    }
+    in.polygons = { polygon };
+    in.emission = { 1 };
+    in.reflectance = { 0.5 };
+    const sr::Scene scene = srtest::buildScene(in);
+    int count = 0, corners0 = 0;
+    const sr::Vec3* boundary = scene.boundary(0, corners0);
+    const sr::Vec3* hull = scene.cornerHull(0, count);
+    ASSERT_NE(boundary, nullptr) << what;
+    ASSERT_NE(hull, nullptr) << what;
+    EXPECT_EQ(count, expected) << what;
+    const sr::Vec3 normal = scene.patches()[0].normal;
+    for (int i = 0; i < count; ++i)
+    {
+      const sr::Vec3& a = hull[i];
+      const sr::Vec3& b = hull[(i + 1) % count];
+      EXPECT_GT(sr::dot(sr::cross(b - a, hull[(i + 2) % count] - b), normal), 1e-9) << what << ": turns left at " << i;
+      for (int k = 0; k < corners0; ++k)
+      {
+        EXPECT_GE(sr::dot(sr::cross(b - a, boundary[k] - a), normal), -1e-12) << what << ": corner " << k << " outside";
+      }
+    }
+  };
+  check({ { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 1, 1, 0 }, { 1, 2, 0 }, { 0, 2, 0 } }, 5, "an L");
+  std::vector<sr::Vec3> comb{ { 0, 0, 0 } };
+  for (int k = 0; k <= 20; ++k)
+  {
+    comb.push_back({ k / 20.0, k % 2 ? 1.0 : 0.8, 0 });
+  }
+  comb.push_back({ 1, 0, 0 });
+  check(comb, 6, "a comb");
+  std::vector<sr::Vec3> reversed(comb.rbegin(), comb.rend());
+  check(reversed, 6, "a comb wound the other way");
+  sr::SceneInput in = srtest::goodInput();
+  const sr::Scene convex = srtest::buildScene(in);
+  int count = -1;
+  EXPECT_EQ(convex.cornerHull(0, count), nullptr);
+  EXPECT_EQ(count, 0) << "a convex outline has no hull of its own";
+}

@@ -152,25 +152,35 @@ std::vector<Vec3> ringOf(const std::vector<Vec3>& polygon)
   return ring;
 }
 
+using Point2d = std::array<double, 2>;
+
+// The ring in the patch's plane: the normal's largest component dropped.
+std::vector<Point2d> inPlane(const std::vector<Vec3>& ring, const Vec3& normal)
+{
+  const int drop = std::fabs(normal.x) >= std::fabs(normal.y) && std::fabs(normal.x) >= std::fabs(normal.z)
+    ? 0 : std::fabs(normal.y) >= std::fabs(normal.z) ? 1 : 2;
+  std::vector<Point2d> p(ring.size());
+  for (std::size_t i = 0; i < ring.size(); ++i)
+  {
+    p[i][0] = drop == 0 ? ring[i].y : ring[i].x;
+    p[i][1] = drop == 2 ? ring[i].y : ring[i].z;
+  }
+  return p;
+}
+
+double turn(const Point2d& a, const Point2d& b, const Point2d& c)
+{
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
 // Whether two non-adjacent edges of a ring, in the patch's plane, meet: then it is not
 // the boundary of the region its triangles tile.
 bool crossesItself(const std::vector<Vec3>& ring, const Vec3& normal)
 {
-  // In-plane axes: the normal's largest component dropped.
-  const int drop = std::fabs(normal.x) >= std::fabs(normal.y) && std::fabs(normal.x) >= std::fabs(normal.z)
-    ? 0 : std::fabs(normal.y) >= std::fabs(normal.z) ? 1 : 2;
-  auto in2 = [&](const Vec3& v, double& u, double& w) {
-    u = drop == 0 ? v.y : v.x;
-    w = drop == 2 ? v.y : v.z;
-  };
   const std::size_t n = ring.size();
-  std::vector<std::array<double, 2>> p(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    in2(ring[i], p[i][0], p[i][1]);
-  }
-  auto orient = [](const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c) {
-    const double v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  const std::vector<Point2d> p = inPlane(ring, normal);
+  auto orient = [](const Point2d& a, const Point2d& b, const Point2d& c) {
+    const double v = turn(a, b, c);
     return (v > 0) - (v < 0);
   };
   for (std::size_t i = 0; i < n; ++i)
@@ -201,6 +211,60 @@ bool crossesItself(const std::vector<Vec3>& ring, const Vec3& normal)
     }
   }
   return false;
+}
+
+// Appends the convex hull of a boundary's corners (Andrew's monotone chain in the patch's
+// plane, corners on a hull edge left out), in the boundary's winding.
+void appendCornerHull(const Vec3* boundary, int count, const Vec3& normal, std::vector<Vec3>& out)
+{
+  const std::vector<Vec3> ring(boundary, boundary + count);
+  const std::vector<Point2d> p = inPlane(ring, normal);
+  std::vector<int> order(count);
+  for (int i = 0; i < count; ++i)
+  {
+    order[i] = i;
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return p[a] < p[b]; });
+  // A corner whose turn is within rounding of straight lies on the hull's edge.
+  auto convexTurn = [&](int a, int b, int c) {
+    const double da = std::hypot(p[b][0] - p[a][0], p[b][1] - p[a][1]);
+    const double dc = std::hypot(p[c][0] - p[b][0], p[c][1] - p[b][1]);
+    return turn(p[a], p[b], p[c]) > 1e-12 * da * dc;
+  };
+  std::vector<int> hull(2 * count);
+  int k = 0;
+  for (int j = 0; j < count; ++j) // the lower chain
+  {
+    while (k >= 2 && !convexTurn(hull[k - 2], hull[k - 1], order[j]))
+    {
+      --k;
+    }
+    hull[k++] = order[j];
+  }
+  for (int j = count - 2, lower = k + 1; j >= 0; --j) // the upper chain
+  {
+    while (k >= lower && !convexTurn(hull[k - 2], hull[k - 1], order[j]))
+    {
+      --k;
+    }
+    hull[k++] = order[j];
+  }
+  hull.resize(k - 1); // the last is the first again
+  // The chain runs counter-clockwise in the dropped axis' frame: reversed where the
+  // boundary's winding runs the other way there.
+  double twiceArea = 0;
+  for (int i = 0; i < count; ++i)
+  {
+    twiceArea += turn(p[0], p[i], p[(i + 1) % count]);
+  }
+  if (twiceArea < 0)
+  {
+    std::reverse(hull.begin(), hull.end());
+  }
+  for (const int i : hull)
+  {
+    out.push_back(ring[i]);
+  }
 }
 
 // Appends the polygon as the patch's boundary when it is planar (within `offset` of the
@@ -463,7 +527,13 @@ bool Scene::build(const SceneInput& in, std::string& error)
     {
       appendBoundary(poly, patch, SelfHitOffset, BoundaryCorners); // not convex: any boundary
     }
+    const int bounded = static_cast<int>(BoundaryCorners.size()) - BoundaryStart.back();
+    if (bounded > 0)
+    {
+      appendCornerHull(&BoundaryCorners[BoundaryStart.back()], bounded, patch.normal, HullCorners);
+    }
     BoundaryStart.push_back(static_cast<int>(BoundaryCorners.size()));
+    HullStart.push_back(static_cast<int>(HullCorners.size()));
   }
   Faces = mergePlanarFaces(*this, SelfHitOffset, MaxOutlineCorners);
   Solids = findClosedSolids(*this, Faces);

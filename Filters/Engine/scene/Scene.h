@@ -113,6 +113,16 @@ public:
     return count > 0 ? &BoundaryCorners[BoundaryStart[patch]] : nullptr;
   }
 
+  /// The convex hull of a boundary's corners (above), in its winding, or nullptr with
+  /// `count` 0 where the patch has no boundary. Every segment from the patch lies in
+  /// the hull of this and the other end, so the exact cut's element hulls take it
+  /// (a few corners for a comb of thousands) instead of every triangle.
+  const Vec3* cornerHull(int patch, int& count) const
+  {
+    count = HullStart[patch + 1] - HullStart[patch];
+    return count > 0 ? &HullCorners[HullStart[patch]] : nullptr;
+  }
+
   /// Coplanar neighbouring patches merged into the convex polygons they tile: what the
   /// exact visibility cuts out instead of their patches one by one (PlanarFaces.h).
   const PlanarFaces& planarFaces() const { return Faces; }
@@ -136,6 +146,8 @@ private:
   std::vector<int> OutlineStart{ 0 }; ///< per patch, plus an end
   std::vector<Vec3> BoundaryCorners;
   std::vector<int> BoundaryStart{ 0 }; ///< per patch, plus an end
+  std::vector<Vec3> HullCorners;
+  std::vector<int> HullStart{ 0 }; ///< per patch, plus an end
   PlanarFaces Faces;
   ClosedSolids Solids;
 };

@@ -122,14 +122,20 @@ bool outsideHull(const ElementHull& hull, const Vec3* polygon, int count, double
 namespace
 {
 
-// Corners of patch `patch`: its convex outline (one piece) where it has one, else its
+// Corners of patch `patch`: its convex outline (one piece) where it has one, else the
+// hull of its boundary's corners (one piece: the hull of the pair is the same), else its
 // triangles (pieces of 3).
 void patchCorners(const Scene& scene, int patch, std::vector<Vec3>& out, int& group)
 {
   int count = 0;
-  if (const Vec3* outline = scene.outline(patch, count))
+  const Vec3* convex = scene.outline(patch, count);
+  if (convex == nullptr)
   {
-    out.assign(outline, outline + count);
+    convex = scene.cornerHull(patch, count);
+  }
+  if (convex != nullptr)
+  {
+    out.assign(convex, convex + count);
     group = count;
     return;
   }

@@ -708,6 +708,149 @@ double pointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& 
   return f;
 }
 
+namespace
+{
+
+// Triangles of a patch with a boundary past which a point's cut takes the boundary for
+// what no shadow reaches: below it the triangles are cut one by one, as any patch's.
+constexpr int MinTrianglesForBoundaryCut = 8;
+
+// A patch of many triangles with a boundary (Scene::boundary), wholly in front of x:
+// what x sees of it is the boundary E less the union U of the blockers' shadows. Each
+// shadow is the blocker's part in the slab between x's plane and the emitter's
+// (blockerInSlab) and in the cone of the boundary's convex hull (Scene::cornerHull) from
+// x, projected from x. U lies in its extent box R on the emitter's plane, so
+//   F(E - U) = F(E) - F(E in R) + F((E in R) - U):
+// the boundary's contour, less that of its clip to R, plus the union cut (ShadowUnion)
+// of that clip alone. The clip to R (Sutherland-Hodgman, which for a concave polygon
+// leaves pairs of opposite edges along R's sides, whose terms cancel) keeps the union's
+// input to the edges near the shadows: the union over a whole comb of hundreds of teeth
+// is quadratic in them, and cut triangle by triangle the comb's long fan triangles all
+// met the shadow. Returns false, with nothing done, where the boundary reaches behind
+// x's plane (the contours take no hemisphere clip) or its hull has too many corners for
+// the workspace.
+bool boundaryCutFactor(const Patch& e, const Vec3* boundary, int corners, const Vec3* hull,
+  int hullCorners, const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset,
+  ClipWorkspace& w, double& factor)
+{
+  if (hullCorners > MaxCorners - 2)
+  {
+    return false;
+  }
+  std::vector<Vec3>& ring = w.ring;
+  ring.resize(std::size_t(corners));
+  for (int i = 0; i < corners; ++i)
+  {
+    ring[std::size_t(i)] = boundary[i] - x;
+    if (!(dot(n, ring[std::size_t(i)]) >= 0))
+    {
+      return false;
+    }
+  }
+  const double height = -dot(e.normal, ring[0]); // of x in front of the emitter's plane
+  if (!(height > 0))
+  {
+    factor = 0; // one-sided: nothing is sent backwards
+    return true;
+  }
+  const double whole = contourSum(n, ring.data(), corners);
+  for (int i = 0; i < hullCorners; ++i)
+  {
+    w.hemisphere[i] = hull[i] - x;
+  }
+  edgePlanes(w.hemisphere, hullCorners, w.edges);
+  // The emitter plane's frame: any unit vector in it, and the one across.
+  const Vec3 seed = std::fabs(e.normal.x) < 0.6 ? Vec3{ 1, 0, 0 } : Vec3{ 0, 1, 0 };
+  const Vec3 u = normalize(cross(e.normal, seed)), v = cross(e.normal, u);
+  double lo[2] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  double hi[2] = { -lo[0], -lo[1] };
+  w.shadowCorners.clear();
+  w.shadowStarts.assign(1, 0);
+  Vec3* p = w.blocker;
+  for (int b = 0; b < blockers.size(); ++b)
+  {
+    const int first = blockers.starts[b];
+    const int count = blockers.starts[b + 1] - first;
+    for (int j = 0; j < count; ++j)
+    {
+      p[j] = blockers.corners[first + j] - x;
+    }
+    // A blocker whose plane passes (nearly) through the point hides nothing.
+    if (!(std::fabs(dot(blockers.normals[b], p[0])) > offset))
+    {
+      continue;
+    }
+    int kept = blockerInSlab(p, count, e.normal, height, offset, w.low, w.rest[0]);
+    int buffer = 0;
+    for (int i = 0; i < hullCorners && kept >= 3; ++i)
+    {
+      kept = clipConvexPolygon(w.rest[buffer], kept, w.edges[i], 0, w.rest[1 - buffer], MaxCorners);
+      buffer = 1 - buffer;
+    }
+    if (kept < 3)
+    {
+      continue;
+    }
+    const Vec3* shadow = w.rest[buffer];
+    bool behind = false;
+    for (int j = 0; j < kept && !behind; ++j)
+    {
+      behind = !(-dot(e.normal, shadow[j]) > 0); // at least `offset` in the slab
+    }
+    if (behind)
+    {
+      continue;
+    }
+    for (int j = 0; j < kept; ++j)
+    {
+      const Vec3 q = shadow[j] * (height / -dot(e.normal, shadow[j]));
+      w.shadowCorners.push_back(q);
+      const double at[2] = { dot(u, q), dot(v, q) };
+      for (int k = 0; k < 2; ++k)
+      {
+        lo[k] = std::min(lo[k], at[k]);
+        hi[k] = std::max(hi[k], at[k]);
+      }
+    }
+    w.shadowStarts.push_back(static_cast<int>(w.shadowCorners.size()));
+  }
+  const int shadows = static_cast<int>(w.shadowStarts.size()) - 1;
+  if (shadows == 0)
+  {
+    factor = std::fabs(whole);
+    return true;
+  }
+  // E in R: four half-plane clips, each adding at most a corner per crossing.
+  const Vec3 sides[4] = { u, -u, v, -v };
+  const double limits[4] = { -lo[0], hi[0], -lo[1], hi[1] };
+  int kept = corners;
+  const std::vector<Vec3>* from = &ring;
+  for (int k = 0; k < 4 && kept >= 3; ++k)
+  {
+    std::vector<Vec3>& to = w.inExtent[k & 1];
+    to.resize(std::size_t(2 * kept + 2));
+    kept = clipConvexPolygon(from->data(), kept, sides[k], limits[k], to.data(), static_cast<int>(to.size()));
+    from = &to;
+  }
+  if (kept < 3)
+  {
+    factor = std::fabs(whole); // no shadow falls on the boundary's corners' side of R
+    return true;
+  }
+  const double inExtent = contourSum(n, from->data(), kept);
+  w.shadows.begin(from->data(), kept, e.normal);
+  for (int s = 0; s < shadows; ++s)
+  {
+    w.shadows.addShadow(&w.shadowCorners[std::size_t(w.shadowStarts[s])], w.shadowStarts[s + 1] - w.shadowStarts[s]);
+  }
+  // The contours' signs follow the boundary's winding, the union's factor is unsigned.
+  const double sign = whole < 0 ? -1.0 : 1.0;
+  factor = std::max(0.0, sign * (whole - inExtent) + w.shadows.visibleFactor(n));
+  return true;
+}
+
+} // namespace
+
 double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const Vec3& n,
   const BlockerPolygons& blockers, double offset, ClipWorkspace& w, CutMethod method)
 {
@@ -717,7 +860,16 @@ double visiblePointToPatch(const Scene& scene, int emitter, const Vec3& x, const
   {
     return visiblePolygonFactor(outline, count, e.normal, x, n, blockers, offset, w, method);
   }
+  int hullCorners = 0;
+  const Vec3* boundary = scene.boundary(emitter, count);
+  const Vec3* hull = scene.cornerHull(emitter, hullCorners);
   double f = 0;
+  if (boundary != nullptr && e.triangleCount > MinTrianglesForBoundaryCut &&
+    method != CutMethod::FaceByFace && method != CutMethod::Fragments &&
+    boundaryCutFactor(e, boundary, count, hull, hullCorners, x, n, blockers, offset, w, f))
+  {
+    return f;
+  }
   for (int t = e.firstTriangle; t < e.firstTriangle + e.triangleCount; ++t)
   {
     const Vec3 corners[3] = { scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2) };

@@ -88,6 +88,10 @@ struct ClipWorkspace
   /// the union of the shadows.
   Vec3 hemisphere[MaxCorners], edges[MaxCorners];
   ShadowUnion shadows;
+  /// The boundary cut's: the boundary relative to the point, its part in the shadows'
+  /// extent (two buffers for the clips), and the shadows before the union takes them.
+  std::vector<Vec3> ring, inExtent[2], shadowCorners;
+  std::vector<int> shadowStarts;
   /// One point's silhouettes: per solid met among the blockers, its id, its planes'
   /// start in `silhouette` and their count (-1: cut face by face); per blocker, whether a
   /// silhouette stands for it. A silhouette's cut grows what is left of a fragment by a
