@@ -15,6 +15,7 @@
 #include "visibility/ShadowRay.h"
 
 #include <algorithm>
+#include <deque>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -81,6 +82,11 @@ enum class ProbeOutcome : char
   SplitOnGeometry, ///< its open estimate already errs too much: it splits
   FacingAway,      ///< every pair of its members faces away: dropped
 };
+
+// Links are kept in chunks (a deque): a vector of millions of links, grown by doubling,
+// held the old copy and the new one at once, a third more than the links themselves at
+// the peak, and the budget counts links, not their copies.
+using LinkList = std::deque<Link>;
 
 struct PairEntry
 {
@@ -159,10 +165,10 @@ private:
 
   void pullUp();
   double epsilon(double scale) const;
-  bool refine(std::vector<Link> work, double eps, std::vector<Link>& accepted);
-  bool evaluate(std::vector<Link>& fresh);
+  bool refine(LinkList work, double eps, LinkList& accepted);
+  bool evaluate(LinkList& fresh);
   /// With `probes` (one for each link of `which`), each link is probed first against `eps`.
-  bool estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which,
+  bool estimateAll(LinkList& links, const std::vector<std::size_t>& which,
     double eps = 0, std::vector<ProbeOutcome>* probes = nullptr);
   /// The radiosity-error energy a link's factor error `error` may cause.
   double energy(const Link& l, double error) const
@@ -233,7 +239,7 @@ private:
   Bvh Hierarchy;
   ConvexSolids Solids;
   std::vector<int> MemberPosition; ///< per patch: where it is in the tree's member order
-  std::vector<Link> Links;
+  LinkList Links;
   std::unordered_map<std::uint64_t, PairEntry> Pairs;
   std::vector<double> B, Bmax, Bmin; ///< per node and channel: area average, largest and smallest member
   std::vector<double> NodeRho;  ///< per node: largest member reflectance
@@ -289,11 +295,11 @@ double HierarchicalSolve::epsilon(double scale) const
 // and the budget allows: first on the bound alone (a link whose bound moves less than eps
 // is kept unestimated), then on the estimate's own error. What stays goes to `accepted`.
 // Returns whether any link was split; false with Result.aborted on an abort.
-bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<Link>& accepted)
+bool HierarchicalSolve::refine(LinkList work, double eps, LinkList& accepted)
 {
   HierarchyStats& stats = Result.hierarchy;
   bool split = false;
-  std::vector<Link> next, undecided;
+  LinkList next, undecided;
   auto splitLink = [&](const Link& l) {
     const ClusterNode& r = node(l.receiver);
     const ClusterNode& s = node(l.sender);
@@ -311,7 +317,7 @@ bool HierarchicalSolve::refine(std::vector<Link> work, double eps, std::vector<L
     split = true;
   };
   auto budgetLeft = [&]() {
-    return Links.size() + accepted.size() + next.size() + undecided.size() + 4 <= MaxLinks;
+    return Links.size() + work.size() + accepted.size() + next.size() + undecided.size() + 4 <= MaxLinks;
   };
   while (!work.empty())
   {
@@ -730,7 +736,7 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
 // Evaluates fresh links: the pair integrals not yet known (each unordered pair once, in
 // parallel, each into its own slot), then the cluster links' estimates (the same).
 // Returns false on an abort.
-bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
+bool HierarchicalSolve::evaluate(LinkList& fresh)
 {
   std::vector<std::uint64_t> missing;
   for (Link& l : fresh)
@@ -852,7 +858,6 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
   {
     return false;
   }
-  Links.reserve(Links.size() + fresh.size());
   for (const Link& l : fresh)
   {
     if (l.factor > 0 || l.error > 0)
@@ -864,7 +869,7 @@ bool HierarchicalSolve::evaluate(std::vector<Link>& fresh)
 }
 
 // The estimates of links[which[k]], in parallel, each into its own slot. False on an abort.
-bool HierarchicalSolve::estimateAll(std::vector<Link>& links, const std::vector<std::size_t>& which,
+bool HierarchicalSolve::estimateAll(LinkList& links, const std::vector<std::size_t>& which,
   double eps, std::vector<ProbeOutcome>* probes)
 {
   if (probes)
@@ -1270,7 +1275,7 @@ void HierarchicalSolve::run()
   double scale = 1;
   int tightenings = 0, iterations = 0;
   bool tightened = false;
-  std::vector<Link> work{ Link{ ClusterTree::root, ClusterTree::root } };
+  LinkList work{ Link{ ClusterTree::root, ClusterTree::root } };
   for (int pass = 0; pass < MaxPasses; ++pass)
   {
     Fraction = double(pass) / MaxPasses;
@@ -1278,24 +1283,30 @@ void HierarchicalSolve::run()
     {
       // Re-refinement against the solved radiosity: links whose bound now exceeds eps
       // give way to their children.
+      // The links kept are compacted in place, in their order: a copy of them all would
+      // double the links' memory at every pass.
       const double eps = epsilon(scale);
-      std::vector<Link> kept;
-      kept.reserve(Links.size());
-      for (const Link& l : Links)
+      std::size_t kept = 0;
+      for (std::size_t k = 0; k < Links.size(); ++k)
       {
-        const bool over = !l.leafPair && energy(l, l.error) > eps;
+        const Link& l = Links[k];
+        if (l.leafPair || !(energy(l, l.error) > eps))
+        {
+          Links[kept++] = l;
+          continue;
+        }
         Link again = l;
         // Two input patches cannot split: their estimate gives way to the pair integral.
         // A cluster link's estimate does not depend on the radiosity: it is kept, and the
         // link splits on it without being estimated again.
         again.leafPair = node(l.receiver).leaf() && node(l.sender).leaf();
         again.evaluated = !again.leafPair;
-        (over ? work : kept).push_back(over ? again : l);
+        work.push_back(again);
       }
-      Links.swap(kept);
+      Links.resize(kept);
     }
-    std::vector<Link> accepted;
-    const bool split = refine(work, epsilon(scale), accepted);
+    LinkList accepted;
+    const bool split = refine(std::move(work), epsilon(scale), accepted);
     work.clear();
     if (Result.aborted)
     {
