@@ -508,3 +508,72 @@ TEST(Silhouette, EveryCreaseTurnsToAnotherOfItsPlaneAtEachEnd)
     }
   }
 }
+
+// A scan inside a region (a quadrature element's triangle: its points' planes read
+// against the corners once) returns the plain scan's planes bit for bit, in their order:
+// triangles near and far, small and large, straddling the sphere's planes, touching a
+// plane with a corner, clipped by a plane through the sphere or not.
+TEST(Silhouette, AScanInsideARegionFindsThePlainScansPlanes)
+{
+  const sr::Scene room = srtest::buildScene(sr::sphereRoom(12));
+  const sr::ConvexSolids spheres = solidsOf(room);
+  ASSERT_EQ(spheres.size(), 4);
+  const sr::ConvexSolid& sphere = spheres.solids[0];
+  ASSERT_GE(sphere.normals.size(), 48u) << "few planes are scanned plainly";
+  sr::SolidClip clip;
+  const Vec3 up(0.28, 0.96, 0);
+  sr::clipSolid(sphere, up, dot(up, sphere.centre) + 0.2, 1e-9, clip);
+  ASSERT_TRUE(clip.usable);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const double radius = sphere.radius;
+  sr::SilhouetteScratch plain, inRegion;
+  std::vector<Vec3> a(4096), b(4096);
+  int regions = 0, compared = 0, silhouettes = 0;
+  for (int t = 0; t < 400; ++t)
+  {
+    // A triangle about a point 1.2 to 4 radii from the centre, 0.01 to 2 radii across.
+    const Vec3 dir = normalize(Vec3{ unit(rng), unit(rng), unit(rng) });
+    const Vec3 at = sphere.centre + dir * (radius * (1.2 + 1.4 * (1 + unit(rng))));
+    const double size = radius * std::pow(10.0, -2 + 1.15 * (1 + unit(rng)));
+    Vec3 c[3];
+    for (Vec3& p : c)
+    {
+      p = at + Vec3{ unit(rng), unit(rng), unit(rng) } * size;
+    }
+    if (t % 10 == 0)
+    {
+      // A corner on one of the sphere's planes, outside it.
+      const std::size_t k = std::size_t(t) % sphere.normals.size();
+      c[0] = c[0] - sphere.normals[k] * (dot(sphere.normals[k], c[0]) - sphere.offsets[k]);
+    }
+    const sr::SolidClip* by = t % 2 ? &clip : nullptr;
+    sr::enterRegion(inRegion, c[0], c[1], c[2]);
+    ++regions;
+    for (int q = 0; q < 12; ++q)
+    {
+      double w[3] = { 1 + unit(rng), 1 + unit(rng), 1 + unit(rng) };
+      const double sum = w[0] + w[1] + w[2];
+      const Vec3 x = c[0] * (w[0] / sum) + c[1] * (w[1] / sum) + c[2] * (w[2] / sum);
+      if (by && !(dot(up, x) > clip.offset + 1e-3))
+      {
+        continue;
+      }
+      const int n = sr::scanSilhouettePlanes(sphere, x, 1e-9, plain, a.data(), 4096, by);
+      const int m = sr::scanSilhouettePlanes(sphere, x, 1e-9, inRegion, b.data(), 4096, by);
+      ++compared;
+      ASSERT_EQ(n, m) << "triangle " << t << ", point " << q;
+      silhouettes += n > 0 ? 1 : 0;
+      for (int k = 0; k < n; ++k)
+      {
+        ASSERT_EQ(a[k].x, b[k].x);
+        ASSERT_EQ(a[k].y, b[k].y);
+        ASSERT_EQ(a[k].z, b[k].z);
+      }
+    }
+    sr::leaveRegion(inRegion);
+  }
+  EXPECT_EQ(regions, 400);
+  EXPECT_GT(compared, 3000);
+  EXPECT_GT(silhouettes, compared * 9 / 10);
+}

@@ -2,6 +2,7 @@
 
 #include "kernels/ContourIntegral.h"
 #include "transport/PairScratch.h"
+#include "visibility/Silhouette.h"
 
 #include <algorithm>
 #include <cmath>
@@ -359,6 +360,14 @@ ReceiverQuadrature::Element ReceiverQuadrature::makeElement(const PatchPair& pai
   e.corners[2] = c;
   e.share = share;
   e.depth = depth;
+  // Every point below lies in the element: the silhouettes' scans read the solids' planes
+  // against its corners once (Silhouette.h).
+  struct InRegion
+  {
+    SilhouetteScratch& s;
+    ~InRegion() { leaveRegion(s); }
+  } inRegion{ scratch.quadrature.clip.silhouetteScratch };
+  enterRegion(inRegion.s, a, b, c);
   // The exact cut (elementView): a dark element is 0 without a point, as its points
   // would all give exactly 0; the others' points cut only the element's own blockers.
   // Culling again for each quarter costs more than it saves (the Cornell box).

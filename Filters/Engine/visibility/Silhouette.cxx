@@ -289,6 +289,100 @@ void clipSolid(const ConvexSolid& solid, const Vec3& normal, double offset, doub
   clip.usable = true;
 }
 
+void enterRegion(SilhouetteScratch& scratch, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  scratch.region[0] = a;
+  scratch.region[1] = b;
+  scratch.region[2] = c;
+  scratch.inRegion = true;
+  if (++scratch.regionStamp == 0)
+  {
+    for (RegionSides& r : scratch.regionSides)
+    {
+      r.solid = nullptr; // a stamp come round again must not match an old entry
+    }
+    scratch.regionStamp = 1;
+  }
+}
+
+void leaveRegion(SilhouetteScratch& scratch)
+{
+  scratch.inRegion = false;
+}
+
+namespace
+{
+
+// Planes from which a solid's scans read them against the region first: a box's six cost
+// less read at each point than against three corners once (a room of 200 boxes was 5%
+// slower).
+constexpr std::size_t RegionPlanes = 48;
+
+// The solid's planes against the scratch's region (RegionSides), found or made.
+RegionSides& regionSides(const ConvexSolid& solid, double margin, SilhouetteScratch& scratch)
+{
+  for (RegionSides& r : scratch.regionSides)
+  {
+    if (r.solid == &solid && r.region == scratch.regionStamp && r.margin == margin)
+    {
+      return r;
+    }
+  }
+  RegionSides& r = scratch.regionSides[scratch.nextRegionSides];
+  scratch.nextRegionSides = (scratch.nextRegionSides + 1) % 4;
+  r.solid = &solid;
+  r.region = scratch.regionStamp;
+  r.margin = margin;
+  r.inFront = false;
+  const std::size_t n = solid.normals.size();
+  r.side.assign(n, 0);
+  r.unsure.clear();
+  r.creases.clear();
+  // A point of the triangle is within rounding of the corners' affine combination, and
+  // its distance from a plane too: a plane is sure where every corner clears it by far
+  // more than that rounding.
+  double scale = 0;
+  for (const Vec3& p : scratch.region)
+  {
+    scale = std::max({ scale, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z) });
+  }
+  std::vector<char> sure(n, 0);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec3& p : scratch.region)
+    {
+      const double d = dot(solid.normals[k], p) - solid.offsets[k];
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+    const double tolerance = 1e-12 * (scale + std::fabs(solid.offsets[k]));
+    r.inFront = r.inFront || lo > margin + tolerance;
+    if (lo > tolerance || hi < -tolerance)
+    {
+      sure[k] = 1;
+      r.side[k] = lo > tolerance ? 1 : 0;
+    }
+    else
+    {
+      r.unsure.push_back(int(k));
+    }
+  }
+  const CreaseGraph& g = solid.creaseGraph;
+  for (std::size_t k = 0; k < g.size(); ++k)
+  {
+    const CreaseGraph::Crease& c = g.creases[k];
+    const std::size_t a = std::size_t(c.plane[0]), b = std::size_t(c.plane[1]);
+    if (!sure[a] || !sure[b] || r.side[a] != r.side[b])
+    {
+      r.creases.push_back(int(k));
+    }
+  }
+  return r;
+}
+
+} // namespace
+
 int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
   SilhouetteScratch& scratch, Vec3* planes, int capacity, const SolidClip* clip)
 {
@@ -298,6 +392,31 @@ int scanSilhouettePlanes(const ConvexSolid& solid, const Vec3& x, double margin,
     return -1;
   }
   ++scratch.scans;
+  if (scratch.inRegion && solid.normals.size() >= RegionPlanes)
+  {
+    // The same creases in the same order as the full scan below, read from the sure
+    // planes' sides and the unsure ones' at x.
+    RegionSides& r = regionSides(solid, margin, scratch);
+    if (r.inFront)
+    {
+      for (const int k : r.unsure)
+      {
+        r.side[std::size_t(k)] = dot(solid.normals[std::size_t(k)], x) - solid.offsets[std::size_t(k)] > 0 ? 1 : 0;
+      }
+      const Vec3 centre = solid.centre - x;
+      int count = 0;
+      for (const int k : r.creases)
+      {
+        const CreaseGraph::Crease& c = g.creases[std::size_t(k)];
+        if (r.side[std::size_t(c.plane[0])] != r.side[std::size_t(c.plane[1])] &&
+          (!clip || clip->creaseAbove[std::size_t(k)]) && !addPlane(g, c, x, centre, planes, capacity, count))
+        {
+          return -1;
+        }
+      }
+      return finishPlanes(solid, x, margin, clip, scratch, planes, capacity, count);
+    }
+  }
   const std::size_t n = solid.normals.size();
   scratch.side.resize(std::max(scratch.side.size(), n));
   double furthest = -std::numeric_limits<double>::infinity();

@@ -18,6 +18,21 @@ namespace sr
 
 struct ConvexSolid;
 
+/// A solid's planes against a triangle of points (SilhouetteScratch::region): those with
+/// every corner clearly on one side are on that side for every point of the triangle (a
+/// plane's distance is affine), so a point's scan reads only the others, and the creases
+/// that can be on its silhouette.
+struct RegionSides
+{
+  const ConvexSolid* solid = nullptr;
+  unsigned region = 0;           ///< the region's stamp it was made for
+  bool inFront = false;          ///< one plane has every corner in front by more than the margin
+  double margin = 0;
+  std::vector<char> side;        ///< per plane: in front (for the unsure ones, the last point's)
+  std::vector<int> unsure;       ///< planes with corners on both sides, or near one
+  std::vector<int> creases;      ///< in order: on the silhouette of every point, or by an unsure plane
+};
+
 /// Scratch space for silhouettePlanes, kept between points: which planes the current
 /// point has been tested against, and the loop found.
 struct SilhouetteScratch
@@ -30,7 +45,19 @@ struct SilhouetteScratch
   std::int64_t walks = 0; ///< silhouettes found by walking the crease graph
   std::int64_t scans = 0; ///< by reading every crease (near-degenerate points)
   std::int64_t clipped = 0; ///< silhouettes of a solid cut by the emitter's plane
+  /// The triangle every point to come lies in, while `inRegion` (a quadrature element:
+  /// ReceiverQuadrature sets it around its points), with a stamp per triangle; the scan
+  /// keeps each solid's planes against it (a few solids at a time).
+  Vec3 region[3];
+  bool inRegion = false;
+  unsigned regionStamp = 0;
+  RegionSides regionSides[4];
+  int nextRegionSides = 0;
 };
+
+/// Sets the triangle that the points to come lie in (see SilhouetteScratch), or forgets it.
+void enterRegion(SilhouetteScratch& scratch, const Vec3& a, const Vec3& b, const Vec3& c);
+void leaveRegion(SilhouetteScratch& scratch);
 
 /// A solid cut by the emitter's plane dot(normal, p) = offset, kept on the side the
 /// point is on (its positive side): a ray from the point to the emitter ends in the plane,
