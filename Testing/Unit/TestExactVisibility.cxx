@@ -130,20 +130,22 @@ void addBox(sr::BlockerPolygons& blockers, const sr::Vec3& lo, const sr::Vec3& h
 // A concave emitter of many triangles is cut whole, as its boundary less the union of
 // the shadows, where it lies in front of the point: against the same emitter cut one
 // triangle at a time (CutMethod::Fragments keeps the triangles), at points under and
-// beside it, for a box, triangles across its edges and teeth, overlapping shadows, a
-// blocker hiding all of it, blockers touching its plane and the point's, and points
-// from which part of it lies behind their tangent plane (where the triangles are cut).
+// beside it, for a box, triangles across its edges and teeth (shadows in groups apart),
+// boxes at either end (two groups), overlapping shadows, many small boxes (more shadows
+// than are grouped), a blocker hiding all of it (on a comb of 150 teeth, more corners
+// than the union takes: the triangles), blockers touching its plane and the point's, and
+// points from which part of it lies behind their tangent plane (the triangles too).
 TEST(ExactVisibility, AConcaveEmitterIsCutWholeAsItsTrianglesAre)
 {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(0, 1);
-  for (const int teeth : { 0, 12, 40 })
+  for (const int teeth : { 0, 12, 40, 150 })
   {
     const sr::Scene scene = srtest::buildScene(concaveEmitter(teeth));
     int count = 0;
     ASSERT_NE(scene.boundary(0, count), nullptr);
     ASSERT_GT(scene.patches()[0].triangleCount, 8);
-    std::vector<sr::BlockerPolygons> sets(6);
+    std::vector<sr::BlockerPolygons> sets(8);
     addBox(sets[0], { 0.35, 0.3, 0.4 }, { 0.6, 0.55, 0.6 });
     addBox(sets[1], { 0.1, 0.7, 0.5 }, { 0.9, 0.9, 0.7 }); // across the teeth or the slot
     addBox(sets[1], { 0.3, 0.6, 0.3 }, { 0.5, 1.2, 0.8 }); // overlapping the first
@@ -162,6 +164,13 @@ TEST(ExactVisibility, AConcaveEmitterIsCutWholeAsItsTrianglesAre)
     for (int b = 0; b < sets[2].size(); ++b)
     {
       sets[5].add(sets[2], b);
+    }
+    addBox(sets[6], { 0.02, 0.1, 0.4 }, { 0.12, 0.9, 0.5 }); // at either end
+    addBox(sets[6], { 0.88, 0.1, 0.4 }, { 0.98, 0.9, 0.5 });
+    for (int k = 0; k < 20; ++k)
+    {
+      const sr::Vec3 c{ 0.1 + 0.8 * unit(rng), 0.1 + 0.8 * unit(rng), 0.3 + 0.4 * unit(rng) };
+      addBox(sets[7], c, c + sr::Vec3{ 0.04, 0.05, 0.03 });
     }
     double largest = 0;
     for (std::size_t s = 0; s < sets.size(); ++s)

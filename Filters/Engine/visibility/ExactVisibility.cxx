@@ -7,6 +7,7 @@
 #include "visibility/Silhouette.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <iterator>
@@ -715,20 +716,31 @@ namespace
 // what no shadow reaches: below it the triangles are cut one by one, as any patch's.
 constexpr int MinTrianglesForBoundaryCut = 8;
 
+// Corners of a boundary's clip to a group of shadows' extent past which the union over it
+// costs more than cutting the triangles (the union is quadratic in the edges a line
+// across it meets: a comb's teeth).
+constexpr int MaxUnionCorners = 256;
+
+// Shadows past which they are one group (grouping them by their extents is quadratic).
+constexpr int MaxShadowGroups = 16;
+
 // A patch of many triangles with a boundary (Scene::boundary), wholly in front of x:
 // what x sees of it is the boundary E less the union U of the blockers' shadows. Each
 // shadow is the blocker's part in the slab between x's plane and the emitter's
 // (blockerInSlab) and in the cone of the boundary's convex hull (Scene::cornerHull) from
-// x, projected from x. U lies in its extent box R on the emitter's plane, so
-//   F(E - U) = F(E) - F(E in R) + F((E in R) - U):
-// the boundary's contour, less that of its clip to R, plus the union cut (ShadowUnion)
-// of that clip alone. The clip to R (Sutherland-Hodgman, which for a concave polygon
-// leaves pairs of opposite edges along R's sides, whose terms cancel) keeps the union's
-// input to the edges near the shadows: the union over a whole comb of hundreds of teeth
-// is quadratic in them, and cut triangle by triangle the comb's long fan triangles all
-// met the shadow. Returns false, with nothing done, where the boundary reaches behind
-// x's plane (the contours take no hemisphere clip) or its hull has too many corners for
-// the workspace.
+// x, projected from x. The shadows are grouped so that the groups' extent boxes R_g on
+// the emitter's plane do not overlap (two boxes at either end of a comb are two groups),
+// and each group's union U_g lies in its R_g, so
+//   F(E - U) = F(E) - sum_g [ F(E in R_g) - F((E in R_g) - U_g) ]:
+// the boundary's contour, less those of its clips to the R_g, plus the union cut
+// (ShadowUnion) of each clip alone. A clip to R_g (Sutherland-Hodgman, which for a
+// concave polygon leaves pairs of opposite edges along R_g's sides, whose terms cancel)
+// keeps the union's input to the edges near the shadows. Cut triangle by triangle, a
+// comb's long fan triangles all met a small box's shadow, and the union over a whole
+// comb of hundreds of teeth is quadratic in them. Returns false, with nothing done, where
+// the boundary reaches behind x's plane (the contours take no hemisphere clip), its hull
+// has too many corners for the workspace, or a clip has more than MaxUnionCorners: the
+// triangles are then cut one by one.
 bool boundaryCutFactor(const Patch& e, const Vec3* boundary, int corners, const Vec3* hull,
   int hullCorners, const Vec3& x, const Vec3& n, const BlockerPolygons& blockers, double offset,
   ClipWorkspace& w, double& factor)
@@ -753,7 +765,6 @@ bool boundaryCutFactor(const Patch& e, const Vec3* boundary, int corners, const 
     factor = 0; // one-sided: nothing is sent backwards
     return true;
   }
-  const double whole = contourSum(n, ring.data(), corners);
   for (int i = 0; i < hullCorners; ++i)
   {
     w.hemisphere[i] = hull[i] - x;
@@ -762,10 +773,9 @@ bool boundaryCutFactor(const Patch& e, const Vec3* boundary, int corners, const 
   // The emitter plane's frame: any unit vector in it, and the one across.
   const Vec3 seed = std::fabs(e.normal.x) < 0.6 ? Vec3{ 1, 0, 0 } : Vec3{ 0, 1, 0 };
   const Vec3 u = normalize(cross(e.normal, seed)), v = cross(e.normal, u);
-  double lo[2] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
-  double hi[2] = { -lo[0], -lo[1] };
   w.shadowCorners.clear();
   w.shadowStarts.assign(1, 0);
+  w.shadowBoxes.clear();
   Vec3* p = w.blocker;
   for (int b = 0; b < blockers.size(); ++b)
   {
@@ -801,6 +811,9 @@ bool boundaryCutFactor(const Patch& e, const Vec3* boundary, int corners, const 
     {
       continue;
     }
+    std::array<double, 4> box = { std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+      -std::numeric_limits<double>::infinity() };
     for (int j = 0; j < kept; ++j)
     {
       const Vec3 q = shadow[j] * (height / -dot(e.normal, shadow[j]));
@@ -808,44 +821,102 @@ bool boundaryCutFactor(const Patch& e, const Vec3* boundary, int corners, const 
       const double at[2] = { dot(u, q), dot(v, q) };
       for (int k = 0; k < 2; ++k)
       {
-        lo[k] = std::min(lo[k], at[k]);
-        hi[k] = std::max(hi[k], at[k]);
+        box[k] = std::min(box[k], at[k]);
+        box[2 + k] = std::max(box[2 + k], at[k]);
       }
     }
     w.shadowStarts.push_back(static_cast<int>(w.shadowCorners.size()));
+    w.shadowBoxes.push_back(box);
   }
-  const int shadows = static_cast<int>(w.shadowStarts.size()) - 1;
+  const int shadows = static_cast<int>(w.shadowBoxes.size());
+  const double whole = contourSum(n, ring.data(), corners);
   if (shadows == 0)
   {
     factor = std::fabs(whole);
     return true;
   }
-  // E in R: four half-plane clips, each adding at most a corner per crossing.
-  const Vec3 sides[4] = { u, -u, v, -v };
-  const double limits[4] = { -lo[0], hi[0], -lo[1], hi[1] };
-  int kept = corners;
-  const std::vector<Vec3>* from = &ring;
-  for (int k = 0; k < 4 && kept >= 3; ++k)
-  {
-    std::vector<Vec3>& to = w.inExtent[k & 1];
-    to.resize(std::size_t(2 * kept + 2));
-    kept = clipConvexPolygon(from->data(), kept, sides[k], limits[k], to.data(), static_cast<int>(to.size()));
-    from = &to;
-  }
-  if (kept < 3)
-  {
-    factor = std::fabs(whole); // no shadow falls on the boundary's corners' side of R
-    return true;
-  }
-  const double inExtent = contourSum(n, from->data(), kept);
-  w.shadows.begin(from->data(), kept, e.normal);
+  // Groups: each shadow its own, merged while two groups' extents overlap (one group
+  // past MaxShadowGroups shadows).
+  std::vector<int>& group = w.shadowGroup;
+  std::vector<std::array<double, 4>>& extent = w.groupBoxes;
+  group.resize(std::size_t(shadows));
+  extent.clear();
   for (int s = 0; s < shadows; ++s)
   {
-    w.shadows.addShadow(&w.shadowCorners[std::size_t(w.shadowStarts[s])], w.shadowStarts[s + 1] - w.shadowStarts[s]);
+    group[std::size_t(s)] = shadows > MaxShadowGroups ? 0 : s;
+    if (s == 0 || shadows <= MaxShadowGroups)
+    {
+      extent.push_back(w.shadowBoxes[std::size_t(s)]);
+    }
+    else
+    {
+      std::array<double, 4>& all = extent[0];
+      const std::array<double, 4>& box = w.shadowBoxes[std::size_t(s)];
+      all = { std::min(all[0], box[0]), std::min(all[1], box[1]), std::max(all[2], box[2]), std::max(all[3], box[3]) };
+    }
   }
-  // The contours' signs follow the boundary's winding, the union's factor is unsigned.
-  const double sign = whole < 0 ? -1.0 : 1.0;
-  factor = std::max(0.0, sign * (whole - inExtent) + w.shadows.visibleFactor(n));
+  auto overlap = [](const std::array<double, 4>& a, const std::array<double, 4>& b) {
+    return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+  };
+  for (bool merged = true; merged;)
+  {
+    merged = false;
+    for (std::size_t i = 0; i < extent.size() && !merged; ++i)
+    {
+      for (std::size_t j = i + 1; j < extent.size() && !merged; ++j)
+      {
+        if (!overlap(extent[i], extent[j]))
+        {
+          continue;
+        }
+        extent[i] = { std::min(extent[i][0], extent[j][0]), std::min(extent[i][1], extent[j][1]),
+          std::max(extent[i][2], extent[j][2]), std::max(extent[i][3], extent[j][3]) };
+        extent.erase(extent.begin() + std::ptrdiff_t(j));
+        for (int& g : group)
+        {
+          g = g == int(j) ? int(i) : g > int(j) ? g - 1 : g;
+        }
+        merged = true;
+      }
+    }
+  }
+  // Each group: E in R_g by four half-plane clips, each adding at most a corner a
+  // crossing; its contour out, its union cut in.
+  const double sign = whole < 0 ? -1.0 : 1.0; // the contours follow the boundary's winding
+  double visible = sign * whole;
+  for (std::size_t g = 0; g < extent.size(); ++g)
+  {
+    const std::array<double, 4>& r = extent[g];
+    const Vec3 sides[4] = { u, v, -u, -v };
+    const double limits[4] = { -r[0], -r[1], r[2], r[3] };
+    int kept = corners;
+    const std::vector<Vec3>* from = &ring;
+    for (int k = 0; k < 4 && kept >= 3; ++k)
+    {
+      std::vector<Vec3>& to = w.inExtent[k & 1];
+      to.resize(std::size_t(2 * kept + 2));
+      kept = clipConvexPolygon(from->data(), kept, sides[k], limits[k], to.data(), static_cast<int>(to.size()));
+      from = &to;
+    }
+    if (kept < 3)
+    {
+      continue; // the group's shadows fall beside the boundary
+    }
+    if (kept > MaxUnionCorners)
+    {
+      return false;
+    }
+    w.shadows.begin(from->data(), kept, e.normal);
+    for (int s = 0; s < shadows; ++s)
+    {
+      if (group[std::size_t(s)] == int(g))
+      {
+        w.shadows.addShadow(&w.shadowCorners[std::size_t(w.shadowStarts[s])], w.shadowStarts[s + 1] - w.shadowStarts[s]);
+      }
+    }
+    visible += w.shadows.visibleFactor(n) - sign * contourSum(n, from->data(), kept);
+  }
+  factor = std::max(0.0, visible);
   return true;
 }
 

@@ -10,6 +10,7 @@
 #include "visibility/ShadowUnion.h"
 #include "visibility/Silhouette.h"
 
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -91,7 +92,8 @@ struct ClipWorkspace
   /// The boundary cut's: the boundary relative to the point, its part in the shadows'
   /// extent (two buffers for the clips), and the shadows before the union takes them.
   std::vector<Vec3> ring, inExtent[2], shadowCorners;
-  std::vector<int> shadowStarts;
+  std::vector<int> shadowStarts, shadowGroup;
+  std::vector<std::array<double, 4>> shadowBoxes, groupBoxes;
   /// One point's silhouettes: per solid met among the blockers, its id, its planes'
   /// start in `silhouette` and their count (-1: cut face by face); per blocker, whether a
   /// silhouette stands for it. A silhouette's cut grows what is left of a fragment by a
