@@ -76,7 +76,8 @@ namespace
 {
 
 // A concave emitter at z = 1 facing down, one polygon: a comb of `teeth` teeth on a base
-// [0, 1] x [0, 0.8] when `teeth` > 0, else a U (a square with a slot cut into it).
+// [0, 1] x [0, 0.8] when `teeth` > 0, a star of -`teeth` points about (0.5, 0.5) of
+// random depths when `teeth` < 0, else a U (a square with a slot cut into it).
 sr::SceneInput concaveEmitter(int teeth)
 {
   sr::SceneInput in;
@@ -85,7 +86,18 @@ sr::SceneInput concaveEmitter(int teeth)
     in.points.push_back({ x, y, 1 });
     polygon.push_back(static_cast<std::int64_t>(in.points.size()) - 1);
   };
-  if (teeth > 0)
+  if (teeth < 0)
+  {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> depth(0.1, 0.45);
+    const double pi = std::acos(-1.0);
+    for (int k = 2 * -teeth - 1; k >= 0; --k) // clockwise from above: facing down
+    {
+      const double r = k % 2 ? 0.5 : depth(rng), t = pi * k / -teeth;
+      corner(0.5 + r * std::cos(t), 0.5 + r * std::sin(t));
+    }
+  }
+  else if (teeth > 0)
   {
     corner(0, 0);
     for (int k = 0; k <= 2 * teeth; ++k)
@@ -127,8 +139,9 @@ void addBox(sr::BlockerPolygons& blockers, const sr::Vec3& lo, const sr::Vec3& h
 
 } // namespace
 
-// A concave emitter of many triangles is cut whole, as its boundary less the union of
-// the shadows, where it lies in front of the point: against the same emitter cut one
+// A concave emitter of many triangles (a U, combs, a star of random depths) is cut whole,
+// as its boundary less the union of the shadows, where it lies in front of the point:
+// against the same emitter cut one
 // triangle at a time (CutMethod::Fragments keeps the triangles), at points under and
 // beside it, for a box, triangles across its edges and teeth (shadows in groups apart),
 // boxes at either end (two groups), overlapping shadows, many small boxes (more shadows
@@ -139,7 +152,7 @@ TEST(ExactVisibility, AConcaveEmitterIsCutWholeAsItsTrianglesAre)
 {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(0, 1);
-  for (const int teeth : { 0, 12, 40, 150 })
+  for (const int teeth : { 0, 12, 40, 150, -30 })
   {
     const sr::Scene scene = srtest::buildScene(concaveEmitter(teeth));
     int count = 0;
