@@ -15,8 +15,8 @@
 #include "visibility/ShadowRay.h"
 
 #include <algorithm>
-#include <deque>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <mutex>
 #include <unordered_map>
