@@ -560,6 +560,27 @@ TEST(SceneInput, ConcavePatchGeometry)
   }
 }
 
+namespace
+{
+
+// A scene of one polygon with these corners, in their order.
+sr::Scene onePolygon(const std::vector<sr::Vec3>& corners)
+{
+  sr::SceneInput in;
+  in.points = corners;
+  std::vector<std::int64_t> polygon;
+  for (std::size_t k = 0; k < corners.size(); ++k)
+  {
+    polygon.push_back(static_cast<std::int64_t>(k));
+  }
+  in.polygons = { polygon };
+  in.emission = { 1 };
+  in.reflectance = { 0.5 };
+  return srtest::buildScene(in);
+}
+
+} // namespace
+
 // The boundary the contour integral may run over instead of the triangles: kept for a
 // planar polygon that is not convex and does not cross itself, in its own order (repeated
 // corners dropped); none for a convex one (its outline serves), a warped one, one that
@@ -567,17 +588,7 @@ TEST(SceneInput, ConcavePatchGeometry)
 TEST(SceneInput, ABoundaryOnlyForAPlanarSimplePolygon)
 {
   auto boundaryOf = [](const std::vector<sr::Vec3>& corners) {
-    sr::SceneInput in;
-    in.points = corners;
-    std::vector<std::int64_t> polygon;
-    for (std::size_t k = 0; k < corners.size(); ++k)
-    {
-      polygon.push_back(static_cast<std::int64_t>(k));
-    }
-    in.polygons = { polygon };
-    in.emission = { 1 };
-    in.reflectance = { 0.5 };
-    const sr::Scene scene = srtest::buildScene(in);
+    const sr::Scene scene = onePolygon(corners);
     int count = -1;
     scene.boundary(0, count);
     return count;
@@ -606,17 +617,7 @@ TEST(SceneInput, ABoundarysCornerHullHoldsEveryCorner)
       p = sr::Vec3{ c * p.x - s * p.y, s * p.x + c * p.y, p.z };
       p = sr::Vec3{ p.x, c * p.y - s * p.z, s * p.y + c * p.z } + sr::Vec3{ 3, -2, 5 };
     }
-    sr::SceneInput in;
-    in.points = corners;
-    std::vector<std::int64_t> polygon;
-    for (std::size_t k = 0; k < corners.size(); ++k)
-    {
-      polygon.push_back(static_cast<std::int64_t>(k));
-    }
-    in.polygons = { polygon };
-    in.emission = { 1 };
-    in.reflectance = { 0.5 };
-    const sr::Scene scene = srtest::buildScene(in);
+    const sr::Scene scene = onePolygon(corners);
     int count = 0, corners0 = 0;
     const sr::Vec3* boundary = scene.boundary(0, corners0);
     const sr::Vec3* hull = scene.cornerHull(0, count);

@@ -257,6 +257,55 @@ void edgePlanes(const Vec3* a, int count, Vec3* planes)
   }
 }
 
+// Blocker b's shadow from x: its part in the slab between x's plane and the emitter's
+// (blockerInSlab, `height` x's above the emitter) and inside the `edgeCount` planes
+// `edges` through x (the emitter's cone), projected from x onto the plane
+// dot(plane, y) + depth = 0 (relative to x). Returns its corners (in `shadow`, the
+// workspace's), or 0 where it has none there.
+int blockerShadow(const BlockerPolygons& blockers, int b, const Vec3& x, const Vec3& emitterNormal,
+  double height, double offset, const Vec3* edges, int edgeCount, const Vec3& plane, double depth,
+  ClipWorkspace& w, const Vec3*& shadow)
+{
+  Vec3* p = w.blocker;
+  const int first = blockers.starts[b];
+  const int corners = blockers.starts[b + 1] - first;
+  for (int j = 0; j < corners; ++j)
+  {
+    p[j] = blockers.corners[first + j] - x;
+  }
+  // A blocker whose plane passes (nearly) through the point hides nothing (as in the
+  // fragments' cut).
+  if (!(std::fabs(dot(blockers.normals[b], p[0])) > offset))
+  {
+    return 0;
+  }
+  int kept = blockerInSlab(p, corners, emitterNormal, height, offset, w.low, w.rest[0]);
+  int buffer = 0;
+  for (int i = 0; i < edgeCount && kept >= 3; ++i)
+  {
+    kept = clipConvexPolygon(w.rest[buffer], kept, edges[i], 0, w.rest[1 - buffer], MaxCorners);
+    buffer = 1 - buffer;
+  }
+  if (kept < 3)
+  {
+    return 0;
+  }
+  Vec3* out = w.rest[buffer];
+  for (int j = 0; j < kept; ++j)
+  {
+    // In the slab and the emitter's cone a corner lies between the point and the
+    // polygon's plane: the scale is finite and at least about 1.
+    const double along = -dot(plane, out[j]);
+    if (!(along > 0))
+    {
+      return 0;
+    }
+    out[j] = out[j] * (depth / along);
+  }
+  shadow = out;
+  return kept;
+}
+
 // The crowded point's cut: each blocker's part in the slab and in the emitter's cone
 // from the point, projected from the point onto the emitter's plane, is a shadow; the
 // emitter less their union is what the point sees (ShadowUnion). `a` holds the emitter's
@@ -278,48 +327,15 @@ void edgePlanes(const Vec3* a, int count, Vec3* planes)
   plane = plane / (dot(plane, emitterNormal) < 0 ? -length(plane) : length(plane));
   const double depth = -dot(plane, w.hemisphere[0]);
   w.shadows.begin(w.hemisphere, m, plane);
-  Vec3* p = w.blocker;
   int shadows = 0;
   for (int b = 0; b < blockers.size(); ++b)
   {
-    const int first = blockers.starts[b];
-    const int corners = blockers.starts[b + 1] - first;
-    for (int j = 0; j < corners; ++j)
+    const Vec3* shadow = nullptr;
+    if (const int kept = blockerShadow(blockers, b, x, emitterNormal, height, offset, w.edges, m, plane, depth, w, shadow))
     {
-      p[j] = blockers.corners[first + j] - x;
+      w.shadows.addShadow(shadow, kept);
+      ++shadows;
     }
-    // A blocker whose plane passes (nearly) through the point hides nothing (as below).
-    if (!(std::fabs(dot(blockers.normals[b], p[0])) > offset))
-    {
-      continue;
-    }
-    int kept = blockerInSlab(p, corners, emitterNormal, height, offset, w.low, w.rest[0]);
-    int buffer = 0;
-    for (int i = 0; i < m && kept >= 3; ++i)
-    {
-      kept = clipConvexPolygon(w.rest[buffer], kept, w.edges[i], 0, w.rest[1 - buffer], MaxCorners);
-      buffer = 1 - buffer;
-    }
-    if (kept < 3)
-    {
-      continue;
-    }
-    Vec3* shadow = w.rest[buffer];
-    bool behind = false;
-    for (int j = 0; j < kept && !behind; ++j)
-    {
-      // In the slab and the emitter's cone a corner lies between the point and the
-      // polygon's plane: the scale is finite and at least about 1.
-      const double along = -dot(plane, shadow[j]);
-      behind = !(along > 0);
-      shadow[j] = shadow[j] * (depth / along);
-    }
-    if (behind)
-    {
-      continue;
-    }
-    w.shadows.addShadow(shadow, kept);
-    ++shadows;
   }
   return shadows == 0 ? pointToConvexPolygon(n, a, count, emitterNormal) : w.shadows.visibleFactor(n);
 }
@@ -776,38 +792,11 @@ bool boundaryCutFactor(const Patch& e, const Vec3* boundary, int corners, const 
   w.shadowCorners.clear();
   w.shadowStarts.assign(1, 0);
   w.shadowBoxes.clear();
-  Vec3* p = w.blocker;
   for (int b = 0; b < blockers.size(); ++b)
   {
-    const int first = blockers.starts[b];
-    const int count = blockers.starts[b + 1] - first;
-    for (int j = 0; j < count; ++j)
-    {
-      p[j] = blockers.corners[first + j] - x;
-    }
-    // A blocker whose plane passes (nearly) through the point hides nothing.
-    if (!(std::fabs(dot(blockers.normals[b], p[0])) > offset))
-    {
-      continue;
-    }
-    int kept = blockerInSlab(p, count, e.normal, height, offset, w.low, w.rest[0]);
-    int buffer = 0;
-    for (int i = 0; i < hullCorners && kept >= 3; ++i)
-    {
-      kept = clipConvexPolygon(w.rest[buffer], kept, w.edges[i], 0, w.rest[1 - buffer], MaxCorners);
-      buffer = 1 - buffer;
-    }
-    if (kept < 3)
-    {
-      continue;
-    }
-    const Vec3* shadow = w.rest[buffer];
-    bool behind = false;
-    for (int j = 0; j < kept && !behind; ++j)
-    {
-      behind = !(-dot(e.normal, shadow[j]) > 0); // at least `offset` in the slab
-    }
-    if (behind)
+    const Vec3* shadow = nullptr;
+    const int kept = blockerShadow(blockers, b, x, e.normal, height, offset, w.edges, hullCorners, e.normal, height, w, shadow);
+    if (kept == 0)
     {
       continue;
     }
@@ -816,9 +805,8 @@ bool boundaryCutFactor(const Patch& e, const Vec3* boundary, int corners, const 
       -std::numeric_limits<double>::infinity() };
     for (int j = 0; j < kept; ++j)
     {
-      const Vec3 q = shadow[j] * (height / -dot(e.normal, shadow[j]));
-      w.shadowCorners.push_back(q);
-      const double at[2] = { dot(u, q), dot(v, q) };
+      w.shadowCorners.push_back(shadow[j]);
+      const double at[2] = { dot(u, shadow[j]), dot(v, shadow[j]) };
       for (int k = 0; k < 2; ++k)
       {
         box[k] = std::min(box[k], at[k]);

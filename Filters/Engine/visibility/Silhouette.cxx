@@ -318,6 +318,9 @@ namespace
 // slower).
 constexpr std::size_t RegionPlanes = 48;
 
+// A plane's side in RegionSides before any point has read it.
+constexpr char Unsure = 2;
+
 // The solid's planes against the scratch's region (RegionSides), found or made.
 RegionSides& regionSides(const ConvexSolid& solid, double margin, SilhouetteScratch& scratch)
 {
@@ -329,7 +332,7 @@ RegionSides& regionSides(const ConvexSolid& solid, double margin, SilhouetteScra
     }
   }
   RegionSides& r = scratch.regionSides[scratch.nextRegionSides];
-  scratch.nextRegionSides = (scratch.nextRegionSides + 1) % 4;
+  scratch.nextRegionSides = (scratch.nextRegionSides + 1) % SilhouetteScratch::RegionSolids;
   r.solid = &solid;
   r.region = scratch.regionStamp;
   r.margin = margin;
@@ -346,7 +349,6 @@ RegionSides& regionSides(const ConvexSolid& solid, double margin, SilhouetteScra
   {
     scale = std::max({ scale, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z) });
   }
-  std::vector<char> sure(n, 0);
   for (std::size_t k = 0; k < n; ++k)
   {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -360,11 +362,11 @@ RegionSides& regionSides(const ConvexSolid& solid, double margin, SilhouetteScra
     r.inFront = r.inFront || lo > margin + tolerance;
     if (lo > tolerance || hi < -tolerance)
     {
-      sure[k] = 1;
       r.side[k] = lo > tolerance ? 1 : 0;
     }
     else
     {
+      r.side[k] = Unsure; // each point reads it
       r.unsure.push_back(int(k));
     }
   }
@@ -373,7 +375,7 @@ RegionSides& regionSides(const ConvexSolid& solid, double margin, SilhouetteScra
   {
     const CreaseGraph::Crease& c = g.creases[k];
     const std::size_t a = std::size_t(c.plane[0]), b = std::size_t(c.plane[1]);
-    if (!sure[a] || !sure[b] || r.side[a] != r.side[b])
+    if (r.side[a] == Unsure || r.side[b] == Unsure || r.side[a] != r.side[b])
     {
       r.creases.push_back(int(k));
     }

@@ -51,7 +51,8 @@ struct SilhouetteScratch
   Vec3 region[3];
   bool inRegion = false;
   unsigned regionStamp = 0;
-  RegionSides regionSides[4];
+  static constexpr int RegionSolids = 4;
+  RegionSides regionSides[RegionSolids];
   int nextRegionSides = 0;
 };
 
