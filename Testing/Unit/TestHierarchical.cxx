@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <vector>
 
@@ -193,6 +194,32 @@ TEST(Hierarchical, UpperBoundHoldsForMemberPoints)
   }
   EXPECT_GT(finite, 20);
   EXPECT_GT(checked, 100);
+}
+
+// A link stores its bound as a float: rounded up, never below the bound it stands for.
+TEST(Hierarchical, AStoredBoundIsNeverBelowTheBound)
+{
+  const sr::Scene scene = srtest::buildScene(sr::clutteredRoom(6, 4));
+  sr::ClusterTree tree;
+  tree.build(scene);
+  const auto& nodes = tree.nodes();
+  int roundedUp = 0;
+  for (std::size_t r = 0; r < nodes.size(); r += 5)
+  {
+    for (std::size_t s = 1; s < nodes.size(); s += 3)
+    {
+      const double bound = sr::factorUpperBound(nodes[r], nodes[s]);
+      const float stored = sr::boundAsStored(bound);
+      EXPECT_GE(double(stored), bound) << r << " -> " << s;
+      EXPECT_LE(double(stored), bound * (1 + 1.2e-7)) << r << " -> " << s;
+      roundedUp += double(stored) > bound ? 1 : 0;
+    }
+  }
+  EXPECT_GT(roundedUp, 10); // the rounding is exercised, not only exact floats
+  EXPECT_EQ(sr::boundAsStored(0.0), 0.0f);
+  EXPECT_TRUE(std::isinf(sr::boundAsStored(std::numeric_limits<double>::infinity())));
+  EXPECT_TRUE(std::isinf(sr::boundAsStored(1e300))); // past the float range: no bound
+  EXPECT_EQ(sizeof(sr::Link), 32u);
 }
 
 // The closed furnace: exactly 1 / (1 - rho) everywhere.

@@ -93,6 +93,13 @@ struct PairEntry
   PairFactor f; ///< F(a -> b) for the key's a < b
 };
 
+// A child link's level (for the counts by level only): held at the top of its range by a
+// tree deeper than any the median splits make.
+std::uint16_t deeper(std::uint16_t level, int by)
+{
+  return static_cast<std::uint16_t>(std::min<int>(level + by, std::numeric_limits<std::uint16_t>::max()));
+}
+
 std::uint64_t pairKey(int a, int b)
 {
   return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
@@ -310,7 +317,7 @@ bool HierarchicalSolve::refine(LinkList work, double eps, LinkList& accepted)
       Link child;
       child.receiver = splitReceiver ? c : l.receiver;
       child.sender = splitReceiver ? l.sender : c;
-      child.level = l.level + 1;
+      child.level = deeper(l.level, 1);
       next.push_back(child);
     }
     ++stats.refinements;
@@ -340,7 +347,7 @@ bool HierarchicalSolve::refine(LinkList work, double eps, LinkList& accepted)
             Link child;
             child.receiver = a;
             child.sender = b;
-            child.level = l.level + 2;
+            child.level = deeper(l.level, 2);
             next.push_back(child);
           }
         }
@@ -350,7 +357,7 @@ bool HierarchicalSolve::refine(LinkList work, double eps, LinkList& accepted)
       }
       Link link = l;
       const bool leaves = r.leaf() && node(l.sender).leaf();
-      link.upper = factorUpperBound(r, node(l.sender));
+      link.upper = boundAsStored(factorUpperBound(r, node(l.sender)));
       if (link.upper == 0)
       {
         ++stats.facingAway;
@@ -642,7 +649,7 @@ void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
       stats.shaftsProvenBySolid += bySolid ? 1 : 0;
       return;
     }
-    const double upper = std::min(link.upper, 1.0);
+    const double upper = std::min<double>(link.upper, 1.0);
     const double mean = sum / weight;
     link.factor = std::clamp(mean, 0.0, upper);
     double spreadR = 0;
@@ -851,7 +858,7 @@ bool HierarchicalSolve::evaluate(LinkList& fresh)
     const double scale = a < b ? 1.0 : patches[b].area / patches[a].area;
     l.factor = f.value * scale;
     l.error = f.error * scale;
-    l.upper = l.factor + l.error;
+    l.upper = boundAsStored(l.factor + l.error);
     l.evaluated = true;
   }
   if (!estimateAll(fresh, clusterLinks))
@@ -937,7 +944,7 @@ bool HierarchicalSolve::estimateAll(LinkList& links, const std::vector<std::size
       const double* v = &values[PerLink * k];
       l.factor = v[0];
       l.error = v[1];
-      l.upper = v[2];
+      l.upper = static_cast<float>(v[2]); // a float sent as a double: exact
       l.evaluated = v[3] > 0;
       if (probes)
       {

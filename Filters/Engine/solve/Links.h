@@ -17,22 +17,36 @@
 
 #include "scene/ClusterTree.h"
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace sr
 {
 
+// 32 bytes: the solve holds tens of millions of links, and MemoryBudget counts them. The
+// bound is a float rounded up (boundAsStored): it only decides splits and clamps the
+// estimate, and rounded up it is still a bound.
 struct Link
 {
   int receiver = -1; ///< cluster node
   int sender = -1;   ///< cluster node
   double factor = 0; ///< estimate of F(receiver -> sender)
-  double upper = 0;  ///< bound of F(x -> sender) for any point x of the receiver
   double error = 0;  ///< bound of |F(x -> sender) - factor| for any point x of the receiver
-  int level = 0;     ///< splits from the root's self-link (depth of receiver + sender)
-  bool leafPair = false; ///< both ends input patches: the transport's pair integral
-  bool evaluated = false; ///< factor and error known
+  float upper = 0;   ///< bound of F(x -> sender) for any point x of the receiver
+  std::uint16_t level = 0; ///< splits from the root's self-link (depth of receiver + sender)
+  bool leafPair = false;   ///< both ends input patches: the transport's pair integral
+  bool evaluated = false;  ///< factor and error known
 };
+static_assert(sizeof(Link) == 32, "a link's size is what MemoryBudget counts it at");
+
+/// The float nearest `bound` from above (infinity past the float range): what Link::upper
+/// holds, so that it never says less than the bound it stores.
+inline float boundAsStored(double bound)
+{
+  const float f = static_cast<float>(bound);
+  return static_cast<double>(f) < bound ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
 
 /// The unoccluded bound of F(x -> s) over points x of r (see above); infinite when the
 /// boxes touch or overlap (the bound says nothing: split), 0 when orientation alone
