@@ -66,6 +66,7 @@ struct Size
   std::string family, spec;
   Solve h, g;
   double powerDiff = -1, l1Diff = -1;
+  int outside = -1; ///< patch channels whose difference exceeds the two solves' estimates summed
 };
 
 // The canopy reflecting half of what it gets: as the thermal benchmark has it (reflectance
@@ -76,6 +77,27 @@ sr::SceneInput reflectingCanopy(int facets)
   sr::SceneInput s = sr::urbanCanopy(facets);
   std::fill(s.reflectance.begin(), s.reflectance.end(), 0.5);
   return s;
+}
+
+// Whether `spec` names a scene (its numbers positive, nothing after them).
+bool knownScene(const std::string& spec)
+{
+  int a = 0, b = 8, end = 0;
+  const char* c = spec.c_str();
+  auto whole = [&](int got, int wanted) { return got >= wanted && end > 0 && c[end] == 0; };
+  for (const char* form : { "density:%d%n", "canopy:%d%n", "spheres:%d%n", "scaling:%d%n" })
+  {
+    end = 0;
+    if (whole(std::sscanf(c, form, &a, &end), 1))
+      return a > 0;
+  }
+  end = 0;
+  if (whole(std::sscanf(c, "room:%d:%d%n", &a, &b, &end), 2))
+    return a >= 0 && b > 0;
+  end = 0;
+  if (whole(std::sscanf(c, "room:%d%n", &a, &end), 1))
+    return a >= 0;
+  return false;
 }
 
 sr::SceneInput sceneOf(const std::string& spec)
@@ -98,8 +120,9 @@ double since(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// In the child: scene to answer. `weighted` gets A_k b_k per patch and channel, what the
-// parent needs for the area-weighted difference without the scene.
+// In the child: scene to answer. `weighted` gets A_k b_k per patch and channel, then
+// A_k times its RadiosityError, what the parent needs for the area-weighted difference
+// and each patch's coverage without the scene.
 Solve solveHere(const Args& a, const std::string& spec, sr::SolverKind kind, std::vector<double>& weighted)
 {
   Solve s;
@@ -130,6 +153,8 @@ Solve solveHere(const Args& a, const std::string& spec, sr::SolverKind kind, std
     weighted.push_back(scene.patches()[k / ch].area * r.radiosity[k]);
   for (double w : weighted)
     s.power += w;
+  for (std::size_t k = 0; k < r.radiosity.size(); ++k)
+    weighted.push_back(scene.patches()[k / ch].area * (k < r.radiosityError.size() ? r.radiosityError[k] : 0.0));
   return s;
 }
 
@@ -268,13 +293,22 @@ Solve measureOrSkip(const Args& a, const std::vector<Size>& done, const Size& si
   return s;
 }
 
+// The two answers patch by patch: the first half of each vector A b, the second A times
+// the error estimate. A patch is outside where the two differ by more than both solves'
+// estimates together (each may err by its own).
 void compare(Size& s, const std::vector<double>& wh, const std::vector<double>& wg)
 {
-  if (!s.h.ok || !s.g.ok || wh.size() != wg.size() || s.g.power <= 0)
+  if (!s.h.ok || !s.g.ok || wh.size() != wg.size() || wh.size() % 2 != 0 || s.g.power <= 0)
     return;
+  const std::size_t n = wh.size() / 2;
   double l1 = 0;
-  for (std::size_t k = 0; k < wh.size(); ++k)
-    l1 += std::abs(wh[k] - wg[k]);
+  s.outside = 0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const double d = std::abs(wh[k] - wg[k]);
+    l1 += d;
+    s.outside += d > wh[n + k] + wg[n + k] ? 1 : 0;
+  }
   s.powerDiff = (s.h.power - s.g.power) / s.g.power;
   s.l1Diff = l1 / s.g.power;
 }
@@ -310,8 +344,9 @@ void printHeader(const Args& a)
   std::printf("| family | scene | patches | gathering s | hierarchical s | gathering / hierarchical | "
               "peak MiB gathering | peak MiB hierarchical | links (leaf/cluster) | pair integrals "
               "hierarchical | pair integrals gathering | power difference | area-weighted difference | "
+              "patches outside the two estimates | "
               "PowerErrorEstimate gathering (<= TargetError) | PowerErrorEstimate hierarchical | passes |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 std::string links(const Solve& h)
@@ -331,13 +366,14 @@ void printRow(const Size& s)
   };
   const bool both = s.h.ok && s.g.ok;
   const bool diff = s.l1Diff >= 0;
-  std::printf("| %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+  std::printf("| %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
     s.family.c_str(), s.spec.c_str(), s.h.patches, seconds(s.g).c_str(), seconds(s.h).c_str(),
     both ? num(s.g.seconds / s.h.seconds, "%.2f").c_str() : "-",
     s.g.ok ? num(s.g.peakMiB, "%.0f").c_str() : "-", s.h.ok ? num(s.h.peakMiB, "%.0f").c_str() : "-",
     links(s.h).c_str(), s.h.ok ? num(double(s.h.pairIntegrals), "%.0f").c_str() : "-",
     s.g.ok ? num(double(s.g.pairIntegrals), "%.0f").c_str() : "-",
     diff ? num(s.powerDiff, "%+.2e").c_str() : "-", diff ? num(s.l1Diff, "%.2e").c_str() : "-",
+    diff ? (std::to_string(s.outside) + " of " + std::to_string(s.h.patches)).c_str() : "-",
     estimateCell(s.g).c_str(), estimateCell(s.h).c_str(), s.h.ok ? std::to_string(s.h.passes).c_str() : "-");
   std::fflush(stdout);
 }
@@ -351,16 +387,16 @@ void writeCsv(const std::string& path, const std::vector<Size>& done)
     std::exit(1);
   }
   std::fprintf(f, "family,scene,solver,patches,status,seconds,estimated_s,peak_mib,links,pair_integrals,"
-                  "power_difference,area_weighted_difference,power_error_estimate,target_error,target_met\n");
+                  "power_difference,area_weighted_difference,patches_outside,power_error_estimate,target_error,target_met\n");
   for (const Size& s : done)
   {
     for (int k = 0; k < 2; ++k)
     {
       const Solve& v = k ? s.h : s.g;
       const char* status = v.ran ? (v.ok ? "ran" : "failed") : "skipped";
-      std::fprintf(f, "%s,%s,%s,%d,%s,%.4f,%.1f,%.1f,%lld,%lld,%.4e,%.4e,%.4e,%.1e,%d\n", s.family.c_str(),
+      std::fprintf(f, "%s,%s,%s,%d,%s,%.4f,%.1f,%.1f,%lld,%lld,%.4e,%.4e,%d,%.4e,%.1e,%d\n", s.family.c_str(),
         s.spec.c_str(), k ? "hierarchical" : "gathering", v.patches, status, v.ok ? v.seconds : 0.0,
-        v.estimate, v.peakMiB, v.links, v.pairIntegrals, s.powerDiff, s.l1Diff, v.powerErrorEstimate,
+        v.estimate, v.peakMiB, v.links, v.pairIntegrals, s.powerDiff, s.l1Diff, s.outside, v.powerErrorEstimate,
         v.targetError, v.targetMet ? 1 : 0);
     }
   }
@@ -556,6 +592,56 @@ void printGrowthTarget(const std::vector<Size>& done)
   }
 }
 
+// Wherever both ran: the power difference within TargetError, and every patch within the
+// two estimates.
+void printAccuracy(const std::vector<Size>& done)
+{
+  int both = 0, outside = 0, patches = 0;
+  double worst = 0, target = 0;
+  for (const Size& s : done)
+  {
+    if (s.l1Diff < 0)
+      continue;
+    ++both;
+    worst = std::max(worst, std::abs(s.powerDiff));
+    target = s.h.targetError;
+    outside += s.outside;
+    patches += s.h.patches;
+  }
+  if (both == 0)
+  {
+    std::printf("- Hierarchical and gathering agree within TargetError in power: not measured.\n");
+    return;
+  }
+  std::printf("- Hierarchical and gathering agree within TargetError in power, wherever both ran: %s "
+              "(largest power difference %.2e over %d sizes).\n", verdict(worst <= target), worst, both);
+  std::printf("- Every patch's difference within the two solves' estimates: %s (%d of %d patches "
+              "outside).\n", verdict(outside == 0), outside, patches);
+}
+
+// The urban scene of about 22 000 facets in under 10 minutes, each solver.
+void printUrban(const std::vector<Size>& done)
+{
+  const Size* s = nearest(done, "urban canopy", 22000);
+  if (!s)
+  {
+    std::printf("- The urban scene of ~22 000 facets under 10 minutes on 2 cores: not measured.\n");
+    return;
+  }
+  auto one = [](const Solve& v) {
+    char b[96];
+    if (v.ran && v.ok)
+      std::snprintf(b, sizeof b, "%s (measured %.0f s)", verdict(v.seconds <= 600), v.seconds);
+    else if (v.estimate > 0)
+      std::snprintf(b, sizeof b, "%s (estimated %.0f s)", verdict(v.estimate <= 600), v.estimate);
+    else
+      std::snprintf(b, sizeof b, "not measured");
+    return std::string(b);
+  };
+  std::printf("- The urban scene of ~22 000 facets under 10 minutes on 2 cores (%d facets): hierarchical %s, "
+              "gathering %s.\n", s->h.patches, one(s->h).c_str(), one(s->g).c_str());
+}
+
 void printTargets(const std::vector<Size>& done)
 {
   std::printf("\nThe project's targets for the hierarchical solver (estimates grown from the last two sizes "
@@ -565,7 +651,15 @@ void printTargets(const std::vector<Size>& done)
   printThirtyThousand(done);
   printHundredThousand(done, room);
   printGrowthTarget(done);
+  printUrban(done);
+  printAccuracy(done);
 }
+
+const char* const Usage =
+  "usage: ShaftRadiosityHierarchicalBench [--quick] [--csv FILE] [--time-limit S] [--budget S]\n"
+  "  [--threads T] [--no-gathering-above N] [scene ...]\n"
+  "scenes: density:<boxes>, canopy:<facets>, spheres:<rings>, room:<boxes>[:<subdivisions>],\n"
+  "  scaling:<boxes>\n";
 
 Args parse(int argc, char** argv)
 {
@@ -586,8 +680,23 @@ Args parse(int argc, char** argv)
       a.threads = std::atoi(argv[++k]);
     else if (arg == "--no-gathering-above" && more)
       a.gatheringLimit = std::strtoul(argv[++k], nullptr, 10);
-    else
+    else if (arg == "--help" || arg == "-h")
+    {
+      std::printf("%s", Usage);
+      std::exit(0);
+    }
+    else if (knownScene(arg))
       a.scenes.push_back(arg);
+    else
+    {
+      std::fprintf(stderr, "%s: %s is not an option or a scene\n%s", argv[0], arg.c_str(), Usage);
+      std::exit(2);
+    }
+  }
+  if (!(a.timeLimit > 0) || !(a.budget > 0) || a.threads < 1)
+  {
+    std::fprintf(stderr, "%s: --time-limit, --budget and --threads take positive numbers\n%s", argv[0], Usage);
+    std::exit(2);
   }
   return a;
 }
