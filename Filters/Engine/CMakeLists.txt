@@ -49,14 +49,16 @@ add_library(ShaftRadiosityEngine STATIC
   transport/SampledFactor.cxx
   transport/Transport.cxx
   transport/TransportProbe.cxx
-  # solve/: progressive refinement and gathering
+  # solve/: gathering, progressive refinement and the hierarchical solve
   solve/ConjugateGradients.cxx
   solve/ClusterShaftProof.cxx
   solve/Distribution.cxx
+  solve/GatheringSolver.cxx
   solve/HiddenClusterPairs.cxx
   solve/HierarchicalSolver.cxx
   solve/Links.cxx
-  solve/Solver.cxx
+  solve/ProgressiveSolver.cxx
+  solve/StoredMatrixBuild.cxx
   # output/: the form-factor files and the tone map
   output/FormFactorExport.cxx
   output/FormFactorImport.cxx

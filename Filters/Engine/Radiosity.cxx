@@ -3,8 +3,10 @@
 #include "base/Executor.h"
 #include "kernels/Sampling.h"
 #include "OptionLimits.h"
+#include "solve/GatheringSolver.h"
 #include "solve/HierarchicalSolver.h"
-#include "solve/Solver.h"
+#include "solve/ProgressiveSolver.h"
+#include "solve/StoredMatrixBuild.h"
 #include "transport/Transport.h"
 #include "visibility/EmbreeVisibility.h"
 

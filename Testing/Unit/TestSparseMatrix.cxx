@@ -8,7 +8,7 @@
 #include "output/FormFactorExport.h"
 #include "Radiosity.h"
 #include "scene/SceneLibrary.h"
-#include "solve/Solver.h"
+#include "solve/StoredMatrixBuild.h"
 #include "transport/PairScratch.h"
 #include "transport/Transport.h"
 #include "transport/TransportOptions.h"

@@ -382,4 +382,24 @@ void HiddenClusterPairs::markHidden(int patch, std::vector<unsigned>& hidden, un
   }
 }
 
+std::unique_ptr<HiddenClusterPairs> findHiddenBlocks(const Scene& scene, const Transport& transport,
+  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
+  const RadiosityOptions::Distribution* distribution)
+{
+  if (options.visibility != VisibilityMode::Shaft || options.estimator != VisibilityEstimator::Exact)
+  {
+    return nullptr;
+  }
+  const std::function<void()> poll = [&]() {
+    if (progress && !transport.cancelled() && !progress(0))
+    {
+      transport.cancel();
+    }
+  };
+  auto hidden = std::make_unique<HiddenClusterPairs>(scene, executor,
+    progress ? poll : std::function<void()>(), [&]() { return transport.cancelled(); },
+    distribution);
+  return transport.cancelled() ? nullptr : std::move(hidden);
+}
+
 } // namespace sr

@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -29,6 +30,7 @@ namespace sr
 
 class Executor;
 class Scene;
+class Transport;
 
 struct HiddenClusterStats
 {
@@ -75,5 +77,15 @@ private:
   std::vector<std::vector<int>> HiddenFrom;
   HiddenClusterStats Stats;
 };
+
+/// Blocks of pairs a cluster shaft proves dark, settled before any row: the paper's shafts
+/// where they pay most. In Shaft mode under the exact cut only: the other modes are the
+/// measure of Shaft mode pair by pair, and the Sampled estimator's rays, trimmed at their
+/// ends, let a little light past a blocker that touches a patch, which the exact cut and
+/// the proof do not. Null elsewhere, or once the transport is cancelled.
+/// `distribution` shares the walk among processes (HiddenClusterPairs).
+std::unique_ptr<HiddenClusterPairs> findHiddenBlocks(const Scene& scene, const Transport& transport,
+  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
+  const RadiosityOptions::Distribution* distribution = nullptr);
 
 } // namespace sr

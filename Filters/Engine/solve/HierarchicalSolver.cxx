@@ -10,7 +10,7 @@
 #include "solve/ClusterShaftProof.h"
 #include "solve/Distribution.h"
 #include "solve/Links.h"
-#include "solve/Solver.h"
+#include "solve/GatheringSolver.h"
 #include "transport/Transport.h"
 #include "visibility/ShadowRay.h"
 

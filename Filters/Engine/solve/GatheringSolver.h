@@ -1,10 +1,11 @@
-// Solver: the two radiosity solutions over Transport's form factors.
+// GatheringSolver: the stored symmetric matrix solved by conjugate gradients, each
+// patch's error through the same system; the default solver wherever the matrix fits.
 #pragma once
 
 #include "base/RadiosityTypes.h"
 #include "scene/Scene.h"
 
-#include <cstddef>
+#include <cstdint>
 
 namespace sr
 {
@@ -12,17 +13,6 @@ namespace sr
 class Executor;
 class Transport;
 
-/// Progressive refinement (Cohen et al. 1988): shoot the patch with the most unshot power
-/// until unshot / emitted power falls below the tolerance. Rows of form factors are kept
-/// (within the cache budget) for patches that shoot again.
-void solveProgressive(const Scene& scene, const Transport& transport,
-  const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
-  RadiosityResult& result);
-
-/// Gathering: every unordered pair once into the stored symmetric matrix A_i F_ij, then
-/// per channel preconditioned conjugate gradients on (A / rho - A F) B = A E / rho until
-/// the residual power, relative to the emitted power, is below the tolerance. The same
-/// system, with the form-factor errors on the right, gives each patch's error estimate.
 /// A hash of the scene's geometry and of the options its form factors depend on: two
 /// solves with the same one integrate the same matrix. Emission and reflectance are left
 /// out, though the reflectance sets the automatic depth and the pair tolerance: a kept
@@ -34,6 +24,10 @@ std::uint64_t matrixFingerprint(const Scene& scene, const RadiosityOptions& opti
 /// estimates may use each row's known signed error.
 bool rowsSumToOne(const Scene& scene, const RadiosityOptions& options);
 
+/// Gathering: every unordered pair once into the stored symmetric matrix A_i F_ij, then
+/// per channel preconditioned conjugate gradients on (A / rho - A F) B = A E / rho until
+/// the residual power, relative to the emitted power, is below the tolerance. The same
+/// system, with the form-factor errors on the right, gives each patch's error estimate.
 /// The stored matrix keeps only the pairs whose factor or error is not zero (pairs
 /// facing away and pairs blocked take no memory), and may take at most
 /// options.formFactorCacheBytes: false, with nothing solved and the partial build's
@@ -42,10 +36,5 @@ bool rowsSumToOne(const Scene& scene, const RadiosityOptions& options);
 bool solveGathering(const Scene& scene, const Transport& transport,
   const RadiosityOptions& options, const Executor& executor, const ProgressCallback& progress,
   RadiosityResult& result);
-
-/// Bytes the gathering solver needs at most for a stored matrix of `pairs` unordered
-/// pairs with a non-zero entry among `patches`: both orders of each pair, with their
-/// errors, and the upper triangle they are mirrored from.
-std::size_t storedMatrixBytes(std::size_t pairs, std::size_t patches);
 
 } // namespace sr
