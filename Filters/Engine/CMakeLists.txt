@@ -56,6 +56,7 @@ add_library(ShaftRadiosityEngine STATIC
   solve/GatheringSolver.cxx
   solve/HiddenClusterPairs.cxx
   solve/HierarchicalSolver.cxx
+  solve/LinkEstimate.cxx
   solve/Links.cxx
   solve/ProgressiveSolver.cxx
   solve/StoredMatrixBuild.cxx

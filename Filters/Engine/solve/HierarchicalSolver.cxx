@@ -1,22 +1,19 @@
 #include "solve/HierarchicalSolver.h"
 
 #include "base/Executor.h"
-#include "kernels/FormFactor.h"
 #include "scene/Bvh.h"
 #include "scene/ClusterTree.h"
 #include "scene/ConvexSolids.h"
-#include "shaft/CandidateList.h"
-#include "shaft/Shaft.h"
-#include "solve/ClusterShaftProof.h"
 #include "solve/Distribution.h"
-#include "solve/Links.h"
 #include "solve/GatheringSolver.h"
+#include "solve/LinkEstimate.h"
+#include "solve/Links.h"
 #include "transport/Transport.h"
-#include "visibility/ShadowRay.h"
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <unordered_map>
@@ -26,10 +23,6 @@ namespace sr
 namespace
 {
 
-// Member pairs sampled per side of a cluster link's estimate.
-constexpr int SamplesPerSide = 4;
-// Sender clusters of up to this many members are summed whole (a box's six faces).
-constexpr int MaxEnumerated = 8;
 // Processes share the pair integrals and the link estimates in blocks of this many.
 constexpr std::size_t ShareBlock = 16;
 // The counters a link's estimate adds to.
@@ -44,44 +37,6 @@ constexpr int MaxTightenings = 6;
 // The cluster links' share of the power error, relative to TargetError, below which
 // tightening eps stops.
 constexpr double ClusterShareOfTarget = 0.25;
-
-// A patch's sample points for a link estimate: its first SamplesPerSide distinct
-// corners pulled toward the centroid by 1 / sqrt(3) (the 2 x 2 Gauss points of a
-// parallelogram). Returns how many; 0 for a patch without triangles.
-int patchSamplePoints(const Scene& scene, const Patch& p, Vec3 (&out)[SamplesPerSide])
-{
-  int found = 0;
-  for (int t = p.firstTriangle; t < p.firstTriangle + p.triangleCount && found < SamplesPerSide; ++t)
-  {
-    for (int c = 0; c < 3 && found < SamplesPerSide; ++c)
-    {
-      const Vec3& v = scene.vertex(t, c);
-      bool seen = false;
-      for (int q = 0; q < found; ++q)
-      {
-        const Vec3 d = out[q] - v;
-        seen = seen || dot(d, d) == 0;
-      }
-      if (!seen)
-      {
-        out[found++] = v;
-      }
-    }
-  }
-  for (int q = 0; q < found; ++q)
-  {
-    out[q] = p.centroid + (out[q] - p.centroid) * 0.57735026918962576;
-  }
-  return found;
-}
-
-/// What a link's open estimate decided (HierarchicalSolve::estimateClusterLink).
-enum class ProbeOutcome : char
-{
-  Whole,           ///< kept: estimated whole, through its shaft
-  SplitOnGeometry, ///< its open estimate already errs too much: it splits
-  FacingAway,      ///< every pair of its members faces away: dropped
-};
 
 // Links are kept in chunks (a deque): a vector of millions of links, grown by doubling,
 // held the old copy and the new one at once, a third more than the links themselves at
@@ -197,27 +152,6 @@ private:
     }
     return sum;
   }
-  /// Whether every member of r faces away from every member of s (Transport::backFacing).
-  bool everyPairFacesAway(const ClusterNode& r, const ClusterNode& s) const
-  {
-    for (int a = r.first; a < r.first + r.count; ++a)
-    {
-      for (int b = s.first; b < s.first + s.count; ++b)
-      {
-        if (!Transport::backFacing(TheScene, Tree.members()[a], Tree.members()[b]))
-        {
-          return false;
-        }
-      }
-    }
-    return true;
-  }
-  /// With `probe`, the open estimate first (no shaft, no rays): a link whose open
-  /// estimate moves more than `eps` of energy error, or whose members all face away, is
-  /// not estimated further, and `probe` says which.
-  void estimateClusterLink(Link& link, CandidateList& list, ReferencePatches& refs,
-    ClusterProofScratch& proof, HierarchyStats& stats, double eps = 0,
-    ProbeOutcome* probe = nullptr) const;
   bool sweep(int& iterations);
   void gatherIrradiance(const std::vector<double>& x, std::vector<double>& leafH) const;
   /// With `clusterOnly`, the share of the cluster links alone (no pair integral, no residual).
@@ -246,6 +180,7 @@ private:
   Bvh Hierarchy;
   ConvexSolids Solids;
   std::vector<int> MemberPosition; ///< per patch: where it is in the tree's member order
+  LinkEstimator Estimator{ TheScene, Tree, Hierarchy, Solids, MemberPosition };
   LinkList Links;
   std::unordered_map<std::uint64_t, PairEntry> Pairs;
   std::vector<double> B, Bmax, Bmin; ///< per node and channel: area average, largest and smallest member
@@ -445,301 +380,6 @@ bool HierarchicalSolve::refine(LinkList work, double eps, LinkList& accepted)
   return split;
 }
 
-// A link's estimate from receiver points and sender members: the exact unoccluded
-// point-to-triangle factor from each point to each member, each through a shadow ray
-// where the shaft between the boxes holds candidates.
-// - Receiver points: an input patch's four (or three) points at 1/sqrt(3) of the way
-//   from its centroid to its corners (the 2 x 2 Gauss rule on a parallelogram), its
-//   centroid's factor against them the quadrature's error; a cluster's member centroids
-//   (all of a small cluster, up to MaxEnumerated, else 4), each standing for the whole
-//   receiver (the push-down gives every member the same light), their spread the error.
-// - Sender members: every member of a small cluster (up to MaxEnumerated), exact; else
-//   4 of them standing for all by area, the disagreement of their two halves the error.
-//   A lone sender patch is aimed at through its four points, a member through its centroid.
-// - Members not sampled may see anything their orientations allow: the orientation spread
-//   times the bound. Visibility: none where the shaft is empty; else the rays' statistics
-//   (the rule of three where all rays agree).
-// A leaf pair whose estimate errs too little is kept on it: no pair integral.
-void HierarchicalSolve::estimateClusterLink(Link& link, CandidateList& list,
-  ReferencePatches& refs, ClusterProofScratch& proof, HierarchyStats& stats, double eps,
-  ProbeOutcome* probe) const
-{
-  const ClusterNode& r = node(link.receiver);
-  const ClusterNode& s = node(link.sender);
-  const std::vector<Patch>& patches = TheScene.patches();
-  const std::vector<int>& members = Tree.members();
-  // Receiver points.
-  Vec3 px[MaxEnumerated], pn[MaxEnumerated];
-  int pid[MaxEnumerated];
-  double pw[MaxEnumerated];
-  int kr = 0;
-  Vec3 centre;
-  if (r.leaf())
-  {
-    const int id = members[r.first];
-    const Patch& p = patches[id];
-    centre = p.centroid;
-    Vec3 points[SamplesPerSide];
-    const int found = patchSamplePoints(TheScene, p, points);
-    for (int q = 0; q < found; ++q)
-    {
-      px[kr] = points[q];
-      pn[kr] = p.normal;
-      pid[kr] = id;
-      pw[kr] = 1;
-      ++kr;
-    }
-  }
-  else
-  {
-    kr = r.count <= MaxEnumerated ? r.count : SamplesPerSide;
-    for (int t = 0; t < kr; ++t)
-    {
-      const int id = members[r.first + int((2 * std::int64_t(t) + 1) * r.count / (2 * kr))];
-      px[t] = patches[id].centroid;
-      pn[t] = patches[id].normal;
-      pid[t] = id;
-      pw[t] = patches[id].area;
-    }
-  }
-  // Sender members.
-  const bool enumerated = s.count <= MaxEnumerated;
-  const int ks = enumerated ? s.count : std::min(s.count, SamplesPerSide);
-  int ps[MaxEnumerated];
-  for (int t = 0; t < ks; ++t)
-  {
-    ps[t] = enumerated ? members[s.first + t]
-                       : members[s.first + int((2 * std::int64_t(t) + 1) * s.count / (2 * ks))];
-  }
-  auto toMember = [&](const Vec3& x, const Vec3& n, const Patch& pb) {
-    double f = 0;
-    for (int t = pb.firstTriangle; t < pb.firstTriangle + pb.triangleCount; ++t)
-    {
-      f += pointToTriangle(x, n, TheScene.vertex(t, 0), TheScene.vertex(t, 1),
-        TheScene.vertex(t, 2), pb.normal);
-    }
-    return f;
-  };
-  // The unoccluded factors, once for the open estimate and the whole one alike.
-  double kernel[MaxEnumerated][MaxEnumerated];
-  for (int a = 0; a < kr; ++a)
-  {
-    for (int b = 0; b < ks; ++b)
-    {
-      kernel[a][b] = toMember(px[a], pn[a], patches[ps[b]]);
-    }
-  }
-  double atCentre = 0;
-  if (r.leaf())
-  {
-    const Patch& p = patches[members[r.first]];
-    for (int b = 0; b < ks; ++b)
-    {
-      atCentre += toMember(centre, p.normal, patches[ps[b]]);
-    }
-  }
-  // Samples that see nothing with every member sampled: where that is because each pair of
-  // members faces away (one wholly on or behind the other's plane), exactly no light moves.
-  // Without this the link's error is its whole bound, and it splits down to pairs that
-  // carry nothing.
-  const bool complete = enumerated && (r.leaf() || kr == r.count);
-  bool seesNothing = true;
-  for (int a = 0; a < kr; ++a)
-  {
-    for (int b = 0; b < ks; ++b)
-    {
-      seesNothing = seesNothing && !(kernel[a][b] > 0);
-    }
-  }
-  if (complete && seesNothing && everyPairFacesAway(r, s))
-  {
-    link.factor = link.error = link.upper = 0;
-    if (probe)
-    {
-      *probe = ProbeOutcome::FacingAway; // counted where the refinement drops it
-    }
-    else
-    {
-      link.evaluated = true;
-      ++stats.facingAway;
-    }
-    return;
-  }
-  list.clear();
-  Shaft shaft;
-  // The estimate from the kernel values: open (a probe: no list, no rays, nothing
-  // counted) or whole, through the shaft's list.
-  auto assess = [&](bool geometryOnly) {
-    const bool open = list.empty();
-    int cast = 0, visible = 0;
-    double sampledSender = 0, halfArea[2] = { 0, 0 };
-    for (int b = 0; b < ks; ++b)
-    {
-      sampledSender += patches[ps[b]].area;
-      halfArea[b & 1] += patches[ps[b]].area;
-    }
-    const double toAll = s.area / sampledSender;
-    // A lone sender's ray targets: its points as the receiver's (or its centroid).
-    Vec3 tx[SamplesPerSide];
-    int nt = 0;
-    if (s.leaf())
-    {
-      const Patch& p = patches[members[s.first]];
-      nt = patchSamplePoints(TheScene, p, tx);
-      if (nt == 0)
-      {
-        tx[nt++] = p.centroid;
-      }
-    }
-    double sum = 0, weight = 0, unoccluded = 0, half[2] = { 0, 0 };
-    double perPoint[MaxEnumerated];
-    for (int a = 0; a < kr; ++a)
-    {
-      double toSender = 0, toHalf[2] = { 0, 0 }, open0 = 0;
-      for (int b = 0; b < ks; ++b)
-      {
-        const Patch& pb = patches[ps[b]];
-        double f = kernel[a][b];
-        open0 += f;
-        if (f > 0 && !open)
-        {
-          // A lone sender patch is aimed at through its own four points (more rays, a
-          // tighter visible fraction); a member of a cluster through its centroid.
-          const int targets = s.leaf() ? nt : 1;
-          int through = 0;
-          for (int q = 0; q < targets; ++q)
-          {
-            ++cast;
-            const ShadowSegment seg = makeShadowSegment(px[a], pn[a], s.leaf() ? tx[q] : pb.centroid,
-              pb.normal, TheScene.selfHitOffset(), pid[a], ps[b]);
-            if (!occludedByCandidates(TheScene, Hierarchy, list, seg))
-            {
-              ++through;
-            }
-          }
-          visible += through;
-          f *= double(through) / targets;
-        }
-        toSender += f;
-        toHalf[b & 1] += f;
-      }
-      unoccluded += pw[a] * open0 * toAll;
-      perPoint[a] = toSender * toAll;
-      sum += pw[a] * perPoint[a];
-      weight += pw[a];
-      for (int h = 0; h < 2; ++h)
-      {
-        half[h] += halfArea[h] > 0 ? pw[a] * toHalf[h] * (s.area / halfArea[h]) : 0;
-      }
-    }
-    bool bySolid = false;
-    if (!open && cast > 0 && visible == 0 &&
-      clusterShaftClosed(TheScene, Hierarchy, shaft, list, Solids,
-        LinkMembers{ &MemberPosition, r.first, r.count, s.first, s.count }, r.box, s.box,
-        members[s.first], proof, &bySolid))
-    {
-      // Every ray stopped, and one blocker (or one convex solid) is proven to stop every
-      // other: no light at all.
-      link.factor = 0;
-      link.error = 0;
-      link.evaluated = true;
-      stats.shadowRays += cast;
-      ++stats.shaftsBlocked;
-      ++stats.shaftsProvenBlocked;
-      stats.shaftsProvenBySolid += bySolid ? 1 : 0;
-      return;
-    }
-    const double upper = std::min<double>(link.upper, 1.0);
-    const double mean = sum / weight;
-    link.factor = std::clamp(mean, 0.0, upper);
-    double spreadR = 0;
-    if (r.leaf())
-    {
-      // The one-point rule against the four-point one, unoccluded: the quadrature's error.
-      spreadR = std::fabs(atCentre * toAll - unoccluded / weight);
-    }
-    else
-    {
-      for (int a = 0; a < kr; ++a)
-      {
-        spreadR = std::max(spreadR, std::fabs(perPoint[a] - mean));
-      }
-    }
-    const double spreadS = enumerated ? 0.0 : ks > 1 ? 0.5 * std::fabs(half[0] - half[1]) / weight : mean;
-    double rays = 0;
-    if (cast > 0)
-    {
-      const double p = double(visible) / cast, f0 = unoccluded / weight;
-      // Two standard deviations of the visible fraction; where every ray agrees, three in
-      // `cast` of them might still have gone the other way (the rule of three).
-      rays = visible == 0 || visible == cast ? std::min(1.0, 3.0 / cast) * f0
-                                             : 2 * f0 * std::sqrt(p * (1 - p) / cast);
-    }
-    const double worst = std::max(upper - link.factor, link.factor);
-    // Samples that see nothing say nothing of the members not sampled: then the worst.
-    // Where every member is sampled, their own orientations are in the samples already.
-    // Members not sampled may see anything from 0 to the bound, as their orientations let
-    // them: the orientation spread scales the bound (small for far, flat clusters).
-    const double orientation = complete ? 0.0 : upper * orientationSpread(r, s);
-    // Points that see nothing unoccluded say nothing of the rest of the patch (a sender
-    // over the horizon of some points only), nor samples that see nothing of the members
-    // not sampled: then the worst. Rays that all stop keep the rule of three.
-    const bool informed = complete ? unoccluded > 0 : mean > 0;
-    link.error = informed ? std::min(worst, spreadR + spreadS + rays + orientation) : worst;
-    if (geometryOnly)
-    {
-      return; // a probe: the factor and error of the open estimate, not evaluated
-    }
-    link.evaluated = true;
-    stats.shadowRays += cast;
-    if (open)
-    {
-      ++stats.shaftsEmpty;
-    }
-    else if (visible == 0)
-    {
-      ++stats.shaftsBlocked;
-    }
-    else
-    {
-      ++stats.shaftsPartial;
-    }
-  };
-  if (probe != nullptr)
-  {
-    // Geometry first: where the open estimate (no shaft, no rays) already errs too much,
-    // the link splits without its shaft being formed.
-    assess(true);
-    if (energy(link, link.error) > eps)
-    {
-      *probe = ProbeOutcome::SplitOnGeometry;
-      return;
-    }
-    *probe = ProbeOutcome::Whole;
-  }
-  shaft = formShaft(r.box, s.box, TheScene.selfHitOffset());
-  // An input patch sees nothing on or behind its own plane: nothing there can block.
-  for (const ClusterNode* end : { &r, &s })
-  {
-    if (end->leaf())
-    {
-      const Patch& p = patches[members[end->first]];
-      addReferencePlane(shaft, p.normal, p.centroid);
-    }
-  }
-  refs.clear();
-  for (int k = r.first; k < r.first + r.count; ++k)
-  {
-    refs.insert(members[k]);
-  }
-  for (int k = s.first; k < s.first + s.count; ++k)
-  {
-    refs.insert(members[k]);
-  }
-  buildCandidateList(shaft, Hierarchy, TheScene, refs, list);
-  assess(false);
-}
-
 // Evaluates fresh links: the pair integrals not yet known (each unordered pair once, in
 // parallel, each into its own slot), then the cluster links' estimates (the same).
 // Returns false on an abort.
@@ -898,15 +538,13 @@ bool HierarchicalSolve::estimateAll(LinkList& links, const std::vector<std::size
   std::mutex merge;
   parallelForPolling(Exec, here.size(), [&](std::size_t begin, std::size_t end) {
     HierarchyStats local;
-    CandidateList list;
-    ReferencePatches refs;
-    // The proof's stamps are sized to the scene: one a thread, not one a chunk.
-    thread_local ClusterProofScratch proof;
+    // The proof's stamps are sized to the scene: one scratch a thread, not one a chunk.
+    thread_local LinkEstimateScratch scratch;
+    const std::function<bool(const Link&)> splitsOpen = [&](const Link& l) { return energy(l, l.error) > eps; };
     for (std::size_t h = begin; h < end && !TheTransport.cancelled(); ++h)
     {
       const std::size_t k = here[h];
-      estimateClusterLink(links[which[k]], list, refs, proof, local, eps,
-        probes ? &(*probes)[k] : nullptr);
+      Estimator.estimate(links[which[k]], scratch, local, splitsOpen, probes ? &(*probes)[k] : nullptr);
     }
     std::lock_guard<std::mutex> lock(merge);
     for (std::int64_t HierarchyStats::*c : EstimateCounters)

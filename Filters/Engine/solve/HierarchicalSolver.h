@@ -10,13 +10,14 @@
 //   share of it is not yet small (what is left then is the pair integrals' own error,
 //   the gathering solver's). A link is first estimated open (no shaft, no rays): one
 //   whose error is too large even so splits at once, and most near links do, so no shaft
-//   is formed for them. A kept link is estimated whole from receiver points (an input patch's
-//   2 x 2 Gauss points, a cluster's member centroids) and sender members (all of a small
-//   cluster), exact point-to-patch factors, shadow rays through the candidate list of the
-//   shaft between the two boxes (none when it is empty); its error from the quadrature,
-//   the sampling, the members' orientations and radiosity spread, and the rays. Where
-//   every ray stopped and one blocker is proven to cross every segment between the two
-//   boxes (ClusterShaftProof), the link carries nothing and is dropped. A link
+//   is formed for them. A kept link is estimated whole (LinkEstimate.h) from receiver
+//   points (an input patch's 2 x 2 Gauss points, a cluster's member centroids) and
+//   sender members (all of a small cluster), exact point-to-patch factors, shadow rays
+//   through the candidate list of the shaft between the two boxes (none when it is
+//   empty); its error from the quadrature, the sampling, the members' orientations and
+//   radiosity spread, and the rays. Where every ray stopped and one blocker is proven to
+//   cross every segment between the two boxes (ClusterShaftProof), the link carries
+//   nothing and is dropped. A link
 //   between two input patches whose estimate errs too much is the transport's pair
 //   integral (pairFormFactor at pairTolerance, the gathering solver's), computed once per
 //   unordered pair and used both ways by reciprocity.
