@@ -66,7 +66,7 @@ struct Size
   std::string family, spec;
   Solve h, g;
   double powerDiff = -1, l1Diff = -1;
-  int outside = -1; ///< patch channels whose difference exceeds the two solves' estimates summed
+  int outside = -1; ///< patches (any channel) whose difference exceeds the two solves' estimates summed
 };
 
 // The canopy reflecting half of what it gets: as the thermal benchmark has it (reflectance
@@ -79,7 +79,8 @@ sr::SceneInput reflectingCanopy(int facets)
   return s;
 }
 
-// Whether `spec` names a scene (its numbers positive, nothing after them).
+// Whether `spec` names a scene (a room's boxes from 0, every other number from 1, nothing
+// after it).
 bool knownScene(const std::string& spec)
 {
   int a = 0, b = 8, end = 0;
@@ -301,13 +302,19 @@ void compare(Size& s, const std::vector<double>& wh, const std::vector<double>& 
   if (!s.h.ok || !s.g.ok || wh.size() != wg.size() || wh.size() % 2 != 0 || s.g.power <= 0)
     return;
   const std::size_t n = wh.size() / 2;
+  const std::size_t ch = s.h.patches > 0 ? n / std::size_t(s.h.patches) : 1;
   double l1 = 0;
   s.outside = 0;
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t i = 0; i * ch < n; ++i)
   {
-    const double d = std::abs(wh[k] - wg[k]);
-    l1 += d;
-    s.outside += d > wh[n + k] + wg[n + k] ? 1 : 0;
+    bool out = false;
+    for (std::size_t k = i * ch; k < (i + 1) * ch && k < n; ++k)
+    {
+      const double d = std::abs(wh[k] - wg[k]);
+      l1 += d;
+      out = out || d > wh[n + k] + wg[n + k];
+    }
+    s.outside += out ? 1 : 0;
   }
   s.powerDiff = (s.h.power - s.g.power) / s.g.power;
   s.l1Diff = l1 / s.g.power;
@@ -693,9 +700,10 @@ Args parse(int argc, char** argv)
       std::exit(2);
     }
   }
-  if (!(a.timeLimit > 0) || !(a.budget > 0) || a.threads < 1)
+  if (!(a.timeLimit > 0) || !(a.budget > 0) || a.threads < 0)
   {
-    std::fprintf(stderr, "%s: --time-limit, --budget and --threads take positive numbers\n%s", argv[0], Usage);
+    std::fprintf(stderr, "%s: --time-limit and --budget take positive numbers, --threads one from 0 "
+      "(every core)\n%s", argv[0], Usage);
     std::exit(2);
   }
   return a;

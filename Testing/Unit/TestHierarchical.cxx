@@ -219,7 +219,6 @@ TEST(Hierarchical, AStoredBoundIsNeverBelowTheBound)
   EXPECT_EQ(sr::boundAsStored(0.0), 0.0f);
   EXPECT_TRUE(std::isinf(sr::boundAsStored(std::numeric_limits<double>::infinity())));
   EXPECT_TRUE(std::isinf(sr::boundAsStored(1e300))); // past the float range: no bound
-  EXPECT_EQ(sizeof(sr::Link), 32u);
 }
 
 // The closed furnace: exactly 1 / (1 - rho) everywhere.

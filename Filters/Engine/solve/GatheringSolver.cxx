@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace sr
@@ -17,6 +18,7 @@ namespace sr
 namespace
 {
 
+// y = G x for the full stored matrix (the gathered power A_i H_i when x is B).
 std::vector<double> gather(const StoredMatrix& m, const std::vector<double>& x)
 {
   const std::size_t n = m.n;

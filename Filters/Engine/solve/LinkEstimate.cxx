@@ -383,7 +383,7 @@ void LinkEstimator::estimate(Link& link, LinkEstimateScratch& scratch, Hierarchy
     // Geometry first: where the open estimate (no shaft, no rays) already errs too much,
     // the link splits without its shaft being formed.
     assess(in, shaft, scratch, link, stats, /*geometryOnly=*/true);
-    if (splitsOpen && splitsOpen(link))
+    if (splitsOpen(link))
     {
       *probe = ProbeOutcome::SplitOnGeometry;
       return;

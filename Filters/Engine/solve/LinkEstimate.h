@@ -61,10 +61,11 @@ public:
   LinkEstimator(const Scene& scene, const ClusterTree& tree, const Bvh& hierarchy,
     const ConvexSolids& solids, const std::vector<int>& memberPosition);
 
-  /// Sets the link's factor and error (its bound `upper` set already). With `probe`, the
-  /// open estimate first: where `splitsOpen` says its error splits the link, the link
-  /// keeps that estimate, not evaluated, and `probe` says so; every pair facing away is
-  /// said the same way. Without `probe`, the link is estimated whole and evaluated.
+  /// Sets the link's factor and error (its bound `upper` set already). With `probe` (and
+  /// then `splitsOpen`, which it needs), the open estimate first: where `splitsOpen` says
+  /// its error splits the link, the link keeps that estimate, not evaluated, and `probe`
+  /// says so; every pair facing away is said the same way. Without `probe`, the link is
+  /// estimated whole and evaluated.
   void estimate(Link& link, LinkEstimateScratch& scratch, HierarchyStats& stats,
     const std::function<bool(const Link&)>& splitsOpen = {}, ProbeOutcome* probe = nullptr) const;
 

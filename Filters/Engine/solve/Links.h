@@ -10,7 +10,7 @@
 // The lower bound is 0: a cluster's members may face away from S or shadow one another,
 // so no cluster link can promise any light: the worst error is max(upper - estimate,
 // estimate). A link whose bound already moves too little energy is kept on the bound
-// alone; the others are estimated from samples (HierarchicalSolver.cxx), whose error
+// alone; the others are estimated from samples (LinkEstimate.h), whose error
 // estimate (spread over receiver points and sender halves, orientation spread, ray
 // statistics; never above the worst error) decides whether they split.
 #pragma once
@@ -25,8 +25,9 @@ namespace sr
 {
 
 // 32 bytes: the solve holds tens of millions of links, and MemoryBudget counts them. The
-// bound is a float rounded up (boundAsStored): it only decides splits and clamps the
-// estimate, and rounded up it is still a bound.
+// bound is a float rounded up (boundAsStored): it decides splits, clamps the estimate and
+// caps its error (the worst error, the orientation term), and rounded up it is still a
+// bound, looser by a float's rounding at most.
 struct Link
 {
   int receiver = -1; ///< cluster node
@@ -44,8 +45,13 @@ static_assert(sizeof(Link) == 32, "a link's size is what MemoryBudget counts it 
 /// holds, so that it never says less than the bound it stores.
 inline float boundAsStored(double bound)
 {
+  constexpr float Infinity = std::numeric_limits<float>::infinity();
+  if (std::fabs(bound) > double(std::numeric_limits<float>::max()))
+  {
+    return bound < 0 ? -Infinity : Infinity; // past the float range: no bound
+  }
   const float f = static_cast<float>(bound);
-  return static_cast<double>(f) < bound ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  return static_cast<double>(f) < bound ? std::nextafter(f, Infinity) : f;
 }
 
 /// The unoccluded bound of F(x -> s) over points x of r (see above); infinite when the
