@@ -79,41 +79,48 @@ sr::SceneInput reflectingCanopy(int facets)
   return s;
 }
 
-// Whether `spec` names a scene (a room's boxes from 0, every other number from 1, nothing
-// after it).
-bool knownScene(const std::string& spec)
+// A scene spec read: its family's name and numbers (a room's subdivisions default to 8).
+struct Spec
 {
-  int a = 0, b = 8, end = 0;
+  std::string family;
+  int a = 0, b = 8;
+};
+
+// Reads `spec` whole; false where it names no scene (a room's boxes count from 0, every
+// other number from 1, and nothing may follow).
+bool parseSpec(const std::string& spec, Spec& out)
+{
   const char* c = spec.c_str();
-  auto whole = [&](int got, int wanted) { return got >= wanted && end > 0 && c[end] == 0; };
-  for (const char* form : { "density:%d%n", "canopy:%d%n", "spheres:%d%n", "scaling:%d%n" })
+  for (const char* family : { "density", "canopy", "spheres", "scaling", "room" })
   {
-    end = 0;
-    if (whole(std::sscanf(c, form, &a, &end), 1))
-      return a > 0;
+    const std::string prefix = std::string(family) + ":";
+    if (spec.compare(0, prefix.size(), prefix) != 0)
+      continue;
+    int end = 0;
+    const char* rest = c + prefix.size();
+    out = Spec{ family };
+    const bool room = out.family == "room";
+    const int got = room ? std::sscanf(rest, "%d%n:%d%n", &out.a, &end, &out.b, &end)
+                         : std::sscanf(rest, "%d%n", &out.a, &end);
+    return got >= 1 && end > 0 && rest[end] == 0 && out.a >= (room ? 0 : 1) && out.b > 0;
   }
-  end = 0;
-  if (whole(std::sscanf(c, "room:%d:%d%n", &a, &b, &end), 2))
-    return a >= 0 && b > 0;
-  end = 0;
-  if (whole(std::sscanf(c, "room:%d%n", &a, &end), 1))
-    return a >= 0;
   return false;
 }
 
+// The scene a spec names (parseSpec's, already checked).
 sr::SceneInput sceneOf(const std::string& spec)
 {
-  int a = 0, b = 8;
-  if (std::sscanf(spec.c_str(), "room:%d:%d", &a, &b) >= 1)
-    return sr::clutteredRoom(a, b);
-  if (std::sscanf(spec.c_str(), "density:%d", &a) == 1)
-    return sr::densityRoom(a);
-  if (std::sscanf(spec.c_str(), "canopy:%d", &a) == 1)
-    return reflectingCanopy(a);
-  if (std::sscanf(spec.c_str(), "spheres:%d", &a) == 1)
-    return sr::sphereRoom(a);
-  std::sscanf(spec.c_str(), "scaling:%d", &a);
-  return sr::scalingRoom(a);
+  Spec s;
+  parseSpec(spec, s);
+  if (s.family == "room")
+    return sr::clutteredRoom(s.a, s.b);
+  if (s.family == "density")
+    return sr::densityRoom(s.a);
+  if (s.family == "canopy")
+    return reflectingCanopy(s.a);
+  if (s.family == "spheres")
+    return sr::sphereRoom(s.a);
+  return sr::scalingRoom(s.a);
 }
 
 double since(std::chrono::steady_clock::time_point t0)
@@ -692,7 +699,7 @@ Args parse(int argc, char** argv)
       std::printf("%s", Usage);
       std::exit(0);
     }
-    else if (knownScene(arg))
+    else if (Spec spec; parseSpec(arg, spec))
       a.scenes.push_back(arg);
     else
     {
