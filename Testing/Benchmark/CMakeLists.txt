@@ -57,6 +57,12 @@ set_tests_properties(Bench.ClusterList PROPERTIES LABELS bench)
 # not in ctest's default runs: label bench).
 add_executable(ShaftRadiosityHierarchicalBench HierarchicalBench.cxx)
 target_link_libraries(ShaftRadiosityHierarchicalBench PRIVATE ShaftRadiosityEngine)
+# The Monte Carlo reference, where gathering does not run.
+target_include_directories(ShaftRadiosityHierarchicalBench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+if (embree_FOUND)
+  target_link_libraries(ShaftRadiosityHierarchicalBench PRIVATE embree)
+  target_compile_definitions(ShaftRadiosityHierarchicalBench PRIVATE SR_REFERENCE_EMBREE)
+endif ()
 set_target_properties(ShaftRadiosityHierarchicalBench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 add_test(NAME Bench.Hierarchical COMMAND ShaftRadiosityHierarchicalBench --quick)
 set_tests_properties(Bench.Hierarchical PROPERTIES LABELS bench)

@@ -4,9 +4,11 @@
 // density (densityRoom), the urban canopy (reflectance 0.5), and a room of four finely tessellated spheres
 // (sphereRoom). A size whose estimated time (grown from the family's last two sizes as
 // n^p) passes the per-solve limit or the run's budget is listed as skipped with that
-// estimate. Usage:
+// estimate. Each hierarchical answer is judged against gathering's where gathering ran,
+// and against the independent Monte Carlo reference (Testing/Support/MonteCarloReference.h,
+// its noise stated) where gathering did not. Usage:
 //   ShaftRadiosityHierarchicalBench [--quick] [--csv FILE] [--time-limit S] [--budget S]
-//     [--threads T] [--no-gathering-above N] [scene ...]
+//     [--threads T] [--no-gathering-above N] [--reference-rays R] [scene ...]
 // scenes: density:<boxes>, canopy:<facets>, spheres:<rings>, room:<boxes>:<subdivisions>
 // (clutteredRoom) or scaling:<boxes> (scalingRoom); given scenes replace the families.
 #include "base/Executor.h"
@@ -15,6 +17,7 @@
 #include "scene/SceneLibrary.h"
 
 #include "BenchSupport.h"
+#include "MonteCarloReference.h"
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -40,6 +43,7 @@ struct Args
   double budget = 1320;   // the whole run
   int threads = 2;
   std::size_t gatheringLimit = 1u << 30;
+  int referenceRays = 4096; // per patch and batch on average, by area; 0: no reference
   std::vector<std::string> scenes;
 };
 
@@ -61,12 +65,28 @@ struct Solve
   char why[96] = "";
 };
 
+// The Monte Carlo reference of one size, plain data as Solve.
+struct Reference
+{
+  bool ran = false, ok = false, killed = false;
+  double seconds = 0, peakMiB = 0, power = 0;
+  double powerNoise = 0; ///< the power's standard error, across the batches
+  double l1Noise = 0;    ///< sum A times each patch's standard error: the L1's own uncertainty
+  long long rays = 0;
+  char why[96] = "";
+};
+
+// The Monte Carlo reference's batches: the spread of their powers is its noise.
+constexpr int ReferenceBatches = 8;
+
 struct Size
 {
   std::string family, spec;
   Solve h, g;
   double powerDiff = -1, l1Diff = -1;
   int outside = -1; ///< patches (any channel) whose difference exceeds the two solves' estimates summed
+  Reference ref;    ///< where gathering did not run
+  double refPowerDiff = 0, refL1 = -1; ///< the hierarchical answer against it, relative to its power
 };
 
 // The canopy reflecting half of what it gets: as the thermal benchmark has it (reflectance
@@ -192,13 +212,39 @@ bool writeAll(int fd, const void* data, std::size_t bytes)
   return true;
 }
 
-// One solve in a child, killed (SIGALRM) at `killAfter` seconds: an estimate that was
-// too low must not eat the run's budget.
-Solve runChild(const Args& a, const std::string& spec, sr::SolverKind kind, double killAfter,
-  std::vector<double>& weighted)
+// In the child: the Monte Carlo reference of the scene, `weighted` as solveHere's with
+// the reference's standard error for the estimate.
+Reference referenceHere(const Args& a, const std::string& spec, std::vector<double>& weighted)
+{
+  Reference r;
+  r.ran = true;
+  const sr::Scene scene = srbench::build(sceneOf(spec));
+  const srref::MonteCarloRadiosity mc = srref::monteCarloRadiosity(
+    scene, a.referenceRays, ReferenceBatches, a.threads, 7, srref::RaySpread::ByArea);
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  r.peakMiB = u.ru_maxrss / 1024.0;
+  r.ok = mc.power > 0;
+  r.seconds = mc.seconds, r.power = mc.power, r.powerNoise = mc.powerStandardError, r.rays = mc.rays;
+  const int ch = scene.channels();
+  for (std::size_t k = 0; k < mc.radiosity.size(); ++k)
+    weighted.push_back(scene.patches()[k / ch].area * mc.radiosity[k]);
+  for (std::size_t k = 0; k < mc.radiosity.size(); ++k)
+  {
+    weighted.push_back(scene.patches()[k / ch].area * mc.standardError[k]);
+    r.l1Noise += weighted.back();
+  }
+  r.l1Noise /= r.power > 0 ? r.power : 1;
+  return r;
+}
+
+// `work` (a Solve or a Reference and the weighted answers) in a child, killed (SIGALRM)
+// at `killAfter` seconds: an estimate that was too low must not eat the run's budget.
+template <class Result, class Work>
+Result runChild(double killAfter, Work work, std::vector<double>& weighted)
 {
   int fd[2];
-  Solve s;
+  Result s;
   if (pipe(fd) != 0)
     return s;
   std::fflush(stdout);
@@ -208,7 +254,7 @@ Solve runChild(const Args& a, const std::string& spec, sr::SolverKind kind, doub
     close(fd[0]);
     alarm(unsigned(killAfter) + 1);
     std::vector<double> w;
-    const Solve mine = solveHere(a, spec, kind, w);
+    const Result mine = work(w);
     const std::size_t n = w.size();
     const bool sent = writeAll(fd[1], &mine, sizeof mine) && writeAll(fd[1], &n, sizeof n) &&
       writeAll(fd[1], w.data(), n * sizeof(double));
@@ -225,7 +271,7 @@ Solve runChild(const Args& a, const std::string& spec, sr::SolverKind kind, doub
   waitpid(pid, &status, 0);
   if (!got)
   {
-    s = Solve();
+    s = Result();
     s.killed = WIFSIGNALED(status);
     s.ran = !s.killed; // a failure is a result; a kill is not
     s.seconds = since(t0);
@@ -295,10 +341,46 @@ Solve measureOrSkip(const Args& a, const std::vector<Size>& done, const Size& si
   else if (spent + est > a.budget)
     std::snprintf(s.why, sizeof s.why, "past what is left of the run's %.0f s budget", a.budget);
   else
-    s = runChild(a, size.spec, kind, std::min(2 * a.timeLimit, std::max(a.budget - spent, 60.0)), weighted);
+    s = runChild<Solve>(std::min(2 * a.timeLimit, std::max(a.budget - spent, 60.0)),
+      [&](std::vector<double>& w) { return solveHere(a, size.spec, kind, w); }, weighted);
   if (!s.ran)
     s.patches = patches;
   return s;
+}
+
+// Where the hierarchical solve ran and gathering did not, the Monte Carlo reference, or
+// why not (its time grown from the last reference's rays a second past the budget).
+Reference referenceOrSkip(const Args& a, const std::vector<Size>& done, const Size& size, double spent,
+  std::vector<double>& weighted)
+{
+  Reference r;
+  if (a.referenceRays <= 0 || !size.h.ok || size.g.ok)
+    return r;
+  double rate = 0;
+  for (const Size& s : done)
+    if (s.ref.ok && s.ref.seconds > 0)
+      rate = s.ref.rays / s.ref.seconds;
+  const double est = rate > 0 ? double(size.h.patches) * a.referenceRays * ReferenceBatches / rate : 0;
+  if (spent + est > a.budget)
+  {
+    std::snprintf(r.why, sizeof r.why, "skipped (estimated %.0f s, past what is left of the run's budget)", est);
+    return r;
+  }
+  return runChild<Reference>(std::min(2 * a.timeLimit, std::max(a.budget - spent, 60.0)),
+    [&](std::vector<double>& w) { return referenceHere(a, size.spec, w); }, weighted);
+}
+
+// The hierarchical answer against the reference: power and area-weighted differences,
+// relative to the reference's power.
+void compareWithReference(Size& s, const std::vector<double>& wh, const std::vector<double>& wr)
+{
+  if (!s.h.ok || !s.ref.ok || wh.size() != wr.size() || wh.size() % 2 != 0)
+    return;
+  double l1 = 0;
+  for (std::size_t k = 0; k < wh.size() / 2; ++k)
+    l1 += std::abs(wh[k] - wr[k]);
+  s.refPowerDiff = (s.h.power - s.ref.power) / s.ref.power;
+  s.refL1 = l1 / s.ref.power;
 }
 
 // The two answers patch by patch: the first half of each vector A b, the second A times
@@ -359,8 +441,9 @@ void printHeader(const Args& a)
               "peak MiB gathering | peak MiB hierarchical | links (leaf/cluster) | pair integrals "
               "hierarchical | pair integrals gathering | power difference | area-weighted difference | "
               "patches outside the two estimates | "
-              "PowerErrorEstimate gathering (<= TargetError) | PowerErrorEstimate hierarchical | passes |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "PowerErrorEstimate gathering (<= TargetError) | PowerErrorEstimate hierarchical | passes | "
+              "hierarchical against the Monte Carlo reference, where gathering did not run |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 std::string links(const Solve& h)
@@ -368,6 +451,20 @@ std::string links(const Solve& h)
   if (!h.ok)
     return "-";
   return std::to_string(h.links) + " (" + std::to_string(h.leafLinks) + "/" + std::to_string(h.clusterLinks) + ")";
+}
+
+// The reference's cell: the hierarchical power and area-weighted differences against it,
+// each beside the reference's own noise, and what the reference cost.
+std::string referenceCell(const Size& s)
+{
+  char b[256] = "-";
+  if (s.ref.ok && s.refL1 >= 0)
+    std::snprintf(b, sizeof b, "power %+.2e (its noise %.1e); area-weighted %.2e (its noise %.1e); %.2e rays, %.0f s, %.0f MiB",
+      s.refPowerDiff, s.ref.powerNoise / s.ref.power, s.refL1, s.ref.l1Noise, double(s.ref.rays), s.ref.seconds,
+      s.ref.peakMiB);
+  else if (s.ref.ran || s.ref.killed || s.ref.why[0])
+    std::snprintf(b, sizeof b, "%s", s.ref.why[0] ? s.ref.why : "failed");
+  return b;
 }
 
 void printRow(const Size& s)
@@ -380,7 +477,7 @@ void printRow(const Size& s)
   };
   const bool both = s.h.ok && s.g.ok;
   const bool diff = s.l1Diff >= 0;
-  std::printf("| %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+  std::printf("| %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
     s.family.c_str(), s.spec.c_str(), s.h.patches, seconds(s.g).c_str(), seconds(s.h).c_str(),
     both ? num(s.g.seconds / s.h.seconds, "%.2f").c_str() : "-",
     s.g.ok ? num(s.g.peakMiB, "%.0f").c_str() : "-", s.h.ok ? num(s.h.peakMiB, "%.0f").c_str() : "-",
@@ -388,7 +485,8 @@ void printRow(const Size& s)
     s.g.ok ? num(double(s.g.pairIntegrals), "%.0f").c_str() : "-",
     diff ? num(s.powerDiff, "%+.2e").c_str() : "-", diff ? num(s.l1Diff, "%.2e").c_str() : "-",
     diff ? (std::to_string(s.outside) + " of " + std::to_string(s.h.patches)).c_str() : "-",
-    estimateCell(s.g).c_str(), estimateCell(s.h).c_str(), s.h.ok ? std::to_string(s.h.passes).c_str() : "-");
+    estimateCell(s.g).c_str(), estimateCell(s.h).c_str(), s.h.ok ? std::to_string(s.h.passes).c_str() : "-",
+    referenceCell(s).c_str());
   std::fflush(stdout);
 }
 
@@ -401,17 +499,25 @@ void writeCsv(const std::string& path, const std::vector<Size>& done)
     std::exit(1);
   }
   std::fprintf(f, "family,scene,solver,patches,status,seconds,estimated_s,peak_mib,links,pair_integrals,"
-                  "power_difference,area_weighted_difference,patches_outside,power_error_estimate,target_error,target_met\n");
+                  "power_difference,area_weighted_difference,patches_outside,power_error_estimate,target_error,target_met,"
+                  "reference_power_difference,reference_power_noise,reference_area_weighted_difference,"
+                  "reference_area_weighted_noise,reference_rays,reference_seconds\n");
   for (const Size& s : done)
   {
     for (int k = 0; k < 2; ++k)
     {
       const Solve& v = k ? s.h : s.g;
       const char* status = v.ran ? (v.ok ? "ran" : "failed") : "skipped";
-      std::fprintf(f, "%s,%s,%s,%d,%s,%.4f,%.1f,%.1f,%lld,%lld,%.4e,%.4e,%d,%.4e,%.1e,%d\n", s.family.c_str(),
+      std::fprintf(f, "%s,%s,%s,%d,%s,%.4f,%.1f,%.1f,%lld,%lld,%.4e,%.4e,%d,%.4e,%.1e,%d,", s.family.c_str(),
         s.spec.c_str(), k ? "hierarchical" : "gathering", v.patches, status, v.ok ? v.seconds : 0.0,
         v.estimate, v.peakMiB, v.links, v.pairIntegrals, s.powerDiff, s.l1Diff, s.outside, v.powerErrorEstimate,
         v.targetError, v.targetMet ? 1 : 0);
+      // The reference judges the hierarchical answer: on its row, empty elsewhere.
+      if (k && s.ref.ok && s.refL1 >= 0)
+        std::fprintf(f, "%.4e,%.4e,%.4e,%.4e,%lld,%.1f\n", s.refPowerDiff, s.ref.powerNoise / s.ref.power, s.refL1,
+          s.ref.l1Noise, s.ref.rays, s.ref.seconds);
+      else
+        std::fprintf(f, ",,,,,\n");
     }
   }
   std::fclose(f);
@@ -423,7 +529,8 @@ std::vector<Family> families(const Args& a)
   if (!a.scenes.empty())
     return { { "given", a.scenes } };
   std::vector<Family> f = {
-    { "density room", { "density:40", "density:200", "density:1000", "density:4500", "density:16000" } },
+    { "density room", { "density:40", "density:200", "density:1000", "density:2000", "density:4500", "density:8000",
+      "density:16000" } },
     { "urban canopy", { "canopy:500", "canopy:2000", "canopy:8000", "canopy:22000" } },
     { "sphere room", { "spheres:6", "spheres:12", "spheres:24", "spheres:48" } },
   };
@@ -451,10 +558,12 @@ std::vector<Size> runAll(const Args& a)
       Size s;
       s.family = f.name, s.spec = f.specs[level];
       const int patches = static_cast<int>(sceneOf(s.spec).polygons.size());
-      std::vector<double> wh, wg;
+      std::vector<double> wh, wg, wr;
       s.h = measureOrSkip(a, done, s, hierOf, sr::SolverKind::Hierarchical, patches, since(t0), wh);
       s.g = measureOrSkip(a, done, s, gatherOf, sr::SolverKind::Gathering, patches, since(t0), wg);
       compare(s, wh, wg);
+      s.ref = referenceOrSkip(a, done, s, since(t0), wr);
+      compareWithReference(s, wh, wr);
       printRow(s);
       done.push_back(s);
     }
@@ -633,6 +742,25 @@ void printAccuracy(const std::vector<Size>& done)
               "outside).\n", verdict(outside == 0), outside, patches);
 }
 
+// Where gathering did not run: the hierarchical power within TargetError of the Monte
+// Carlo reference, allowing twice the reference's noise; a reference whose noise is above
+// a third of TargetError cannot tell.
+void printReferenceAccuracy(const std::vector<Size>& done)
+{
+  for (const Size& s : done)
+  {
+    if (!s.ref.ok || s.refL1 < 0)
+      continue;
+    const double noise = s.ref.powerNoise / s.ref.power, target = s.h.targetError;
+    const bool judged = noise <= target / 3;
+    std::printf("- %s (%d patches), where gathering did not run: the hierarchical power within TargetError of the "
+                "Monte Carlo reference, allowing twice its noise: %s (difference %+.2e, the reference's noise %.1e).\n",
+      s.spec.c_str(), s.h.patches,
+      judged ? verdict(std::abs(s.refPowerDiff) <= target + 2 * noise) : "not judged (the reference's noise is "
+        "above a third of TargetError)", s.refPowerDiff, noise);
+  }
+}
+
 // The urban scene of about 22 000 facets in under 10 minutes, each solver.
 void printUrban(const std::vector<Size>& done)
 {
@@ -667,11 +795,14 @@ void printTargets(const std::vector<Size>& done)
   printGrowthTarget(done);
   printUrban(done);
   printAccuracy(done);
+  printReferenceAccuracy(done);
 }
 
 const char* const Usage =
   "usage: ShaftRadiosityHierarchicalBench [--quick] [--csv FILE] [--time-limit S] [--budget S]\n"
-  "  [--threads T] [--no-gathering-above N] [scene ...]\n"
+  "  [--threads T] [--no-gathering-above N] [--reference-rays R] [scene ...]\n"
+  "--reference-rays: rays per patch in each of the Monte Carlo reference's 8 batches, on\n"
+  "  average (by area; 0: no reference), where the hierarchical solve ran and gathering did not\n"
   "scenes: density:<boxes>, canopy:<facets>, spheres:<rings>, room:<boxes>[:<subdivisions>],\n"
   "  scaling:<boxes>\n";
 
@@ -694,6 +825,8 @@ Args parse(int argc, char** argv)
       a.threads = std::atoi(argv[++k]);
     else if (arg == "--no-gathering-above" && more)
       a.gatheringLimit = std::strtoul(argv[++k], nullptr, 10);
+    else if (arg == "--reference-rays" && more)
+      a.referenceRays = std::atoi(argv[++k]);
     else if (arg == "--help" || arg == "-h")
     {
       std::printf("%s", Usage);
@@ -707,10 +840,10 @@ Args parse(int argc, char** argv)
       std::exit(2);
     }
   }
-  if (!(a.timeLimit > 0) || !(a.budget > 0) || a.threads < 0)
+  if (!(a.timeLimit > 0) || !(a.budget > 0) || a.threads < 0 || a.referenceRays < 0)
   {
-    std::fprintf(stderr, "%s: --time-limit and --budget take positive numbers, --threads one from 0 "
-      "(every core)\n%s", argv[0], Usage);
+    std::fprintf(stderr, "%s: --time-limit and --budget take positive numbers, --threads and "
+      "--reference-rays one from 0 (every core; no reference)\n%s", argv[0], Usage);
     std::exit(2);
   }
   return a;

@@ -1,5 +1,6 @@
 // MonteCarloReference: an independent reference radiosity for scenes with no closed form
-// (the Cornell box, the cluttered room), for the accuracy benchmark.
+// (the Cornell box, the cluttered room, the large rooms gathering does not reach), for
+// the accuracy and hierarchical benchmarks.
 //
 // Form factors by Monte Carlo from each patch: points spread over its
 // triangles in proportion to their areas, cosine-weighted directions, and the first patch
@@ -200,9 +201,10 @@ private:
 #endif
 };
 
-/// Row i of one batch's matrix: F(i -> j) for every j, from about `raysPerPatch` rays.
+/// Row i of one batch's matrix, from about `raysPerPatch` rays: F(i -> j) added to
+/// row[j], which starts at zero, and each j it makes nonzero appended to `touched`.
 inline void monteCarloRow(const sr::Scene& scene, const FirstHit& firstHit, int i,
-  std::int64_t raysPerPatch, std::uint64_t seed, std::vector<double>& row)
+  std::int64_t raysPerPatch, std::uint64_t seed, std::vector<double>& row, std::vector<int>& touched)
 {
   // A Kronecker (R4) lattice, shifted at random per patch and batch (Cranley-Patterson):
   // each batch stays unbiased, and the lattice covers the 4-d space of (point, direction)
@@ -238,14 +240,72 @@ inline void monteCarloRow(const sr::Scene& scene, const FirstHit& firstHit, int 
       // it sends nothing that way, as in the engine.
       if (hit >= 0 && sr::dot(dir, scene.patches()[hit].normal) < 0)
       {
+        if (row[hit] == 0)
+        {
+          touched.push_back(hit);
+        }
         row[hit] += weight;
       }
     }
   }
 }
 
+/// A matrix by rows, each holding its nonzero entries in ascending column order: a row
+/// has at most as many as its rays, so scenes of tens of thousands of patches fit where
+/// the n x n matrix would not. Summed in that order, a row gives what the full row gives,
+/// bit for bit (the zeros it leaves out add nothing).
+struct SparseRows
+{
+  std::vector<std::vector<int>> column;
+  std::vector<std::vector<double>> value;
+  explicit SparseRows(int n) : column(n), value(n) {}
+};
+
+/// Row `i` taken from the scratch `row` (nonzero at `touched`, which is emptied) into
+/// `batch`, and added over `batches` into `mean`, both in ascending column order; `row`
+/// is left zero.
+inline void keepRow(int i, std::vector<double>& row, std::vector<int>& touched, int batches,
+  SparseRows& batch, SparseRows& mean)
+{
+  std::sort(touched.begin(), touched.end());
+  std::vector<int>& bc = batch.column[i];
+  std::vector<double>& bv = batch.value[i];
+  bc.assign(touched.begin(), touched.end());
+  bv.resize(touched.size());
+  for (std::size_t k = 0; k < touched.size(); ++k)
+  {
+    bv[k] = row[touched[k]];
+    row[touched[k]] = 0;
+  }
+  touched.clear();
+  std::vector<int> mc;
+  std::vector<double> mv;
+  mc.reserve(mean.column[i].size() + bc.size());
+  mv.reserve(mc.capacity());
+  std::size_t a = 0, b = 0;
+  const std::vector<int>& oc = mean.column[i];
+  const std::vector<double>& ov = mean.value[i];
+  while (a < oc.size() || b < bc.size())
+  {
+    if (b == bc.size() || (a < oc.size() && oc[a] < bc[b]))
+    {
+      mc.push_back(oc[a]), mv.push_back(ov[a]), ++a;
+    }
+    else if (a == oc.size() || bc[b] < oc[a])
+    {
+      mc.push_back(bc[b]), mv.push_back(0.0 + bv[b] / batches), ++b;
+    }
+    else
+    {
+      mc.push_back(oc[a]), mv.push_back(ov[a] + bv[b] / batches), ++a, ++b;
+    }
+  }
+  mean.column[i].swap(mc);
+  mean.value[i].swap(mv);
+}
+
 /// Gauss-Seidel on B = E + rho F B, per channel, to a relative change of 1e-13.
-inline std::vector<double> solve(const sr::Scene& scene, const std::vector<double>& F)
+inline std::vector<double> solve(const sr::Scene& scene, const SparseRows& F)
 {
   const int n = static_cast<int>(scene.patches().size()), channels = scene.channels();
   std::vector<double> B(static_cast<std::size_t>(n) * channels, 0.0);
@@ -258,9 +318,11 @@ inline std::vector<double> solve(const sr::Scene& scene, const std::vector<doubl
       {
         const sr::Patch& p = scene.patches()[i];
         double gathered = 0;
-        for (int j = 0; j < n; ++j)
+        const std::vector<int>& column = F.column[i];
+        const std::vector<double>& value = F.value[i];
+        for (std::size_t k = 0; k < column.size(); ++k)
         {
-          gathered += F[static_cast<std::size_t>(i) * n + j] * B[j * channels + c];
+          gathered += value[k] * B[column[k] * channels + c];
         }
         const double b = p.emission[c] + p.reflectance[c] * gathered;
         change = std::max(change, std::fabs(b - B[i * channels + c]));
@@ -315,11 +377,11 @@ inline MonteCarloRadiosity monteCarloRadiosity(const sr::Scene& scene, int raysP
         std::max(1, raysPerPatch / 16), std::llround(share * n * double(raysPerPatch)));
     }
   }
-  std::vector<double> mean(static_cast<std::size_t>(n) * n, 0.0);
+  detail::SparseRows mean(n);
   std::vector<std::vector<double>> solutions;
   for (int s = 0; s < batches; ++s)
   {
-    std::vector<double> F(static_cast<std::size_t>(n) * n, 0.0);
+    detail::SparseRows F(n);
     std::vector<std::thread> pool;
     // Rows taken in turn as threads come free (their costs differ by the rays): each
     // row's stream depends on the patch and batch alone, not on which thread takes it.
@@ -327,22 +389,18 @@ inline MonteCarloRadiosity monteCarloRadiosity(const sr::Scene& scene, int raysP
     for (int w = 0; w < threads; ++w)
     {
       pool.emplace_back([&] {
-        std::vector<double> row(n);
+        std::vector<double> row(n, 0.0);
+        std::vector<int> touched;
         for (int i = next++; i < n; i = next++)
         {
-          std::fill(row.begin(), row.end(), 0.0);
-          detail::monteCarloRow(scene, firstHit, i, rays[i], seed + s, row);
-          std::copy(row.begin(), row.end(), F.begin() + static_cast<std::ptrdiff_t>(i) * n);
+          detail::monteCarloRow(scene, firstHit, i, rays[i], seed + s, row, touched);
+          detail::keepRow(i, row, touched, batches, F, mean);
         }
       });
     }
     for (std::thread& t : pool)
     {
       t.join();
-    }
-    for (std::size_t k = 0; k < F.size(); ++k)
-    {
-      mean[k] += F[k] / batches;
     }
     solutions.push_back(detail::solve(scene, F));
   }
