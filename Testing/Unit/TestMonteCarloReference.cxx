@@ -1,0 +1,77 @@
+// The Monte Carlo reference the benchmarks judge the solvers by
+// (Testing/Support/MonteCarloReference.h), against closed forms: its matrix is kept row by
+// row, and a row that lost, doubled or misplaced an entry would show here.
+#include "MonteCarloReference.h"
+#include "scene/SceneLibrary.h"
+#include "UnitTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+
+// F between directly opposed parallel rectangles a x b at distance c (analytic.md).
+double opposedRectangles(double a, double b, double c)
+{
+  const double pi = std::acos(-1.0), x = a / c, y = b / c;
+  const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
+  return 2 / (pi * x * y) *
+    (std::log(std::sqrt((1 + x * x) * (1 + y * y) / (1 + x * x + y * y))) + x * sy * std::atan(x / sy) +
+      y * sx * std::atan(y / sx) - x * std::atan(x) - y * std::atan(y));
+}
+
+} // namespace
+
+// A closed enclosure: every ray meets a patch's front, so each row sums to 1 and every
+// batch, whatever its noise, gives each patch 1 / (1 - rho) (clutteredFurnace).
+TEST(MonteCarloReference, TheClutteredFurnaceComesOutAtItsClosedForm)
+{
+  const double rho = 0.9;
+  const sr::Scene scene = srtest::buildScene(sr::clutteredFurnace(rho, 0.01, 10, 3));
+  const srref::MonteCarloRadiosity r = srref::monteCarloRadiosity(scene, 256, 4, 2);
+  const double exact = 1 / (1 - rho);
+  ASSERT_EQ(r.radiosity.size(), scene.patches().size());
+  double area = 0;
+  for (std::size_t i = 0; i < scene.patches().size(); ++i)
+  {
+    EXPECT_NEAR(r.radiosity[i], exact, 1e-9 * exact) << "patch " << i;
+    area += scene.patches()[i].area;
+  }
+  for (const double p : r.batchPower)
+  {
+    EXPECT_NEAR(p, exact * area, 1e-9 * exact * area);
+  }
+}
+
+// Two unit squares a unit apart, each split 4 x 4: the lit one's power is rho F (the
+// emitter reflects nothing), within four of the reference's own standard errors, which
+// must be small enough to mean something.
+TEST(MonteCarloReference, OpposedSquaresAgainstTheClosedFormFactor)
+{
+  sr::SceneInput in;
+  const double dark[1] = { 0 }, rho[1] = { 0.5 }, lit[1] = { 1 }, black[1] = { 0 };
+  sr::appendGrid(in, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, 4, 4, dark, rho);
+  sr::appendGrid(in, { 0, 0, 1 }, { 0, 1, 1 }, { 1, 1, 1 }, { 1, 0, 1 }, 4, 4, lit, black);
+  const sr::Scene scene = srtest::buildScene(in);
+  const srref::MonteCarloRadiosity r = srref::monteCarloRadiosity(scene, 4096, 8, 2);
+  double power = 0, noise = 0;
+  for (int i = 0; i < 16; ++i)
+  {
+    power += scene.patches()[i].area * r.radiosity[i];
+    noise += scene.patches()[i].area * r.standardError[i];
+  }
+  for (int i = 16; i < 32; ++i)
+  {
+    EXPECT_EQ(r.radiosity[i], 1.0) << "the emitter reflects nothing";
+  }
+  const double exact = 0.5 * opposedRectangles(1, 1, 1);
+  EXPECT_NEAR(exact, 0.5 * 0.1998249, 1e-7);
+  EXPECT_GT(noise, 0);
+  EXPECT_LT(noise, 0.02 * exact);
+  EXPECT_NEAR(power, exact, 4 * noise);
+  // The power's own standard error, from the batches' powers, says the same.
+  EXPECT_GT(r.powerStandardError, 0);
+  EXPECT_NEAR(power, exact, 4 * r.powerStandardError + 1e-12);
+}
