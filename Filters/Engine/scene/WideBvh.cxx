@@ -1,7 +1,10 @@
 #include "scene/WideBvh.h"
 
+#include "base/CpuFeatures.h"
+#include "base/RayBox.h"
 #include "scene/Bvh.h"
 
+#include <cmath>
 #include <limits>
 
 namespace sr
@@ -66,7 +69,66 @@ int collapse(const std::vector<BvhNode>& binary, const std::vector<int>& patches
   return index;
 }
 
+int laneBoxesHitByLane(const WideNode& node, const Vec3& origin, const Vec3& invDir, double tMin, double tMax)
+{
+  int bits = 0;
+  for (int k = 0; k < WideNode::Width; ++k)
+  {
+    bits |= node.node[k] >= 0 && intersectBox(origin, invDir, node.box(k), tMin, tMax) ? 1 << k : 0;
+  }
+  return bits;
+}
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+typedef double Quad __attribute__((vector_size(32)));
+typedef long long QuadMask __attribute__((vector_size(32)));
+
+// intersectBox's arithmetic lane by lane, in the same order (its comparisons as
+// selections, so that a NaN goes where the scalar test sends it), the per-axis early
+// exits folded into one test at the end: the running near distance only grows and the
+// far one only shrinks, so they cross at the end if and only if they crossed on the way.
+// Compiled for AVX alone, and called only where the processor has it.
+__attribute__((target("avx"))) int laneBoxesHitAvx(
+  const WideNode& node, const Vec3& origin, const Vec3& invDir, double tMin, double tMax)
+{
+  constexpr double widen = 1.0 + 2.0 * (3.0 * 1.1102230246251565e-16) / (1.0 - 3.0 * 1.1102230246251565e-16);
+  Quad tNear = { tMin, tMin, tMin, tMin }, tFar = { tMax, tMax, tMax, tMax };
+  QuadMask live = { node.node[0] >= 0 ? -1 : 0, node.node[1] >= 0 ? -1 : 0, node.node[2] >= 0 ? -1 : 0,
+    node.node[3] >= 0 ? -1 : 0 };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    Quad lo, hi;
+    __builtin_memcpy(&lo, node.lo[axis], sizeof(Quad));
+    __builtin_memcpy(&hi, node.hi[axis], sizeof(Quad));
+    const double o = origin[axis], inv = invDir[axis];
+    if (std::isinf(inv))
+    {
+      live &= ~((o < lo) | (o > hi)); // parallel to this slab: inside it or never
+      continue;
+    }
+    Quad t0 = (lo - o) * inv, t1 = (hi - o) * inv;
+    const QuadMask swap = t0 > t1;
+    const Quad near = swap ? t1 : t0, far = (swap ? t0 : t1) * widen;
+    tNear = near > tNear ? near : tNear;
+    tFar = far < tFar ? far : tFar;
+  }
+  live &= ~(tNear > tFar);
+  return __builtin_ia32_movmskpd256((Quad)live);
+}
+#endif
+
 } // namespace
+
+int laneBoxesHit(const WideNode& node, const Vec3& origin, const Vec3& invDir, double tMin, double tMax)
+{
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  if (haveAvx())
+  {
+    return laneBoxesHitAvx(node, origin, invDir, tMin, tMax);
+  }
+#endif
+  return laneBoxesHitByLane(node, origin, invDir, tMin, tMax);
+}
 
 void WideBvh::build(const std::vector<BvhNode>& binary, const std::vector<int>& leafPatches)
 {

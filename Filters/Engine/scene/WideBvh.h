@@ -34,6 +34,11 @@ struct WideNode
   }
 };
 
+/// The lanes of `node` whose boxes the ray (origin, 1 / direction as `invDir`) meets
+/// within [tMin, tMax], one bit a lane: exactly what intersectBox (base/RayBox.h) says
+/// of each used lane's box, four at once where the processor has AVX.
+int laneBoxesHit(const WideNode& node, const Vec3& origin, const Vec3& invDir, double tMin, double tMax);
+
 struct WideBvh
 {
   /// nodes[0] holds the children of the binary root's children (or of the root itself

@@ -2,6 +2,8 @@
 // Testing Structure" and "Testing an item against the shaft").
 #include "shaft/Shaft.h"
 
+#include "base/CpuFeatures.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -286,14 +288,6 @@ __attribute__((target("avx"))) void classifyBoxQuadAvx(
       : (insideBits >> lane) & 1       ? Overlap::Inside
                                        : Overlap::Overlapping;
   }
-}
-
-bool haveAvx()
-{
-  // __builtin_cpu_init first: safe even if a static initialiser gets here before
-  // libgcc's own has run.
-  static const bool avx = (__builtin_cpu_init(), __builtin_cpu_supports("avx"));
-  return avx;
 }
 #endif
 

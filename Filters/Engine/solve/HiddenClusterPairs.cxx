@@ -33,6 +33,7 @@ constexpr std::size_t TaskBlock = 8;
 struct Blockers
 {
   Bvh bvh;                ///< over the items' boxes
+  WideBvh wide;           ///< the same, four children a node, for the segments' walks
   std::vector<int> shown; ///< per item: the triangle that stands for it
 
   Blockers(const Scene& scene, const Bvh& triangles, const ConvexSolids& solids)
@@ -62,6 +63,63 @@ struct Blockers
       }
     }
     bvh.build(std::move(boxes), 2);
+    wide.build(bvh.nodes());
+  }
+
+  // Appends to `out` the triangle standing for each item whose box the segment from
+  // `from` (1 / its direction `inv`) meets within [0, 1], in the binary hierarchy's walk
+  // order (right child first), four boxes a step through the wide one: a node's lanes hold
+  // its descendants left to right, so the last pushed is walked first, and a leaf's items
+  // are taken when it is popped. `stack` holds a wide node's index, or -1 - (4 node +
+  // lane) for a leaf lane.
+  void alongSegment(const Vec3& from, const Vec3& inv, std::vector<int>& stack, std::vector<int>& out) const
+  {
+    const std::vector<BvhNode>& nodes = bvh.nodes();
+    if (nodes.empty() || !intersectBox(from, inv, nodes[Bvh::root].box, 0.0, 1.0))
+    {
+      return;
+    }
+    if (wide.nodes.empty())
+    {
+      itemsOfLeaf(nodes[Bvh::root].first, nodes[Bvh::root].count, from, inv, out); // the root a leaf
+      return;
+    }
+    stack.assign(1, 0);
+    while (!stack.empty())
+    {
+      const int entry = stack.back();
+      stack.pop_back();
+      if (entry < 0)
+      {
+        const WideNode& node = wide.nodes[(-1 - entry) / WideNode::Width];
+        const int lane = (-1 - entry) % WideNode::Width;
+        itemsOfLeaf(node.first[lane], node.count[lane], from, inv, out);
+        continue;
+      }
+      const WideNode& node = wide.nodes[entry];
+      const int hit = laneBoxesHit(node, from, inv, 0.0, 1.0);
+      for (int k = 0; k < WideNode::Width; ++k)
+      {
+        if ((hit >> k) & 1)
+        {
+          stack.push_back(node.count[k] == 0 ? node.first[k] : -1 - (WideNode::Width * entry + k));
+        }
+      }
+    }
+  }
+
+  // The items of leaf entries [first, first + count) whose boxes the segment meets.
+  void itemsOfLeaf(int first, int count, const Vec3& from, const Vec3& inv, std::vector<int>& out) const
+  {
+    const std::vector<Box>& boxes = bvh.triangleBoxes();
+    const std::vector<int>& order = bvh.triangleOrder();
+    for (int k = first; k < first + count; ++k)
+    {
+      if (intersectBox(from, inv, boxes[order[k]], 0.0, 1.0))
+      {
+        out.push_back(shown[order[k]]);
+      }
+    }
   }
 };
 
@@ -93,33 +151,7 @@ struct Walk
     const Vec3 dir = to - from;
     const Vec3 inv{ 1.0 / dir.x, 1.0 / dir.y, 1.0 / dir.z };
     proof.triangles.clear();
-    stack.clear();
-    stack.push_back(Bvh::root);
-    const std::vector<BvhNode>& nodes = blockers.bvh.nodes();
-    const std::vector<Box>& boxes = blockers.bvh.triangleBoxes();
-    const std::vector<int>& order = blockers.bvh.triangleOrder();
-    while (!stack.empty())
-    {
-      const BvhNode& n = nodes[stack.back()];
-      stack.pop_back();
-      if (!intersectBox(from, inv, n.box, 0.0, 1.0))
-      {
-        continue;
-      }
-      if (!n.isLeaf())
-      {
-        stack.push_back(n.first);
-        stack.push_back(n.first + 1);
-        continue;
-      }
-      for (int k = n.first; k < n.first + n.count; ++k)
-      {
-        if (intersectBox(from, inv, boxes[order[k]], 0.0, 1.0))
-        {
-          proof.triangles.push_back(blockers.shown[order[k]]);
-        }
-      }
-    }
+    blockers.alongSegment(from, inv, stack, proof.triangles);
     const LinkMembers members{ &position, a.first, a.count, b.first, b.count };
     return boxesSeparated(scene, proof.triangles, solids, members, a.box, b.box,
       tree.members()[b.first], proof);
