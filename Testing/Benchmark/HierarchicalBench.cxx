@@ -349,7 +349,8 @@ Solve measureOrSkip(const Args& a, const std::vector<Size>& done, const Size& si
 }
 
 // Where the hierarchical solve ran and gathering did not, the Monte Carlo reference, or
-// why not (its time grown from the last reference's rays a second past the budget).
+// why not: an earlier one was killed (a larger scene would be too), or its time, grown
+// from the last reference's rays a second, passes the limit or what is left of the budget.
 Reference referenceOrSkip(const Args& a, const std::vector<Size>& done, const Size& size, double spent,
   std::vector<double>& weighted)
 {
@@ -358,12 +359,20 @@ Reference referenceOrSkip(const Args& a, const std::vector<Size>& done, const Si
     return r;
   double rate = 0;
   for (const Size& s : done)
+  {
+    if (s.ref.killed)
+    {
+      std::snprintf(r.why, sizeof r.why, "skipped (the reference of %s was killed)", s.spec.c_str());
+      return r;
+    }
     if (s.ref.ok && s.ref.seconds > 0)
       rate = s.ref.rays / s.ref.seconds;
+  }
   const double est = rate > 0 ? double(size.h.patches) * a.referenceRays * ReferenceBatches / rate : 0;
-  if (spent + est > a.budget)
+  if (est > a.timeLimit || spent + est > a.budget)
   {
-    std::snprintf(r.why, sizeof r.why, "skipped (estimated %.0f s, past what is left of the run's budget)", est);
+    std::snprintf(r.why, sizeof r.why, "skipped (estimated %.0f s, %s)", est,
+      est > a.timeLimit ? "past the limit" : "past what is left of the run's budget");
     return r;
   }
   return runChild<Reference>(std::min(2 * a.timeLimit, std::max(a.budget - spent, 60.0)),
@@ -750,7 +759,13 @@ void printReferenceAccuracy(const std::vector<Size>& done)
   for (const Size& s : done)
   {
     if (!s.ref.ok || s.refL1 < 0)
+    {
+      if (s.ref.ran || s.ref.killed || s.ref.why[0])
+        std::printf("- %s (%d patches), where gathering did not run: the hierarchical power against the Monte "
+                    "Carlo reference: not measured (%s).\n", s.spec.c_str(), s.h.patches,
+          s.ref.why[0] ? s.ref.why : "the reference failed");
       continue;
+    }
     const double noise = s.ref.powerNoise / s.ref.power, target = s.h.targetError;
     const bool judged = noise <= target / 3;
     std::printf("- %s (%d patches), where gathering did not run: the hierarchical power within TargetError of the "

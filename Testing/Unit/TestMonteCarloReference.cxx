@@ -1,6 +1,7 @@
 // The Monte Carlo reference the benchmarks judge the solvers by
 // (Testing/Support/MonteCarloReference.h), against closed forms: its matrix is kept row by
-// row, and a row that lost, doubled or misplaced an entry would show here.
+// row, and a row that lost or doubled an entry, or a mean that missed a batch's share,
+// would show here.
 #include "MonteCarloReference.h"
 #include "scene/SceneLibrary.h"
 #include "UnitTestSupport.h"

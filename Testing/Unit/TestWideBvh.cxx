@@ -29,8 +29,7 @@ Box randomBox(std::mt19937& rng)
   return Box(lo, hi);
 }
 
-// A segment's direction, some of its components zero (parallel to those slabs) or
-// rounded to lie along a box's face.
+// A segment's direction, some of its components zero (parallel to those slabs).
 Vec3 randomDirection(std::mt19937& rng, int trial)
 {
   std::uniform_real_distribution<double> d(-2, 2);
@@ -77,7 +76,7 @@ TEST(WideBvh, LaneBoxesHitIsTheSlabTestLaneByLane)
     else if (trial % 3 == 2)
     {
       from = boxes[0].lo + (boxes[0].hi - boxes[0].lo) * unit(rng);
-      from[trial % 3] = boxes[0].lo[trial % 3];
+      from[(trial / 3) % 3] = boxes[0].lo[(trial / 3) % 3]; // on one of its faces, each axis in turn
     }
     // Now and then aimed through a corner of a box (the near and far distances there equal
     // but for rounding: the widened far distance keeps it hit).

@@ -35,8 +35,10 @@ struct WideNode
 };
 
 /// The lanes of `node` whose boxes the ray (origin, 1 / direction as `invDir`) meets
-/// within [tMin, tMax], one bit a lane: exactly what intersectBox (base/RayBox.h) says
-/// of each used lane's box, four at once where the processor has AVX.
+/// within [tMin, tMax] (tMin <= tMax), one bit a lane: exactly what intersectBox
+/// (base/RayBox.h) says of each used lane's box, four at once where the processor has
+/// AVX. (With tMin > tMax, a ray parallel to all three slabs would differ: intersectBox
+/// compares the two distances only on an axis it crosses.)
 int laneBoxesHit(const WideNode& node, const Vec3& origin, const Vec3& invDir, double tMin, double tMax);
 
 struct WideBvh
