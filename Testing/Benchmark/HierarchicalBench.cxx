@@ -148,9 +148,25 @@ double since(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// In the child: scene to answer. `weighted` gets A_k b_k per patch and channel, then
-// A_k times its RadiosityError, what the parent needs for the area-weighted difference
-// and each patch's coverage without the scene.
+// What the parent needs of an answer for the area-weighted difference and each patch's
+// coverage without the scene: `weighted` gets A_k b_k per patch and channel, then A_k
+// times b_k's error (0 past the end of `error`). Returns the sum of the first half.
+double weigh(const sr::Scene& scene, const std::vector<double>& b, const std::vector<double>& error,
+  std::vector<double>& weighted)
+{
+  const int ch = scene.channels();
+  double sum = 0;
+  for (std::size_t k = 0; k < b.size(); ++k)
+  {
+    weighted.push_back(scene.patches()[k / ch].area * b[k]);
+    sum += weighted.back();
+  }
+  for (std::size_t k = 0; k < b.size(); ++k)
+    weighted.push_back(scene.patches()[k / ch].area * (k < error.size() ? error[k] : 0.0));
+  return sum;
+}
+
+// In the child: scene to answer, `weighted` as weigh() gives it.
 Solve solveHere(const Args& a, const std::string& spec, sr::SolverKind kind, std::vector<double>& weighted)
 {
   Solve s;
@@ -176,13 +192,7 @@ Solve solveHere(const Args& a, const std::string& spec, sr::SolverKind kind, std
   s.pairIntegrals = hier ? h.leafPairIntegrations : r.visibility.pairs;
   s.stoppedByBudget = h.stoppedByBudget;
   s.targetMet = r.ok && r.powerErrorEstimate <= options.targetError;
-  const int ch = scene.channels();
-  for (std::size_t k = 0; k < r.radiosity.size(); ++k)
-    weighted.push_back(scene.patches()[k / ch].area * r.radiosity[k]);
-  for (double w : weighted)
-    s.power += w;
-  for (std::size_t k = 0; k < r.radiosity.size(); ++k)
-    weighted.push_back(scene.patches()[k / ch].area * (k < r.radiosityError.size() ? r.radiosityError[k] : 0.0));
+  s.power = weigh(scene, r.radiosity, r.radiosityError, weighted);
   return s;
 }
 
@@ -212,8 +222,8 @@ bool writeAll(int fd, const void* data, std::size_t bytes)
   return true;
 }
 
-// In the child: the Monte Carlo reference of the scene, `weighted` as solveHere's with
-// the reference's standard error for the estimate.
+// In the child: the Monte Carlo reference of the scene, `weighted` as weigh() gives it,
+// the reference's standard error for the error.
 Reference referenceHere(const Args& a, const std::string& spec, std::vector<double>& weighted)
 {
   Reference r;
@@ -226,14 +236,9 @@ Reference referenceHere(const Args& a, const std::string& spec, std::vector<doub
   r.peakMiB = u.ru_maxrss / 1024.0;
   r.ok = mc.power > 0;
   r.seconds = mc.seconds, r.power = mc.power, r.powerNoise = mc.powerStandardError, r.rays = mc.rays;
-  const int ch = scene.channels();
-  for (std::size_t k = 0; k < mc.radiosity.size(); ++k)
-    weighted.push_back(scene.patches()[k / ch].area * mc.radiosity[k]);
-  for (std::size_t k = 0; k < mc.radiosity.size(); ++k)
-  {
-    weighted.push_back(scene.patches()[k / ch].area * mc.standardError[k]);
-    r.l1Noise += weighted.back();
-  }
+  weigh(scene, mc.radiosity, mc.standardError, weighted);
+  for (std::size_t k = weighted.size() / 2; k < weighted.size(); ++k)
+    r.l1Noise += weighted[k];
   r.l1Noise /= r.power > 0 ? r.power : 1;
   return r;
 }
@@ -326,6 +331,26 @@ double estimateSeconds(const std::vector<Size>& done, const std::string& family,
   return last.seconds * std::pow(double(patches) / last.patches, std::max(p, 1.0));
 }
 
+// Whether a child estimated at `est` seconds, `spent` into the run, may not start: past the
+// per-solve limit or what is left of the run's budget, said in `why`.
+bool pastLimitOrBudget(const Args& a, double est, double spent, char (&why)[96])
+{
+  if (est > a.timeLimit)
+    std::snprintf(why, sizeof why, "past the %.0f s limit", a.timeLimit);
+  else if (spent + est > a.budget)
+    std::snprintf(why, sizeof why, "past what is left of the run's %.0f s budget", a.budget);
+  else
+    return false;
+  return true;
+}
+
+// When a child that started `spent` into the run is killed: at twice the limit, or once
+// the budget is spent (a minute at least).
+double killAfter(const Args& a, double spent)
+{
+  return std::min(2 * a.timeLimit, std::max(a.budget - spent, 60.0));
+}
+
 // Runs one solver on one size, or says why not (the estimate past the limit or the budget).
 Solve measureOrSkip(const Args& a, const std::vector<Size>& done, const Size& size, Pick pick,
   sr::SolverKind kind, int patches, double spent, std::vector<double>& weighted)
@@ -336,12 +361,8 @@ Solve measureOrSkip(const Args& a, const std::vector<Size>& done, const Size& si
   s.estimate = est;
   if (kind == sr::SolverKind::Gathering && std::size_t(patches) > a.gatheringLimit)
     std::snprintf(s.why, sizeof s.why, "above --no-gathering-above");
-  else if (est > a.timeLimit)
-    std::snprintf(s.why, sizeof s.why, "past the %.0f s limit", a.timeLimit);
-  else if (spent + est > a.budget)
-    std::snprintf(s.why, sizeof s.why, "past what is left of the run's %.0f s budget", a.budget);
-  else
-    s = runChild<Solve>(std::min(2 * a.timeLimit, std::max(a.budget - spent, 60.0)),
+  else if (!pastLimitOrBudget(a, est, spent, s.why))
+    s = runChild<Solve>(killAfter(a, spent),
       [&](std::vector<double>& w) { return solveHere(a, size.spec, kind, w); }, weighted);
   if (!s.ran)
     s.patches = patches;
@@ -369,13 +390,13 @@ Reference referenceOrSkip(const Args& a, const std::vector<Size>& done, const Si
       rate = s.ref.rays / s.ref.seconds;
   }
   const double est = rate > 0 ? double(size.h.patches) * a.referenceRays * ReferenceBatches / rate : 0;
-  if (est > a.timeLimit || spent + est > a.budget)
+  char why[96];
+  if (pastLimitOrBudget(a, est, spent, why))
   {
-    std::snprintf(r.why, sizeof r.why, "skipped (estimated %.0f s, %s)", est,
-      est > a.timeLimit ? "past the limit" : "past what is left of the run's budget");
+    std::snprintf(r.why, sizeof r.why, "skipped (estimated %.0f s, %s)", est, why);
     return r;
   }
-  return runChild<Reference>(std::min(2 * a.timeLimit, std::max(a.budget - spent, 60.0)),
+  return runChild<Reference>(killAfter(a, spent),
     [&](std::vector<double>& w) { return referenceHere(a, size.spec, w); }, weighted);
 }
 

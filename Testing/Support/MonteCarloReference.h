@@ -268,6 +268,8 @@ inline void keepRow(int i, std::vector<double>& row, std::vector<int>& touched, 
   SparseRows& batch, SparseRows& mean)
 {
   std::sort(touched.begin(), touched.end());
+  // A ray of zero weight (a degenerate triangle's) leaves its entry zero, to be touched again.
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   std::vector<int>& bc = batch.column[i];
   std::vector<double>& bv = batch.value[i];
   bc.assign(touched.begin(), touched.end());

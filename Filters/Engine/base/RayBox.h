@@ -11,15 +11,16 @@
 namespace sr
 {
 
+/// What the slab test multiplies each far distance by: 1 + 2 gamma(3), which makes it
+/// conservative under rounding (Ize 2013): a box is never missed where its contents are hit.
+constexpr double SlabFarWiden = 1.0 + 2.0 * (3.0 * 1.1102230246251565e-16) / (1.0 - 3.0 * 1.1102230246251565e-16);
+
 /// Slab test of a ray against a box, made robust by widening the far distance by a few
 /// ulps (Ize 2013) so that a box never hides a triangle the ray hits. Inline: it is the
 /// innermost test of every shadow ray (a fifth of a Sampled solve's time, measured).
 inline bool intersectBox(const Vec3& origin, const Vec3& invDir, const Box& box, double tMin,
   double tMax, double* entry = nullptr)
 {
-  // Widening each far distance by 1 + 2 gamma(3) makes the slab test conservative under
-  // rounding (Ize 2013): a box is never missed where its contents are hit.
-  constexpr double widen = 1.0 + 2.0 * (3.0 * 1.1102230246251565e-16) / (1.0 - 3.0 * 1.1102230246251565e-16);
   double tNear = tMin, tFar = tMax;
   for (int axis = 0; axis < 3; ++axis)
   {
@@ -38,7 +39,7 @@ inline bool intersectBox(const Vec3& origin, const Vec3& invDir, const Box& box,
     {
       std::swap(t0, t1);
     }
-    t1 *= widen;
+    t1 *= SlabFarWiden;
     tNear = t0 > tNear ? t0 : tNear;
     tFar = t1 < tFar ? t1 : tFar;
     if (tNear > tFar)

@@ -79,10 +79,7 @@ int laneBoxesHitByLane(const WideNode& node, const Vec3& origin, const Vec3& inv
   return bits;
 }
 
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-typedef double Quad __attribute__((vector_size(32)));
-typedef long long QuadMask __attribute__((vector_size(32)));
-
+#if SR_X86_VECTORS
 // intersectBox's arithmetic lane by lane, in the same order (its comparisons as
 // selections, so that a NaN goes where the scalar test sends it), the per-axis early
 // exits folded into one test at the end: the running near distance only grows and the
@@ -91,7 +88,6 @@ typedef long long QuadMask __attribute__((vector_size(32)));
 __attribute__((target("avx"))) int laneBoxesHitAvx(
   const WideNode& node, const Vec3& origin, const Vec3& invDir, double tMin, double tMax)
 {
-  constexpr double widen = 1.0 + 2.0 * (3.0 * 1.1102230246251565e-16) / (1.0 - 3.0 * 1.1102230246251565e-16);
   Quad tNear = { tMin, tMin, tMin, tMin }, tFar = { tMax, tMax, tMax, tMax };
   QuadMask live = { node.node[0] >= 0 ? -1 : 0, node.node[1] >= 0 ? -1 : 0, node.node[2] >= 0 ? -1 : 0,
     node.node[3] >= 0 ? -1 : 0 };
@@ -108,12 +104,12 @@ __attribute__((target("avx"))) int laneBoxesHitAvx(
     }
     Quad t0 = (lo - o) * inv, t1 = (hi - o) * inv;
     const QuadMask swap = t0 > t1;
-    const Quad near = swap ? t1 : t0, far = (swap ? t0 : t1) * widen;
+    const Quad near = swap ? t1 : t0, far = (swap ? t0 : t1) * SlabFarWiden;
     tNear = near > tNear ? near : tNear;
     tFar = far < tFar ? far : tFar;
   }
   live &= ~(tNear > tFar);
-  return __builtin_ia32_movmskpd256((Quad)live);
+  return laneBits(live);
 }
 #endif
 
@@ -121,7 +117,7 @@ __attribute__((target("avx"))) int laneBoxesHitAvx(
 
 int laneBoxesHit(const WideNode& node, const Vec3& origin, const Vec3& invDir, double tMin, double tMax)
 {
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#if SR_X86_VECTORS
   if (haveAvx())
   {
     return laneBoxesHitAvx(node, origin, invDir, tMin, tMax);

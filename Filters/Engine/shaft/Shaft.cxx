@@ -224,27 +224,7 @@ void classifyBoxQuadByLane(const Shaft& shaft, const WideNode& node, Overlap out
   }
 }
 
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-typedef double Quad __attribute__((vector_size(32)));
-typedef long long QuadMask __attribute__((vector_size(32)));
-
-// One sign bit a lane (vmovmskpd): a lane's mask is all ones or all zeros. By reference:
-// a 32-byte vector passed by value would cross a function boundary in an AVX register,
-// which code built without AVX cannot do. Functions of their own, not lambdas: clang does
-// not give a lambda the target of the function around it.
-__attribute__((target("avx"), always_inline)) inline int laneBits(const QuadMask& m)
-{
-  return __builtin_ia32_movmskpd256((Quad)m);
-}
-__attribute__((target("avx"), always_inline)) inline bool allLanes(const QuadMask& m)
-{
-  return laneBits(m) == 0xF;
-}
-__attribute__((target("avx"), always_inline)) inline bool anyLane(const QuadMask& m)
-{
-  return laneBits(m) != 0;
-}
-
+#if SR_X86_VECTORS
 // Masks are all ones in a lane where the condition holds there. Compiled for AVX alone,
 // and called only where the processor has it: the package runs on any x86-64.
 __attribute__((target("avx"))) void classifyBoxQuadAvx(
@@ -295,7 +275,7 @@ __attribute__((target("avx"))) void classifyBoxQuadAvx(
 
 void classifyBoxQuad(const Shaft& shaft, const WideNode& node, Overlap out[WideNode::Width])
 {
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#if SR_X86_VECTORS
   if (haveAvx())
   {
     classifyBoxQuadAvx(shaft, node, out);
