@@ -8,6 +8,7 @@
 // TargetError and at 1e-4, and check that the reported error covers the true one.
 #include "scene/Scene.h"
 #include "scene/SceneLibrary.h"
+#include "transport/PairScratch.h"
 #include "transport/PairVisibility.h"
 #include "transport/Transport.h"
 #include "UnitTestSupport.h"
@@ -238,6 +239,49 @@ double convexBlockerReference(const std::vector<Vec3>& corners, int n)
   return sum / (double(n) * n);
 }
 
+// The convex blocker's visible factor from a point of either square towards the other:
+// the other square less the hull of the blocker's corners projected onto its plane.
+double hullReferenceAt(const Vec3& x, const std::vector<Vec3>& corners)
+{
+  const double plane = x.z < 0.5 ? 1.0 : 0.0;
+  std::vector<P2> projected(corners.size());
+  for (std::size_t k = 0; k < corners.size(); ++k)
+  {
+    const Vec3 d = corners[k] - x;
+    const double t = (plane - x.z) / d.z;
+    projected[k] = { x.x + d.x * t, x.y + d.y * t };
+  }
+  auto relative = [&](const std::vector<P2>& poly) {
+    std::vector<Vec3> q;
+    for (const P2& p : poly)
+      q.push_back({ p.x - x.x, p.y - x.y, plane - x.z });
+    return q;
+  };
+  const std::vector<P2> square{ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  const std::vector<P2> shadow = clipToUnitSquare(hull(projected));
+  return lambert(relative(square)) - (shadow.size() >= 3 ? lambert(relative(shadow)) : 0.0);
+}
+
+// The mean of hullReferenceAt over triangle abc: the centroid rule on its m x m
+// sub-triangles.
+double hullReferenceMean(const Vec3& a, const Vec3& b, const Vec3& c, const std::vector<Vec3>& corners, int m)
+{
+  auto at = [&](double u, double v) { return a + (b - a) * (u / m) + (c - a) * (v / m); };
+  double sum = 0;
+  for (int i = 0; i < m; ++i)
+  {
+    for (int j = 0; i + j < m; ++j)
+    {
+      sum += hullReferenceAt((at(i, j) + at(i + 1, j) + at(i, j + 1)) * (1.0 / 3), corners);
+      if (i + j + 1 < m)
+      {
+        sum += hullReferenceAt((at(i + 1, j) + at(i + 1, j + 1) + at(i, j + 1)) * (1.0 / 3), corners);
+      }
+    }
+  }
+  return sum / (double(m) * m);
+}
+
 struct Measured
 {
   double value, error;
@@ -291,6 +335,41 @@ void expectWithinTheHullReference(const std::string& what, const sr::SceneInput&
   expectWithin((what + ", target 1e-4").c_str(), crowdedFactor(scene, 1e-4), reference, noise, 2e-4);
 }
 
+// At the default target, element by element: the summed reported errors of the pair's
+// elements against the sum of their true errors' magnitudes. The pair's own estimate
+// is 2 to 20 times its true error, because the elements' errors partly cancel in the
+// pair's sum, which no estimate read from magnitudes sees (docs/how-it-works.md, "What
+// did not pay"); element by element it should be a bound within a few times. Measured:
+// 2.2, 2.0 and 3.6 on the three blockers.
+void expectElementsWithinAFewTimesTheirErrors(const std::string& what, const sr::SceneInput& in,
+  const std::vector<Vec3>& corners)
+{
+  const sr::Scene scene = srtest::buildScene(in);
+  sr::RadiosityOptions options;
+  const sr::Transport transport(scene, sr::transportOptions(options));
+  sr::PairScratch scratch;
+  sr::VisibilityStats stats;
+  transport.pairFormFactor(1, 0, transport.pairTolerance(), scratch, stats);
+  double reported = 0, trueErrors = 0, difference = 0;
+  int elements = 0;
+  for (const auto* set : { &scratch.quadrature.elements, &scratch.quadrature.closed })
+  {
+    for (const sr::QuadratureElement& e : *set)
+    {
+      const double mean = hullReferenceMean(e.corners[0], e.corners[1], e.corners[2], corners, 40);
+      reported += e.share * e.reportedError();
+      trueErrors += e.share * std::fabs(e.fine - mean);
+      difference += e.share * (e.fine - mean);
+      ++elements;
+    }
+  }
+  std::printf("%s: %d elements, reported %.2e, their true errors %.2e in magnitude, %.2e signed: %.2f times\n",
+    what.c_str(), elements, reported, trueErrors, difference, reported / trueErrors);
+  ASSERT_GT(elements, 4) << what << ": the pair was not refined";
+  EXPECT_GE(reported, trueErrors) << what << ": the elements' estimates do not cover their errors";
+  EXPECT_LE(reported, 4 * trueErrors) << what;
+}
+
 sr::SceneInput boxesBetweenSquares(int split)
 {
   sr::SceneInput in;
@@ -308,6 +387,7 @@ TEST(CrowdedPairs, FacetedConvexBlockerAgainstItsProjectedHull)
   std::vector<Vec3> corners;
   appendEllipsoid(in, { 0.5, 0.47, 0.5 }, { 0.3, 0.24, 0.12 }, 14, 48, corners);
   expectWithinTheHullReference("faceted blocker", in, corners);
+  expectElementsWithinAFewTimesTheirErrors("faceted blocker", in, corners);
 }
 
 // A curved blocker tessellated into triangles no plane merges: a geodesic ellipsoid of
@@ -323,6 +403,7 @@ TEST(CrowdedPairs, TessellatedEllipsoidAgainstItsProjectedHull)
   ASSERT_EQ(srtest::buildScene(in).patches().size(), 2u + 1280u); // no two merged
   const std::vector<Vec3> corners(in.points.begin() + first, in.points.end());
   expectWithinTheHullReference("tessellated ellipsoid", in, corners);
+  expectElementsWithinAFewTimesTheirErrors("tessellated ellipsoid", in, corners);
 }
 
 // A sphere-like blocker as a mesher writes it: 1,920 triangles (31 rings of 32 sectors,
@@ -335,6 +416,7 @@ TEST(CrowdedPairs, TriangulatedEllipsoidOf1920TrianglesAgainstItsProjectedHull)
   appendEllipsoid(in, { 0.49, 0.52, 0.5 }, { 0.29, 0.25, 0.13 }, 31, 32, corners, true);
   ASSERT_EQ(in.polygons.size(), 2u + 1920u);
   expectWithinTheHullReference("triangulated ellipsoid", in, corners);
+  expectElementsWithinAFewTimesTheirErrors("triangulated ellipsoid", in, corners);
 }
 
 TEST(CrowdedPairs, DISABLED_ManySmallBoxesReferenceFromTheSplitScene)
