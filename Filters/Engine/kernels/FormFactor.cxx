@@ -2,6 +2,7 @@
 
 #include "base/ArcTangent.h"
 #include "base/ConvexClip.h"
+#include "base/CpuFeatures.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,8 +15,85 @@ namespace
 
 constexpr double Pi = 3.14159265358979323846;
 
-// One edge's term of Lambert's formula: angle subtended at the origin by edge (u, v),
-// times the cosine between n and the edge plane's normal. atan2 keeps small angles exact.
+#if SR_X86_VECTORS
+// Four edges' terms at once: edgeTerm's arithmetic lane by lane, in its order, with
+// fastAtan2's general path (its comparisons as selections, its table read a lane at a
+// time), so that every term is the scalar one bit for bit. The lanes fastAtan2 sends to
+// the C library (NaN, infinities, magnitudes from 1e300 or below 1e-290) and edges seen
+// end-on (s = 0) are left to the caller, which the returned lane bits name. The terms of
+// edges first to first + 3 (cyclically: lanes past the last edge repeat the first ones)
+// go to out[0..3].
+__attribute__((target("avx"))) int fourEdgeTermsAvx(
+  const Vec3* corners, int count, int first, const Vec3& n, double* out)
+{
+  Quad ux, uy, uz, vx, vy, vz;
+  for (int l = 0; l < 4; ++l)
+  {
+    const int i = (first + l) % count, j = i + 1 == count ? 0 : i + 1;
+    ux[l] = corners[i].x, uy[l] = corners[i].y, uz[l] = corners[i].z;
+    vx[l] = corners[j].x, vy[l] = corners[j].y, vz[l] = corners[j].z;
+  }
+  const Quad cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+  const Quad s = __builtin_ia32_sqrtpd256(cx * cx + cy * cy + cz * cz);
+  const Quad d = ux * vx + uy * vy + uz * vz;
+  const QuadMask magnitude = { 0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
+    0x7fffffffffffffffLL };
+  const Quad ay = s, ax = (Quad)((QuadMask)d & magnitude);
+  const Quad big = ay < ax ? ax : ay, small = ax < ay ? ax : ay;
+  const Quad zero = { 0, 0, 0, 0 };
+  const QuadMask special = ~((ay < 1e300) & (ax < 1e300) & (big >= 1e-290)) | (s == zero);
+  const Quad ratio = small / big * double(detail::AtanNodeCount) + 0.5;
+  int k[4];
+  for (int l = 0; l < 4; ++l)
+  {
+    k[l] = special[l] ? 0 : static_cast<int>(ratio[l]);
+  }
+  const Quad c = { k[0] * (1.0 / detail::AtanNodeCount), k[1] * (1.0 / detail::AtanNodeCount),
+    k[2] * (1.0 / detail::AtanNodeCount), k[3] * (1.0 / detail::AtanNodeCount) };
+  const Quad t = (small - c * big) / (big + c * small);
+  const Quad u = t * t;
+  const Quad p = u * (-1.0 / 3 + u * (1.0 / 5 + u * (-1.0 / 7 + u * (1.0 / 9))));
+  const Quad nodeHi = { detail::AtanNodes[k[0]].hi, detail::AtanNodes[k[1]].hi, detail::AtanNodes[k[2]].hi,
+    detail::AtanNodes[k[3]].hi };
+  const Quad nodeLo = { detail::AtanNodes[k[0]].lo, detail::AtanNodes[k[1]].lo, detail::AtanNodes[k[2]].lo,
+    detail::AtanNodes[k[3]].lo };
+  Quad hi = nodeHi, lo = t + (nodeLo + t * p);
+  const Quad one = { 1, 1, 1, 1 };
+  const Quad steep = ay > ax ? one : zero;
+  const Quad flip = 1 - 2 * steep;
+  hi = steep * detail::HalfPi + flip * hi;
+  lo = steep * detail::HalfPiLo + flip * lo;
+  const Quad left = d < zero ? one : zero;
+  const Quad mirror = 1 - 2 * left;
+  hi = left * detail::Pi + mirror * hi;
+  lo = left * detail::PiLo + mirror * lo;
+  // copysign(hi + lo, s) with s > 0: the magnitude.
+  const Quad angle = (Quad)((QuadMask)(hi + lo) & magnitude);
+  const Quad term = angle * (n.x * cx + n.y * cy + n.z * cz) / s;
+  __builtin_memcpy(out, &term, sizeof term);
+  return laneBits(special);
+}
+
+double edgeTermsSumAvx(const Vec3* corners, int count, const Vec3& n)
+{
+  double sum = 0;
+  for (int first = 0; first < count; first += 4)
+  {
+    double four[4];
+    const int special = fourEdgeTermsAvx(corners, count, first, n, four);
+    for (int l = 0; l < 4 && first + l < count; ++l)
+    {
+      const int i = first + l;
+      sum += special & (1 << l) ? edgeTerm(corners[i], corners[i + 1 == count ? 0 : i + 1], n) : four[l];
+    }
+  }
+  return sum;
+}
+#endif
+
+} // namespace
+
+// atan2 keeps small angles exact.
 double edgeTerm(const Vec3& u, const Vec3& v, const Vec3& n)
 {
   const Vec3 c = cross(u, v);
@@ -27,7 +105,21 @@ double edgeTerm(const Vec3& u, const Vec3& v, const Vec3& n)
   return fastAtan2(s, dot(u, v)) * dot(n, c) / s;
 }
 
-} // namespace
+double edgeTermsSum(const Vec3* corners, int count, const Vec3& n)
+{
+#if SR_X86_VECTORS
+  if (haveAvx() && count > 0)
+  {
+    return edgeTermsSumAvx(corners, count, n);
+  }
+#endif
+  double sum = 0;
+  for (int i = 0; i < count; ++i)
+  {
+    sum += edgeTerm(corners[i], corners[i + 1 == count ? 0 : i + 1], n);
+  }
+  return sum;
+}
 
 double pointToConvexPolygon(const Vec3& n, const Vec3* in, int count, const Vec3& front)
 {
@@ -47,12 +139,7 @@ double pointToConvexPolygon(const Vec3& n, const Vec3* in, int count, const Vec3
   }
   if (inFront)
   {
-    double sum = 0;
-    for (int i = 0; i < count; ++i)
-    {
-      sum += edgeTerm(in[i], in[i + 1 == count ? 0 : i + 1], n);
-    }
-    return std::fabs(sum) / (2 * Pi);
+    return std::fabs(edgeTermsSum(in, count, n)) / (2 * Pi);
   }
   // Room for the clip's one extra corner and its rounding; small polygons on the stack.
   Vec3 small[16];
@@ -63,12 +150,7 @@ double pointToConvexPolygon(const Vec3& n, const Vec3* in, int count, const Vec3
   {
     return 0;
   }
-  double sum = 0;
-  for (int i = 0; i < kept; ++i)
-  {
-    sum += edgeTerm(poly[i], poly[(i + 1) % kept], n);
-  }
-  return std::fabs(sum) / (2 * Pi);
+  return std::fabs(edgeTermsSum(poly, kept, n)) / (2 * Pi);
 }
 
 double pointToTriangle(
@@ -80,12 +162,7 @@ double pointToTriangle(
 
 double contourSum(const Vec3& n, const Vec3* corners, int count)
 {
-  double sum = 0;
-  for (int i = 0; i < count; ++i)
-  {
-    sum += edgeTerm(corners[i], corners[i + 1 == count ? 0 : i + 1], n);
-  }
-  return sum / (2 * Pi);
+  return edgeTermsSum(corners, count, n) / (2 * Pi);
 }
 
 double diskFormFactor(const Vec3& p, const Vec3& n, const Vec3& q, const Vec3& nq, double sampleArea)

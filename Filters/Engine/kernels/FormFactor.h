@@ -24,6 +24,14 @@ double pointToConvexPolygon(const Vec3& n, const Vec3* corners, int count, const
 /// outer contour and its holes, wound the other way (ShadowUnion), taken in magnitude.
 double contourSum(const Vec3& n, const Vec3* corners, int count);
 
+/// One edge's term of Lambert's formula: the angle the edge (u, v) subtends at the
+/// origin, times the cosine between n and the edge plane's normal.
+double edgeTerm(const Vec3& u, const Vec3& v, const Vec3& n);
+
+/// The sum of edgeTerm over the closed polygon's edges, in order; where the processor has
+/// AVX, four edges a step, each term the same as edgeTerm's bit for bit.
+double edgeTermsSum(const Vec3* corners, int count, const Vec3& n);
+
 /// Wallace et al.'s disk approximation for one emitter sample at `q` (unit normal
 /// `nq`) standing for area `sampleArea`: cos_r cos_e A / (pi r^2 + A); zero when either
 /// side faces away.
