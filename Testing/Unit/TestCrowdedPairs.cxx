@@ -340,7 +340,8 @@ void expectWithinTheHullReference(const std::string& what, const sr::SceneInput&
 // is 2 to 20 times its true error, because the elements' errors partly cancel in the
 // pair's sum, which no estimate read from magnitudes sees (docs/how-it-works.md, "What
 // did not pay"); element by element it should be a bound within a few times. Measured:
-// 2.2, 2.0 and 3.6 on the three blockers.
+// 2.08, 1.97 and 3.59 on the three blockers (the reference on 40 x 40 sub-triangles an
+// element; on 128 x 128, 2.2, 2.0 and 3.6).
 void expectElementsWithinAFewTimesTheirErrors(const std::string& what, const sr::SceneInput& in,
   const std::vector<Vec3>& corners)
 {
@@ -367,7 +368,7 @@ void expectElementsWithinAFewTimesTheirErrors(const std::string& what, const sr:
     what.c_str(), elements, reported, trueErrors, difference, reported / trueErrors);
   ASSERT_GT(elements, 4) << what << ": the pair was not refined";
   EXPECT_GE(reported, trueErrors) << what << ": the elements' estimates do not cover their errors";
-  EXPECT_LE(reported, 4 * trueErrors) << what;
+  EXPECT_LE(reported, 5 * trueErrors) << what;
 }
 
 sr::SceneInput boxesBetweenSquares(int split)

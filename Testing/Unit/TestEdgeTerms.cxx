@@ -90,21 +90,35 @@ TEST(EdgeTerms, FourAtATimeAreEdgeTermsBitForBit)
   EXPECT_EQ(compared, 40000);
 }
 
-// The octants of the arc tangent one at a time: angles between the edges near 0, near
-// pi / 2 from either side, near pi, and exactly at the table's nodes (tan k / 32).
-TEST(EdgeTerms, EveryOctantAndTableNodeBitForBit)
+// The arc tangent's table edge by edge: a first edge of unit corners at the angle a
+// whose tangent is a table node (k / 32) or halfway between two (where the index
+// rounds), a few units in the last place either side, and its mirrors across pi / 4,
+// pi / 2 and pi, so that the ratio and the octant folds meet every node and boundary.
+TEST(EdgeTerms, EveryTableNodeAndBoundaryInEveryOctant)
 {
   const Vec3 n{ 0.3, -0.2, 0.93 };
-  for (int k = 0; k <= 4 * 32; ++k)
+  const double pi = std::acos(-1.0);
+  int compared = 0;
+  for (int k = 0; k <= 64; ++k)
   {
-    for (const double nudge : { -1e-12, 0.0, 1e-12 })
+    const double base = std::atan(k / 64.0);
+    for (const double a : { base, pi / 2 - base, pi / 2 + base, pi - base })
     {
-      const double angle = k * std::acos(-1.0) / (4 * 32) + nudge;
-      const std::vector<Vec3> corners{ { 1, 0, 0.5 }, { std::cos(angle), std::sin(angle), 0.5 }, { 0, 0, 1 },
-        { -0.5, 0.2, 0.7 } };
-      ASSERT_TRUE(sameBits(edgeByEdge(corners, n), sr::edgeTermsSum(corners.data(), 4, n))) << "angle " << angle;
+      double angle = a;
+      for (int step = 0; step < 4; ++step)
+      {
+        angle = std::nextafter(angle, -1.0);
+      }
+      for (int step = 0; step < 9; ++step, angle = std::nextafter(angle, 4.0))
+      {
+        const std::vector<Vec3> corners{ { 1, 0, 0 }, { std::cos(angle), std::sin(angle), 0 }, { 0.2, 0.3, 1 },
+          { -0.5, 0.2, 0.7 } };
+        ASSERT_TRUE(sameBits(edgeByEdge(corners, n), sr::edgeTermsSum(corners.data(), 4, n))) << "angle " << angle;
+        ++compared;
+      }
     }
   }
+  EXPECT_EQ(compared, 65 * 4 * 9);
 }
 
 TEST(EdgeTerms, ANaNCornerGivesNaNBothWays)

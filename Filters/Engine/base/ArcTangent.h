@@ -7,6 +7,9 @@
 // How: the ratio r = small / big in [0, 1] is moved to the nearest node c = k / 32, and
 // atan r = atan c + atan t with t = (r - c) / (1 + r c), |t| <= 1/64. There the Taylor
 // series to t^9 is exact to 1e-19 relative: no fitted coefficients to trust.
+//
+// kernels/FormFactor.cxx repeats this arithmetic in four AVX lanes (fourAtan2Avx), bit
+// for bit: a change here must be made there too (Unit.EdgeTerms.* compares the two).
 #pragma once
 
 #include <algorithm>

@@ -16,32 +16,21 @@ namespace
 constexpr double Pi = 3.14159265358979323846;
 
 #if SR_X86_VECTORS
-// Four edges' terms at once: edgeTerm's arithmetic lane by lane, in its order, with
-// fastAtan2's general path (its comparisons as selections, its table read a lane at a
-// time), so that every term is the scalar one bit for bit. The lanes fastAtan2 sends to
-// the C library (NaN, infinities, magnitudes from 1e300 or below 1e-290) and edges seen
-// end-on (s = 0) are left to the caller, which the returned lane bits name. The terms of
-// edges first to first + 3 (cyclically: lanes past the last edge repeat the first ones)
-// go to out[0..3].
-__attribute__((target("avx"))) int fourEdgeTermsAvx(
-  const Vec3* corners, int count, int first, const Vec3& n, double* out)
+const QuadMask Magnitude = { 0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
+  0x7fffffffffffffffLL };
+
+// fastAtan2(s, d) in four lanes for s > 0: its general path (base/ArcTangent.h) with the
+// same arithmetic in the same order, its comparisons as selections and its table read a
+// lane at a time, so that each lane is fastAtan2's value bit for bit. The lanes whose
+// value fastAtan2 takes from the C library (NaN, infinities, either magnitude from 1e300,
+// the larger below 1e-290) and those with s = 0 are set in `special`, and their value
+// here is meaningless.
+__attribute__((target("avx"), always_inline)) inline Quad fourAtan2Avx(const Quad& s, const Quad& d, QuadMask& special)
 {
-  Quad ux, uy, uz, vx, vy, vz;
-  for (int l = 0; l < 4; ++l)
-  {
-    const int i = (first + l) % count, j = i + 1 == count ? 0 : i + 1;
-    ux[l] = corners[i].x, uy[l] = corners[i].y, uz[l] = corners[i].z;
-    vx[l] = corners[j].x, vy[l] = corners[j].y, vz[l] = corners[j].z;
-  }
-  const Quad cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-  const Quad s = __builtin_ia32_sqrtpd256(cx * cx + cy * cy + cz * cz);
-  const Quad d = ux * vx + uy * vy + uz * vz;
-  const QuadMask magnitude = { 0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
-    0x7fffffffffffffffLL };
-  const Quad ay = s, ax = (Quad)((QuadMask)d & magnitude);
+  const Quad ay = s, ax = (Quad)((QuadMask)d & Magnitude);
   const Quad big = ay < ax ? ax : ay, small = ax < ay ? ax : ay;
   const Quad zero = { 0, 0, 0, 0 };
-  const QuadMask special = ~((ay < 1e300) & (ax < 1e300) & (big >= 1e-290)) | (s == zero);
+  special = ~((ay < 1e300) & (ax < 1e300) & (big >= 1e-290)) | (s == zero);
   const Quad ratio = small / big * double(detail::AtanNodeCount) + 0.5;
   int k[4];
   for (int l = 0; l < 4; ++l)
@@ -68,7 +57,29 @@ __attribute__((target("avx"))) int fourEdgeTermsAvx(
   hi = left * detail::Pi + mirror * hi;
   lo = left * detail::PiLo + mirror * lo;
   // copysign(hi + lo, s) with s > 0: the magnitude.
-  const Quad angle = (Quad)((QuadMask)(hi + lo) & magnitude);
+  return (Quad)((QuadMask)(hi + lo) & Magnitude);
+}
+
+// Four edges' terms at once, edgeTerm's arithmetic lane by lane in its order, so that
+// every term is edgeTerm's bit for bit. The terms of edges first to first + 3
+// (cyclically: lanes past the last edge repeat the first ones) go to out[0..3]; the
+// returned lane bits name those left to edgeTerm (fourAtan2Avx's special lanes: zero
+// length or seen end-on, or magnitudes the table does not take).
+__attribute__((target("avx"))) int fourEdgeTermsAvx(
+  const Vec3* corners, int count, int first, const Vec3& n, double* out)
+{
+  Quad ux, uy, uz, vx, vy, vz;
+  for (int l = 0; l < 4; ++l)
+  {
+    const int i = (first + l) % count, j = i + 1 == count ? 0 : i + 1;
+    ux[l] = corners[i].x, uy[l] = corners[i].y, uz[l] = corners[i].z;
+    vx[l] = corners[j].x, vy[l] = corners[j].y, vz[l] = corners[j].z;
+  }
+  const Quad cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+  const Quad s = __builtin_ia32_sqrtpd256(cx * cx + cy * cy + cz * cz);
+  const Quad d = ux * vx + uy * vy + uz * vz;
+  QuadMask special;
+  const Quad angle = fourAtan2Avx(s, d, special);
   const Quad term = angle * (n.x * cx + n.y * cy + n.z * cz) / s;
   __builtin_memcpy(out, &term, sizeof term);
   return laneBits(special);
@@ -93,7 +104,6 @@ double edgeTermsSumAvx(const Vec3* corners, int count, const Vec3& n)
 
 } // namespace
 
-// atan2 keeps small angles exact.
 double edgeTerm(const Vec3& u, const Vec3& v, const Vec3& n)
 {
   const Vec3 c = cross(u, v);

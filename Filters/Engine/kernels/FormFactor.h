@@ -25,7 +25,8 @@ double pointToConvexPolygon(const Vec3& n, const Vec3* corners, int count, const
 double contourSum(const Vec3& n, const Vec3* corners, int count);
 
 /// One edge's term of Lambert's formula: the angle the edge (u, v) subtends at the
-/// origin, times the cosine between n and the edge plane's normal.
+/// origin, times the cosine between n and the edge plane's normal. The angle is an
+/// atan2, which keeps small angles exact.
 double edgeTerm(const Vec3& u, const Vec3& v, const Vec3& n);
 
 /// The sum of edgeTerm over the closed polygon's edges, in order; where the processor has
