@@ -344,6 +344,39 @@ TEST(Furnace, ClutteredFurnaceMeetsItsTargetsAtDefaults)
   }
 }
 
+// A loose target stops at the first elements (the automatic depth 1, where the pair
+// tolerance TargetError (1 - max rho) reaches 2e-2) and still holds: the cluttered
+// furnace at the threshold's targets for rho 0.5, 0.8 and 0.9, its worst patch within
+// the target and within its reported error. Measured: 3.8e-3, 8.1e-3 and 1.1e-2 (at
+// depth 2, 1.8e-3, 4.3e-3 and 1.2e-3).
+TEST(Furnace, ALooseTargetStopsAtTheFirstElementsAndHolds)
+{
+  for (const double rho : { 0.5, 0.8, 0.9 })
+  {
+    sr::Scene scene;
+    std::string error;
+    ASSERT_TRUE(scene.build(sr::clutteredFurnace(rho, 0.01, 10, 6), error)) << error;
+    sr::RadiosityOptions options;
+    options.targetError = 2.0001e-2 / (1 - rho); // just past the threshold, whatever the rounding
+    ASSERT_EQ(sr::Transport::automaticDepth(scene, options.targetError), 1) << "rho " << rho;
+    sr::Executor executor;
+    const sr::RadiosityResult res = sr::solveRadiosity(scene, options, executor);
+    ASSERT_TRUE(res.ok) << res.error;
+    double worst = 0;
+    for (std::size_t p = 0; p < scene.patches().size(); ++p)
+    {
+      worst = std::max(worst, std::fabs(res.radiosity[p] * (1 - rho) - 1));
+    }
+    std::cout << "  rho " << rho << ", TargetError " << options.targetError << ": worst relative error "
+              << worst << ", estimate " << res.errorEstimate << ", PowerErrorEstimate " << res.powerErrorEstimate
+              << "\n";
+    EXPECT_LT(worst, options.targetError) << "rho " << rho;
+    EXPECT_GE(res.errorEstimate, worst) << "rho " << rho;
+    EXPECT_LE(res.powerErrorEstimate, options.targetError) << "rho " << rho;
+    EXPECT_TRUE(res.warnings.empty()) << "rho " << rho << ": " << (res.warnings.empty() ? "" : res.warnings[0]);
+  }
+}
+
 // The automatic depth follows the accuracy asked for, not the scene alone: the Cornell
 // box (reflectance up to 0.78, its light's) takes 2 levels at the default target and
 // more as the target tightens (pair tolerance 2.2e-5 at 1e-4: 3, measured at 1e-4, and
@@ -355,6 +388,8 @@ TEST(Furnace, TheAutomaticDepthFollowsTheTargetError)
   std::string error;
   ASSERT_TRUE(cornell.build(sr::cornellBox(4), error)) << error;
   ASSERT_TRUE(stiff.build(sr::clutteredFurnace(0.99, 0.01, 10, 2), error)) << error;
+  EXPECT_EQ(sr::Transport::automaticDepth(cornell, 0.1), 1);  // tolerance 2.2e-2
+  EXPECT_EQ(sr::Transport::automaticDepth(cornell, 5e-2), 2);  // tolerance 1.1e-2
   EXPECT_EQ(sr::Transport::automaticDepth(cornell, 1e-3), 2);
   EXPECT_EQ(sr::Transport::automaticDepth(cornell, 4e-4), 3); // tolerance 8.8e-5
   EXPECT_EQ(sr::Transport::automaticDepth(cornell, 1e-4), 4);

@@ -79,9 +79,9 @@ struct RadiosityOptions
   double targetError = 1e-3;
   /// Depth limit of that subdivision (4^depth triangles). 0 = automatic
   /// (Transport::automaticDepth): 4 where the reflectance passes 0.95, else 2 where
-  /// targetError (1 - max reflectance) is at least 1.75e-4 (Exact estimator, point
-  /// kernel), else 3; one level more for every fourfold tighter target below the one
-  /// each of those was measured at.
+  /// targetError (1 - max reflectance) is at least 1.75e-4 and 1 where it is at least
+  /// 2e-2 (Exact estimator, point kernel), else 3; one level more for every fourfold
+  /// tighter target below the one each of those was measured at.
   int maxSubdivision = 0;
   /// Shaft mode: candidate lists at least this long get a hierarchy of their own before
   /// rays are cast through them (CandidateHierarchy.h). The break-even measured by

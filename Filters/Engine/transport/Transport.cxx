@@ -76,7 +76,13 @@ int Transport::automaticDepth(const Scene& scene, double targetError, bool exact
   // it was measured: rays to emitter cells and the disk kernel keep 3.
   if (exactCut && tolerance >= 1.75e-4)
   {
-    return 2;
+    // Where each pair may err by 2% of its factor or more (TargetError 5e-2 at rho 0.6,
+    // 0.1 at 0.8), the first elements alone hold the target, in 60% to 75% of the time:
+    // at TargetError 0.1 the same furnace's worst patch at depth 1 (and 2) is off by
+    // 3.8e-3 (1.8e-3) at rho 0.5, 8.1e-3 (4.3e-3) at 0.8 and 1.1e-2 (1.2e-3) at 0.9,
+    // and a 970-patch room of random boxes (rho up to 0.6), the nearest to its target
+    // of the scenes measured, reports 1.9e-2 at depth 1.
+    return tolerance >= 2e-2 ? 1 : 2;
   }
   return 3 + levelsBeyond(tolerance, 1e-4);
 }

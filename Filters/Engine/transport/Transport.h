@@ -79,7 +79,8 @@ public:
   /// The depth limit maxSubdivision = 0 stands for: 4 where the reflectance passes 0.95
   /// (a stiff scene multiplies each row's error by up to 1 / (1 - rho)), else, for the
   /// exact cut (TransportOptions::exactCut), 2 where the pair tolerance is at least
-  /// 1.75e-4 (the default target error 1e-3 with the reflectance up to 0.825), else 3.
+  /// 1.75e-4 (the default target error 1e-3 with the reflectance up to 0.825) and 1 where
+  /// it is at least 2e-2 (a target of 0.1 with the reflectance up to 0.8), else 3.
   /// Below the tolerance each depth was measured at, one level more for every fourfold
   /// tighter tolerance (levelsBeyond), so that a smaller TargetError is not stopped by the
   /// depth limit it was not measured for.
