@@ -208,37 +208,6 @@ std::vector<P2> clipToUnitSquare(std::vector<P2> poly)
   return poly;
 }
 
-// The reference of the faceted blocker: at each receiver point the visible emitter is
-// the unit square at z = 1 less the hull of the blocker's corners projected from the
-// point, integrated over the receiver by the midpoint rule on n x n points.
-double convexBlockerReference(const std::vector<Vec3>& corners, int n)
-{
-  double sum = 0;
-  std::vector<P2> projected(corners.size());
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      const Vec3 x{ (i + 0.5) / n, (j + 0.5) / n, 0 };
-      for (std::size_t k = 0; k < corners.size(); ++k)
-      {
-        const Vec3 d = corners[k] - x;
-        projected[k] = { x.x + d.x / d.z, x.y + d.y / d.z };
-      }
-      auto relative = [&](const std::vector<P2>& poly) {
-        std::vector<Vec3> q;
-        for (const P2& p : poly)
-          q.push_back({ p.x - x.x, p.y - x.y, 1.0 });
-        return q;
-      };
-      const std::vector<P2> square{ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
-      const std::vector<P2> shadow = clipToUnitSquare(hull(projected));
-      sum += lambert(relative(square)) - (shadow.size() >= 3 ? lambert(relative(shadow)) : 0.0);
-    }
-  }
-  return sum / (double(n) * n);
-}
-
 // The convex blocker's visible factor from a point of either square towards the other:
 // the other square less the hull of the blocker's corners projected onto its plane.
 double hullReferenceAt(const Vec3& x, const std::vector<Vec3>& corners)
@@ -260,6 +229,22 @@ double hullReferenceAt(const Vec3& x, const std::vector<Vec3>& corners)
   const std::vector<P2> square{ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
   const std::vector<P2> shadow = clipToUnitSquare(hull(projected));
   return lambert(relative(square)) - (shadow.size() >= 3 ? lambert(relative(shadow)) : 0.0);
+}
+
+// The reference of the faceted blocker: at each receiver point the visible emitter is
+// the unit square at z = 1 less the hull of the blocker's corners projected from the
+// point, integrated over the receiver by the midpoint rule on n x n points.
+double convexBlockerReference(const std::vector<Vec3>& corners, int n)
+{
+  double sum = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      sum += hullReferenceAt({ (i + 0.5) / n, (j + 0.5) / n, 0 }, corners);
+    }
+  }
+  return sum / (double(n) * n);
 }
 
 // The mean of hullReferenceAt over triangle abc: the centroid rule on its m x m

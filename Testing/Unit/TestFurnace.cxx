@@ -308,6 +308,23 @@ TEST(Furnace, StiffReflectanceAndExtremeScales)
   }
 }
 
+namespace
+{
+
+// The worst patch's relative error in a white furnace of reflectance rho, whose every
+// patch's exact radiosity is 1 / (1 - rho).
+double worstFurnaceError(const sr::Scene& scene, const sr::RadiosityResult& res, double rho)
+{
+  double worst = 0;
+  for (std::size_t p = 0; p < scene.patches().size(); ++p)
+  {
+    worst = std::max(worst, std::fabs(res.radiosity[p] * (1 - rho) - 1));
+  }
+  return worst;
+}
+
+} // namespace
+
 // The cluttered furnace at default options: a unit room of 6 x 6 quads per wall and ten
 // boxes, half of them resting 0.01 above the floor, every patch E = 1 and rho, so that
 // 1 / (1 - rho) is exact everywhere. It must come within 1e-3 at rho 0.8 (the
@@ -331,11 +348,7 @@ TEST(Furnace, ClutteredFurnaceMeetsItsTargetsAtDefaults)
     sr::Executor executor;
     const sr::RadiosityResult res = sr::solveRadiosity(scene, sr::RadiosityOptions{}, executor);
     ASSERT_TRUE(res.ok) << res.error;
-    double worst = 0;
-    for (std::size_t p = 0; p < scene.patches().size(); ++p)
-    {
-      worst = std::max(worst, std::fabs(res.radiosity[p] * (1 - c.rho) - 1));
-    }
+    const double worst = worstFurnaceError(scene, res, c.rho);
     EXPECT_LT(worst, c.target) << "rho " << c.rho;
     EXPECT_GE(res.errorEstimate, worst) << "rho " << c.rho;
     std::cout << "  rho " << c.rho << ": worst relative error " << worst << " (target "
@@ -362,11 +375,7 @@ TEST(Furnace, ALooseTargetStopsAtTheFirstElementsAndHolds)
     sr::Executor executor;
     const sr::RadiosityResult res = sr::solveRadiosity(scene, options, executor);
     ASSERT_TRUE(res.ok) << res.error;
-    double worst = 0;
-    for (std::size_t p = 0; p < scene.patches().size(); ++p)
-    {
-      worst = std::max(worst, std::fabs(res.radiosity[p] * (1 - rho) - 1));
-    }
+    const double worst = worstFurnaceError(scene, res, rho);
     std::cout << "  rho " << rho << ", TargetError " << options.targetError << ": worst relative error "
               << worst << ", estimate " << res.errorEstimate << ", PowerErrorEstimate " << res.powerErrorEstimate
               << "\n";
