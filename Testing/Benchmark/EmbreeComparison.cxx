@@ -4,17 +4,23 @@
 //   ShaftRadiosityEmbreeBench [--repeats N] [--stride K] [--quick]
 //
 // The workload: for every K-th emitter patch i (i = 0, K, 2K, ...; K = 1 is every patch),
-// the shadow rays the solver casts for row i with default RadiosityOptions, recorded by
-// the engine itself (sr::TransportProbe::shadowSegments, the segments pairFormFactor casts).
-// Checked against Transport::formFactorsTo in Hierarchy and in Shaft mode, which must
-// report as many rays for the same emitters.
+// the shadow rays the solver casts for row i under the Sampled estimator in Hierarchy
+// mode (the default options otherwise: 4 emitter cells, 3 receiver points a triangle,
+// exact kernel), every ray the sampled solve needs where no shaft culls one, recorded by
+// the engine itself (sr::TransportProbe::shadowSegments, the segments pairFormFactor
+// casts). The default Exact estimator cuts the blockers out of the emitter and casts no
+// ray on these scenes, so it has no shadow ray to compare. Checked against
+// Transport::formFactorsTo in Hierarchy mode, which must report as many rays; a scene
+// whose workload is empty or differs fails the run.
 //
 // One thread. Every method answers the same segment set; the methods run interleaved,
 // N times, and the table shows medians. Shared machines are noisy: compare the ratios.
 //   Hierarchy   sr::occludedByHierarchy per segment (traversal from the root)
-//   Shaft       per pair formPatchShaft + buildCandidateList (timed), then
-//               sr::occludedByCandidates per segment (pairs with an empty list cast no
-//               ray in the solver, so none is in the workload)
+//   Shaft       the Shaft mode as the solver answers a pair's segments: its shaft, the
+//               shaft's proofs, candidate hierarchy and the row's shadow cache, timed
+//               whole (TransportProbe::shaftSegmentsBlocked)
+//   Flat lists  per pair formPatchShaft + buildCandidateList (timed), then
+//               sr::occludedByCandidates per segment: the paper's plain candidate list
 //   Embree 1    rtcOccluded1 per segment, tnear/tfar = the segment's tMin/tMax, the
 //               segment's unnormalized direction; double -> float conversion timed
 //   Embree 16   rtcOccluded16 over 16 consecutive segments (same pair, mostly)
@@ -84,8 +90,8 @@ struct Workload
 
 // The solver's own shadow segments: for every emitter row i, every receiver j != i that
 // is not back-facing (Transport::backFacing), the segments Transport::pairFormFactor(i, j)
-// casts (TransportProbe::shadowSegments). With the Exact estimator only pairs with too many
-// blockers to cut out cast rays: from the adaptive receiver points to emitter cells.
+// casts (TransportProbe::shadowSegments): under Sampled, from the adaptive receiver points
+// to the emitter cells.
 Workload generate(const sr::Scene& scene, const sr::RadiosityOptions& options, int stride)
 {
   const int n = static_cast<int>(scene.patches().size());
@@ -203,7 +209,9 @@ struct ShaftCounts
   std::int64_t rays = 0, shafts = 0, empty = 0, candidates = 0;
 };
 
-double runShaft(const sr::Scene& scene, const sr::Bvh& bvh, const Workload& w, Answers& out, ShaftCounts& counts)
+// The paper's plain algorithm: per pair formPatchShaft + buildCandidateList, then
+// occludedByCandidates per segment (an empty list answers every segment "visible").
+double runFlatLists(const sr::Scene& scene, const sr::Bvh& bvh, const Workload& w, Answers& out, ShaftCounts& counts)
 {
   out.assign(w.segments.size(), 0);
   counts = ShaftCounts();
@@ -228,6 +236,33 @@ double runShaft(const sr::Scene& scene, const sr::Bvh& bvh, const Workload& w, A
     {
       out[k] = sr::occludedByCandidates(scene, bvh, list, w.segments[k]) ? 1 : 0;
     }
+  }
+  return secondsSince(start);
+}
+
+// Shaft mode as the solver answers: each pair's shaft, its proofs, candidate hierarchy
+// and the shadow cache of the row's recent pairs (TransportProbe::shaftSegmentsBlocked),
+// the cache emptied at each row as formFactorsTo starts it.
+double runShaftMode(const sr::Transport& shaftMode, const Workload& w, Answers& out, sr::VisibilityStats& stats)
+{
+  out.assign(w.segments.size(), 0);
+  stats = sr::VisibilityStats();
+  const sr::TransportProbe probe(shaftMode);
+  sr::PairScratch scratch;
+  std::vector<sr::ShadowSegment> segments;
+  std::vector<char> blocked;
+  int row = -1;
+  const Clock::time_point start = Clock::now();
+  for (const PairRays& p : w.pairs)
+  {
+    if (p.emitter != row)
+    {
+      scratch.visibility.forgetEarlierPairs();
+      row = p.emitter;
+    }
+    segments.assign(w.segments.begin() + p.first, w.segments.begin() + p.first + p.count);
+    probe.shaftSegmentsBlocked(segments, scratch, blocked, stats);
+    std::copy(blocked.begin(), blocked.end(), out.begin() + p.first);
   }
   return secondsSince(start);
 }
@@ -376,11 +411,26 @@ std::int64_t occludedCount(const Answers& a)
 
 // --- One scene --------------------------------------------------------------------------
 
-void compare(const char* name, const sr::Scene& scene, int stride, int repeats, RTCDevice device)
+// The options whose rays are compared: the defaults (Shaft, exact kernel, 4 x 3 samples)
+// under the Sampled estimator, the one that answers visibility by shadow rays.
+sr::RadiosityOptions sampledOptions()
 {
-  const sr::RadiosityOptions options; // defaults: Shaft, exact kernel, 4 x 3 samples
+  sr::RadiosityOptions options;
+  options.estimator = sr::VisibilityEstimator::Sampled;
+  return options;
+}
+
+// Returns false where there is nothing honest to compare: no segment, or a workload that
+// is not the solver's.
+bool compare(const char* name, const sr::Scene& scene, int stride, int repeats, RTCDevice device)
+{
+  // The rays are the Hierarchy mode's: every ray the sampled solve needs where no shaft
+  // culls any (Shaft mode casts none in a pair whose shaft proves it unblocked).
+  const sr::RadiosityOptions options = sampledOptions();
+  sr::RadiosityOptions hierarchy = options;
+  hierarchy.visibility = sr::VisibilityMode::Hierarchy;
   const Clock::time_point genStart = Clock::now();
-  const Workload w = generate(scene, options, stride);
+  const Workload w = generate(scene, hierarchy, stride);
   const double genSeconds = secondsSince(genStart);
 
   // Our hierarchy (built the way Transport builds it) and Embree's, timed.
@@ -410,11 +460,10 @@ void compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
   }
 
   // The generator against the engine: same rays, shafts, empty shafts per emitter row.
+  std::int64_t shaftSolveRays = 0;
   {
     sr::Executor one;
     one.threads = 1;
-    sr::RadiosityOptions hierarchy = options;
-    hierarchy.visibility = sr::VisibilityMode::Hierarchy;
     sr::Transport th(scene, sr::transportOptions(hierarchy)), ts(scene, sr::transportOptions(options));
     sr::VisibilityStats sh, ss;
     std::vector<float> row, error;
@@ -425,29 +474,48 @@ void compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
     }
     Answers a;
     ShaftCounts c;
-    runShaft(scene, bvh, w, a, c);
-    // Only pairs that cast rays are in the workload, so shaft counts differ by design:
-    // the rays must be the same.
+    runFlatLists(scene, bvh, w, a, c);
+    // The workload must be the Hierarchy solve's rays. Shaft mode casts fewer: none where a
+    // shaft, its proofs or the row's shadow cache answer a pair.
+    shaftSolveRays = ss.raysCast;
     const bool same = sh.raysCast == static_cast<std::int64_t>(w.segments.size()) &&
-      ss.raysCast == static_cast<std::int64_t>(w.segments.size()) && c.rays == ss.raysCast &&
-      sh.pairs == w.pairsConsidered && sh.backFacingPairs == w.backFacingPairs;
+      ss.raysCast <= sh.raysCast && sh.pairs == w.pairsConsidered && sh.backFacingPairs == w.backFacingPairs;
     std::printf("\n%s: generator check against sr::Transport (%zu emitter rows): Hierarchy rays %lld, "
-                "Shaft rays %lld, replayed %lld, generated %zu; shafts built %lld (%lld casting rays): %s\n",
-      name, w.emitters.size(), (long long)sh.raysCast, (long long)ss.raysCast, (long long)c.rays,
-      w.segments.size(), (long long)ss.shaftsBuilt, (long long)c.shafts, same ? "identical" : "MISMATCH");
+                "generated %zu; the Shaft solve's own rays %lld (%lld shafts built), the flat lists' %lld: %s\n",
+      name, w.emitters.size(), (long long)sh.raysCast, w.segments.size(), (long long)ss.raysCast,
+      (long long)ss.shaftsBuilt, (long long)c.rays, same ? "identical" : "MISMATCH");
+    if (!same || w.segments.empty())
+    {
+      std::printf("%s: %s, no timing compared\n", name,
+        same ? "the solver casts no shadow ray here" : "the workload is not the solver's");
+      rtcReleaseScene(es);
+      rtcReleaseScene(esPlain);
+      return false;
+    }
   }
 
-  enum { H, S, E1, E16, E1M, Methods };
+  enum { H, S, F, E1, E16, E1M, Methods };
   std::vector<double> seconds[Methods];
   Answers answers[Methods];
   ShaftCounts shaftCounts;
+  sr::VisibilityStats shaftStats;
+  const sr::Transport shaftMode(scene, sr::transportOptions(options));
   for (int r = 0; r < repeats; ++r)
   {
     seconds[H].push_back(runHierarchy(scene, bvh, w, answers[H]));
-    seconds[S].push_back(runShaft(scene, bvh, w, answers[S], shaftCounts));
+    seconds[S].push_back(runShaftMode(shaftMode, w, answers[S], shaftStats));
+    seconds[F].push_back(runFlatLists(scene, bvh, w, answers[F], shaftCounts));
     seconds[E1].push_back(runEmbree1(es, patchOfTriangle, w, answers[E1]));
     seconds[E16].push_back(runEmbree16(es, patchOfTriangle, w, answers[E16]));
     seconds[E1M].push_back(runEmbree1M(es, patchOfTriangle, w, answers[E1M]));
+  }
+  if (shaftStats.raysCast != shaftSolveRays)
+  {
+    std::printf("%s: the Shaft mode replayed %lld rays where its solve casts %lld: MISMATCH, no timing compared\n",
+      name, (long long)shaftStats.raysCast, (long long)shaftSolveRays);
+    rtcReleaseScene(es);
+    rtcReleaseScene(esPlain);
+    return false;
   }
   // Once, for agreement: no filter (is "the segment is trimmed off both planes" enough in
   // float?), and no filter with both ends trimmed by a float-safe 1e-5 of the scene size.
@@ -480,16 +548,21 @@ void compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
       rays / s * 1e-6, (long long)d.total(), (long long)d.extraHits, (long long)d.missedHits);
   };
   row("Hierarchy (sr::occludedByHierarchy)", static_cast<std::int64_t>(rays), median(seconds[H]), answers[H]);
-  row("Shaft (shafts + lists + occludedByCandidates)", shaftCounts.rays, median(seconds[S]), answers[S]);
+  row("Shaft (the Shaft mode: shafts, proofs, candidate hierarchies, shadow cache)", shaftStats.raysCast,
+    median(seconds[S]), answers[S]);
+  row("Shaft, flat candidate lists (shaft + list + occludedByCandidates)", shaftCounts.rays, median(seconds[F]),
+    answers[F]);
   row("Embree rtcOccluded1", static_cast<std::int64_t>(rays), median(seconds[E1]), answers[E1]);
   row("Embree rtcOccluded16 (16 consecutive segments)", static_cast<std::int64_t>(rays), median(seconds[E16]), answers[E16]);
   row("Embree rtcOccluded1M (one stream per pair)", static_cast<std::int64_t>(rays), median(seconds[E1M]), answers[E1M]);
   row("Embree rtcOccluded1, no filter (1 run; wrong answers)", static_cast<std::int64_t>(rays), plainSeconds, plain);
   row("Embree rtcOccluded1, no filter, ends trimmed 1e-5 x scene size (1 run)", static_cast<std::int64_t>(rays), trimmedSeconds, trimmed);
   std::printf("\nEmbree rows: reference patches rejected by a geometry filter (as the engine never tests them) "
-              "unless the row says otherwise. Shaft: %lld shafts, %lld empty, mean candidates %.1f. AllObjects vs "
-              "Hierarchy on every 97th segment: %lld of %lld differ.\n",
-    (long long)shaftCounts.shafts, (long long)shaftCounts.empty,
+              "unless the row says otherwise. Shaft mode: %lld shafts built, %lld empty, %lld closed by one "
+              "blocker, %lld pairs answered by the shadow cache. Flat lists: %lld shafts, %lld empty, mean "
+              "candidates %.1f. AllObjects vs Hierarchy on every 97th segment: %lld of %lld differ.\n",
+    (long long)shaftStats.shaftsBuilt, (long long)shaftStats.shaftsEmpty, (long long)shaftStats.shaftsFullyBlocked,
+    (long long)shaftStats.pairsAnsweredByShadowCache, (long long)shaftCounts.shafts, (long long)shaftCounts.empty,
     shaftCounts.shafts ? double(shaftCounts.candidates) / double(shaftCounts.shafts) : 0.0,
     (long long)allDiffer, (long long)allChecked);
   const double best = std::min({ median(seconds[E1]), median(seconds[E16]), median(seconds[E1M]) });
@@ -498,6 +571,7 @@ void compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
     median(seconds[E1]) / median(seconds[S]), best / median(seconds[S]), median(seconds[E1]) / median(seconds[H]));
   rtcReleaseScene(es);
   rtcReleaseScene(esPlain);
+  return true;
 }
 
 } // namespace
@@ -541,13 +615,15 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "rtcNewDevice failed: %d\n", static_cast<int>(rtcGetDeviceError(nullptr)));
     return 1;
   }
-  std::printf("ShaftRadiosityEmbreeBench: 1 thread, Embree %d.%d.%d, default RadiosityOptions (4 emitter "
-              "samples, 3 receiver samples per triangle, exact kernel)\n",
+  std::printf("ShaftRadiosityEmbreeBench: 1 thread, Embree %d.%d.%d, the rays of the Sampled estimator "
+              "(4 emitter cells, 3 receiver samples per triangle, exact kernel; the default Exact estimator "
+              "casts none on these scenes; what whole solves cost at equal error, Exact against Sampled with each "
+              "visibility mode, Embree's included: accuracy-modes.md)\n",
     RTC_VERSION_MAJOR, RTC_VERSION_MINOR, RTC_VERSION_PATCH);
   const sr::Scene cornell = build(sr::cornellBox(8));
-  compare("Cornell box (subdivisions 8)", cornell, cornellStride, repeats, device);
+  bool compared = compare("Cornell box (subdivisions 8)", cornell, cornellStride, repeats, device);
   const sr::Scene room = build(sr::clutteredRoom(200, 3, 1));
-  compare("Cluttered room (200 boxes, walls 3x3)", room, roomStride, repeats, device);
+  compared = compare("Cluttered room (200 boxes, walls 3x3)", room, roomStride, repeats, device) && compared;
   rtcReleaseDevice(device);
-  return 0;
+  return compared ? 0 : 1;
 }
