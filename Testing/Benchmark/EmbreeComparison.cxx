@@ -173,6 +173,14 @@ RTCScene buildEmbreeScene(RTCDevice device, const sr::Scene& scene, bool withFil
   return es;
 }
 
+// An empty segment (tMax <= tMin: its points do not face each other, or nearly touch) is
+// no ray: the engine answers it "not blocked" untested, and so does every Embree run here,
+// as sr::EmbreeVisibility does (Embree would hit a face touching its start at t = 0).
+inline bool empty(const sr::ShadowSegment& s)
+{
+  return !(s.tMin < s.tMax);
+}
+
 inline void toRay(const sr::ShadowSegment& s, unsigned id, RTCRay& ray)
 {
   ray.org_x = static_cast<float>(s.origin.x);
@@ -288,6 +296,10 @@ double runEmbree1(RTCScene es, const std::vector<int>& patchOfTriangle, const Wo
   const Clock::time_point start = Clock::now();
   for (std::size_t k = 0; k < w.segments.size(); ++k)
   {
+    if (empty(w.segments[k]))
+    {
+      continue;
+    }
     RTCRay ray;
     toRay(w.segments[k], static_cast<unsigned>(k), ray);
     rtcOccluded1(es, &c.context, &ray);
@@ -309,6 +321,10 @@ double runEmbree1Trimmed(RTCScene es, const Workload& w, double offset, Answers&
     const double dt = offset / sr::length(s.dir);
     s.tMin += dt;
     s.tMax -= dt;
+    if (empty(s))
+    {
+      continue;
+    }
     RTCRay ray;
     toRay(s, static_cast<unsigned>(k), ray);
     rtcOccluded1(es, &context, &ray);
@@ -336,7 +352,7 @@ double runEmbree16(RTCScene es, const std::vector<int>& patchOfTriangle, const W
         continue;
       }
       const sr::ShadowSegment& s = w.segments[base + l];
-      valid[l] = -1;
+      valid[l] = empty(s) ? 0 : -1;
       rays.org_x[l] = static_cast<float>(s.origin.x);
       rays.org_y[l] = static_cast<float>(s.origin.y);
       rays.org_z[l] = static_cast<float>(s.origin.z);
@@ -353,7 +369,7 @@ double runEmbree16(RTCScene es, const std::vector<int>& patchOfTriangle, const W
     rtcOccluded16(valid, es, &c.context, &rays);
     for (std::size_t l = 0; l < m; ++l)
     {
-      out[base + l] = rays.tfar[l] < 0 ? 1 : 0;
+      out[base + l] = valid[l] && rays.tfar[l] < 0 ? 1 : 0;
     }
   }
   return secondsSince(start);
@@ -368,14 +384,18 @@ double runEmbree1M(RTCScene es, const std::vector<int>& patchOfTriangle, const W
   for (const PairRays& p : w.pairs)
   {
     rays.resize(p.count);
+    std::size_t live = 0;
     for (std::size_t k = 0; k < p.count; ++k)
     {
-      toRay(w.segments[p.first + k], static_cast<unsigned>(p.first + k), rays[k]);
+      if (!empty(w.segments[p.first + k]))
+      {
+        toRay(w.segments[p.first + k], static_cast<unsigned>(p.first + k), rays[live++]);
+      }
     }
-    rtcOccluded1M(es, &c.context, rays.data(), static_cast<unsigned>(p.count), sizeof(RTCRay));
-    for (std::size_t k = 0; k < p.count; ++k)
+    rtcOccluded1M(es, &c.context, rays.data(), static_cast<unsigned>(live), sizeof(RTCRay));
+    for (std::size_t k = 0; k < live; ++k)
     {
-      out[p.first + k] = rays[k].tfar < 0 ? 1 : 0;
+      out[rays[k].id] = rays[k].tfar < 0 ? 1 : 0;
     }
   }
   return secondsSince(start);
@@ -537,9 +557,13 @@ bool compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
               "%zu pairs casting rays; %d run(s), medians\n\n",
     name, scene.patches().size(), scene.triangles().size(), stride, w.emitters.size(), w.pairs.size(),
     repeats);
-  std::printf("Segments: %zu (%lld occluded for the engine); generated in %.2f s. Structure build: "
-              "engine BVH %.4f s, Embree scene (high quality, robust, 1 thread) %.4f s.\n\n",
-    w.segments.size(), (long long)occludedCount(answers[H]), genSeconds, median(bvhBuild), median(embreeBuild));
+  const long long emptySegments =
+    static_cast<long long>(std::count_if(w.segments.begin(), w.segments.end(), empty));
+  std::printf("Segments: %zu (%lld occluded for the engine; %lld empty, answered \"not blocked\" untested by "
+              "every method); generated in %.2f s. Structure build: engine BVH %.4f s, Embree scene (high "
+              "quality, robust, 1 thread) %.4f s.\n\n",
+    w.segments.size(), (long long)occludedCount(answers[H]), emptySegments, genSeconds, median(bvhBuild),
+    median(embreeBuild));
   std::printf("| method | rays traced | seconds | Mrays/s (segments / s) | disagreements with Hierarchy (extra hits / missed hits) |\n");
   std::printf("|---|---|---|---|---|\n");
   auto row = [&](const char* method, std::int64_t traced, double s, const Answers& a) {

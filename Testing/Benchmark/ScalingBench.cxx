@@ -11,8 +11,9 @@
 // Embree's scene in Embree mode).
 //
 // Estimators: `Sampled` (4 emitter cells a point: rays in every mode, the modes compared
-// per query on the same rays) and the default `Exact` (blockers cut out exactly; only
-// pairs with more than 48 blocker polygons cast rays, so the modes differ only there).
+// per query on the same rays) and the default `Exact` (blockers cut out exactly, crowded
+// pairs by the union of their shadows: no ray is cast, so the modes differ only in how
+// they find each pair's blockers).
 #include "BenchSupport.h"
 #include "base/Executor.h"
 #include "Radiosity.h"

@@ -155,3 +155,54 @@ TEST(EmbreeVisibility, SolverMatchesHierarchyToFloatRounding)
     EXPECT_TRUE(re1.radiosity == re.radiosity);
   }
 }
+
+// An empty segment (its points do not face each other, or nearly touch) is answered "not
+// blocked" untested by the exact modes. Embree must answer it so too: as a ray of the empty
+// interval at t = 0 it hits a face touching its start. The partitioned room's slabs are
+// boxes stacked face to face, so the faces where they meet start such segments.
+TEST(EmbreeVisibility, EmptySegmentsAreNotBlockedAsInTheExactModes)
+{
+  if (!sr::EmbreeVisibility::available())
+  {
+    GTEST_SKIP() << "this build has no Embree (RefusedWithAMessageWhereNotBuilt checks that)";
+  }
+  const sr::Scene scene = buildScene(sr::partitionedRoom(1, 6));
+  sr::Bvh bvh;
+  bvh.build(scene);
+  const sr::EmbreeVisibility embree(scene, 1);
+  ASSERT_TRUE(embree.error().empty()) << embree.error();
+  const std::vector<sr::ShadowSegment> segments = solverSegments(scene, 5);
+  std::vector<sr::ShadowSegment> empty;
+  std::size_t blocked = 0;
+  for (const sr::ShadowSegment& s : segments)
+  {
+    if (!(s.tMin < s.tMax))
+    {
+      empty.push_back(s);
+      EXPECT_FALSE(sr::occludedByHierarchy(scene, bvh, s));
+    }
+    else
+    {
+      blocked += sr::occludedByHierarchy(scene, bvh, s) ? 1 : 0;
+    }
+  }
+  ASSERT_GT(empty.size(), 1000u);
+  ASSERT_GT(blocked, 1000u); // the room's segments do meet blockers
+  std::size_t singleBlocked = 0, packetBlocked = 0;
+  constexpr int P = sr::EmbreeVisibility::PacketSize;
+  for (std::size_t first = 0; first < empty.size(); first += P)
+  {
+    const int count = static_cast<int>(std::min<std::size_t>(P, empty.size() - first));
+    bool packet[P];
+    embree.occluded(&empty[first], count, packet);
+    for (int k = 0; k < count; ++k)
+    {
+      singleBlocked += embree.occluded(empty[first + k]) ? 1 : 0;
+      packetBlocked += packet[k] ? 1 : 0;
+    }
+  }
+  std::cout << "  " << segments.size() << " segments, " << empty.size() << " empty; Embree blocks "
+            << singleBlocked << " (single rays) and " << packetBlocked << " (packets)\n";
+  EXPECT_EQ(singleBlocked, 0u);
+  EXPECT_EQ(packetBlocked, 0u);
+}

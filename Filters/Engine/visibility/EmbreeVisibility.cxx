@@ -132,6 +132,10 @@ EmbreeVisibility::~EmbreeVisibility() = default;
 
 bool EmbreeVisibility::occluded(const ShadowSegment& s) const
 {
+  if (!(s.tMin < s.tMax))
+  {
+    return false; // an empty segment, as the exact modes answer it: nothing to test
+  }
   ExcludeContext c = makeContext(TheImpl->patchOfTriangle.data(), &s);
   RTCRay ray;
   ray.org_x = static_cast<float>(s.origin.x);
@@ -153,8 +157,10 @@ bool EmbreeVisibility::occluded(const ShadowSegment& s) const
 namespace
 {
 
-// One packet of W lanes (RTCRay4, RTCRay8 or RTCRay16): `count` live lanes, the rest
-// masked off.
+// One packet of W lanes (RTCRay4, RTCRay8 or RTCRay16): `count` segments, the rest
+// masked off, and so are empty segments (tMax <= tMin: the points do not face each other
+// or nearly touch), which the exact modes answer "not blocked" without a test. Embree
+// would take an empty interval at t = 0 and hit a face touching the ray's start there.
 template <int W, typename Packet, typename Occluded>
 void occludedPacket(RTCScene scene, ExcludeContext& c, const ShadowSegment* s, int count,
   bool* blocked, Occluded occluded)
@@ -163,9 +169,9 @@ void occludedPacket(RTCScene scene, ExcludeContext& c, const ShadowSegment* s, i
   alignas(64) Packet rays;
   for (int k = 0; k < W; ++k)
   {
-    const bool live = k < count;
-    valid[k] = live ? -1 : 0;
-    const ShadowSegment& q = s[live ? k : 0];
+    const bool inPacket = k < count;
+    const ShadowSegment& q = s[inPacket ? k : 0];
+    valid[k] = inPacket && q.tMin < q.tMax ? -1 : 0;
     rays.org_x[k] = static_cast<float>(q.origin.x);
     rays.org_y[k] = static_cast<float>(q.origin.y);
     rays.org_z[k] = static_cast<float>(q.origin.z);
@@ -176,13 +182,13 @@ void occludedPacket(RTCScene scene, ExcludeContext& c, const ShadowSegment* s, i
     rays.time[k] = 0;
     rays.tfar[k] = static_cast<float>(q.tMax);
     rays.mask[k] = 0xFFFFFFFFu;
-    rays.id[k] = static_cast<unsigned>(live ? k : 0);
+    rays.id[k] = static_cast<unsigned>(inPacket ? k : 0);
     rays.flags[k] = 0;
   }
   occluded(valid, scene, &c.context, &rays);
   for (int k = 0; k < count; ++k)
   {
-    blocked[k] = rays.tfar[k] < 0;
+    blocked[k] = valid[k] != 0 && rays.tfar[k] < 0;
   }
 }
 
