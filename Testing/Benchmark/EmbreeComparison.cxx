@@ -61,9 +61,11 @@ using srbench::median;
 
 using Clock = std::chrono::steady_clock;
 
-// Default emitter strides: 1, every patch's row (--quick: every 64th).
-constexpr int defaultCornellStride = 1;
-constexpr int defaultRoomStride = 1;
+// Default emitter strides (--quick: every 64th row). Every row would hold about 100 M
+// segments of the Cornell box and 550 M of the room under Sampled, 7 and 40 GB: every
+// 8th and 16th row keep them at 12 M and 36 M (the run peaks at 4.8 GB).
+constexpr int defaultCornellStride = 8;
+constexpr int defaultRoomStride = 16;
 
 double secondsSince(Clock::time_point start)
 {
