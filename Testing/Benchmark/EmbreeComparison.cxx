@@ -183,6 +183,14 @@ inline bool empty(const sr::ShadowSegment& s)
   return !(s.tMin < s.tMax);
 }
 
+// An Embree scene released when it goes out of scope, on every return.
+struct OwnedScene
+{
+  RTCScene scene;
+  ~OwnedScene() { rtcReleaseScene(scene); }
+  operator RTCScene() const { return scene; }
+};
+
 inline void toRay(const sr::ShadowSegment& s, unsigned id, RTCRay& ray)
 {
   ray.org_x = static_cast<float>(s.origin.x);
@@ -473,8 +481,8 @@ bool compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
     embreeBuild.push_back(secondsSince(t0));
     rtcReleaseScene(es);
   }
-  RTCScene es = buildEmbreeScene(device, scene, true);      // with the reference-patch filter
-  RTCScene esPlain = buildEmbreeScene(device, scene, false); // without
+  const OwnedScene es{ buildEmbreeScene(device, scene, true) };       // with the reference-patch filter
+  const OwnedScene esPlain{ buildEmbreeScene(device, scene, false) }; // without
   std::vector<int> patchOfTriangle(scene.triangles().size());
   for (std::size_t t = 0; t < patchOfTriangle.size(); ++t)
   {
@@ -510,8 +518,6 @@ bool compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
     {
       std::printf("%s: %s, no timing compared\n", name,
         same ? "the solver casts no shadow ray here" : "the workload is not the solver's");
-      rtcReleaseScene(es);
-      rtcReleaseScene(esPlain);
       return false;
     }
   }
@@ -535,8 +541,6 @@ bool compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
   {
     std::printf("%s: the Shaft mode replayed %lld rays where its solve casts %lld: MISMATCH, no timing compared\n",
       name, (long long)shaftStats.raysCast, (long long)shaftSolveRays);
-    rtcReleaseScene(es);
-    rtcReleaseScene(esPlain);
     return false;
   }
   // Once, for agreement: no filter (is "the segment is trimmed off both planes" enough in
@@ -595,8 +599,6 @@ bool compare(const char* name, const sr::Scene& scene, int stride, int repeats, 
   std::printf("Embree rtcOccluded1 / Shaft: %.2fx; best Embree / Shaft: %.2fx; Embree rtcOccluded1 / Hierarchy: %.2fx "
               "(above 1: the engine is faster)\n",
     median(seconds[E1]) / median(seconds[S]), best / median(seconds[S]), median(seconds[E1]) / median(seconds[H]));
-  rtcReleaseScene(es);
-  rtcReleaseScene(esPlain);
   return true;
 }
 

@@ -54,6 +54,21 @@ std::vector<sr::ShadowSegment> solverSegments(const sr::Scene& scene, int stride
   return out;
 }
 
+// Embree's answers to `segments` handed over in packets of PacketSize, in order.
+std::vector<char> packetAnswers(const sr::EmbreeVisibility& embree, const std::vector<sr::ShadowSegment>& segments)
+{
+  constexpr int P = sr::EmbreeVisibility::PacketSize;
+  std::vector<char> out(segments.size(), 0);
+  for (std::size_t first = 0; first < segments.size(); first += P)
+  {
+    const int count = static_cast<int>(std::min<std::size_t>(P, segments.size() - first));
+    bool packet[P];
+    embree.occluded(&segments[first], count, packet);
+    std::copy(packet, packet + count, out.begin() + first);
+  }
+  return out;
+}
+
 } // namespace
 
 TEST(EmbreeVisibility, RefusedWithAMessageWhereNotBuilt)
@@ -88,20 +103,13 @@ TEST(EmbreeVisibility, DisagreesWithTheExactModesOnAtMostOneRayInTenThousand)
   const std::vector<sr::ShadowSegment> segments = solverSegments(scene, 7);
   ASSERT_GT(segments.size(), 100000u);
   std::size_t blocked = 0, singleOff = 0, packetOff = 0;
-  constexpr int P = sr::EmbreeVisibility::PacketSize;
-  for (std::size_t first = 0; first < segments.size(); first += P)
+  const std::vector<char> packet = packetAnswers(embree, segments);
+  for (std::size_t k = 0; k < segments.size(); ++k)
   {
-    const int count = static_cast<int>(std::min<std::size_t>(P, segments.size() - first));
-    bool packet[P];
-    embree.occluded(&segments[first], count, packet);
-    for (int k = 0; k < count; ++k)
-    {
-      const sr::ShadowSegment& s = segments[first + k];
-      const bool exact = sr::occludedByHierarchy(scene, bvh, s);
-      blocked += exact ? 1 : 0;
-      singleOff += embree.occluded(s) != exact ? 1 : 0;
-      packetOff += packet[k] != exact ? 1 : 0;
-    }
+    const bool exact = sr::occludedByHierarchy(scene, bvh, segments[k]);
+    blocked += exact ? 1 : 0;
+    singleOff += embree.occluded(segments[k]) != exact ? 1 : 0;
+    packetOff += (packet[k] != 0) != exact ? 1 : 0;
   }
   std::cout << "  " << segments.size() << " segments, " << blocked << " blocked; Embree disagrees on "
             << singleOff << " (single rays) and " << packetOff << " (packets of 16)\n";
@@ -189,17 +197,11 @@ TEST(EmbreeVisibility, EmptySegmentsAreNotBlockedAsInTheExactModes)
   ASSERT_GT(empty.size(), 1000u);
   ASSERT_GT(blocked, 1000u); // the room's segments do meet blockers
   std::size_t singleBlocked = 0, packetBlocked = 0;
-  constexpr int P = sr::EmbreeVisibility::PacketSize;
-  for (std::size_t first = 0; first < empty.size(); first += P)
+  const std::vector<char> packet = packetAnswers(embree, empty);
+  for (std::size_t k = 0; k < empty.size(); ++k)
   {
-    const int count = static_cast<int>(std::min<std::size_t>(P, empty.size() - first));
-    bool packet[P];
-    embree.occluded(&empty[first], count, packet);
-    for (int k = 0; k < count; ++k)
-    {
-      singleBlocked += embree.occluded(empty[first + k]) ? 1 : 0;
-      packetBlocked += packet[k] ? 1 : 0;
-    }
+    singleBlocked += embree.occluded(empty[k]) ? 1 : 0;
+    packetBlocked += packet[k] ? 1 : 0;
   }
   std::cout << "  " << segments.size() << " segments, " << empty.size() << " empty; Embree blocks "
             << singleBlocked << " (single rays) and " << packetBlocked << " (packets)\n";
